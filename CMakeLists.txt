@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(texbench VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TEXBENCH_BUILD_TESTS "Build the test suite" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+# Every dependency comes from Debian (scripts/setup installs them); nothing is vendored.
+find_package(OpenGL REQUIRED COMPONENTS EGL)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 even without OpenCV installed,
+# which CMake rejects; its pkg-config file is correct, so OpenImageIO comes through pkg-config.
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+find_package(glm CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+include(GenerateGlad)
+texbench_generate_glad(glad_gl)
+
+include(EmbedFiles)
+
+add_subdirectory(bench)
+
+if(TEXBENCH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,39 @@
+# The core library holds everything but main(), so tests link the same code the binary runs.
+file(GLOB_RECURSE TEXBENCH_SHADER_FILES CONFIGURE_DEPENDS
+     RELATIVE "${PROJECT_SOURCE_DIR}/shaders" "${PROJECT_SOURCE_DIR}/shaders/*")
+list(FILTER TEXBENCH_SHADER_FILES EXCLUDE REGEX "(^|/)\\.")
+set(TEXBENCH_SHADER_FILES ${TEXBENCH_SHADER_FILES} PARENT_SCOPE)
+texbench_embed_files(texbench_shaders "${PROJECT_SOURCE_DIR}/shaders" ${TEXBENCH_SHADER_FILES})
+
+add_library(texbench_core STATIC
+  core/embedded_files.cpp
+  core/errors.cpp
+  gl/backend.cpp
+  gl/capabilities.cpp
+  gl/context.cpp
+  gl/debug_log.cpp
+  gl/egl_context.cpp
+  gl/handles.cpp
+  gl/offscreen_target.cpp
+  gl/osmesa_context.cpp
+  gl/program.cpp
+  gl/shader_log.cpp
+  textures/image_io.cpp
+  timing/statistics.cpp
+  timing/timer_calibration.cpp
+  timing/timer_trust.cpp
+  $<TARGET_OBJECTS:texbench_shaders>)
+target_include_directories(texbench_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(texbench_core PUBLIC TEXBENCH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(texbench_core
+  PUBLIC glad_gl glm::glm
+  PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO)
+target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                             -Wno-sign-conversion)
+
+add_executable(texbench
+  cli/main.cpp
+  cli/context_options.cpp
+  cli/info_command.cpp)
+target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(texbench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

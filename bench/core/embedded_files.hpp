@@ -1,0 +1,20 @@
+#pragma once
+// The shaders/ tree compiled into the binary (see cmake/EmbedFiles.cmake), so texbench runs the
+// same GLSL wherever it is started from.
+#include <span>
+#include <string_view>
+
+namespace texbench {
+
+struct EmbeddedFile {
+  std::string_view path;  // relative to shaders/, forward slashes
+  std::string_view text;
+};
+
+// Defined in the generated embedded_texbench_shaders.cpp.
+std::span<const EmbeddedFile> embeddedShaderFiles();
+
+// The text of shaders/<path>; throws UsageError naming the path when there is no such file.
+std::string_view embeddedShader(std::string_view path);
+
+}  // namespace texbench

@@ -1,0 +1,41 @@
+#pragma once
+// The error kinds texbench reports, each with the exit code the CLI gives it. Messages are one
+// line a user can act on: what failed and what to try.
+#include <stdexcept>
+#include <string>
+
+namespace texbench {
+
+enum class ExitCode : int {
+  ok = 0,
+  failure = 1,      // the run itself failed (GL error, broken shader, write failure)
+  bad_input = 2,    // bad arguments, or an environment that cannot serve them
+};
+
+// A bad argument or input file: the user can fix the command line.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// The environment cannot provide what was asked: no EGL device, no context of the needed
+// version. Exit 2 as well: the command cannot be served here as given.
+struct EnvironmentError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A GL failure at run time: a GL error, a KHR_debug message of high severity, an incomplete
+// framebuffer.
+struct GlError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// A shader that fails to compile or link; the message holds the driver's log with file names
+// and lines put back.
+struct ShaderError : GlError {
+  using GlError::GlError;
+};
+
+// Joins the lines of a multi-line text with "; " so that it fits the one-line error rule.
+std::string oneLine(const std::string& text);
+
+}  // namespace texbench

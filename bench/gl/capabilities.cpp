@@ -1,0 +1,64 @@
+#include "gl/capabilities.hpp"
+
+#include "gl/gl.hpp"
+
+namespace texbench {
+namespace {
+
+std::string glString(GLenum name) {
+  const GLubyte* s = glGetString(name);
+  return s ? reinterpret_cast<const char*>(s) : "";
+}
+
+int glInt(GLenum name) {
+  GLint v = 0;
+  glGetIntegerv(name, &v);
+  return v;
+}
+
+}  // namespace
+
+GlCapabilities queryCapabilities(const Context& context) {
+  GlCapabilities caps;
+  caps.vendor = glString(GL_VENDOR);
+  caps.renderer = glString(GL_RENDERER);
+  caps.version = glString(GL_VERSION);
+  caps.glsl_version = glString(GL_SHADING_LANGUAGE_VERSION);
+  caps.context_version = context.info().version;
+  caps.max_texture_size = glInt(GL_MAX_TEXTURE_SIZE);
+  caps.max_renderbuffer_size = glInt(GL_MAX_RENDERBUFFER_SIZE);
+  caps.max_samples = glInt(GL_MAX_SAMPLES);
+  caps.max_vertex_texture_units = glInt(GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS);
+  GLint bits = 0;
+  glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &bits);
+  caps.timer_query_bits = bits;
+  caps.tessellation_shaders = GLAD_GL_VERSION_4_0 || GLAD_GL_ARB_tessellation_shader;
+  caps.khr_debug = GLAD_GL_VERSION_4_3 || GLAD_GL_KHR_debug;
+  caps.program_binary_length = GLAD_GL_VERSION_4_1 || GLAD_GL_ARB_get_program_binary;
+  return caps;
+}
+
+std::vector<Limitation> limitations(const GlCapabilities& caps) {
+  std::vector<Limitation> out;
+  if (!caps.tessellation_shaders) {
+    out.push_back({"tessellation shaders", "GL 4.0 or GL_ARB_tessellation_shader", "tess-displacement"});
+  }
+  if (caps.max_vertex_texture_units <= 0) {
+    out.push_back({"vertex texture fetch", "GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS > 0",
+                   "displacement, tess-displacement"});
+  }
+  if (caps.timer_query_bits <= 0) {
+    out.push_back({"GPU timer queries", "GL_TIME_ELAPSED with counter bits > 0",
+                   "gpu_ms columns (frame times fall back to CPU wall time)"});
+  }
+  if (!caps.program_binary_length) {
+    out.push_back({"program binary size", "GL 4.1 or GL_ARB_get_program_binary", "program_bytes column"});
+  }
+  if (!caps.khr_debug) {
+    out.push_back({"debug output", "GL 4.3 or GL_KHR_debug",
+                   "debug builds check glGetError only, without driver messages"});
+  }
+  return out;
+}
+
+}  // namespace texbench

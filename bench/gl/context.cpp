@@ -1,0 +1,77 @@
+#include "gl/context.hpp"
+
+#include <string>
+
+#include "core/errors.hpp"
+#include "gl/debug_log.hpp"
+#include "gl/egl_context.hpp"
+#include "gl/gl.hpp"
+#include "gl/osmesa_context.hpp"
+
+namespace texbench {
+
+std::string toString(GlVersion version) {
+  return std::to_string(version.major) + "." + std::to_string(version.minor);
+}
+
+std::vector<GlVersion> contextVersionLadder() {
+  return {{4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1}, {4, 0}, {3, 3}};
+}
+
+Context::Context(ContextInfo info) : info_(std::move(info)) {}
+Context::~Context() = default;
+
+void Context::loadGl(bool debug) {
+  struct Loader {
+    static GLADapiproc load(void* self, const char* name) {
+      return reinterpret_cast<GLADapiproc>(static_cast<const Context*>(self)->procAddress(name));
+    }
+  };
+  if (gladLoadGLUserPtr(&Loader::load, this) == 0) {
+    throw EnvironmentError("the GL loader found no usable entry points on " +
+                           std::string(backendName(info_.backend)) + " device '" +
+                           info_.device.name + "'; try the other --backend");
+  }
+  GLint major = 0;
+  GLint minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  info_.version = {major, minor};
+  if (debug && GLAD_GL_KHR_debug) {
+    debug_ = std::make_unique<DebugLog>();
+    debug_->install();
+  } else if (debug) {
+    info_.notes.emplace_back("KHR_debug is unavailable: GL errors are checked with glGetError only");
+  }
+}
+
+void Context::check(std::string_view where) {
+  std::string problems;
+  for (int i = 0; i < 16; ++i) {  // bounded: a lost context can report errors forever
+    const GLenum error = glGetError();
+    if (error == GL_NO_ERROR) break;
+    if (!problems.empty()) problems += "; ";
+    problems += glErrorName(error);
+  }
+  if (debug_) {
+    for (const std::string& message : debug_->takeErrors()) {
+      if (!problems.empty()) problems += "; ";
+      problems += message;
+    }
+  }
+  if (!problems.empty()) throw GlError("GL error during " + std::string(where) + ": " + problems);
+}
+
+std::unique_ptr<Context> createContext(const ContextRequest& request) {
+  std::unique_ptr<Context> context = request.backend == Backend::egl
+                                         ? createEglContext(request.device)
+                                         : createOsmesaContext(request.device);
+  context->loadGl(request.debug);
+  return context;
+}
+
+std::vector<DeviceInfo> listDevices(Backend backend) {
+  return backend == Backend::egl ? listEglDevices() : listOsmesaDevices();
+}
+
+}  // namespace texbench

@@ -1,0 +1,15 @@
+#pragma once
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "gl/context.hpp"
+
+namespace texbench {
+
+// EGL device platform: enumerate devices, prefer hardware over Mesa's software device, make a
+// surfaceless, configless core context. `device` picks one by index instead.
+std::unique_ptr<Context> createEglContext(std::optional<int> device);
+std::vector<DeviceInfo> listEglDevices();
+
+}  // namespace texbench

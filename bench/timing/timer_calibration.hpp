@@ -1,0 +1,23 @@
+#pragma once
+// The fixed fragment-heavy workload `texbench info` times two ways: a full-screen triangle
+// whose fragments run a uniform-bound ALU loop, grown until a frame takes several
+// milliseconds, so that submission latency is small beside it on any device.
+#include "gl/capabilities.hpp"
+#include "gl/context.hpp"
+#include "timing/timer_trust.hpp"
+
+namespace texbench {
+
+struct CalibrationSpec {
+  int width = 256;
+  int height = 256;
+  double target_ms = 6.0;         // wall time per frame to grow the workload to
+  int timed_frames = 9;
+  int max_iterations = 1 << 22;   // bounds the search on devices fast beyond measure
+  double time_budget_ms = 4000;   // bounds it on devices slow beyond expectation
+};
+
+TimerSamples runTimerCalibration(Context& context, const GlCapabilities& caps,
+                                 const CalibrationSpec& spec = {});
+
+}  // namespace texbench

@@ -1,0 +1,43 @@
+include(GoogleTest)
+
+# unit: no GL at all. gl: headless GL on llvmpipe through both backends. cli: the binary end to
+# end. shaders: Debian's glslangValidator on every GLSL file. Labels select them: ctest -L unit.
+add_executable(texbench_unit_tests
+  unit/test_backend.cpp
+  unit/test_capabilities.cpp
+  unit/test_embedded_files.cpp
+  unit/test_errors.cpp
+  unit/test_handles.cpp
+  unit/test_shader_log.cpp
+  unit/test_statistics.cpp
+  unit/test_timer_trust.cpp)
+target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main)
+gtest_discover_tests(texbench_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
+
+add_executable(texbench_gl_tests
+  gl/test_context.cpp
+  gl/test_rendering.cpp
+  gl/test_program.cpp
+  gl/test_timer_calibration.cpp)
+target_link_libraries(texbench_gl_tests PRIVATE texbench_core GTest::gtest_main)
+target_compile_definitions(texbench_gl_tests PRIVATE
+  TEXBENCH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/failures")
+gtest_discover_tests(texbench_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl)
+
+add_executable(texbench_cli_tests
+  cli/run_command.cpp
+  cli/test_cli_errors.cpp
+  cli/test_info.cpp)
+target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_FILE:texbench>")
+add_dependencies(texbench_cli_tests texbench)
+gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
+
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+foreach(shader IN LISTS TEXBENCH_SHADER_FILES)
+  if(shader MATCHES "\\.(vert|tesc|tese|geom|frag|comp)$")
+    add_test(NAME "shaders.${shader}"
+             COMMAND "${GLSLANG_VALIDATOR}" "${PROJECT_SOURCE_DIR}/shaders/${shader}")
+    set_tests_properties("shaders.${shader}" PROPERTIES LABELS shaders)
+  endif()
+endforeach()

@@ -1,0 +1,24 @@
+#pragma once
+// Runs the texbench binary as a user would, capturing stdout, stderr and the exit status.
+#include <map>
+#include <string>
+#include <vector>
+
+namespace texbench::testing {
+
+struct CommandResult {
+  int exit_code = -1;      // -1 when killed by a signal
+  int signal = 0;
+  std::string out;
+  std::string err;
+};
+
+// Runs TEXBENCH_BINARY with `args`; `env` entries are set on top of the inherited environment.
+// A timeout kills the process, so a hang fails the test instead of stalling the suite.
+CommandResult runTexbench(const std::vector<std::string>& args,
+                          const std::map<std::string, std::string>& env = {}, int timeout_s = 60);
+
+// Lines of text without the trailing newline.
+std::vector<std::string> lines(const std::string& text);
+
+}  // namespace texbench::testing

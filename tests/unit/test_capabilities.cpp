@@ -1,0 +1,51 @@
+#include <gtest/gtest.h>
+
+#include "gl/capabilities.hpp"
+
+namespace texbench {
+namespace {
+
+GlCapabilities full45() {
+  GlCapabilities c;
+  c.context_version = {4, 5};
+  c.max_vertex_texture_units = 16;
+  c.timer_query_bits = 64;
+  c.tessellation_shaders = true;
+  c.khr_debug = true;
+  c.program_binary_length = true;
+  return c;
+}
+
+bool mentions(const std::vector<Limitation>& limits, const std::string& technique) {
+  for (const Limitation& l : limits) {
+    if (l.affects.find(technique) != std::string::npos) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(Limitations, NoneOnAFullDriver) { EXPECT_TRUE(limitations(full45()).empty()); }
+
+TEST(Limitations, NoTessellationRulesOutTessDisplacementOnly) {
+  GlCapabilities c = full45();
+  c.tessellation_shaders = false;
+  const auto limits = limitations(c);
+  ASSERT_EQ(limits.size(), 1u);
+  EXPECT_EQ(limits[0].feature, "tessellation shaders");
+  EXPECT_TRUE(mentions(limits, "tess-displacement"));
+}
+
+TEST(Limitations, EachMissingFeatureIsReported) {
+  GlCapabilities c;  // nothing at all
+  const auto limits = limitations(c);
+  EXPECT_EQ(limits.size(), 5u);
+  EXPECT_TRUE(mentions(limits, "displacement"));
+  EXPECT_TRUE(mentions(limits, "program_bytes"));
+  EXPECT_TRUE(mentions(limits, "gpu_ms"));
+  for (const Limitation& l : limits) {
+    EXPECT_FALSE(l.needs.empty()) << l.feature;
+  }
+}
+
+}  // namespace texbench
