@@ -15,7 +15,8 @@ ContextRequest toContextRequest(const ContextOptions& options) {
   ContextRequest request;
   request.backend = parseBackend(options.backend);
   if (options.device < -1) {
-    throw UsageError("--device " + std::to_string(options.device) + " is negative; use an index from `texbench info`");
+    throw UsageError("--device " + std::to_string(options.device) +
+                     " is negative; use an index from `texbench info`");
   }
   if (options.device >= 0) request.device = options.device;
   return request;

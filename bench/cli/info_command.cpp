@@ -38,7 +38,9 @@ InfoReport gatherInfo(const ContextRequest& request) {
 }
 
 nlohmann::ordered_json deviceJson(const DeviceInfo& d) {
-  return {{"index", d.index}, {"name", d.name}, {"hardware", d.hardware},
+  return {{"index", d.index},
+          {"name", d.name},
+          {"hardware", d.hardware},
           {"kind", d.hardware ? "hardware" : "software"}};
 }
 
@@ -71,8 +73,10 @@ nlohmann::ordered_json toJson(const InfoReport& r) {
         {"wall_median_ms", r.timer.wall_median_ms},
         {"ratio", r.timer.ratio},
         {"frames", r.timer_samples.wall_ms.size()},
-        {"workload", {{"width", r.timer_samples.width}, {"height", r.timer_samples.height},
-                      {"iterations", r.timer_samples.iterations}}},
+        {"workload",
+         {{"width", r.timer_samples.width},
+          {"height", r.timer_samples.height},
+          {"iterations", r.timer_samples.iterations}}},
         {"reason", r.timer.reason}}},
       {"timing_source", timingSourceName(r.timer.source)},
       {"limitations", limits},
@@ -91,8 +95,8 @@ void printText(const InfoReport& r, std::ostream& out) {
   line("device", std::to_string(d.index) + ": " + d.name + (d.hardware ? " (hardware)" : " (software)"));
   for (const DeviceInfo& other : r.context.devices) {
     if (other.index == d.index) continue;
-    line("other device", std::to_string(other.index) + ": " + other.name +
-                             (other.hardware ? " (hardware)" : " (software)"));
+    line("other device",
+         std::to_string(other.index) + ": " + other.name + (other.hardware ? " (hardware)" : " (software)"));
   }
   line("vendor", r.caps.vendor);
   line("renderer", r.caps.renderer);
@@ -113,8 +117,9 @@ void printText(const InfoReport& r, std::ostream& out) {
 }  // namespace
 
 std::function<int()> addInfoCommand(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("info", "Describe the GL backend, device and driver, and "
-                                             "whether GPU timer queries can be trusted here");
+  CLI::App* cmd = app.add_subcommand("info",
+                                     "Describe the GL backend, device and driver, and "
+                                     "whether GPU timer queries can be trusted here");
   auto options = std::make_shared<ContextOptions>();
   auto json = std::make_shared<bool>(false);
   addContextOptions(*cmd, *options);
@@ -122,8 +127,10 @@ std::function<int()> addInfoCommand(CLI::App& app) {
   return [cmd, options, json]() -> int {
     if (!cmd->parsed()) return -1;
     const InfoReport report = gatherInfo(toContextRequest(*options));
-    if (*json) std::cout << toJson(report).dump(2) << '\n';
-    else printText(report, std::cout);
+    if (*json)
+      std::cout << toJson(report).dump(2) << '\n';
+    else
+      printText(report, std::cout);
     return 0;
   };
 }

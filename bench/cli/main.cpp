@@ -2,6 +2,7 @@
 // Exit codes: 0 success, 1 the run failed, 2 bad input or an environment that cannot serve it.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <exception>
 #include <functional>
 #include <iostream>
@@ -11,29 +12,29 @@
 #include "cli/info_command.hpp"
 #include "core/errors.hpp"
 
+namespace texbench {
 namespace {
 
-int fail(texbench::ExitCode code, const std::string& message) {
+int fail(ExitCode code, const std::string& message) {
   std::cerr << "texbench: " << message << '\n';
   return static_cast<int>(code);
 }
 
-}  // namespace
+bool isCommand(const CLI::App& app, const std::string& word) {
+  const auto subs = app.get_subcommands({});
+  return std::any_of(subs.begin(), subs.end(),
+                     [&word](const CLI::App* sub) { return sub->check_name(word); });
+}
 
-int main(int argc, char** argv) {
-  using texbench::ExitCode;
+int run(int argc, char** argv) {
   CLI::App app{"texbench: what does a texture-mapping technique cost, and is it worth it?"};
   app.set_version_flag("--version", "texbench " TEXBENCH_VERSION);
   app.require_subcommand(1);
-  std::vector<std::function<int()>> commands{texbench::addInfoCommand(app)};
+  // Each entry runs its command when it was the one parsed, else returns -1.
+  const std::vector<std::function<int()>> commands{addInfoCommand(app)};
+
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.
-  const auto known = [&app](const std::string& word) {
-    for (const CLI::App* sub : app.get_subcommands({})) {
-      if (sub->check_name(word)) return true;
-    }
-    return false;
-  };
-  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+  if (argc > 1 && argv[1][0] != '-' && !isCommand(app, argv[1])) {
     return fail(ExitCode::bad_input, std::string("unknown command '") + argv[1] + "'; see 'texbench --help'");
   }
   try {
@@ -45,21 +46,33 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(ExitCode::bad_input, texbench::oneLine(e.what()) + "; see 'texbench --help'");
+    return fail(ExitCode::bad_input, oneLine(e.what()) + "; see 'texbench --help'");
   }
+  for (const auto& command : commands) {
+    const int rc = command();
+    if (rc >= 0) return rc;
+  }
+  return fail(ExitCode::bad_input, "no command given; see 'texbench --help'");
+}
+
+}  // namespace
+}  // namespace texbench
+
+int main(int argc, char** argv) {
+  using texbench::ExitCode;
+  using texbench::fail;
+  using texbench::oneLine;
   try {
-    for (const auto& run : commands) {
-      const int rc = run();
-      if (rc >= 0) return rc;
-    }
-    return fail(ExitCode::bad_input, "no command given; see 'texbench --help'");
+    return texbench::run(argc, argv);
   } catch (const texbench::UsageError& e) {
-    return fail(ExitCode::bad_input, texbench::oneLine(e.what()));
+    return fail(ExitCode::bad_input, oneLine(e.what()));
   } catch (const texbench::EnvironmentError& e) {
-    return fail(ExitCode::bad_input, texbench::oneLine(e.what()));
+    return fail(ExitCode::bad_input, oneLine(e.what()));
   } catch (const texbench::ShaderError& e) {
     return fail(ExitCode::failure, e.what());  // multi-line on purpose: one diagnostic a line
   } catch (const std::exception& e) {
-    return fail(ExitCode::failure, texbench::oneLine(e.what()));
+    return fail(ExitCode::failure, oneLine(e.what()));
+  } catch (...) {
+    return fail(ExitCode::failure, "unexpected error");
   }
 }

@@ -8,8 +8,8 @@ namespace texbench {
 
 enum class ExitCode : int {
   ok = 0,
-  failure = 1,      // the run itself failed (GL error, broken shader, write failure)
-  bad_input = 2,    // bad arguments, or an environment that cannot serve them
+  failure = 1,    // the run itself failed (GL error, broken shader, write failure)
+  bad_input = 2,  // bad arguments, or an environment that cannot serve them
 };
 
 // A bad argument or input file: the user can fix the command line.

@@ -12,8 +12,10 @@ Backend parseBackend(std::string_view text) {
 
 std::string_view backendName(Backend backend) {
   switch (backend) {
-    case Backend::egl: return "egl";
-    case Backend::osmesa: return "osmesa";
+    case Backend::egl:
+      return "egl";
+    case Backend::osmesa:
+      return "osmesa";
   }
   return "unknown";
 }

@@ -44,8 +44,8 @@ std::vector<Limitation> limitations(const GlCapabilities& caps) {
     out.push_back({"tessellation shaders", "GL 4.0 or GL_ARB_tessellation_shader", "tess-displacement"});
   }
   if (caps.max_vertex_texture_units <= 0) {
-    out.push_back({"vertex texture fetch", "GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS > 0",
-                   "displacement, tess-displacement"});
+    out.push_back(
+        {"vertex texture fetch", "GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS > 0", "displacement, tess-displacement"});
   }
   if (caps.timer_query_bits <= 0) {
     out.push_back({"GPU timer queries", "GL_TIME_ELAPSED with counter bits > 0",

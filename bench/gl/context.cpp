@@ -29,8 +29,8 @@ void Context::loadGl(bool debug) {
   };
   if (gladLoadGLUserPtr(&Loader::load, this) == 0) {
     throw EnvironmentError("the GL loader found no usable entry points on " +
-                           std::string(backendName(info_.backend)) + " device '" +
-                           info_.device.name + "'; try the other --backend");
+                           std::string(backendName(info_.backend)) + " device '" + info_.device.name +
+                           "'; try the other --backend");
   }
   GLint major = 0;
   GLint minor = 0;
@@ -63,9 +63,8 @@ void Context::check(std::string_view where) {
 }
 
 std::unique_ptr<Context> createContext(const ContextRequest& request) {
-  std::unique_ptr<Context> context = request.backend == Backend::egl
-                                         ? createEglContext(request.device)
-                                         : createOsmesaContext(request.device);
+  std::unique_ptr<Context> context = request.backend == Backend::egl ? createEglContext(request.device)
+                                                                     : createOsmesaContext(request.device);
   context->loadGl(request.debug);
   return context;
 }

@@ -17,7 +17,8 @@ struct GlVersion {
   int major = 0;
   int minor = 0;
   friend bool operator==(const GlVersion&, const GlVersion&) = default;
-  friend auto operator<=>(const GlVersion&, const GlVersion&) = default;
+  friend auto operator<=>(const GlVersion&, const GlVersion&) =
+      default;  // NOLINT(modernize-use-nullptr): clang-tidy 14 flags the 0 inside a defaulted <=>
 };
 std::string toString(GlVersion version);
 

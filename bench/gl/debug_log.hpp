@@ -12,6 +12,7 @@ namespace texbench {
 class DebugLog {
  public:
   DebugLog() = default;
+  ~DebugLog() = default;
   DebugLog(const DebugLog&) = delete;
   DebugLog& operator=(const DebugLog&) = delete;
 

@@ -33,17 +33,28 @@ bool hasExtension(const char* list, std::string_view name) {
 
 std::string eglErrorName(EGLint error) {
   switch (error) {
-    case EGL_SUCCESS: return "EGL_SUCCESS";
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    default: return "EGL error " + std::to_string(error);
+    case EGL_SUCCESS:
+      return "EGL_SUCCESS";
+    case EGL_NOT_INITIALIZED:
+      return "EGL_NOT_INITIALIZED";
+    case EGL_BAD_ACCESS:
+      return "EGL_BAD_ACCESS";
+    case EGL_BAD_ALLOC:
+      return "EGL_BAD_ALLOC";
+    case EGL_BAD_ATTRIBUTE:
+      return "EGL_BAD_ATTRIBUTE";
+    case EGL_BAD_CONFIG:
+      return "EGL_BAD_CONFIG";
+    case EGL_BAD_CONTEXT:
+      return "EGL_BAD_CONTEXT";
+    case EGL_BAD_DISPLAY:
+      return "EGL_BAD_DISPLAY";
+    case EGL_BAD_MATCH:
+      return "EGL_BAD_MATCH";
+    case EGL_BAD_PARAMETER:
+      return "EGL_BAD_PARAMETER";
+    default:
+      return "EGL error " + std::to_string(error);
   }
 }
 
@@ -56,11 +67,13 @@ struct EglDeviceApi {
 
 EglDeviceApi loadDeviceApi() {
   const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-  const bool enumeration = hasExtension(client, "EGL_EXT_device_enumeration") ||
-                           hasExtension(client, "EGL_EXT_device_base");
+  const bool enumeration =
+      hasExtension(client, "EGL_EXT_device_enumeration") || hasExtension(client, "EGL_EXT_device_base");
   if (!enumeration || !hasExtension(client, "EGL_EXT_platform_device")) {
-    throw EnvironmentError("EGL here lacks device enumeration (EGL_EXT_device_enumeration and "
-                           "EGL_EXT_platform_device); " + std::string(kTryOsmesa));
+    throw EnvironmentError(
+        "EGL here lacks device enumeration (EGL_EXT_device_enumeration and "
+        "EGL_EXT_platform_device); " +
+        std::string(kTryOsmesa));
   }
   EglDeviceApi api;
   api.queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
@@ -91,22 +104,34 @@ DeviceInfo describe(const EglDeviceApi& api, EGLDeviceEXT device, int index) {
   if (hasExtension(ext, "EGL_EXT_device_query_name")) name = api.queryDeviceString(device, EGL_RENDERER_EXT);
   if (!name && hasExtension(ext, "EGL_EXT_device_drm"))
     name = api.queryDeviceString(device, EGL_DRM_DEVICE_FILE_EXT);
-  if (name) info.name = name;
-  else info.name = info.hardware ? "EGL device " + std::to_string(index) : "Mesa software rasteriser";
+  if (name)
+    info.name = name;
+  else
+    info.name = info.hardware ? "EGL device " + std::to_string(index) : "Mesa software rasteriser";
   return info;
 }
 
 std::vector<EglDevice> enumerate(const EglDeviceApi& api) {
   EGLint count = 0;
   if (!api.queryDevices(0, nullptr, &count) || count <= 0) {
-    throw EnvironmentError("EGL lists no devices (no GPU driver and no Mesa software device); "
-                           "install libegl-mesa0 with scripts/setup or " + std::string(kTryOsmesa));
+    throw EnvironmentError(
+        "EGL lists no devices (no GPU driver and no Mesa software device); "
+        "install libegl-mesa0 with scripts/setup or " +
+        std::string(kTryOsmesa));
   }
   std::vector<EGLDeviceEXT> handles(static_cast<std::size_t>(count));
   api.queryDevices(count, handles.data(), &count);
   std::vector<EglDevice> devices;
+  devices.reserve(handles.size());
   for (EGLint i = 0; i < count; ++i) devices.push_back({handles[i], describe(api, handles[i], i)});
   return devices;
+}
+
+std::vector<DeviceInfo> infosOf(const std::vector<EglDevice>& devices) {
+  std::vector<DeviceInfo> out;
+  out.reserve(devices.size());
+  for (const EglDevice& d : devices) out.push_back(d.info);
+  return out;
 }
 
 std::string listing(const std::vector<EglDevice>& devices) {
@@ -122,6 +147,8 @@ class EglContext final : public Context {
  public:
   EglContext(ContextInfo info, EGLDisplay display, EGLContext context)
       : Context(std::move(info)), display_(display), context_(context) {}
+  EglContext(const EglContext&) = delete;
+  EglContext& operator=(const EglContext&) = delete;
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
@@ -165,8 +192,12 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
   }
   ContextInfo info{Backend::egl, device.info, all, {}, {}};
   for (const GlVersion& v : contextVersionLadder()) {
-    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, v.major, EGL_CONTEXT_MINOR_VERSION, v.minor,
-                              EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+    const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                              v.major,
+                              EGL_CONTEXT_MINOR_VERSION,
+                              v.minor,
+                              EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                               EGL_NONE};
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
     if (context == EGL_NO_CONTEXT) {
@@ -189,16 +220,13 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
 }  // namespace
 
 std::vector<DeviceInfo> listEglDevices() {
-  std::vector<DeviceInfo> out;
-  for (const EglDevice& d : enumerate(loadDeviceApi())) out.push_back(d.info);
-  return out;
+  return infosOf(enumerate(loadDeviceApi()));
 }
 
 std::unique_ptr<Context> createEglContext(std::optional<int> device) {
   const EglDeviceApi api = loadDeviceApi();
   const std::vector<EglDevice> devices = enumerate(api);
-  std::vector<DeviceInfo> infos;
-  for (const EglDevice& d : devices) infos.push_back(d.info);
+  const std::vector<DeviceInfo> infos = infosOf(devices);
 
   std::vector<const EglDevice*> order;
   if (device) {
@@ -209,6 +237,7 @@ std::unique_ptr<Context> createEglContext(std::optional<int> device) {
     }
     order.push_back(&devices[static_cast<std::size_t>(*device)]);
   } else {
+    order.reserve(devices.size());
     for (const EglDevice& d : devices) order.push_back(&d);
     // Hardware first; stable so that among equals the driver's own order stands.
     std::stable_partition(order.begin(), order.end(), [](const EglDevice* d) { return d->info.hardware; });

@@ -17,12 +17,24 @@ Handle generated(void (*gen)(GLsizei, GLuint*), const char* what) {
 
 }  // namespace
 
-Buffer createBuffer() { return generated<Buffer>(glGenBuffers, "buffer"); }
-VertexArray createVertexArray() { return generated<VertexArray>(glGenVertexArrays, "vertex array"); }
-Texture createTexture() { return generated<Texture>(glGenTextures, "texture"); }
-Framebuffer createFramebuffer() { return generated<Framebuffer>(glGenFramebuffers, "framebuffer"); }
-Renderbuffer createRenderbuffer() { return generated<Renderbuffer>(glGenRenderbuffers, "renderbuffer"); }
-Query createQuery() { return generated<Query>(glGenQueries, "query"); }
+Buffer createBuffer() {
+  return generated<Buffer>(glGenBuffers, "buffer");
+}
+VertexArray createVertexArray() {
+  return generated<VertexArray>(glGenVertexArrays, "vertex array");
+}
+Texture createTexture() {
+  return generated<Texture>(glGenTextures, "texture");
+}
+Framebuffer createFramebuffer() {
+  return generated<Framebuffer>(glGenFramebuffers, "framebuffer");
+}
+Renderbuffer createRenderbuffer() {
+  return generated<Renderbuffer>(glGenRenderbuffers, "renderbuffer");
+}
+Query createQuery() {
+  return generated<Query>(glGenQueries, "query");
+}
 
 Shader createShader(GLenum stage) {
   const GLuint id = glCreateShader(stage);

@@ -65,8 +65,8 @@ Image OffscreenTarget::read() const {
   if (spec_.samples > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.id());
-    glBlitFramebuffer(0, 0, spec_.width, spec_.height, 0, 0, spec_.width, spec_.height,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, spec_.width, spec_.height, 0, 0, spec_.width, spec_.height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
     source = resolve_fbo_.id();
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, source);

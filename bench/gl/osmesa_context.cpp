@@ -21,6 +21,8 @@ DeviceInfo osmesaDevice() {
 class OsmesaContext final : public Context {
  public:
   OsmesaContext(ContextInfo info, OSMesaContext context) : Context(std::move(info)), context_(context) {}
+  OsmesaContext(const OsmesaContext&) = delete;
+  OsmesaContext& operator=(const OsmesaContext&) = delete;
   ~OsmesaContext() override {
     OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
     OSMesaDestroyContext(context_);
@@ -42,7 +44,9 @@ class OsmesaContext final : public Context {
 
 }  // namespace
 
-std::vector<DeviceInfo> listOsmesaDevices() { return {osmesaDevice()}; }
+std::vector<DeviceInfo> listOsmesaDevices() {
+  return {osmesaDevice()};
+}
 
 std::unique_ptr<Context> createOsmesaContext(std::optional<int> device) {
   if (device && *device != 0) {
@@ -52,11 +56,21 @@ std::unique_ptr<Context> createOsmesaContext(std::optional<int> device) {
   ContextInfo info{Backend::osmesa, osmesaDevice(), listOsmesaDevices(), {}, {}};
   for (const GlVersion& v : contextVersionLadder()) {
     // The default framebuffer is never drawn to (texbench renders into FBOs): no depth here.
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
-                           OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION, v.major,
-                           OSMESA_CONTEXT_MINOR_VERSION, v.minor, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_ACCUM_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           v.major,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           v.minor,
+                           0};
     OSMesaContext raw = OSMesaCreateContextAttribs(attribs, nullptr);
     if (raw == nullptr) {
       info.notes.push_back("OpenGL " + toString(v) + " core refused by OSMesa");

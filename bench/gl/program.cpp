@@ -24,12 +24,16 @@ GLenum stageFromPath(std::string_view path) {
 
 std::string infoLog(GLuint object, bool is_program) {
   GLint length = 0;
-  if (is_program) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
-  else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
+  if (is_program)
+    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length);
+  else
+    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<std::size_t>(length > 0 ? length : 0), '\0');
   if (length > 0) {
-    if (is_program) glGetProgramInfoLog(object, length, nullptr, log.data());
-    else glGetShaderInfoLog(object, length, nullptr, log.data());
+    if (is_program)
+      glGetProgramInfoLog(object, length, nullptr, log.data());
+    else
+      glGetShaderInfoLog(object, length, nullptr, log.data());
   }
   return log;
 }
@@ -52,8 +56,8 @@ Shader compile(const ShaderSource& source) {
 }  // namespace
 
 ShaderSource embeddedShaderSource(std::string_view path) {
-  return ShaderSource{stageFromPath(path), std::string(embeddedShader(path)),
-                      {"shaders/" + std::string(path)}};
+  return ShaderSource{
+      stageFromPath(path), std::string(embeddedShader(path)), {"shaders/" + std::string(path)}};
 }
 
 Program buildProgram(std::span<const ShaderSource> stages) {

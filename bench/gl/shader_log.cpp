@@ -7,8 +7,7 @@ namespace {
 
 // "file:line" for a reported source number and line; the line's own file index (see
 // kFileLineStride) wins over the source number.
-std::string location(const std::string& source, const std::string& line,
-                     std::span<const std::string> files) {
+std::string location(const std::string& source, const std::string& line, std::span<const std::string> files) {
   unsigned long index = std::stoul(source);
   unsigned long number = std::stoul(line);
   if (number > static_cast<unsigned long>(kFileLineStride)) {

@@ -20,8 +20,8 @@ void writeImage(const Image& image, const std::string& path) {
   auto out = OIIO::ImageOutput::create(temp.string());
   if (!out) throw UsageError("cannot write image '" + path + "': " + OIIO::geterror());
   const OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
-  const bool ok = out->open(temp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) &&
-                  out->close();
+  const bool ok = out->open(temp.string(), spec) &&
+                  out->write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) && out->close();
   if (!ok) {
     const std::string why = out->geterror();
     std::remove(temp.string().c_str());
@@ -47,7 +47,8 @@ Image readImage(const std::string& path) {
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data())) {
     throw UsageError("cannot read image '" + path + "': " + oneLine(in->geterror()));
   }
-  Image image{spec.width, spec.height, std::vector<std::uint8_t>(static_cast<std::size_t>(spec.width) * spec.height * 4)};
+  Image image{spec.width, spec.height,
+              std::vector<std::uint8_t>(static_cast<std::size_t>(spec.width) * spec.height * 4)};
   const int n = spec.nchannels;
   for (std::size_t p = 0; p < static_cast<std::size_t>(spec.width) * spec.height; ++p) {
     const std::uint8_t* src = &raw[p * n];

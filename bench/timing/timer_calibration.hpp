@@ -11,10 +11,10 @@ namespace texbench {
 struct CalibrationSpec {
   int width = 256;
   int height = 256;
-  double target_ms = 6.0;         // wall time per frame to grow the workload to
+  double target_ms = 6.0;  // wall time per frame to grow the workload to
   int timed_frames = 9;
-  int max_iterations = 1 << 22;   // bounds the search on devices fast beyond measure
-  double time_budget_ms = 4000;   // bounds it on devices slow beyond expectation
+  int max_iterations = 1 << 22;  // bounds the search on devices fast beyond measure
+  double time_budget_ms = 4000;  // bounds it on devices slow beyond expectation
 };
 
 TimerSamples runTimerCalibration(Context& context, const GlCapabilities& caps,

@@ -35,8 +35,9 @@ TimerTrust judgeTimerTrust(const TimerSamples& samples, int counter_bits) {
   t.source = t.trusted ? TimingSource::gpu_query : TimingSource::cpu_wall;
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, "%.3f", t.ratio);
-  const std::string measured = "GL_TIME_ELAPSED read " + formatMs(t.gpu_median_ms) + " where wall time to glFinish read " +
-                               formatMs(t.wall_median_ms) + " (ratio " + ratio + ")";
+  const std::string measured = "GL_TIME_ELAPSED read " + formatMs(t.gpu_median_ms) +
+                               " where wall time to glFinish read " + formatMs(t.wall_median_ms) +
+                               " (ratio " + ratio + ")";
   t.reason = t.trusted ? measured + "; they agree, frame times are GPU time"
                        : measured + "; they disagree, frame times are CPU wall time around glFinish";
   return t;

@@ -1,11 +1,11 @@
 #include "run_command.hpp"
 
 #include <fcntl.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -23,8 +23,8 @@ std::string slurp(const std::string& path) {
 
 }  // namespace
 
-CommandResult runTexbench(const std::vector<std::string>& args,
-                          const std::map<std::string, std::string>& env, int timeout_s) {
+CommandResult runTexbench(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                          int timeout_s) {
   char out_path[] = "/tmp/texbench-cli-out-XXXXXX";
   char err_path[] = "/tmp/texbench-cli-err-XXXXXX";
   const int out_fd = mkstemp(out_path);

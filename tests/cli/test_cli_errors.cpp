@@ -22,20 +22,30 @@ TEST(CliErrors, UnknownBackend) {
   expectOneLineError(runTexbench({"info", "--backend", "vulkan"}), "unknown backend 'vulkan'");
 }
 
-TEST(CliErrors, UnknownFlag) { expectOneLineError(runTexbench({"info", "--frobnicate"}), "--frobnicate"); }
+TEST(CliErrors, UnknownFlag) {
+  expectOneLineError(runTexbench({"info", "--frobnicate"}), "--frobnicate");
+}
 
-TEST(CliErrors, UnknownCommand) { expectOneLineError(runTexbench({"benchmark"}), "unknown command 'benchmark'"); }
+TEST(CliErrors, UnknownCommand) {
+  expectOneLineError(runTexbench({"benchmark"}), "unknown command 'benchmark'");
+}
 
-TEST(CliErrors, NoCommand) { expectOneLineError(runTexbench({}), "--help"); }
+TEST(CliErrors, NoCommand) {
+  expectOneLineError(runTexbench({}), "--help");
+}
 
 TEST(CliErrors, DeviceOutOfRange) {
   expectOneLineError(runTexbench({"info", "--device", "7"}), "--device 7 is out of range");
   expectOneLineError(runTexbench({"info", "--backend", "osmesa", "--device", "1"}), "OSMesa has one device");
 }
 
-TEST(CliErrors, DeviceNotANumber) { expectOneLineError(runTexbench({"info", "--device", "gpu"}), "--device"); }
+TEST(CliErrors, DeviceNotANumber) {
+  expectOneLineError(runTexbench({"info", "--device", "gpu"}), "--device");
+}
 
-TEST(CliErrors, NegativeDevice) { expectOneLineError(runTexbench({"info", "--device", "-3"}), "negative"); }
+TEST(CliErrors, NegativeDevice) {
+  expectOneLineError(runTexbench({"info", "--device", "-3"}), "negative");
+}
 
 TEST(CliErrors, EglUnavailableSuggestsOsmesa) {
   // With no vendor library glvnd has no EGL implementation to offer: no devices at all.

@@ -17,10 +17,10 @@ TEST_P(InfoJson, ParsesAndHoldsEveryField) {
   EXPECT_TRUE(r.err.empty()) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);  // throws, failing the test, on garbage
   ASSERT_TRUE(j.is_object());
-  for (const char* key : {"schema_version", "texbench_version", "backend", "device", "devices", "vendor",
-                          "renderer", "version", "glsl_version", "context_version", "profile",
-                          "max_texture_size", "max_samples", "tessellation_shaders", "timer_query_bits",
-                          "timer_query", "timing_source", "limitations", "notes"}) {
+  for (const char* key :
+       {"schema_version", "texbench_version", "backend", "device", "devices", "vendor", "renderer", "version",
+        "glsl_version", "context_version", "profile", "max_texture_size", "max_samples",
+        "tessellation_shaders", "timer_query_bits", "timer_query", "timing_source", "limitations", "notes"}) {
     EXPECT_TRUE(j.contains(key)) << "missing key " << key;
   }
   EXPECT_EQ(j["backend"], GetParam());
@@ -32,7 +32,8 @@ TEST_P(InfoJson, ParsesAndHoldsEveryField) {
   for (const char* key : {"index", "name", "hardware", "kind"}) EXPECT_TRUE(j["device"].contains(key)) << key;
   EXPECT_EQ(j["device"]["hardware"], false);
   const auto& t = j["timer_query"];
-  for (const char* key : {"trusted", "gpu_median_ms", "wall_median_ms", "ratio", "frames", "workload", "reason"}) {
+  for (const char* key :
+       {"trusted", "gpu_median_ms", "wall_median_ms", "ratio", "frames", "workload", "reason"}) {
     EXPECT_TRUE(t.contains(key)) << "timer_query lacks " << key;
   }
   EXPECT_EQ(t["trusted"], false);  // llvmpipe: the queries miss the rasteriser threads

@@ -27,12 +27,13 @@ class GlTest : public ::testing::TestWithParam<Backend> {
   }
 
   // Writes an image a failed comparison produced, so it can be looked at; returns its path.
-  std::string keepImage(const Image& image, const std::string& what) const {
+  static std::string keepImage(const Image& image, const std::string& what) {
     std::filesystem::create_directories(TEXBENCH_TEST_OUTPUT_DIR);
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     std::string name = std::string(info->test_suite_name()) + "." + info->name() + "." + what + ".png";
-    for (char& c : name) if (c == '/') c = '_';
-    const std::string path = std::string(TEXBENCH_TEST_OUTPUT_DIR) + "/" + name;
+    for (char& c : name)
+      if (c == '/') c = '_';
+    std::string path = std::string(TEXBENCH_TEST_OUTPUT_DIR) + "/" + name;
     writeImage(image, path);
     return path;
   }
@@ -45,7 +46,9 @@ class GlTest : public ::testing::TestWithParam<Backend> {
 
 namespace texbench {
 // Names the parameter in gtest's output instead of printing its bytes.
-inline void PrintTo(Backend backend, std::ostream* os) { *os << backendName(backend); }
+inline void PrintTo(Backend backend, std::ostream* os) {
+  *os << backendName(backend);
+}
 }  // namespace texbench
 
 namespace texbench::testing {
@@ -54,7 +57,7 @@ inline std::string backendParamName(const ::testing::TestParamInfo<Backend>& inf
   return std::string(backendName(info.param));
 }
 
-#define TEXBENCH_GL_TEST_SUITE(Suite) \
+#define TEXBENCH_GL_TEST_SUITE(Suite)                                                         \
   INSTANTIATE_TEST_SUITE_P(Backends, Suite, ::testing::Values(Backend::egl, Backend::osmesa), \
                            ::texbench::testing::backendParamName)
 

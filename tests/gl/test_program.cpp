@@ -50,7 +50,8 @@ TEST_P(ProgramTest, LineDirectivesNameTheIncludedFile) {
                                    "void main() { colour = vec4(helper()); }\n",
                                {"shaders/main.frag", "shaders/common/helpers.glsl"}};
   const std::string what = buildError({assembled});
-  EXPECT_NE(what.find("shaders/common/helpers.glsl:2:25: error: `missing_value' undeclared"), std::string::npos)
+  EXPECT_NE(what.find("shaders/common/helpers.glsl:2:25: error: `missing_value' undeclared"),
+            std::string::npos)
       << what;
   EXPECT_EQ(what.find("shaders/main.frag:2:"), std::string::npos) << what;
 }
@@ -63,7 +64,8 @@ TEST_P(ProgramTest, LinkFailureNamesTheStages) {
                           {"shaders/needs_input.frag"}};
   const std::string what = buildError({vert, frag});
   EXPECT_NE(what.find("failed to link"), std::string::npos) << what;
-  EXPECT_NE(what.find("shaders/test/solid_triangle.vert + shaders/needs_input.frag"), std::string::npos) << what;
+  EXPECT_NE(what.find("shaders/test/solid_triangle.vert + shaders/needs_input.frag"), std::string::npos)
+      << what;
 }
 
 TEST_P(ProgramTest, EmbeddedShadersTakeTheirStageFromTheExtensionAndBuild) {

@@ -57,7 +57,11 @@ TEST_P(RenderingTest, TriangleCoversKnownPixelsTopRowFirst) {
   drawTriangle();
   const Image image = target.read();
   // Image rows run top to bottom; the triangle spans GL rows 16..48 with its apex up.
-  struct Probe { int x, y; Rgba8 want; const char* why; };
+  struct Probe {
+    int x = 0, y = 0;
+    Rgba8 want;
+    const char* why = "";
+  };
   const Probe probes[] = {
       {32, 37, kInk, "centroid"},
       {20, 45, kInk, "near the bottom-left corner"},

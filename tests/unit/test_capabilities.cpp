@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "gl/capabilities.hpp"
 
 namespace texbench {
@@ -17,15 +19,15 @@ GlCapabilities full45() {
 }
 
 bool mentions(const std::vector<Limitation>& limits, const std::string& technique) {
-  for (const Limitation& l : limits) {
-    if (l.affects.find(technique) != std::string::npos) return true;
-  }
-  return false;
+  return std::any_of(limits.begin(), limits.end(),
+                     [&](const Limitation& l) { return l.affects.find(technique) != std::string::npos; });
 }
 
 }  // namespace
 
-TEST(Limitations, NoneOnAFullDriver) { EXPECT_TRUE(limitations(full45()).empty()); }
+TEST(Limitations, NoneOnAFullDriver) {
+  EXPECT_TRUE(limitations(full45()).empty());
+}
 
 TEST(Limitations, NoTessellationRulesOutTessDisplacementOnly) {
   GlCapabilities c = full45();

@@ -34,12 +34,18 @@ TEST_F(HandleTest, IsMoveOnlyAndNothrowMovable) {
 }
 
 TEST_F(HandleTest, DestroysItsNameExactlyOnce) {
-  { Counted h(7); EXPECT_EQ(h.id(), 7u); }
+  {
+    Counted h(7);
+    EXPECT_EQ(h.id(), 7u);
+  }
   EXPECT_EQ(destroyed(), std::vector<GLuint>{7});
 }
 
 TEST_F(HandleTest, EmptyHandleDestroysNothing) {
-  { Counted h; EXPECT_FALSE(h); }
+  {
+    Counted h;
+    EXPECT_FALSE(h);
+  }
   EXPECT_TRUE(destroyed().empty());
 }
 

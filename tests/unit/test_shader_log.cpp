@@ -31,7 +31,8 @@ TEST(ShaderLog, StridedLineNumbersNameTheirFileWhateverTheSourceNumber) {
   // Mesa 22 reports some errors under source 0 although a #line said file 1.
   EXPECT_EQ(annotateShaderLog("0:100002(25): error: `v' undeclared", kFiles),
             "shaders/common/lighting.glsl:2:25: error: `v' undeclared");
-  EXPECT_EQ(annotateShaderLog("1(100040) : error C1008: x", kFiles), "shaders/common/lighting.glsl:40: error C1008: x");
+  EXPECT_EQ(annotateShaderLog("1(100040) : error C1008: x", kFiles),
+            "shaders/common/lighting.glsl:40: error C1008: x");
 }
 
 TEST(ShaderLog, LineDirectiveKeepsFileZeroPlainAndStridesTheOthers) {

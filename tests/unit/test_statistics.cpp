@@ -14,6 +14,8 @@ TEST(Median, OddEvenAndUnsorted) {
   EXPECT_DOUBLE_EQ(median(std::vector<double>{1, 1000, 2, 3, 4}), 3.0);  // robust to an outlier
 }
 
-TEST(Median, EmptyThrows) { EXPECT_THROW(median(std::vector<double>{}), std::invalid_argument); }
+TEST(Median, EmptyThrows) {
+  EXPECT_THROW(median(std::vector<double>{}), std::invalid_argument);
+}
 
 }  // namespace texbench
