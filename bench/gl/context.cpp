@@ -63,7 +63,7 @@ void Context::check(std::string_view where) {
 }
 
 std::unique_ptr<Context> createContext(const ContextRequest& request) {
-  std::unique_ptr<Context> context = request.backend == Backend::egl ? createEglContext(request.device)
+  std::unique_ptr<Context> context = request.backend == Backend::egl ? createEglContext(request.device, request.debug)
                                                                      : createOsmesaContext(request.device);
   context->loadGl(request.debug);
   return context;

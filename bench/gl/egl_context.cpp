@@ -166,7 +166,7 @@ class EglContext final : public Context {
 
 // Tries each version of the ladder on one device; returns the context or the reason it failed.
 std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& device,
-                                   const std::vector<DeviceInfo>& all, std::string& failure) {
+                                   const std::vector<DeviceInfo>& all, bool debug, std::string& failure) {
   EGLDisplay display = api.getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device.handle, nullptr);
   EGLint major = 0;
   EGLint minor = 0;
@@ -192,13 +192,17 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
   }
   ContextInfo info{Backend::egl, device.info, all, {}, {}};
   for (const GlVersion& v : contextVersionLadder()) {
+    // clang-format off: one attribute pair a line
     const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                               v.major,
                               EGL_CONTEXT_MINOR_VERSION,
                               v.minor,
                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                              EGL_CONTEXT_OPENGL_DEBUG,
+                              debug ? EGL_TRUE : EGL_FALSE,
                               EGL_NONE};
+    // clang-format on
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
     if (context == EGL_NO_CONTEXT) {
       info.notes.push_back("OpenGL " + toString(v) + " core refused (" + eglErrorName(eglGetError()) + ")");
@@ -223,7 +227,7 @@ std::vector<DeviceInfo> listEglDevices() {
   return infosOf(enumerate(loadDeviceApi()));
 }
 
-std::unique_ptr<Context> createEglContext(std::optional<int> device) {
+std::unique_ptr<Context> createEglContext(std::optional<int> device, bool debug) {
   const EglDeviceApi api = loadDeviceApi();
   const std::vector<EglDevice> devices = enumerate(api);
   const std::vector<DeviceInfo> infos = infosOf(devices);
@@ -245,7 +249,7 @@ std::unique_ptr<Context> createEglContext(std::optional<int> device) {
   std::string failures;
   for (const EglDevice* d : order) {
     std::string failure;
-    if (auto context = tryDevice(api, *d, infos, failure)) return context;
+    if (auto context = tryDevice(api, *d, infos, debug, failure)) return context;
     if (!failures.empty()) failures += "; ";
     failures += "device " + std::to_string(d->info.index) + " (" + d->info.name + "): " + failure;
   }
