@@ -23,6 +23,8 @@ pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(tinyobjloader CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 
 include(GenerateGlad)
 texbench_generate_glad(glad_gl)

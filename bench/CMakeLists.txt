@@ -8,17 +8,32 @@ texbench_embed_files(texbench_shaders "${PROJECT_SOURCE_DIR}/shaders" ${TEXBENCH
 add_library(texbench_core STATIC
   core/embedded_files.cpp
   core/errors.cpp
+  core/memory_budget.cpp
+  geometry/mapping.cpp
+  geometry/mesh.cpp
+  geometry/mesh_source.cpp
+  geometry/obj_import.cpp
+  geometry/obj_validate.cpp
+  geometry/shapes.cpp
+  geometry/tangents.cpp
   gl/backend.cpp
   gl/capabilities.cpp
   gl/context.cpp
   gl/debug_log.cpp
   gl/egl_context.cpp
+  gl/gpu_mesh.cpp
   gl/handles.cpp
   gl/offscreen_target.cpp
   gl/osmesa_context.cpp
   gl/program.cpp
   gl/shader_log.cpp
+  gl/texture_upload.cpp
+  textures/cone_map.cpp
+  textures/derived_maps.cpp
   textures/image_io.cpp
+  textures/noise.cpp
+  textures/procedural.cpp
+  textures/texture_source.cpp
   timing/statistics.cpp
   timing/timer_calibration.cpp
   timing/timer_trust.cpp
@@ -27,13 +42,15 @@ target_include_directories(texbench_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(texbench_core PUBLIC TEXBENCH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(texbench_core
   PUBLIC glad_gl glm::glm
-  PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO)
+  PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO tinyobjloader::tinyobjloader Threads::Threads)
 target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                              -Wno-sign-conversion)
 
 add_executable(texbench
   cli/main.cpp
   cli/context_options.cpp
-  cli/info_command.cpp)
+  cli/info_command.cpp
+  cli/inspect_command.cpp
+  cli/list_command.cpp)
 target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(texbench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

@@ -3,6 +3,7 @@
 #include <OpenImageIO/imageio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -10,18 +11,27 @@
 #include "core/errors.hpp"
 
 namespace texbench {
+namespace {
 
-void writeImage(const Image& image, const std::string& path) {
+std::string lowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// Writes through a temporary in the target's directory, renamed into place on success.
+void writeAtomically(const std::string& path, int width, int height, int channels, OIIO::TypeDesc file_type,
+                     OIIO::TypeDesc memory_type, const void* pixels) {
   const std::filesystem::path target(path);
-  // Keep the extension last so OpenImageIO picks the format from the temporary's name too.
+  // The extension stays last so that OpenImageIO picks the format from the temporary's name too.
   std::filesystem::path temp = target;
   temp.replace_filename("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
                         target.extension().string());
   auto out = OIIO::ImageOutput::create(temp.string());
-  if (!out) throw UsageError("cannot write image '" + path + "': " + OIIO::geterror());
-  const OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
-  const bool ok = out->open(temp.string(), spec) &&
-                  out->write_image(OIIO::TypeDesc::UINT8, image.rgba.data()) && out->close();
+  if (!out) throw UsageError("cannot write image '" + path + "': " + oneLine(OIIO::geterror()));
+  const OIIO::ImageSpec spec(width, height, channels, file_type);
+  const bool ok = out->open(temp.string(), spec) && out->write_image(memory_type, pixels) && out->close();
   if (!ok) {
     const std::string why = out->geterror();
     std::remove(temp.string().c_str());
@@ -35,28 +45,69 @@ void writeImage(const Image& image, const std::string& path) {
   }
 }
 
-Image readImage(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw UsageError("image '" + path + "' does not exist");
+std::unique_ptr<OIIO::ImageInput> openInput(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw UsageError("image '" + path + "' does not exist");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw UsageError("image '" + path + "' is not a regular file");
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw UsageError("cannot read image '" + path + "': " + oneLine(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw UsageError("image '" + path + "' has no pixels");
+  return in;
+}
+
+}  // namespace
+
+void writeImage(const Image& image, const std::string& path) {
+  writeAtomically(path, image.width, image.height, 4, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8,
+                  image.rgba.data());
+}
+
+void writeImage(const FloatImage& image, const std::string& path) {
+  const bool exr = lowerExtension(path) == ".exr";
+  if (exr) {
+    writeAtomically(path, image.width, image.height, image.channels, OIIO::TypeDesc::HALF,
+                    OIIO::TypeDesc::FLOAT, image.data.data());
+    return;
   }
-  std::vector<std::uint8_t> raw(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::UINT8, raw.data())) {
+  std::vector<float> clamped(image.data);
+  for (float& v : clamped) v = std::clamp(v, 0.0f, 1.0f);
+  writeAtomically(path, image.width, image.height, image.channels, OIIO::TypeDesc::UINT16,
+                  OIIO::TypeDesc::FLOAT, clamped.data());
+}
+
+Image readImage(const std::string& path) {
+  const FloatImage f = readFloatImage(path);
+  Image image{
+      f.width, f.height,
+      std::vector<std::uint8_t>(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height) * 4)};
+  const int n = f.channels;
+  const auto byte = [](float v) {
+    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+  };
+  for (int y = 0; y < f.height; ++y) {
+    for (int x = 0; x < f.width; ++x) {
+      std::uint8_t* dst = &image.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(f.width) +
+                                       static_cast<std::size_t>(x)) *
+                                      4];
+      dst[0] = byte(f.at(x, y, 0));
+      dst[1] = byte(f.at(x, y, n >= 3 ? 1 : 0));
+      dst[2] = byte(f.at(x, y, n >= 3 ? 2 : 0));
+      dst[3] = n == 4 ? byte(f.at(x, y, 3)) : n == 2 ? byte(f.at(x, y, 1)) : 255;
+    }
+  }
+  return image;
+}
+
+FloatImage readFloatImage(const std::string& path, const std::function<void(int, int, int)>& check_header) {
+  auto in = openInput(path);
+  const OIIO::ImageSpec& spec = in->spec();
+  if (check_header) check_header(spec.width, spec.height, spec.nchannels);
+  FloatImage image(spec.width, spec.height, spec.nchannels);
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data.data())) {
     throw UsageError("cannot read image '" + path + "': " + oneLine(in->geterror()));
-  }
-  Image image{spec.width, spec.height,
-              std::vector<std::uint8_t>(static_cast<std::size_t>(spec.width) * spec.height * 4)};
-  const int n = spec.nchannels;
-  for (std::size_t p = 0; p < static_cast<std::size_t>(spec.width) * spec.height; ++p) {
-    const std::uint8_t* src = &raw[p * n];
-    std::uint8_t* dst = &image.rgba[p * 4];
-    dst[0] = src[0];
-    dst[1] = n >= 3 ? src[1] : src[0];
-    dst[2] = n >= 3 ? src[2] : src[0];
-    dst[3] = n == 4 ? src[3] : (n == 2 ? src[1] : 255);
   }
   return image;
 }

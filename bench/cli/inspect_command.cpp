@@ -1,0 +1,197 @@
+#include "cli/inspect_command.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "cli/context_options.hpp"
+#include "core/errors.hpp"
+#include "geometry/mesh_source.hpp"
+#include "gl/capabilities.hpp"
+#include "gl/gpu_mesh.hpp"
+#include "gl/texture_upload.hpp"
+#include "textures/cone_map.hpp"
+#include "textures/derived_maps.hpp"
+#include "textures/image_io.hpp"
+#include "textures/texture_source.hpp"
+
+namespace texbench {
+namespace {
+
+// The bump scale the derived normal map is made with unless --normal-scale says otherwise.
+constexpr float kDefaultNormalScale = 0.05f;
+
+struct InspectOptions {
+  ContextOptions context;
+  std::string mesh = "plane";
+  int tess = 0;  // 0: not given
+  std::string mapping;
+  std::string texture = "bricks";
+  int texture_size = kDefaultTextureSize;
+  float normal_scale = kDefaultNormalScale;
+  bool cone = false;
+  std::string save_maps;
+  bool json = false;
+};
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+template <typename F>
+auto timed(double& ms, F&& f) {
+  const Clock::time_point start = Clock::now();
+  auto result = f();
+  ms = msSince(start);
+  return result;
+}
+
+struct Parsed {
+  ContextRequest context;
+  MeshSpec mesh;
+  TextureSpec texture;
+};
+
+// Every string becomes a typed value here, before any work starts.
+Parsed parse(const InspectOptions& o) {
+  Parsed p{toContextRequest(o.context), parseMeshSpec(o.mesh), parseTextureSpec(o.texture)};
+  if (o.tess != 0) p.mesh.tess = o.tess;
+  if (!o.mapping.empty()) p.mesh.mapping = parseMapping(o.mapping);
+  p.texture.size = o.texture_size;
+  if (!(o.normal_scale > 0 && o.normal_scale <= 1)) {
+    throw UsageError("--normal-scale " + std::to_string(o.normal_scale) + " is outside (0, 1]");
+  }
+  return p;
+}
+
+void saveMaps(const std::string& dir, const HeightTexture& t, const Image& normal, const FloatImage& emboss,
+              const FloatImage* cone) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UsageError("cannot create --save-maps directory '" + dir + "': " + ec.message());
+  writeImage(t.height, dir + "/height.png");
+  writeImage(t.albedo, dir + "/albedo.png");
+  writeImage(normal, dir + "/normal.png");
+  writeImage(emboss, dir + "/emboss.png");
+  if (cone) writeImage(*cone, dir + "/cone.exr");
+}
+
+int runInspect(const InspectOptions& o) {
+  const Parsed p = parse(o);
+  nlohmann::ordered_json r;
+  double mesh_ms = 0;
+  const LoadedMesh mesh = timed(mesh_ms, [&] { return loadMesh(p.mesh); });
+  double texture_ms = 0;
+  const HeightTexture tex = timed(texture_ms, [&] { return loadTexture(p.texture); });
+  double normal_ms = 0;
+  const Image normal = timed(
+      normal_ms, [&] { return encodeNormalMap(normalsFromHeight(tex.height, o.normal_scale), tex.height); });
+  const FloatImage emboss = embossPair(tex.height);
+  double cone_ms = 0;
+  std::optional<FloatImage> cone;
+  ConeMapStats cone_stats;
+  if (o.cone) cone = timed(cone_ms, [&] { return relaxedConeMap(tex.height, 0, &cone_stats); });
+
+  const auto context = createContext(p.context);
+  const GlCapabilities caps = queryCapabilities(*context);
+  double mesh_upload_ms = 0;
+  const GpuMesh gpu = timed(mesh_upload_ms, [&] {
+    GpuMesh m = uploadMesh(mesh.mesh);
+    glFinish();  // the upload is done when the driver has the data, not when the call returns
+    return m;
+  });
+  double texture_upload_ms = 0;
+  timed(texture_upload_ms, [&] {
+    const Texture a = uploadTexture(tex.albedo, GL_RGBA8), h = uploadTexture(tex.height, GL_R16),
+                  n = uploadTexture(normal, GL_RGBA8), e = uploadTexture(emboss, GL_RG8);
+    const Texture c = cone ? uploadTexture(*cone, GL_RG16) : Texture{};
+    glFinish();
+    return 0;
+  });
+  context->check("inspect uploads");
+  if (!o.save_maps.empty()) saveMaps(o.save_maps, tex, normal, emboss, cone ? &*cone : nullptr);
+
+  const Bounds b = bounds(mesh.mesh);
+  const double vertices = static_cast<double>(mesh.mesh.vertices.size());
+  r["mesh"] = {{"name", p.mesh.name()},
+               {"tessellation", mesh.tess},
+               {"mapping", mappingName(mesh.mapping)},
+               {"vertices", mesh.mesh.vertices.size()},
+               {"triangles", mesh.mesh.triangleCount()},
+               {"dropped_degenerate", mesh.mesh.dropped_degenerate},
+               {"bytes", mesh.mesh.vertices.size() * sizeof(Vertex) + mesh.mesh.indices.size() * 4},
+               {"bounds_min", {b.min.x, b.min.y, b.min.z}},
+               {"bounds_max", {b.max.x, b.max.y, b.max.z}},
+               {"build_ms", mesh_ms},
+               {"vertices_per_second", mesh_ms > 0 ? vertices / (mesh_ms / 1000.0) : 0.0},
+               {"upload_ms", mesh_upload_ms}};
+  r["texture"] = {{"name", p.texture.name()},
+                  {"width", tex.height.width},
+                  {"height", tex.height.height},
+                  {"build_ms", texture_ms},
+                  {"normal_map_ms", normal_ms},
+                  {"normal_scale", o.normal_scale},
+                  {"cone_map_ms", cone ? nlohmann::ordered_json(cone_ms) : nlohmann::ordered_json()},
+                  {"cone_map_texels_tested",
+                   cone ? nlohmann::ordered_json(cone_stats.texels_tested) : nlohmann::ordered_json()},
+                  {"upload_ms", texture_upload_ms}};
+  r["renderer"] = caps.renderer;
+  r["backend"] = backendName(context->info().backend);
+  if (o.json) {
+    std::cout << r.dump(2) << '\n';
+    return 0;
+  }
+  char buf[512];
+  const auto& m = r["mesh"];
+  std::snprintf(
+      buf, sizeof buf,
+      "mesh      %s, tessellation %d, %s mapping: %zu vertices, %zu triangles (%d degenerate dropped), %s\n"
+      "          built in %.1f ms (%.1f M vertices/s), uploaded in %.1f ms\n",
+      p.mesh.name().c_str(), mesh.tess, std::string(mappingName(mesh.mapping)).c_str(),
+      mesh.mesh.vertices.size(), mesh.mesh.triangleCount(), mesh.mesh.dropped_degenerate,
+      formatBytes(m["bytes"].get<std::uint64_t>()).c_str(), mesh_ms,
+      m["vertices_per_second"].get<double>() / 1e6, mesh_upload_ms);
+  std::cout << buf;
+  std::snprintf(buf, sizeof buf, "texture   %s, %dx%d: built in %.1f ms, normal map in %.1f ms",
+                p.texture.name().c_str(), tex.height.width, tex.height.height, texture_ms, normal_ms);
+  std::cout << buf;
+  if (cone) {
+    std::snprintf(buf, sizeof buf, ", relaxed cone map in %.0f ms", cone_ms);
+    std::cout << buf;
+  }
+  std::snprintf(buf, sizeof buf, "; uploaded in %.1f ms\nrenderer  %s (%s)\n", texture_upload_ms,
+                caps.renderer.c_str(), std::string(backendName(context->info().backend)).c_str());
+  std::cout << buf;
+  if (!o.save_maps.empty()) std::cout << "maps      written to " << o.save_maps << "/\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addInspectCommand(CLI::App& app) {
+  CLI::App* cmd =
+      app.add_subcommand("inspect", "Build and upload one mesh and texture set; report sizes and costs");
+  auto o = std::make_shared<InspectOptions>();
+  addContextOptions(*cmd, o->context);
+  cmd->add_option("--mesh", o->mesh, "Built-in mesh name, bunny, or a path to an .obj file (default plane)");
+  cmd->add_option("--tess", o->tess, "Tessellation of a built-in mesh (default per mesh; see texbench list)");
+  cmd->add_option("--mapping", o->mapping, "UV mapping (default per mesh; see texbench list --mappings)");
+  cmd->add_option("--texture", o->texture, "Built-in texture name or an image path (default bricks)");
+  cmd->add_option("--texture-size", o->texture_size,
+                  "Size of a built-in texture, a power of two (default 512)");
+  cmd->add_option("--normal-scale", o->normal_scale,
+                  "Height of white in UV units for the normal map (default 0.05)");
+  cmd->add_flag("--cone", o->cone, "Also precompute the relaxed cone map");
+  cmd->add_option("--save-maps", o->save_maps,
+                  "Write height, albedo, normal, emboss (and cone) maps into DIR");
+  cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
+  return [cmd, o]() -> int { return cmd->parsed() ? runInspect(*o) : -1; };
+}
+
+}  // namespace texbench

@@ -1,0 +1,165 @@
+#include "cli/list_command.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "geometry/mapping.hpp"
+#include "geometry/mesh_source.hpp"
+#include "geometry/shapes.hpp"
+#include "textures/procedural.hpp"
+#include "textures/texture_source.hpp"
+
+namespace texbench {
+namespace {
+
+// The tessellations `list` shows triangle counts for (the default suite sweeps among them).
+constexpr int kListedTess[] = {8, 64, 256, 1024};
+
+struct ListOptions {
+  bool meshes = false;
+  bool textures = false;
+  bool mappings = false;
+  bool json = false;
+};
+
+struct BunnyCounts {
+  std::uint64_t vertices = 0, triangles = 0;
+  int dropped = 0;
+};
+
+// The real model's counts come from loading it: they are what a run would draw.
+std::optional<BunnyCounts> bunnyCounts() {
+  if (!std::filesystem::exists(kBunnyPath)) return std::nullopt;
+  const LoadedMesh m = loadMesh(parseMeshSpec("bunny"));
+  return BunnyCounts{m.mesh.vertices.size(), m.mesh.triangleCount(), m.mesh.dropped_degenerate};
+}
+
+nlohmann::ordered_json meshesJson() {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const ShapeInfo& s : shapes()) {
+    nlohmann::ordered_json triangles;
+    for (int t : kListedTess) triangles[std::to_string(t)] = shapeCounts(s.shape, t).triangles;
+    out.push_back({{"name", s.name},
+                   {"kind", "parametric"},
+                   {"parameters", s.parameters},
+                   {"min_tess", s.min_tess},
+                   {"max_tess", s.max_tess},
+                   {"default_tess", s.default_tess},
+                   {"default_mapping", mappingName(s.default_mapping)},
+                   {"default_triangles", shapeCounts(s.shape, s.default_tess).triangles},
+                   {"triangles", triangles}});
+  }
+  nlohmann::ordered_json bunny{{"name", "bunny"},
+                               {"kind", "obj"},
+                               {"path", kBunnyPath},
+                               {"default_mapping", mappingName(Mapping::box)}};
+  if (const auto c = bunnyCounts()) {
+    bunny["installed"] = true;
+    bunny["vertices"] = c->vertices;
+    bunny["default_triangles"] = c->triangles;
+    bunny["dropped_degenerate"] = c->dropped;
+  } else {
+    bunny["installed"] = false;
+  }
+  out.push_back(bunny);
+  return out;
+}
+
+void printMeshes(std::ostream& out) {
+  out << "meshes (--mesh NAME, or --mesh PATH.obj; --tess N for the built-in ones)\n";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "  %-9s %-11s %-7s %-12s %s\n", "name", "tess range", "default", "mapping",
+                "triangles at N = 8 / 64 / 256 / 1024");
+  out << buf;
+  for (const ShapeInfo& s : shapes()) {
+    std::string counts;
+    for (int t : kListedTess)
+      counts += (counts.empty() ? "" : " / ") + std::to_string(shapeCounts(s.shape, t).triangles);
+    const std::string range = std::to_string(s.min_tess) + ".." + std::to_string(s.max_tess);
+    std::snprintf(buf, sizeof buf, "  %-9s %-11s %-7d %-12s %s\n", std::string(s.name).c_str(), range.c_str(),
+                  s.default_tess, std::string(mappingName(s.default_mapping)).c_str(), counts.c_str());
+    out << buf;
+    out << "            " << s.parameters << '\n';
+  }
+  const auto c = bunnyCounts();
+  std::snprintf(
+      buf, sizeof buf, "  %-9s %-11s %-7s %-12s %s\n", "bunny", "fixed", "-", "box",
+      c ? (std::to_string(c->triangles) + " triangles, " + std::to_string(c->vertices) + " vertices").c_str()
+        : "not installed: run scripts/setup (Debian glmark2-data)");
+  out << buf << "            " << kBunnyPath << '\n';
+}
+
+void printTextures(std::ostream& out) {
+  out << "textures (--texture NAME, or --texture PATH to an image: its luminance is the height)\n";
+  char buf[256];
+  for (const ProceduralInfo& p : procedurals()) {
+    std::snprintf(buf, sizeof buf, "  %-12s %s\n", std::string(p.name).c_str(),
+                  std::string(p.description).c_str());
+    out << buf;
+  }
+  out << "  sizes: --texture-size, a power of two in " << kMinTextureSize << ".." << kMaxTextureSize
+      << ", default " << kDefaultTextureSize << "\n";
+}
+
+void printMappings(std::ostream& out) {
+  out << "mappings (--mapping NAME)\n";
+  char buf[256];
+  for (const MappingInfo& m : mappings()) {
+    std::snprintf(buf, sizeof buf, "  %-12s %s\n", std::string(m.name).c_str(),
+                  std::string(m.description).c_str());
+    out << buf;
+  }
+}
+
+int runList(ListOptions o) {
+  if (!o.meshes && !o.textures && !o.mappings) o.meshes = o.textures = o.mappings = true;
+  if (o.json) {
+    nlohmann::ordered_json j;
+    if (o.meshes) j["meshes"] = meshesJson();
+    if (o.textures) {
+      j["textures"] = nlohmann::ordered_json::array();
+      for (const ProceduralInfo& p : procedurals())
+        j["textures"].push_back({{"name", p.name}, {"description", p.description}});
+      j["texture_sizes"] = {
+          {"min", kMinTextureSize}, {"max", kMaxTextureSize}, {"default", kDefaultTextureSize}};
+    }
+    if (o.mappings) {
+      j["mappings"] = nlohmann::ordered_json::array();
+      for (const MappingInfo& m : mappings())
+        j["mappings"].push_back({{"name", m.name}, {"description", m.description}});
+    }
+    std::cout << j.dump(2) << '\n';
+    return 0;
+  }
+  bool first = true;
+  const auto section = [&](bool on, void (*print)(std::ostream&)) {
+    if (!on) return;
+    if (!first) std::cout << '\n';
+    print(std::cout);
+    first = false;
+  };
+  section(o.meshes, printMeshes);
+  section(o.textures, printTextures);
+  section(o.mappings, printMappings);
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addListCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("list", "List the meshes, textures and mappings texbench renders with");
+  auto o = std::make_shared<ListOptions>();
+  cmd->add_flag("--meshes", o->meshes, "Built-in meshes with their tessellation ranges and triangle counts");
+  cmd->add_flag("--textures", o->textures, "Built-in procedural textures");
+  cmd->add_flag("--mappings", o->mappings, "Texture-coordinate mappings");
+  cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
+  return [cmd, o]() -> int { return cmd->parsed() ? runList(*o) : -1; };
+}
+
+}  // namespace texbench
