@@ -8,8 +8,12 @@ add_executable(texbench_unit_tests
   unit/test_embedded_files.cpp
   unit/test_errors.cpp
   unit/test_handles.cpp
+  unit/test_mapping.cpp
+  unit/test_obj.cpp
   unit/test_shader_log.cpp
+  unit/test_shapes.cpp
   unit/test_statistics.cpp
+  unit/test_tangents.cpp
   unit/test_timer_trust.cpp)
 target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main)
 gtest_discover_tests(texbench_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)

@@ -1,5 +1,6 @@
 #include "geometry/obj_validate.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -83,7 +84,11 @@ ObjStatistics validateObj(const std::string& path, const std::string& text) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     const Problem fail{path, line_number};
-    if (line.find('\0') != std::string_view::npos) fail("binary data: this is not an OBJ text file");
+    const bool binary = std::any_of(line.begin(), line.end(), [](char c) {
+      const auto u = static_cast<unsigned char>(c);
+      return u < 0x20 && c != '\t' && c != '\f' && c != '\v';
+    });
+    if (binary) fail("binary data: this is not an OBJ text file");
     const auto t = tokens(line);
     if (t.empty() || t[0].front() == '#') continue;
     const std::string_view key = t[0];
