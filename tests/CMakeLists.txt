@@ -14,6 +14,7 @@ add_executable(texbench_unit_tests
   unit/test_shapes.cpp
   unit/test_statistics.cpp
   unit/test_tangents.cpp
+  unit/test_textures.cpp
   unit/test_timer_trust.cpp)
 target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main)
 gtest_discover_tests(texbench_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)

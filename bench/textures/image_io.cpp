@@ -1,6 +1,7 @@
 #include "textures/image_io.hpp"
 
 #include <OpenImageIO/imageio.h>
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -45,12 +46,38 @@ void writeAtomically(const std::string& path, int width, int height, int channel
   }
 }
 
+// libpng prints its own "libpng error: ..." lines to stderr on a corrupt file before OpenImageIO
+// returns the error, which would break texbench's one-line error rule. While a file is decoded
+// stderr points at /dev/null; the error itself still comes back through OIIO's geterror.
+class QuietStderr {
+ public:
+  QuietStderr() : saved_(::dup(2)) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_ >= 0 && null >= 0) ::dup2(null, 2);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietStderr() {
+    if (saved_ < 0) return;
+    ::dup2(saved_, 2);
+    ::close(saved_);
+  }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+ private:
+  int saved_;
+};
+
 std::unique_ptr<OIIO::ImageInput> openInput(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw UsageError("image '" + path + "' does not exist");
   if (!std::filesystem::is_regular_file(path, ec))
     throw UsageError("image '" + path + "' is not a regular file");
-  auto in = OIIO::ImageInput::open(path);
+  std::unique_ptr<OIIO::ImageInput> in;
+  {
+    const QuietStderr quiet;
+    in = OIIO::ImageInput::open(path);
+  }
   if (!in) throw UsageError("cannot read image '" + path + "': " + oneLine(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
@@ -106,7 +133,12 @@ FloatImage readFloatImage(const std::string& path, const std::function<void(int,
   const OIIO::ImageSpec& spec = in->spec();
   if (check_header) check_header(spec.width, spec.height, spec.nchannels);
   FloatImage image(spec.width, spec.height, spec.nchannels);
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data.data())) {
+  bool ok = false;
+  {
+    const QuietStderr quiet;
+    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data.data());
+  }
+  if (!ok) {
     throw UsageError("cannot read image '" + path + "': " + oneLine(in->geterror()));
   }
   return image;
