@@ -23,7 +23,8 @@ add_executable(texbench_gl_tests
   gl/test_context.cpp
   gl/test_rendering.cpp
   gl/test_program.cpp
-  gl/test_timer_calibration.cpp)
+  gl/test_timer_calibration.cpp
+  gl/test_uploads.cpp)
 target_link_libraries(texbench_gl_tests PRIVATE texbench_core GTest::gtest_main)
 target_compile_definitions(texbench_gl_tests PRIVATE
   TEXBENCH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/failures")
@@ -32,7 +33,8 @@ gtest_discover_tests(texbench_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl)
 add_executable(texbench_cli_tests
   cli/run_command.cpp
   cli/test_cli_errors.cpp
-  cli/test_info.cpp)
+  cli/test_info.cpp
+  cli/test_scene_inputs.cpp)
 target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_FILE:texbench>")
 add_dependencies(texbench_cli_tests texbench)

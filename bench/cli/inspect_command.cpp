@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -23,19 +24,22 @@
 namespace texbench {
 namespace {
 
+constexpr int kNotGiven = std::numeric_limits<int>::min();
+
 // The bump scale the derived normal map is made with unless --normal-scale says otherwise.
 constexpr float kDefaultNormalScale = 0.05f;
 
 struct InspectOptions {
   ContextOptions context;
   std::string mesh = "plane";
-  int tess = 0;  // 0: not given
+  int tess = kNotGiven;
   std::string mapping;
   std::string texture = "bricks";
   int texture_size = kDefaultTextureSize;
   float normal_scale = kDefaultNormalScale;
   bool cone = false;
   std::string save_maps;
+  std::int64_t memory_limit_mib = 1024;
   bool json = false;
 };
 
@@ -56,16 +60,21 @@ struct Parsed {
   ContextRequest context;
   MeshSpec mesh;
   TextureSpec texture;
+  MemoryBudget budget;
 };
 
 // Every string becomes a typed value here, before any work starts.
 Parsed parse(const InspectOptions& o) {
-  Parsed p{toContextRequest(o.context), parseMeshSpec(o.mesh), parseTextureSpec(o.texture)};
-  if (o.tess != 0) p.mesh.tess = o.tess;
+  Parsed p{toContextRequest(o.context), parseMeshSpec(o.mesh), parseTextureSpec(o.texture), {}};
+  if (o.memory_limit_mib < 1) throw UsageError("--memory-limit must be at least 1 (MiB)");
+  p.budget.bytes = static_cast<std::uint64_t>(o.memory_limit_mib) << 20;
+  if (o.tess != kNotGiven) p.mesh.tess = o.tess;
   if (!o.mapping.empty()) p.mesh.mapping = parseMapping(o.mapping);
   p.texture.size = o.texture_size;
   if (!(o.normal_scale > 0 && o.normal_scale <= 1)) {
-    throw UsageError("--normal-scale " + std::to_string(o.normal_scale) + " is outside (0, 1]");
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", static_cast<double>(o.normal_scale));
+    throw UsageError(std::string("--normal-scale ") + value + " is outside (0, 1]");
   }
   return p;
 }
@@ -86,9 +95,9 @@ int runInspect(const InspectOptions& o) {
   const Parsed p = parse(o);
   nlohmann::ordered_json r;
   double mesh_ms = 0;
-  const LoadedMesh mesh = timed(mesh_ms, [&] { return loadMesh(p.mesh); });
+  const LoadedMesh mesh = timed(mesh_ms, [&] { return loadMesh(p.mesh, p.budget); });
   double texture_ms = 0;
-  const HeightTexture tex = timed(texture_ms, [&] { return loadTexture(p.texture); });
+  const HeightTexture tex = timed(texture_ms, [&] { return loadTexture(p.texture, p.budget); });
   double normal_ms = 0;
   const Image normal = timed(
       normal_ms, [&] { return encodeNormalMap(normalsFromHeight(tex.height, o.normal_scale), tex.height); });
@@ -190,6 +199,8 @@ std::function<int()> addInspectCommand(CLI::App& app) {
   cmd->add_flag("--cone", o->cone, "Also precompute the relaxed cone map");
   cmd->add_option("--save-maps", o->save_maps,
                   "Write height, albedo, normal, emboss (and cone) maps into DIR");
+  cmd->add_option("--memory-limit", o->memory_limit_mib,
+                  "Refuse a mesh or texture set larger than this many MiB (default 1024)");
   cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
   return [cmd, o]() -> int { return cmd->parsed() ? runInspect(*o) : -1; };
 }

@@ -95,7 +95,7 @@ ObjStatistics validateObj(const std::string& path, const std::string& text) {
     if (key == "v" || key == "vn" || key == "vt") {
       const std::size_t need = key == "vt" ? 1 : 3;
       if (t.size() - 1 < need || t.size() - 1 > (key == "v" ? 7 : 3))
-        fail("'" + std::string(key) + "' needs " + std::to_string(need) + " numbers");
+        fail(std::string(1, '\'').append(key).append("' needs ").append(std::to_string(need)).append(" numbers"));
       for (std::size_t i = 1; i < t.size(); ++i) number(t[i], fail);
       (key == "v" ? s.positions : key == "vn" ? s.normals : s.texcoords)++;
     } else if (key == "f") {

@@ -184,7 +184,10 @@ class Quadtree {
       const float cx = axisGap(px, c.x0, c.x1, f_.w), cy = axisGap(py, c.y0, c.y1, f_.h);
       order[static_cast<std::size_t>(i)] = {cx * cx + cy * cy, n.first_child + i};
     }
-    std::sort(order.begin(), order.begin() + n.child_count);
+    // Insertion sort of at most four (std::sort trips GCC 12's array-bounds warning here).
+    for (int i = 1; i < n.child_count; ++i)
+      for (int j = i; j > 0 && order[static_cast<std::size_t>(j)] < order[static_cast<std::size_t>(j - 1)]; --j)
+        std::swap(order[static_cast<std::size_t>(j)], order[static_cast<std::size_t>(j - 1)]);
     for (int i = 0; i < n.child_count; ++i) visit(order[static_cast<std::size_t>(i)].second, s);
   }
 

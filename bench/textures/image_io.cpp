@@ -27,8 +27,9 @@ void writeAtomically(const std::string& path, int width, int height, int channel
   const std::filesystem::path target(path);
   // The extension stays last so that OpenImageIO picks the format from the temporary's name too.
   std::filesystem::path temp = target;
-  temp.replace_filename("." + target.stem().string() + ".tmp" + std::to_string(::getpid()) +
-                        target.extension().string());
+  // (Built with append: GCC 12 misreports "literal" + string here as an overlapping memcpy.)
+  temp.replace_filename(std::string(".").append(target.stem().string()).append(".tmp")
+                            .append(std::to_string(::getpid())).append(target.extension().string()));
   auto out = OIIO::ImageOutput::create(temp.string());
   if (!out) throw UsageError("cannot write image '" + path + "': " + oneLine(OIIO::geterror()));
   const OIIO::ImageSpec spec(width, height, channels, file_type);
