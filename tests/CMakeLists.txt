@@ -17,6 +17,7 @@ add_executable(texbench_unit_tests
   unit/test_textures.cpp
   unit/test_timer_trust.cpp)
 target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main)
+target_include_directories(texbench_unit_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(texbench_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
 
 add_executable(texbench_gl_tests
@@ -36,6 +37,7 @@ add_executable(texbench_cli_tests
   cli/test_info.cpp
   cli/test_scene_inputs.cpp)
 target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(texbench_cli_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_FILE:texbench>")
 add_dependencies(texbench_cli_tests texbench)
 gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)

@@ -71,8 +71,7 @@ Image OffscreenTarget::read() const {
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  Image image{spec_.width, spec_.height,
-              std::vector<std::uint8_t>(static_cast<std::size_t>(spec_.width) * spec_.height * 4)};
+  Image image = Image::blank(spec_.width, spec_.height);
   glReadPixels(0, 0, spec_.width, spec_.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
   // GL's row 0 is the bottom; flip to top-first in place.
   const std::size_t row = static_cast<std::size_t>(spec_.width) * 4;

@@ -24,19 +24,12 @@ FloatImage normalsFromHeight(const FloatImage& height, float scale) {
 }
 
 Image encodeNormalMap(const FloatImage& normals, const FloatImage& height) {
-  Image out{normals.width, normals.height,
-            std::vector<std::uint8_t>(static_cast<std::size_t>(normals.width) *
-                                      static_cast<std::size_t>(normals.height) * 4)};
-  const auto byte = [](float v) {
-    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-  };
+  Image out = Image::blank(normals.width, normals.height);
   for (int y = 0; y < normals.height; ++y) {
     for (int x = 0; x < normals.width; ++x) {
-      std::uint8_t* p = &out.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(normals.width) +
-                                   static_cast<std::size_t>(x)) *
-                                  4];
-      for (int c = 0; c < 3; ++c) p[c] = byte(normals.at(x, y, c) * 0.5f + 0.5f);
-      p[3] = byte(height.at(x, y));
+      std::uint8_t* p = out.pixel(x, y);
+      for (int c = 0; c < 3; ++c) p[c] = toUnorm8(normals.at(x, y, c) * 0.5f + 0.5f);
+      p[3] = toUnorm8(height.at(x, y));
     }
   }
   return out;

@@ -28,8 +28,11 @@ void writeAtomically(const std::string& path, int width, int height, int channel
   // The extension stays last so that OpenImageIO picks the format from the temporary's name too.
   std::filesystem::path temp = target;
   // (Built with append: GCC 12 misreports "literal" + string here as an overlapping memcpy.)
-  temp.replace_filename(std::string(".").append(target.stem().string()).append(".tmp")
-                            .append(std::to_string(::getpid())).append(target.extension().string()));
+  temp.replace_filename(std::string(".")
+                            .append(target.stem().string())
+                            .append(".tmp")
+                            .append(std::to_string(::getpid()))
+                            .append(target.extension().string()));
   auto out = OIIO::ImageOutput::create(temp.string());
   if (!out) throw UsageError("cannot write image '" + path + "': " + oneLine(OIIO::geterror()));
   const OIIO::ImageSpec spec(width, height, channels, file_type);
@@ -108,22 +111,15 @@ void writeImage(const FloatImage& image, const std::string& path) {
 
 Image readImage(const std::string& path) {
   const FloatImage f = readFloatImage(path);
-  Image image{
-      f.width, f.height,
-      std::vector<std::uint8_t>(static_cast<std::size_t>(f.width) * static_cast<std::size_t>(f.height) * 4)};
+  Image image = Image::blank(f.width, f.height);
   const int n = f.channels;
-  const auto byte = [](float v) {
-    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-  };
   for (int y = 0; y < f.height; ++y) {
     for (int x = 0; x < f.width; ++x) {
-      std::uint8_t* dst = &image.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(f.width) +
-                                       static_cast<std::size_t>(x)) *
-                                      4];
-      dst[0] = byte(f.at(x, y, 0));
-      dst[1] = byte(f.at(x, y, n >= 3 ? 1 : 0));
-      dst[2] = byte(f.at(x, y, n >= 3 ? 2 : 0));
-      dst[3] = n == 4 ? byte(f.at(x, y, 3)) : n == 2 ? byte(f.at(x, y, 1)) : 255;
+      std::uint8_t* dst = image.pixel(x, y);
+      dst[0] = toUnorm8(f.at(x, y, 0));
+      dst[1] = toUnorm8(f.at(x, y, n >= 3 ? 1 : 0));
+      dst[2] = toUnorm8(f.at(x, y, n >= 3 ? 2 : 0));
+      dst[3] = n == 4 ? toUnorm8(f.at(x, y, 3)) : n == 2 ? toUnorm8(f.at(x, y, 1)) : 255;
     }
   }
   return image;

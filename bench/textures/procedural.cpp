@@ -16,23 +16,16 @@ constexpr ProceduralInfo kProcedurals[] = {
     {Procedural::rock, "rock", "fBm value noise, 4 cells across and up to 7 octaves; stone albedo"},
 };
 
-std::uint8_t byte(float v) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-}
-
 void setAlbedo(Image& img, int x, int y, float r, float g, float b) {
-  const std::size_t i =
-      (static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) + static_cast<std::size_t>(x)) * 4;
-  img.rgba[i] = byte(r);
-  img.rgba[i + 1] = byte(g);
-  img.rgba[i + 2] = byte(b);
-  img.rgba[i + 3] = 255;
+  std::uint8_t* p = img.pixel(x, y);
+  p[0] = toUnorm8(r);
+  p[1] = toUnorm8(g);
+  p[2] = toUnorm8(b);
+  p[3] = 255;
 }
 
 HeightTexture blank(int size) {
-  return {FloatImage(size, size, 1), Image{size, size,
-                                           std::vector<std::uint8_t>(static_cast<std::size_t>(size) *
-                                                                     static_cast<std::size_t>(size) * 4)}};
+  return {FloatImage(size, size, 1), Image::blank(size, size)};
 }
 
 float smoothstep(float e0, float e1, float x) {

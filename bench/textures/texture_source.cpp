@@ -16,27 +16,18 @@ std::uint64_t textureSetBytes(std::uint64_t texels) {
 }
 
 HeightTexture fromImage(const FloatImage& img) {
-  HeightTexture t{FloatImage(img.width, img.height, 1),
-                  Image{img.width, img.height,
-                        std::vector<std::uint8_t>(static_cast<std::size_t>(img.width) *
-                                                  static_cast<std::size_t>(img.height) * 4)}};
-  const auto byte = [](float v) {
-    return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-  };
+  HeightTexture t{FloatImage(img.width, img.height, 1), Image::blank(img.width, img.height)};
+  const bool colour = img.channels >= 3;
   for (int y = 0; y < img.height; ++y) {
     for (int x = 0; x < img.width; ++x) {
-      const bool colour = img.channels >= 3;
       const float r = img.at(x, y, 0);
       const float g = colour ? img.at(x, y, 1) : r;
       const float b = colour ? img.at(x, y, 2) : r;
-      const float h = std::clamp(0.2126f * r + 0.7152f * g + 0.0722f * b, 0.0f, 1.0f);  // Rec. 709 luma
-      t.height.at(x, y) = h;
-      std::uint8_t* p = &t.albedo.rgba[(static_cast<std::size_t>(y) * static_cast<std::size_t>(img.width) +
-                                        static_cast<std::size_t>(x)) *
-                                       4];
-      p[0] = byte(r);
-      p[1] = byte(g);
-      p[2] = byte(b);
+      t.height.at(x, y) = std::clamp(0.2126f * r + 0.7152f * g + 0.0722f * b, 0.0f, 1.0f);  // Rec. 709 luma
+      std::uint8_t* p = t.albedo.pixel(x, y);
+      p[0] = toUnorm8(r);
+      p[1] = toUnorm8(g);
+      p[2] = toUnorm8(b);
       p[3] = 255;
     }
   }

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "run_command.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace texbench::testing {
 namespace {
@@ -19,33 +20,19 @@ void expectError(const CommandResult& r, const std::string& needle) {
   EXPECT_NE(err[0].find(needle), std::string::npos) << err[0];
 }
 
-class Scratch : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("texbench-cli-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string file(const std::string& name, const std::string& text) const {
-    const std::string p = (dir_ / name).string();
-    std::ofstream(p, std::ios::binary) << text;
-    return p;
-  }
-  std::filesystem::path dir_;
-};
+using Scratch = ScratchDir;
 
 }  // namespace
 
 TEST(List, ShowsEveryMeshTextureAndMapping) {
   const CommandResult r = runTexbench({"list"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* word : {"plane", "box", "sphere", "cylinder", "torus", "bunny", "bricks", "four-shapes", "rock",
-                           "planar-x", "cylindrical", "spherical", "69666 triangles"}) {
+  for (const char* word : {"plane", "box", "sphere", "cylinder", "torus", "bunny", "bricks", "four-shapes",
+                           "rock", "planar-x", "cylindrical", "spherical", "69666 triangles"}) {
     EXPECT_NE(r.out.find(word), std::string::npos) << word;
   }
-  EXPECT_NE(r.out.find("128 / 8192 / 131072 / 2097152"), std::string::npos) << r.out;  // plane at 8, 64, 256, 1024
+  EXPECT_NE(r.out.find("128 / 8192 / 131072 / 2097152"), std::string::npos)
+      << r.out;  // plane at 8, 64, 256, 1024
 }
 
 TEST(List, JsonHoldsRangesCountsAndDefaults) {
@@ -64,8 +51,9 @@ TEST(List, JsonHoldsRangesCountsAndDefaults) {
 
 TEST_F(Scratch, InspectBuildsUploadsAndSavesTheMaps) {
   const std::string maps = (dir_ / "maps").string();
-  const CommandResult r = runTexbench({"inspect", "--mesh", "torus", "--tess", "12", "--texture", "four-shapes",
-                                       "--texture-size", "32", "--cone", "--save-maps", maps, "--json"});
+  const CommandResult r =
+      runTexbench({"inspect", "--mesh", "torus", "--tess", "12", "--texture", "four-shapes", "--texture-size",
+                   "32", "--cone", "--save-maps", maps, "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["mesh"]["triangles"], 2 * 12 * 6);
@@ -91,12 +79,12 @@ TEST_F(Scratch, InspectRefusesEveryBadInputWithOneLine) {
   expectError(runTexbench({"inspect", "--texture", "marble"}), "unknown texture 'marble'");
   expectError(runTexbench({"inspect", "--texture-size", "100"}), "not a power of two");
   expectError(runTexbench({"inspect", "--mesh", (dir_ / "absent.obj").string()}), "does not exist");
-  expectError(runTexbench({"inspect", "--mesh", file("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n")}),
+  expectError(runTexbench({"inspect", "--mesh", write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n")}),
               "nan.obj:2: coordinate 'nan' is not finite");
-  expectError(runTexbench({"inspect", "--mesh", file("syntax.obj", "v 0 0 0\nvx 1 0 0\n")}),
+  expectError(runTexbench({"inspect", "--mesh", write("syntax.obj", "v 0 0 0\nvx 1 0 0\n")}),
               "syntax.obj:2: unknown statement 'vx'");
   expectError(runTexbench({"inspect", "--texture", (dir_ / "none.png").string()}), "does not exist");
-  expectError(runTexbench({"inspect", "--texture", file("corrupt.png", "\x89PNG\r\n\x1a\nnot really")}),
+  expectError(runTexbench({"inspect", "--texture", write("corrupt.png", "\x89PNG\r\n\x1a\nnot really")}),
               "cannot read image");
   expectError(runTexbench({"inspect", "--normal-scale", "-1"}), "--normal-scale");
   expectError(runTexbench({"inspect", "--tess", "1024", "--memory-limit", "16"}), "above the 16.0 MiB limit");
@@ -104,7 +92,8 @@ TEST_F(Scratch, InspectRefusesEveryBadInputWithOneLine) {
 }
 
 TEST_F(Scratch, InspectMeshWithoutNormalsComputesThem) {
-  const std::string tet = file("tet.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1 2 2\n");
+  const std::string tet =
+      write("tet.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\nf 1 2 2\n");
   const CommandResult r = runTexbench({"inspect", "--mesh", tet, "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -6,23 +6,13 @@
 #include "core/errors.hpp"
 #include "geometry/mesh_source.hpp"
 #include "geometry/obj_import.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace texbench {
 namespace {
 
-class ObjTest : public ::testing::Test {
+class ObjTest : public testing::ScratchDir {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("texbench-obj-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
   static std::string error(const std::string& path) {
     try {
       importObj(path);
@@ -31,7 +21,6 @@ class ObjTest : public ::testing::Test {
     }
     return "";
   }
-  std::filesystem::path dir_;
 };
 
 constexpr const char* kTetrahedron =
@@ -75,16 +64,17 @@ TEST_F(ObjTest, GivenNormalsAndUvsAreKept) {
                                      "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
                                      "vn 0 0 3\nf 1/1/1 2/2/1 3/3/1 4/4/1\n"));
   EXPECT_TRUE(m.has_uvs);
-  EXPECT_EQ(m.triangleCount(), 2u);  // the quad is triangulated
+  EXPECT_EQ(m.triangleCount(), 2u);                                         // the quad is triangulated
   for (const Vertex& v : m.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);  // normalised
-  EXPECT_EQ(defaultMapping(parseMeshSpec(write("q2.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")), true), Mapping::param);
+  EXPECT_EQ(defaultMapping(parseMeshSpec(write("q2.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")), true),
+            Mapping::param);
 }
 
 TEST_F(ObjTest, DegenerateTrianglesAreDroppedAndCounted) {
   const MeshData m = importObj(write("degenerate.obj",
                                      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\n"
-                                     "f 1 2 3\n"    // fine
-                                     "f 1 2 4\n"    // collinear: zero area
+                                     "f 1 2 3\n"     // fine
+                                     "f 1 2 4\n"     // collinear: zero area
                                      "f 1 1 3\n"));  // repeated corner
   EXPECT_EQ(m.triangleCount(), 1u);
   EXPECT_EQ(m.dropped_degenerate, 2);
@@ -107,7 +97,10 @@ TEST_F(ObjTest, EveryMalformedFileNamesItsLine) {
       {"v 0 0\nv 1 0 0\n", ":1: 'v' needs 3 numbers"},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", ":4: 'x' is not an index"},
       {"# only a comment\n", "has no faces"},
-      {std::string("\x7f" "ELF\x02\x01\x01\x00\x00", 9), "binary data"},
+      {std::string("\x7f"
+                   "ELF\x02\x01\x01\x00\x00",
+                   9),
+       "binary data"},
   };
   int n = 0;
   for (const Case& c : cases) {

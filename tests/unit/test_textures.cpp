@@ -1,14 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include <glm/glm.hpp>
 
 #include "core/errors.hpp"
+#include "support/scratch_dir.hpp"
 #include "textures/cone_map.hpp"
 #include "textures/derived_maps.hpp"
 #include "textures/image_io.hpp"
@@ -43,17 +44,7 @@ FloatImage field(int size, float (*f)(float, float)) {
 
 constexpr float kTwoPi = 6.28318530717958647692f;
 
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("texbench-tex-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::filesystem::path dir_;
-};
+using TempDir = testing::ScratchDir;
 
 }  // namespace
 
@@ -80,7 +71,8 @@ TEST(Procedural, HeightsSpanTheUnitRangeAndTileSeamlessly) {
     // The jump across the wrap is no larger than the largest one inside the texture.
     float inner = 0, across = 0;
     for (int y = 0; y < 128; ++y) {
-      for (int x = 0; x + 1 < 128; ++x) inner = std::max(inner, std::abs(t.height.at(x + 1, y) - t.height.at(x, y)));
+      for (int x = 0; x + 1 < 128; ++x)
+        inner = std::max(inner, std::abs(t.height.at(x + 1, y) - t.height.at(x, y)));
       across = std::max(across, std::abs(t.height.at(0, y) - t.height.at(127, y)));
     }
     EXPECT_LE(across, inner + 1e-6f) << p.name;
@@ -104,7 +96,8 @@ TEST(NormalMap, MatchesTheAnalyticNormalsOfASmoothField) {
   // normalize(-s dh/du, -s dh/dv, 1). Central differences at 256 texels are accurate to
   // O((2 pi / 256)^2 / 6), about 1e-4 relative: a tolerance of 0.05 degrees.
   constexpr float s = 0.05f;
-  const FloatImage h = field(256, [](float u, float v) { return 0.5f + 0.25f * std::sin(kTwoPi * u) * std::sin(kTwoPi * v); });
+  const FloatImage h =
+      field(256, [](float u, float v) { return 0.5f + 0.25f * std::sin(kTwoPi * u) * std::sin(kTwoPi * v); });
   const FloatImage n = normalsFromHeight(h, s);
   float worst = 0;
   for (int y = 0; y < 256; ++y) {
@@ -189,7 +182,9 @@ TEST(ConeMap, RelaxedConesContainTheConservativeOnes) {
         for (int qx = 0; qx < 32; ++qx) {
           const float dq = 1 - t.height.at(qx, qy);
           if (dq >= dp) continue;
-          auto wrap = [](int d) { return static_cast<float>(d < -16 ? d + 32 : d >= 16 ? d - 32 : d) / 32.0f; };
+          auto wrap = [](int d) {
+            return static_cast<float>(d < -16 ? d + 32 : d >= 16 ? d - 32 : d) / 32.0f;
+          };
           const float ox = wrap(qx - px), oy = wrap(qy - py);
           conservative = std::min(conservative, std::sqrt(ox * ox + oy * oy) / (dp - dq));
         }
