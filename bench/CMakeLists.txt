@@ -9,6 +9,7 @@ add_library(texbench_core STATIC
   core/embedded_files.cpp
   core/errors.cpp
   core/memory_budget.cpp
+  core/parse.cpp
   geometry/mapping.cpp
   geometry/mesh.cpp
   geometry/mesh_source.cpp
@@ -26,8 +27,30 @@ add_library(texbench_core STATIC
   gl/offscreen_target.cpp
   gl/osmesa_context.cpp
   gl/program.cpp
+  gl/shader_assembly.cpp
   gl/shader_log.cpp
   gl/texture_upload.cpp
+  render/camera.cpp
+  render/render_once.cpp
+  render/scene.cpp
+  render/technique_program.cpp
+  techniques/bump.cpp
+  techniques/cone.cpp
+  techniques/displacement.cpp
+  techniques/emboss.cpp
+  techniques/gouraud.cpp
+  techniques/loop_defines.cpp
+  techniques/normal.cpp
+  techniques/parallax.cpp
+  techniques/phong.cpp
+  techniques/pom.cpp
+  techniques/procedural.cpp
+  techniques/registry.cpp
+  techniques/relief.cpp
+  techniques/steep.cpp
+  techniques/technique.cpp
+  techniques/tess_displacement.cpp
+  techniques/texture.cpp
   textures/cone_map.cpp
   textures/derived_maps.cpp
   textures/image_io.cpp
@@ -51,6 +74,8 @@ add_executable(texbench
   cli/context_options.cpp
   cli/info_command.cpp
   cli/inspect_command.cpp
-  cli/list_command.cpp)
+  cli/list_command.cpp
+  cli/render_command.cpp
+  cli/shaders_command.cpp)
 target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(texbench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

@@ -12,6 +12,7 @@
 #include "geometry/mapping.hpp"
 #include "geometry/mesh_source.hpp"
 #include "geometry/shapes.hpp"
+#include "techniques/registry.hpp"
 #include "textures/procedural.hpp"
 #include "textures/texture_source.hpp"
 
@@ -22,6 +23,7 @@ namespace {
 constexpr int kListedTess[] = {8, 64, 256, 1024};
 
 struct ListOptions {
+  bool techniques = false;
   bool meshes = false;
   bool textures = false;
   bool mappings = false;
@@ -95,6 +97,74 @@ void printMeshes(std::ostream& out) {
   out << buf << "            " << kBunnyPath << '\n';
 }
 
+std::string formsOf(const TechniqueInfo& t) {
+  std::string forms;
+  for (Form f : t.forms) forms += (forms.empty() ? "" : ", ") + std::string(formName(f));
+  return forms;
+}
+
+std::string paramsOf(const TechniqueInfo& t) {
+  std::string out;
+  char buf[128];
+  for (const ParamSpec& p : t.params) {
+    std::snprintf(buf, sizeof buf, "%s%s=%g (%g..%g)", out.empty() ? "" : ", ", std::string(p.name).c_str(),
+                  p.default_value, p.min, p.max);
+    out += buf;
+  }
+  return out;
+}
+
+nlohmann::ordered_json techniquesJson() {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const TechniqueInfo& t : techniques()) {
+    nlohmann::ordered_json forms = nlohmann::ordered_json::array();
+    for (Form f : t.forms) forms.push_back(formName(f));
+    nlohmann::ordered_json params = nlohmann::ordered_json::array();
+    for (const ParamSpec& p : t.params) {
+      params.push_back({{"name", p.name},
+                        {"default", p.default_value},
+                        {"min", p.min},
+                        {"max", p.max},
+                        {"description", p.description}});
+    }
+    out.push_back({{"name", t.name},
+                   {"description", t.description},
+                   {"min_gl", toString(t.min_version)},
+                   {"needs_tessellation", t.needs_tessellation},
+                   {"height_field", t.height_field},
+                   {"forms", forms},
+                   {"shadow", t.has_shadow},
+                   {"linear_steps", t.steps.linear ? nlohmann::ordered_json(t.steps.default_linear)
+                                                   : nlohmann::ordered_json()},
+                   {"binary_steps", t.steps.binary ? nlohmann::ordered_json(t.steps.default_binary)
+                                                   : nlohmann::ordered_json()},
+                   {"params", params}});
+  }
+  return out;
+}
+
+void printTechniques(std::ostream& out) {
+  out << "techniques (--technique NAME; --form, --steps, --shadow, --scale, --param name=value)\n";
+  char buf[512];
+  for (const TechniqueInfo& t : techniques()) {
+    std::snprintf(buf, sizeof buf, "  %-17s %s\n", std::string(t.name).c_str(),
+                  std::string(t.description).c_str());
+    out << buf;
+    std::string detail;
+    if (t.forms.front() != Form::none) detail += "forms " + formsOf(t);
+    if (t.steps.linear) {
+      detail += (detail.empty() ? "" : "; ") + std::string("steps ") +
+                std::to_string(t.steps.default_linear) +
+                (t.steps.binary ? "," + std::to_string(t.steps.default_binary) : "");
+    }
+    if (t.has_shadow) detail += (detail.empty() ? "" : "; ") + std::string("shadow");
+    if (!t.params.empty()) detail += (detail.empty() ? "" : "; ") + paramsOf(t);
+    if (t.min_version > GlVersion{3, 3})
+      detail += (detail.empty() ? "" : "; ") + std::string("needs GL ") + toString(t.min_version);
+    if (!detail.empty()) out << "                    " << detail << '\n';
+  }
+}
+
 void printTextures(std::ostream& out) {
   out << "textures (--texture NAME, or --texture PATH to an image: its luminance is the height)\n";
   char buf[256];
@@ -118,9 +188,11 @@ void printMappings(std::ostream& out) {
 }
 
 int runList(ListOptions o) {
-  if (!o.meshes && !o.textures && !o.mappings) o.meshes = o.textures = o.mappings = true;
+  if (!o.techniques && !o.meshes && !o.textures && !o.mappings)
+    o.techniques = o.meshes = o.textures = o.mappings = true;
   if (o.json) {
     nlohmann::ordered_json j;
+    if (o.techniques) j["techniques"] = techniquesJson();
     if (o.meshes) j["meshes"] = meshesJson();
     if (o.textures) {
       j["textures"] = nlohmann::ordered_json::array();
@@ -144,6 +216,7 @@ int runList(ListOptions o) {
     print(std::cout);
     first = false;
   };
+  section(o.techniques, printTechniques);
   section(o.meshes, printMeshes);
   section(o.textures, printTextures);
   section(o.mappings, printMappings);
@@ -153,8 +226,9 @@ int runList(ListOptions o) {
 }  // namespace
 
 std::function<int()> addListCommand(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("list", "List the meshes, textures and mappings texbench renders with");
+  CLI::App* cmd = app.add_subcommand("list", "List the techniques, meshes, textures and mappings");
   auto o = std::make_shared<ListOptions>();
+  cmd->add_flag("--techniques", o->techniques, "Techniques with their forms, step counts and parameters");
   cmd->add_flag("--meshes", o->meshes, "Built-in meshes with their tessellation ranges and triangle counts");
   cmd->add_flag("--textures", o->textures, "Built-in procedural textures");
   cmd->add_flag("--mappings", o->mappings, "Texture-coordinate mappings");

@@ -12,6 +12,8 @@
 #include "cli/info_command.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/list_command.hpp"
+#include "cli/render_command.hpp"
+#include "cli/shaders_command.hpp"
 #include "core/errors.hpp"
 
 namespace texbench {
@@ -34,7 +36,8 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   // Each entry runs its command when it was the one parsed, else returns -1.
   const std::vector<std::function<int()>> commands{addInfoCommand(app), addListCommand(app),
-                                                   addInspectCommand(app)};
+                                                   addInspectCommand(app), addRenderCommand(app),
+                                                   addShadersCommand(app)};
 
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !isCommand(app, argv[1])) {

@@ -43,4 +43,9 @@ struct Bounds {
 };
 Bounds bounds(const MeshData& mesh);
 
+// World units per UV unit, averaged over the surface: sqrt(world area / UV area). Displacement
+// moves vertices by depth * this, so that geometry matches what per-pixel techniques trace with
+// a depth given in UV units. 1 when the UVs cover no area.
+float worldPerUv(const MeshData& mesh);
+
 }  // namespace texbench

@@ -1,0 +1,170 @@
+#include "cli/render_command.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <memory>
+
+#include "cli/context_options.hpp"
+#include "core/errors.hpp"
+#include "core/parse.hpp"
+#include "geometry/mesh_source.hpp"
+#include "render/camera.hpp"
+#include "render/render_once.hpp"
+#include "techniques/registry.hpp"
+#include "textures/image_io.hpp"
+#include "textures/texture_source.hpp"
+
+namespace texbench {
+namespace {
+
+constexpr int kNotGiven = std::numeric_limits<int>::min();
+
+struct RenderOptions {
+  ContextOptions context;
+  std::string technique;
+  std::string mesh = "plane";
+  int tess = kNotGiven;
+  std::string mapping;
+  std::string steps;
+  std::string form;
+  std::string texture = "bricks";
+  int texture_size = kDefaultTextureSize;
+  double view = 0;
+  std::string shadow;
+  std::string scale;
+  std::vector<std::string> params;
+  std::string size = "512x512";
+  std::string out;
+  bool json = false;
+};
+
+struct Parsed {
+  const TechniqueInfo* technique = nullptr;
+  TechniqueConfig config;
+  ContextRequest context;
+  MeshSpec mesh;
+  TextureSpec texture;
+  double view = 0;
+  TargetSpec target;
+  std::string out;
+};
+
+TechniqueRequest techniqueRequest(const RenderOptions& o) {
+  TechniqueRequest r;
+  if (!o.steps.empty()) {
+    const StepCounts s = parseSteps(o.steps);
+    r.linear_steps = s.linear;
+    if (s.binary >= 0) r.binary_steps = s.binary;
+  }
+  if (!o.form.empty()) {
+    r.form = parseForm(o.form);
+    if (!r.form || *r.form == Form::none) {
+      throw UsageError("unknown form '" + o.form +
+                       "'; use unrolled, const, uniform, dynamic, one-pass or multi-pass");
+    }
+  }
+  if (!o.shadow.empty()) r.shadow = parseOnOff("--shadow", o.shadow);
+  if (!o.scale.empty()) r.params.emplace_back("scale", parseNumber("--scale", o.scale));
+  for (const std::string& p : o.params) r.params.push_back(parseParam(p));
+  return r;
+}
+
+Parsed parse(const RenderOptions& o) {
+  if (o.technique.empty()) throw UsageError("--technique is required; see texbench list --techniques");
+  Parsed p;
+  p.technique = &findTechnique(o.technique);
+  p.config = resolveTechnique(*p.technique, techniqueRequest(o));
+  p.context = toContextRequest(o.context);
+  p.mesh = parseMeshSpec(o.mesh);
+  if (o.tess != kNotGiven) p.mesh.tess = o.tess;
+  if (!o.mapping.empty()) p.mesh.mapping = parseMapping(o.mapping);
+  p.texture = parseTextureSpec(o.texture);
+  p.texture.size = o.texture_size;
+  if (!(o.view >= 0 && o.view <= kMaxViewDegrees)) {
+    throw UsageError("--view " + std::to_string(o.view) + " is outside 0.." +
+                     std::to_string(int(kMaxViewDegrees)) + " degrees");
+  }
+  p.view = o.view;
+  const auto [w, h] = parseSize(o.size);
+  p.target = {w, h, 0};
+  p.out = o.out.empty() ? std::string(p.technique->name) + ".png" : o.out;
+  return p;
+}
+
+int runRender(const RenderOptions& o) {
+  const Parsed p = parse(o);
+  const LoadedMesh mesh = loadMesh(p.mesh);
+  const HeightTexture texture = loadTexture(p.texture);
+  const auto context = createContext(p.context);
+  const GlCapabilities caps = queryCapabilities(*context);
+  const RenderResult r =
+      renderOnce(*context, caps, *p.technique, p.config, mesh.mesh, texture, p.view, p.target);
+  writeImage(r.image, p.out);
+  const std::string form(formName(p.config.form));
+  if (o.json) {
+    nlohmann::ordered_json j{{"technique", p.technique->name},
+                             {"form", form},
+                             {"linear_steps", p.config.linear_steps},
+                             {"binary_steps", p.config.binary_steps},
+                             {"shadow", p.config.shadow},
+                             {"mesh", p.mesh.name()},
+                             {"tessellation", mesh.tess},
+                             {"triangles", mesh.mesh.triangleCount()},
+                             {"texture", p.texture.name()},
+                             {"view", p.view},
+                             {"width", p.target.width},
+                             {"height", p.target.height},
+                             {"compile_ms", r.build_ms},
+                             {"program_bytes", r.program_bytes},
+                             {"source_hash", r.source_hash},
+                             {"frame_ms", r.frame_ms},
+                             {"out", p.out},
+                             {"renderer", caps.renderer}};
+    std::cout << j.dump(2) << '\n';
+    return 0;
+  }
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s (%s", std::string(p.technique->name).c_str(), form.c_str());
+  std::string steps;
+  if (p.config.linear_steps > 0)
+    steps = ", " + std::to_string(p.config.linear_steps) +
+            (p.config.binary_steps > 0 ? "+" + std::to_string(p.config.binary_steps) : "") + " steps";
+  std::cout << buf << steps << (p.config.shadow ? ", shadow" : "") << ") on " << p.mesh.name() << " with "
+            << p.texture.name() << " at " << p.view << " degrees, " << p.target.width << "x"
+            << p.target.height << " -> " << p.out << '\n';
+  std::snprintf(buf, sizeof buf, "program built in %.1f ms, %ld bytes, source %s; one frame %.2f ms on %s\n",
+                r.build_ms, r.program_bytes, r.source_hash.c_str(), r.frame_ms, caps.renderer.c_str());
+  std::cout << buf;
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addRenderCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("render", "Render one frame of one technique to an image file");
+  auto o = std::make_shared<RenderOptions>();
+  addContextOptions(*cmd, o->context);
+  cmd->add_option("--technique", o->technique, "Technique name (texbench list --techniques)");
+  cmd->add_option("--mesh", o->mesh, "Built-in mesh, bunny, or an .obj path (default plane)");
+  cmd->add_option("--tess", o->tess, "Tessellation of a built-in mesh");
+  cmd->add_option("--mapping", o->mapping, "UV mapping (default per mesh)");
+  cmd->add_option("--steps", o->steps, "LINEAR[,BINARY] step counts of a ray-marching technique");
+  cmd->add_option("--form", o->form,
+                  "unrolled, const, uniform, dynamic (pom), one-pass or multi-pass (emboss)");
+  cmd->add_option("--texture", o->texture, "Built-in texture or an image path (default bricks)");
+  cmd->add_option("--texture-size", o->texture_size, "Size of a built-in texture (default 512)");
+  cmd->add_option("--view", o->view,
+                  "Degrees between the view direction and the surface normal, 0..89 (default 0)");
+  cmd->add_option("--shadow", o->shadow, "Self-shadowing on or off (steep, pom, relief; default off)");
+  cmd->add_option("--scale", o->scale, "Relief depth in UV units (height-field techniques; default 0.05)");
+  cmd->add_option("--param", o->params, "Another technique parameter, name=value (repeatable)");
+  cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT (default 512x512)");
+  cmd->add_option("--out", o->out, "Image file to write (default TECHNIQUE.png)");
+  cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
+  return [cmd, o]() -> int { return cmd->parsed() ? runRender(*o) : -1; };
+}
+
+}  // namespace texbench

@@ -1,0 +1,89 @@
+#include "cli/shaders_command.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "core/errors.hpp"
+#include "render/technique_program.hpp"
+#include "techniques/registry.hpp"
+
+namespace texbench {
+namespace {
+
+struct ShadersOptions {
+  std::string out;
+  std::string technique;
+};
+
+std::string extension(GLenum stage) {
+  switch (stage) {
+    case GL_VERTEX_SHADER:
+      return "vert";
+    case GL_TESS_CONTROL_SHADER:
+      return "tesc";
+    case GL_TESS_EVALUATION_SHADER:
+      return "tese";
+    case GL_GEOMETRY_SHADER:
+      return "geom";
+    case GL_COMPUTE_SHADER:
+      return "comp";
+    default:
+      return "frag";
+  }
+}
+
+int dump(const TechniqueInfo& t, const std::string& dir) {
+  int files = 0;
+  for (const Form form : t.forms) {
+    for (const bool shadow : {false, true}) {
+      if (shadow && !t.has_shadow) continue;
+      TechniqueRequest r;
+      r.form = form;
+      r.shadow = shadow;
+      const TechniqueConfig c = resolveTechnique(t, r);
+      const auto passes = assembleTechnique(t, c);
+      for (std::size_t p = 0; p < passes.size(); ++p) {
+        for (const ShaderSource& s : passes[p]) {
+          const std::string name = dir + "/" + std::string(t.name) + "." + std::string(formName(form)) +
+                                   (shadow ? ".shadow" : "") + ".pass" + std::to_string(p) + "." +
+                                   extension(s.stage);
+          std::ofstream out(name, std::ios::binary);
+          out << s.text;
+          if (!out) throw UsageError("cannot write '" + name + "'");
+          ++files;
+        }
+      }
+    }
+  }
+  return files;
+}
+
+int runShaders(const ShadersOptions& o) {
+  if (o.out.empty()) throw UsageError("--out DIR is required");
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) throw UsageError("cannot create '" + o.out + "': " + ec.message());
+  int files = 0;
+  if (!o.technique.empty()) {
+    files = dump(findTechnique(o.technique), o.out);
+  } else {
+    for (const TechniqueInfo& t : techniques()) files += dump(t, o.out);
+  }
+  std::cout << "wrote " << files << " shader files to " << o.out << "/\n";
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addShadersCommand(CLI::App& app) {
+  CLI::App* cmd =
+      app.add_subcommand("shaders", "Write the final GLSL of every technique program, as the driver gets it");
+  auto o = std::make_shared<ShadersOptions>();
+  cmd->add_option("--out", o->out, "Directory to write into");
+  cmd->add_option("--technique", o->technique, "Only this technique");
+  return [cmd, o]() -> int { return cmd->parsed() ? runShaders(*o) : -1; };
+}
+
+}  // namespace texbench

@@ -1,0 +1,64 @@
+#include "core/parse.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+#include "core/errors.hpp"
+
+namespace texbench {
+namespace {
+
+int positiveInt(std::string_view flag, std::string_view text) {
+  int v = 0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || ptr != text.data() + text.size() || text.empty()) {
+    throw UsageError(std::string(flag) + " '" + std::string(text) + "' is not a whole number");
+  }
+  if (v <= 0) throw UsageError(std::string(flag) + " " + std::to_string(v) + " must be positive");
+  return v;
+}
+
+}  // namespace
+
+StepCounts parseSteps(std::string_view text) {
+  const std::size_t comma = text.find(',');
+  StepCounts s;
+  s.linear = positiveInt("--steps", text.substr(0, comma));
+  if (comma != std::string_view::npos) s.binary = positiveInt("--steps", text.substr(comma + 1));
+  return s;
+}
+
+std::pair<int, int> parseSize(std::string_view text) {
+  const std::size_t x = text.find('x');
+  if (x == std::string_view::npos)
+    throw UsageError("--size '" + std::string(text) + "' is not WIDTHxHEIGHT (e.g. 512x512)");
+  return {positiveInt("--size", text.substr(0, x)), positiveInt("--size", text.substr(x + 1))};
+}
+
+bool parseOnOff(std::string_view flag, std::string_view text) {
+  if (text == "on") return true;
+  if (text == "off") return false;
+  throw UsageError(std::string(flag) + " '" + std::string(text) + "' is neither on nor off");
+}
+
+double parseNumber(std::string_view flag, std::string_view text) {
+  const std::string s(text);
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) {
+    throw UsageError(std::string(flag) + " '" + s + "' is not a number");
+  }
+  return v;
+}
+
+std::pair<std::string, double> parseParam(std::string_view text) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    throw UsageError("--param '" + std::string(text) + "' is not name=value");
+  }
+  return {std::string(text.substr(0, eq)),
+          parseNumber("--param " + std::string(text.substr(0, eq)), text.substr(eq + 1))};
+}
+
+}  // namespace texbench

@@ -1,0 +1,38 @@
+#include "render/render_once.hpp"
+
+#include <chrono>
+
+#include "core/errors.hpp"
+#include "render/camera.hpp"
+#include "render/scene.hpp"
+#include "render/technique_program.hpp"
+#include "techniques/registry.hpp"
+
+namespace texbench {
+
+RenderResult renderOnce(Context& context, const GlCapabilities& caps, const TechniqueInfo& technique,
+                        const TechniqueConfig& config, const MeshData& mesh, const HeightTexture& texture,
+                        double view_degrees, const TargetSpec& target_spec) {
+  if (const std::string why = unsupportedReason(technique, caps); !why.empty()) throw EnvironmentError(why);
+  const float scale = static_cast<float>(technique.value(config, "scale"));
+  const Scene scene = uploadScene(mesh, deriveMaps(texture, technique.maps, scale));
+  const OffscreenTarget target(target_spec, caps);
+  const BuiltTechnique built = buildTechnique(technique, config);
+  setUniforms(built, technique, config, makeView(view_degrees, target_spec.width, target_spec.height), scene);
+  context.check("building " + std::string(technique.name));
+  target.bind();
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
+  drawFrame(built, scene);
+  glFinish();
+  RenderResult r;
+  r.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  r.image = target.read();
+  context.check("drawing " + std::string(technique.name));
+  r.build_ms = built.build_ms;
+  r.program_bytes = built.program_bytes;
+  r.source_hash = built.source_hash;
+  return r;
+}
+
+}  // namespace texbench

@@ -1,0 +1,30 @@
+#pragma once
+// One frame of one configuration, start to finish: maps derived, scene uploaded, programs
+// built, uniforms set, the frame drawn and read back. `texbench render` and the rendering tests
+// go through here; the frame loop of the runner reuses its parts.
+#include <string>
+
+#include "geometry/mesh.hpp"
+#include "gl/capabilities.hpp"
+#include "gl/context.hpp"
+#include "gl/offscreen_target.hpp"
+#include "techniques/technique.hpp"
+#include "textures/procedural.hpp"
+
+namespace texbench {
+
+struct RenderResult {
+  Image image;
+  double build_ms = 0;
+  long program_bytes = 0;
+  std::string source_hash;
+  double frame_ms = 0;  // the one frame, wall time to glFinish: a glance, not a measurement
+};
+
+// Throws EnvironmentError when the driver cannot run the technique (the reason named),
+// ShaderError for a program that does not build, GlError for a GL error.
+RenderResult renderOnce(Context& context, const GlCapabilities& caps, const TechniqueInfo& technique,
+                        const TechniqueConfig& config, const MeshData& mesh, const HeightTexture& texture,
+                        double view_degrees, const TargetSpec& target);
+
+}  // namespace texbench

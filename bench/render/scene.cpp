@@ -1,0 +1,45 @@
+#include "render/scene.hpp"
+
+#include "gl/texture_upload.hpp"
+#include "techniques/technique.hpp"
+#include "textures/cone_map.hpp"
+#include "textures/derived_maps.hpp"
+
+namespace texbench {
+
+SceneMaps deriveMaps(const HeightTexture& texture, unsigned maps, float scale) {
+  SceneMaps m;
+  if (maps & kAlbedoMap) m.albedo = texture.albedo;
+  if (maps & kHeightMap) m.height = texture.height;
+  if (maps & kNormalMap) m.normal = encodeNormalMap(normalsFromHeight(texture.height, scale), texture.height);
+  if (maps & kEmbossMap) m.emboss = embossPair(texture.height);
+  if (maps & kConeMap) m.cone = relaxedConeMap(texture.height);
+  return m;
+}
+
+Scene uploadScene(const MeshData& mesh, const SceneMaps& maps) {
+  Scene s;
+  s.mesh = uploadMesh(mesh);
+  s.world_per_uv = worldPerUv(mesh);
+  if (!maps.albedo.rgba.empty()) s.albedo = uploadTexture(maps.albedo, GL_RGBA8);
+  if (!maps.height.data.empty()) s.height = uploadTexture(maps.height, GL_R16);
+  if (!maps.normal.rgba.empty()) s.normal = uploadTexture(maps.normal, GL_RGBA8);
+  if (!maps.emboss.data.empty()) s.emboss = uploadTexture(maps.emboss, GL_RG8);
+  if (!maps.cone.data.empty()) s.cone = uploadTexture(maps.cone, GL_RG16);
+  return s;
+}
+
+void Scene::bindTextures() const {
+  const std::pair<int, const Texture*> units[] = {{kUnitAlbedo, &albedo},
+                                                  {kUnitHeight, &height},
+                                                  {kUnitNormal, &normal},
+                                                  {kUnitEmboss, &emboss},
+                                                  {kUnitCone, &cone}};
+  for (const auto& [unit, tex] : units) {
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+    glBindTexture(GL_TEXTURE_2D, tex->id());
+  }
+  glActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace texbench

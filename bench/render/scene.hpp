@@ -1,0 +1,35 @@
+#pragma once
+// What a frame draws: the mesh and the maps its technique samples, on the GPU. Built once per
+// configuration; frames only bind and draw it.
+#include "geometry/mesh.hpp"
+#include "gl/gpu_mesh.hpp"
+#include "gl/handles.hpp"
+#include "textures/float_image.hpp"
+#include "textures/image.hpp"
+#include "textures/procedural.hpp"
+
+namespace texbench {
+
+// The maps derived on the CPU for one technique (only those its MapBits ask for are filled).
+struct SceneMaps {
+  Image albedo;
+  FloatImage height;
+  Image normal;  // derived with the technique's scale, so the lighting matches its relief
+  FloatImage emboss;
+  FloatImage cone;
+};
+SceneMaps deriveMaps(const HeightTexture& texture, unsigned maps, float scale);
+
+// Texture units, fixed: the programs' samplers are set to these once.
+enum TextureUnit : int { kUnitAlbedo = 0, kUnitHeight = 1, kUnitNormal = 2, kUnitEmboss = 3, kUnitCone = 4 };
+
+struct Scene {
+  GpuMesh mesh;
+  Texture albedo, height, normal, emboss, cone;
+  float world_per_uv = 1.0f;
+
+  void bindTextures() const;
+};
+Scene uploadScene(const MeshData& mesh, const SceneMaps& maps);
+
+}  // namespace texbench

@@ -1,0 +1,114 @@
+#include "render/technique_program.hpp"
+
+#include <chrono>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "gl/shader_assembly.hpp"
+#include "techniques/loop_defines.hpp"
+
+namespace texbench {
+
+std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t, const TechniqueConfig& c) {
+  std::vector<std::vector<ShaderSource>> out;
+  for (const PassPlan& pass : t.plan(c)) {
+    std::vector<ShaderSource> stages;
+    for (const std::string& path : pass.stages) stages.push_back(assembleShader(path, pass.defines));
+    out.push_back(std::move(stages));
+  }
+  return out;
+}
+
+BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c) {
+  const auto start = std::chrono::steady_clock::now();
+  BuiltTechnique built;
+  const std::vector<PassPlan> plans = t.plan(c);
+  std::vector<ShaderSource> all;
+  const auto sources = assembleTechnique(t, c);
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    built.passes.push_back({buildProgram(sources[i]), plans[i].blend, plans[i].patches});
+    built.program_bytes += programBinaryBytes(built.passes.back().program);
+    all.insert(all.end(), sources[i].begin(), sources[i].end());
+  }
+  // Linking is lazy on some drivers; a query of the program forces it inside the timed span.
+  glFinish();
+  built.build_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  built.source_hash = sourceHash(all);
+  return built;
+}
+
+void setUniforms(const BuiltTechnique& built, const TechniqueInfo& t, const TechniqueConfig& c,
+                 const ViewSetup& view, const Scene& scene) {
+  const glm::mat4 model(1.0f);
+  for (const BuiltPass& pass : built.passes) {
+    const GLuint p = pass.program.id();
+    glUseProgram(p);
+    // Uniforms a program does not use have location -1, which GL ignores.
+    const auto loc = [p](const char* name) { return glGetUniformLocation(p, name); };
+    glUniformMatrix4fv(loc("u_model"), 1, GL_FALSE, glm::value_ptr(model));
+    glUniformMatrix4fv(loc("u_view_proj"), 1, GL_FALSE, glm::value_ptr(view.view_proj));
+    glUniform3fv(loc("u_eye"), 1, glm::value_ptr(view.eye));
+    glUniform3fv(loc("u_light_dir"), 1, glm::value_ptr(view.light_dir));
+    glUniform3f(loc("u_material"), 0.75f, 0.72f, 0.68f);
+    glUniform1f(loc("u_world_per_uv"), scene.world_per_uv);
+    const float scale = static_cast<float>(t.param("scale") ? t.value(c, "scale") : 0.0);
+    glUniform1f(loc("u_scale"), scale);
+    glUniform1f(loc("u_bias"), static_cast<float>(t.value(c, "bias")) * scale);
+    glUniform1f(loc("u_emboss_shift"), static_cast<float>(t.value(c, "shift")));
+    glUniform1f(loc("u_tess_level"), static_cast<float>(t.value(c, "level")));
+    glUniform1i(loc(loopUniform("LINEAR").c_str()), c.linear_steps);
+    glUniform1i(loc(loopUniform("BINARY").c_str()), c.binary_steps);
+    glUniform1i(loc(loopUniform("SHADOW").c_str()), c.linear_steps);
+    glUniform1i(loc("u_albedo"), kUnitAlbedo);
+    glUniform1i(loc("u_height"), kUnitHeight);
+    glUniform1i(loc("u_normal_map"), kUnitNormal);
+    glUniform1i(loc("u_emboss"), kUnitEmboss);
+    glUniform1i(loc("u_cone"), kUnitCone);
+  }
+  glUseProgram(0);
+}
+
+namespace {
+void applyBlend(Blend blend, bool first) {
+  if (blend == Blend::none) {
+    glDisable(GL_BLEND);
+  } else {
+    glEnable(GL_BLEND);
+    if (blend == Blend::add)
+      glBlendFunc(GL_ONE, GL_ONE);
+    else
+      glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR);  // src*dst + dst*src = 2 * src * dst
+  }
+  // Later passes draw the same surface again: equal depth passes, nothing new is written.
+  glDepthFunc(first ? GL_LESS : GL_LEQUAL);
+  glDepthMask(first ? GL_TRUE : GL_FALSE);
+}
+}  // namespace
+
+void drawFrame(const BuiltTechnique& built, const Scene& scene) {
+  glEnable(GL_DEPTH_TEST);
+  glClearColor(0.08f, 0.09f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  scene.bindTextures();
+  bool first = true;
+  for (const BuiltPass& pass : built.passes) {
+    applyBlend(pass.blend, first);
+    glUseProgram(pass.program.id());
+    if (pass.patches) {
+      glPatchParameteri(GL_PATCH_VERTICES, 3);
+      glBindVertexArray(scene.mesh.vao.id());
+      glDrawElements(GL_PATCHES, scene.mesh.index_count, GL_UNSIGNED_INT, nullptr);
+      glBindVertexArray(0);
+    } else {
+      scene.mesh.draw();
+    }
+    first = false;
+  }
+  glDisable(GL_BLEND);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glUseProgram(0);
+}
+
+}  // namespace texbench

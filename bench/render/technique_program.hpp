@@ -1,0 +1,41 @@
+#pragma once
+// A technique's configuration as GL programs: assembled (defines, includes, #line), compiled,
+// linked, its uniforms set once; then drawn, pass by pass, as often as a frame loop wants.
+#include <string>
+#include <vector>
+
+#include "gl/handles.hpp"
+#include "gl/program.hpp"
+#include "render/camera.hpp"
+#include "render/scene.hpp"
+#include "techniques/technique.hpp"
+
+namespace texbench {
+
+// The final sources of every pass (pure: no GL), for building and for `texbench shaders`.
+std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t, const TechniqueConfig& c);
+
+struct BuiltPass {
+  Program program;
+  Blend blend = Blend::none;
+  bool patches = false;
+};
+
+struct BuiltTechnique {
+  std::vector<BuiltPass> passes;
+  double build_ms = 0;      // compile + link wall time of every pass
+  long program_bytes = 0;   // GL_PROGRAM_BINARY_LENGTH summed; 0 where the driver gives none
+  std::string source_hash;  // of the final sources (sourceHash)
+};
+
+// Throws ShaderError with the file and line of any diagnostic.
+BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c);
+
+// Sets every uniform once: view, light, parameters, loop counts of the uniform form, samplers.
+void setUniforms(const BuiltTechnique& built, const TechniqueInfo& t, const TechniqueConfig& c,
+                 const ViewSetup& view, const Scene& scene);
+
+// Clears and draws every pass. Leaves GL state as it found it (no blending, depth test on).
+void drawFrame(const BuiltTechnique& built, const Scene& scene);
+
+}  // namespace texbench

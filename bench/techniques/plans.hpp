@@ -1,0 +1,40 @@
+#pragma once
+// Building blocks the technique files share to describe their passes.
+#include <string>
+#include <vector>
+
+#include "techniques/loop_defines.hpp"
+#include "techniques/technique.hpp"
+
+namespace texbench {
+
+// One pass through common/surface.vert and the given fragment shader.
+inline PassPlan surfacePass(const std::string& fragment, std::vector<ShaderDefine> defines = {}) {
+  return PassPlan{{"common/surface.vert", fragment}, std::move(defines), Blend::none, false};
+}
+
+// The loop defines of a ray-marching technique: LINEAR always, BINARY when it has a binary
+// search, SHADOW (and the SHADOW switch) when self-shadowing is on. The shadow march takes the
+// linear count; in the dynamic form it runs that maximum count with a constant bound.
+inline std::vector<ShaderDefine> marchDefines(const TechniqueConfig& c, bool binary) {
+  std::vector<ShaderDefine> d = loopDefines("LINEAR", c.form, c.linear_steps);
+  if (binary) {
+    const auto b = loopDefines("BINARY", c.form == Form::dynamic ? Form::constant : c.form, c.binary_steps);
+    d.insert(d.end(), b.begin(), b.end());
+  }
+  if (c.shadow) {
+    const auto s = loopDefines("SHADOW", c.form == Form::dynamic ? Form::constant : c.form, c.linear_steps);
+    d.insert(d.end(), s.begin(), s.end());
+    d.push_back({"SHADOW", "1"});
+  }
+  return d;
+}
+
+// The height scale every height-field technique takes: the relief's depth in UV units.
+inline ParamSpec scaleParam(double default_value = 0.05) {
+  return {"scale", default_value, 0.0, 0.5, "depth of the relief in UV units"};
+}
+
+inline const std::vector<Form> kLoopForms = {Form::uniform, Form::constant, Form::unrolled};
+
+}  // namespace texbench
