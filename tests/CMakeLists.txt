@@ -24,9 +24,11 @@ add_executable(texbench_gl_tests
   gl/test_context.cpp
   gl/test_rendering.cpp
   gl/test_program.cpp
+  gl/test_techniques.cpp
   gl/test_timer_calibration.cpp
   gl/test_uploads.cpp)
 target_link_libraries(texbench_gl_tests PRIVATE texbench_core GTest::gtest_main)
+target_include_directories(texbench_gl_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(texbench_gl_tests PRIVATE
   TEXBENCH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/failures")
 gtest_discover_tests(texbench_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl)
@@ -43,10 +45,20 @@ add_dependencies(texbench_cli_tests texbench)
 gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
 
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+# Files that stand alone (no #include, no harness defines) are validated as they are; the
+# technique programs are validated as assembled, every technique x form x shadow.
 foreach(shader IN LISTS TEXBENCH_SHADER_FILES)
   if(shader MATCHES "\\.(vert|tesc|tese|geom|frag|comp)$")
-    add_test(NAME "shaders.${shader}"
-             COMMAND "${GLSLANG_VALIDATOR}" "${PROJECT_SOURCE_DIR}/shaders/${shader}")
-    set_tests_properties("shaders.${shader}" PROPERTIES LABELS shaders)
+    file(READ "${PROJECT_SOURCE_DIR}/shaders/${shader}" text)
+    string(FIND "${text}" "#include" has_include)
+    if(has_include EQUAL -1)
+      add_test(NAME "shaders.${shader}"
+               COMMAND "${GLSLANG_VALIDATOR}" "${PROJECT_SOURCE_DIR}/shaders/${shader}")
+      set_tests_properties("shaders.${shader}" PROPERTIES LABELS shaders)
+    endif()
   endif()
 endforeach()
+add_test(NAME shaders.every_technique_program
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/shaders/validate_programs.sh" "$<TARGET_FILE:texbench>"
+                 "${GLSLANG_VALIDATOR}" "${CMAKE_CURRENT_BINARY_DIR}/assembled_shaders")
+set_tests_properties(shaders.every_technique_program PROPERTIES LABELS shaders)

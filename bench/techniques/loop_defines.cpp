@@ -23,7 +23,7 @@ std::vector<ShaderDefine> loopDefines(const std::string& loop, Form form, int co
     case Form::unrolled: {
       std::string body = "do {";
       for (int i = 0; i < count; ++i) body += " B";
-      out.push_back({repeat, body + " } while (false)"});
+      out.push_back({repeat, body + " } while (false);"});
       out.push_back({"STEPS_" + loop, std::to_string(count)});
       break;
     }

@@ -2,7 +2,7 @@
 // The defines that turn a shader's REPEAT_<LOOP>(body) into each loop form. A shader writes
 //   REPEAT_LINEAR(if (marchStep(m)) break;)
 // and uses STEPS_LINEAR for the count; the harness defines both:
-//   unrolled  REPEAT_LINEAR(B) = do { B B ... B } while (false)   (N copies; break leaves the do)
+//   unrolled  REPEAT_LINEAR(B) = do { B B ... B } while (false);  (N copies; break leaves the do)
 //   const     REPEAT_LINEAR(B) = for (int i = 0; i < N; ++i) { B }, N a literal
 //   uniform   REPEAT_LINEAR(B) = for (int i = 0; i < u_steps_linear; ++i) { B }
 //   dynamic   REPEAT_LINEAR(B) = for (int i = 0; i < dynamic_steps_linear; ++i) { B }, the shader
