@@ -14,6 +14,7 @@ add_executable(texbench_unit_tests
   unit/test_shapes.cpp
   unit/test_statistics.cpp
   unit/test_tangents.cpp
+  unit/test_techniques.cpp
   unit/test_textures.cpp
   unit/test_timer_trust.cpp)
 target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main)
@@ -42,6 +43,7 @@ add_executable(texbench_cli_tests
   cli/run_command.cpp
   cli/test_cli_errors.cpp
   cli/test_info.cpp
+  cli/test_render.cpp
   cli/test_scene_inputs.cpp)
 target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(texbench_cli_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -16,6 +17,7 @@
 #include "techniques/registry.hpp"
 #include "textures/image_io.hpp"
 #include "textures/texture_source.hpp"
+#include "timing/statistics.hpp"
 
 namespace texbench {
 namespace {
@@ -38,6 +40,7 @@ struct RenderOptions {
   std::vector<std::string> params;
   std::string size = "512x512";
   std::string out;
+  int frames = 1;
   bool json = false;
 };
 
@@ -50,6 +53,7 @@ struct Parsed {
   double view = 0;
   TargetSpec target;
   std::string out;
+  int frames = 1;
 };
 
 TechniqueRequest techniqueRequest(const RenderOptions& o) {
@@ -91,6 +95,9 @@ Parsed parse(const RenderOptions& o) {
   const auto [w, h] = parseSize(o.size);
   p.target = {w, h, 0};
   p.out = o.out.empty() ? std::string(p.technique->name) + ".png" : o.out;
+  if (o.frames < 1 || o.frames > 10000)
+    throw UsageError("--frames " + std::to_string(o.frames) + " is outside 1..10000");
+  p.frames = o.frames;
   return p;
 }
 
@@ -101,7 +108,9 @@ int runRender(const RenderOptions& o) {
   const auto context = createContext(p.context);
   const GlCapabilities caps = queryCapabilities(*context);
   const RenderResult r =
-      renderOnce(*context, caps, *p.technique, p.config, mesh.mesh, texture, p.view, p.target);
+      renderOnce(*context, caps, *p.technique, p.config, mesh.mesh, texture, p.view, p.target, p.frames);
+  const double frame_median = median(r.frame_ms);
+  const double frame_min = *std::min_element(r.frame_ms.begin(), r.frame_ms.end());
   writeImage(r.image, p.out);
   const std::string form(formName(p.config.form));
   if (o.json) {
@@ -120,7 +129,10 @@ int runRender(const RenderOptions& o) {
                              {"compile_ms", r.build_ms},
                              {"program_bytes", r.program_bytes},
                              {"source_hash", r.source_hash},
-                             {"frame_ms", r.frame_ms},
+                             {"frames", r.frame_ms.size()},
+                             {"frame_median_ms", frame_median},
+                             {"frame_min_ms", frame_min},
+                             {"timing", "wall time to glFinish per frame (cpu-wall)"},
                              {"out", p.out},
                              {"renderer", caps.renderer}};
     std::cout << j.dump(2) << '\n';
@@ -135,8 +147,11 @@ int runRender(const RenderOptions& o) {
   std::cout << buf << steps << (p.config.shadow ? ", shadow" : "") << ") on " << p.mesh.name() << " with "
             << p.texture.name() << " at " << p.view << " degrees, " << p.target.width << "x"
             << p.target.height << " -> " << p.out << '\n';
-  std::snprintf(buf, sizeof buf, "program built in %.1f ms, %ld bytes, source %s; one frame %.2f ms on %s\n",
-                r.build_ms, r.program_bytes, r.source_hash.c_str(), r.frame_ms, caps.renderer.c_str());
+  std::snprintf(buf, sizeof buf,
+                "program built in %.1f ms, %ld bytes, source %s; frame %.2f ms median, %.2f min of %zu "
+                "(wall time to glFinish) on %s\n",
+                r.build_ms, r.program_bytes, r.source_hash.c_str(), frame_median, frame_min,
+                r.frame_ms.size(), caps.renderer.c_str());
   std::cout << buf;
   return 0;
 }
@@ -163,6 +178,9 @@ std::function<int()> addRenderCommand(CLI::App& app) {
   cmd->add_option("--param", o->params, "Another technique parameter, name=value (repeatable)");
   cmd->add_option("--size", o->size, "Frame size WIDTHxHEIGHT (default 512x512)");
   cmd->add_option("--out", o->out, "Image file to write (default TECHNIQUE.png)");
+  cmd->add_option(
+      "--frames", o->frames,
+      "Time this many frames after two warm-up frames and report their median (default 1, no warm-up)");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   return [cmd, o]() -> int { return cmd->parsed() ? runRender(*o) : -1; };
 }

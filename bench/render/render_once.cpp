@@ -12,7 +12,7 @@ namespace texbench {
 
 RenderResult renderOnce(Context& context, const GlCapabilities& caps, const TechniqueInfo& technique,
                         const TechniqueConfig& config, const MeshData& mesh, const HeightTexture& texture,
-                        double view_degrees, const TargetSpec& target_spec) {
+                        double view_degrees, const TargetSpec& target_spec, int timed_frames) {
   if (const std::string why = unsupportedReason(technique, caps); !why.empty()) throw EnvironmentError(why);
   const float scale = static_cast<float>(technique.value(config, "scale"));
   const Scene scene = uploadScene(mesh, deriveMaps(texture, technique.maps, scale));
@@ -21,12 +21,18 @@ RenderResult renderOnce(Context& context, const GlCapabilities& caps, const Tech
   setUniforms(built, technique, config, makeView(view_degrees, target_spec.width, target_spec.height), scene);
   context.check("building " + std::string(technique.name));
   target.bind();
-  glFinish();
-  const auto start = std::chrono::steady_clock::now();
-  drawFrame(built, scene);
-  glFinish();
   RenderResult r;
-  r.frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  // Two warm-up frames: the first draw compiles the driver's shader variant.
+  const int warm_up = timed_frames > 1 ? 2 : 0;
+  for (int i = 0; i < warm_up + timed_frames; ++i) {
+    glFinish();
+    const auto start = std::chrono::steady_clock::now();
+    drawFrame(built, scene);
+    glFinish();
+    if (i >= warm_up)
+      r.frame_ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
   r.image = target.read();
   context.check("drawing " + std::string(technique.name));
   r.build_ms = built.build_ms;

@@ -3,6 +3,7 @@
 // built, uniforms set, the frame drawn and read back. `texbench render` and the rendering tests
 // go through here; the frame loop of the runner reuses its parts.
 #include <string>
+#include <vector>
 
 #include "geometry/mesh.hpp"
 #include "gl/capabilities.hpp"
@@ -18,13 +19,13 @@ struct RenderResult {
   double build_ms = 0;
   long program_bytes = 0;
   std::string source_hash;
-  double frame_ms = 0;  // the one frame, wall time to glFinish: a glance, not a measurement
+  std::vector<double> frame_ms;  // each timed frame's wall time to glFinish, after two warm-up frames
 };
 
 // Throws EnvironmentError when the driver cannot run the technique (the reason named),
 // ShaderError for a program that does not build, GlError for a GL error.
 RenderResult renderOnce(Context& context, const GlCapabilities& caps, const TechniqueInfo& technique,
                         const TechniqueConfig& config, const MeshData& mesh, const HeightTexture& texture,
-                        double view_degrees, const TargetSpec& target);
+                        double view_degrees, const TargetSpec& target, int timed_frames = 1);
 
 }  // namespace texbench

@@ -1,0 +1,96 @@
+// `texbench render`, `texbench shaders` and `texbench list --techniques` end to end.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+#include "run_command.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace texbench::testing {
+namespace {
+
+void expectError(const CommandResult& r, const std::string& needle) {
+  EXPECT_EQ(r.signal, 0);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const auto err = lines(r.err);
+  ASSERT_EQ(err.size(), 1u) << r.err;
+  EXPECT_NE(err[0].find(needle), std::string::npos) << err[0];
+}
+
+}  // namespace
+
+using Render = ScratchDir;
+
+TEST_F(Render, WritesTheFrameAndReportsTheProgram) {
+  const std::string out = path("relief.png");
+  const CommandResult r = runTexbench(
+      {"render",   "--technique", "relief", "--steps", "12,4",      "--form",      "unrolled",
+       "--shadow", "on",          "--view", "45",      "--texture", "four-shapes", "--texture-size",
+       "64",       "--size",      "80x60",  "--out",   out,         "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["technique"], "relief");
+  EXPECT_EQ(j["form"], "unrolled");
+  EXPECT_EQ(j["linear_steps"], 12);
+  EXPECT_EQ(j["binary_steps"], 4);
+  EXPECT_EQ(j["shadow"], true);
+  EXPECT_GT(j["compile_ms"].get<double>(), 0.0);
+  EXPECT_EQ(j["source_hash"].get<std::string>().size(), 16u);
+  ASSERT_TRUE(std::filesystem::exists(out));
+  // The image is the size asked for: read its header through the inspect path.
+  const CommandResult again = runTexbench({"inspect", "--texture", out, "--texture-size", "8", "--json"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out)["texture"]["width"], 80);
+}
+
+TEST_F(Render, BadParametersExitTwoWithOneLine) {
+  const auto render = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), "render");
+    args.push_back("--out");
+    args.push_back(path("x.png"));
+    return runTexbench(args);
+  };
+  expectError(render({"--technique", "relief", "--steps", "0"}), "--steps 0 must be positive");
+  expectError(render({"--technique", "relief", "--steps", "-4"}), "--steps");
+  expectError(render({"--technique", "relief", "--steps", "300"}), "outside relief's range 1..256");
+  expectError(render({"--technique", "relief", "--form", "dynamic"}), "relief has no form 'dynamic'");
+  expectError(render({"--technique", "relief", "--form", "sideways"}), "unknown form 'sideways'");
+  expectError(render({"--technique", "blinn"}), "unknown technique 'blinn'");
+  expectError(render({"--technique", "relief", "--scale", "3"}), "scale 3 is outside relief's range 0..0.5");
+  expectError(render({"--technique", "cone", "--shadow", "on"}), "no self-shadowing");
+  expectError(render({"--technique", "relief", "--shadow", "maybe"}), "neither on nor off");
+  expectError(render({"--technique", "relief", "--view", "95"}), "--view");
+  expectError(render({"--technique", "relief", "--size", "0x10"}), "--size");
+  expectError(render({"--technique", "relief", "--param", "depth=2"}), "has no parameter 'depth'");
+  expectError(render({"--technique", "phong", "--steps", "8"}), "takes no --steps");
+  expectError(render({"--steps", "8"}), "--technique is required");
+  EXPECT_FALSE(std::filesystem::exists(path("x.png"))) << "no output on bad input";
+}
+
+TEST_F(Render, ShadersWritesEveryProgramStage) {
+  const CommandResult r = runTexbench({"shaders", "--technique", "emboss", "--out", path("glsl")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f :
+       {"emboss.one-pass.pass0.vert", "emboss.one-pass.pass0.frag", "emboss.multi-pass.pass2.frag"})
+    EXPECT_TRUE(std::filesystem::exists(dir_ / "glsl" / f)) << f;
+}
+
+TEST(ListTechniques, HoldsEveryTechniqueWithFormsAndParameters) {
+  const CommandResult r = runTexbench({"list", "--techniques", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out)["techniques"];
+  ASSERT_EQ(j.size(), 15u);
+  bool found = false;
+  for (const auto& t : j) {
+    if (t["name"] != "pom") continue;
+    found = true;
+    EXPECT_EQ(t["forms"], nlohmann::json::array({"dynamic", "uniform", "const", "unrolled"}));
+    EXPECT_EQ(t["linear_steps"], 32);
+    EXPECT_EQ(t["shadow"], true);
+  }
+  EXPECT_TRUE(found);
+}
+
+}  // namespace texbench::testing

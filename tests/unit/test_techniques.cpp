@@ -1,0 +1,197 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <set>
+
+#include "core/errors.hpp"
+#include "core/parse.hpp"
+#include "gl/shader_assembly.hpp"
+#include "gl/shader_log.hpp"
+#include "render/camera.hpp"
+#include "render/technique_program.hpp"
+#include "techniques/loop_defines.hpp"
+#include "techniques/registry.hpp"
+
+namespace texbench {
+namespace {
+
+std::string define(const std::vector<ShaderDefine>& d, const std::string& name) {
+  for (const ShaderDefine& x : d)
+    if (x.name == name) return x.value;
+  return "<absent>";
+}
+
+std::string usageError(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Registry, ListsTheFifteenTechniquesOnce) {
+  std::set<std::string_view> names;
+  for (const TechniqueInfo& t : techniques()) {
+    EXPECT_TRUE(names.insert(t.name).second) << t.name;
+    EXPECT_FALSE(t.description.empty()) << t.name;
+    ASSERT_FALSE(t.forms.empty()) << t.name;
+    ASSERT_NE(t.plan, nullptr) << t.name;
+  }
+  for (const char* n :
+       {"gouraud", "phong", "texture", "bump", "emboss", "normal", "displacement", "tess-displacement",
+        "parallax", "parallax-limited", "steep", "pom", "relief", "cone", "procedural"}) {
+    EXPECT_TRUE(names.count(n)) << n;
+  }
+  EXPECT_EQ(names.size(), 15u);
+  EXPECT_NE(usageError([] { findTechnique("blinn"); }).find("unknown technique 'blinn'"), std::string::npos);
+}
+
+TEST(Registry, DefaultsAreThePublishedOnes) {
+  const TechniqueConfig relief = resolveTechnique(findTechnique("relief"), {});
+  EXPECT_EQ(relief.linear_steps, 10);  // Policarpo et al.
+  EXPECT_EQ(relief.binary_steps, 5);
+  const TechniqueConfig cone = resolveTechnique(findTechnique("cone"), {});
+  EXPECT_EQ(cone.linear_steps, 15);  // GPU Gems 3
+  EXPECT_EQ(cone.binary_steps, 8);
+  const TechniqueConfig pom = resolveTechnique(findTechnique("pom"), {});
+  EXPECT_EQ(pom.form, Form::dynamic);
+  EXPECT_EQ(pom.linear_steps, 32);  // 32 down to 8: LearnOpenGL
+  const TechniqueInfo& parallax = findTechnique("parallax");
+  EXPECT_DOUBLE_EQ(parallax.value(resolveTechnique(parallax, {}), "bias"), -0.5);  // b = -s/2
+}
+
+TEST(Registry, BadRequestsAreRefusedWithOneLine) {
+  const TechniqueInfo& relief = findTechnique("relief");
+  TechniqueRequest r;
+  r.linear_steps = 0;
+  EXPECT_NE(
+      usageError([&] { resolveTechnique(relief, r); }).find("--steps 0 is outside relief's range 1..256"),
+      std::string::npos);
+  r = {};
+  r.binary_steps = 300;
+  EXPECT_NE(usageError([&] { resolveTechnique(relief, r); }).find("outside"), std::string::npos);
+  r = {};
+  r.form = Form::dynamic;
+  EXPECT_NE(usageError([&] { resolveTechnique(relief, r); }).find("relief has no form 'dynamic'"),
+            std::string::npos);
+  r = {};
+  r.params = {{"scale", 0.9}};
+  EXPECT_NE(
+      usageError([&] { resolveTechnique(relief, r); }).find("scale 0.9 is outside relief's range 0..0.5"),
+      std::string::npos);
+  r = {};
+  r.params = {{"depth", 0.1}};
+  EXPECT_NE(usageError([&] { resolveTechnique(relief, r); }).find("has no parameter 'depth'"),
+            std::string::npos);
+  r = {};
+  r.shadow = true;
+  EXPECT_NE(usageError([&] { resolveTechnique(findTechnique("cone"), r); }).find("no self-shadowing"),
+            std::string::npos);
+  r = {};
+  r.linear_steps = 8;
+  EXPECT_NE(usageError([&] { resolveTechnique(findTechnique("phong"), r); }).find("takes no --steps"),
+            std::string::npos);
+  r = {};
+  r.binary_steps = 4;
+  EXPECT_NE(usageError([&] { resolveTechnique(findTechnique("steep"), r); }).find("one step count"),
+            std::string::npos);
+}
+
+TEST(Registry, UnsupportedTechniquesSayWhy) {
+  GlCapabilities caps;
+  caps.renderer = "a 3.3 driver";
+  caps.context_version = {3, 3};
+  caps.max_vertex_texture_units = 16;
+  EXPECT_NE(unsupportedReason(findTechnique("tess-displacement"), caps).find("needs tessellation shaders"),
+            std::string::npos);
+  EXPECT_EQ(unsupportedReason(findTechnique("relief"), caps), "");
+  caps.max_vertex_texture_units = 0;
+  EXPECT_NE(unsupportedReason(findTechnique("displacement"), caps).find("vertex texture fetch"),
+            std::string::npos);
+}
+
+TEST(LoopDefines, EveryFormRunsTheBodyTheSameNumberOfTimes) {
+  EXPECT_EQ(define(loopDefines("LINEAR", Form::unrolled, 3), "REPEAT_LINEAR(B)"),
+            "do { B B B } while (false);");
+  EXPECT_EQ(define(loopDefines("LINEAR", Form::unrolled, 3), "STEPS_LINEAR"), "3");
+  EXPECT_EQ(define(loopDefines("LINEAR", Form::constant, 12), "REPEAT_LINEAR(B)"),
+            "for (int i_LINEAR = 0; i_LINEAR < 12; ++i_LINEAR) { B }");
+  const auto u = loopDefines("BINARY", Form::uniform, 5);
+  EXPECT_EQ(define(u, "REPEAT_BINARY(B)"),
+            "for (int i_BINARY = 0; i_BINARY < u_steps_binary; ++i_BINARY) { B }");
+  EXPECT_EQ(define(u, "LOOP_UNIFORM_BINARY"), "u_steps_binary");
+  EXPECT_EQ(define(u, "STEPS_BINARY"), "u_steps_binary");
+  const auto d = loopDefines("LINEAR", Form::dynamic, 32);
+  EXPECT_EQ(define(d, "DYNAMIC_MAX_LINEAR"), "32");
+  EXPECT_EQ(define(d, "DYNAMIC_MIN_LINEAR"), "8");
+  EXPECT_EQ(define(d, "STEPS_LINEAR"), "dynamic_steps_linear");
+}
+
+TEST(ShaderAssembly, IncludesDefinesAndLinesNameTheRealFiles) {
+  const ShaderSource s = assembleShader("techniques/relief.frag", {{"STEPS_LINEAR", "4"}});
+  EXPECT_EQ(s.files.front(), "shaders/techniques/relief.frag");
+  EXPECT_NE(std::find(s.files.begin(), s.files.end(), "shaders/common/lighting.glsl"), s.files.end());
+  EXPECT_EQ(s.text.rfind("#version 330 core\n#define STEPS_LINEAR 4\n#line 2 0\n", 0), 0u)
+      << s.text.substr(0, 80);
+  EXPECT_EQ(s.text.find("#include"), std::string::npos);
+  // Each included file is numbered from its index * 100000 + 1, and the includer resumes after.
+  const std::size_t lighting = static_cast<std::size_t>(
+      std::find(s.files.begin(), s.files.end(), "shaders/common/lighting.glsl") - s.files.begin());
+  EXPECT_NE(s.text.find(lineDirective(static_cast<int>(lighting), 1)), std::string::npos);
+  // Each file appears once per stage, however many files include it.
+  EXPECT_EQ(std::count(s.files.begin(), s.files.end(), "shaders/common/height_field.glsl"), 1);
+  EXPECT_EQ(s.stage, static_cast<GLenum>(GL_FRAGMENT_SHADER));
+  EXPECT_NE(usageError([] {
+              assembleShader("techniques/missing.frag", {});
+            }).find("shaders/techniques/missing.frag"),
+            std::string::npos);
+}
+
+TEST(ShaderAssembly, SourceHashFollowsTheFinalText) {
+  const TechniqueInfo& t = findTechnique("relief");
+  TechniqueConfig a = resolveTechnique(t, {});
+  TechniqueConfig b = a;
+  b.linear_steps = 11;
+  b.form = Form::constant;
+  const auto sa = assembleTechnique(t, a), sb = assembleTechnique(t, b);
+  EXPECT_EQ(sourceHash(sa.front()), sourceHash(assembleTechnique(t, a).front()));
+  EXPECT_NE(sourceHash(sa.front()), sourceHash(sb.front()));
+  EXPECT_EQ(sourceHash(sa.front()).size(), 16u);
+}
+
+TEST(Parse, StepsSizesSwitchesAndParams) {
+  EXPECT_EQ(parseSteps("16").linear, 16);
+  EXPECT_EQ(parseSteps("16").binary, -1);
+  EXPECT_EQ(parseSteps("10,5").binary, 5);
+  for (const char* bad : {"0", "-3", "ten", "4,", "4,x", ""})
+    EXPECT_THROW(parseSteps(bad), UsageError) << bad;
+  EXPECT_EQ(parseSize("640x480"), (std::pair{640, 480}));
+  for (const char* bad : {"640", "0x10", "ax3", "10x"}) EXPECT_THROW(parseSize(bad), UsageError) << bad;
+  EXPECT_TRUE(parseOnOff("--shadow", "on"));
+  EXPECT_FALSE(parseOnOff("--shadow", "off"));
+  EXPECT_THROW(parseOnOff("--shadow", "yes"), UsageError);
+  EXPECT_EQ(parseParam("level=8").first, "level");
+  EXPECT_DOUBLE_EQ(parseParam("shift=1.5").second, 1.5);
+  for (const char* bad : {"level", "=3", "level=", "level=nan", "level=x"})
+    EXPECT_THROW(parseParam(bad), UsageError) << bad;
+}
+
+TEST(Camera, ViewAngleIsBetweenTheViewDirectionAndTheNormal) {
+  for (const double deg : {0.0, 45.0, 75.0, 85.0}) {
+    const ViewSetup v = makeView(deg, 512, 512);
+    const double angle = glm::degrees(std::acos(glm::dot(glm::normalize(v.eye), glm::vec3(0, 1, 0))));
+    EXPECT_NEAR(angle, deg, 1e-3);
+    EXPECT_NEAR(glm::length(v.light_dir), 1.0f, 1e-6f);
+    // The origin projects to the centre of the frame.
+    const glm::vec4 c = v.view_proj * glm::vec4(0, 0, 0, 1);
+    EXPECT_NEAR(c.x / c.w, 0.0f, 1e-5f);
+    EXPECT_NEAR(c.y / c.w, 0.0f, 1e-5f);
+  }
+  EXPECT_EQ(makeView(45, 512, 512).light_dir, makeView(75, 512, 512).light_dir);  // one light for all views
+}
+
+}  // namespace texbench
