@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <map>
 
 #include "run_command.hpp"
 #include "support/scratch_dir.hpp"
@@ -67,6 +68,15 @@ TEST_F(Render, BadParametersExitTwoWithOneLine) {
   expectError(render({"--technique", "phong", "--steps", "8"}), "takes no --steps");
   expectError(render({"--steps", "8"}), "--technique is required");
   EXPECT_FALSE(std::filesystem::exists(path("x.png"))) << "no output on bad input";
+}
+
+TEST_F(Render, OnAGl33DriverTessellationIsRefusedWithItsReasonAndTheRestRuns) {
+  const std::map<std::string, std::string> gl33{{"MESA_GL_VERSION_OVERRIDE", "3.3"}};
+  expectError(runTexbench({"render", "--technique", "tess-displacement", "--out", path("t.png")}, gl33),
+              "tess-displacement needs GL 4.0; the context is 3.3");
+  const CommandResult relief =
+      runTexbench({"render", "--technique", "relief", "--size", "32x32", "--out", path("r.png")}, gl33);
+  EXPECT_EQ(relief.exit_code, 0) << relief.err;
 }
 
 TEST_F(Render, ShadersWritesEveryProgramStage) {
