@@ -76,6 +76,7 @@ add_executable(texbench
   cli/inspect_command.cpp
   cli/list_command.cpp
   cli/render_command.cpp
+  cli/scene_options.cpp
   cli/shaders_command.cpp)
 target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(texbench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "cli/context_options.hpp"
+#include "cli/scene_options.hpp"
 #include "core/errors.hpp"
 #include "geometry/mesh_source.hpp"
 #include "gl/capabilities.hpp"
@@ -24,18 +25,12 @@
 namespace texbench {
 namespace {
 
-constexpr int kNotGiven = std::numeric_limits<int>::min();
-
 // The bump scale the derived normal map is made with unless --normal-scale says otherwise.
 constexpr float kDefaultNormalScale = 0.05f;
 
 struct InspectOptions {
   ContextOptions context;
-  std::string mesh = "plane";
-  int tess = kNotGiven;
-  std::string mapping;
-  std::string texture = "bricks";
-  int texture_size = kDefaultTextureSize;
+  SceneOptions scene;
   float normal_scale = kDefaultNormalScale;
   bool cone = false;
   std::string save_maps;
@@ -65,12 +60,10 @@ struct Parsed {
 
 // Every string becomes a typed value here, before any work starts.
 Parsed parse(const InspectOptions& o) {
-  Parsed p{toContextRequest(o.context), parseMeshSpec(o.mesh), parseTextureSpec(o.texture), {}};
+  const SceneSpec scene = toSceneSpec(o.scene);
+  Parsed p{toContextRequest(o.context), scene.mesh, scene.texture, {}};
   if (o.memory_limit_mib < 1) throw UsageError("--memory-limit must be at least 1 (MiB)");
   p.budget.bytes = static_cast<std::uint64_t>(o.memory_limit_mib) << 20;
-  if (o.tess != kNotGiven) p.mesh.tess = o.tess;
-  if (!o.mapping.empty()) p.mesh.mapping = parseMapping(o.mapping);
-  p.texture.size = o.texture_size;
   if (!(o.normal_scale > 0 && o.normal_scale <= 1)) {
     char value[32];
     std::snprintf(value, sizeof value, "%g", static_cast<double>(o.normal_scale));
@@ -188,12 +181,7 @@ std::function<int()> addInspectCommand(CLI::App& app) {
       app.add_subcommand("inspect", "Build and upload one mesh and texture set; report sizes and costs");
   auto o = std::make_shared<InspectOptions>();
   addContextOptions(*cmd, o->context);
-  cmd->add_option("--mesh", o->mesh, "Built-in mesh name, bunny, or a path to an .obj file (default plane)");
-  cmd->add_option("--tess", o->tess, "Tessellation of a built-in mesh (default per mesh; see texbench list)");
-  cmd->add_option("--mapping", o->mapping, "UV mapping (default per mesh; see texbench list --mappings)");
-  cmd->add_option("--texture", o->texture, "Built-in texture name or an image path (default bricks)");
-  cmd->add_option("--texture-size", o->texture_size,
-                  "Size of a built-in texture, a power of two (default 512)");
+  addSceneOptions(*cmd, o->scene);
   cmd->add_option("--normal-scale", o->normal_scale,
                   "Height of white in UV units for the normal map (default 0.05)");
   cmd->add_flag("--cone", o->cone, "Also precompute the relaxed cone map");

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli/context_options.hpp"
+#include "cli/scene_options.hpp"
 #include "core/errors.hpp"
 #include "core/parse.hpp"
 #include "geometry/mesh_source.hpp"
@@ -22,18 +23,12 @@
 namespace texbench {
 namespace {
 
-constexpr int kNotGiven = std::numeric_limits<int>::min();
-
 struct RenderOptions {
   ContextOptions context;
   std::string technique;
-  std::string mesh = "plane";
-  int tess = kNotGiven;
-  std::string mapping;
+  SceneOptions scene;
   std::string steps;
   std::string form;
-  std::string texture = "bricks";
-  int texture_size = kDefaultTextureSize;
   double view = 0;
   std::string shadow;
   std::string scale;
@@ -82,11 +77,9 @@ Parsed parse(const RenderOptions& o) {
   p.technique = &findTechnique(o.technique);
   p.config = resolveTechnique(*p.technique, techniqueRequest(o));
   p.context = toContextRequest(o.context);
-  p.mesh = parseMeshSpec(o.mesh);
-  if (o.tess != kNotGiven) p.mesh.tess = o.tess;
-  if (!o.mapping.empty()) p.mesh.mapping = parseMapping(o.mapping);
-  p.texture = parseTextureSpec(o.texture);
-  p.texture.size = o.texture_size;
+  const SceneSpec scene = toSceneSpec(o.scene);
+  p.mesh = scene.mesh;
+  p.texture = scene.texture;
   if (!(o.view >= 0 && o.view <= kMaxViewDegrees)) {
     throw UsageError("--view " + std::to_string(o.view) + " is outside 0.." +
                      std::to_string(int(kMaxViewDegrees)) + " degrees");
@@ -163,14 +156,10 @@ std::function<int()> addRenderCommand(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   addContextOptions(*cmd, o->context);
   cmd->add_option("--technique", o->technique, "Technique name (texbench list --techniques)");
-  cmd->add_option("--mesh", o->mesh, "Built-in mesh, bunny, or an .obj path (default plane)");
-  cmd->add_option("--tess", o->tess, "Tessellation of a built-in mesh");
-  cmd->add_option("--mapping", o->mapping, "UV mapping (default per mesh)");
+  addSceneOptions(*cmd, o->scene);
   cmd->add_option("--steps", o->steps, "LINEAR[,BINARY] step counts of a ray-marching technique");
   cmd->add_option("--form", o->form,
                   "unrolled, const, uniform, dynamic (pom), one-pass or multi-pass (emboss)");
-  cmd->add_option("--texture", o->texture, "Built-in texture or an image path (default bricks)");
-  cmd->add_option("--texture-size", o->texture_size, "Size of a built-in texture (default 512)");
   cmd->add_option("--view", o->view,
                   "Degrees between the view direction and the surface normal, 0..89 (default 0)");
   cmd->add_option("--shadow", o->shadow, "Self-shadowing on or off (steep, pom, relief; default off)");

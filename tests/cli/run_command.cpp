@@ -1,5 +1,7 @@
 #include "run_command.hpp"
 
+#include <gtest/gtest.h>
+
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -67,6 +69,16 @@ std::vector<std::string> lines(const std::string& text) {
   std::stringstream ss(text);
   for (std::string line; std::getline(ss, line);) out.push_back(line);
   return out;
+}
+
+void expectUsageError(const CommandResult& r, const std::string& needle) {
+  EXPECT_EQ(r.signal, 0) << "killed by signal " << r.signal;
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  const auto err = lines(r.err);
+  ASSERT_EQ(err.size(), 1u) << r.err;
+  EXPECT_EQ(err[0].rfind("texbench: ", 0), 0u) << err[0];
+  EXPECT_NE(err[0].find(needle), std::string::npos) << err[0];
 }
 
 }  // namespace texbench::testing

@@ -21,4 +21,8 @@ CommandResult runTexbench(const std::vector<std::string>& args,
 // Lines of text without the trailing newline.
 std::vector<std::string> lines(const std::string& text);
 
+// The bad-input contract: not killed, exit 2, nothing on stdout, exactly one line on stderr
+// starting "texbench: " and containing `needle`.
+void expectUsageError(const CommandResult& r, const std::string& needle);
+
 }  // namespace texbench::testing

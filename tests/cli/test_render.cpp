@@ -10,18 +10,6 @@
 #include "support/scratch_dir.hpp"
 
 namespace texbench::testing {
-namespace {
-
-void expectError(const CommandResult& r, const std::string& needle) {
-  EXPECT_EQ(r.signal, 0);
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  const auto err = lines(r.err);
-  ASSERT_EQ(err.size(), 1u) << r.err;
-  EXPECT_NE(err[0].find(needle), std::string::npos) << err[0];
-}
-
-}  // namespace
-
 using Render = ScratchDir;
 
 TEST_F(Render, WritesTheFrameAndReportsTheProgram) {
@@ -53,27 +41,28 @@ TEST_F(Render, BadParametersExitTwoWithOneLine) {
     args.push_back(path("x.png"));
     return runTexbench(args);
   };
-  expectError(render({"--technique", "relief", "--steps", "0"}), "--steps 0 must be positive");
-  expectError(render({"--technique", "relief", "--steps", "-4"}), "--steps");
-  expectError(render({"--technique", "relief", "--steps", "300"}), "outside relief's range 1..256");
-  expectError(render({"--technique", "relief", "--form", "dynamic"}), "relief has no form 'dynamic'");
-  expectError(render({"--technique", "relief", "--form", "sideways"}), "unknown form 'sideways'");
-  expectError(render({"--technique", "blinn"}), "unknown technique 'blinn'");
-  expectError(render({"--technique", "relief", "--scale", "3"}), "scale 3 is outside relief's range 0..0.5");
-  expectError(render({"--technique", "cone", "--shadow", "on"}), "no self-shadowing");
-  expectError(render({"--technique", "relief", "--shadow", "maybe"}), "neither on nor off");
-  expectError(render({"--technique", "relief", "--view", "95"}), "--view");
-  expectError(render({"--technique", "relief", "--size", "0x10"}), "--size");
-  expectError(render({"--technique", "relief", "--param", "depth=2"}), "has no parameter 'depth'");
-  expectError(render({"--technique", "phong", "--steps", "8"}), "takes no --steps");
-  expectError(render({"--steps", "8"}), "--technique is required");
+  expectUsageError(render({"--technique", "relief", "--steps", "0"}), "--steps 0 must be positive");
+  expectUsageError(render({"--technique", "relief", "--steps", "-4"}), "--steps");
+  expectUsageError(render({"--technique", "relief", "--steps", "300"}), "outside relief's range 1..256");
+  expectUsageError(render({"--technique", "relief", "--form", "dynamic"}), "relief has no form 'dynamic'");
+  expectUsageError(render({"--technique", "relief", "--form", "sideways"}), "unknown form 'sideways'");
+  expectUsageError(render({"--technique", "blinn"}), "unknown technique 'blinn'");
+  expectUsageError(render({"--technique", "relief", "--scale", "3"}),
+                   "scale 3 is outside relief's range 0..0.5");
+  expectUsageError(render({"--technique", "cone", "--shadow", "on"}), "no self-shadowing");
+  expectUsageError(render({"--technique", "relief", "--shadow", "maybe"}), "neither on nor off");
+  expectUsageError(render({"--technique", "relief", "--view", "95"}), "--view");
+  expectUsageError(render({"--technique", "relief", "--size", "0x10"}), "--size");
+  expectUsageError(render({"--technique", "relief", "--param", "depth=2"}), "has no parameter 'depth'");
+  expectUsageError(render({"--technique", "phong", "--steps", "8"}), "takes no --steps");
+  expectUsageError(render({"--steps", "8"}), "--technique is required");
   EXPECT_FALSE(std::filesystem::exists(path("x.png"))) << "no output on bad input";
 }
 
 TEST_F(Render, OnAGl33DriverTessellationIsRefusedWithItsReasonAndTheRestRuns) {
   const std::map<std::string, std::string> gl33{{"MESA_GL_VERSION_OVERRIDE", "3.3"}};
-  expectError(runTexbench({"render", "--technique", "tess-displacement", "--out", path("t.png")}, gl33),
-              "tess-displacement needs GL 4.0; the context is 3.3");
+  expectUsageError(runTexbench({"render", "--technique", "tess-displacement", "--out", path("t.png")}, gl33),
+                   "tess-displacement needs GL 4.0; the context is 3.3");
   const CommandResult relief =
       runTexbench({"render", "--technique", "relief", "--size", "32x32", "--out", path("r.png")}, gl33);
   EXPECT_EQ(relief.exit_code, 0) << relief.err;

@@ -12,14 +12,6 @@
 namespace texbench::testing {
 namespace {
 
-void expectError(const CommandResult& r, const std::string& needle) {
-  EXPECT_EQ(r.signal, 0);
-  EXPECT_EQ(r.exit_code, 2) << r.err;
-  const auto err = lines(r.err);
-  ASSERT_EQ(err.size(), 1u) << r.err;
-  EXPECT_NE(err[0].find(needle), std::string::npos) << err[0];
-}
-
 using Scratch = ScratchDir;
 
 }  // namespace
@@ -71,24 +63,26 @@ TEST_F(Scratch, InspectBuildsUploadsAndSavesTheMaps) {
 }
 
 TEST_F(Scratch, InspectRefusesEveryBadInputWithOneLine) {
-  expectError(runTexbench({"inspect", "--mesh", "teapot"}), "unknown mesh 'teapot'");
-  expectError(runTexbench({"inspect", "--tess", "0"}), "outside plane's range 1..16384");
-  expectError(runTexbench({"inspect", "--tess", "16384"}), "needs 18.0 GiB");
-  expectError(runTexbench({"inspect", "--mesh", "bunny", "--tess", "8"}), "fixed model");
-  expectError(runTexbench({"inspect", "--mapping", "cubic"}), "unknown mapping 'cubic'");
-  expectError(runTexbench({"inspect", "--texture", "marble"}), "unknown texture 'marble'");
-  expectError(runTexbench({"inspect", "--texture-size", "100"}), "not a power of two");
-  expectError(runTexbench({"inspect", "--mesh", (dir_ / "absent.obj").string()}), "does not exist");
-  expectError(runTexbench({"inspect", "--mesh", write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n")}),
-              "nan.obj:2: coordinate 'nan' is not finite");
-  expectError(runTexbench({"inspect", "--mesh", write("syntax.obj", "v 0 0 0\nvx 1 0 0\n")}),
-              "syntax.obj:2: unknown statement 'vx'");
-  expectError(runTexbench({"inspect", "--texture", (dir_ / "none.png").string()}), "does not exist");
-  expectError(runTexbench({"inspect", "--texture", write("corrupt.png", "\x89PNG\r\n\x1a\nnot really")}),
-              "cannot read image");
-  expectError(runTexbench({"inspect", "--normal-scale", "-1"}), "--normal-scale");
-  expectError(runTexbench({"inspect", "--tess", "1024", "--memory-limit", "16"}), "above the 16.0 MiB limit");
-  expectError(runTexbench({"inspect", "--memory-limit", "0"}), "--memory-limit");
+  expectUsageError(runTexbench({"inspect", "--mesh", "teapot"}), "unknown mesh 'teapot'");
+  expectUsageError(runTexbench({"inspect", "--tess", "0"}), "outside plane's range 1..16384");
+  expectUsageError(runTexbench({"inspect", "--tess", "16384"}), "needs 18.0 GiB");
+  expectUsageError(runTexbench({"inspect", "--mesh", "bunny", "--tess", "8"}), "fixed model");
+  expectUsageError(runTexbench({"inspect", "--mapping", "cubic"}), "unknown mapping 'cubic'");
+  expectUsageError(runTexbench({"inspect", "--texture", "marble"}), "unknown texture 'marble'");
+  expectUsageError(runTexbench({"inspect", "--texture-size", "100"}), "not a power of two");
+  expectUsageError(runTexbench({"inspect", "--mesh", (dir_ / "absent.obj").string()}), "does not exist");
+  expectUsageError(
+      runTexbench({"inspect", "--mesh", write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n")}),
+      "nan.obj:2: coordinate 'nan' is not finite");
+  expectUsageError(runTexbench({"inspect", "--mesh", write("syntax.obj", "v 0 0 0\nvx 1 0 0\n")}),
+                   "syntax.obj:2: unknown statement 'vx'");
+  expectUsageError(runTexbench({"inspect", "--texture", (dir_ / "none.png").string()}), "does not exist");
+  expectUsageError(runTexbench({"inspect", "--texture", write("corrupt.png", "\x89PNG\r\n\x1a\nnot really")}),
+                   "cannot read image");
+  expectUsageError(runTexbench({"inspect", "--normal-scale", "-1"}), "--normal-scale");
+  expectUsageError(runTexbench({"inspect", "--tess", "1024", "--memory-limit", "16"}),
+                   "above the 16.0 MiB limit");
+  expectUsageError(runTexbench({"inspect", "--memory-limit", "0"}), "--memory-limit");
 }
 
 TEST_F(Scratch, InspectMeshWithoutNormalsComputesThem) {
