@@ -1,20 +1,157 @@
 #include "timing/statistics.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <stdexcept>
 #include <vector>
 
 namespace texbench {
+namespace {
 
-double median(std::span<const double> samples) {
-  if (samples.empty()) throw std::invalid_argument("median of no samples");
-  std::vector<double> v(samples.begin(), samples.end());
+void requireSamples(std::span<const double> s, std::size_t n, const char* what) {
+  if (s.size() < n) throw std::invalid_argument(std::string(what) + " needs at least " + std::to_string(n) + " samples");
+}
+
+std::vector<double> sorted(std::span<const double> s) {
+  std::vector<double> v(s.begin(), s.end());
+  std::sort(v.begin(), v.end());
+  return v;
+}
+
+double percentileOfSorted(const std::vector<double>& v, double p) {
+  const double rank = std::clamp(p, 0.0, 100.0) / 100.0 * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (v[hi] - v[lo]) * (rank - static_cast<double>(lo));
+}
+
+// Median of a scratch vector, reordering it (nth_element): the bootstrap's inner loop.
+double medianInPlace(std::vector<double>& v) {
   const std::size_t mid = v.size() / 2;
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid), v.end());
   const double upper = v[mid];
   if (v.size() % 2 == 1) return upper;
-  const double lower = *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid));
-  return (lower + upper) / 2.0;
+  return (*std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(mid)) + upper) / 2.0;
+}
+
+void resample(std::span<const double> from, std::vector<double>& into, SplitMix64& rng) {
+  into.resize(from.size());
+  for (double& x : into) x = from[rng.below(from.size())];
+}
+
+Interval quantiles(std::vector<double>& stats, double level) {
+  std::sort(stats.begin(), stats.end());
+  return {percentileOfSorted(stats, (1 - level) / 2 * 100), percentileOfSorted(stats, (1 + level) / 2 * 100)};
+}
+
+}  // namespace
+
+double median(std::span<const double> samples) {
+  requireSamples(samples, 1, "median");
+  std::vector<double> v(samples.begin(), samples.end());
+  return medianInPlace(v);
+}
+
+double mean(std::span<const double> samples) {
+  requireSamples(samples, 1, "mean");
+  return std::accumulate(samples.begin(), samples.end(), 0.0) / static_cast<double>(samples.size());
+}
+
+double minimum(std::span<const double> samples) {
+  requireSamples(samples, 1, "minimum");
+  return *std::min_element(samples.begin(), samples.end());
+}
+
+double stddev(std::span<const double> samples) {
+  requireSamples(samples, 2, "stddev");
+  const double m = mean(samples);
+  double sq = 0;
+  for (double x : samples) sq += (x - m) * (x - m);
+  return std::sqrt(sq / static_cast<double>(samples.size() - 1));
+}
+
+double cv(std::span<const double> samples) {
+  const double m = mean(samples);
+  return m != 0 ? stddev(samples) / m : 0.0;
+}
+
+double percentile(std::span<const double> samples, double p) {
+  requireSamples(samples, 1, "percentile");
+  return percentileOfSorted(sorted(samples), p);
+}
+
+double mad(std::span<const double> samples) {
+  const double m = median(samples);
+  std::vector<double> dev;
+  dev.reserve(samples.size());
+  for (double x : samples) dev.push_back(std::abs(x - m));
+  return medianInPlace(dev);
+}
+
+Outliers tukeyOutliers(std::span<const double> samples) {
+  requireSamples(samples, 1, "tukeyOutliers");
+  const std::vector<double> v = sorted(samples);
+  const double q1 = percentileOfSorted(v, 25), q3 = percentileOfSorted(v, 75), iqr = q3 - q1;
+  Outliers o;
+  for (double x : v) {
+    if (x < q1 - 3 * iqr) ++o.low_extreme;
+    else if (x < q1 - 1.5 * iqr) ++o.low_mild;
+    else if (x > q3 + 3 * iqr) ++o.high_extreme;
+    else if (x > q3 + 1.5 * iqr) ++o.high_mild;
+  }
+  return o;
+}
+
+std::uint64_t SplitMix64::next() {
+  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+std::size_t SplitMix64::below(std::size_t n) {
+  // The top 53 bits as a double in [0, 1): portable, and unbiased enough for resampling
+  // (n is at most millions: bias below 2^-30).
+  const double unit = static_cast<double>(next() >> 11) * 0x1.0p-53;
+  return std::min(n - 1, static_cast<std::size_t>(unit * static_cast<double>(n)));
+}
+
+Interval bootstrapMedianCi(std::span<const double> samples, double level, int resamples, std::uint64_t seed) {
+  requireSamples(samples, 1, "bootstrapMedianCi");
+  SplitMix64 rng(seed);
+  std::vector<double> scratch, medians;
+  medians.reserve(static_cast<std::size_t>(resamples));
+  for (int i = 0; i < resamples; ++i) {
+    resample(samples, scratch, rng);
+    medians.push_back(medianInPlace(scratch));
+  }
+  return quantiles(medians, level);
+}
+
+Interval bootstrapRatioCi(std::span<const double> a, std::span<const double> b, double level, int resamples,
+                          std::uint64_t seed) {
+  requireSamples(a, 1, "bootstrapRatioCi");
+  requireSamples(b, 1, "bootstrapRatioCi");
+  SplitMix64 rng(seed);
+  std::vector<double> sa, sb, ratios;
+  ratios.reserve(static_cast<std::size_t>(resamples));
+  for (int i = 0; i < resamples; ++i) {
+    resample(a, sa, rng);
+    resample(b, sb, rng);
+    const double ma = medianInPlace(sa);
+    ratios.push_back(ma != 0 ? medianInPlace(sb) / ma : 0.0);
+  }
+  return quantiles(ratios, level);
+}
+
+bool splitHalfStable(std::span<const double> samples, int window, double tolerance) {
+  if (window < 4 || samples.size() < static_cast<std::size_t>(window)) return false;
+  const auto last = samples.subspan(samples.size() - static_cast<std::size_t>(window));
+  const std::size_t half = last.size() / 2;
+  const double first = median(last.first(half)), second = median(last.subspan(half));
+  const double base = std::max(std::abs(first), 1e-12);
+  return std::abs(second - first) / base < tolerance;
 }
 
 }  // namespace texbench

@@ -1,11 +1,55 @@
 #pragma once
-// Statistics over samples as pure free functions (no GL, no clock).
+// Statistics over samples as pure free functions (no GL, no clock), in the manner of
+// google/benchmark's statistics: each takes a span of doubles and returns a number.
+#include <cstdint>
 #include <span>
+#include <vector>
 
 namespace texbench {
 
-// The median; the mean of the middle two for an even count. Throws std::invalid_argument on
-// an empty span.
+// Each throws std::invalid_argument on an empty span (stddev and cv need two samples).
 double median(std::span<const double> samples);
+double mean(std::span<const double> samples);
+double minimum(std::span<const double> samples);
+double stddev(std::span<const double> samples);  // sample standard deviation (n - 1)
+double cv(std::span<const double> samples);      // stddev / mean
+// Linear interpolation between closest ranks (numpy's default), p in [0, 100].
+double percentile(std::span<const double> samples, double p);
+double mad(std::span<const double> samples);     // median absolute deviation (unscaled)
+
+// Tukey's fences: counts of samples beyond q1 - 1.5 IQR / q3 + 1.5 IQR (mild) and 3 IQR (extreme).
+struct Outliers {
+  int low_mild = 0, high_mild = 0, low_extreme = 0, high_extreme = 0;
+  int total() const { return low_mild + high_mild + low_extreme + high_extreme; }
+};
+Outliers tukeyOutliers(std::span<const double> samples);
+
+// A small, fast, seedable generator (splitmix64): the same seed gives the same intervals on
+// every platform, which std::mt19937 with std:: distributions does not promise.
+class SplitMix64 {
+ public:
+  explicit SplitMix64(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next();
+  std::size_t below(std::size_t n);  // uniform in [0, n)
+ private:
+  std::uint64_t state_;
+};
+
+struct Interval {
+  double low = 0;
+  double high = 0;
+};
+
+// Percentile bootstrap of the median: `resamples` resamples with replacement, the (1 - level)/2
+// and (1 + level)/2 quantiles of their medians.
+Interval bootstrapMedianCi(std::span<const double> samples, double level, int resamples, std::uint64_t seed);
+
+// The same for the ratio of medians of two samples (b over a), resampling each independently.
+Interval bootstrapRatioCi(std::span<const double> a, std::span<const double> b, double level, int resamples,
+                          std::uint64_t seed);
+
+// pyperf's warm-up test, split-half form: the medians of the first and second halves of the
+// last `window` samples differ by less than `tolerance` (relative). False with fewer samples.
+bool splitHalfStable(std::span<const double> samples, int window, double tolerance);
 
 }  // namespace texbench

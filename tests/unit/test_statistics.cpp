@@ -1,11 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
 #include "timing/statistics.hpp"
 
 namespace texbench {
+namespace {
+const std::vector<double> kTen = {2, 4, 4, 4, 5, 5, 7, 9, 10, 50};
+}
 
 TEST(Median, OddEvenAndUnsorted) {
   EXPECT_DOUBLE_EQ(median(std::vector<double>{3, 1, 2}), 2.0);
@@ -14,8 +18,84 @@ TEST(Median, OddEvenAndUnsorted) {
   EXPECT_DOUBLE_EQ(median(std::vector<double>{1, 1000, 2, 3, 4}), 3.0);  // robust to an outlier
 }
 
-TEST(Median, EmptyThrows) {
-  EXPECT_THROW(median(std::vector<double>{}), std::invalid_argument);
+TEST(Median, EmptyThrows) { EXPECT_THROW(median(std::vector<double>{}), std::invalid_argument); }
+
+TEST(Statistics, KnownValues) {
+  EXPECT_DOUBLE_EQ(mean(kTen), 10.0);
+  EXPECT_DOUBLE_EQ(minimum(kTen), 2.0);
+  EXPECT_DOUBLE_EQ(median(kTen), 5.0);
+  // Python statistics.stdev of the ten: 14.2672897...
+  EXPECT_NEAR(stddev(kTen), 14.2672897, 1e-6);
+  EXPECT_NEAR(cv(kTen), 1.42672897, 1e-7);
+  // numpy.percentile (linear): p5 2.9, p95 32.0, p99 46.4, p25 4, p75 8.5
+  EXPECT_NEAR(percentile(kTen, 5), 2.9, 1e-12);
+  EXPECT_NEAR(percentile(kTen, 95), 32.0, 1e-12);
+  EXPECT_NEAR(percentile(kTen, 99), 46.4, 1e-12);
+  EXPECT_NEAR(percentile(kTen, 0), 2.0, 1e-12);
+  EXPECT_NEAR(percentile(kTen, 100), 50.0, 1e-12);
+  // |x - 5| = 3 1 1 1 0 0 2 4 5 45: median 1.5
+  EXPECT_DOUBLE_EQ(mad(kTen), 1.5);
+  EXPECT_THROW(stddev(std::vector<double>{1}), std::invalid_argument);
+}
+
+TEST(Statistics, TukeyFences) {
+  // q1 4, q3 8.5, IQR 4.5: mild above 15.25, extreme above 22: the 50 is extreme.
+  const Outliers o = tukeyOutliers(kTen);
+  EXPECT_EQ(o.high_extreme, 1);
+  EXPECT_EQ(o.high_mild, 0);
+  EXPECT_EQ(o.total(), 1);
+  EXPECT_EQ(tukeyOutliers(std::vector<double>{1, 2, 3, 4, 5}).total(), 0);
+}
+
+TEST(Bootstrap, IsSeededAndCoversTheMedian) {
+  std::vector<double> s;
+  SplitMix64 rng(7);
+  for (int i = 0; i < 400; ++i) s.push_back(10.0 + static_cast<double>(rng.below(1000)) / 1000.0);
+  const Interval a = bootstrapMedianCi(s, 0.95, 2000, 42), b = bootstrapMedianCi(s, 0.95, 2000, 42);
+  EXPECT_EQ(a.low, b.low);
+  EXPECT_EQ(a.high, b.high);
+  EXPECT_LE(a.low, median(s));
+  EXPECT_GE(a.high, median(s));
+  // Uniform on [10, 11): the median's standard error is about 0.025; a 95% interval ~0.1 wide.
+  EXPECT_GT(a.high - a.low, 0.02);
+  EXPECT_LT(a.high - a.low, 0.2);
+}
+
+TEST(Bootstrap, CoverageOfTheTrueMedianIsNearTheLevel) {
+  // Exponential samples (median ln 2): over 200 seeded experiments the 95% interval should hold
+  // the true median about 95% of the time; percentile bootstraps run a little low at n = 60.
+  SplitMix64 rng(123);
+  int covered = 0;
+  for (int e = 0; e < 200; ++e) {
+    std::vector<double> s;
+    for (int i = 0; i < 60; ++i) s.push_back(-std::log(1.0 - static_cast<double>(rng.next() >> 11) * 0x1.0p-53));
+    const Interval ci = bootstrapMedianCi(s, 0.95, 1000, static_cast<std::uint64_t>(e));
+    covered += (ci.low <= std::log(2.0) && std::log(2.0) <= ci.high) ? 1 : 0;
+  }
+  EXPECT_GE(covered, 176);  // >= 88%
+  EXPECT_LE(covered, 200);
+}
+
+TEST(Bootstrap, RatioOfMedians) {
+  std::vector<double> a, b;
+  SplitMix64 rng(9);
+  for (int i = 0; i < 300; ++i) {
+    const double noise = static_cast<double>(rng.below(1000)) / 10000.0;
+    a.push_back(2.0 + noise);
+    b.push_back(2.4 + noise * 1.2);
+  }
+  const Interval r = bootstrapRatioCi(a, b, 0.95, 2000, 1);
+  EXPECT_LT(r.low, 1.2);
+  EXPECT_GT(r.high, 1.2);
+  EXPECT_LT(r.high - r.low, 0.02);
+}
+
+TEST(SplitHalf, StableOnlyWhenBothHalvesAgree) {
+  std::vector<double> warming = {9, 8, 7, 6, 5, 5, 5, 5};
+  EXPECT_FALSE(splitHalfStable(warming, 8, 0.02));
+  std::vector<double> settled = {9, 8, 5, 5.01, 4.99, 5, 5.02, 5, 4.98, 5};
+  EXPECT_TRUE(splitHalfStable(settled, 8, 0.02));
+  EXPECT_FALSE(splitHalfStable(settled, 20, 0.02));  // not enough samples yet
 }
 
 }  // namespace texbench
