@@ -34,6 +34,8 @@ add_library(texbench_core STATIC
   render/render_once.cpp
   render/scene.cpp
   render/technique_program.cpp
+  suite/config_spec.cpp
+  suite/suites.cpp
   techniques/bump.cpp
   techniques/cone.cpp
   techniques/displacement.cpp

@@ -13,6 +13,7 @@ add_executable(texbench_unit_tests
   unit/test_shader_log.cpp
   unit/test_shapes.cpp
   unit/test_statistics.cpp
+  unit/test_suites.cpp
   unit/test_tangents.cpp
   unit/test_techniques.cpp
   unit/test_textures.cpp

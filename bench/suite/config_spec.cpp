@@ -1,0 +1,153 @@
+#include "suite/config_spec.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "core/errors.hpp"
+#include "core/parse.hpp"
+
+namespace texbench {
+namespace {
+
+// The order fields take in a canonical name, and so in every report.
+constexpr std::string_view kFieldOrder[] = {"mesh",  "tess", "mapping", "texture", "texture-size",
+                                            "steps", "form", "view",    "shadow",  "scale"};
+
+struct Field {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+std::vector<std::string> split(std::string_view text, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(sep, start);
+    out.emplace_back(
+        text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return out;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+int integer(const std::string& key, const std::string& v) {
+  const double d = parseNumber(key, v);
+  if (d != static_cast<int>(d)) throw UsageError(key + " '" + v + "' is not a whole number");
+  return static_cast<int>(d);
+}
+
+// Applies one field's single value to the spec.
+void apply(ConfigSpec& c, const TechniqueInfo& t, const std::string& key, const std::string& v) {
+  if (key == "mesh")
+    c.mesh = v;
+  else if (key == "tess")
+    c.tess = integer("tess", v);
+  else if (key == "mapping")
+    c.mapping = v;
+  else if (key == "texture")
+    c.texture = v;
+  else if (key == "texture-size")
+    c.texture_size = integer("texture-size", v);
+  else if (key == "view")
+    c.view = parseNumber("view", v);
+  else if (key == "steps") {
+    const StepCounts s = parseSteps(v);
+    c.request.linear_steps = s.linear;
+    if (s.binary >= 0) c.request.binary_steps = s.binary;
+  } else if (key == "form") {
+    c.request.form = parseForm(v);
+    if (!c.request.form || *c.request.form == Form::none) throw UsageError("unknown form '" + v + "'");
+  } else if (key == "shadow")
+    c.request.shadow = parseOnOff("shadow", v);
+  else if (t.param(key))
+    c.request.params.emplace_back(key, parseNumber(key, v));
+  else
+    throw UsageError("unknown field '" + key + "' for " + std::string(t.name));
+}
+
+int rank(const std::string& key) {
+  const auto it = std::find(std::begin(kFieldOrder), std::end(kFieldOrder), key);
+  return static_cast<int>(it - std::begin(kFieldOrder));  // technique parameters after, by name
+}
+
+}  // namespace
+
+std::vector<ConfigSpec> expandConfigLine(std::string_view line, int& next_group) {
+  const std::vector<std::string> parts = split(trim(line), ':');
+  const TechniqueInfo& t = findTechnique(trim(parts.front()));
+  std::vector<Field> fields;
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    const std::size_t eq = parts[i].find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == parts[i].size()) {
+      throw UsageError("field '" + parts[i] + "' is not key=value");
+    }
+    Field f{parts[i].substr(0, eq), split(parts[i].substr(eq + 1), '|')};
+    if (std::any_of(fields.begin(), fields.end(), [&](const Field& g) { return g.key == f.key; })) {
+      throw UsageError("field '" + f.key + "' given twice");
+    }
+    fields.push_back(std::move(f));
+  }
+  std::stable_sort(fields.begin(), fields.end(), [](const Field& a, const Field& b) {
+    return rank(a.key) != rank(b.key) ? rank(a.key) < rank(b.key) : (rank(a.key) == 10 && a.key < b.key);
+  });
+  const auto form_sweep = std::find_if(fields.begin(), fields.end(),
+                                       [](const Field& f) { return f.key == "form" && f.values.size() > 1; });
+  // Cartesian product, the form varying fastest so a group's members are adjacent.
+  std::vector<std::size_t> index(fields.size(), 0);
+  std::vector<ConfigSpec> out;
+  std::map<std::string, int> groups;  // name without the form -> group id
+  while (true) {
+    ConfigSpec c;
+    c.technique = std::string(t.name);
+    std::string name = c.technique, key_without_form = c.technique;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      const std::string& v = fields[i].values[index[i]];
+      apply(c, t, fields[i].key, v);
+      name += ":" + fields[i].key + "=" + v;
+      if (fields[i].key != "form") key_without_form += ":" + fields[i].key + "=" + v;
+    }
+    resolveTechnique(t, c.request);  // the technique's own checks, now rather than mid-run
+    c.name = name;
+    if (form_sweep != fields.end()) {
+      const auto [it, inserted] = groups.try_emplace(key_without_form, next_group);
+      if (inserted) ++next_group;
+      c.group = it->second;
+    }
+    out.push_back(std::move(c));
+    std::size_t i = fields.size();
+    while (i > 0 && ++index[i - 1] == fields[i - 1].values.size()) index[--i] = 0;
+    if (i == 0) break;
+  }
+  return out;
+}
+
+std::vector<ConfigSpec> expandSuite(std::string_view text, std::string_view source_name) {
+  std::vector<ConfigSpec> out;
+  int next_group = 0;
+  int line_number = 0;
+  for (const std::string& raw : split(text, '\n')) {
+    ++line_number;
+    std::string_view line = raw;
+    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    line = trim(line);
+    if (line.empty()) continue;
+    try {
+      auto configs = expandConfigLine(line, next_group);
+      out.insert(out.end(), configs.begin(), configs.end());
+    } catch (const UsageError& e) {
+      throw UsageError(std::string(source_name) + ":" + std::to_string(line_number) + ": " + e.what());
+    }
+  }
+  if (out.empty()) throw UsageError(std::string(source_name) + " holds no configs");
+  return out;
+}
+
+}  // namespace texbench

@@ -1,0 +1,38 @@
+#pragma once
+// One benchmark configuration as one glmark2-like string,
+//   relief:mesh=plane:tess=16:steps=16,5:view=45:form=uniform
+// where every parameter of `texbench render` can be a field, and `|` sweeps a field:
+//   relief:tess=8|64|256:form=unrolled|uniform
+// A sweep over `form` makes the configs a paired group: measured interleaved, their ratios to
+// the group's first member reported.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "techniques/registry.hpp"
+
+namespace texbench {
+
+struct ConfigSpec {
+  std::string technique;
+  std::string mesh = "plane";
+  std::optional<int> tess;
+  std::string mapping;
+  std::string texture = "bricks";
+  int texture_size = 512;
+  double view = 0;
+  TechniqueRequest request;  // steps, form, shadow, scale and other parameters
+  int group = -1;            // paired group (a form sweep), -1 when alone
+  std::string name;          // canonical: fixed field order, only the fields given
+};
+
+// Parses and expands one line (no comments). Throws UsageError naming the field or value:
+// unknown technique or field, a value that does not parse, a technique that rejects it.
+// `next_group` numbers paired groups across a suite.
+std::vector<ConfigSpec> expandConfigLine(std::string_view line, int& next_group);
+
+// A suite: one config string a line; blank lines and `#` comments ignored. Errors name the line.
+std::vector<ConfigSpec> expandSuite(std::string_view text, std::string_view source_name);
+
+}  // namespace texbench

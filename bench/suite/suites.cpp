@@ -1,0 +1,149 @@
+#include "suite/suites.hpp"
+
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace texbench {
+namespace {
+
+const char* const kLoopTechniques[] = {"steep", "pom", "relief", "cone"};
+
+std::string allTechniquesOnce() {
+  std::string s;
+  for (const TechniqueInfo& t : techniques()) {
+    std::string line(t.name);
+    line += ":view=45";
+    if (t.forms.size() > 1) {
+      std::string forms;
+      for (Form f : t.forms) forms += (forms.empty() ? "" : "|") + std::string(formName(f));
+      line += ":form=" + forms;
+    }
+    s += line + "\n";
+  }
+  return s;
+}
+
+std::string defaultSuite() {
+  std::string s = "# every technique on three meshes at three tessellations\n";
+  for (const TechniqueInfo& t : techniques()) {
+    for (const char* mesh : {"plane", "sphere", "torus"})
+      s += std::string(t.name) + ":mesh=" + mesh + ":tess=8|64|256:view=45\n";
+  }
+  s += "# every loop form at three step counts\n";
+  for (const char* name : kLoopTechniques) {
+    const TechniqueInfo& t = findTechnique(name);
+    std::string forms;
+    for (Form f : t.forms) forms += (forms.empty() ? "" : "|") + std::string(formName(f));
+    const std::string steps = t.steps.binary ? "8,4|16,6|32,8" : "8|16|32";
+    for (const char* mesh : {"plane", "sphere", "torus"}) {
+      s += std::string(name) + ":mesh=" + mesh + ":steps=" + steps + ":form=" + forms + ":view=45\n";
+    }
+  }
+  s += "# emboss's two forms\nemboss:mesh=plane|sphere|torus:form=one-pass|multi-pass:view=45\n";
+  return s;
+}
+
+std::string fullSuite() {
+  std::string s = defaultSuite();
+  s += "# views and textures\n";
+  for (const TechniqueInfo& t : techniques()) {
+    s += std::string(t.name) + ":texture=bricks|four-shapes|rock:view=0|45|75|85\n";
+  }
+  for (const char* name : {"steep", "pom", "relief"})
+    s += std::string(name) + ":shadow=on:form=uniform|const|unrolled:view=45|75\n";
+  s += "bump:mesh=bunny:view=45\nnormal:mesh=bunny:view=45\nprocedural:mesh=bunny:view=45\n";
+  return s;
+}
+
+std::string readFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    std::string names;
+    for (const BuiltinSuite& b : builtinSuites()) names += (names.empty() ? "" : ", ") + std::string(b.name);
+    throw UsageError("no suite '" + path + "': use one of " + names + " or a suite file's path");
+  }
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+std::span<const BuiltinSuite> builtinSuites() {
+  static const std::vector<BuiltinSuite> suites = {
+      {"quick", "every technique once, loop and emboss forms paired (about a minute)", allTechniquesOnce()},
+      {"default",
+       "every technique on plane, sphere and torus at 3 tessellations; every loop form at 3 step counts",
+       defaultSuite()},
+      {"full", "default, plus every technique at 4 views on 3 textures, shadows, and bunny", fullSuite()},
+  };
+  return suites;
+}
+
+std::vector<ConfigSpec> loadSuite(std::string_view name_or_path) {
+  for (const BuiltinSuite& b : builtinSuites())
+    if (b.name == name_or_path) return expandSuite(b.text, b.name);
+  const std::string path(name_or_path);
+  return expandSuite(readFile(path), path);
+}
+
+std::vector<ConfigSpec> filterConfigs(std::vector<ConfigSpec> configs, const std::string& pattern) {
+  std::regex re;
+  try {
+    re = std::regex(pattern, std::regex::ECMAScript);
+  } catch (const std::regex_error& e) {
+    throw UsageError("--filter '" + pattern + "' is not a regular expression: " + e.what());
+  }
+  std::set<int> groups;
+  for (const ConfigSpec& c : configs)
+    if (c.group >= 0 && std::regex_search(c.name, re)) groups.insert(c.group);
+  std::erase_if(configs, [&](const ConfigSpec& c) {
+    return !(std::regex_search(c.name, re) || (c.group >= 0 && groups.count(c.group)));
+  });
+  return configs;
+}
+
+Shard parseShard(std::string_view text) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string_view::npos) throw UsageError("--shard '" + std::string(text) + "' is not I/N");
+  const auto number = [&](std::string_view part) {
+    int v = 0;
+    const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
+    if (ec != std::errc() || ptr != part.data() + part.size() || part.empty() || v < 1) {
+      throw UsageError("--shard '" + std::string(text) + "' is not I/N with 1 <= I <= N");
+    }
+    return v;
+  };
+  const int i = number(text.substr(0, slash)), n = number(text.substr(slash + 1));
+  if (i > n)
+    throw UsageError("--shard " + std::string(text) + ": shards are numbered 1.." + std::to_string(n));
+  return {i - 1, n};
+}
+
+std::vector<ConfigSpec> shardConfigs(const std::vector<ConfigSpec>& configs, Shard shard) {
+  std::vector<ConfigSpec> out;
+  std::map<int, int> unit_of_group;  // group -> unit number
+  int units = 0;
+  for (const ConfigSpec& c : configs) {
+    int unit = 0;
+    if (c.group >= 0) {
+      const auto [it, inserted] = unit_of_group.try_emplace(c.group, units);
+      if (inserted) ++units;
+      unit = it->second;
+    } else {
+      unit = units++;
+    }
+    if (unit % shard.count == shard.index) out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace texbench

@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "core/errors.hpp"
+#include "suite/suites.hpp"
+
+namespace texbench {
+namespace {
+
+std::vector<std::string> names(const std::vector<ConfigSpec>& c) {
+  std::vector<std::string> out;
+  for (const ConfigSpec& s : c) out.push_back(s.name);
+  return out;
+}
+
+}  // namespace
+
+TEST(ConfigSpec, ParsesEveryFieldIntoTypedValues) {
+  int group = 0;
+  const auto c = expandConfigLine(
+      "relief:mesh=sphere:tess=16:steps=16,5:view=45:form=uniform:shadow=on:scale=0.1", group);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].technique, "relief");
+  EXPECT_EQ(c[0].mesh, "sphere");
+  EXPECT_EQ(c[0].tess, 16);
+  EXPECT_EQ(c[0].request.linear_steps, 16);
+  EXPECT_EQ(c[0].request.binary_steps, 5);
+  EXPECT_EQ(c[0].request.form, Form::uniform);
+  EXPECT_EQ(c[0].request.shadow, true);
+  EXPECT_DOUBLE_EQ(c[0].view, 45);
+  EXPECT_EQ(c[0].group, -1);
+  // Canonical: fixed field order whatever the order written.
+  EXPECT_EQ(c[0].name, "relief:mesh=sphere:tess=16:steps=16,5:form=uniform:view=45:shadow=on:scale=0.1");
+  EXPECT_EQ(expandConfigLine("relief:view=45:mesh=sphere", group)[0].name, "relief:mesh=sphere:view=45");
+}
+
+TEST(ConfigSpec, SweepsExpandToTheProductAndFormSweepsPair) {
+  int group = 0;
+  const auto c = expandConfigLine("steep:tess=8|64|256:form=unrolled|uniform", group);
+  ASSERT_EQ(c.size(), 6u);
+  EXPECT_EQ(group, 3) << "one paired group per tessellation";
+  std::set<int> groups;
+  for (const ConfigSpec& s : c) groups.insert(s.group);
+  EXPECT_EQ(groups.size(), 3u);
+  EXPECT_EQ(c[0].name, "steep:tess=8:form=unrolled");
+  EXPECT_EQ(c[1].name, "steep:tess=8:form=uniform");
+  EXPECT_EQ(c[0].group, c[1].group);
+  EXPECT_NE(c[0].group, c[2].group);
+  EXPECT_EQ(expandConfigLine("steep:tess=8|64", group)[0].group, -1) << "no form sweep, no group";
+}
+
+TEST(ConfigSpec, BadFieldsNameThemselves) {
+  int g = 0;
+  const auto error = [&](const char* line) {
+    try {
+      expandConfigLine(line, g);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("blinn:view=45").find("unknown technique 'blinn'"), std::string::npos);
+  EXPECT_NE(error("relief:colour=red").find("unknown field 'colour' for relief"), std::string::npos);
+  EXPECT_NE(error("relief:steps=0").find("--steps 0 must be positive"), std::string::npos);
+  EXPECT_NE(error("relief:form=dynamic").find("relief has no form 'dynamic'"), std::string::npos);
+  EXPECT_NE(error("relief:view").find("is not key=value"), std::string::npos);
+  EXPECT_NE(error("relief:view=1:view=2").find("given twice"), std::string::npos);
+  EXPECT_NE(error("tess-displacement:level=100").find("level 100 is outside"), std::string::npos);
+  EXPECT_NE(error("relief:tess=8.5").find("not a whole number"), std::string::npos);
+}
+
+TEST(Suites, FilesSkipCommentsAndNameBadLines) {
+  const auto c =
+      expandSuite("# a comment\n\nphong:view=45  # trailing\nrelief:form=uniform|const\n", "mine.suite");
+  EXPECT_EQ(names(c),
+            (std::vector<std::string>{"phong:view=45", "relief:form=uniform", "relief:form=const"}));
+  try {
+    expandSuite("phong\n\nnope:view=1\n", "mine.suite");
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("mine.suite:3: unknown technique 'nope'"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(expandSuite("# nothing\n", "empty.suite"), UsageError);
+}
+
+TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
+  for (const BuiltinSuite& b : builtinSuites()) {
+    const auto c = loadSuite(b.name);
+    std::set<std::string> techs, forms;
+    std::set<std::string> unique;
+    for (const ConfigSpec& s : c) {
+      techs.insert(s.technique);
+      if (s.request.form) forms.insert(std::string(formName(*s.request.form)));
+      EXPECT_TRUE(unique.insert(s.name).second) << b.name << " repeats " << s.name;
+    }
+    EXPECT_EQ(techs.size(), techniques().size()) << b.name;
+    EXPECT_EQ(forms,
+              (std::set<std::string>{"unrolled", "const", "uniform", "dynamic", "one-pass", "multi-pass"}))
+        << b.name;
+  }
+  EXPECT_THROW(loadSuite("nightly"), UsageError);
+}
+
+TEST(Suites, FilterKeepsMatchesAndTheirWholeGroups) {
+  const auto c = filterConfigs(loadSuite("quick"), "relief.*form=const");
+  EXPECT_EQ(names(c), (std::vector<std::string>{"relief:form=uniform:view=45", "relief:form=const:view=45",
+                                                "relief:form=unrolled:view=45"}));
+  EXPECT_TRUE(filterConfigs(loadSuite("quick"), "^nothing$").empty());
+  EXPECT_THROW(filterConfigs(loadSuite("quick"), "(unclosed"), UsageError);
+}
+
+TEST(Suites, ShardsPartitionTheSuiteExactlyWithoutSplittingGroups) {
+  const auto all = loadSuite("default");
+  for (int n : {1, 2, 3, 7}) {
+    std::multiset<std::string> seen;
+    for (int i = 0; i < n; ++i) {
+      std::map<int, int> group_shard;
+      for (const ConfigSpec& c : shardConfigs(all, {i, n})) {
+        seen.insert(c.name);
+        if (c.group >= 0) EXPECT_TRUE(group_shard.try_emplace(c.group, i).first->second == i);
+      }
+    }
+    EXPECT_EQ(seen.size(), all.size()) << n << " shards";
+    std::set<std::string> unique(seen.begin(), seen.end());
+    EXPECT_EQ(unique.size(), all.size()) << n << " shards overlap";
+  }
+  EXPECT_EQ(parseShard("2/3").index, 1);
+  EXPECT_EQ(parseShard("2/3").count, 3);
+  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0"}) EXPECT_THROW(parseShard(bad), UsageError) << bad;
+}
+
+}  // namespace texbench
