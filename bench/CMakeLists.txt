@@ -30,11 +30,15 @@ add_library(texbench_core STATIC
   gl/shader_assembly.cpp
   gl/shader_log.cpp
   gl/texture_upload.cpp
+  report/csv.cpp
+  report/json_report.cpp
+  report/machine.cpp
   render/camera.cpp
   render/render_once.cpp
   render/scene.cpp
   render/technique_program.cpp
   suite/config_spec.cpp
+  suite/runner.cpp
   suite/suites.cpp
   techniques/bump.cpp
   techniques/cone.cpp
@@ -59,15 +63,24 @@ add_library(texbench_core STATIC
   textures/noise.cpp
   textures/procedural.cpp
   textures/texture_source.cpp
+  timing/frame_timer.cpp
   timing/statistics.cpp
   timing/timer_calibration.cpp
   timing/timer_trust.cpp
   $<TARGET_OBJECTS:texbench_shaders>)
 target_include_directories(texbench_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_definitions(texbench_core PUBLIC TEXBENCH_VERSION="${PROJECT_VERSION}")
+# The commit and build type as configured: recorded in every run's meta.json.
+execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE TEXBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TEXBENCH_GIT_COMMIT)
+  set(TEXBENCH_GIT_COMMIT "unknown")
+endif()
+target_compile_definitions(texbench_core PUBLIC TEXBENCH_VERSION="${PROJECT_VERSION}"
+  PRIVATE TEXBENCH_GIT_COMMIT="${TEXBENCH_GIT_COMMIT}" TEXBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 target_link_libraries(texbench_core
   PUBLIC glad_gl glm::glm
-  PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO tinyobjloader::tinyobjloader Threads::Threads)
+  PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO tinyobjloader::tinyobjloader Threads::Threads
+          nlohmann_json::nlohmann_json)
 target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                              -Wno-sign-conversion)
 
@@ -78,6 +91,7 @@ add_executable(texbench
   cli/inspect_command.cpp
   cli/list_command.cpp
   cli/render_command.cpp
+  cli/run_command.cpp
   cli/scene_options.cpp
   cli/shaders_command.cpp)
 target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)

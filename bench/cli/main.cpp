@@ -13,6 +13,7 @@
 #include "cli/inspect_command.hpp"
 #include "cli/list_command.hpp"
 #include "cli/render_command.hpp"
+#include "cli/run_command.hpp"
 #include "cli/shaders_command.hpp"
 #include "core/errors.hpp"
 
@@ -35,9 +36,10 @@ int run(int argc, char** argv) {
   app.set_version_flag("--version", "texbench " TEXBENCH_VERSION);
   app.require_subcommand(1);
   // Each entry runs its command when it was the one parsed, else returns -1.
-  const std::vector<std::function<int()>> commands{addInfoCommand(app), addListCommand(app),
-                                                   addInspectCommand(app), addRenderCommand(app),
-                                                   addShadersCommand(app)};
+  const std::vector<std::function<int()>> commands{
+      addInfoCommand(app),    addListCommand(app),
+      addInspectCommand(app), addRenderCommand(app),
+      addShadersCommand(app), addRunCommand(app, std::vector<std::string>(argv, argv + argc))};
 
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !isCommand(app, argv[1])) {

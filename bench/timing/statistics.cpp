@@ -10,7 +10,8 @@ namespace texbench {
 namespace {
 
 void requireSamples(std::span<const double> s, std::size_t n, const char* what) {
-  if (s.size() < n) throw std::invalid_argument(std::string(what) + " needs at least " + std::to_string(n) + " samples");
+  if (s.size() < n)
+    throw std::invalid_argument(std::string(what) + " needs at least " + std::to_string(n) + " samples");
 }
 
 std::vector<double> sorted(std::span<const double> s) {
@@ -95,10 +96,14 @@ Outliers tukeyOutliers(std::span<const double> samples) {
   const double q1 = percentileOfSorted(v, 25), q3 = percentileOfSorted(v, 75), iqr = q3 - q1;
   Outliers o;
   for (double x : v) {
-    if (x < q1 - 3 * iqr) ++o.low_extreme;
-    else if (x < q1 - 1.5 * iqr) ++o.low_mild;
-    else if (x > q3 + 3 * iqr) ++o.high_extreme;
-    else if (x > q3 + 1.5 * iqr) ++o.high_mild;
+    if (x < q1 - 3 * iqr)
+      ++o.low_extreme;
+    else if (x < q1 - 1.5 * iqr)
+      ++o.low_mild;
+    else if (x > q3 + 3 * iqr)
+      ++o.high_extreme;
+    else if (x > q3 + 1.5 * iqr)
+      ++o.high_mild;
   }
   return o;
 }
@@ -143,6 +148,20 @@ Interval bootstrapRatioCi(std::span<const double> a, std::span<const double> b, 
     ratios.push_back(ma != 0 ? medianInPlace(sb) / ma : 0.0);
   }
   return quantiles(ratios, level);
+}
+
+Interval medianCiOrderStatistics(std::span<const double> samples, double z) {
+  requireSamples(samples, 1, "medianCiOrderStatistics");
+  std::vector<double> v(samples.begin(), samples.end());
+  const double n = static_cast<double>(v.size());
+  const double half = z * std::sqrt(n) / 2.0;
+  const auto lo = static_cast<std::size_t>(std::clamp(std::floor(n / 2.0 - half), 0.0, n - 1));
+  const auto hi = static_cast<std::size_t>(std::clamp(std::ceil(n / 2.0 + half), 0.0, n - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(lo), v.end());
+  const double low = v[lo];
+  std::nth_element(v.begin() + static_cast<std::ptrdiff_t>(lo), v.begin() + static_cast<std::ptrdiff_t>(hi),
+                   v.end());
+  return {low, v[hi]};
 }
 
 bool splitHalfStable(std::span<const double> samples, int window, double tolerance) {

@@ -15,7 +15,7 @@ double stddev(std::span<const double> samples);  // sample standard deviation (n
 double cv(std::span<const double> samples);      // stddev / mean
 // Linear interpolation between closest ranks (numpy's default), p in [0, 100].
 double percentile(std::span<const double> samples, double p);
-double mad(std::span<const double> samples);     // median absolute deviation (unscaled)
+double mad(std::span<const double> samples);  // median absolute deviation (unscaled)
 
 // Tukey's fences: counts of samples beyond q1 - 1.5 IQR / q3 + 1.5 IQR (mild) and 3 IQR (extreme).
 struct Outliers {
@@ -47,6 +47,11 @@ Interval bootstrapMedianCi(std::span<const double> samples, double level, int re
 // The same for the ratio of medians of two samples (b over a), resampling each independently.
 Interval bootstrapRatioCi(std::span<const double> a, std::span<const double> b, double level, int resamples,
                           std::uint64_t seed);
+
+// The distribution-free interval of the median from order statistics (normal approximation
+// of the binomial): O(n), cheap enough to decide when to stop sampling; the bootstrap gives the
+// reported interval.
+Interval medianCiOrderStatistics(std::span<const double> samples, double z = 1.96);
 
 // pyperf's warm-up test, split-half form: the medians of the first and second halves of the
 // last `window` samples differ by less than `tolerance` (relative). False with fewer samples.

@@ -1,0 +1,112 @@
+#include "report/csv.hpp"
+
+#include <cstdio>
+
+#include "core/errors.hpp"
+
+namespace texbench {
+namespace {
+
+std::string num(double v, const char* fmt = "%.6g") {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+// Empty, not zero, where a value does not exist (no GPU time, no group ratio, no timing at all).
+std::string optional(double v, bool present) {
+  return present ? num(v) : "";
+}
+
+}  // namespace
+
+std::string csvField(const std::string& value) {
+  if (value.find_first_of(",\"\n\r") == std::string::npos) return value;
+  std::string out = "\"";
+  for (char c : value) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string csvRow(const std::vector<std::string>& fields) {
+  std::string out;
+  for (std::size_t i = 0; i < fields.size(); ++i) out += (i ? "," : "") + csvField(fields[i]);
+  return out + "\n";
+}
+
+const std::vector<std::string>& resultColumns() {
+  static const std::vector<std::string> columns = {
+      "name", "technique", "form", "mesh", "tessellation", "triangles", "vertices", "texture", "view",
+      "linear_steps", "binary_steps", "shadow", "width", "height", "frames", "median_ms", "mean_ms", "min_ms",
+      "p95_ms", "stddev_ms", "cv", "ci_low_ms", "ci_high_ms", "timing_source", "gpu_median_ms",
+      "cpu_median_ms", "ratio", "ratio_ci_low", "ratio_ci_high", "compile_ms", "program_bytes", "image_hash",
+      "status", "error",
+      // After the documented core, in this order: more statistics and the group.
+      "p5_ms", "p99_ms", "mad_ms", "outliers", "warmup_frames", "group"};
+  return columns;
+}
+
+std::vector<std::string> resultFields(const ConfigResult& r) {
+  const bool timed = r.status == "ok" && !r.cpu_ms.empty();
+  const bool grouped = timed && r.spec.group >= 0 && r.ratio > 0;
+  return {r.spec.name,
+          r.spec.technique,
+          r.form,
+          r.spec.mesh,
+          std::to_string(r.tessellation),
+          std::to_string(r.triangles),
+          std::to_string(r.vertices),
+          r.spec.texture,
+          num(r.spec.view),
+          std::to_string(r.linear_steps),
+          std::to_string(r.binary_steps),
+          r.shadow ? "on" : "off",
+          std::to_string(r.width),
+          std::to_string(r.height),
+          std::to_string(r.cpu_ms.size()),
+          optional(r.median_ms, timed),
+          optional(r.mean_ms, timed),
+          optional(r.min_ms, timed),
+          optional(r.p95_ms, timed),
+          optional(r.stddev_ms, timed),
+          optional(r.cv, timed),
+          optional(r.ci_low_ms, timed),
+          optional(r.ci_high_ms, timed),
+          timed ? r.timing_source : "",
+          optional(r.gpu_median_ms, timed && r.gpu_median_ms >= 0),
+          optional(r.cpu_median_ms, timed),
+          optional(r.ratio, grouped),
+          optional(r.ratio_ci_low, grouped),
+          optional(r.ratio_ci_high, grouped),
+          optional(r.compile_ms, r.compile_ms > 0),
+          r.program_bytes > 0 ? std::to_string(r.program_bytes) : "",
+          r.image_hash,
+          r.status,
+          r.error,
+          optional(r.p5_ms, timed),
+          optional(r.p99_ms, timed),
+          optional(r.mad_ms, timed),
+          timed ? std::to_string(r.outliers) : "",
+          timed ? std::to_string(r.warmup_frames) : "",
+          r.spec.group >= 0 ? std::to_string(r.spec.group) : ""};
+}
+
+CsvFile::CsvFile(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {
+  if (!out_) throw UsageError("cannot write '" + path + "'");
+  out_ << csvRow(header);
+  out_.flush();
+}
+
+void CsvFile::row(const std::vector<std::string>& fields) {
+  out_ << csvRow(fields);
+  out_.flush();
+  if (!out_) throw UsageError("cannot write '" + path_ + "' (disk full?)");
+}
+
+void writeSamples(CsvFile& file, const ConfigResult& r) {
+  for (std::size_t i = 0; i < r.cpu_ms.size(); ++i) {
+    const double g = i < r.gpu_ms.size() ? r.gpu_ms[i] : -1;
+    file.row({r.spec.name, std::to_string(i), num(r.cpu_ms[i], "%.6f"), g >= 0 ? num(g, "%.6f") : ""});
+  }
+}
+
+}  // namespace texbench

@@ -1,0 +1,34 @@
+#pragma once
+// CSV as RFC 4180 has it: fields quoted when they hold a comma, a quote or a line break
+// (config names do: steps=16,5). Rows go out as they are made and are flushed, so an interrupted
+// run leaves every row it finished.
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "suite/result.hpp"
+
+namespace texbench {
+
+std::string csvField(const std::string& value);
+std::string csvRow(const std::vector<std::string>& fields);
+
+// results.csv's columns, in order (the README documents each).
+const std::vector<std::string>& resultColumns();
+std::vector<std::string> resultFields(const ConfigResult& r);
+
+class CsvFile {
+ public:
+  // Creates (truncates) the file and writes the header. Throws UsageError if it cannot.
+  CsvFile(const std::string& path, const std::vector<std::string>& header);
+  void row(const std::vector<std::string>& fields);
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+};
+
+// samples.csv rows for one result: config, frame, cpu_ms, gpu_ms (empty where none).
+void writeSamples(CsvFile& file, const ConfigResult& r);
+
+}  // namespace texbench

@@ -1,0 +1,86 @@
+#include "report/machine.hpp"
+
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#ifndef TEXBENCH_GIT_COMMIT
+#define TEXBENCH_GIT_COMMIT "unknown"
+#endif
+#ifndef TEXBENCH_BUILD_TYPE
+#define TEXBENCH_BUILD_TYPE "unknown"
+#endif
+
+namespace texbench {
+namespace {
+
+std::string firstLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+std::string cpuField(const std::string& key) {
+  std::ifstream in("/proc/cpuinfo");
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(key, 0) == 0) {
+      const std::size_t colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(colon + 2);
+    }
+  }
+  return "";
+}
+
+nlohmann::ordered_json caches() {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  const std::filesystem::path base("/sys/devices/system/cpu/cpu0/cache");
+  std::error_code ec;
+  for (int i = 0; i < 8; ++i) {
+    const auto dir = base / ("index" + std::to_string(i));
+    if (!std::filesystem::exists(dir, ec)) break;
+    std::string size = firstLine((dir / "size").string());
+    long bytes = 0;
+    if (!size.empty())
+      bytes = std::stol(size) * (size.back() == 'K' ? 1024 : size.back() == 'M' ? 1 << 20 : 1);
+    out.push_back({{"type", firstLine((dir / "type").string())},
+                   {"level", std::stoi("0" + firstLine((dir / "level").string()))},
+                   {"size", bytes},
+                   {"num_sharing", 0}});
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json machineInfo() {
+  utsname u{};
+  uname(&u);
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  double load[3] = {0, 0, 0};
+  getloadavg(load, 3);
+  const std::string mhz = cpuField("cpu MHz");
+  return {{"date", date},
+          {"host", host},
+          {"os", std::string(u.sysname) + " " + u.release},
+          {"os_release", firstLine("/etc/debian_version")},
+          {"cpu_model", cpuField("model name")},
+          {"cores", std::thread::hardware_concurrency()},
+          {"cpu_mhz", mhz.empty() ? 0.0 : std::stod(mhz)},
+          {"caches", caches()},
+          {"load_avg", {load[0], load[1], load[2]}},
+          {"git_commit", TEXBENCH_GIT_COMMIT},
+          {"build_type", TEXBENCH_BUILD_TYPE},
+          {"texbench_version", TEXBENCH_VERSION}};
+}
+
+}  // namespace texbench

@@ -1,0 +1,40 @@
+#pragma once
+// What a run learns about one configuration: plain data, handed from the runner to the
+// reporters (and later to the gate).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "suite/config_spec.hpp"
+
+namespace texbench {
+
+struct ConfigResult {
+  ConfigSpec spec;
+  std::string status = "ok";  // ok, failed, skipped
+  std::string error;
+  // As run:
+  std::string form;
+  int tessellation = 0;
+  std::uint64_t triangles = 0, vertices = 0;
+  int linear_steps = 0, binary_steps = 0;
+  bool shadow = false;
+  int width = 0, height = 0;
+  double compile_ms = 0;
+  long program_bytes = 0;
+  std::string image_hash;
+  int warmup_frames = 0;
+  // Every timed frame, in order; gpu_ms is -1 where the driver gave none.
+  std::vector<double> cpu_ms, gpu_ms;
+  // Statistics of the reported clock (timing_source).
+  std::string timing_source;
+  double median_ms = 0, mean_ms = 0, min_ms = 0, p5_ms = 0, p95_ms = 0, p99_ms = 0, stddev_ms = 0, cv = 0,
+         mad_ms = 0;
+  double ci_low_ms = 0, ci_high_ms = 0;
+  double cpu_median_ms = 0, gpu_median_ms = -1;
+  int outliers = 0;
+  // Against the first member of its paired group (1 for that member; 0 when alone).
+  double ratio = 0, ratio_ci_low = 0, ratio_ci_high = 0;
+};
+
+}  // namespace texbench

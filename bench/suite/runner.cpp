@@ -1,0 +1,298 @@
+#include "suite/runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+
+#include "core/errors.hpp"
+#include "geometry/mesh_source.hpp"
+#include "gl/offscreen_target.hpp"
+#include "render/camera.hpp"
+#include "render/scene.hpp"
+#include "render/technique_program.hpp"
+#include "techniques/registry.hpp"
+#include "textures/image_io.hpp"
+#include "textures/texture_source.hpp"
+#include "timing/frame_timer.hpp"
+#include "timing/statistics.hpp"
+
+namespace texbench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+// CPU-side inputs shared between configs: meshes, textures and derived maps are built once.
+struct InputCache {
+  std::map<std::string, LoadedMesh> meshes;
+  std::map<std::string, HeightTexture> textures;
+  std::map<std::string, SceneMaps> maps;
+
+  const LoadedMesh& mesh(const ConfigSpec& c) {
+    const std::string key = c.mesh + "|" + std::to_string(c.tess.value_or(-1)) + "|" + c.mapping;
+    auto it = meshes.find(key);
+    if (it == meshes.end()) {
+      MeshSpec spec = parseMeshSpec(c.mesh);
+      spec.tess = c.tess;
+      if (!c.mapping.empty()) spec.mapping = parseMapping(c.mapping);
+      it = meshes.emplace(key, loadMesh(spec)).first;
+    }
+    return it->second;
+  }
+  const SceneMaps& sceneMaps(const ConfigSpec& c, unsigned bits, float scale) {
+    const std::string tkey = c.texture + "|" + std::to_string(c.texture_size);
+    auto t = textures.find(tkey);
+    if (t == textures.end()) {
+      TextureSpec spec = parseTextureSpec(c.texture);
+      spec.size = c.texture_size;
+      t = textures.emplace(tkey, loadTexture(spec)).first;
+    }
+    const std::string key = tkey + "|" + std::to_string(bits) + "|" + std::to_string(scale);
+    auto it = maps.find(key);
+    if (it == maps.end()) it = maps.emplace(key, deriveMaps(t->second, bits, scale)).first;
+    return it->second;
+  }
+};
+
+struct Member {
+  ConfigResult result;
+  const TechniqueInfo* technique = nullptr;
+  TechniqueConfig config;
+  std::unique_ptr<Scene> scene;
+  BuiltTechnique built;
+  std::unique_ptr<FrameTimer> timer;
+  std::vector<double> cpu_all, gpu_all;  // warm-up frames included
+};
+
+void prepare(Member& m, Context& context, const GlCapabilities& caps, InputCache& cache,
+             const RunSettings& s) {
+  ConfigResult& r = m.result;
+  r.width = s.width;
+  r.height = s.height;
+  try {
+    m.technique = &findTechnique(r.spec.technique);
+    m.config = resolveTechnique(*m.technique, r.spec.request);
+    r.form = std::string(formName(m.config.form));
+    r.linear_steps = m.config.linear_steps;
+    r.binary_steps = m.config.binary_steps;
+    r.shadow = m.config.shadow;
+    if (const std::string why = unsupportedReason(*m.technique, caps); !why.empty()) {
+      r.status = "skipped";
+      r.error = why;
+      return;
+    }
+    const LoadedMesh& mesh = cache.mesh(r.spec);
+    r.tessellation = mesh.tess;
+    r.triangles = mesh.mesh.triangleCount();
+    r.vertices = mesh.mesh.vertices.size();
+    const float scale = static_cast<float>(m.technique->value(m.config, "scale"));
+    m.scene =
+        std::make_unique<Scene>(uploadScene(mesh.mesh, cache.sceneMaps(r.spec, m.technique->maps, scale)));
+    m.built = buildTechnique(*m.technique, m.config);
+    setUniforms(m.built, *m.technique, m.config, makeView(r.spec.view, s.width, s.height), *m.scene);
+    context.check("preparing " + r.spec.name);
+    r.compile_ms = m.built.build_ms;
+    r.program_bytes = m.built.program_bytes;
+    m.timer = std::make_unique<FrameTimer>(s.gpu_queries);
+  } catch (const EnvironmentError& e) {
+    r.status = "skipped";
+    r.error = oneLine(e.what());
+  } catch (const std::exception& e) {
+    r.status = "failed";
+    r.error = oneLine(e.what());
+  }
+}
+
+void frame(Member& m) {
+  const double cpu = m.timer->frame([&] { drawFrame(m.built, *m.scene); },
+                                    [&](std::size_t i, double gpu) {
+                                      if (i < m.gpu_all.size()) m.gpu_all[i] = gpu;
+                                    });
+  m.cpu_all.push_back(cpu);
+  m.gpu_all.push_back(-1);
+}
+
+bool stopped(const RunHooks& h) {
+  return h.stop && *h.stop;
+}
+
+// Frames until the last ten are stable (split halves within 5%), at least 3, at most 60 or 2 s.
+void warmUp(Member& m, const RunHooks& hooks) {
+  const auto start = Clock::now();
+  while (!stopped(hooks)) {
+    frame(m);
+    const std::size_t n = m.cpu_all.size();
+    if (n >= 3 && (splitHalfStable(m.cpu_all, 10, 0.05) || n >= 60 || secondsSince(start) > 2.0)) break;
+  }
+  m.result.warmup_frames = static_cast<int>(m.cpu_all.size());
+}
+
+bool precise(const Member& m, double target) {
+  const std::span<const double> timed(m.cpu_all.data() + m.result.warmup_frames,
+                                      m.cpu_all.size() - static_cast<std::size_t>(m.result.warmup_frames));
+  if (timed.size() < 10) return false;
+  const Interval ci = medianCiOrderStatistics(timed);
+  const double med = median(timed);
+  return med > 0 && (ci.high - ci.low) / 2.0 <= target * med;
+}
+
+void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks& hooks) {
+  for (Member* m : members) {
+    m->scene->bindTextures();
+    warmUp(*m, hooks);
+  }
+  SplitMix64 rng(s.seed ^ (0x9E37u * static_cast<std::uint64_t>(members.front()->result.spec.group + 2)));
+  const auto start = Clock::now();
+  const double n = static_cast<double>(members.size());
+  double last_check = 0;
+  std::vector<Member*> order = members;
+  while (!stopped(hooks)) {
+    // Fisher-Yates with the seeded generator: a fresh order every round.
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+    for (Member* m : order)
+      for (int b = 0; b < s.block_frames && !stopped(hooks); ++b) frame(*m);
+    const double elapsed = secondsSince(start);
+    if (elapsed >= s.max_time_s * n) break;
+    // The stopping rule costs O(n) per member: checked a few times a second, not every round.
+    if (elapsed >= s.min_time_s * n && elapsed - last_check > 0.2) {
+      last_check = elapsed;
+      if (std::all_of(members.begin(), members.end(),
+                      [&](const Member* m) { return precise(*m, s.target_ci); }))
+        break;
+    }
+  }
+  for (Member* m : members) {
+    m->timer->drain([&](std::size_t i, double gpu) {
+      if (i < m->gpu_all.size()) m->gpu_all[i] = gpu;
+    });
+    const auto w = static_cast<std::ptrdiff_t>(m->result.warmup_frames);
+    m->result.cpu_ms.assign(m->cpu_all.begin() + w, m->cpu_all.end());
+    m->result.gpu_ms.assign(m->gpu_all.begin() + w, m->gpu_all.end());
+  }
+}
+
+std::string hashImage(const Image& img) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (std::uint8_t b : img.rgba) h = (h ^ b) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string fileSafe(const std::string& name) {
+  std::string out = name;
+  for (char& c : out)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '=' || c == ','))
+      c = '_';
+  return out;
+}
+
+void finalFrames(std::vector<Member*>& members, const OffscreenTarget& target, const RunSettings& s) {
+  for (Member* m : members) {
+    m->scene->bindTextures();
+    drawFrame(m->built, *m->scene);
+    const Image img = target.read();
+    m->result.image_hash = hashImage(img);
+    if (s.save_images) writeImage(img, s.image_dir + "/" + fileSafe(m->result.spec.name) + ".png");
+  }
+}
+
+void ratios(std::vector<Member>& group, std::uint64_t seed) {
+  if (group.size() < 2 || group.front().result.spec.group < 0) return;
+  const ConfigResult& base = group.front().result;
+  if (base.status != "ok" || base.median_ms <= 0) return;
+  const auto& a = base.timing_source == "gpu-query" ? base.gpu_ms : base.cpu_ms;
+  for (Member& m : group) {
+    ConfigResult& r = m.result;
+    if (r.status != "ok") continue;
+    const auto& b = r.timing_source == "gpu-query" ? r.gpu_ms : r.cpu_ms;
+    r.ratio = r.median_ms / base.median_ms;
+    const Interval ci = bootstrapRatioCi(a, b, 0.95, 2000, seed);
+    r.ratio_ci_low = ci.low;
+    r.ratio_ci_high = ci.high;
+  }
+}
+
+}  // namespace
+
+void summarise(ConfigResult& r, std::uint64_t seed) {
+  if (r.cpu_ms.empty()) return;
+  std::vector<double> gpu;
+  for (double g : r.gpu_ms)
+    if (g >= 0) gpu.push_back(g);
+  r.cpu_median_ms = median(r.cpu_ms);
+  r.gpu_median_ms = gpu.empty() ? -1 : median(gpu);
+  const bool use_gpu = r.timing_source == "gpu-query" && gpu.size() == r.cpu_ms.size();
+  if (r.timing_source == "gpu-query" && !use_gpu) r.timing_source = "cpu-wall";
+  const std::vector<double>& x = use_gpu ? gpu : r.cpu_ms;
+  r.median_ms = median(x);
+  r.mean_ms = mean(x);
+  r.min_ms = minimum(x);
+  r.p5_ms = percentile(x, 5);
+  r.p95_ms = percentile(x, 95);
+  r.p99_ms = percentile(x, 99);
+  r.stddev_ms = x.size() > 1 ? stddev(x) : 0;
+  r.cv = x.size() > 1 ? cv(x) : 0;
+  r.mad_ms = mad(x);
+  r.outliers = tukeyOutliers(x).total();
+  const Interval ci = bootstrapMedianCi(x, 0.95, 2000, seed);
+  r.ci_low_ms = ci.low;
+  r.ci_high_ms = ci.high;
+}
+
+void runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
+                const RunSettings& s, const RunHooks& hooks) {
+  InputCache cache;
+  const OffscreenTarget target({s.width, s.height, 0}, caps);
+  // Groups in suite order: a lone config is its own group.
+  std::vector<std::vector<std::size_t>> groups;
+  std::map<int, std::size_t> group_index;
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    if (configs[i].group < 0) {
+      groups.push_back({i});
+      continue;
+    }
+    const auto [it, inserted] = group_index.try_emplace(configs[i].group, groups.size());
+    if (inserted) groups.emplace_back();
+    groups[it->second].push_back(i);
+  }
+  std::size_t done = 0;
+  for (const auto& g : groups) {
+    if (stopped(hooks)) break;
+    if (hooks.progress) hooks.progress(done, configs.size(), configs[g.front()].name);
+    std::vector<Member> members(g.size());
+    std::vector<Member*> runnable;
+    for (std::size_t k = 0; k < g.size(); ++k) {
+      members[k].result.spec = configs[g[k]];
+      members[k].result.timing_source = std::string(timingSourceName(s.source));
+      prepare(members[k], context, caps, cache, s);
+      if (members[k].result.status == "ok") runnable.push_back(&members[k]);
+    }
+    if (!runnable.empty()) {
+      target.bind();
+      try {
+        measure(runnable, s, hooks);
+        finalFrames(runnable, target, s);
+        context.check("measuring " + configs[g.front()].name);
+      } catch (const std::exception& e) {
+        for (Member* m : runnable) {
+          m->result.status = "failed";
+          m->result.error = oneLine(e.what());
+        }
+      }
+      if (stopped(hooks)) break;  // an interrupted group is not reported half-measured
+      for (Member* m : runnable) summarise(m->result, s.seed);
+      ratios(members, s.seed);
+    }
+    std::vector<ConfigResult> results;
+    for (Member& m : members) results.push_back(std::move(m.result));
+    done += results.size();
+    if (hooks.group_done) hooks.group_done(results);
+  }
+  if (hooks.progress) hooks.progress(done, configs.size(), "");
+}
+
+}  // namespace texbench

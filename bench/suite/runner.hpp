@@ -1,0 +1,45 @@
+#pragma once
+// The measuring loop. Each paired group (a form sweep) is prepared together and measured
+// interleaved: short blocks of frames per member, in a seeded random order each round, so
+// machine drift lands on every member alike. A lone config is a group of one.
+#include <csignal>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "gl/capabilities.hpp"
+#include "gl/context.hpp"
+#include "suite/config_spec.hpp"
+#include "suite/result.hpp"
+#include "timing/timer_trust.hpp"
+
+namespace texbench {
+
+struct RunSettings {
+  int width = 512;
+  int height = 512;
+  double min_time_s = 0.5;  // per config: keep sampling at least this long
+  double max_time_s = 3.0;  // per config: stop here whatever the interval
+  double target_ci = 0.01;  // stop once the median's 95% CI half-width is within this fraction
+  int block_frames = 4;     // frames per member per turn
+  std::uint64_t seed = 1;
+  bool save_images = false;
+  std::string image_dir;  // with save_images
+  TimingSource source = TimingSource::cpu_wall;
+  bool gpu_queries = false;  // record GL_TIME_ELAPSED too
+};
+
+struct RunHooks {
+  std::function<void(const std::vector<ConfigResult>&)> group_done;  // results of one finished group
+  std::function<void(std::size_t done, std::size_t total, const std::string& current)> progress;
+  const volatile std::sig_atomic_t* stop = nullptr;  // set by a signal: finish the frame, then stop
+};
+
+// Runs every config; a config that cannot run is recorded (skipped/failed) and the run goes on.
+void runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
+                const RunSettings& settings, const RunHooks& hooks);
+
+// Fills a result's statistics from its samples (pure; the reporters' tests use it too).
+void summarise(ConfigResult& r, std::uint64_t seed);
+
+}  // namespace texbench
