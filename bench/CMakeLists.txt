@@ -75,8 +75,10 @@ execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short=12 HEAD
 if(NOT TEXBENCH_GIT_COMMIT)
   set(TEXBENCH_GIT_COMMIT "unknown")
 endif()
-target_compile_definitions(texbench_core PUBLIC TEXBENCH_VERSION="${PROJECT_VERSION}"
-  PRIVATE TEXBENCH_GIT_COMMIT="${TEXBENCH_GIT_COMMIT}" TEXBENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_compile_definitions(texbench_core PUBLIC TEXBENCH_VERSION="${PROJECT_VERSION}")
+# Only machine.cpp sees them, so a new commit rebuilds one file.
+set_source_files_properties(report/machine.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TEXBENCH_GIT_COMMIT=\"${TEXBENCH_GIT_COMMIT}\";TEXBENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
 target_link_libraries(texbench_core
   PUBLIC glad_gl glm::glm
   PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO tinyobjloader::tinyobjloader Threads::Threads

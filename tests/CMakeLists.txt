@@ -10,6 +10,7 @@ add_executable(texbench_unit_tests
   unit/test_handles.cpp
   unit/test_mapping.cpp
   unit/test_obj.cpp
+  unit/test_reports.cpp
   unit/test_shader_log.cpp
   unit/test_shapes.cpp
   unit/test_statistics.cpp
@@ -45,6 +46,7 @@ add_executable(texbench_cli_tests
   cli/test_cli_errors.cpp
   cli/test_info.cpp
   cli/test_render.cpp
+  cli/test_run.cpp
   cli/test_scene_inputs.cpp)
 target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(texbench_cli_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

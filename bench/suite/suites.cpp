@@ -36,17 +36,16 @@ std::string defaultSuite() {
     for (const char* mesh : {"plane", "sphere", "torus"})
       s += std::string(t.name) + ":mesh=" + mesh + ":tess=8|64|256:view=45\n";
   }
-  s += "# every loop form at three step counts\n";
+  s += "# every loop form at three step counts on the plane, at the default count on the torus\n";
   for (const char* name : kLoopTechniques) {
     const TechniqueInfo& t = findTechnique(name);
     std::string forms;
     for (Form f : t.forms) forms += (forms.empty() ? "" : "|") + std::string(formName(f));
     const std::string steps = t.steps.binary ? "8,4|16,6|32,8" : "8|16|32";
-    for (const char* mesh : {"plane", "sphere", "torus"}) {
-      s += std::string(name) + ":mesh=" + mesh + ":steps=" + steps + ":form=" + forms + ":view=45\n";
-    }
+    s += std::string(name) + ":mesh=plane:steps=" + steps + ":form=" + forms + ":view=45\n";
+    s += std::string(name) + ":mesh=torus:form=" + forms + ":view=45\n";
   }
-  s += "# emboss's two forms\nemboss:mesh=plane|sphere|torus:form=one-pass|multi-pass:view=45\n";
+  s += "# emboss's two forms\nemboss:mesh=plane|torus:form=one-pass|multi-pass:view=45\n";
   return s;
 }
 

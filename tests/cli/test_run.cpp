@@ -1,0 +1,156 @@
+// `texbench run` end to end on tiny suites.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "run_command.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace texbench::testing {
+namespace {
+
+std::vector<std::vector<std::string>> readCsv(const std::string& path) {
+  // A small RFC 4180 reader: enough to check what texbench writes.
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields{""};
+    bool quoted = false;
+    for (std::size_t i = 0; i < line.size(); ++i) {
+      const char c = line[i];
+      if (quoted) {
+        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
+        else if (c == '"') quoted = false;
+        else fields.back() += c;
+      } else if (c == '"') quoted = true;
+      else if (c == ',') fields.emplace_back();
+      else fields.back() += c;
+    }
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+const std::vector<std::string> kFast = {"--size", "48x48", "--min-time", "0.05", "--max-time", "0.2", "--quiet"};
+
+class Run : public ScratchDir {
+ protected:
+  CommandResult run(std::vector<std::string> args, const std::map<std::string, std::string>& env = {}) {
+    args.insert(args.begin(), "run");
+    args.insert(args.end(), kFast.begin(), kFast.end());
+    return runTexbench(args, env, 120);
+  }
+};
+
+}  // namespace
+
+TEST_F(Run, WritesEveryReportWithEveryColumnParseable) {
+  const std::string suite = write("tiny.suite",
+                                  "# a tiny suite\nphong:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\n"
+                                  "tess-displacement\n");
+  const CommandResult r = run({"--suite", suite, "--out", path("out"), "--save-images"},
+                              {{"MESA_GL_VERSION_OVERRIDE", "3.3"}});  // tess-displacement cannot run
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = readCsv(path("out/results.csv"));
+  ASSERT_EQ(rows.size(), 5u) << "header and four configs";
+  const auto& header = rows[0];
+  const auto col = [&](const std::string& c) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), c) - header.begin());
+  };
+  for (std::size_t i = 1; i < rows.size(); ++i) ASSERT_EQ(rows[i].size(), header.size()) << i;
+  EXPECT_EQ(rows[1][col("name")], "phong:view=45");
+  EXPECT_EQ(rows[2][col("name")], "relief:steps=8,3:form=uniform:view=30");
+  for (int i = 1; i <= 3; ++i) {
+    EXPECT_EQ(rows[i][col("status")], "ok");
+    EXPECT_GT(std::stod(rows[i][col("median_ms")]), 0.0);
+    EXPECT_LE(std::stod(rows[i][col("ci_low_ms")]), std::stod(rows[i][col("median_ms")]));
+    EXPECT_GT(std::stoi(rows[i][col("frames")]), 0);
+    EXPECT_EQ(rows[i][col("timing_source")], "cpu-wall");
+    EXPECT_EQ(rows[i][col("width")], "48");
+    EXPECT_EQ(rows[i][col("image_hash")].size(), 16u);
+  }
+  EXPECT_EQ(rows[2][col("ratio")], "1");
+  EXPECT_GT(std::stod(rows[3][col("ratio")]), 0.0);
+  EXPECT_EQ(rows[4][col("status")], "skipped");
+  EXPECT_NE(rows[4][col("error")].find("needs GL 4.0"), std::string::npos);
+  EXPECT_EQ(rows[4][col("median_ms")], "");
+
+  const auto samples = readCsv(path("out/samples.csv"));
+  EXPECT_EQ(samples[0], (std::vector<std::string>{"config", "frame", "cpu_ms", "gpu_ms"}));
+  EXPECT_GT(samples.size(), 10u);
+  std::ifstream json(path("out/results.json"));
+  const auto j = nlohmann::json::parse(json);
+  ASSERT_EQ(j["benchmarks"].size(), 4u);
+  EXPECT_TRUE(j["context"].contains("host_name"));
+  EXPECT_EQ(j["benchmarks"][0]["time_unit"], "ms");
+  EXPECT_TRUE(j["benchmarks"][3]["error_occurred"]);
+  std::ifstream meta_in(path("out/meta.json"));
+  const auto meta = nlohmann::json::parse(meta_in);
+  for (const char* k : {"renderer", "vendor", "version", "glsl_version", "backend", "device", "cpu_model", "cores",
+                        "os", "git_commit", "build_type", "date", "command_line", "seed"}) {
+    EXPECT_TRUE(meta.contains(k)) << k;
+  }
+  EXPECT_EQ(meta["status"], "complete");
+  EXPECT_TRUE(std::filesystem::exists(path("out/images/phong_view=45.png")));
+}
+
+TEST_F(Run, ListFilterAndShardSelectConfigs) {
+  const CommandResult all = run({"--suite", "default", "--list"});
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  const auto names = lines(all.out);
+  EXPECT_GT(names.size(), 150u);
+  const CommandResult relief = run({"--suite", "default", "--filter", "^relief:mesh=torus", "--list"});
+  for (const std::string& n : lines(relief.out)) EXPECT_EQ(n.rfind("relief:mesh=torus", 0), 0u) << n;
+  std::size_t total = 0;
+  for (const char* s : {"1/3", "2/3", "3/3"}) total += lines(run({"--suite", "default", "--shard", s, "--list"}).out).size();
+  EXPECT_EQ(total, names.size());
+  expectUsageError(run({"--suite", "nightly", "--list"}), "no suite 'nightly'");
+  expectUsageError(run({"--suite", "quick", "--filter", "(", "--list"}), "not a regular expression");
+  expectUsageError(run({"--suite", "quick", "--filter", "^zzz$", "--list"}), "no configs left");
+  expectUsageError(run({"--suite", "quick", "--shard", "4/3", "--list"}), "--shard");
+  expectUsageError(run({"--suite", write("bad.suite", "phong\nrelief:steps=0\n"), "--list"}), "bad.suite:2:");
+}
+
+TEST_F(Run, SigintMidRunLeavesEveryFileValid) {
+  const std::string suite = write("long.suite", "relief:steps=64,8:form=uniform|const|unrolled:view=15|30|45|60|75\n");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<std::string> args = {TEXBENCH_BINARY, "run", "--suite", suite, "--out", path("out"), "--size", "96x96",
+                                     "--min-time", "0.3", "--max-time", "0.5", "--quiet"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  // Wait for the first finished group, then interrupt.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && readCsv(path("out/results.csv")).size() < 2)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const auto rows = readCsv(path("out/results.csv"));
+  EXPECT_GE(rows.size(), 2u);
+  EXPECT_LT(rows.size(), 16u) << "it stopped early";
+  for (const auto& row : rows) EXPECT_EQ(row.size(), rows[0].size());
+  std::ifstream json(path("out/results.json"));
+  EXPECT_EQ(nlohmann::json::parse(json)["benchmarks"].size(), rows.size() - 1);
+  std::ifstream meta(path("out/meta.json"));
+  EXPECT_EQ(nlohmann::json::parse(meta)["status"], "interrupted");
+}
+
+}  // namespace texbench::testing
