@@ -97,12 +97,6 @@ void printMeshes(std::ostream& out) {
   out << buf << "            " << kBunnyPath << '\n';
 }
 
-std::string formsOf(const TechniqueInfo& t) {
-  std::string forms;
-  for (Form f : t.forms) forms += (forms.empty() ? "" : ", ") + std::string(formName(f));
-  return forms;
-}
-
 std::string paramsOf(const TechniqueInfo& t) {
   std::string out;
   char buf[128];
@@ -151,7 +145,7 @@ void printTechniques(std::ostream& out) {
                   std::string(t.description).c_str());
     out << buf;
     std::string detail;
-    if (t.forms.front() != Form::none) detail += "forms " + formsOf(t);
+    if (t.forms.front() != Form::none) detail += "forms " + t.formList(", ");
     if (t.steps.linear) {
       detail += (detail.empty() ? "" : "; ") + std::string("steps ") +
                 std::to_string(t.steps.default_linear) +

@@ -3,6 +3,7 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -49,7 +50,7 @@ nlohmann::ordered_json caches() {
     if (!size.empty())
       bytes = std::stol(size) * (size.back() == 'K' ? 1024 : size.back() == 'M' ? 1 << 20 : 1);
     out.push_back({{"type", firstLine((dir / "type").string())},
-                   {"level", std::stoi("0" + firstLine((dir / "level").string()))},
+                   {"level", std::atoi(firstLine((dir / "level").string()).c_str())},
                    {"size", bytes},
                    {"num_sharing", 0}});
   }

@@ -20,11 +20,7 @@ std::string allTechniquesOnce() {
   for (const TechniqueInfo& t : techniques()) {
     std::string line(t.name);
     line += ":view=45";
-    if (t.forms.size() > 1) {
-      std::string forms;
-      for (Form f : t.forms) forms += (forms.empty() ? "" : "|") + std::string(formName(f));
-      line += ":form=" + forms;
-    }
+    if (t.forms.size() > 1) line += ":form=" + t.formList("|");
     s += line + "\n";
   }
   return s;
@@ -39,8 +35,7 @@ std::string defaultSuite() {
   s += "# every loop form at three step counts on the plane, at the default count on the torus\n";
   for (const char* name : kLoopTechniques) {
     const TechniqueInfo& t = findTechnique(name);
-    std::string forms;
-    for (Form f : t.forms) forms += (forms.empty() ? "" : "|") + std::string(formName(f));
+    const std::string forms = t.formList("|");
     const std::string steps = t.steps.binary ? "8,4|16,6|32,8" : "8|16|32";
     s += std::string(name) + ":mesh=plane:steps=" + steps + ":form=" + forms + ":view=45\n";
     s += std::string(name) + ":mesh=torus:form=" + forms + ":view=45\n";
@@ -65,7 +60,7 @@ std::string readFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     std::string names;
-    for (const BuiltinSuite& b : builtinSuites()) names += (names.empty() ? "" : ", ") + std::string(b.name);
+    for (const BuiltinSuite& b : builtinSuites()) names.append(names.empty() ? "" : ", ").append(b.name);
     throw UsageError("no suite '" + path + "': use one of " + names + " or a suite file's path");
   }
   std::ifstream in(path);

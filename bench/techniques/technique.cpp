@@ -25,6 +25,15 @@ std::optional<Form> parseForm(std::string_view text) {
   return std::nullopt;
 }
 
+std::string TechniqueInfo::formList(std::string_view separator) const {
+  std::string out;
+  for (const Form f : forms) {
+    if (!out.empty()) out.append(separator);
+    out.append(formName(f));
+  }
+  return out;
+}
+
 const ParamSpec* TechniqueInfo::param(std::string_view n) const {
   for (const ParamSpec& p : params)
     if (p.name == n) return &p;

@@ -85,6 +85,7 @@ struct TechniqueInfo {
   std::vector<PassPlan> (*plan)(const TechniqueConfig&) = nullptr;
 
   const ParamSpec* param(std::string_view name) const;
+  std::string formList(std::string_view separator) const;               // "uniform|const|unrolled"
   double value(const TechniqueConfig& c, std::string_view name) const;  // a parameter's value
 };
 
