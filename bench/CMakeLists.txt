@@ -47,6 +47,7 @@ add_library(texbench_core STATIC
   techniques/gouraud.cpp
   techniques/loop_defines.cpp
   techniques/normal.cpp
+  techniques/null.cpp
   techniques/parallax.cpp
   techniques/phong.cpp
   techniques/pom.cpp

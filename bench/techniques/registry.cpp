@@ -11,7 +11,7 @@ namespace texbench {
 namespace {
 
 std::vector<TechniqueInfo> build() {
-  return {gouraudTechnique(),      phongTechnique(),
+  return {nullTechnique(),         gouraudTechnique(),      phongTechnique(),
           textureTechnique(),      bumpTechnique(),
           embossTechnique(),       normalTechnique(),
           displacementTechnique(), tessDisplacementTechnique(),

@@ -6,6 +6,7 @@
 
 namespace texbench {
 
+TechniqueInfo nullTechnique();
 TechniqueInfo gouraudTechnique();
 TechniqueInfo phongTechnique();
 TechniqueInfo textureTechnique();

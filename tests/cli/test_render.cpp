@@ -80,7 +80,7 @@ TEST(ListTechniques, HoldsEveryTechniqueWithFormsAndParameters) {
   const CommandResult r = runTexbench({"list", "--techniques", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out)["techniques"];
-  ASSERT_EQ(j.size(), 15u);
+  ASSERT_EQ(j.size(), 16u);
   bool found = false;
   for (const auto& t : j) {
     if (t["name"] != "pom") continue;

@@ -33,7 +33,7 @@ std::string usageError(const std::function<void()>& f) {
 
 }  // namespace
 
-TEST(Registry, ListsTheFifteenTechniquesOnce) {
+TEST(Registry, ListsTheSixteenTechniquesOnce) {
   std::set<std::string_view> names;
   for (const TechniqueInfo& t : techniques()) {
     EXPECT_TRUE(names.insert(t.name).second) << t.name;
@@ -42,11 +42,11 @@ TEST(Registry, ListsTheFifteenTechniquesOnce) {
     ASSERT_NE(t.plan, nullptr) << t.name;
   }
   for (const char* n :
-       {"gouraud", "phong", "texture", "bump", "emboss", "normal", "displacement", "tess-displacement",
+       {"null", "gouraud", "phong", "texture", "bump", "emboss", "normal", "displacement", "tess-displacement",
         "parallax", "parallax-limited", "steep", "pom", "relief", "cone", "procedural"}) {
     EXPECT_TRUE(names.count(n)) << n;
   }
-  EXPECT_EQ(names.size(), 15u);
+  EXPECT_EQ(names.size(), 16u);
   EXPECT_NE(usageError([] { findTechnique("blinn"); }).find("unknown technique 'blinn'"), std::string::npos);
 }
 
