@@ -36,24 +36,18 @@ std::string extension(GLenum stage) {
 
 int dump(const TechniqueInfo& t, const std::string& dir) {
   int files = 0;
-  for (const Form form : t.forms) {
-    for (const bool shadow : {false, true}) {
-      if (shadow && !t.has_shadow) continue;
-      TechniqueRequest r;
-      r.form = form;
-      r.shadow = shadow;
-      const TechniqueConfig c = resolveTechnique(t, r);
-      const auto passes = assembleTechnique(t, c);
-      for (std::size_t p = 0; p < passes.size(); ++p) {
-        for (const ShaderSource& s : passes[p]) {
-          const std::string name = dir + "/" + std::string(t.name) + "." + std::string(formName(form)) +
-                                   (shadow ? ".shadow" : "") + ".pass" + std::to_string(p) + "." +
-                                   extension(s.stage);
-          std::ofstream out(name, std::ios::binary);
-          out << s.text;
-          if (!out) throw UsageError("cannot write '" + name + "'");
-          ++files;
-        }
+  for (const TechniqueRequest& r : everyVariant(t)) {
+    const TechniqueConfig c = resolveTechnique(t, r);
+    const auto passes = assembleTechnique(t, c);
+    for (std::size_t p = 0; p < passes.size(); ++p) {
+      for (const ShaderSource& s : passes[p]) {
+        const std::string name = dir + "/" + std::string(t.name) + "." + std::string(formName(c.form)) +
+                                 (c.shadow ? ".shadow" : "") + ".pass" + std::to_string(p) + "." +
+                                 extension(s.stage);
+        std::ofstream out(name, std::ios::binary);
+        out << s.text;
+        if (!out) throw UsageError("cannot write '" + name + "'");
+        ++files;
       }
     }
   }

@@ -11,13 +11,21 @@ namespace texbench {
 namespace {
 
 std::vector<TechniqueInfo> build() {
-  return {nullTechnique(),         gouraudTechnique(),      phongTechnique(),
-          textureTechnique(),      bumpTechnique(),
-          embossTechnique(),       normalTechnique(),
-          displacementTechnique(), tessDisplacementTechnique(),
-          parallaxTechnique(),     parallaxLimitedTechnique(),
-          steepTechnique(),        pomTechnique(),
-          reliefTechnique(),       coneTechnique(),
+  return {nullTechnique(),
+          gouraudTechnique(),
+          phongTechnique(),
+          textureTechnique(),
+          bumpTechnique(),
+          embossTechnique(),
+          normalTechnique(),
+          displacementTechnique(),
+          tessDisplacementTechnique(),
+          parallaxTechnique(),
+          parallaxLimitedTechnique(),
+          steepTechnique(),
+          pomTechnique(),
+          reliefTechnique(),
+          coneTechnique(),
           proceduralTechnique()};
 }
 
@@ -77,6 +85,20 @@ std::string unsupportedReason(const TechniqueInfo& t, const GlCapabilities& caps
     return std::string(t.name) + " needs vertex texture fetch, which " + caps.renderer + " lacks";
   }
   return {};
+}
+
+std::vector<TechniqueRequest> everyVariant(const TechniqueInfo& t) {
+  std::vector<TechniqueRequest> out;
+  for (const Form form : t.forms) {
+    for (const bool shadow : {false, true}) {
+      if (shadow && !t.has_shadow) continue;
+      TechniqueRequest r;
+      r.form = form;
+      r.shadow = shadow;
+      out.push_back(r);
+    }
+  }
+  return out;
 }
 
 TechniqueConfig resolveTechnique(const TechniqueInfo& t, const TechniqueRequest& r) {

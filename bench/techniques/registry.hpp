@@ -29,6 +29,10 @@ struct TechniqueRequest {
   std::vector<std::pair<std::string, double>> params;  // --scale S, --param name=value
 };
 
+// One request per variant a technique has: every form, with shadow off and (where it has one)
+// on; defaults otherwise. What `texbench shaders` dumps and the tests build.
+std::vector<TechniqueRequest> everyVariant(const TechniqueInfo& t);
+
 // Validates against the technique (steps in range and only where it takes them, a form it has,
 // shadow only where it has one, known parameters within their ranges) and fills defaults.
 // Throws UsageError with a one-line reason.

@@ -29,8 +29,8 @@ HeightTexture flat(float h, Rgba8 albedo = {180, 90, 60, 255}) {
 
 class TechniqueTest : public GlTest {
  protected:
-  Image render(std::string_view name, TechniqueRequest request, const HeightTexture& texture, double view = 45,
-               const MeshData* mesh = nullptr, int size = kSize) {
+  Image render(std::string_view name, TechniqueRequest request, const HeightTexture& texture,
+               double view = 45, const MeshData* mesh = nullptr, int size = kSize) {
     const TechniqueInfo& t = findTechnique(name);
     const TechniqueConfig c = resolveTechnique(t, request);
     const MeshData& m = mesh ? *mesh : plane_;
@@ -42,8 +42,8 @@ class TechniqueTest : public GlTest {
     EXPECT_LE(d.max, max) << what;
     EXPECT_LE(d.mean, mean) << what;
     if (d.max > max || d.mean > mean) {
-      ADD_FAILURE() << what << ": kept " << keepImage(a, what + ".a") << ", " << keepImage(b, what + ".b") << ", "
-                    << keepImage(differenceImage(a, b), what + ".diff");
+      ADD_FAILURE() << what << ": kept " << keepImage(a, what + ".a") << ", " << keepImage(b, what + ".b")
+                    << ", " << keepImage(differenceImage(a, b), what + ".diff");
     }
     return d;
   }
@@ -62,16 +62,10 @@ class TechniqueTest : public GlTest {
 TEST_P(TechniqueTest, EveryProgramOfEveryFormBuildsAndDraws) {
   const HeightTexture tex = generateProcedural(Procedural::bricks, 32);
   for (const TechniqueInfo& t : techniques()) {
-    for (const Form form : t.forms) {
-      for (const bool shadow : {false, true}) {
-        if (shadow && !t.has_shadow) continue;
-        TechniqueRequest r;
-        r.form = form;
-        r.shadow = shadow;
-        if (t.steps.linear) r.linear_steps = 4;
-        const Image img = render(t.name, r, tex, 30, nullptr, 16);
-        EXPECT_EQ(img.width, 16) << t.name << " " << formName(form);
-      }
+    for (TechniqueRequest r : everyVariant(t)) {
+      if (t.steps.linear) r.linear_steps = 4;
+      const Image img = render(t.name, r, tex, 30, nullptr, 16);
+      EXPECT_EQ(img.width, 16) << t.name << " " << formName(*r.form) << (*r.shadow ? " shadow" : "");
     }
   }
 }
@@ -91,14 +85,15 @@ TEST_P(TechniqueTest, ParallaxWithZeroScaleEqualsTexture) {
 
 TEST_P(TechniqueTest, PhongEqualsTextureOfItsOwnMaterialColour) {
   // u_material is (0.75, 0.72, 0.68): 191.25, 183.6, 173.4 in 8 bits.
-  expectClose(render("phong", {}, flat(0.5f)), render("texture", {}, flat(0.5f, {191, 184, 173, 255})), 2, 0.5,
-              "phong-vs-texture");
+  expectClose(render("phong", {}, flat(0.5f)), render("texture", {}, flat(0.5f, {191, 184, 173, 255})), 2,
+              0.5, "phong-vs-texture");
 }
 
 TEST_P(TechniqueTest, BumpMatchesNormalMappingWithTheDerivedMap) {
   // The same central differences, once per pixel and once per texel in 8 bits.
   const HeightTexture tex = generateProcedural(Procedural::four_shapes, 64);
-  const ImageDiff d = expectClose(render("bump", {}, tex), render("normal", {}, tex), 40, 2.0, "bump-vs-normal");
+  const ImageDiff d =
+      expectClose(render("bump", {}, tex), render("normal", {}, tex), 40, 2.0, "bump-vs-normal");
   EXPECT_GT(d.psnr, 30.0);
 }
 
@@ -147,8 +142,9 @@ TEST_P(TechniqueTest, RayMarchersConvergeToOneAnotherAtHighStepCounts) {
   const ImageDiff pom = compareImages(marched("pom", 256, 0), relief);
   const ImageDiff steep = compareImages(marched("steep", 256, 0), relief);
   const ImageDiff cone = compareImages(marched("cone", 64, 8), relief);
-  std::printf("[ psnr ] against relief 256+8 at 45 degrees: pom 256 %.1f dB, steep 256 %.1f dB, cone 64+8 %.1f dB\n",
-              pom.psnr, steep.psnr, cone.psnr);
+  std::printf(
+      "[ psnr ] against relief 256+8 at 45 degrees: pom 256 %.1f dB, steep 256 %.1f dB, cone 64+8 %.1f dB\n",
+      pom.psnr, steep.psnr, cone.psnr);
   EXPECT_GT(pom.psnr, 50.0) << "pom vs relief";
   EXPECT_GT(steep.psnr, 45.0) << "steep vs relief";
   EXPECT_GT(cone.psnr, 45.0) << "cone vs relief";
@@ -166,7 +162,8 @@ TEST_P(TechniqueTest, HeadOnRayMarchingConvergesToTrueDisplacement) {
   const Image geometry = render("displacement", {}, shapes_, 0, &dense);
   // Only where both show the surface: displacement moves the silhouette, relief cannot.
   const ImageDiff d = compareImages(relief, geometry, true);
-  std::printf("[ psnr ] relief 256+8 against displacement at one vertex per texel, head-on: %.1f dB\n", d.psnr);
+  std::printf("[ psnr ] relief 256+8 against displacement at one vertex per texel, head-on: %.1f dB\n",
+              d.psnr);
   EXPECT_GT(d.psnr, 40.0) << "relief vs displacement, max " << d.max << " mean " << d.mean;
   TechniqueRequest few;
   few.linear_steps = 2;
