@@ -10,6 +10,7 @@
 #include "cli/context_options.hpp"
 #include "core/errors.hpp"
 #include "core/parse.hpp"
+#include "gl/offscreen_target.hpp"
 #include "report/csv.hpp"
 #include "report/json_report.hpp"
 #include "report/machine.hpp"
@@ -93,15 +94,16 @@ int runSuiteCommand(const RunOptions& o) {
     return 0;
   }
   RunSettings s = settings(o);
+  const auto context = createContext(toContextRequest(o.context));
+  const GlCapabilities caps = queryCapabilities(*context);
+  // A size the driver refuses is bad input: refuse it before any report file exists.
+  { const OffscreenTarget probe({s.width, s.height, 0}, caps); }
   const std::string dir = o.out.empty() ? defaultOutDir() : o.out;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw UsageError("cannot create --out directory '" + dir + "': " + ec.message());
   s.image_dir = dir + "/images";
   if (s.save_images) std::filesystem::create_directories(s.image_dir, ec);
-
-  const auto context = createContext(toContextRequest(o.context));
-  const GlCapabilities caps = queryCapabilities(*context);
   const TimerTrust trust = judgeTimerTrust(runTimerCalibration(*context, caps), caps.timer_query_bits);
   s.source = trust.source;
   s.gpu_queries = caps.timer_query_bits > 0;

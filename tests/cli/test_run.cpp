@@ -30,19 +30,26 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path) {
     for (std::size_t i = 0; i < line.size(); ++i) {
       const char c = line[i];
       if (quoted) {
-        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') fields.back() += '"', ++i;
-        else if (c == '"') quoted = false;
-        else fields.back() += c;
-      } else if (c == '"') quoted = true;
-      else if (c == ',') fields.emplace_back();
-      else fields.back() += c;
+        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+          fields.back() += '"', ++i;
+        else if (c == '"')
+          quoted = false;
+        else
+          fields.back() += c;
+      } else if (c == '"')
+        quoted = true;
+      else if (c == ',')
+        fields.emplace_back();
+      else
+        fields.back() += c;
     }
     rows.push_back(fields);
   }
   return rows;
 }
 
-const std::vector<std::string> kFast = {"--size", "48x48", "--min-time", "0.05", "--max-time", "0.2", "--quiet"};
+const std::vector<std::string> kFast = {"--size",     "48x48", "--min-time", "0.05",
+                                        "--max-time", "0.2",   "--quiet"};
 
 class Run : public ScratchDir {
  protected:
@@ -56,9 +63,10 @@ class Run : public ScratchDir {
 }  // namespace
 
 TEST_F(Run, WritesEveryReportWithEveryColumnParseable) {
-  const std::string suite = write("tiny.suite",
-                                  "# a tiny suite\nphong:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\n"
-                                  "tess-displacement\n");
+  const std::string suite =
+      write("tiny.suite",
+            "# a tiny suite\nphong:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\n"
+            "tess-displacement\n");
   const CommandResult r = run({"--suite", suite, "--out", path("out"), "--save-images"},
                               {{"MESA_GL_VERSION_OVERRIDE", "3.3"}});  // tess-displacement cannot run
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -97,8 +105,8 @@ TEST_F(Run, WritesEveryReportWithEveryColumnParseable) {
   EXPECT_TRUE(j["benchmarks"][3]["error_occurred"]);
   std::ifstream meta_in(path("out/meta.json"));
   const auto meta = nlohmann::json::parse(meta_in);
-  for (const char* k : {"renderer", "vendor", "version", "glsl_version", "backend", "device", "cpu_model", "cores",
-                        "os", "git_commit", "build_type", "date", "command_line", "seed"}) {
+  for (const char* k : {"renderer", "vendor", "version", "glsl_version", "backend", "device", "cpu_model",
+                        "cores", "os", "git_commit", "build_type", "date", "command_line", "seed"}) {
     EXPECT_TRUE(meta.contains(k)) << k;
   }
   EXPECT_EQ(meta["status"], "complete");
@@ -113,21 +121,29 @@ TEST_F(Run, ListFilterAndShardSelectConfigs) {
   const CommandResult relief = run({"--suite", "default", "--filter", "^relief:mesh=torus", "--list"});
   for (const std::string& n : lines(relief.out)) EXPECT_EQ(n.rfind("relief:mesh=torus", 0), 0u) << n;
   std::size_t total = 0;
-  for (const char* s : {"1/3", "2/3", "3/3"}) total += lines(run({"--suite", "default", "--shard", s, "--list"}).out).size();
+  for (const char* s : {"1/3", "2/3", "3/3"})
+    total += lines(run({"--suite", "default", "--shard", s, "--list"}).out).size();
   EXPECT_EQ(total, names.size());
   expectUsageError(run({"--suite", "nightly", "--list"}), "no suite 'nightly'");
   expectUsageError(run({"--suite", "quick", "--filter", "(", "--list"}), "not a regular expression");
   expectUsageError(run({"--suite", "quick", "--filter", "^zzz$", "--list"}), "no configs left");
   expectUsageError(run({"--suite", "quick", "--shard", "4/3", "--list"}), "--shard");
   expectUsageError(run({"--suite", write("bad.suite", "phong\nrelief:steps=0\n"), "--list"}), "bad.suite:2:");
+  // A frame size the driver refuses: an error before any report is written.
+  const CommandResult huge =
+      runTexbench({"run", "--suite", "quick", "--size", "99999x99999", "--out", path("huge"), "--quiet"});
+  expectUsageError(huge, "GL_MAX_RENDERBUFFER_SIZE");
+  EXPECT_FALSE(std::filesystem::exists(path("huge")));
 }
 
 TEST_F(Run, SigintMidRunLeavesEveryFileValid) {
-  const std::string suite = write("long.suite", "relief:steps=64,8:form=uniform|const|unrolled:view=15|30|45|60|75\n");
+  const std::string suite =
+      write("long.suite", "relief:steps=64,8:form=uniform|const|unrolled:view=15|30|45|60|75\n");
   const pid_t pid = fork();
   if (pid == 0) {
-    std::vector<std::string> args = {TEXBENCH_BINARY, "run", "--suite", suite, "--out", path("out"), "--size", "96x96",
-                                     "--min-time", "0.3", "--max-time", "0.5", "--quiet"};
+    std::vector<std::string> args = {TEXBENCH_BINARY, "run",    "--suite", suite,        "--out",
+                                     path("out"),     "--size", "96x96",   "--min-time", "0.3",
+                                     "--max-time",    "0.5",    "--quiet"};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
