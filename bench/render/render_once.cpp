@@ -13,13 +13,13 @@ namespace texbench {
 RenderResult renderOnce(Context& context, const GlCapabilities& caps, const TechniqueInfo& technique,
                         const TechniqueConfig& config, const MeshData& mesh, const HeightTexture& texture,
                         double view_degrees, const TargetSpec& target_spec, int timed_frames) {
-  if (const std::string why = unsupportedReason(technique, caps); !why.empty()) throw EnvironmentError(why);
   const float scale = static_cast<float>(technique.value(config, "scale"));
-  const Scene scene = uploadScene(mesh, deriveMaps(texture, technique.maps, scale));
   const OffscreenTarget target(target_spec, caps);
-  const BuiltTechnique built = buildTechnique(technique, config);
-  setUniforms(built, technique, config, makeView(view_degrees, target_spec.width, target_spec.height), scene);
-  context.check("building " + std::string(technique.name));
+  const PreparedFrame frame =
+      prepareFrame(context, caps, technique, config, mesh, deriveMaps(texture, technique.maps, scale),
+                   view_degrees, target_spec.width, target_spec.height);
+  const Scene& scene = frame.scene;
+  const BuiltTechnique& built = frame.built;
   target.bind();
   RenderResult r;
   // Two warm-up frames: the first draw compiles the driver's shader variant.

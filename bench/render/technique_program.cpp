@@ -4,8 +4,10 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "core/errors.hpp"
 #include "gl/shader_assembly.hpp"
 #include "techniques/loop_defines.hpp"
+#include "techniques/registry.hpp"
 
 namespace texbench {
 
@@ -67,6 +69,16 @@ void setUniforms(const BuiltTechnique& built, const TechniqueInfo& t, const Tech
     glUniform1i(loc("u_cone"), kUnitCone);
   }
   glUseProgram(0);
+}
+
+PreparedFrame prepareFrame(Context& context, const GlCapabilities& caps, const TechniqueInfo& t,
+                           const TechniqueConfig& c, const MeshData& mesh, const SceneMaps& maps,
+                           double view_degrees, int width, int height) {
+  if (const std::string why = unsupportedReason(t, caps); !why.empty()) throw EnvironmentError(why);
+  PreparedFrame p{uploadScene(mesh, maps), buildTechnique(t, c)};
+  setUniforms(p.built, t, c, makeView(view_degrees, width, height), p.scene);
+  context.check("preparing " + std::string(t.name));
+  return p;
 }
 
 namespace {

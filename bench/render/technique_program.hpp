@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "gl/capabilities.hpp"
+#include "gl/context.hpp"
 #include "gl/handles.hpp"
 #include "gl/program.hpp"
 #include "render/camera.hpp"
@@ -34,6 +36,19 @@ BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c);
 // Sets every uniform once: view, light, parameters, loop counts of the uniform form, samplers.
 void setUniforms(const BuiltTechnique& built, const TechniqueInfo& t, const TechniqueConfig& c,
                  const ViewSetup& view, const Scene& scene);
+
+// A configuration ready to draw: its scene uploaded, its programs built and their uniforms set.
+struct PreparedFrame {
+  Scene scene;
+  BuiltTechnique built;
+};
+
+// The one way a configuration is set up, for `texbench render` and for the runner alike.
+// Throws EnvironmentError when the driver cannot run the technique (the reason named),
+// ShaderError or GlError when the programs or GL fail.
+PreparedFrame prepareFrame(Context& context, const GlCapabilities& caps, const TechniqueInfo& t,
+                           const TechniqueConfig& c, const MeshData& mesh, const SceneMaps& maps,
+                           double view_degrees, int width, int height);
 
 // Clears and draws every pass. Leaves GL state as it found it (no blending, depth test on).
 void drawFrame(const BuiltTechnique& built, const Scene& scene);

@@ -61,8 +61,7 @@ struct Member {
   ConfigResult result;
   const TechniqueInfo* technique = nullptr;
   TechniqueConfig config;
-  std::unique_ptr<Scene> scene;
-  BuiltTechnique built;
+  std::unique_ptr<PreparedFrame> frame;
   std::unique_ptr<FrameTimer> timer;
   std::vector<double> cpu_all, gpu_all;  // warm-up frames included
 };
@@ -79,23 +78,20 @@ void prepare(Member& m, Context& context, const GlCapabilities& caps, InputCache
     r.linear_steps = m.config.linear_steps;
     r.binary_steps = m.config.binary_steps;
     r.shadow = m.config.shadow;
-    if (const std::string why = unsupportedReason(*m.technique, caps); !why.empty()) {
-      r.status = "skipped";
-      r.error = why;
-      return;
-    }
+    // prepareFrame checks this too; asking first spares a skipped config its inputs (a cone map
+    // costs seconds).
+    if (const std::string why = unsupportedReason(*m.technique, caps); !why.empty())
+      throw EnvironmentError(why);
     const LoadedMesh& mesh = cache.mesh(r.spec);
     r.tessellation = mesh.tess;
     r.triangles = mesh.mesh.triangleCount();
     r.vertices = mesh.mesh.vertices.size();
     const float scale = static_cast<float>(m.technique->value(m.config, "scale"));
-    m.scene =
-        std::make_unique<Scene>(uploadScene(mesh.mesh, cache.sceneMaps(r.spec, m.technique->maps, scale)));
-    m.built = buildTechnique(*m.technique, m.config);
-    setUniforms(m.built, *m.technique, m.config, makeView(r.spec.view, s.width, s.height), *m.scene);
-    context.check("preparing " + r.spec.name);
-    r.compile_ms = m.built.build_ms;
-    r.program_bytes = m.built.program_bytes;
+    m.frame = std::make_unique<PreparedFrame>(prepareFrame(context, caps, *m.technique, m.config, mesh.mesh,
+                                                           cache.sceneMaps(r.spec, m.technique->maps, scale),
+                                                           r.spec.view, s.width, s.height));
+    r.compile_ms = m.frame->built.build_ms;
+    r.program_bytes = m.frame->built.program_bytes;
     m.timer = std::make_unique<FrameTimer>(s.gpu_queries);
   } catch (const EnvironmentError& e) {
     r.status = "skipped";
@@ -107,7 +103,7 @@ void prepare(Member& m, Context& context, const GlCapabilities& caps, InputCache
 }
 
 void frame(Member& m) {
-  const double cpu = m.timer->frame([&] { drawFrame(m.built, *m.scene); },
+  const double cpu = m.timer->frame([&] { drawFrame(m.frame->built, m.frame->scene); },
                                     [&](std::size_t i, double gpu) {
                                       if (i < m.gpu_all.size()) m.gpu_all[i] = gpu;
                                     });
@@ -141,7 +137,7 @@ bool precise(const Member& m, double target) {
 
 void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks& hooks) {
   for (Member* m : members) {
-    m->scene->bindTextures();
+    m->frame->scene.bindTextures();
     warmUp(*m, hooks);
   }
   SplitMix64 rng(s.seed ^ (0x9E37u * static_cast<std::uint64_t>(members.front()->result.spec.group + 2)));
@@ -192,8 +188,7 @@ std::string fileSafe(const std::string& name) {
 
 void finalFrames(std::vector<Member*>& members, const OffscreenTarget& target, const RunSettings& s) {
   for (Member* m : members) {
-    m->scene->bindTextures();
-    drawFrame(m->built, *m->scene);
+    drawFrame(m->frame->built, m->frame->scene);
     const Image img = target.read();
     m->result.image_hash = hashImage(img);
     if (s.save_images) writeImage(img, s.image_dir + "/" + fileSafe(m->result.spec.name) + ".png");
