@@ -8,15 +8,18 @@ namespace texbench::testing {
 using TimerCalibrationTest = GlTest;
 
 TEST_P(TimerCalibrationTest, GrowsTheWorkloadAndTimesEveryFrameBothWays) {
+  // A target no frame reaches: the workload grows until the iteration cap, whatever the
+  // machine's speed or load (no assertion on the clock).
   CalibrationSpec spec;
   spec.width = 64;
   spec.height = 64;
-  spec.target_ms = 2.0;
+  spec.target_ms = 1e9;
+  spec.max_iterations = 512;
   spec.timed_frames = 5;
   const TimerSamples s = runTimerCalibration(*context_, caps_, spec);
   ASSERT_EQ(s.wall_ms.size(), 5u);
   ASSERT_EQ(s.gpu_ms.size(), 5u);  // llvmpipe has a 64-bit counter
-  EXPECT_GT(s.iterations, 32);     // 32 iterations at 64x64 is far below 2 ms here
+  EXPECT_EQ(s.iterations, 512);
   EXPECT_EQ(s.width, 64);
   for (double w : s.wall_ms) EXPECT_GT(w, 0.0);
 }
