@@ -5,6 +5,7 @@
 
 #include "core/embedded_files.hpp"
 #include "core/errors.hpp"
+#include "core/fnv_hash.hpp"
 #include "gl/shader_log.hpp"
 
 namespace texbench {
@@ -91,14 +92,12 @@ ShaderSource assembleShader(std::string_view path, const std::vector<ShaderDefin
 }
 
 std::string sourceHash(const std::vector<ShaderSource>& stages) {
-  std::uint64_t h = 1469598103934665603ull;
+  Fnv1a h;
   for (const ShaderSource& s : stages) {
-    for (const char c : s.text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-    h = (h ^ 0xFFu) * 1099511628211ull;  // stage separator
+    h.add(s.text);
+    h.addByte(0xFF);  // stage separator
   }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return h.hex();
 }
 
 }  // namespace texbench

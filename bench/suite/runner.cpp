@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/errors.hpp"
+#include "core/fnv_hash.hpp"
 #include "geometry/mesh_source.hpp"
 #include "gl/offscreen_target.hpp"
 #include "render/camera.hpp"
@@ -171,11 +172,9 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
 }
 
 std::string hashImage(const Image& img) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (std::uint8_t b : img.rgba) h = (h ^ b) * 1099511628211ull;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  Fnv1a h;
+  for (std::uint8_t b : img.rgba) h.addByte(b);
+  return h.hex();
 }
 
 std::string fileSafe(const std::string& name) {
