@@ -2,7 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -21,6 +20,7 @@
 #include "textures/derived_maps.hpp"
 #include "textures/image_io.hpp"
 #include "textures/texture_source.hpp"
+#include "timing/clock.hpp"
 
 namespace texbench {
 namespace {
@@ -37,11 +37,6 @@ struct InspectOptions {
   std::int64_t memory_limit_mib = 1024;
   bool json = false;
 };
-
-using Clock = std::chrono::steady_clock;
-double msSince(Clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
 
 template <typename F>
 auto timed(double& ms, F&& f) {

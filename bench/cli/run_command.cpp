@@ -16,6 +16,7 @@
 #include "report/machine.hpp"
 #include "suite/runner.hpp"
 #include "suite/suites.hpp"
+#include "timing/clock.hpp"
 #include "timing/timer_calibration.hpp"
 
 namespace texbench {
@@ -78,9 +79,8 @@ RunSettings settings(const RunOptions& o) {
   return s;
 }
 
-void progress(std::size_t done, std::size_t total, const std::string& current,
-              std::chrono::steady_clock::time_point start) {
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+void progress(std::size_t done, std::size_t total, const std::string& current, Clock::time_point start) {
+  const double elapsed = secondsSince(start);
   const double left = done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : 0;
   char buf[96];
   std::snprintf(buf, sizeof buf, "[%zu/%zu] %.0fs elapsed, ~%.0fs left ", done, total, elapsed, left);
@@ -135,7 +135,7 @@ int runSuiteCommand(const RunOptions& o) {
   g_stop = 0;
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   int failed = 0, skipped = 0;
   RunHooks hooks;
   hooks.stop = &g_stop;
@@ -160,7 +160,7 @@ int runSuiteCommand(const RunOptions& o) {
 
   meta["status"] = g_stop ? "interrupted" : "complete";
   meta["configs_done"] = doc["benchmarks"].size();
-  meta["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  meta["wall_s"] = secondsSince(start);
   writeJsonAtomically(dir + "/meta.json", meta);
   if (!o.quiet) {
     std::cerr << "texbench: " << doc["benchmarks"].size() << " of " << configs.size() << " configs in " << dir

@@ -1,12 +1,12 @@
 #include "render/render_once.hpp"
 
-#include <chrono>
 
 #include "core/errors.hpp"
 #include "render/camera.hpp"
 #include "render/scene.hpp"
 #include "render/technique_program.hpp"
 #include "techniques/registry.hpp"
+#include "timing/clock.hpp"
 
 namespace texbench {
 
@@ -26,12 +26,10 @@ RenderResult renderOnce(Context& context, const GlCapabilities& caps, const Tech
   const int warm_up = timed_frames > 1 ? 2 : 0;
   for (int i = 0; i < warm_up + timed_frames; ++i) {
     glFinish();
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     drawFrame(built, scene);
     glFinish();
-    if (i >= warm_up)
-      r.frame_ms.push_back(
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (i >= warm_up) r.frame_ms.push_back(msSince(start));
   }
   r.image = target.read();
   context.check("drawing " + std::string(technique.name));

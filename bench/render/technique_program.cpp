@@ -1,6 +1,5 @@
 #include "render/technique_program.hpp"
 
-#include <chrono>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -8,6 +7,7 @@
 #include "gl/shader_assembly.hpp"
 #include "techniques/loop_defines.hpp"
 #include "techniques/registry.hpp"
+#include "timing/clock.hpp"
 
 namespace texbench {
 
@@ -22,7 +22,7 @@ std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t,
 }
 
 BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c) {
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   BuiltTechnique built;
   const std::vector<PassPlan> plans = t.plan(c);
   std::vector<ShaderSource> all;
@@ -34,8 +34,7 @@ BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c) 
   }
   // Linking is lazy on some drivers; a query of the program forces it inside the timed span.
   glFinish();
-  built.build_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  built.build_ms = msSince(start);
   built.source_hash = sourceHash(all);
   return built;
 }

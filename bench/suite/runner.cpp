@@ -1,7 +1,6 @@
 #include "suite/runner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 #include <memory>
 
@@ -15,16 +14,12 @@
 #include "techniques/registry.hpp"
 #include "textures/image_io.hpp"
 #include "textures/texture_source.hpp"
+#include "timing/clock.hpp"
 #include "timing/frame_timer.hpp"
 #include "timing/statistics.hpp"
 
 namespace texbench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 
 // CPU-side inputs shared between configs: meshes, textures and derived maps are built once.
 struct InputCache {

@@ -1,6 +1,7 @@
 #include "timing/frame_timer.hpp"
 
 #include "gl/gl.hpp"
+#include "timing/clock.hpp"
 
 namespace texbench {
 
@@ -22,13 +23,12 @@ double FrameTimer::frame(const std::function<void()>& draw,
   const std::size_t slot = next_ % kRing;
   // The slot's previous query is kRing frames old: done, so this read does not wait.
   if (gpu_) read(slot, late);
-  const auto start = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
   if (gpu_) glBeginQuery(GL_TIME_ELAPSED, queries_[slot].id());
   draw();
   if (gpu_) glEndQuery(GL_TIME_ELAPSED);
   glFinish();
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms = msSince(start);
   if (gpu_) {
     pending_[slot] = true;
     frame_of_[slot] = next_;

@@ -4,7 +4,6 @@
 // results are read kLag frames later, when the GPU has long finished them, so reading never
 // stalls the pipeline. Which one a result reports follows the timer-trust check.
 #include <array>
-#include <chrono>
 #include <functional>
 #include <optional>
 

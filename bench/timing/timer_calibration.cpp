@@ -1,21 +1,15 @@
 #include "timing/timer_calibration.hpp"
 
 #include <algorithm>
-#include <chrono>
 
 #include "gl/gl.hpp"
 #include "gl/handles.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/program.hpp"
+#include "timing/clock.hpp"
 
 namespace texbench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 struct FrameTime {
   double wall_ms = 0;
