@@ -1,5 +1,6 @@
 #include "render/technique_program.hpp"
 
+#include <iterator>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -11,28 +12,31 @@
 
 namespace texbench {
 
+namespace {
+std::vector<ShaderSource> assemblePass(const PassPlan& pass) {
+  std::vector<ShaderSource> stages;
+  for (const std::string& path : pass.stages) stages.push_back(assembleShader(path, pass.defines));
+  return stages;
+}
+}  // namespace
+
 std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t, const TechniqueConfig& c) {
   std::vector<std::vector<ShaderSource>> out;
-  for (const PassPlan& pass : t.plan(c)) {
-    std::vector<ShaderSource> stages;
-    for (const std::string& path : pass.stages) stages.push_back(assembleShader(path, pass.defines));
-    out.push_back(std::move(stages));
-  }
+  for (const PassPlan& pass : t.plan(c)) out.push_back(assemblePass(pass));
   return out;
 }
 
 BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c) {
   const auto start = Clock::now();
   BuiltTechnique built;
-  const std::vector<PassPlan> plans = t.plan(c);
   std::vector<ShaderSource> all;
-  const auto sources = assembleTechnique(t, c);
-  for (std::size_t i = 0; i < plans.size(); ++i) {
-    built.passes.push_back({buildProgram(sources[i]), plans[i].blend, plans[i].patches});
+  for (const PassPlan& plan : t.plan(c)) {
+    std::vector<ShaderSource> sources = assemblePass(plan);
+    built.passes.push_back({buildProgram(sources), plan.blend, plan.patches});
+    // Querying the program makes a driver that links lazily link now, inside the timed span.
     built.program_bytes += programBinaryBytes(built.passes.back().program);
-    all.insert(all.end(), sources[i].begin(), sources[i].end());
+    all.insert(all.end(), std::make_move_iterator(sources.begin()), std::make_move_iterator(sources.end()));
   }
-  // Linking is lazy on some drivers; a query of the program forces it inside the timed span.
   glFinish();
   built.build_ms = msSince(start);
   built.source_hash = sourceHash(all);
