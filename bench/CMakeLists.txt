@@ -6,6 +6,7 @@ set(TEXBENCH_SHADER_FILES ${TEXBENCH_SHADER_FILES} PARENT_SCOPE)
 texbench_embed_files(texbench_shaders "${PROJECT_SOURCE_DIR}/shaders" ${TEXBENCH_SHADER_FILES})
 
 add_library(texbench_core STATIC
+  core/child_process.cpp
   core/embedded_files.cpp
   core/errors.cpp
   core/memory_budget.cpp
@@ -31,14 +32,19 @@ add_library(texbench_core STATIC
   gl/shader_log.cpp
   gl/texture_upload.cpp
   report/csv.cpp
+  report/csv_reader.cpp
   report/json_report.cpp
   report/machine.cpp
+  report/run_merge.cpp
+  report/run_reader.cpp
+  report/run_writer.cpp
   render/camera.cpp
   render/render_once.cpp
   render/scene.cpp
   render/technique_program.cpp
   suite/config_spec.cpp
   suite/runner.cpp
+  suite/summary.cpp
   suite/suites.cpp
   techniques/bump.cpp
   techniques/cone.cpp
@@ -91,8 +97,10 @@ add_executable(texbench
   cli/main.cpp
   cli/context_options.cpp
   cli/info_command.cpp
+  cli/launched_run.cpp
   cli/inspect_command.cpp
   cli/list_command.cpp
+  cli/merge_command.cpp
   cli/render_command.cpp
   cli/run_command.cpp
   cli/scene_options.cpp

@@ -5,12 +5,14 @@ include(GoogleTest)
 add_executable(texbench_unit_tests
   unit/test_backend.cpp
   unit/test_capabilities.cpp
+  unit/test_child_process.cpp
   unit/test_embedded_files.cpp
   unit/test_errors.cpp
   unit/test_handles.cpp
   unit/test_mapping.cpp
   unit/test_obj.cpp
   unit/test_reports.cpp
+  unit/test_run_files.cpp
   unit/test_shader_log.cpp
   unit/test_shapes.cpp
   unit/test_statistics.cpp

@@ -12,6 +12,7 @@
 #include "cli/info_command.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/list_command.hpp"
+#include "cli/merge_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/shaders_command.hpp"
@@ -39,7 +40,8 @@ int run(int argc, char** argv) {
   const std::vector<std::function<int()>> commands{
       addInfoCommand(app),    addListCommand(app),
       addInspectCommand(app), addRenderCommand(app),
-      addShadersCommand(app), addRunCommand(app, std::vector<std::string>(argv, argv + argc))};
+      addShadersCommand(app), addRunCommand(app, std::vector<std::string>(argv, argv + argc)),
+      addMergeCommand(app)};
 
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !isCommand(app, argv[1])) {

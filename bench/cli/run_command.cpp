@@ -8,12 +8,12 @@
 #include <memory>
 
 #include "cli/context_options.hpp"
+#include "cli/launched_run.hpp"
 #include "core/errors.hpp"
 #include "core/parse.hpp"
 #include "gl/offscreen_target.hpp"
-#include "report/csv.hpp"
-#include "report/json_report.hpp"
 #include "report/machine.hpp"
+#include "report/run_writer.hpp"
 #include "suite/runner.hpp"
 #include "suite/suites.hpp"
 #include "timing/clock.hpp"
@@ -38,13 +38,25 @@ struct RunOptions {
   double max_time = 3.0;
   double target_ci = 0.01;
   std::uint64_t seed = 1;
+  int repetitions = 1;
+  bool isolate = false;
+  double config_timeout = 120;
+  std::string gpu_queries = "auto";
   bool save_images = false;
   bool quiet = false;
   bool list = false;
   std::string filter;
   std::string shard;
+  // Set only on the children of --isolate/--repetitions (hidden flags).
+  std::string worker_configs;
+  int worker_repetition = 0;
+  std::string timing_source;
   std::vector<std::string> argv;
 };
+
+bool isWorker(const RunOptions& o) {
+  return !o.worker_configs.empty();
+}
 
 std::string defaultOutDir() {
   char stamp[32];
@@ -53,11 +65,27 @@ std::string defaultOutDir() {
   return std::string("reports/runs/") + stamp;
 }
 
+// A worker measures the configs its parent names by position in the same selection.
+std::vector<ConfigSpec> workerConfigs(const std::vector<ConfigSpec>& all, const std::string& list) {
+  std::vector<ConfigSpec> out;
+  std::size_t pos = 0;
+  while (pos <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', pos), list.size());
+    const double index = parseNumber("--worker-configs", list.substr(pos, comma - pos));
+    if (index < 0 || index >= static_cast<double>(all.size()) || index != static_cast<int>(index))
+      throw UsageError("--worker-configs " + list + ": no config " + list.substr(pos, comma - pos));
+    out.push_back(all[static_cast<std::size_t>(index)]);
+    pos = comma + 1;
+  }
+  return out;
+}
+
 std::vector<ConfigSpec> selectConfigs(const RunOptions& o) {
   std::vector<ConfigSpec> configs = loadSuite(o.suite);
   if (!o.filter.empty()) configs = filterConfigs(std::move(configs), o.filter);
   if (!o.shard.empty()) configs = shardConfigs(configs, parseShard(o.shard));
   if (configs.empty()) throw UsageError("no configs left to run after --filter/--shard");
+  if (isWorker(o)) configs = workerConfigs(configs, o.worker_configs);
   return configs;
 }
 
@@ -71,12 +99,38 @@ RunSettings settings(const RunOptions& o) {
   }
   if (!(o.target_ci > 0 && o.target_ci < 1))
     throw UsageError("--target-ci is a fraction in (0, 1), e.g. 0.01");
+  if (o.repetitions < 1 || o.repetitions > 1000)
+    throw UsageError("--repetitions " + std::to_string(o.repetitions) + " is not in 1..1000");
+  if (!(o.config_timeout > 0)) throw UsageError("--config-timeout is a positive number of seconds");
+  if (o.gpu_queries != "auto" && o.gpu_queries != "on" && o.gpu_queries != "off")
+    throw UsageError("--gpu-queries '" + o.gpu_queries + "': use auto, on or off");
   s.min_time_s = o.min_time;
   s.max_time_s = o.max_time;
   s.target_ci = o.target_ci;
-  s.seed = o.seed;
+  // Each repetition interleaves in its own order; repetition 0 keeps the run's seed.
+  s.seed = o.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(o.worker_repetition);
   s.save_images = o.save_images;
   return s;
+}
+
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// What every child of a launched run is told: the same selection and settings, the parent's
+// timing source (so no child repeats the calibration).
+std::vector<std::string> childArgs(const RunOptions& o, TimingSource source, bool gpu_queries) {
+  std::vector<std::string> a{"run", "--suite", o.suite, "--size", o.size, "--min-time", exact(o.min_time),
+                             "--max-time", exact(o.max_time), "--target-ci", exact(o.target_ci),
+                             "--seed", std::to_string(o.seed), "--backend", o.context.backend,
+                             "--timing-source", std::string(timingSourceName(source)),
+                             "--gpu-queries", gpu_queries ? "on" : "off"};
+  if (o.context.device >= 0) a.insert(a.end(), {"--device", std::to_string(o.context.device)});
+  if (!o.filter.empty()) a.insert(a.end(), {"--filter", o.filter});
+  if (!o.shard.empty()) a.insert(a.end(), {"--shard", o.shard});
+  return a;
 }
 
 void progress(std::size_t done, std::size_t total, const std::string& current, Clock::time_point start) {
@@ -87,6 +141,16 @@ void progress(std::size_t done, std::size_t total, const std::string& current, C
   std::cerr << buf << current << '\n';
 }
 
+nlohmann::ordered_json totalsJson(const RunTotals& t) {
+  nlohmann::ordered_json j{{"setup_s", t.setup_s}, {"warmup_s", t.warmup_s}, {"measure_s", t.measure_s},
+                           {"final_s", t.final_s}, {"frame_s", t.frame_s},   {"frames", t.frames}};
+  // The harness's own work per frame outside the timed region: the interleaving, the stopping
+  // rule, the bookkeeping.
+  if (t.frames > 0)
+    j["overhead_ms_per_frame"] = (t.warmup_s + t.measure_s - t.frame_s) * 1000.0 / static_cast<double>(t.frames);
+  return j;
+}
+
 int runSuiteCommand(const RunOptions& o) {
   const std::vector<ConfigSpec> configs = selectConfigs(o);
   if (o.list) {
@@ -94,19 +158,28 @@ int runSuiteCommand(const RunOptions& o) {
     return 0;
   }
   RunSettings s = settings(o);
-  const auto context = createContext(toContextRequest(o.context));
+  std::unique_ptr<Context> context = createContext(toContextRequest(o.context));
   const GlCapabilities caps = queryCapabilities(*context);
   // A size the driver refuses is bad input: refuse it before any report file exists.
   { const OffscreenTarget probe({s.width, s.height, 0}, caps); }
+  if (o.gpu_queries == "on" && caps.timer_query_bits == 0)
+    throw EnvironmentError("--gpu-queries on: this driver has no timer queries; use auto or off");
   const std::string dir = o.out.empty() ? defaultOutDir() : o.out;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw UsageError("cannot create --out directory '" + dir + "': " + ec.message());
   s.image_dir = dir + "/images";
   if (s.save_images) std::filesystem::create_directories(s.image_dir, ec);
-  const TimerTrust trust = judgeTimerTrust(runTimerCalibration(*context, caps), caps.timer_query_bits);
+  TimerTrust trust;
+  if (!o.timing_source.empty()) {
+    trust.source = parseTimingSource(o.timing_source);
+    trust.reason = "given by the parent run";
+  } else {
+    trust = judgeTimerTrust(runTimerCalibration(*context, caps), caps.timer_query_bits);
+  }
   s.source = trust.source;
-  s.gpu_queries = caps.timer_query_bits > 0;
+  s.gpu_queries = caps.timer_query_bits > 0 && o.gpu_queries != "off";
+  const bool launched = !isWorker(o) && (o.isolate || o.repetitions > 1);
 
   nlohmann::ordered_json meta = machineInfo();
   meta["renderer"] = caps.renderer;
@@ -117,54 +190,62 @@ int runSuiteCommand(const RunOptions& o) {
   meta["device"] = context->info().device.name;
   meta["timing_source"] = timingSourceName(trust.source);
   meta["timer_trust"] = trust.reason;
+  meta["gpu_queries"] = s.gpu_queries;
   meta["suite"] = o.suite;
+  meta["filter"] = o.filter;
+  meta["shard"] = o.shard;
   meta["configs"] = configs.size();
   meta["seed"] = o.seed;
   meta["size"] = o.size;
+  meta["width"] = s.width;
+  meta["height"] = s.height;
+  meta["repetitions"] = o.repetitions;
+  meta["isolate"] = launched;
+  if (launched) meta["config_timeout_s"] = o.config_timeout;
   meta["command_line"] = o.argv;
   meta["executable"] = o.argv.empty() ? "" : o.argv.front();
-  meta["status"] = "running";
-  writeJsonAtomically(dir + "/meta.json", meta);
-
-  CsvFile results(dir + "/results.csv", resultColumns());
-  CsvFile samples(dir + "/samples.csv", {"config", "frame", "cpu_ms", "gpu_ms"});
-  nlohmann::ordered_json doc{{"context", benchmarkContext(meta)},
-                             {"benchmarks", nlohmann::ordered_json::array()}};
-  writeJsonAtomically(dir + "/results.json", doc);
+  RunWriter writer(dir, std::move(meta));
 
   g_stop = 0;
   std::signal(SIGINT, onStopSignal);
   std::signal(SIGTERM, onStopSignal);
   const auto start = Clock::now();
-  int failed = 0, skipped = 0;
   RunHooks hooks;
   hooks.stop = &g_stop;
   hooks.group_done = [&](const std::vector<ConfigResult>& group) {
-    for (const ConfigResult& r : group) {
-      results.row(resultFields(r));
-      writeSamples(samples, r);
-      doc["benchmarks"].push_back(benchmarkEntry(r));
-      failed += r.status == "failed" ? 1 : 0;
-      skipped += r.status == "skipped" ? 1 : 0;
-    }
-    writeJsonAtomically(dir + "/results.json", doc);
+    for (const ConfigResult& r : group) writer.add(r);
   };
   if (!o.quiet) {
     hooks.progress = [&](std::size_t done, std::size_t total, const std::string& current) {
       progress(done, total, current, start);
     };
   }
-  runConfigs(*context, caps, configs, s, hooks);
+  nlohmann::ordered_json extra;
+  if (launched) {
+    context.reset();  // the children make their own; this one is not needed while they run
+    LaunchPlan plan;
+    plan.child_args = childArgs(o, trust.source, s.gpu_queries);
+    plan.repetitions = o.repetitions;
+    plan.config_timeout_s = o.config_timeout;
+    plan.seed = o.seed;
+    plan.work_dir = dir + "/.launches";
+    plan.log_dir = dir + "/logs";
+    plan.image_dir = s.image_dir;
+    plan.save_images = s.save_images;
+    const LaunchTotals t = runLaunched(configs, plan, hooks);
+    extra["totals"] = totalsJson(t.run);
+    extra["totals"]["launches"] = t.launches;
+    extra["totals"]["launch_s"] = t.launch_s;
+  } else {
+    extra["totals"] = totalsJson(runConfigs(*context, caps, configs, s, hooks));
+  }
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-
-  meta["status"] = g_stop ? "interrupted" : "complete";
-  meta["configs_done"] = doc["benchmarks"].size();
-  meta["wall_s"] = secondsSince(start);
-  writeJsonAtomically(dir + "/meta.json", meta);
+  extra["wall_s"] = secondsSince(start);
+  writer.finish(g_stop ? "interrupted" : "complete", extra);
   if (!o.quiet) {
-    std::cerr << "texbench: " << doc["benchmarks"].size() << " of " << configs.size() << " configs in " << dir
-              << "/ (" << failed << " failed, " << skipped << " skipped; timing "
+    std::cerr << "texbench: " << writer.done() << " of " << configs.size() << " configs in " << dir << "/ ("
+              << writer.failed() << " failed, " << writer.skipped() << " skipped; timing "
               << timingSourceName(trust.source) << ")\n";
   }
   return g_stop ? 130 : 0;
@@ -183,13 +264,24 @@ std::function<int()> addRunCommand(CLI::App& app, std::vector<std::string> argv)
   cmd->add_option("--min-time", o->min_time, "Seconds each config is sampled at least (default 0.5)");
   cmd->add_option("--max-time", o->max_time, "Seconds each config is sampled at most (default 3)");
   cmd->add_option("--target-ci", o->target_ci,
-                  "Stop once the median's 95% CI half-width is this fraction (0.01)");
+                  "Stop once the median's (and a group's ratios') 95% CI half-width is this fraction (0.01)");
   cmd->add_option("--seed", o->seed, "Seed of the interleaving order and the bootstrap (default 1)");
+  cmd->add_option("--repetitions", o->repetitions,
+                  "Measure each config R times, each time in a fresh process (default 1)");
+  cmd->add_flag("--isolate", o->isolate, "Measure each config (paired group) in a child process");
+  cmd->add_option("--config-timeout", o->config_timeout,
+                  "With --isolate/--repetitions: seconds a config may take before it is killed (120)");
+  cmd->add_option("--gpu-queries", o->gpu_queries,
+                  "Record GL_TIME_ELAPSED beside wall time: auto (when the driver has them), on, off");
   cmd->add_option("--filter", o->filter, "Only configs whose name matches this regex (groups kept whole)");
   cmd->add_option("--shard", o->shard, "I/N: only the I-th of N deterministic parts of the suite");
   cmd->add_flag("--list", o->list, "Print the expanded config names and exit");
   cmd->add_flag("--save-images", o->save_images, "Write each config's final frame as DIR/images/NAME.png");
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
+  // The parent of --isolate/--repetitions talks to its children through these.
+  cmd->add_option("--worker-configs", o->worker_configs)->group("");
+  cmd->add_option("--worker-repetition", o->worker_repetition)->group("");
+  cmd->add_option("--timing-source", o->timing_source)->group("");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     return runSuiteCommand(*o);

@@ -44,7 +44,8 @@ const std::vector<std::string>& resultColumns() {
       "cpu_median_ms", "ratio", "ratio_ci_low", "ratio_ci_high", "compile_ms", "program_bytes", "image_hash",
       "status", "error",
       // After the documented core, in this order: more statistics and the group.
-      "p5_ms", "p99_ms", "mad_ms", "outliers", "warmup_frames", "group"};
+      "p5_ms", "p99_ms", "mad_ms", "outliers", "warmup_frames", "group", "index", "repetitions",
+      "repetition_cv"};
   return columns;
 }
 
@@ -90,7 +91,10 @@ std::vector<std::string> resultFields(const ConfigResult& r) {
           optional(r.mad_ms, timed),
           timed ? std::to_string(r.outliers) : "",
           timed ? std::to_string(r.warmup_frames) : "",
-          r.spec.group >= 0 ? std::to_string(r.spec.group) : ""};
+          r.spec.group >= 0 ? std::to_string(r.spec.group) : "",
+          r.spec.index >= 0 ? std::to_string(r.spec.index) : "",
+          timed ? std::to_string(r.repetitions) : "",
+          optional(r.repetition_cv, timed && r.repetitions > 1)};
 }
 
 CsvFile::CsvFile(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {
@@ -105,10 +109,19 @@ void CsvFile::row(const std::vector<std::string>& fields) {
   if (!out_) throw UsageError("cannot write '" + path_ + "' (disk full?)");
 }
 
+const std::vector<std::string>& sampleColumns() {
+  static const std::vector<std::string> columns = {"config", "frame", "cpu_ms", "gpu_ms", "repetition"};
+  return columns;
+}
+
 void writeSamples(CsvFile& file, const ConfigResult& r) {
+  const auto rep = [&](std::size_t i) { return i < r.repetition.size() ? r.repetition[i] : 0; };
+  std::size_t frame = 0;  // counts from 0 within each repetition
   for (std::size_t i = 0; i < r.cpu_ms.size(); ++i) {
+    if (i > 0 && rep(i) != rep(i - 1)) frame = 0;
     const double g = i < r.gpu_ms.size() ? r.gpu_ms[i] : -1;
-    file.row({r.spec.name, std::to_string(i), num(r.cpu_ms[i], "%.6f"), g >= 0 ? num(g, "%.6f") : ""});
+    file.row({r.spec.name, std::to_string(frame++), num(r.cpu_ms[i], "%.6f"), g >= 0 ? num(g, "%.6f") : "",
+              std::to_string(rep(i))});
   }
 }
 

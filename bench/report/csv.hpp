@@ -28,7 +28,9 @@ class CsvFile {
   std::ofstream out_;
 };
 
-// samples.csv rows for one result: config, frame, cpu_ms, gpu_ms (empty where none).
+// samples.csv: config, frame (from 0 within each repetition), cpu_ms, gpu_ms (empty where none),
+// repetition (0-based launch).
+const std::vector<std::string>& sampleColumns();
 void writeSamples(CsvFile& file, const ConfigResult& r);
 
 }  // namespace texbench

@@ -2,11 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "core/errors.hpp"
+#include "suite/summary.hpp"
+#include "timing/statistics.hpp"
 
 namespace texbench {
 
@@ -27,24 +30,10 @@ nlohmann::ordered_json benchmarkContext(const nlohmann::ordered_json& meta) {
           {"timing_source", get("timing_source")}};
 }
 
-nlohmann::ordered_json benchmarkEntry(const ConfigResult& r) {
-  const bool timed = r.status == "ok" && !r.cpu_ms.empty();
-  nlohmann::ordered_json e{{"name", r.spec.name},
-                           {"family_index", 0},
-                           {"per_family_instance_index", 0},
-                           {"run_name", r.spec.name},
-                           {"run_type", "iteration"},
-                           {"repetitions", 1},
-                           {"repetition_index", 0},
-                           {"threads", 1},
-                           {"iterations", r.cpu_ms.size()},
-                           {"real_time", timed ? r.median_ms : 0.0},
-                           {"cpu_time", timed ? r.cpu_median_ms : 0.0},
-                           {"time_unit", "ms"}};
-  if (!timed) {
-    e["error_occurred"] = true;
-    e["error_message"] = r.status + ": " + r.error;
-  }
+namespace {
+
+// texbench's own fields, the same on every entry of a config.
+void addCounters(nlohmann::ordered_json& e, const ConfigResult& r) {
   e["technique"] = r.spec.technique;
   e["form"] = r.form;
   e["timing_source"] = r.timing_source;
@@ -64,7 +53,71 @@ nlohmann::ordered_json benchmarkEntry(const ConfigResult& r) {
     e["ratio_ci_high"] = r.ratio_ci_high;
   }
   e["image_hash"] = r.image_hash;
-  return e;
+}
+
+nlohmann::ordered_json entry(const ConfigResult& r, const std::string& name, const char* run_type, int index,
+                             std::size_t iterations, double real_time, double cpu_time) {
+  return {{"name", name},
+          {"family_index", std::max(r.spec.index, 0)},
+          {"per_family_instance_index", 0},
+          {"run_name", r.spec.name},
+          {"run_type", run_type},
+          {"repetitions", r.repetitions},
+          {"repetition_index", index},
+          {"threads", 1},
+          {"iterations", iterations},
+          {"real_time", real_time},
+          {"cpu_time", cpu_time},
+          {"time_unit", "ms"}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json benchmarkEntries(const ConfigResult& r) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  const bool timed = r.status == "ok" && !r.cpu_ms.empty();
+  if (!timed) {
+    nlohmann::ordered_json e = entry(r, r.spec.name, "iteration", 0, 0, 0.0, 0.0);
+    e["error_occurred"] = true;
+    e["error_message"] = r.status + ": " + r.error;
+    addCounters(e, r);
+    out.push_back(e);
+    return out;
+  }
+  if (r.repetitions <= 1) {
+    nlohmann::ordered_json e = entry(r, r.spec.name, "iteration", 0, r.cpu_ms.size(), r.median_ms, r.cpu_median_ms);
+    addCounters(e, r);
+    out.push_back(e);
+    return out;
+  }
+  // As Google Benchmark writes repetitions: one iteration entry per launch, then aggregates.
+  const RepetitionSplit split = splitByRepetition(r);
+  std::vector<double> reported, wall;
+  std::size_t offset = 0;
+  for (std::size_t k = 0; k < split.spans.size(); ++k) {
+    const std::span<const double> cpu(r.cpu_ms.data() + offset, split.spans[k].size());
+    offset += cpu.size();
+    reported.push_back(median(split.spans[k]));
+    wall.push_back(median(cpu));
+    nlohmann::ordered_json e =
+        entry(r, r.spec.name, "iteration", static_cast<int>(k), cpu.size(), reported.back(), wall.back());
+    addCounters(e, r);
+    out.push_back(e);
+  }
+  const auto aggregate = [&](const char* what, const char* unit, double real_time, double cpu_time) {
+    nlohmann::ordered_json e =
+        entry(r, r.spec.name + "_" + what, "aggregate", 0, split.spans.size(), real_time, cpu_time);
+    e.erase("repetition_index");
+    e["aggregate_name"] = what;
+    e["aggregate_unit"] = unit;
+    addCounters(e, r);
+    out.push_back(e);
+  };
+  aggregate("mean", "time", mean(reported), mean(wall));
+  aggregate("median", "time", median(reported), median(wall));
+  aggregate("stddev", "time", stddev(reported), stddev(wall));
+  aggregate("cv", "percentage", cv(reported), cv(wall));
+  return out;
 }
 
 void writeJsonAtomically(const std::string& path, const nlohmann::ordered_json& doc) {

@@ -14,10 +14,12 @@ namespace texbench {
 // Google Benchmark's context fields, filled from this machine and run.
 nlohmann::ordered_json benchmarkContext(const nlohmann::ordered_json& meta);
 
-// One entry per result: name, run_name, run_type "iteration", repetitions, repetition_index,
+// A result's entries: name, run_name, run_type "iteration", repetitions, repetition_index,
 // threads, iterations (timed frames), real_time (median, reported clock), cpu_time (median wall
-// time), time_unit "ms", and texbench's own fields as counters.
-nlohmann::ordered_json benchmarkEntry(const ConfigResult& r);
+// time), time_unit "ms", and texbench's own fields as counters. With several repetitions, as
+// Google Benchmark does: one iteration entry per repetition, then the aggregates NAME_mean,
+// NAME_median, NAME_stddev, NAME_cv (run_type "aggregate") over the repetitions' medians.
+nlohmann::ordered_json benchmarkEntries(const ConfigResult& r);
 
 // Writes `doc` to `path` through a temporary and a rename: the file is always whole.
 void writeJsonAtomically(const std::string& path, const nlohmann::ordered_json& doc);

@@ -147,6 +147,7 @@ std::vector<ConfigSpec> expandSuite(std::string_view text, std::string_view sour
     }
   }
   if (out.empty()) throw UsageError(std::string(source_name) + " holds no configs");
+  for (std::size_t i = 0; i < out.size(); ++i) out[i].index = static_cast<int>(i);
   return out;
 }
 

@@ -24,6 +24,7 @@ struct ConfigSpec {
   double view = 0;
   TechniqueRequest request;  // steps, form, shadow, scale and other parameters
   int group = -1;            // paired group (a form sweep), -1 when alone
+  int index = -1;            // position in the expanded suite (before --filter/--shard)
   std::string name;          // canonical: fixed field order, only the fields given
 };
 

@@ -24,8 +24,13 @@ struct ConfigResult {
   long program_bytes = 0;
   std::string image_hash;
   int warmup_frames = 0;
-  // Every timed frame, in order; gpu_ms is -1 where the driver gave none.
+  // Every timed frame, in order; gpu_ms is -1 where the driver gave none. `repetition` gives each
+  // frame's launch (0-based) when the config was measured by separate processes
+  // (--repetitions); empty means one launch.
   std::vector<double> cpu_ms, gpu_ms;
+  std::vector<int> repetition;
+  int repetitions = 1;
+  double repetition_cv = 0;  // CV of the per-repetition medians (0 with one repetition)
   // Statistics of the reported clock (timing_source).
   std::string timing_source;
   double median_ms = 0, mean_ms = 0, min_ms = 0, p5_ms = 0, p95_ms = 0, p99_ms = 0, stddev_ms = 0, cv = 0,

@@ -1,6 +1,8 @@
 #include "suite/runner.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -11,6 +13,8 @@
 #include "render/camera.hpp"
 #include "render/scene.hpp"
 #include "render/technique_program.hpp"
+#include "suite/suites.hpp"
+#include "suite/summary.hpp"
 #include "techniques/registry.hpp"
 #include "textures/image_io.hpp"
 #include "textures/texture_source.hpp"
@@ -122,20 +126,38 @@ void warmUp(Member& m, const RunHooks& hooks) {
   m.result.warmup_frames = static_cast<int>(m.cpu_all.size());
 }
 
-bool precise(const Member& m, double target) {
+// The relative half-width of the median's 95% interval from order statistics (cheap enough to
+// check while sampling); infinite until there are ten frames.
+double relativeHalfWidth(const Member& m) {
   const std::span<const double> timed(m.cpu_all.data() + m.result.warmup_frames,
                                       m.cpu_all.size() - static_cast<std::size_t>(m.result.warmup_frames));
-  if (timed.size() < 10) return false;
+  if (timed.size() < 10) return std::numeric_limits<double>::infinity();
   const Interval ci = medianCiOrderStatistics(timed);
   const double med = median(timed);
-  return med > 0 && (ci.high - ci.low) / 2.0 <= target * med;
+  return med > 0 ? (ci.high - ci.low) / 2.0 / med : std::numeric_limits<double>::infinity();
 }
 
-void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks& hooks) {
+// Precise enough: every member's median within the target, and in a paired group every ratio to
+// the first member too. The ratio's relative half-width is taken as the root sum of squares of
+// its two medians' (independent samples; interleaving makes the true one smaller), so a group
+// samples until its ratios, the numbers it exists for, reach the target.
+bool precise(const std::vector<Member*>& members, double target) {
+  std::vector<double> h;
+  for (const Member* m : members) h.push_back(relativeHalfWidth(*m));
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    if (h[i] > target) return false;
+    if (i > 0 && std::hypot(h[0], h[i]) > target) return false;
+  }
+  return true;
+}
+
+void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks& hooks, RunTotals& totals) {
+  const auto warm_start = Clock::now();
   for (Member* m : members) {
     m->frame->scene.bindTextures();
     warmUp(*m, hooks);
   }
+  totals.warmup_s += secondsSince(warm_start);
   SplitMix64 rng(s.seed ^ (0x9E37u * static_cast<std::uint64_t>(members.front()->result.spec.group + 2)));
   const auto start = Clock::now();
   const double n = static_cast<double>(members.size());
@@ -151,12 +173,13 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.
     if (elapsed >= s.min_time_s * n && elapsed - last_check > 0.2) {
       last_check = elapsed;
-      if (std::all_of(members.begin(), members.end(),
-                      [&](const Member* m) { return precise(*m, s.target_ci); }))
-        break;
+      if (precise(members, s.target_ci)) break;
     }
   }
+  totals.measure_s += secondsSince(start);
   for (Member* m : members) {
+    for (double ms : m->cpu_all) totals.frame_s += ms / 1000.0;
+    totals.frames += m->cpu_all.size();
     m->timer->drain([&](std::size_t i, double gpu) {
       if (i < m->gpu_all.size()) m->gpu_all[i] = gpu;
     });
@@ -189,82 +212,35 @@ void finalFrames(std::vector<Member*>& members, const OffscreenTarget& target, c
   }
 }
 
-void ratios(std::vector<Member>& group, std::uint64_t seed) {
-  if (group.size() < 2 || group.front().result.spec.group < 0) return;
-  const ConfigResult& base = group.front().result;
-  if (base.status != "ok" || base.median_ms <= 0) return;
-  const auto& a = base.timing_source == "gpu-query" ? base.gpu_ms : base.cpu_ms;
-  for (Member& m : group) {
-    ConfigResult& r = m.result;
-    if (r.status != "ok") continue;
-    const auto& b = r.timing_source == "gpu-query" ? r.gpu_ms : r.cpu_ms;
-    r.ratio = r.median_ms / base.median_ms;
-    const Interval ci = bootstrapRatioCi(a, b, 0.95, 2000, seed);
-    r.ratio_ci_low = ci.low;
-    r.ratio_ci_high = ci.high;
-  }
-}
-
 }  // namespace
 
-void summarise(ConfigResult& r, std::uint64_t seed) {
-  if (r.cpu_ms.empty()) return;
-  std::vector<double> gpu;
-  for (double g : r.gpu_ms)
-    if (g >= 0) gpu.push_back(g);
-  r.cpu_median_ms = median(r.cpu_ms);
-  r.gpu_median_ms = gpu.empty() ? -1 : median(gpu);
-  const bool use_gpu = r.timing_source == "gpu-query" && gpu.size() == r.cpu_ms.size();
-  if (r.timing_source == "gpu-query" && !use_gpu) r.timing_source = "cpu-wall";
-  const std::vector<double>& x = use_gpu ? gpu : r.cpu_ms;
-  r.median_ms = median(x);
-  r.mean_ms = mean(x);
-  r.min_ms = minimum(x);
-  r.p5_ms = percentile(x, 5);
-  r.p95_ms = percentile(x, 95);
-  r.p99_ms = percentile(x, 99);
-  r.stddev_ms = x.size() > 1 ? stddev(x) : 0;
-  r.cv = x.size() > 1 ? cv(x) : 0;
-  r.mad_ms = mad(x);
-  r.outliers = tukeyOutliers(x).total();
-  const Interval ci = bootstrapMedianCi(x, 0.95, 2000, seed);
-  r.ci_low_ms = ci.low;
-  r.ci_high_ms = ci.high;
-}
-
-void runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
-                const RunSettings& s, const RunHooks& hooks) {
+RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
+                     const RunSettings& s, const RunHooks& hooks) {
+  RunTotals totals;
   InputCache cache;
   const OffscreenTarget target({s.width, s.height, 0}, caps);
-  // Groups in suite order: a lone config is its own group.
-  std::vector<std::vector<std::size_t>> groups;
-  std::map<int, std::size_t> group_index;
-  for (std::size_t i = 0; i < configs.size(); ++i) {
-    if (configs[i].group < 0) {
-      groups.push_back({i});
-      continue;
-    }
-    const auto [it, inserted] = group_index.try_emplace(configs[i].group, groups.size());
-    if (inserted) groups.emplace_back();
-    groups[it->second].push_back(i);
-  }
+  const auto groups = measurementUnits(configs);
   std::size_t done = 0;
   for (const auto& g : groups) {
     if (stopped(hooks)) break;
     if (hooks.progress) hooks.progress(done, configs.size(), configs[g.front()].name);
     std::vector<Member> members(g.size());
     std::vector<Member*> runnable;
+    const auto setup_start = Clock::now();
     for (std::size_t k = 0; k < g.size(); ++k) {
       members[k].result.spec = configs[g[k]];
       members[k].result.timing_source = std::string(timingSourceName(s.source));
       prepare(members[k], context, caps, cache, s);
       if (members[k].result.status == "ok") runnable.push_back(&members[k]);
     }
+    totals.setup_s += secondsSince(setup_start);
     if (!runnable.empty()) {
       target.bind();
       try {
-        measure(runnable, s, hooks);
+        measure(runnable, s, hooks, totals);
+        const auto final_start = Clock::now();
         finalFrames(runnable, target, s);
+        totals.final_s += secondsSince(final_start);
         context.check("measuring " + configs[g.front()].name);
       } catch (const std::exception& e) {
         for (Member* m : runnable) {
@@ -274,14 +250,15 @@ void runConfigs(Context& context, const GlCapabilities& caps, const std::vector<
       }
       if (stopped(hooks)) break;  // an interrupted group is not reported half-measured
       for (Member* m : runnable) summarise(m->result, s.seed);
-      ratios(members, s.seed);
     }
     std::vector<ConfigResult> results;
     for (Member& m : members) results.push_back(std::move(m.result));
+    pairRatios(results, s.seed);
     done += results.size();
     if (hooks.group_done) hooks.group_done(results);
   }
   if (hooks.progress) hooks.progress(done, configs.size(), "");
+  return totals;
 }
 
 }  // namespace texbench

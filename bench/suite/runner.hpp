@@ -35,11 +35,17 @@ struct RunHooks {
   const volatile std::sig_atomic_t* stop = nullptr;  // set by a signal: finish the frame, then stop
 };
 
-// Runs every config; a config that cannot run is recorded (skipped/failed) and the run goes on.
-void runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
-                const RunSettings& settings, const RunHooks& hooks);
+// Where a run's time went, for its meta.json and the harness's own-cost figures: setup (inputs,
+// uploads, compiles), warm-up, the measuring loop, the final frame and its readback; frame_s
+// sums the timed frames (warm-up included), so (warmup_s + measure_s - frame_s) / frames is
+// the harness's bookkeeping per frame outside the timed region.
+struct RunTotals {
+  double setup_s = 0, warmup_s = 0, measure_s = 0, final_s = 0, frame_s = 0;
+  std::size_t frames = 0;
+};
 
-// Fills a result's statistics from its samples (pure; the reporters' tests use it too).
-void summarise(ConfigResult& r, std::uint64_t seed);
+// Runs every config; a config that cannot run is recorded (skipped/failed) and the run goes on.
+RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
+                     const RunSettings& settings, const RunHooks& hooks);
 
 }  // namespace texbench

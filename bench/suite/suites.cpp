@@ -1,5 +1,6 @@
 #include "suite/suites.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -122,21 +123,29 @@ Shard parseShard(std::string_view text) {
   return {i - 1, n};
 }
 
-std::vector<ConfigSpec> shardConfigs(const std::vector<ConfigSpec>& configs, Shard shard) {
-  std::vector<ConfigSpec> out;
-  std::map<int, int> unit_of_group;  // group -> unit number
-  int units = 0;
-  for (const ConfigSpec& c : configs) {
-    int unit = 0;
-    if (c.group >= 0) {
-      const auto [it, inserted] = unit_of_group.try_emplace(c.group, units);
-      if (inserted) ++units;
-      unit = it->second;
-    } else {
-      unit = units++;
+std::vector<std::vector<std::size_t>> measurementUnits(const std::vector<ConfigSpec>& configs) {
+  std::vector<std::vector<std::size_t>> units;
+  std::map<int, std::size_t> unit_of_group;
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    if (configs[i].group < 0) {
+      units.push_back({i});
+      continue;
     }
-    if (unit % shard.count == shard.index) out.push_back(c);
+    const auto [it, inserted] = unit_of_group.try_emplace(configs[i].group, units.size());
+    if (inserted) units.emplace_back();
+    units[it->second].push_back(i);
   }
+  return units;
+}
+
+std::vector<ConfigSpec> shardConfigs(const std::vector<ConfigSpec>& configs, Shard shard) {
+  const auto units = measurementUnits(configs);
+  std::vector<std::size_t> keep;
+  for (std::size_t u = static_cast<std::size_t>(shard.index); u < units.size(); u += static_cast<std::size_t>(shard.count))
+    keep.insert(keep.end(), units[u].begin(), units[u].end());
+  std::sort(keep.begin(), keep.end());  // suite order
+  std::vector<ConfigSpec> out;
+  for (std::size_t i : keep) out.push_back(configs[i]);
   return out;
 }
 

@@ -25,6 +25,10 @@ std::vector<ConfigSpec> loadSuite(std::string_view name_or_path);
 // a bad regex.
 std::vector<ConfigSpec> filterConfigs(std::vector<ConfigSpec> configs, const std::string& regex);
 
+// The units a run measures, in suite order: each paired group's members together (indices into
+// `configs`), each lone config alone. Shards, worker processes and repetitions deal in units.
+std::vector<std::vector<std::size_t>> measurementUnits(const std::vector<ConfigSpec>& configs);
+
 struct Shard {
   int index = 0;  // 0-based
   int count = 1;

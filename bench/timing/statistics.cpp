@@ -150,6 +150,65 @@ Interval bootstrapRatioCi(std::span<const double> a, std::span<const double> b, 
   return quantiles(ratios, level);
 }
 
+namespace {
+
+void requireClusters(const std::vector<std::span<const double>>& c, const char* what) {
+  if (c.empty()) throw std::invalid_argument(std::string(what) + " needs at least one cluster");
+  for (const auto& s : c) requireSamples(s, 1, what);
+}
+
+// One two-level resample into `pool`: cluster picks[k], then its frames with replacement.
+void resampleClusters(const std::vector<std::span<const double>>& clusters, const std::vector<std::size_t>& picks,
+                      std::vector<double>& pool, SplitMix64& rng) {
+  pool.clear();
+  for (std::size_t k : picks) {
+    const std::span<const double> c = clusters[k];
+    for (std::size_t i = 0; i < c.size(); ++i) pool.push_back(c[rng.below(c.size())]);
+  }
+}
+
+void pickClusters(std::size_t n, std::vector<std::size_t>& picks, SplitMix64& rng) {
+  picks.resize(n);
+  for (std::size_t& k : picks) k = n == 1 ? 0 : rng.below(n);
+}
+
+}  // namespace
+
+Interval clusteredMedianCi(const std::vector<std::span<const double>>& clusters, double level, int resamples,
+                           std::uint64_t seed) {
+  requireClusters(clusters, "clusteredMedianCi");
+  SplitMix64 rng(seed);
+  std::vector<std::size_t> picks;
+  std::vector<double> pool, medians;
+  medians.reserve(static_cast<std::size_t>(resamples));
+  for (int i = 0; i < resamples; ++i) {
+    pickClusters(clusters.size(), picks, rng);
+    resampleClusters(clusters, picks, pool, rng);
+    medians.push_back(medianInPlace(pool));
+  }
+  return quantiles(medians, level);
+}
+
+Interval clusteredRatioCi(const std::vector<std::span<const double>>& a,
+                          const std::vector<std::span<const double>>& b, double level, int resamples,
+                          std::uint64_t seed) {
+  requireClusters(a, "clusteredRatioCi");
+  requireClusters(b, "clusteredRatioCi");
+  if (a.size() != b.size()) throw std::invalid_argument("clusteredRatioCi needs paired clusters");
+  SplitMix64 rng(seed);
+  std::vector<std::size_t> picks;
+  std::vector<double> pa, pb, ratios;
+  ratios.reserve(static_cast<std::size_t>(resamples));
+  for (int i = 0; i < resamples; ++i) {
+    pickClusters(a.size(), picks, rng);
+    resampleClusters(a, picks, pa, rng);
+    resampleClusters(b, picks, pb, rng);
+    const double ma = medianInPlace(pa);
+    ratios.push_back(ma != 0 ? medianInPlace(pb) / ma : 0.0);
+  }
+  return quantiles(ratios, level);
+}
+
 Interval medianCiOrderStatistics(std::span<const double> samples, double z) {
   requireSamples(samples, 1, "medianCiOrderStatistics");
   std::vector<double> v(samples.begin(), samples.end());

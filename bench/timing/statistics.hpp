@@ -48,6 +48,21 @@ Interval bootstrapMedianCi(std::span<const double> samples, double level, int re
 Interval bootstrapRatioCi(std::span<const double> a, std::span<const double> b, double level, int resamples,
                           std::uint64_t seed);
 
+// Two-level (clustered) bootstrap for samples that come in clusters, such as the frames of
+// separate process launches (repetitions): frames within one launch are correlated, so the
+// frame-level bootstrap above understates the uncertainty between launches. Each resample draws
+// clusters with replacement, then frames with replacement within each drawn cluster, and takes
+// the median of the pool. `clusters` holds each cluster's samples. With one cluster this is the
+// frame-level bootstrap.
+Interval clusteredMedianCi(const std::vector<std::span<const double>>& clusters, double level, int resamples,
+                           std::uint64_t seed);
+// The ratio of pooled medians (b over a) where a[k] and b[k] were measured together (the same
+// launch, interleaved): clusters are drawn in pairs, the same k for both, so what the launch did
+// to both cancels in the ratio as it does in the measurement.
+Interval clusteredRatioCi(const std::vector<std::span<const double>>& a,
+                          const std::vector<std::span<const double>>& b, double level, int resamples,
+                          std::uint64_t seed);
+
 // The distribution-free interval of the median from order statistics (normal approximation
 // of the binomial): O(n), cheap enough to decide when to stop sampling; the bootstrap gives the
 // reported interval.

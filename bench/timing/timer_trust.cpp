@@ -2,12 +2,19 @@
 
 #include <cstdio>
 
+#include "core/errors.hpp"
 #include "timing/statistics.hpp"
 
 namespace texbench {
 
 std::string_view timingSourceName(TimingSource source) {
   return source == TimingSource::gpu_query ? "gpu-query" : "cpu-wall";
+}
+
+TimingSource parseTimingSource(std::string_view name) {
+  if (name == "gpu-query") return TimingSource::gpu_query;
+  if (name == "cpu-wall") return TimingSource::cpu_wall;
+  throw UsageError("timing source '" + std::string(name) + "': use cpu-wall or gpu-query");
 }
 
 namespace {

@@ -10,6 +10,7 @@ namespace texbench {
 
 enum class TimingSource { cpu_wall, gpu_query };
 std::string_view timingSourceName(TimingSource source);  // "cpu-wall" or "gpu-query"
+TimingSource parseTimingSource(std::string_view name);   // the inverse; UsageError otherwise
 
 // Frames of one fixed workload, each timed by GL_TIME_ELAPSED and by wall time around a frame
 // ending in glFinish. Warm-up frames are already dropped.

@@ -4,7 +4,7 @@
 
 #include "report/csv.hpp"
 #include "report/json_report.hpp"
-#include "suite/runner.hpp"
+#include "suite/summary.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace texbench {
@@ -85,7 +85,9 @@ TEST(Summary, StatisticsOfTheReportedClock) {
 }
 
 TEST(GoogleBenchmarkJson, HasItsFieldNames) {
-  const auto e = benchmarkEntry(timedResult());
+  const auto entries = benchmarkEntries(timedResult());
+  ASSERT_EQ(entries.size(), 1u);
+  const auto& e = entries[0];
   for (const char* key : {"name", "run_name", "run_type", "repetitions", "repetition_index", "threads", "iterations",
                           "real_time", "cpu_time", "time_unit"}) {
     EXPECT_TRUE(e.contains(key)) << key;
@@ -98,6 +100,31 @@ TEST(GoogleBenchmarkJson, HasItsFieldNames) {
                           "caches", "library_build_type"}) {
     EXPECT_TRUE(ctx.contains(key)) << key;
   }
+}
+
+TEST(GoogleBenchmarkJson, RepetitionsAsGoogleBenchmarkWritesThem) {
+  ConfigResult r = timedResult();
+  r.repetition.clear();
+  for (int i = 0; i < 50; ++i) r.repetition.push_back(i / 20);  // 20, 20 and 10 frames
+  summarise(r, 1);
+  ASSERT_EQ(r.repetitions, 3);
+  const auto entries = benchmarkEntries(r);
+  ASSERT_EQ(entries.size(), 3u + 4u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(entries[static_cast<std::size_t>(k)]["run_type"], "iteration");
+    EXPECT_EQ(entries[static_cast<std::size_t>(k)]["repetition_index"], k);
+    EXPECT_EQ(entries[static_cast<std::size_t>(k)]["repetitions"], 3);
+  }
+  EXPECT_EQ(entries[2]["iterations"], 10);
+  const char* aggregates[] = {"mean", "median", "stddev", "cv"};
+  for (int k = 0; k < 4; ++k) {
+    const auto& e = entries[static_cast<std::size_t>(3 + k)];
+    EXPECT_EQ(e["run_type"], "aggregate");
+    EXPECT_EQ(e["aggregate_name"], aggregates[k]);
+    EXPECT_EQ(e["name"], r.spec.name + "_" + aggregates[k]);
+    EXPECT_EQ(e["run_name"], r.spec.name);
+  }
+  EXPECT_EQ(entries[6]["aggregate_unit"], "percentage");
 }
 
 using AtomicJson = testing::ScratchDir;

@@ -90,6 +90,41 @@ TEST(Bootstrap, RatioOfMedians) {
   EXPECT_LT(r.high - r.low, 0.02);
 }
 
+TEST(ClusteredBootstrap, WidensWithBetweenLaunchSpreadAndPairsRatios) {
+  // Five launches whose medians differ by up to 8% (a launch-level effect), each with tight
+  // frames: the frame-level interval misses the spread, the clustered one holds it.
+  SplitMix64 rng(5);
+  const double offsets[] = {1.00, 1.08, 0.97, 1.03, 1.01};
+  std::vector<std::vector<double>> a(5), b(5);
+  std::vector<double> pooled;
+  for (int k = 0; k < 5; ++k) {
+    for (int i = 0; i < 200; ++i) {
+      const double noise = 1 + static_cast<double>(rng.below(1000)) / 100000.0;  // 1% frame noise
+      a[static_cast<std::size_t>(k)].push_back(10 * offsets[k] * noise);
+      b[static_cast<std::size_t>(k)].push_back(15 * offsets[k] * noise);  // the same launch effect
+      pooled.push_back(10 * offsets[k] * noise);
+    }
+  }
+  const std::vector<std::span<const double>> ca(a.begin(), a.end()), cb(b.begin(), b.end());
+  const Interval flat = bootstrapMedianCi(pooled, 0.95, 1000, 3);
+  const Interval clustered = clusteredMedianCi(ca, 0.95, 1000, 3);
+  EXPECT_GT(clustered.high - clustered.low, 3 * (flat.high - flat.low));
+  EXPECT_LE(clustered.low, median(pooled));
+  EXPECT_GE(clustered.high, median(pooled));
+  EXPECT_EQ(clusteredMedianCi(ca, 0.95, 1000, 3).low, clustered.low) << "seeded";
+  // Paired by launch, the launch effect cancels: the ratio's interval is tight around 1.5.
+  const Interval ratio = clusteredRatioCi(ca, cb, 0.95, 1000, 3);
+  EXPECT_LT(ratio.low, 1.5 + 1e-9);
+  EXPECT_GT(ratio.high, 1.5 - 1e-9);
+  EXPECT_LT(ratio.high - ratio.low, 0.03);
+  // One cluster: the frame-level bootstrap's width.
+  const std::vector<std::span<const double>> one{std::span<const double>(pooled)};
+  const Interval single = clusteredMedianCi(one, 0.95, 1000, 3);
+  EXPECT_NEAR(single.high - single.low, flat.high - flat.low, 0.5 * (flat.high - flat.low));
+  EXPECT_THROW(clusteredMedianCi({}, 0.95, 10, 1), std::invalid_argument);
+  EXPECT_THROW(clusteredRatioCi(ca, {cb.begin(), cb.begin() + 2}, 0.95, 10, 1), std::invalid_argument);
+}
+
 TEST(SplitHalf, StableOnlyWhenBothHalvesAgree) {
   std::vector<double> warming = {9, 8, 7, 6, 5, 5, 5, 5};
   EXPECT_FALSE(splitHalfStable(warming, 8, 0.02));

@@ -1,0 +1,126 @@
+#include "core/child_process.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+#include "timing/clock.hpp"
+
+extern char** environ;
+
+namespace texbench {
+namespace {
+
+// Polls rather than blocking in waitpid so the deadline and the stop flag are seen; 10 ms is
+// nothing beside a child that builds a scene and measures for seconds.
+bool reap(pid_t pid, int& status) {
+  const pid_t r = ::waitpid(pid, &status, WNOHANG);
+  if (r == pid) return true;
+  if (r < 0 && errno != EINTR) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+  return false;
+}
+
+ChildOutcome outcomeOf(int status) {
+  ChildOutcome o;
+  if (WIFSIGNALED(status)) {
+    o.kind = ChildOutcome::Kind::signalled;
+    o.code = WTERMSIG(status);
+  } else {
+    o.code = WEXITSTATUS(status);
+  }
+  return o;
+}
+
+}  // namespace
+
+std::string ChildOutcome::describe() const {
+  switch (kind) {
+    case Kind::exited:
+      return "exited with status " + std::to_string(code);
+    case Kind::signalled:
+      return "killed by signal " + std::to_string(code) + " (" + ::strsignal(code) + ")";
+    case Kind::timed_out: {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "timed out after %.0f s (killed)", seconds);
+      return buf;
+    }
+    case Kind::stopped:
+      return "stopped by a signal to texbench";
+  }
+  return "";
+}
+
+ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,
+                      const volatile std::sig_atomic_t* stop, double grace_s) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = ::posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+
+  const auto start = Clock::now();
+  int status = 0;
+  while (!reap(pid, status)) {
+    if (stop && *stop) {
+      ::kill(pid, SIGTERM);
+      const auto asked = Clock::now();
+      while (!reap(pid, status)) {
+        if (secondsSince(asked) > grace_s) {
+          ::kill(pid, SIGKILL);
+          ::waitpid(pid, &status, 0);
+          break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+      ChildOutcome o;
+      o.kind = ChildOutcome::Kind::stopped;
+      o.seconds = secondsSince(start);
+      return o;
+    }
+    if (secondsSince(start) > timeout_s) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      ChildOutcome o;
+      o.kind = ChildOutcome::Kind::timed_out;
+      o.seconds = timeout_s;
+      return o;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ChildOutcome o = outcomeOf(status);
+  o.seconds = secondsSince(start);
+  return o;
+}
+
+std::string selfExecutable() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw std::runtime_error("cannot find texbench's own path: " + ec.message());
+  return p.string();
+}
+
+std::string lastLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+}  // namespace texbench

@@ -1,0 +1,34 @@
+#pragma once
+// Runs a child process with a deadline: what `texbench run --isolate` and `--repetitions` stand
+// on, so that a driver crash or hang costs one config and not the run.
+#include <csignal>
+#include <string>
+#include <vector>
+
+namespace texbench {
+
+struct ChildOutcome {
+  enum class Kind { exited, signalled, timed_out, stopped };
+  Kind kind = Kind::exited;
+  int code = 0;  // the exit status, or the signal that ended it
+  double seconds = 0;
+  bool ok() const { return kind == Kind::exited && code == 0; }
+  // "exited with status 2", "killed by signal 11 (Segmentation fault)", "timed out after 30 s".
+  std::string describe() const;
+};
+
+// Runs argv (argv[0] a path) with stdin from /dev/null and stdout and stderr into `log_path`,
+// and waits at most `timeout_s` seconds, then kills it (SIGKILL) and reports timed_out. While it
+// waits, a set `stop` flag (the parent's SIGINT/SIGTERM) is passed on as SIGTERM, the child given
+// `grace_s` to finish its frame and write its files, and the outcome is `stopped`.
+// Throws std::runtime_error if the process cannot be started.
+ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,
+                      const volatile std::sig_atomic_t* stop, double grace_s = 10);
+
+// This executable's path (/proc/self/exe), for running texbench as its own child.
+std::string selfExecutable();
+
+// The last non-empty line of a text file ("" if none): a child's error message.
+std::string lastLine(const std::string& path);
+
+}  // namespace texbench

@@ -1,0 +1,93 @@
+#include "report/csv_reader.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+
+namespace texbench {
+
+std::size_t CsvTable::column(const std::string& name) const {
+  const auto it = std::find(header.begin(), header.end(), name);
+  if (it == header.end()) throw UsageError(path + " has no '" + name + "' column; was it written by texbench?");
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+bool CsvTable::has(const std::string& name) const {
+  return std::find(header.begin(), header.end(), name) != header.end();
+}
+
+CsvTable parseCsv(const std::string& text, const std::string& path) {
+  CsvTable t;
+  t.path = path;
+  std::vector<std::vector<std::string>> records;
+  std::vector<int> starts;
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false, in_record = false;
+  int line = 1, start = 1;
+  const auto endRecord = [&] {
+    fields.push_back(std::move(field));
+    field.clear();
+    records.push_back(std::move(fields));
+    fields.clear();
+    starts.push_back(start);
+    in_record = false;
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (!in_record) {
+      in_record = true;
+      start = line;
+    }
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        if (c == '\n') ++line;
+        field += c;
+      }
+      continue;
+    }
+    if (c == '"' && field.empty()) {
+      quoted = true;
+    } else if (c == ',') {
+      fields.push_back(std::move(field));
+      field.clear();
+    } else if (c == '\n') {
+      if (!field.empty() && field.back() == '\r') field.pop_back();
+      endRecord();
+      ++line;
+    } else {
+      field += c;
+    }
+  }
+  if (quoted) throw UsageError(path + ":" + std::to_string(start) + ": a quoted field never ends (truncated file?)");
+  if (in_record) endRecord();  // a last line without its newline
+  if (records.empty()) throw UsageError(path + " is empty: no header line");
+  t.header = std::move(records.front());
+  for (std::size_t r = 1; r < records.size(); ++r) {
+    if (records[r].size() != t.header.size()) {
+      throw UsageError(path + ":" + std::to_string(starts[r]) + ": " + std::to_string(records[r].size()) +
+                       " fields where the header has " + std::to_string(t.header.size()));
+    }
+    t.rows.push_back(std::move(records[r]));
+    t.lines.push_back(starts[r]);
+  }
+  return t;
+}
+
+CsvTable readCsv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError("cannot read '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw UsageError("cannot read '" + path + "'");
+  return parseCsv(ss.str(), path);
+}
+
+}  // namespace texbench

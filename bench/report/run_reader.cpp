@@ -1,0 +1,150 @@
+#include "report/run_reader.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "core/errors.hpp"
+#include "report/csv_reader.hpp"
+
+namespace texbench {
+namespace {
+
+// One row's typed fields, each error naming file, line and column.
+class Row {
+ public:
+  Row(const CsvTable& t, std::size_t r) : t_(t), r_(r) {}
+  const std::string& text(const std::string& col) const { return t_.rows[r_][t_.column(col)]; }
+  // Columns added after the first release may be absent from older runs.
+  std::string optionalText(const std::string& col) const { return t_.has(col) ? text(col) : ""; }
+  double number(const std::string& col, double if_empty = 0) const {
+    return parse(col, optionalText(col), if_empty);
+  }
+  long integer(const std::string& col, long if_empty = 0) const {
+    const double v = number(col, static_cast<double>(if_empty));
+    if (v != std::floor(v)) fail(col, optionalText(col), "not an integer");
+    return static_cast<long>(v);
+  }
+
+ private:
+  const CsvTable& t_;
+  std::size_t r_;
+
+  [[noreturn]] void fail(const std::string& col, const std::string& v, const char* what) const {
+    throw UsageError(t_.path + ":" + std::to_string(t_.lines[r_]) + ": column '" + col + "' holds '" + v +
+                     "', " + what);
+  }
+  double parse(const std::string& col, const std::string& v, double if_empty) const {
+    if (v.empty()) return if_empty;
+    double out = 0;
+    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
+    if (ec != std::errc() || end != v.data() + v.size() || !std::isfinite(out)) fail(col, v, "not a number");
+    return out;
+  }
+};
+
+ConfigResult resultOf(const Row& row) {
+  ConfigResult r;
+  r.spec.name = row.text("name");
+  r.spec.technique = row.text("technique");
+  r.spec.mesh = row.text("mesh");
+  r.spec.texture = row.text("texture");
+  r.spec.view = row.number("view");
+  r.spec.group = static_cast<int>(row.integer("group", -1));
+  r.spec.index = static_cast<int>(row.integer("index", -1));
+  r.status = row.text("status");
+  if (r.status != "ok" && r.status != "failed" && r.status != "skipped")
+    throw UsageError("config '" + r.spec.name + "' has status '" + r.status + "' (ok, failed or skipped expected)");
+  r.error = row.text("error");
+  r.form = row.text("form");
+  r.tessellation = static_cast<int>(row.integer("tessellation"));
+  r.triangles = static_cast<std::uint64_t>(row.integer("triangles"));
+  r.vertices = static_cast<std::uint64_t>(row.integer("vertices"));
+  r.linear_steps = static_cast<int>(row.integer("linear_steps"));
+  r.binary_steps = static_cast<int>(row.integer("binary_steps"));
+  r.shadow = row.text("shadow") == "on";
+  r.width = static_cast<int>(row.integer("width"));
+  r.height = static_cast<int>(row.integer("height"));
+  r.compile_ms = row.number("compile_ms");
+  r.program_bytes = row.integer("program_bytes");
+  r.image_hash = row.text("image_hash");
+  r.warmup_frames = static_cast<int>(row.integer("warmup_frames"));
+  r.timing_source = row.text("timing_source");
+  r.median_ms = row.number("median_ms");
+  r.mean_ms = row.number("mean_ms");
+  r.min_ms = row.number("min_ms");
+  r.p5_ms = row.number("p5_ms");
+  r.p95_ms = row.number("p95_ms");
+  r.p99_ms = row.number("p99_ms");
+  r.stddev_ms = row.number("stddev_ms");
+  r.cv = row.number("cv");
+  r.mad_ms = row.number("mad_ms");
+  r.ci_low_ms = row.number("ci_low_ms");
+  r.ci_high_ms = row.number("ci_high_ms");
+  r.cpu_median_ms = row.number("cpu_median_ms");
+  r.gpu_median_ms = row.number("gpu_median_ms", -1);
+  r.outliers = static_cast<int>(row.integer("outliers"));
+  r.ratio = row.number("ratio");
+  r.ratio_ci_low = row.number("ratio_ci_low");
+  r.ratio_ci_high = row.number("ratio_ci_high");
+  r.repetitions = static_cast<int>(row.integer("repetitions", 1));
+  r.repetition_cv = row.number("repetition_cv");
+  return r;
+}
+
+nlohmann::ordered_json readMeta(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UsageError("cannot read '" + path + "'; is the directory one that `texbench run` wrote?");
+  try {
+    auto meta = nlohmann::ordered_json::parse(in);
+    if (!meta.is_object()) throw UsageError(path + " is not a JSON object");
+    return meta;
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(path + " is not valid JSON: " + oneLine(e.what()));
+  }
+}
+
+}  // namespace
+
+RunData readRun(const std::string& dir) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw UsageError("no run directory '" + dir + "'");
+  RunData run;
+  run.dir = dir;
+  run.meta = readMeta(dir + "/meta.json");
+  const CsvTable results = readCsv(dir + "/results.csv");
+  std::map<std::string, std::size_t> by_name;
+  for (std::size_t i = 0; i < results.rows.size(); ++i) {
+    run.results.push_back(resultOf(Row(results, i)));
+    if (!by_name.emplace(run.results.back().spec.name, i).second) {
+      throw UsageError(results.path + ":" + std::to_string(results.lines[i]) + ": config '" +
+                       run.results.back().spec.name + "' appears twice");
+    }
+  }
+  const CsvTable samples = readCsv(dir + "/samples.csv");
+  for (std::size_t i = 0; i < samples.rows.size(); ++i) {
+    const Row row(samples, i);
+    const auto it = by_name.find(row.text("config"));
+    if (it == by_name.end()) {
+      throw UsageError(samples.path + ":" + std::to_string(samples.lines[i]) + ": config '" + row.text("config") +
+                       "' is not in results.csv");
+    }
+    ConfigResult& r = run.results[it->second];
+    r.cpu_ms.push_back(row.number("cpu_ms"));
+    r.gpu_ms.push_back(row.number("gpu_ms", -1));
+    r.repetition.push_back(static_cast<int>(row.integer("repetition", 0)));
+  }
+  const std::size_t frames_col = results.column("frames");
+  for (std::size_t i = 0; i < run.results.size(); ++i) {
+    const ConfigResult& r = run.results[i];
+    if (std::to_string(r.cpu_ms.size()) != results.rows[i][frames_col]) {
+      throw UsageError(results.path + ": config '" + r.spec.name + "' has " + results.rows[i][frames_col] +
+                       " frames but samples.csv holds " + std::to_string(r.cpu_ms.size()));
+    }
+  }
+  return run;
+}
+
+}  // namespace texbench

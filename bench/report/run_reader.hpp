@@ -1,0 +1,25 @@
+#pragma once
+// Reads a run directory that `texbench run` wrote (meta.json, results.csv, samples.csv) back into
+// the plain data the runner produced, samples attached: what `texbench merge`, the multi-process
+// runner and the gate start from. The inverse of the reporters, checked against them in tests.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "suite/result.hpp"
+
+namespace texbench {
+
+struct RunData {
+  std::string dir;
+  nlohmann::ordered_json meta;
+  std::vector<ConfigResult> results;  // in file order
+};
+
+// Throws UsageError, one line naming the file (and line) and what is wrong: a missing
+// directory or file, JSON that does not parse, a column absent, a value that does not parse,
+// samples of a config results.csv does not hold, or a frame count that disagrees.
+RunData readRun(const std::string& dir);
+
+}  // namespace texbench

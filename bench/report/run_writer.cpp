@@ -1,0 +1,33 @@
+#include "report/run_writer.hpp"
+
+#include "report/json_report.hpp"
+
+namespace texbench {
+
+RunWriter::RunWriter(const std::string& dir, nlohmann::ordered_json meta) : dir_(dir), meta_(std::move(meta)) {
+  meta_["status"] = "running";
+  writeJsonAtomically(dir_ + "/meta.json", meta_);
+  results_.emplace(dir_ + "/results.csv", resultColumns());
+  samples_.emplace(dir_ + "/samples.csv", sampleColumns());
+  json_ = {{"context", benchmarkContext(meta_)}, {"benchmarks", nlohmann::ordered_json::array()}};
+  writeJsonAtomically(dir_ + "/results.json", json_);
+}
+
+void RunWriter::add(const ConfigResult& r) {
+  results_->row(resultFields(r));
+  writeSamples(*samples_, r);
+  for (auto& e : benchmarkEntries(r)) json_["benchmarks"].push_back(std::move(e));
+  writeJsonAtomically(dir_ + "/results.json", json_);
+  ++done_;
+  failed_ += r.status == "failed" ? 1 : 0;
+  skipped_ += r.status == "skipped" ? 1 : 0;
+}
+
+void RunWriter::finish(const std::string& status, const nlohmann::ordered_json& extra) {
+  meta_["status"] = status;
+  meta_["configs_done"] = done_;
+  for (const auto& [k, v] : extra.items()) meta_[k] = v;
+  writeJsonAtomically(dir_ + "/meta.json", meta_);
+}
+
+}  // namespace texbench

@@ -1,0 +1,125 @@
+#include "suite/summary.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "timing/statistics.hpp"
+
+namespace texbench {
+namespace {
+
+constexpr int kResamples = 2000;
+
+bool reportsGpu(const ConfigResult& r) {
+  return r.timing_source == "gpu-query";
+}
+
+int repetitionOf(const ConfigResult& r, std::size_t i) {
+  return i < r.repetition.size() ? r.repetition[i] : 0;
+}
+
+}  // namespace
+
+RepetitionSplit splitByRepetition(const ConfigResult& r) {
+  RepetitionSplit out;
+  const bool gpu = reportsGpu(r);
+  out.values.reserve(r.cpu_ms.size());
+  std::vector<std::size_t> starts;
+  int current = -1;
+  for (std::size_t i = 0; i < r.cpu_ms.size(); ++i) {
+    if (const int rep = repetitionOf(r, i); rep != current) {
+      current = rep;
+      starts.push_back(out.values.size());
+    }
+    out.values.push_back(gpu ? r.gpu_ms[i] : r.cpu_ms[i]);
+  }
+  starts.push_back(out.values.size());
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k)
+    out.spans.emplace_back(out.values.data() + starts[k], starts[k + 1] - starts[k]);
+  return out;
+}
+
+void summarise(ConfigResult& r, std::uint64_t seed) {
+  if (r.cpu_ms.empty()) return;
+  r.gpu_ms.resize(r.cpu_ms.size(), -1);
+  std::vector<double> gpu;
+  for (double g : r.gpu_ms)
+    if (g >= 0) gpu.push_back(g);
+  r.cpu_median_ms = median(r.cpu_ms);
+  r.gpu_median_ms = gpu.empty() ? -1 : median(gpu);
+  // GPU time is reported only when every frame has it; else the wall clock, said so.
+  if (reportsGpu(r) && gpu.size() != r.cpu_ms.size()) r.timing_source = "cpu-wall";
+  const RepetitionSplit split = splitByRepetition(r);
+  const std::vector<double>& x = split.values;
+  r.median_ms = median(x);
+  r.mean_ms = mean(x);
+  r.min_ms = minimum(x);
+  r.p5_ms = percentile(x, 5);
+  r.p95_ms = percentile(x, 95);
+  r.p99_ms = percentile(x, 99);
+  r.stddev_ms = x.size() > 1 ? stddev(x) : 0;
+  r.cv = x.size() > 1 ? cv(x) : 0;
+  r.mad_ms = mad(x);
+  r.outliers = tukeyOutliers(x).total();
+  r.repetitions = static_cast<int>(split.spans.size());
+  std::vector<double> rep_medians;
+  for (const auto& s : split.spans) rep_medians.push_back(median(s));
+  r.repetition_cv = rep_medians.size() > 1 ? cv(rep_medians) : 0;
+  const Interval ci = split.spans.size() > 1 ? clusteredMedianCi(split.spans, 0.95, kResamples, seed)
+                                             : bootstrapMedianCi(x, 0.95, kResamples, seed);
+  r.ci_low_ms = ci.low;
+  r.ci_high_ms = ci.high;
+}
+
+void pairRatios(std::vector<ConfigResult>& group, std::uint64_t seed) {
+  if (group.size() < 2 || group.front().spec.group < 0) return;
+  const ConfigResult& base = group.front();
+  if (base.status != "ok" || base.median_ms <= 0) return;
+  const RepetitionSplit a = splitByRepetition(base);
+  for (ConfigResult& r : group) {
+    if (r.status != "ok" || r.cpu_ms.empty()) continue;
+    const RepetitionSplit b = splitByRepetition(r);
+    r.ratio = r.median_ms / base.median_ms;
+    // Launches pair up only when both members have the same ones (they do unless one failed).
+    const Interval ci = a.spans.size() > 1 && a.spans.size() == b.spans.size()
+                            ? clusteredRatioCi(a.spans, b.spans, 0.95, kResamples, seed)
+                            : bootstrapRatioCi(a.values, b.values, 0.95, kResamples, seed);
+    r.ratio_ci_low = ci.low;
+    r.ratio_ci_high = ci.high;
+  }
+}
+
+ConfigResult combineRepetitions(std::vector<ConfigResult> launches, std::uint64_t seed) {
+  ConfigResult out = launches.front();
+  out.cpu_ms.clear();
+  out.gpu_ms.clear();
+  out.repetition.clear();
+  std::vector<double> compile;
+  int skipped = 0;
+  for (std::size_t k = 0; k < launches.size(); ++k) {
+    const ConfigResult& l = launches[k];
+    if (l.status == "failed" && out.status != "failed") {
+      out.status = "failed";
+      out.error = "repetition " + std::to_string(k + 1) + ": " + l.error;
+    }
+    skipped += l.status == "skipped" ? 1 : 0;
+    if (l.compile_ms > 0) compile.push_back(l.compile_ms);
+    if (l.status != "ok") continue;
+    out.cpu_ms.insert(out.cpu_ms.end(), l.cpu_ms.begin(), l.cpu_ms.end());
+    for (std::size_t i = 0; i < l.cpu_ms.size(); ++i) out.gpu_ms.push_back(i < l.gpu_ms.size() ? l.gpu_ms[i] : -1);
+    out.repetition.insert(out.repetition.end(), l.cpu_ms.size(), static_cast<int>(k));
+    // A frame that differs between launches of the same config is a bug worth seeing.
+    if (out.status == "ok" && l.image_hash != out.image_hash) {
+      out.status = "failed";
+      out.error = "repetition " + std::to_string(k + 1) + " drew a different image (hash " + l.image_hash +
+                  " against " + out.image_hash + ")";
+    }
+  }
+  if (skipped == static_cast<int>(launches.size())) out.status = "skipped";
+  if (!compile.empty()) out.compile_ms = median(compile);
+  out.ratio = out.ratio_ci_low = out.ratio_ci_high = 0;
+  if (out.status == "ok") summarise(out, seed);
+  return out;
+}
+
+}  // namespace texbench

@@ -1,0 +1,230 @@
+// A run directory written by RunWriter reads back (run_reader) as the results that went in; the
+// CSV reader's edge cases and errors; combining repetitions into one result.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/errors.hpp"
+#include "report/csv_reader.hpp"
+#include "report/run_reader.hpp"
+#include "report/run_writer.hpp"
+#include "suite/summary.hpp"
+#include "support/scratch_dir.hpp"
+#include "timing/statistics.hpp"
+
+namespace texbench {
+namespace {
+
+ConfigResult timed(const std::string& name, double base, int group, int frames, int repetitions = 1) {
+  ConfigResult r;
+  r.spec.name = name;
+  r.spec.technique = name.substr(0, name.find(':'));
+  r.spec.mesh = "plane";
+  r.spec.texture = "bricks";
+  r.spec.view = 45;
+  r.spec.group = group;
+  r.spec.index = 7;
+  r.form = "uniform";
+  r.tessellation = 16;
+  r.triangles = 512;
+  r.vertices = 289;
+  r.linear_steps = 16;
+  r.binary_steps = 5;
+  r.width = r.height = 64;
+  r.compile_ms = 12.5;
+  r.program_bytes = 4096;
+  r.image_hash = "0123456789abcdef";
+  r.warmup_frames = 5;
+  r.timing_source = "cpu-wall";
+  SplitMix64 rng(static_cast<std::uint64_t>(base * 1000));
+  for (int i = 0; i < frames; ++i) {
+    r.cpu_ms.push_back(base + static_cast<double>(rng.below(1000)) / 10000.0);
+    r.gpu_ms.push_back(i % 3 == 0 ? -1 : base / 2);
+    r.repetition.push_back(i * repetitions / frames);
+  }
+  summarise(r, 1);
+  return r;
+}
+
+ConfigResult skipped(const std::string& name) {
+  ConfigResult r;
+  r.spec.name = name;
+  r.spec.technique = "tess-displacement";
+  r.status = "skipped";
+  r.error = "needs GL 4.0, \"tessellation\"";
+  return r;
+}
+
+using RunFiles = testing::ScratchDir;
+
+TEST_F(RunFiles, WhatTheWriterWritesTheReaderReadsBack) {
+  std::vector<ConfigResult> in{timed("relief:steps=16,5:form=uniform", 4.0, 2, 60),
+                               timed("relief:steps=16,5:form=unrolled", 5.0, 2, 61, 3), skipped("tess")};
+  pairRatios(in, 1);
+  {
+    RunWriter w(dir_.string(), {{"renderer", "llvmpipe"}, {"date", "2026-12-14T00:00:00Z"}});
+    for (const ConfigResult& r : in) w.add(r);
+    w.finish("complete", {{"wall_s", 1.5}});
+    EXPECT_EQ(w.done(), 3u);
+    EXPECT_EQ(w.skipped(), 1);
+  }
+  const RunData run = readRun(dir_.string());
+  EXPECT_EQ(run.meta["status"], "complete");
+  EXPECT_EQ(run.meta["configs_done"], 3);
+  EXPECT_EQ(run.meta["wall_s"], 1.5);
+  ASSERT_EQ(run.results.size(), 3u);
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const ConfigResult &a = in[i], &b = run.results[i];
+    EXPECT_EQ(b.spec.name, a.spec.name);
+    EXPECT_EQ(b.spec.group, a.spec.group);
+    EXPECT_EQ(b.spec.index, a.spec.index);
+    EXPECT_EQ(b.status, a.status);
+    EXPECT_EQ(b.error, a.error);
+    EXPECT_EQ(b.cpu_ms.size(), a.cpu_ms.size());
+    for (std::size_t f = 0; f < a.cpu_ms.size(); ++f) {
+      EXPECT_NEAR(b.cpu_ms[f], a.cpu_ms[f], 1e-6);
+      EXPECT_NEAR(b.gpu_ms[f], a.gpu_ms[f], 1e-6);
+      EXPECT_EQ(b.repetition[f], a.repetition[f]);
+    }
+    if (a.status != "ok") continue;
+    EXPECT_NEAR(b.median_ms, a.median_ms, 1e-5 * a.median_ms);
+    EXPECT_NEAR(b.ci_low_ms, a.ci_low_ms, 1e-5 * a.median_ms);
+    EXPECT_NEAR(b.ratio, a.ratio, 1e-5);
+    EXPECT_EQ(b.triangles, a.triangles);
+    EXPECT_EQ(b.repetitions, a.repetitions);
+    EXPECT_EQ(b.image_hash, a.image_hash);
+    EXPECT_EQ(b.program_bytes, a.program_bytes);
+  }
+  EXPECT_EQ(run.results[1].repetitions, 3);
+  // Resummarising what was read gives the statistics that were written.
+  ConfigResult again = run.results[1];
+  summarise(again, 1);
+  EXPECT_NEAR(again.ci_high_ms, in[1].ci_high_ms, 1e-9 + 1e-5 * in[1].ci_high_ms);
+}
+
+TEST_F(RunFiles, ReaderErrorsNameTheFileAndTheProblem) {
+  const auto message = [&](const std::string& dir) {
+    try {
+      readRun(dir);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(path("nowhere")).find("no run directory"), std::string::npos);
+  std::filesystem::create_directories(path("r"));
+  EXPECT_NE(message(path("r")).find("meta.json"), std::string::npos);
+  write("r/meta.json", "{not json");
+  EXPECT_NE(message(path("r")).find("not valid JSON"), std::string::npos);
+  {
+    RunWriter w(path("r"), {{"renderer", "x"}});
+    w.add(timed("phong:view=45", 2.0, -1, 20));
+  }
+  EXPECT_EQ(message(path("r")), "no error");
+  // A damaged number, a config the results do not hold, a frame count that disagrees.
+  std::string csv;
+  {
+    std::ifstream in(path("r/results.csv"));
+    csv.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string samples = [&] {
+    std::ifstream in(path("r/samples.csv"));
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  write("r/samples.csv", samples + "phong:view=45,20,abc,,0\n");
+  EXPECT_NE(message(path("r")).find("column 'cpu_ms' holds 'abc'"), std::string::npos) << message(path("r"));
+  write("r/samples.csv", samples + "other,0,1.0,,0\n");
+  EXPECT_NE(message(path("r")).find("'other' is not in results.csv"), std::string::npos);
+  write("r/samples.csv", samples + "phong:view=45,20,1.0,,0\n");
+  EXPECT_NE(message(path("r")).find("has 20 frames but samples.csv holds 21"), std::string::npos);
+  write("r/samples.csv", samples);
+  write("r/results.csv", "name,technique\nphong,phong\n");
+  EXPECT_NE(message(path("r")).find("no 'mesh' column"), std::string::npos);
+  write("r/results.csv", "");
+  EXPECT_NE(message(path("r")).find("is empty"), std::string::npos);
+}
+
+TEST(CsvReader, QuotedFieldsAndErrors) {
+  const CsvTable t = parseCsv("a,b,c\r\n\"x,1\",\"say \"\"hi\"\"\",\"two\nlines\"\nlast,,\"\"", "t.csv");
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(t.rows[0], (std::vector<std::string>{"x,1", "say \"hi\"", "two\nlines"}));
+  EXPECT_EQ(t.rows[1], (std::vector<std::string>{"last", "", ""}));
+  EXPECT_EQ(t.header[2], "c");
+  EXPECT_EQ(t.lines[1], 4);
+  EXPECT_EQ(t.column("b"), 1u);
+  EXPECT_THROW(t.column("d"), UsageError);
+  EXPECT_THROW(parseCsv("a,b\n\"open,1\n", "t.csv"), UsageError);
+  try {
+    parseCsv("a,b\n1,2\n1,2,3\n", "t.csv");
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.csv:3: 3 fields where the header has 2"), std::string::npos);
+  }
+  EXPECT_THROW(parseCsv("", "t.csv"), UsageError);
+  EXPECT_THROW(readCsv("/nonexistent/x.csv"), UsageError);
+}
+
+TEST(CombineRepetitions, PoolsTagsAndJudges) {
+  std::vector<ConfigResult> launches{timed("a", 4.0, -1, 30), timed("a", 4.4, -1, 40), timed("a", 4.2, -1, 50)};
+  launches[1].compile_ms = 20;
+  const ConfigResult c = combineRepetitions(launches, 1);
+  EXPECT_EQ(c.status, "ok");
+  EXPECT_EQ(c.cpu_ms.size(), 120u);
+  EXPECT_EQ(c.repetitions, 3);
+  EXPECT_EQ(c.repetition.front(), 0);
+  EXPECT_EQ(c.repetition[30], 1);
+  EXPECT_EQ(c.repetition.back(), 2);
+  EXPECT_DOUBLE_EQ(c.compile_ms, 12.5);
+  EXPECT_GT(c.repetition_cv, 0.03);  // medians 4.05, 4.45, 4.25
+  EXPECT_LT(c.repetition_cv, 0.07);
+  // The clustered interval is wider than any launch's own.
+  EXPECT_GT(c.ci_high_ms - c.ci_low_ms, launches[0].ci_high_ms - launches[0].ci_low_ms);
+
+  auto broken = launches;
+  broken[2].status = "failed";
+  broken[2].error = "GL_OUT_OF_MEMORY";
+  const ConfigResult f = combineRepetitions(broken, 1);
+  EXPECT_EQ(f.status, "failed");
+  EXPECT_EQ(f.error, "repetition 3: GL_OUT_OF_MEMORY");
+  auto other = launches;
+  other[1].image_hash = "ffffffffffffffff";
+  EXPECT_EQ(combineRepetitions(other, 1).status, "failed");
+  EXPECT_NE(combineRepetitions(other, 1).error.find("different image"), std::string::npos);
+  const ConfigResult s = combineRepetitions({skipped("t"), skipped("t")}, 1);
+  EXPECT_EQ(s.status, "skipped");
+  EXPECT_EQ(s.error, skipped("t").error);
+}
+
+TEST(PairRatios, PairedByRepetitionTheLaunchEffectCancels) {
+  // Launch effects of +-5% hit both members of each launch alike.
+  const double launch[] = {1.0, 1.05, 0.95};
+  ConfigResult a = timed("pom:form=unrolled", 1.0, 4, 3), b = timed("pom:form=uniform", 1.0, 4, 3);
+  a.cpu_ms.clear(), b.cpu_ms.clear(), a.gpu_ms.clear(), b.gpu_ms.clear(), a.repetition.clear(), b.repetition.clear();
+  SplitMix64 rng(2);
+  for (int k = 0; k < 3; ++k) {
+    for (int i = 0; i < 100; ++i) {
+      const double noise = 1 + static_cast<double>(rng.below(100)) / 10000.0;
+      a.cpu_ms.push_back(4.0 * launch[k] * noise);
+      b.cpu_ms.push_back(6.0 * launch[k] * noise);
+      a.repetition.push_back(k);
+      b.repetition.push_back(k);
+    }
+  }
+  summarise(a, 1);
+  summarise(b, 1);
+  std::vector<ConfigResult> group{a, b};
+  pairRatios(group, 1);
+  EXPECT_DOUBLE_EQ(group[0].ratio, 1.0);
+  EXPECT_NEAR(group[1].ratio, 1.5, 0.01);
+  EXPECT_LT(group[1].ratio_ci_high - group[1].ratio_ci_low, 0.02);
+  EXPECT_LE(group[1].ratio_ci_low, group[1].ratio);
+  EXPECT_GE(group[1].ratio_ci_high, group[1].ratio);
+  // A group whose first member did not run has no ratios.
+  std::vector<ConfigResult> orphan{skipped("x"), b};
+  orphan[0].spec.group = 4;
+  pairRatios(orphan, 1);
+  EXPECT_EQ(orphan[1].ratio, 0);
+}
+
+}  // namespace
+}  // namespace texbench
