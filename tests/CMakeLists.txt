@@ -49,6 +49,7 @@ add_executable(texbench_cli_tests
   cli/test_info.cpp
   cli/test_render.cpp
   cli/test_run.cpp
+  cli/test_run_processes.cpp
   cli/test_scene_inputs.cpp)
 target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(texbench_cli_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

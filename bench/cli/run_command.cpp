@@ -153,11 +153,11 @@ nlohmann::ordered_json totalsJson(const RunTotals& t) {
 
 int runSuiteCommand(const RunOptions& o) {
   const std::vector<ConfigSpec> configs = selectConfigs(o);
+  RunSettings s = settings(o);  // bad flags are refused even with --list
   if (o.list) {
     for (const ConfigSpec& c : configs) std::cout << c.name << '\n';
     return 0;
   }
-  RunSettings s = settings(o);
   std::unique_ptr<Context> context = createContext(toContextRequest(o.context));
   const GlCapabilities caps = queryCapabilities(*context);
   // A size the driver refuses is bad input: refuse it before any report file exists.

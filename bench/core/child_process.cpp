@@ -50,7 +50,7 @@ std::string ChildOutcome::describe() const {
       return "killed by signal " + std::to_string(code) + " (" + ::strsignal(code) + ")";
     case Kind::timed_out: {
       char buf[64];
-      std::snprintf(buf, sizeof buf, "timed out after %.0f s (killed)", seconds);
+      std::snprintf(buf, sizeof buf, "timed out after %g s (killed)", seconds);
       return buf;
     }
     case Kind::stopped:

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/errors.hpp"
+#include "report/csv.hpp"
 #include "report/csv_reader.hpp"
 
 namespace texbench {
@@ -17,14 +18,10 @@ class Row {
  public:
   Row(const CsvTable& t, std::size_t r) : t_(t), r_(r) {}
   const std::string& text(const std::string& col) const { return t_.rows[r_][t_.column(col)]; }
-  // Columns added after the first release may be absent from older runs.
-  std::string optionalText(const std::string& col) const { return t_.has(col) ? text(col) : ""; }
-  double number(const std::string& col, double if_empty = 0) const {
-    return parse(col, optionalText(col), if_empty);
-  }
+  double number(const std::string& col, double if_empty = 0) const { return parse(col, text(col), if_empty); }
   long integer(const std::string& col, long if_empty = 0) const {
     const double v = number(col, static_cast<double>(if_empty));
-    if (v != std::floor(v)) fail(col, optionalText(col), "not an integer");
+    if (v != std::floor(v)) fail(col, text(col), "not an integer");
     return static_cast<long>(v);
   }
 
@@ -115,6 +112,7 @@ RunData readRun(const std::string& dir) {
   run.dir = dir;
   run.meta = readMeta(dir + "/meta.json");
   const CsvTable results = readCsv(dir + "/results.csv");
+  for (const std::string& c : resultColumns()) results.column(c);  // all there, or say which is not
   std::map<std::string, std::size_t> by_name;
   for (std::size_t i = 0; i < results.rows.size(); ++i) {
     run.results.push_back(resultOf(Row(results, i)));
@@ -124,6 +122,7 @@ RunData readRun(const std::string& dir) {
     }
   }
   const CsvTable samples = readCsv(dir + "/samples.csv");
+  for (const std::string& c : sampleColumns()) samples.column(c);
   for (std::size_t i = 0; i < samples.rows.size(); ++i) {
     const Row row(samples, i);
     const auto it = by_name.find(row.text("config"));

@@ -18,6 +18,16 @@ struct CommandResult {
 CommandResult runTexbench(const std::vector<std::string>& args,
                           const std::map<std::string, std::string>& env = {}, int timeout_s = 60);
 
+// Starts TEXBENCH_BINARY with `args` in the background, stdout and stderr to /dev/null, for tests
+// that signal it mid-run; waitTexbench returns its exit status, or -signal when a signal ended
+// it, killing it after `timeout_s`.
+int spawnTexbench(const std::vector<std::string>& args);
+int waitTexbench(int pid, int timeout_s = 120);
+
+// A small RFC 4180 reader of its own (line by line: no quoted line breaks), so the tests check
+// texbench's CSV with code that is not texbench's.
+std::vector<std::vector<std::string>> readCsv(const std::string& path);
+
 // Lines of text without the trailing newline.
 std::vector<std::string> lines(const std::string& text);
 

@@ -19,35 +19,6 @@
 namespace texbench::testing {
 namespace {
 
-std::vector<std::vector<std::string>> readCsv(const std::string& path) {
-  // A small RFC 4180 reader: enough to check what texbench writes.
-  std::ifstream in(path);
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> fields{""};
-    bool quoted = false;
-    for (std::size_t i = 0; i < line.size(); ++i) {
-      const char c = line[i];
-      if (quoted) {
-        if (c == '"' && i + 1 < line.size() && line[i + 1] == '"')
-          fields.back() += '"', ++i;
-        else if (c == '"')
-          quoted = false;
-        else
-          fields.back() += c;
-      } else if (c == '"')
-        quoted = true;
-      else if (c == ',')
-        fields.emplace_back();
-      else
-        fields.back() += c;
-    }
-    rows.push_back(fields);
-  }
-  return rows;
-}
-
 const std::vector<std::string> kFast = {"--size",     "48x48", "--min-time", "0.05",
                                         "--max-time", "0.2",   "--quiet"};
 
@@ -95,7 +66,7 @@ TEST_F(Run, WritesEveryReportWithEveryColumnParseable) {
   EXPECT_EQ(rows[4][col("median_ms")], "");
 
   const auto samples = readCsv(path("out/samples.csv"));
-  EXPECT_EQ(samples[0], (std::vector<std::string>{"config", "frame", "cpu_ms", "gpu_ms"}));
+  EXPECT_EQ(samples[0], (std::vector<std::string>{"config", "frame", "cpu_ms", "gpu_ms", "repetition"}));
   EXPECT_GT(samples.size(), 10u);
   std::ifstream json(path("out/results.json"));
   const auto j = nlohmann::json::parse(json);
@@ -139,26 +110,14 @@ TEST_F(Run, ListFilterAndShardSelectConfigs) {
 TEST_F(Run, SigintMidRunLeavesEveryFileValid) {
   const std::string suite =
       write("long.suite", "relief:steps=64,8:form=uniform|const|unrolled:view=15|30|45|60|75\n");
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<std::string> args = {TEXBENCH_BINARY, "run",    "--suite", suite,        "--out",
-                                     path("out"),     "--size", "96x96",   "--min-time", "0.3",
-                                     "--max-time",    "0.5",    "--quiet"};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
+  const int pid = spawnTexbench({"run", "--suite", suite, "--out", path("out"), "--size", "96x96", "--min-time",
+                                 "0.3", "--max-time", "0.5", "--quiet"});
   // Wait for the first finished group, then interrupt.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline && readCsv(path("out/results.csv")).size() < 2)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_EQ(waitTexbench(pid), 130);
   const auto rows = readCsv(path("out/results.csv"));
   EXPECT_GE(rows.size(), 2u);
   EXPECT_LT(rows.size(), 16u) << "it stopped early";

@@ -139,7 +139,7 @@ TEST_F(RunFiles, ReaderErrorsNameTheFileAndTheProblem) {
   EXPECT_NE(message(path("r")).find("has 20 frames but samples.csv holds 21"), std::string::npos);
   write("r/samples.csv", samples);
   write("r/results.csv", "name,technique\nphong,phong\n");
-  EXPECT_NE(message(path("r")).find("no 'mesh' column"), std::string::npos);
+  EXPECT_NE(message(path("r")).find("no 'form' column"), std::string::npos);
   write("r/results.csv", "");
   EXPECT_NE(message(path("r")).find("is empty"), std::string::npos);
 }

@@ -1,0 +1,192 @@
+// `texbench run --repetitions`, `--isolate` (a crash and a hang cost one config), and
+// `texbench merge` joining shards back into the whole suite.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "run_command.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace texbench::testing {
+namespace {
+
+const std::vector<std::string> kFast = {"--size", "48x48", "--min-time", "0.05", "--max-time", "0.2", "--quiet"};
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+std::size_t col(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << name;
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// The child processes of `pid` (Linux's /proc/PID/task/PID/children).
+std::vector<int> childrenOf(int pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children");
+  std::vector<int> out;
+  for (int c; in >> c;) out.push_back(c);
+  return out;
+}
+
+class Processes : public ScratchDir {};
+
+}  // namespace
+
+TEST_F(Processes, RepetitionsRunInFreshProcessesAndStayApart) {
+  const std::string suite = write("s.suite", "phong:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\n");
+  const CommandResult r =
+      runTexbench(with({"run", "--suite", suite, "--out", path("out"), "--repetitions", "2"}, kFast), {}, 180);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = readCsv(path("out/results.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][col(rows[0], "status")], "ok") << rows[i][col(rows[0], "error")];
+    EXPECT_EQ(rows[i][col(rows[0], "repetitions")], "2");
+    EXPECT_NE(rows[i][col(rows[0], "repetition_cv")], "");
+  }
+  EXPECT_EQ(rows[2][col(rows[0], "ratio")], "1");
+  EXPECT_NE(rows[3][col(rows[0], "ratio_ci_low")], "");
+  // Every config has frames from both launches, each counted from 0.
+  const auto samples = readCsv(path("out/samples.csv"));
+  std::map<std::string, std::set<std::string>> reps;
+  std::map<std::string, int> frame_zeros;
+  for (std::size_t i = 1; i < samples.size(); ++i) {
+    reps[samples[i][0]].insert(samples[i][4]);
+    frame_zeros[samples[i][0]] += samples[i][1] == "0" ? 1 : 0;
+  }
+  ASSERT_EQ(reps.size(), 3u);
+  for (const auto& [name, set] : reps) {
+    EXPECT_EQ(set, (std::set<std::string>{"0", "1"})) << name;
+    EXPECT_EQ(frame_zeros[name], 2) << name;
+  }
+  const auto json = readJson(path("out/results.json"));
+  ASSERT_EQ(json["benchmarks"].size(), 3u * (2 + 4)) << "per config: 2 repetitions and 4 aggregates";
+  EXPECT_EQ(json["benchmarks"][2]["name"], "phong:view=45_mean");
+  EXPECT_EQ(json["benchmarks"][2]["run_type"], "aggregate");
+  const auto meta = readJson(path("out/meta.json"));
+  EXPECT_EQ(meta["repetitions"], 2);
+  EXPECT_EQ(meta["isolate"], true);
+  EXPECT_EQ(meta["totals"]["launches"], 4) << "two units, two repetitions each";
+  EXPECT_FALSE(std::filesystem::exists(path("out/.launches"))) << "scratch removed";
+}
+
+TEST_F(Processes, IsolatedCrashCostsOnlyThatConfig) {
+  const std::string suite = write("s.suite", "phong:view=45\nrelief:steps=32,5:view=30\ntexture:view=45\n");
+  const int pid = spawnTexbench({"run", "--suite", suite, "--out", path("out"), "--isolate", "--size", "64x64",
+                                 "--min-time", "3", "--max-time", "4", "--quiet"});
+  // Once the first config's row is in, the child alive is measuring the second: crash it.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  bool crashed = false;
+  while (std::chrono::steady_clock::now() < deadline && !crashed) {
+    if (readCsv(path("out/results.csv")).size() >= 2) {
+      for (int child : childrenOf(pid)) crashed = kill(child, SIGSEGV) == 0 || crashed;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_TRUE(crashed) << "never saw the second config's process";
+  EXPECT_EQ(waitTexbench(pid, 120), 0);
+  const auto rows = readCsv(path("out/results.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  const std::size_t status = col(rows[0], "status"), error = col(rows[0], "error");
+  EXPECT_EQ(rows[1][status], "ok");
+  EXPECT_EQ(rows[2][status], "failed");
+  EXPECT_NE(rows[2][error].find("killed by signal 11"), std::string::npos) << rows[2][error];
+  EXPECT_EQ(rows[3][status], "ok") << "the run went on";
+  EXPECT_TRUE(std::filesystem::is_directory(path("out/logs"))) << "the crashed launch's output is kept";
+  EXPECT_EQ(readJson(path("out/meta.json"))["status"], "complete");
+}
+
+TEST_F(Processes, AHangIsKilledAtTheConfigTimeout) {
+  const std::string suite = write("s.suite", "relief:steps=64,8:view=30\n");
+  const CommandResult r = runTexbench({"run", "--suite", suite, "--out", path("out"), "--isolate", "--size",
+                                       "64x64", "--min-time", "20", "--max-time", "30", "--config-timeout", "1",
+                                       "--quiet"},
+                                      {}, 60);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = readCsv(path("out/results.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][col(rows[0], "status")], "failed");
+  EXPECT_NE(rows[1][col(rows[0], "error")].find("timed out after 1 s"), std::string::npos)
+      << rows[1][col(rows[0], "error")];
+  expectUsageError(runTexbench({"run", "--suite", suite, "--isolate", "--config-timeout", "0", "--list"}),
+                   "--config-timeout");
+  expectUsageError(runTexbench({"run", "--suite", suite, "--repetitions", "0", "--list"}), "--repetitions");
+}
+
+TEST_F(Processes, SigintStopsAnIsolatedRunWithValidFiles) {
+  const std::string suite = write("long.suite", "relief:steps=32,8:form=uniform|unrolled:view=15|30|45|60|75\n");
+  const int pid = spawnTexbench({"run", "--suite", suite, "--out", path("out"), "--isolate", "--size", "64x64",
+                                 "--min-time", "0.5", "--max-time", "0.5", "--quiet"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  while (std::chrono::steady_clock::now() < deadline && readCsv(path("out/results.csv")).size() < 2)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, SIGINT);
+  EXPECT_EQ(waitTexbench(pid, 60), 130);
+  const auto rows = readCsv(path("out/results.csv"));
+  EXPECT_GE(rows.size(), 3u);
+  EXPECT_LT(rows.size(), 11u) << "it stopped early";
+  EXPECT_EQ((rows.size() - 1) % 2, 0u) << "whole groups only";
+  EXPECT_EQ(readJson(path("out/meta.json"))["status"], "interrupted");
+  EXPECT_EQ(readJson(path("out/results.json"))["benchmarks"].size(), rows.size() - 1);
+  EXPECT_FALSE(std::filesystem::exists(path("out/.launches")));
+}
+
+TEST_F(Processes, MergeJoinsShardsIntoTheWholeSuite) {
+  const std::string suite = write(
+      "s.suite", "phong:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\ntexture\nbump:view=0|60\n");
+  const auto whole = lines(runTexbench({"run", "--suite", suite, "--list"}).out);
+  ASSERT_EQ(whole.size(), 6u);
+  for (const char* s : {"1/3", "2/3", "3/3"}) {
+    const std::string dir = path(std::string("shard") + s[0]);
+    const CommandResult r = runTexbench(with({"run", "--suite", suite, "--shard", s, "--out", dir}, kFast), {}, 120);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const CommandResult m =
+      runTexbench({"merge", path("shard3"), path("shard1"), path("shard2"), "--out", path("merged")});
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  const auto rows = readCsv(path("merged/results.csv"));
+  ASSERT_EQ(rows.size(), whole.size() + 1);
+  for (std::size_t i = 0; i < whole.size(); ++i) EXPECT_EQ(rows[i + 1][0], whole[i]) << "suite order";
+  std::set<std::string> sampled;
+  for (const auto& row : readCsv(path("merged/samples.csv"))) sampled.insert(row[0]);
+  EXPECT_EQ(sampled.size(), whole.size() + 1) << "every config's samples, and the header";
+  const auto meta = readJson(path("merged/meta.json"));
+  EXPECT_EQ(meta["shard"], "");
+  EXPECT_EQ(meta["merged_from"].size(), 3u);
+  EXPECT_EQ(meta["status"], "complete");
+  EXPECT_EQ(readJson(path("merged/results.json"))["benchmarks"].size(), whole.size());
+
+  expectUsageError(runTexbench({"merge", path("shard1"), path("shard2"), "--out", path("m2")}), "shard 3/3 is missing");
+  EXPECT_FALSE(std::filesystem::exists(path("m2")));
+  EXPECT_EQ(runTexbench({"merge", path("shard1"), path("shard2"), "--allow-partial", "--out", path("m2"), "--quiet"})
+                .exit_code,
+            0);
+  expectUsageError(runTexbench({"merge", path("shard1"), path("shard1"), "--out", path("m3")}), "given twice");
+  expectUsageError(runTexbench({"merge", path("shard1"), path("shard2"), path("shard3"), "--out", path("merged")}),
+                   "not empty");
+  expectUsageError(runTexbench({"merge", path("shard1"), path("nowhere"), "--out", path("m4")}), "no run directory");
+  write("shard2/results.csv", "name,technique\n");
+  expectUsageError(runTexbench({"merge", path("shard1"), path("shard2"), path("shard3"), "--out", path("m5")}),
+                   "column");
+  expectUsageError(runTexbench({"merge", "--out", path("m6")}), "runs");
+  EXPECT_FALSE(std::filesystem::exists(path("m5")));
+}
+
+}  // namespace texbench::testing
