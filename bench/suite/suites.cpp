@@ -16,12 +16,24 @@ namespace {
 
 const char* const kLoopTechniques[] = {"steep", "pom", "relief", "cone"};
 
+// A form sweep's members, unrolled first where there is one: a group's ratios are to its first
+// member, and uniform/unrolled and const/unrolled are the ratios people ask about (what a
+// uniform-bound or const-bound loop costs against the compiler's best case).
+std::string pairedForms(const TechniqueInfo& t) {
+  std::string first, rest;
+  for (Form f : t.forms) {
+    std::string& into = f == Form::unrolled ? first : rest;
+    into += (into.empty() ? "" : "|") + std::string(formName(f));
+  }
+  return first.empty() ? rest : rest.empty() ? first : first + "|" + rest;
+}
+
 std::string allTechniquesOnce() {
   std::string s;
   for (const TechniqueInfo& t : techniques()) {
     std::string line(t.name);
     line += ":view=45";
-    if (t.forms.size() > 1) line += ":form=" + t.formList("|");
+    if (t.forms.size() > 1) line += ":form=" + pairedForms(t);
     s += line + "\n";
   }
   return s;
@@ -36,7 +48,7 @@ std::string defaultSuite() {
   s += "# every loop form at three step counts on the plane, at the default count on the torus\n";
   for (const char* name : kLoopTechniques) {
     const TechniqueInfo& t = findTechnique(name);
-    const std::string forms = t.formList("|");
+    const std::string forms = pairedForms(t);
     const std::string steps = t.steps.binary ? "8,4|16,6|32,8" : "8|16|32";
     s += std::string(name) + ":mesh=plane:steps=" + steps + ":form=" + forms + ":view=45\n";
     s += std::string(name) + ":mesh=torus:form=" + forms + ":view=45\n";
@@ -52,7 +64,7 @@ std::string fullSuite() {
     s += std::string(t.name) + ":texture=bricks|four-shapes|rock:view=0|45|75|85\n";
   }
   for (const char* name : {"steep", "pom", "relief"})
-    s += std::string(name) + ":shadow=on:form=uniform|const|unrolled:view=45|75\n";
+    s += std::string(name) + ":shadow=on:form=" + pairedForms(findTechnique(name)) + ":view=45|75\n";
   s += "bump:mesh=bunny:view=45\nnormal:mesh=bunny:view=45\nprocedural:mesh=bunny:view=45\n";
   return s;
 }

@@ -105,8 +105,9 @@ TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
 
 TEST(Suites, FilterKeepsMatchesAndTheirWholeGroups) {
   const auto c = filterConfigs(loadSuite("quick"), "relief.*form=const");
-  EXPECT_EQ(names(c), (std::vector<std::string>{"relief:form=uniform:view=45", "relief:form=const:view=45",
-                                                "relief:form=unrolled:view=45"}));
+  // Unrolled first: the group's ratios are uniform/unrolled and const/unrolled.
+  EXPECT_EQ(names(c), (std::vector<std::string>{"relief:form=unrolled:view=45", "relief:form=uniform:view=45",
+                                                "relief:form=const:view=45"}));
   EXPECT_TRUE(filterConfigs(loadSuite("quick"), "^nothing$").empty());
   EXPECT_THROW(filterConfigs(loadSuite("quick"), "(unclosed"), UsageError);
 }
