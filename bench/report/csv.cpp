@@ -110,7 +110,8 @@ void CsvFile::row(const std::vector<std::string>& fields) {
 }
 
 const std::vector<std::string>& sampleColumns() {
-  static const std::vector<std::string> columns = {"config", "frame", "cpu_ms", "gpu_ms", "repetition"};
+  static const std::vector<std::string> columns = {"config", "frame", "cpu_ms", "gpu_ms", "repetition",
+                                                     "round"};
   return columns;
 }
 
@@ -121,7 +122,7 @@ void writeSamples(CsvFile& file, const ConfigResult& r) {
     if (i > 0 && rep(i) != rep(i - 1)) frame = 0;
     const double g = i < r.gpu_ms.size() ? r.gpu_ms[i] : -1;
     file.row({r.spec.name, std::to_string(frame++), num(r.cpu_ms[i], "%.6f"), g >= 0 ? num(g, "%.6f") : "",
-              std::to_string(rep(i))});
+              std::to_string(rep(i)), i < r.round.size() ? std::to_string(r.round[i]) : ""});
   }
 }
 

@@ -29,7 +29,7 @@ class CsvFile {
 };
 
 // samples.csv: config, frame (from 0 within each repetition), cpu_ms, gpu_ms (empty where none),
-// repetition (0-based launch).
+// repetition (0-based launch), round (the interleaving round; empty when unknown).
 const std::vector<std::string>& sampleColumns();
 void writeSamples(CsvFile& file, const ConfigResult& r);
 

@@ -1,5 +1,6 @@
 #include "report/run_reader.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -134,7 +135,11 @@ RunData readRun(const std::string& dir) {
     r.cpu_ms.push_back(row.number("cpu_ms"));
     r.gpu_ms.push_back(row.number("gpu_ms", -1));
     r.repetition.push_back(static_cast<int>(row.integer("repetition", 0)));
+    r.round.push_back(static_cast<int>(row.integer("round", -1)));
   }
+  // Rounds are all there or not at all: a config measured apart has none.
+  for (ConfigResult& r : run.results)
+    if (std::find(r.round.begin(), r.round.end(), -1) != r.round.end()) r.round.clear();
   const std::size_t frames_col = results.column("frames");
   for (std::size_t i = 0; i < run.results.size(); ++i) {
     const ConfigResult& r = run.results[i];

@@ -29,6 +29,9 @@ struct ConfigResult {
   // (--repetitions); empty means one launch.
   std::vector<double> cpu_ms, gpu_ms;
   std::vector<int> repetition;
+  // Each frame's interleaving round (frames of one round of a group were drawn together); empty
+  // when unknown. Pairs a group's members round by round for their ratios.
+  std::vector<int> round;
   int repetitions = 1;
   double repetition_cv = 0;  // CV of the per-repetition medians (0 with one repetition)
   // Statistics of the reported clock (timing_source).
@@ -38,7 +41,8 @@ struct ConfigResult {
   double ci_low_ms = 0, ci_high_ms = 0;
   double cpu_median_ms = 0, gpu_median_ms = -1;
   int outliers = 0;
-  // Against the first member of its paired group (1 for that member; 0 when alone).
+  // Against the first member of its paired group (1 for that member; 0 when alone): the median
+  // over rounds of the round's ratio (see summary.hpp), with its 95% interval.
   double ratio = 0, ratio_ci_low = 0, ratio_ci_high = 0;
 };
 

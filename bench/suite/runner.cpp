@@ -64,6 +64,7 @@ struct Member {
   std::unique_ptr<PreparedFrame> frame;
   std::unique_ptr<FrameTimer> timer;
   std::vector<double> cpu_all, gpu_all;  // warm-up frames included
+  std::vector<int> rounds;                // the timed frames' rounds
 };
 
 void prepare(Member& m, Context& context, const GlCapabilities& caps, InputCache& cache,
@@ -102,13 +103,14 @@ void prepare(Member& m, Context& context, const GlCapabilities& caps, InputCache
   }
 }
 
-void frame(Member& m) {
+void frame(Member& m, int round = -1) {
   const double cpu = m.timer->frame([&] { drawFrame(m.frame->built, m.frame->scene); },
                                     [&](std::size_t i, double gpu) {
                                       if (i < m.gpu_all.size()) m.gpu_all[i] = gpu;
                                     });
   m.cpu_all.push_back(cpu);
   m.gpu_all.push_back(-1);
+  if (round >= 0) m.rounds.push_back(round);
 }
 
 bool stopped(const RunHooks& h) {
@@ -126,27 +128,29 @@ void warmUp(Member& m, const RunHooks& hooks) {
   m.result.warmup_frames = static_cast<int>(m.cpu_all.size());
 }
 
-// The relative half-width of the median's 95% interval from order statistics (cheap enough to
-// check while sampling); infinite until there are ten frames.
-double relativeHalfWidth(const Member& m) {
-  const std::span<const double> timed(m.cpu_all.data() + m.result.warmup_frames,
-                                      m.cpu_all.size() - static_cast<std::size_t>(m.result.warmup_frames));
-  if (timed.size() < 10) return std::numeric_limits<double>::infinity();
-  const Interval ci = medianCiOrderStatistics(timed);
-  const double med = median(timed);
+std::span<const double> timedFrames(const Member& m) {
+  return {m.cpu_all.data() + m.result.warmup_frames,
+          m.cpu_all.size() - static_cast<std::size_t>(m.result.warmup_frames)};
+}
+
+// The relative half-width of the median's 95% order-statistic interval (O(n): cheap enough to
+// check while sampling); infinite below ten values.
+double relativeHalfWidth(std::span<const double> x) {
+  if (x.size() < 10) return std::numeric_limits<double>::infinity();
+  const Interval ci = medianCiOrderStatistics(x);
+  const double med = median(x);
   return med > 0 ? (ci.high - ci.low) / 2.0 / med : std::numeric_limits<double>::infinity();
 }
 
 // Precise enough: every member's median within the target, and in a paired group every ratio to
-// the first member too. The ratio's relative half-width is taken as the root sum of squares of
-// its two medians' (independent samples; interleaving makes the true one smaller), so a group
-// samples until its ratios, the numbers it exists for, reach the target.
+// the first member too, judged as it is reported: the median of the per-round ratios.
 bool precise(const std::vector<Member*>& members, double target) {
-  std::vector<double> h;
-  for (const Member* m : members) h.push_back(relativeHalfWidth(*m));
-  for (std::size_t i = 0; i < h.size(); ++i) {
-    if (h[i] > target) return false;
-    if (i > 0 && std::hypot(h[0], h[i]) > target) return false;
+  const Member& base = *members.front();
+  for (const Member* m : members) {
+    if (relativeHalfWidth(timedFrames(*m)) > target) return false;
+    if (m == &base) continue;
+    const std::vector<double> r = pairedBlockRatios(timedFrames(base), base.rounds, timedFrames(*m), m->rounds);
+    if (relativeHalfWidth(r) > target) return false;
   }
   return true;
 }
@@ -163,11 +167,11 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
   const double n = static_cast<double>(members.size());
   double last_check = 0;
   std::vector<Member*> order = members;
-  while (!stopped(hooks)) {
+  for (int round = 0; !stopped(hooks); ++round) {
     // Fisher-Yates with the seeded generator: a fresh order every round.
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
     for (Member* m : order)
-      for (int b = 0; b < s.block_frames && !stopped(hooks); ++b) frame(*m);
+      for (int b = 0; b < s.block_frames && !stopped(hooks); ++b) frame(*m, round);
     const double elapsed = secondsSince(start);
     if (elapsed >= s.max_time_s * n) break;
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.
@@ -186,6 +190,7 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
     const auto w = static_cast<std::ptrdiff_t>(m->result.warmup_frames);
     m->result.cpu_ms.assign(m->cpu_all.begin() + w, m->cpu_all.end());
     m->result.gpu_ms.assign(m->gpu_all.begin() + w, m->gpu_all.end());
+    m->result.round = m->rounds;
   }
 }
 

@@ -1,6 +1,7 @@
 #include "suite/summary.hpp"
 
 #include <algorithm>
+#include <map>
 #include <string>
 
 #include "timing/statistics.hpp"
@@ -71,6 +72,44 @@ void summarise(ConfigResult& r, std::uint64_t seed) {
   r.ci_high_ms = ci.high;
 }
 
+namespace {
+
+// The reported clock's frames of one repetition, and their rounds.
+struct RepetitionFrames {
+  std::vector<double> values;
+  std::vector<int> rounds;
+};
+
+std::map<int, RepetitionFrames> framesByRepetition(const ConfigResult& r) {
+  std::map<int, RepetitionFrames> out;
+  const bool gpu = reportsGpu(r);
+  for (std::size_t i = 0; i < r.cpu_ms.size(); ++i) {
+    RepetitionFrames& f = out[repetitionOf(r, i)];
+    f.values.push_back(gpu ? r.gpu_ms[i] : r.cpu_ms[i]);
+    f.rounds.push_back(r.round[i]);
+  }
+  return out;
+}
+
+bool hasRounds(const ConfigResult& r) {
+  return !r.round.empty() && r.round.size() == r.cpu_ms.size();
+}
+
+}  // namespace
+
+std::vector<std::vector<double>> roundRatios(const ConfigResult& base, const ConfigResult& r) {
+  std::vector<std::vector<double>> out;
+  if (!hasRounds(base) || !hasRounds(r)) return out;
+  const auto a = framesByRepetition(base), b = framesByRepetition(r);
+  for (const auto& [rep, fa] : a) {
+    const auto it = b.find(rep);
+    if (it == b.end()) continue;
+    auto ratios = pairedBlockRatios(fa.values, fa.rounds, it->second.values, it->second.rounds);
+    if (!ratios.empty()) out.push_back(std::move(ratios));
+  }
+  return out;
+}
+
 void pairRatios(std::vector<ConfigResult>& group, std::uint64_t seed) {
   if (group.size() < 2 || group.front().spec.group < 0) return;
   const ConfigResult& base = group.front();
@@ -78,9 +117,25 @@ void pairRatios(std::vector<ConfigResult>& group, std::uint64_t seed) {
   const RepetitionSplit a = splitByRepetition(base);
   for (ConfigResult& r : group) {
     if (r.status != "ok" || r.cpu_ms.empty()) continue;
+    if (&r == &base) {
+      r.ratio = r.ratio_ci_low = r.ratio_ci_high = 1;
+      continue;
+    }
+    const auto rounds = roundRatios(base, r);
+    if (!rounds.empty()) {
+      // Paired round by round; with repetitions, launches resampled first.
+      const std::vector<std::span<const double>> clusters(rounds.begin(), rounds.end());
+      std::vector<double> all;
+      for (const auto& c : rounds) all.insert(all.end(), c.begin(), c.end());
+      r.ratio = median(all);
+      const Interval ci = clusteredMedianCi(clusters, 0.95, kResamples, seed);
+      r.ratio_ci_low = ci.low;
+      r.ratio_ci_high = ci.high;
+      continue;
+    }
+    // Samples without rounds (measured apart): the ratio of medians, resampled independently.
     const RepetitionSplit b = splitByRepetition(r);
     r.ratio = r.median_ms / base.median_ms;
-    // Launches pair up only when both members have the same ones (they do unless one failed).
     const Interval ci = a.spans.size() > 1 && a.spans.size() == b.spans.size()
                             ? clusteredRatioCi(a.spans, b.spans, 0.95, kResamples, seed)
                             : bootstrapRatioCi(a.values, b.values, 0.95, kResamples, seed);
@@ -94,6 +149,7 @@ ConfigResult combineRepetitions(std::vector<ConfigResult> launches, std::uint64_
   out.cpu_ms.clear();
   out.gpu_ms.clear();
   out.repetition.clear();
+  out.round.clear();
   std::vector<double> compile;
   int skipped = 0;
   for (std::size_t k = 0; k < launches.size(); ++k) {
@@ -108,6 +164,7 @@ ConfigResult combineRepetitions(std::vector<ConfigResult> launches, std::uint64_
     out.cpu_ms.insert(out.cpu_ms.end(), l.cpu_ms.begin(), l.cpu_ms.end());
     for (std::size_t i = 0; i < l.cpu_ms.size(); ++i) out.gpu_ms.push_back(i < l.gpu_ms.size() ? l.gpu_ms[i] : -1);
     out.repetition.insert(out.repetition.end(), l.cpu_ms.size(), static_cast<int>(k));
+    if (l.round.size() == l.cpu_ms.size()) out.round.insert(out.round.end(), l.round.begin(), l.round.end());
     // A frame that differs between launches of the same config is a bug worth seeing.
     if (out.status == "ok" && l.image_hash != out.image_hash) {
       out.status = "failed";
@@ -116,6 +173,7 @@ ConfigResult combineRepetitions(std::vector<ConfigResult> launches, std::uint64_
     }
   }
   if (skipped == static_cast<int>(launches.size())) out.status = "skipped";
+  if (out.round.size() != out.cpu_ms.size()) out.round.clear();  // some launch had none
   if (!compile.empty()) out.compile_ms = median(compile);
   out.ratio = out.ratio_ci_low = out.ratio_ci_high = 0;
   if (out.status == "ok") summarise(out, seed);

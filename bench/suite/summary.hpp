@@ -13,10 +13,17 @@ namespace texbench {
 // repetition the median's interval is the clustered bootstrap's (launches resampled, then frames).
 void summarise(ConfigResult& r, std::uint64_t seed);
 
-// Ratios of a paired group's members to its first member, with bootstrap CIs (clustered and
-// paired by repetition when there are several). Leaves results outside a group, or a group whose
-// first member did not run, without ratios.
+// Ratios of a paired group's members to its first member. Where the frames carry their rounds
+// (the interleaving: both members drew a block in every round), the ratio is paired: for each
+// round, the median of the member's frames in it over the first member's, and the reported
+// ratio is the median of those, its 95% interval a bootstrap over rounds (clustered by
+// repetition when there are several). Drift slower than a round cancels. Without rounds, the
+// ratio of medians with an independent bootstrap. The first member gets 1. Results outside a
+// group, or in a group whose first member did not run, get no ratio.
 void pairRatios(std::vector<ConfigResult>& group, std::uint64_t seed);
+
+// The per-round ratios of r to base, one vector per repetition both have (empty without rounds).
+std::vector<std::vector<double>> roundRatios(const ConfigResult& base, const ConfigResult& r);
 
 // One result from the repetitions of one config (in repetition order): samples concatenated and
 // tagged with their repetition, compile time the median of the launches', status failed if any

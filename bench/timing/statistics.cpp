@@ -209,6 +209,30 @@ Interval clusteredRatioCi(const std::vector<std::span<const double>>& a,
   return quantiles(ratios, level);
 }
 
+std::vector<double> pairedBlockRatios(std::span<const double> a, std::span<const int> a_block,
+                                      std::span<const double> b, std::span<const int> b_block) {
+  if (a.size() != a_block.size() || b.size() != b_block.size())
+    throw std::invalid_argument("pairedBlockRatios needs a block for every sample");
+  std::vector<double> out, block_a, block_b;
+  std::size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (a_block[i] < b_block[j]) {
+      ++i;
+    } else if (b_block[j] < a_block[i]) {
+      ++j;
+    } else {
+      const int k = a_block[i];
+      block_a.clear();
+      block_b.clear();
+      for (; i < a.size() && a_block[i] == k; ++i) block_a.push_back(a[i]);
+      for (; j < b.size() && b_block[j] == k; ++j) block_b.push_back(b[j]);
+      const double ma = medianInPlace(block_a);
+      if (ma > 0) out.push_back(medianInPlace(block_b) / ma);
+    }
+  }
+  return out;
+}
+
 Interval medianCiOrderStatistics(std::span<const double> samples, double z) {
   requireSamples(samples, 1, "medianCiOrderStatistics");
   std::vector<double> v(samples.begin(), samples.end());

@@ -63,6 +63,14 @@ Interval clusteredRatioCi(const std::vector<std::span<const double>>& a,
                           const std::vector<std::span<const double>>& b, double level, int resamples,
                           std::uint64_t seed);
 
+// Paired blocks: a and b were sampled in alternating blocks (a's frames of block k and b's were
+// drawn in the same round), `a_block[i]` naming the block of a[i], ascending, and likewise
+// for b. Returns, for every block both have, median(b's frames in it) / median(a's), in block
+// order. A slow drift of the machine moves both medians of a block alike and cancels here,
+// which it does not in the ratio of the overall medians.
+std::vector<double> pairedBlockRatios(std::span<const double> a, std::span<const int> a_block,
+                                      std::span<const double> b, std::span<const int> b_block);
+
 // The distribution-free interval of the median from order statistics (normal approximation
 // of the binomial): O(n), cheap enough to decide when to stop sampling; the bootstrap gives the
 // reported interval.

@@ -66,7 +66,7 @@ TEST_F(Run, WritesEveryReportWithEveryColumnParseable) {
   EXPECT_EQ(rows[4][col("median_ms")], "");
 
   const auto samples = readCsv(path("out/samples.csv"));
-  EXPECT_EQ(samples[0], (std::vector<std::string>{"config", "frame", "cpu_ms", "gpu_ms", "repetition"}));
+  EXPECT_EQ(samples[0], (std::vector<std::string>{"config", "frame", "cpu_ms", "gpu_ms", "repetition", "round"}));
   EXPECT_GT(samples.size(), 10u);
   std::ifstream json(path("out/results.json"));
   const auto j = nlohmann::json::parse(json);

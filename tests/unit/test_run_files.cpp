@@ -41,6 +41,7 @@ ConfigResult timed(const std::string& name, double base, int group, int frames, 
     r.cpu_ms.push_back(base + static_cast<double>(rng.below(1000)) / 10000.0);
     r.gpu_ms.push_back(i % 3 == 0 ? -1 : base / 2);
     r.repetition.push_back(i * repetitions / frames);
+    r.round.push_back(i / 4);
   }
   summarise(r, 1);
   return r;
@@ -85,6 +86,7 @@ TEST_F(RunFiles, WhatTheWriterWritesTheReaderReadsBack) {
       EXPECT_NEAR(b.cpu_ms[f], a.cpu_ms[f], 1e-6);
       EXPECT_NEAR(b.gpu_ms[f], a.gpu_ms[f], 1e-6);
       EXPECT_EQ(b.repetition[f], a.repetition[f]);
+      EXPECT_EQ(b.round[f], a.round[f]);
     }
     if (a.status != "ok") continue;
     EXPECT_NEAR(b.median_ms, a.median_ms, 1e-5 * a.median_ms);
@@ -131,11 +133,11 @@ TEST_F(RunFiles, ReaderErrorsNameTheFileAndTheProblem) {
     std::ifstream in(path("r/samples.csv"));
     return std::string(std::istreambuf_iterator<char>(in), {});
   }();
-  write("r/samples.csv", samples + "phong:view=45,20,abc,,0\n");
+  write("r/samples.csv", samples + "phong:view=45,20,abc,,0,\n");
   EXPECT_NE(message(path("r")).find("column 'cpu_ms' holds 'abc'"), std::string::npos) << message(path("r"));
-  write("r/samples.csv", samples + "other,0,1.0,,0\n");
+  write("r/samples.csv", samples + "other,0,1.0,,0,\n");
   EXPECT_NE(message(path("r")).find("'other' is not in results.csv"), std::string::npos);
-  write("r/samples.csv", samples + "phong:view=45,20,1.0,,0\n");
+  write("r/samples.csv", samples + "phong:view=45,20,1.0,,0,\n");
   EXPECT_NE(message(path("r")).find("has 20 frames but samples.csv holds 21"), std::string::npos);
   write("r/samples.csv", samples);
   write("r/results.csv", "name,technique\nphong,phong\n");
@@ -200,6 +202,7 @@ TEST(PairRatios, PairedByRepetitionTheLaunchEffectCancels) {
   const double launch[] = {1.0, 1.05, 0.95};
   ConfigResult a = timed("pom:form=unrolled", 1.0, 4, 3), b = timed("pom:form=uniform", 1.0, 4, 3);
   a.cpu_ms.clear(), b.cpu_ms.clear(), a.gpu_ms.clear(), b.gpu_ms.clear(), a.repetition.clear(), b.repetition.clear();
+  a.round.clear(), b.round.clear();  // measured apart: the ratio of medians, clustered by launch
   SplitMix64 rng(2);
   for (int k = 0; k < 3; ++k) {
     for (int i = 0; i < 100; ++i) {
@@ -224,6 +227,41 @@ TEST(PairRatios, PairedByRepetitionTheLaunchEffectCancels) {
   orphan[0].spec.group = 4;
   pairRatios(orphan, 1);
   EXPECT_EQ(orphan[1].ratio, 0);
+}
+
+TEST(PairRatios, RoundByRoundASlowDriftCancels) {
+  // The machine slows by 40% over the measurement; each round both members feel the same load.
+  ConfigResult a = timed("steep:form=unrolled", 1.0, 5, 4), b = timed("steep:form=uniform", 1.0, 5, 4);
+  for (ConfigResult* r : {&a, &b}) r->cpu_ms.clear(), r->gpu_ms.clear(), r->repetition.clear(), r->round.clear();
+  SplitMix64 rng(3);
+  for (int round = 0; round < 100; ++round) {
+    const double drift = 1.0 + 0.4 * round / 100.0;
+    for (int f = 0; f < 4; ++f) {
+      a.cpu_ms.push_back(4.0 * drift * (1 + static_cast<double>(rng.below(100)) / 5000.0));
+      b.cpu_ms.push_back(5.0 * drift * (1 + static_cast<double>(rng.below(100)) / 5000.0));
+      a.round.push_back(round);
+      b.round.push_back(round);
+    }
+  }
+  summarise(a, 1);
+  summarise(b, 1);
+  std::vector<ConfigResult> paired{a, b};
+  pairRatios(paired, 1);
+  EXPECT_EQ(paired[0].ratio, 1.0);
+  EXPECT_NEAR(paired[1].ratio, 1.25, 0.005);
+  EXPECT_LT(paired[1].ratio_ci_high - paired[1].ratio_ci_low, 0.01);
+  // The same frames without their rounds: the drift widens the interval several times over.
+  std::vector<ConfigResult> apart{a, b};
+  apart[0].round.clear(), apart[1].round.clear();
+  pairRatios(apart, 1);
+  EXPECT_GT(apart[1].ratio_ci_high - apart[1].ratio_ci_low, 4 * (paired[1].ratio_ci_high - paired[1].ratio_ci_low));
+}
+
+TEST(PairedBlockRatios, MatchesBlocksBothHave) {
+  const std::vector<double> a{1, 1, 2, 2, 4, 4}, b{3, 3, 5, 5, 12, 12, 7};
+  const std::vector<int> ab{0, 0, 1, 1, 3, 3}, bb{0, 0, 2, 2, 3, 3, 4};
+  EXPECT_EQ(pairedBlockRatios(a, ab, b, bb), (std::vector<double>{3.0, 3.0}));
+  EXPECT_THROW(pairedBlockRatios(a, bb, b, bb), std::invalid_argument);
 }
 
 }  // namespace
