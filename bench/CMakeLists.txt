@@ -11,6 +11,8 @@ add_library(texbench_core STATIC
   core/errors.cpp
   core/memory_budget.cpp
   core/parse.cpp
+  gate/comparison.cpp
+  gate/rule.cpp
   geometry/mapping.cpp
   geometry/mesh.cpp
   geometry/mesh_source.cpp
@@ -31,6 +33,7 @@ add_library(texbench_core STATIC
   gl/shader_assembly.cpp
   gl/shader_log.cpp
   gl/texture_upload.cpp
+  report/compare_report.cpp
   report/csv.cpp
   report/csv_reader.cpp
   report/json_report.cpp
@@ -66,6 +69,7 @@ add_library(texbench_core STATIC
   techniques/texture.cpp
   textures/cone_map.cpp
   textures/derived_maps.cpp
+  textures/image_diff.cpp
   textures/image_io.cpp
   textures/noise.cpp
   textures/procedural.cpp
@@ -86,6 +90,9 @@ target_compile_definitions(texbench_core PUBLIC TEXBENCH_VERSION="${PROJECT_VERS
 # Only machine.cpp sees them, so a new commit rebuilds one file.
 set_source_files_properties(report/machine.cpp PROPERTIES COMPILE_DEFINITIONS
   "TEXBENCH_GIT_COMMIT=\"${TEXBENCH_GIT_COMMIT}\";TEXBENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+# scripts/plot is found where the source tree was (texbench run --plots).
+set_source_files_properties(cli/plot_step.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TEXBENCH_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(texbench_core
   PUBLIC glad_gl glm::glm
   PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO tinyobjloader::tinyobjloader Threads::Threads
@@ -95,12 +102,14 @@ target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -
 
 add_executable(texbench
   cli/main.cpp
+  cli/compare_command.cpp
   cli/context_options.cpp
   cli/info_command.cpp
   cli/launched_run.cpp
   cli/inspect_command.cpp
   cli/list_command.cpp
   cli/merge_command.cpp
+  cli/plot_step.cpp
   cli/render_command.cpp
   cli/run_command.cpp
   cli/scene_options.cpp

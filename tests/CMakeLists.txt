@@ -8,6 +8,7 @@ add_executable(texbench_unit_tests
   unit/test_child_process.cpp
   unit/test_embedded_files.cpp
   unit/test_errors.cpp
+  unit/test_gate.cpp
   unit/test_handles.cpp
   unit/test_mapping.cpp
   unit/test_obj.cpp
@@ -46,6 +47,7 @@ gtest_discover_tests(texbench_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl)
 add_executable(texbench_cli_tests
   cli/run_command.cpp
   cli/test_cli_errors.cpp
+  cli/test_compare.cpp
   cli/test_info.cpp
   cli/test_render.cpp
   cli/test_run.cpp
@@ -53,7 +55,8 @@ add_executable(texbench_cli_tests
   cli/test_scene_inputs.cpp)
 target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(texbench_cli_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_FILE:texbench>")
+target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_FILE:texbench>"
+  TEXBENCH_RUN_FIXTURE="${CMAKE_CURRENT_SOURCE_DIR}/data/runs/fixture")
 add_dependencies(texbench_cli_tests texbench)
 gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
 
@@ -75,3 +78,9 @@ add_test(NAME shaders.every_technique_program
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/shaders/validate_programs.sh" "$<TARGET_FILE:texbench>"
                  "${GLSLANG_VALIDATOR}" "${CMAKE_CURRENT_BINARY_DIR}/assembled_shaders")
 set_tests_properties(shaders.every_technique_program PROPERTIES LABELS shaders)
+
+# plots: scripts/plot under Debian's python3 (matplotlib) on a recorded run.
+add_test(NAME plots.scripts_plot
+         COMMAND /usr/bin/python3 -m unittest -v test_plot
+         WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/plots")
+set_tests_properties(plots.scripts_plot PROPERTIES LABELS plots ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")

@@ -9,6 +9,7 @@
 
 #include "cli/context_options.hpp"
 #include "cli/launched_run.hpp"
+#include "cli/plot_step.hpp"
 #include "core/errors.hpp"
 #include "core/parse.hpp"
 #include "gl/offscreen_target.hpp"
@@ -43,6 +44,7 @@ struct RunOptions {
   double config_timeout = 120;
   std::string gpu_queries = "auto";
   bool save_images = false;
+  bool plots = false;
   bool quiet = false;
   bool list = false;
   std::string filter;
@@ -248,7 +250,13 @@ int runSuiteCommand(const RunOptions& o) {
               << writer.failed() << " failed, " << writer.skipped() << " skipped; timing "
               << timingSourceName(trust.source) << ")\n";
   }
-  return g_stop ? 130 : 0;
+  if (g_stop) return 130;
+  if (o.plots && !isWorker(o)) {
+    const PlotOutcome plots = drawPlots(dir);
+    if (!o.quiet || plots.failed) std::cerr << "texbench: " << plots.message << '\n';
+    if (plots.failed) return static_cast<int>(ExitCode::failure);
+  }
+  return 0;
 }
 
 }  // namespace
@@ -277,6 +285,7 @@ std::function<int()> addRunCommand(CLI::App& app, std::vector<std::string> argv)
   cmd->add_option("--shard", o->shard, "I/N: only the I-th of N deterministic parts of the suite");
   cmd->add_flag("--list", o->list, "Print the expanded config names and exit");
   cmd->add_flag("--save-images", o->save_images, "Write each config's final frame as DIR/images/NAME.png");
+  cmd->add_flag("--plots", o->plots, "Draw DIR/plots/ with scripts/plot at the end (needs matplotlib)");
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
   // The parent of --isolate/--repetitions talks to its children through these.
   cmd->add_option("--worker-configs", o->worker_configs)->group("");

@@ -5,6 +5,7 @@
 namespace texbench {
 
 RunWriter::RunWriter(const std::string& dir, nlohmann::ordered_json meta) : dir_(dir), meta_(std::move(meta)) {
+  meta_["schema"] = 1;  // of the run directory's files; `texbench compare` refuses others
   meta_["status"] = "running";
   writeJsonAtomically(dir_ + "/meta.json", meta_);
   results_.emplace(dir_ + "/results.csv", resultColumns());

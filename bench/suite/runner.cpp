@@ -11,6 +11,7 @@
 #include "geometry/mesh_source.hpp"
 #include "gl/offscreen_target.hpp"
 #include "render/camera.hpp"
+#include "report/run_files.hpp"
 #include "render/scene.hpp"
 #include "render/technique_program.hpp"
 #include "suite/suites.hpp"
@@ -200,20 +201,12 @@ std::string hashImage(const Image& img) {
   return h.hex();
 }
 
-std::string fileSafe(const std::string& name) {
-  std::string out = name;
-  for (char& c : out)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '=' || c == ','))
-      c = '_';
-  return out;
-}
-
 void finalFrames(std::vector<Member*>& members, const OffscreenTarget& target, const RunSettings& s) {
   for (Member* m : members) {
     drawFrame(m->frame->built, m->frame->scene);
     const Image img = target.read();
     m->result.image_hash = hashImage(img);
-    if (s.save_images) writeImage(img, s.image_dir + "/" + fileSafe(m->result.spec.name) + ".png");
+    if (s.save_images) writeImage(img, s.image_dir + "/" + imageFileName(m->result.spec.name));
   }
 }
 

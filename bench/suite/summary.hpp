@@ -3,6 +3,7 @@
 // ratios, and one result out of the separate launches (repetitions) of a config. The runner, the
 // multi-process runner and `texbench merge` all finish results through here.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "suite/result.hpp"
@@ -31,9 +32,15 @@ std::vector<std::vector<double>> roundRatios(const ConfigResult& base, const Con
 ConfigResult combineRepetitions(std::vector<ConfigResult> launches, std::uint64_t seed);
 
 // The samples of the reported clock, split by repetition (one span per launch, in order).
+// Move-only: the spans point into `values`, which a copy would not carry along.
 struct RepetitionSplit {
   std::vector<double> values;                  // the reported clock's frames
   std::vector<std::span<const double>> spans;  // into values, one per repetition
+  RepetitionSplit() = default;
+  RepetitionSplit(RepetitionSplit&&) = default;
+  RepetitionSplit& operator=(RepetitionSplit&&) = default;
+  RepetitionSplit(const RepetitionSplit&) = delete;
+  RepetitionSplit& operator=(const RepetitionSplit&) = delete;
 };
 RepetitionSplit splitByRepetition(const ConfigResult& r);
 

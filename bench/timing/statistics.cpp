@@ -174,9 +174,9 @@ void pickClusters(std::size_t n, std::vector<std::size_t>& picks, SplitMix64& rn
 
 }  // namespace
 
-Interval clusteredMedianCi(const std::vector<std::span<const double>>& clusters, double level, int resamples,
-                           std::uint64_t seed) {
-  requireClusters(clusters, "clusteredMedianCi");
+std::vector<double> clusteredMedianReplicates(const std::vector<std::span<const double>>& clusters,
+                                              int resamples, std::uint64_t seed) {
+  requireClusters(clusters, "clusteredMedianReplicates");
   SplitMix64 rng(seed);
   std::vector<std::size_t> picks;
   std::vector<double> pool, medians;
@@ -186,6 +186,17 @@ Interval clusteredMedianCi(const std::vector<std::span<const double>>& clusters,
     resampleClusters(clusters, picks, pool, rng);
     medians.push_back(medianInPlace(pool));
   }
+  return medians;
+}
+
+Interval percentileInterval(std::vector<double>& replicates, double level) {
+  if (replicates.empty()) throw std::invalid_argument("percentileInterval needs replicates");
+  return quantiles(replicates, level);
+}
+
+Interval clusteredMedianCi(const std::vector<std::span<const double>>& clusters, double level, int resamples,
+                           std::uint64_t seed) {
+  std::vector<double> medians = clusteredMedianReplicates(clusters, resamples, seed);
   return quantiles(medians, level);
 }
 

@@ -56,6 +56,14 @@ Interval bootstrapRatioCi(std::span<const double> a, std::span<const double> b, 
 // frame-level bootstrap.
 Interval clusteredMedianCi(const std::vector<std::span<const double>>& clusters, double level, int resamples,
                            std::uint64_t seed);
+// The bootstrap distribution behind clusteredMedianCi: `resamples` medians of two-level
+// resamples (cluster, then samples), for callers that combine distributions (the gate divides
+// one run's by another's).
+std::vector<double> clusteredMedianReplicates(const std::vector<std::span<const double>>& clusters,
+                                              int resamples, std::uint64_t seed);
+// The (1 - level)/2 and (1 + level)/2 quantiles of a bootstrap distribution (reorders it).
+Interval percentileInterval(std::vector<double>& replicates, double level);
+
 // The ratio of pooled medians (b over a) where a[k] and b[k] were measured together (the same
 // launch, interleaved): clusters are drawn in pairs, the same k for both, so what the launch did
 // to both cancels in the ratio as it does in the measurement.

@@ -107,6 +107,15 @@ TEST_F(Run, ListFilterAndShardSelectConfigs) {
   EXPECT_FALSE(std::filesystem::exists(path("huge")));
 }
 
+TEST_F(Run, PlotsAtTheEnd) {
+  const std::string suite = write("p.suite", "phong:mesh=plane:tess=8|16:view=45\nsteep:steps=4|8:form=unrolled|uniform\n");
+  const CommandResult r = run({"--suite", suite, "--out", path("out"), "--plots"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(path("out/plots/index.html"))) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(path("out/plots/steps.png")));
+  EXPECT_FALSE(std::filesystem::exists(path("out/plot.log")));
+}
+
 TEST_F(Run, SigintMidRunLeavesEveryFileValid) {
   const std::string suite =
       write("long.suite", "relief:steps=64,8:form=uniform|const|unrolled:view=15|30|45|60|75\n");

@@ -1,0 +1,110 @@
+#include "cli/compare_command.hpp"
+
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <iostream>
+#include <memory>
+
+#include "core/errors.hpp"
+#include "gate/comparison.hpp"
+#include "report/compare_report.hpp"
+#include "report/run_files.hpp"
+#include "report/run_reader.hpp"
+#include "textures/image_diff.hpp"
+#include "textures/image_io.hpp"
+
+namespace texbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareOptions {
+  std::string base, current;
+  double threshold_pct = 5;
+  double alpha = 0.05;
+  double image_tolerance = 40;
+  bool allow_mismatch = false;
+  std::string normalize_to;
+  std::string format = "text";
+  std::uint64_t seed = 1;
+};
+
+// A run directory, or its results.json (or any file in it).
+std::string runDir(const std::string& arg) {
+  std::error_code ec;
+  if (fs::is_regular_file(arg, ec)) return fs::path(arg).parent_path().empty() ? "." : fs::path(arg).parent_path().string();
+  return arg;
+}
+
+// PSNR of each config whose final frame both runs saved and whose hashes differ.
+std::map<std::string, double> imageDifferences(const RunData& base, const RunData& current) {
+  std::map<std::string, double> out;
+  for (const ConfigResult& c : current.results) {
+    for (const ConfigResult& b : base.results) {
+      if (b.spec.name != c.spec.name) continue;
+      if (b.image_hash.empty() || c.image_hash.empty()) break;
+      if (b.image_hash == c.image_hash) {
+        out[c.spec.name] = std::numeric_limits<double>::infinity();
+        break;
+      }
+      const std::string pb = base.dir + "/images/" + imageFileName(b.spec.name);
+      const std::string pc = current.dir + "/images/" + imageFileName(c.spec.name);
+      std::error_code ec;
+      if (!fs::exists(pb, ec) || !fs::exists(pc, ec)) break;
+      out[c.spec.name] = compareImages(readImage(pb), readImage(pc)).psnr;
+      break;
+    }
+  }
+  return out;
+}
+
+int compare(const CompareOptions& o) {
+  if (!(o.threshold_pct >= 0 && o.threshold_pct < 100))
+    throw UsageError("--threshold is a percentage in [0, 100), e.g. 5");
+  if (!(o.alpha > 0 && o.alpha < 1)) throw UsageError("--alpha is a probability in (0, 1), e.g. 0.05");
+  if (!(o.image_tolerance > 0)) throw UsageError("--image-tolerance is a PSNR in dB above 0, e.g. 40");
+  if (o.format != "text" && o.format != "markdown" && o.format != "json")
+    throw UsageError("--format '" + o.format + "': use text, markdown or json");
+  const RunData base = readRun(runDir(o.base));
+  const RunData current = readRun(runDir(o.current));
+  ComparisonOptions co;
+  co.gate.threshold = o.threshold_pct / 100;
+  co.gate.alpha = o.alpha;
+  co.gate.seed = o.seed;
+  co.allow_mismatch = o.allow_mismatch;
+  co.normalize_to = o.normalize_to;
+  co.image_tolerance_db = o.image_tolerance;
+  const Comparison c = compareRuns(base, current, co, imageDifferences(base, current));
+  if (o.format == "json")
+    std::cout << compareJson(c, co).dump(2) << '\n';
+  else
+    std::cout << compareText(c, co, o.format == "markdown");
+  if (c.failed()) std::cerr << "texbench: compare: " << compareSummary(c) << '\n';
+  return c.failed() ? static_cast<int>(ExitCode::failure) : 0;
+}
+
+}  // namespace
+
+std::function<int()> addCompareCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("compare", "Gate a run against a baseline: exit 1 if a config regressed");
+  auto o = std::make_shared<CompareOptions>();
+  cmd->add_option("base", o->base, "The baseline: a run directory or its results.json")->required();
+  cmd->add_option("current", o->current, "The run to judge: a run directory or its results.json")->required();
+  cmd->add_option("--threshold", o->threshold_pct, "Percent change below which nothing changed (default 5)");
+  cmd->add_option("--alpha", o->alpha, "Family-wise error rate over the configs, Holm-corrected (0.05)");
+  cmd->add_option("--image-tolerance", o->image_tolerance,
+                  "PSNR in dB below which a saved frame counts as changed (default 40)");
+  cmd->add_flag("--allow-mismatch", o->allow_mismatch,
+                "Compare runs of different renderer, driver, backend or size (said in the report)");
+  cmd->add_option("--normalize-to", o->normalize_to,
+                  "Divide every ratio by this config's ratio (a reference measured in both runs)");
+  cmd->add_option("--format", o->format, "text (default), markdown or json");
+  cmd->add_option("--seed", o->seed, "Seed of the bootstrap (default 1)");
+  return [cmd, o]() -> int {
+    if (!cmd->parsed()) return -1;
+    return compare(*o);
+  };
+}
+
+}  // namespace texbench

@@ -1,0 +1,159 @@
+#include "gate/comparison.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.hpp"
+#include "suite/summary.hpp"
+
+namespace texbench {
+namespace {
+
+constexpr int kSchema = 1;
+
+std::string metaText(const nlohmann::ordered_json& meta, const char* key) {
+  if (!meta.contains(key)) return "";
+  const auto& v = meta[key];
+  return v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+void checkSchema(const RunData& run) {
+  if (!run.meta.contains("schema")) return;  // written before the field existed: version 1
+  const auto& s = run.meta["schema"];
+  if (!s.is_number_integer() || s.get<int>() != kSchema) {
+    throw UsageError(run.dir + "/meta.json has schema " + s.dump() + "; this texbench reads schema " +
+                     std::to_string(kSchema) + " (compare with the texbench that wrote it)");
+  }
+}
+
+// Each repetition's frames of the reported clock, as the rule's clusters.
+struct Samples {
+  RepetitionSplit split;
+  Clusters clusters() const { return split.spans; }
+};
+
+Samples samplesOf(const ConfigResult& r) {
+  return {splitByRepetition(r)};
+}
+
+const ConfigResult* find(const RunData& run, const std::string& name) {
+  for (const ConfigResult& r : run.results)
+    if (r.spec.name == name) return &r;
+  return nullptr;
+}
+
+}  // namespace
+
+bool Comparison::failed() const {
+  const auto count = [&](Verdict v) {
+    const auto it = counts.find(v);
+    return it == counts.end() ? 0 : it->second;
+  };
+  return count(Verdict::regressed) > 0 || count(Verdict::image_changed) > 0 || count(Verdict::failed) > 0;
+}
+
+Comparison compareRuns(const RunData& base, const RunData& current, const ComparisonOptions& o,
+                       const std::map<std::string, double>& image_psnr) {
+  checkSchema(base);
+  checkSchema(current);
+  Comparison out;
+  for (const char* key : {"renderer", "version", "backend", "width", "height"}) {
+    const std::string a = metaText(base.meta, key), b = metaText(current.meta, key);
+    if (a == b) continue;
+    const std::string what = std::string(key == std::string("version") ? "driver" : key) + " '" + b +
+                             "' against the base's '" + a + "'";
+    if (!o.allow_mismatch)
+      throw UsageError("the runs differ in " + what + "; compare like with like, or pass --allow-mismatch");
+    out.mismatches.push_back(what);
+  }
+
+  std::optional<Samples> ref_base, ref_current;
+  if (!o.normalize_to.empty()) {
+    const ConfigResult *a = find(base, o.normalize_to), *b = find(current, o.normalize_to);
+    if (!a || !b || a->status != "ok" || b->status != "ok" || a->cpu_ms.empty() || b->cpu_ms.empty()) {
+      throw UsageError("--normalize-to '" + o.normalize_to +
+                       "' is not a config measured in both runs; pick one from either results.csv");
+    }
+    ref_base = samplesOf(*a);
+    ref_current = samplesOf(*b);
+    out.normalized_to = o.normalize_to;
+  }
+  const Clusters rb = ref_base ? ref_base->clusters() : Clusters{};
+  const Clusters rc = ref_current ? ref_current->clusters() : Clusters{};
+
+  // Estimates first: Holm needs every p-value before any verdict.
+  std::vector<ConfigComparison> rows;
+  std::vector<std::size_t> estimated;
+  bool any_by_repetition = false, all_by_repetition = true;
+  std::uint64_t seed = o.gate.seed;
+  for (const ConfigResult& c : current.results) {
+    ConfigComparison row;
+    row.name = c.spec.name;
+    const ConfigResult* b = find(base, c.spec.name);
+    if (!b) {
+      row.verdict = Verdict::added;
+      row.note = "not in the base run";
+    } else if (b->status != "ok" || b->cpu_ms.empty()) {
+      row.verdict = Verdict::added;
+      row.note = "the base run has no timing (" + b->status + ")";
+    } else if (c.status != "ok" || c.cpu_ms.empty()) {
+      row.verdict = Verdict::failed;
+      row.note = c.status + ": " + c.error;
+      row.base_ms = b->median_ms;
+    } else {
+      row.base_ms = b->median_ms;
+      row.current_ms = c.median_ms;
+      const Samples sb = samplesOf(*b), sc = samplesOf(c);
+      row.estimate = estimateRatio(sb.clusters(), sc.clusters(), ref_base ? &rb : nullptr,
+                                   ref_current ? &rc : nullptr, o.gate, seed++);
+      any_by_repetition = any_by_repetition || row.estimate->by_repetition;
+      all_by_repetition = all_by_repetition && row.estimate->by_repetition;
+      if (const auto it = image_psnr.find(c.spec.name); it != image_psnr.end()) row.image_psnr_db = it->second;
+      estimated.push_back(rows.size());
+    }
+    rows.push_back(std::move(row));
+  }
+  for (const ConfigResult& b : base.results) {
+    if (find(current, b.spec.name)) continue;
+    ConfigComparison row;
+    row.name = b.spec.name;
+    row.verdict = Verdict::missing;
+    row.note = "not in the current run";
+    row.base_ms = b.median_ms;
+    rows.push_back(std::move(row));
+  }
+
+  std::vector<double> p_slower, p_faster;
+  for (std::size_t i : estimated) {
+    p_slower.push_back(rows[i].estimate->p_slower);
+    p_faster.push_back(rows[i].estimate->p_faster);
+  }
+  const std::vector<bool> slower = holmRejections(p_slower, o.gate.alpha);
+  const std::vector<bool> faster = holmRejections(p_faster, o.gate.alpha);
+  double log_sum = 0;
+  for (std::size_t k = 0; k < estimated.size(); ++k) {
+    ConfigComparison& row = rows[estimated[k]];
+    row.verdict = judge(*row.estimate, slower[k], faster[k], o.gate.threshold);
+    log_sum += std::log(row.estimate->ratio);
+    // A faster frame that draws something else is no improvement.
+    if (row.image_psnr_db && *row.image_psnr_db < o.image_tolerance_db) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "frame differs from the base: PSNR %.1f dB (tolerance %.0f dB)",
+                    *row.image_psnr_db, o.image_tolerance_db);
+      row.note = buf;
+      row.verdict = Verdict::image_changed;
+    }
+  }
+  out.geomean_ratio = estimated.empty() ? 1 : std::exp(log_sum / static_cast<double>(estimated.size()));
+  out.unit = estimated.empty() ? "" : all_by_repetition ? "repetitions" : any_by_repetition ? "mixed" : "frames";
+  std::stable_sort(rows.begin(), rows.end(), [](const ConfigComparison& a, const ConfigComparison& b) {
+    if (a.estimate.has_value() != b.estimate.has_value()) return a.estimate.has_value();
+    return a.estimate && a.estimate->ratio > b.estimate->ratio;  // the slowest first
+  });
+  for (const ConfigComparison& row : rows) ++out.counts[row.verdict];
+  out.configs = std::move(rows);
+  return out;
+}
+
+}  // namespace texbench

@@ -1,0 +1,49 @@
+#pragma once
+// Two runs compared config by config: what `texbench compare` reports and exits on. Pure over
+// the runs' data (report/run_reader); the image differences arrive already measured.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gate/rule.hpp"
+#include "report/run_reader.hpp"
+
+namespace texbench {
+
+struct ComparisonOptions {
+  GateSettings gate;
+  bool allow_mismatch = false;
+  std::string normalize_to;            // a config name measured in both runs, or ""
+  double image_tolerance_db = 40;      // a frame below this PSNR against the base drew something else
+};
+
+struct ConfigComparison {
+  std::string name;
+  Verdict verdict = Verdict::inconclusive;
+  double base_ms = 0, current_ms = 0;  // medians (0 where absent)
+  std::optional<RatioEstimate> estimate;
+  std::optional<double> image_psnr_db;  // when both runs saved the frame
+  std::string note;                     // why a config is failed, missing, changed
+};
+
+struct Comparison {
+  std::vector<ConfigComparison> configs;  // sorted by ratio (configs without one last)
+  std::map<Verdict, int> counts;
+  double geomean_ratio = 1;  // over the configs with a ratio
+  std::string unit;          // "repetitions" or "frames": what the intervals resample
+  std::string normalized_to;
+  std::vector<std::string> mismatches;  // allowed differences of the two runs ("size 512x512 against 256x256")
+  // Something regressed, drew something else, or no longer runs (failed or skipped where the
+  // base ran it): the gate's exit 1.
+  bool failed() const;
+};
+
+// The keys of meta.json that must agree (renderer, driver version, backend, size) unless
+// allow_mismatch; throws UsageError naming the first difference otherwise, or an unknown
+// schema, or a --normalize-to config not measured (ok) in both. `image_psnr` holds the measured
+// PSNR of each config whose frame both runs saved and whose hashes differ.
+Comparison compareRuns(const RunData& base, const RunData& current, const ComparisonOptions& options,
+                       const std::map<std::string, double>& image_psnr);
+
+}  // namespace texbench

@@ -1,0 +1,101 @@
+#include "gate/rule.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "timing/statistics.hpp"
+
+namespace texbench {
+namespace {
+
+std::vector<double> replicates(const Clusters& c, bool by_repetition, int resamples, std::uint64_t seed) {
+  if (by_repetition) return clusteredMedianReplicates(c, resamples, seed);
+  // Frame level: the launches' frames as one sample.
+  std::vector<double> pooled;
+  for (const auto& s : c) pooled.insert(pooled.end(), s.begin(), s.end());
+  const std::vector<std::span<const double>> one{std::span<const double>(pooled)};
+  return clusteredMedianReplicates(one, resamples, seed);
+}
+
+double pooledMedian(const Clusters& c) {
+  std::vector<double> pooled;
+  for (const auto& s : c) pooled.insert(pooled.end(), s.begin(), s.end());
+  return median(pooled);
+}
+
+double normalCdf(double z) {
+  return 0.5 * std::erfc(-z / std::sqrt(2.0));
+}
+
+}  // namespace
+
+RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
+                            const Clusters* ref_current, const GateSettings& s, std::uint64_t seed) {
+  RatioEstimate e;
+  // Repetitions are the unit only when both runs have several: one launch cannot show the
+  // spread between launches, and mixing units would compare unlike intervals.
+  e.by_repetition = base.size() >= 2 && current.size() >= 2;
+  const bool normalise = ref_base && ref_current;
+  if (normalise) e.by_repetition = e.by_repetition && ref_base->size() >= 2 && ref_current->size() >= 2;
+  std::vector<double> b = replicates(base, e.by_repetition, s.resamples, seed);
+  std::vector<double> c = replicates(current, e.by_repetition, s.resamples, seed ^ 0x5DEECE66Dull);
+  e.ratio = pooledMedian(current) / pooledMedian(base);
+  std::vector<double> logs(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) logs[i] = std::log(c[i] / b[i]);
+  if (normalise) {
+    const std::vector<double> rb = replicates(*ref_base, e.by_repetition, s.resamples, seed ^ 0xB5ull);
+    const std::vector<double> rc = replicates(*ref_current, e.by_repetition, s.resamples, seed ^ 0xC3ull);
+    for (std::size_t i = 0; i < logs.size(); ++i) logs[i] -= std::log(rc[i] / rb[i]);
+    e.ratio /= pooledMedian(*ref_current) / pooledMedian(*ref_base);
+  }
+  std::vector<double> ratios(logs.size());
+  std::transform(logs.begin(), logs.end(), ratios.begin(), [](double l) { return std::exp(l); });
+  const Interval ci = percentileInterval(ratios, s.level);
+  e.low = ci.low;
+  e.high = ci.high;
+  const double m = std::accumulate(logs.begin(), logs.end(), 0.0) / static_cast<double>(logs.size());
+  double sq = 0;
+  for (double l : logs) sq += (l - m) * (l - m);
+  const double se = std::sqrt(sq / static_cast<double>(logs.size() - 1));
+  const double z = se > 0 ? std::log(e.ratio) / se : (e.ratio > 1 ? INFINITY : e.ratio < 1 ? -INFINITY : 0);
+  e.p_slower = 1 - normalCdf(z);
+  e.p_faster = normalCdf(z);
+  return e;
+}
+
+std::vector<bool> holmRejections(std::span<const double> p, double alpha) {
+  std::vector<std::size_t> order(p.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  std::vector<bool> rejected(p.size(), false);
+  const double m = static_cast<double>(p.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    if (p[order[k]] > alpha / (m - static_cast<double>(k))) break;  // and every larger p stays
+    rejected[order[k]] = true;
+  }
+  return rejected;
+}
+
+std::string_view verdictName(Verdict v) {
+  switch (v) {
+    case Verdict::regressed: return "regressed";
+    case Verdict::improved: return "improved";
+    case Verdict::unchanged: return "unchanged";
+    case Verdict::inconclusive: return "inconclusive";
+    case Verdict::missing: return "missing";
+    case Verdict::added: return "new";
+    case Verdict::image_changed: return "image-changed";
+    case Verdict::failed: return "failed";
+  }
+  return "";
+}
+
+Verdict judge(const RatioEstimate& e, bool slower_rejected, bool faster_rejected, double threshold) {
+  if (e.low > 1 + threshold && slower_rejected) return Verdict::regressed;
+  if (e.high < 1 - threshold && faster_rejected) return Verdict::improved;
+  if (e.low >= 1 - threshold / 2 && e.high <= 1 + threshold / 2) return Verdict::unchanged;
+  return Verdict::inconclusive;
+}
+
+}  // namespace texbench

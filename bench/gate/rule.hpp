@@ -1,0 +1,56 @@
+#pragma once
+// The regression gate's decision rule, pure: samples in, a ratio with its interval, a p-value
+// and a verdict out. `texbench compare` feeds it run directories; the tests feed it seeded
+// synthetic samples with known shifts and measure its false-alarm rate and power.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace texbench {
+
+struct GateSettings {
+  double threshold = 0.05;  // a change smaller than this fraction is no change
+  double alpha = 0.05;      // family-wise error rate over the configs compared (Holm)
+  double level = 0.95;      // the reported interval
+  int resamples = 2000;
+  std::uint64_t seed = 1;
+};
+
+// One config's samples in one run: one cluster per repetition (separate launches), or one.
+using Clusters = std::vector<std::span<const double>>;
+
+struct RatioEstimate {
+  double ratio = 1;              // median(current) / median(base), normalised if asked
+  double low = 1, high = 1;      // percentile-bootstrap interval at settings.level
+  double p_slower = 1;           // one-sided p-value of "current is slower" (ratio > 1)
+  double p_faster = 1;           // and of "current is faster"
+  bool by_repetition = false;    // clusters (launches) were the sampling unit
+};
+
+// Bootstraps each run's median independently (the runs were measured apart): two-level over
+// repetitions when both runs have two or more, else over frames. With a reference config
+// (`--normalize-to`), each replicate is divided by the reference's replicate ratio, so drift of
+// the machine between the runs, which moves the reference too, cancels. The p-values come from
+// the bootstrap standard error of the log ratio (a z-test), so they stay meaningful below
+// 1/resamples, which Holm's correction over hundreds of configs needs.
+RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
+                            const Clusters* ref_current, const GateSettings& settings, std::uint64_t seed);
+
+// Holm's step-down procedure: which of the hypotheses with these p-values are rejected at
+// family-wise level alpha.
+std::vector<bool> holmRejections(std::span<const double> p_values, double alpha);
+
+enum class Verdict { regressed, improved, unchanged, inconclusive, missing, added, image_changed, failed };
+std::string_view verdictName(Verdict v);  // "regressed", ..., "new", "image-changed", "failed"
+
+// regressed: the whole interval above 1 + threshold and "slower" rejected after Holm;
+// improved: the whole interval below 1 - threshold and "faster" rejected after Holm;
+// unchanged: the whole interval inside [1 - threshold/2, 1 + threshold/2] (half the band, so
+//   that a change as large as the threshold is called unchanged only if its interval misses
+//   the truth by half the threshold, not merely if it misses it: about 2.5% of the time);
+// inconclusive: anything else (too noisy to tell at this threshold).
+Verdict judge(const RatioEstimate& e, bool slower_rejected, bool faster_rejected, double threshold);
+
+}  // namespace texbench

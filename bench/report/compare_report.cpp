@@ -1,0 +1,135 @@
+#include "report/compare_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace texbench {
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string method(const Comparison& c, const ComparisonOptions& o) {
+  std::string m = "ratio current/base of medians, " + fmt("%.0f%%", o.gate.level * 100) + " bootstrap CI over " +
+                  (c.unit.empty() ? "frames" : c.unit) + "; threshold " + fmt("%g%%", o.gate.threshold * 100) +
+                  ", Holm-corrected alpha " + fmt("%g", o.gate.alpha);
+  if (!c.normalized_to.empty()) m += "; normalized to " + c.normalized_to;
+  for (const std::string& x : c.mismatches) m += "; mismatch allowed: " + x;
+  return m;
+}
+
+std::string interval(double low, double high) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "[%.4f, %.4f]", low, high);
+  return buf;
+}
+
+std::vector<std::string> cells(const ConfigComparison& r) {
+  std::string psnr = !r.image_psnr_db ? "" : std::isinf(*r.image_psnr_db) ? "same" : fmt("%.1f dB", *r.image_psnr_db);
+  if (!r.estimate) return {r.name, std::string(verdictName(r.verdict)), "", "", r.base_ms > 0 ? fmt("%.3f", r.base_ms) : "",
+                           r.current_ms > 0 ? fmt("%.3f", r.current_ms) : "", psnr, r.note};
+  const RatioEstimate& e = *r.estimate;
+  return {r.name,
+          std::string(verdictName(r.verdict)),
+          fmt("%.4f", e.ratio),
+          interval(e.low, e.high),
+          fmt("%.3f", r.base_ms),
+          fmt("%.3f", r.current_ms),
+          psnr,
+          r.note};
+}
+
+const std::vector<std::string> kHeader = {"config", "verdict", "ratio", "95% CI", "base_ms", "current_ms", "image", "note"};
+
+}  // namespace
+
+std::string compareSummary(const Comparison& c) {
+  std::string s;
+  for (Verdict v : {Verdict::regressed, Verdict::image_changed, Verdict::failed, Verdict::improved,
+                    Verdict::unchanged, Verdict::inconclusive, Verdict::missing, Verdict::added}) {
+    const auto it = c.counts.find(v);
+    if (it == c.counts.end()) continue;
+    if (!s.empty()) s.append(", ");
+    s.append(verdictName(v)).append(" ").append(std::to_string(it->second));
+  }
+  return s + "; geometric mean ratio " + fmt("%.4f", c.geomean_ratio);
+}
+
+std::string compareText(const Comparison& c, const ComparisonOptions& o, bool markdown) {
+  std::vector<std::vector<std::string>> rows;
+  for (const ConfigComparison& r : c.configs) rows.push_back(cells(r));
+  std::string out;
+  if (markdown) {
+    out += "**texbench compare**: " + compareSummary(c) + "\n\n";
+    const auto line = [](const std::vector<std::string>& f) {
+      std::string l = "|";
+      for (const std::string& x : f) {
+        std::string cell;
+        for (char ch : x) cell += ch == '|' ? std::string("\\|") : std::string(1, ch);
+        l.append(" ").append(cell).append(" |");
+      }
+      return l + "\n";
+    };
+    out += line(kHeader);
+    out += "|---|---|---:|---|---:|---:|---|---|\n";
+    for (const auto& r : rows) out += line(r);
+    out += "\n" + method(c, o) + ".\n";
+    return out;
+  }
+  std::vector<std::size_t> width(kHeader.size());
+  for (std::size_t i = 0; i < kHeader.size(); ++i) width[i] = kHeader[i].size();
+  for (const auto& r : rows)
+    for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
+  const auto line = [&](const std::vector<std::string>& f) {
+    std::string l;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      l += f[i];
+      if (i + 1 < f.size()) l += std::string(width[i] - f[i].size() + 2, ' ');
+    }
+    while (!l.empty() && l.back() == ' ') l.pop_back();
+    return l + "\n";
+  };
+  out += line(kHeader);
+  for (const auto& r : rows) out += line(r);
+  out += "\n" + compareSummary(c) + "\n" + method(c, o) + "\n";
+  return out;
+}
+
+nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions& o) {
+  nlohmann::ordered_json j;
+  j["summary"] = compareSummary(c);
+  j["failed"] = c.failed();
+  j["geomean_ratio"] = c.geomean_ratio;
+  j["unit"] = c.unit;
+  j["threshold"] = o.gate.threshold;
+  j["alpha"] = o.gate.alpha;
+  j["level"] = o.gate.level;
+  j["normalized_to"] = c.normalized_to;
+  j["mismatches"] = c.mismatches;
+  nlohmann::ordered_json counts = nlohmann::ordered_json::object();
+  for (const auto& [v, n] : c.counts) counts[std::string(verdictName(v))] = n;
+  j["counts"] = counts;
+  j["configs"] = nlohmann::ordered_json::array();
+  for (const ConfigComparison& r : c.configs) {
+    nlohmann::ordered_json e{{"name", r.name}, {"verdict", verdictName(r.verdict)}};
+    if (r.estimate) {
+      e["ratio"] = r.estimate->ratio;
+      e["ci_low"] = r.estimate->low;
+      e["ci_high"] = r.estimate->high;
+      e["p_slower"] = r.estimate->p_slower;
+      e["p_faster"] = r.estimate->p_faster;
+    }
+    e["base_ms"] = r.base_ms;
+    e["current_ms"] = r.current_ms;
+    if (r.image_psnr_db) e["image_psnr_db"] = std::isinf(*r.image_psnr_db) ? nlohmann::ordered_json("inf") : nlohmann::ordered_json(*r.image_psnr_db);
+    e["note"] = r.note;
+    j["configs"].push_back(e);
+  }
+  return j;
+}
+
+}  // namespace texbench

@@ -1,0 +1,275 @@
+"""The comparisons, one function a chart. Each takes a Run (or two), draws with matplotlib and
+returns the figure, or None when the run holds nothing that chart can show (the page says so).
+"""
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only: no display is needed or wanted
+import matplotlib.pyplot as plt  # noqa: E402
+
+from . import run_data  # noqa: E402
+
+WIDTH, HEIGHT, DPI = 10, 6, 100  # 1000x600 pixels
+FORM_STYLE = {"unrolled": "o-", "const": "s--", "uniform": "^-.", "dynamic": "d:", "none": "o-"}
+
+
+def figure(title, run_text, rows_high=1, cols=1, height=HEIGHT):
+    fig, axes = plt.subplots(rows_high, cols, figsize=(WIDTH, height), dpi=DPI, squeeze=False)
+    fig.suptitle(title, fontsize=13)
+    fig.text(0.5, 0.01, run_text, ha="center", va="bottom", fontsize=8, color="#555555")
+    return fig, axes
+
+
+def finish(fig):
+    fig.tight_layout(rect=(0, 0.04, 1, 0.95))
+    return fig
+
+
+def error_bars(rows, key="median_ms", low="ci_low_ms", high="ci_high_ms"):
+    lows = [max(r[key] - r[low], 0) if r[low] is not None else 0 for r in rows]
+    highs = [max(r[high] - r[key], 0) if r[high] is not None else 0 for r in rows]
+    return [lows, highs]
+
+
+def default_config(rows):
+    """Per technique, its plainest config: on the plane, nearest 45 degrees, fewest fields, the
+    middle tessellation; the first form of a group (unrolled in the built-in suites)."""
+    by_technique = defaultdict(list)
+    for r in rows:
+        if r["ratio"] is not None and r["ratio"] != 1:
+            continue  # a group's later members: the first stands for the group
+        by_technique[r["technique"]].append(r)
+    chosen = {}
+    for technique, candidates in by_technique.items():
+        tess = sorted({c["tessellation"] for c in candidates})
+        mid = tess[len(tess) // 2]
+        chosen[technique] = min(candidates, key=lambda c: (c["mesh"] != "plane", abs(c["view"] - 45),
+                                                           c["name"].count(":"), abs(c["tessellation"] - mid)))
+    return chosen
+
+
+def technique_times(run):
+    rows = run.ok_rows()
+    if not rows:
+        return None
+    chosen = sorted(default_config(rows).values(), key=lambda r: r["median_ms"])
+    fig, ax = figure("Median frame time per technique (its plainest config in this run)", run.describe())
+    ax = ax[0][0]
+    names = [r["technique"] for r in chosen]
+    ax.barh(names, [r["median_ms"] for r in chosen], xerr=error_bars(chosen), color="#4878a8",
+            ecolor="black", capsize=3)
+    for i, r in enumerate(chosen):
+        ax.text(r["median_ms"], i, f"  {r['median_ms']:.2f} ms", va="center", fontsize=8)
+    ax.set_xlabel("median frame time (ms), 95% CI")
+    ax.set_ylabel("technique")
+    ax.set_xlim(0, max(r["ci_high_ms"] or r["median_ms"] for r in chosen) * 1.25)
+    ax.invert_yaxis()
+    return finish(fig)
+
+
+def triangles(run):
+    rows = [r for r in run.ok_rows() if r["ratio"] in (None, 1)]
+    series = defaultdict(list)  # (mesh, technique) -> rows
+    for r in rows:
+        series[(r["mesh"], r["technique"])].append(r)
+    series = {k: sorted(v, key=lambda r: r["triangles"]) for k, v in series.items()
+              if len({r["triangles"] for r in v}) > 1}
+    if not series:
+        return None
+    meshes = sorted({m for m, _ in series})
+    fig, axes = figure("Frame time against triangle count: the cost of tessellation", run.describe(),
+                       1, len(meshes))
+    for ax, mesh in zip(axes[0], meshes):
+        for (m, technique), pts in sorted(series.items()):
+            if m != mesh:
+                continue
+            ax.errorbar([p["triangles"] for p in pts], [p["median_ms"] for p in pts], yerr=error_bars(pts),
+                        marker="o", markersize=3, capsize=2, label=technique)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_title(mesh, fontsize=10)
+        ax.set_xlabel("triangles (log)")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].set_ylabel("median frame time (ms, log)")
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="center right", fontsize=8)
+    fig.tight_layout(rect=(0, 0.04, 0.85, 0.95))
+    return fig
+
+
+def loop_rows(run):
+    """Rows of loop-based techniques on one mesh with a step sweep: technique -> form -> rows."""
+    out = defaultdict(lambda: defaultdict(list))
+    for r in run.ok_rows():
+        if r["linear_steps"] and r["form"] not in ("none", "one-pass", "multi-pass"):
+            out[(r["technique"], r["mesh"], r["view"])][r["form"]].append(r)
+    return {k: {f: sorted(v, key=lambda r: r["linear_steps"]) for f, v in forms.items()}
+            for k, forms in out.items()
+            if any(len({r["linear_steps"] for r in v}) > 1 for v in forms.values())}
+
+
+def step_label(r):
+    return f"{r['linear_steps']}+{r['binary_steps']}" if r["binary_steps"] else str(r["linear_steps"])
+
+
+def grid(n):
+    cols = min(n, 2)
+    return (n + cols - 1) // cols, cols
+
+
+def steps(run):
+    series = loop_rows(run)
+    if not series:
+        return None
+    keys = sorted(series)
+    rows_high, cols = grid(len(keys))
+    fig, axes = figure("Frame time against ray-march steps, one line per loop form", run.describe(),
+                       rows_high, cols, height=max(HEIGHT, 3.2 * rows_high + 1))
+    flat = [ax for row in axes for ax in row]
+    for ax, key in zip(flat, keys):
+        for form, pts in sorted(series[key].items()):
+            ax.errorbar([p["linear_steps"] for p in pts], [p["median_ms"] for p in pts], yerr=error_bars(pts),
+                        fmt=FORM_STYLE.get(form, "o-"), markersize=4, capsize=2, label=form)
+        pts = next(iter(series[key].values()))
+        ax.set_xticks([p["linear_steps"] for p in pts], [step_label(p) for p in pts])
+        ax.set_title(f"{key[0]} on {key[1]}, {key[2]:g} degrees", fontsize=10)
+        ax.set_xlabel("linear(+binary) steps")
+        ax.set_ylabel("median frame time (ms)")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    for ax in flat[len(keys):]:
+        ax.set_visible(False)
+    return finish(fig)
+
+
+def ratios(run):
+    rows = [r for r in run.ok_rows() if r["ratio"] is not None and r["ratio"] != 1]
+    if not rows:
+        return None
+    rows.sort(key=lambda r: (r["technique"], r["form"], r["name"]))
+    height = max(HEIGHT, 0.22 * len(rows) + 1.5)
+    fig, ax = figure("Paired ratios: each form's frame time over its group's first (unrolled)", run.describe(),
+                     height=height)
+    ax = ax[0][0]
+    colours = {"uniform": "#c44e52", "const": "#4878a8", "dynamic": "#8172b2", "multi-pass": "#55a868"}
+    y = list(range(len(rows)))
+    for i, r in enumerate(rows):
+        low = r["ratio"] - (r["ratio_ci_low"] if r["ratio_ci_low"] is not None else r["ratio"])
+        high = (r["ratio_ci_high"] if r["ratio_ci_high"] is not None else r["ratio"]) - r["ratio"]
+        ax.errorbar([r["ratio"]], [i], xerr=[[max(low, 0)], [max(high, 0)]], fmt="o", capsize=3,
+                    color=colours.get(r["form"], "black"))
+    ax.axvline(1.0, color="black", linewidth=0.8)
+    ax.set_yticks(y, [short(r["name"]) for r in rows], fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlabel("ratio of frame times (paired by round), 95% CI; 1 = as fast as the first form")
+    handles = [plt.Line2D([], [], marker="o", linestyle="", color=c, label=f) for f, c in colours.items()
+               if any(r["form"] == f for r in rows)]
+    ax.legend(handles=handles, fontsize=8, loc="lower right")
+    ax.grid(True, axis="x", alpha=0.3)
+    return finish(fig)
+
+
+def short(name, limit=60):
+    return name if len(name) <= limit else name[:limit - 3] + "..."
+
+
+def unrolling(run):
+    series = loop_rows(run)
+    if not series:
+        return None
+    fig, axes = figure("What unrolling costs: compile time and program size against steps", run.describe(), 1, 2)
+    for key in sorted(series):
+        for form, pts in sorted(series[key].items()):
+            label = f"{key[0]} {form}"
+            style = FORM_STYLE.get(form, "o-")
+            xs = [p["linear_steps"] for p in pts]
+            axes[0][0].plot(xs, [p["compile_ms"] or 0 for p in pts], style, markersize=4, label=label)
+            axes[0][1].plot(xs, [(p["program_bytes"] or 0) / 1024 for p in pts], style, markersize=4, label=label)
+    axes[0][0].set_ylabel("compile and link (ms)")
+    axes[0][1].set_ylabel("program binary (KiB)")
+    for ax in axes[0]:
+        ax.set_xlabel("linear steps")
+        ax.set_xscale("log", base=2)
+        ax.grid(True, alpha=0.3)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="center right", fontsize=7)
+    fig.tight_layout(rect=(0, 0.04, 0.8, 0.95))
+    return fig
+
+
+def views(run):
+    series = defaultdict(list)
+    for r in run.ok_rows():
+        if r["ratio"] in (None, 1):
+            key = (r["technique"], r["mesh"], r["tessellation"], r["linear_steps"], r["form"])
+            series[key].append(r)
+    by_technique = {}
+    for key, pts in series.items():
+        if len({p["view"] for p in pts}) >= 2:
+            # One series a technique: the one with the most views.
+            if key[0] not in by_technique or len(pts) > len(by_technique[key[0]]):
+                by_technique[key[0]] = sorted(pts, key=lambda p: p["view"])
+    if not by_technique:
+        return None
+    fig, ax = figure("The same technique across views", run.describe())
+    ax = ax[0][0]
+    for technique, pts in sorted(by_technique.items()):
+        ax.errorbar([p["view"] for p in pts], [p["median_ms"] for p in pts], yerr=error_bars(pts),
+                    marker="o", markersize=4, capsize=2, label=technique)
+    ax.set_xlabel("view angle from the surface normal (degrees)")
+    ax.set_ylabel("median frame time (ms)")
+    ax.set_yscale("log")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, ncol=2, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    fig.tight_layout(rect=(0, 0.04, 1, 0.95))
+    return fig
+
+
+def compare(base, current, threshold):
+    """Per config current/base with a bootstrap CI, sorted; returns (figure, table rows)."""
+    base_rows = {r["name"]: r for r in base.ok_rows()}
+    cur_rows = {r["name"]: r for r in current.ok_rows()}
+    common = [n for n in cur_rows if n in base_rows]
+    if not common:
+        raise run_data.InputError(f"'{base.dir}' and '{current.dir}' have no successful config in common")
+    bs, cs = base.samples(), current.samples()
+    table = []
+    for name in common:
+        if name not in bs or name not in cs or bs[name].size == 0 or cs[name].size == 0:
+            continue
+        ratio, low, high = run_data.ratio_ci(bs[name], cs[name])
+        verdict = "regressed" if low > 1 + threshold else "improved" if high < 1 - threshold else \
+                  "unchanged" if low >= 1 - threshold and high <= 1 + threshold else "inconclusive"
+        table.append({"name": name, "base_ms": base_rows[name]["median_ms"],
+                      "current_ms": cur_rows[name]["median_ms"], "ratio": ratio, "low": low, "high": high,
+                      "verdict": verdict})
+    table.sort(key=lambda t: t["ratio"])
+    height = max(HEIGHT, 0.22 * len(table) + 1.5)
+    fig, ax = figure(f"Current over base, per config (regressed: whole 95% CI above {1 + threshold:g})",
+                     f"base: {base.describe()}\ncurrent: {current.describe()}", height=height)
+    ax = ax[0][0]
+    colours = {"regressed": "#c44e52", "improved": "#55a868", "unchanged": "#4878a8", "inconclusive": "#999999"}
+    for i, t in enumerate(table):
+        ax.errorbar([t["ratio"]], [i], xerr=[[t["ratio"] - t["low"]], [t["high"] - t["ratio"]]], fmt="o",
+                    capsize=3, color=colours[t["verdict"]])
+    ax.axvline(1.0, color="black", linewidth=0.8)
+    ax.axvspan(1 - threshold, 1 + threshold, color="#dddddd", alpha=0.5, zorder=0)
+    ax.set_yticks(range(len(table)), [short(t["name"]) for t in table], fontsize=7)
+    ax.set_xlabel("ratio of median frame times, current / base, 95% bootstrap CI")
+    handles = [plt.Line2D([], [], marker="o", linestyle="", color=c, label=v) for v, c in colours.items()
+               if any(t["verdict"] == v for t in table)]
+    ax.legend(handles=handles, fontsize=8, loc="lower right")
+    ax.grid(True, axis="x", alpha=0.3)
+    fig.tight_layout(rect=(0, 0.06, 1, 0.95))
+    return fig, table
+
+
+SINGLE_RUN = [
+    ("techniques", "Median frame time per technique", technique_times),
+    ("triangles", "Frame time against triangle count", triangles),
+    ("steps", "Frame time against step count, per loop form", steps),
+    ("ratios", "Paired ratios per technique", ratios),
+    ("unrolling", "Compile time and program size against steps", unrolling),
+    ("views", "The same technique across views", views),
+]

@@ -1,0 +1,124 @@
+"""A run directory that `texbench run` wrote, read into plain Python values.
+
+Only what the plots need is required; anything missing or damaged is an InputError whose
+message names the file and what to do, so scripts/plot can print one line and exit 2.
+"""
+import csv
+import json
+import math
+import os
+
+import numpy as np
+
+
+class InputError(Exception):
+    pass
+
+
+REQUIRED_COLUMNS = ["name", "technique", "form", "mesh", "tessellation", "triangles", "view",
+                    "linear_steps", "binary_steps", "width", "height", "frames", "median_ms",
+                    "ci_low_ms", "ci_high_ms", "timing_source", "ratio", "ratio_ci_low",
+                    "ratio_ci_high", "compile_ms", "program_bytes", "status", "error"]
+NUMERIC = {"tessellation": int, "triangles": int, "view": float, "linear_steps": int,
+           "binary_steps": int, "width": int, "height": int, "frames": int, "median_ms": float,
+           "ci_low_ms": float, "ci_high_ms": float, "ratio": float, "ratio_ci_low": float,
+           "ratio_ci_high": float, "compile_ms": float, "program_bytes": int, "index": int,
+           "group": int}
+
+
+class Run:
+    """meta (dict), rows (list of dicts, numbers parsed, None where empty), samples on demand."""
+
+    def __init__(self, directory):
+        if not os.path.isdir(directory):
+            raise InputError(f"no run directory '{directory}'")
+        self.dir = directory
+        self.meta = self._meta()
+        self.columns, self.rows = self._results()
+        self._samples = None
+
+    def _meta(self):
+        path = os.path.join(self.dir, "meta.json")
+        if not os.path.isfile(path):
+            raise InputError(f"'{self.dir}' has no meta.json; give a directory that texbench run wrote")
+        try:
+            with open(path) as f:
+                meta = json.load(f)
+        except (OSError, ValueError) as e:
+            raise InputError(f"{path} is not valid JSON ({e})")
+        if not isinstance(meta, dict):
+            raise InputError(f"{path} is not a JSON object")
+        return meta
+
+    def _results(self):
+        path = os.path.join(self.dir, "results.csv")
+        if not os.path.isfile(path):
+            raise InputError(f"'{self.dir}' has no results.csv; give a directory that texbench run wrote")
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            columns = reader.fieldnames or []
+            missing = [c for c in REQUIRED_COLUMNS if c not in columns]
+            if missing:
+                raise InputError(f"{path} lacks the column(s) {', '.join(missing)}; was it written by texbench run?")
+            rows = []
+            for line, raw in enumerate(reader, start=2):
+                row = dict(raw)
+                for key, kind in NUMERIC.items():
+                    if key not in row:
+                        continue
+                    text = row[key]
+                    if text in ("", None):
+                        row[key] = None
+                        continue
+                    try:
+                        value = float(text)
+                        if not math.isfinite(value):
+                            raise ValueError
+                        row[key] = int(value) if kind is int else value
+                    except ValueError:
+                        raise InputError(f"{path}:{line}: column '{key}' holds '{text}', not a number")
+                rows.append(row)
+        return columns, rows
+
+    def ok_rows(self):
+        return [r for r in self.rows if r["status"] == "ok" and r["median_ms"] is not None]
+
+    def samples(self):
+        """config name -> numpy array of the reported clock's frame times (ms)."""
+        if self._samples is None:
+            path = os.path.join(self.dir, "samples.csv")
+            if not os.path.isfile(path):
+                raise InputError(f"'{self.dir}' has no samples.csv; give a directory that texbench run wrote")
+            gpu = {r["name"]: r["timing_source"] == "gpu-query" for r in self.rows}
+            values = {}
+            with open(path, newline="") as f:
+                reader = csv.DictReader(f)
+                if not {"config", "cpu_ms", "gpu_ms"} <= set(reader.fieldnames or []):
+                    raise InputError(f"{path} lacks the config/cpu_ms/gpu_ms columns")
+                for line, row in enumerate(reader, start=2):
+                    name = row["config"]
+                    text = row["gpu_ms"] if gpu.get(name) else row["cpu_ms"]
+                    try:
+                        values.setdefault(name, []).append(float(text))
+                    except ValueError:
+                        raise InputError(f"{path}:{line}: '{text}' is not a frame time")
+            self._samples = {k: np.asarray(v) for k, v in values.items()}
+        return self._samples
+
+    def describe(self):
+        """What was measured on what, for every plot's footer."""
+        m = self.meta
+        size = f"{m.get('width', '?')}x{m.get('height', '?')}" if "width" in m else m.get("size", "?")
+        return (f"{m.get('renderer', '?')} ({m.get('backend', '?')}), {size}, "
+                f"timing {m.get('timing_source', '?')}, suite {m.get('suite', '?')}, {m.get('date', '?')}")
+
+
+def ratio_ci(base, current, resamples=2000, seed=1, level=0.95):
+    """Ratio of medians current/base and its percentile-bootstrap interval (independent resampling:
+    the two runs were measured apart)."""
+    rng = np.random.default_rng(seed)
+    b = rng.choice(base, size=(resamples, base.size), replace=True)
+    c = rng.choice(current, size=(resamples, current.size), replace=True)
+    ratios = np.median(c, axis=1) / np.median(b, axis=1)
+    low, high = np.quantile(ratios, [(1 - level) / 2, (1 + level) / 2])
+    return float(np.median(current) / np.median(base)), float(low), float(high)

@@ -1,0 +1,179 @@
+// `texbench compare` on a recorded run (tests/data/runs/fixture, written by texbench run with
+// --save-images): every exit code, the mismatch refusal, missing and new configs, a regression
+// and an image change caught, and each output format.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "run_command.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace texbench::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSlowed = "phong:mesh=torus:tess=32:view=45";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void spit(const std::string& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+class Compare : public ScratchDir {
+ protected:
+  std::string copy(const std::string& name) {
+    fs::copy(TEXBENCH_RUN_FIXTURE, path(name), fs::copy_options::recursive);
+    return path(name);
+  }
+  // Multiplies one config's frame times in samples.csv by `factor` (its unquoted name leads
+  // each of its lines; cpu_ms is the third field).
+  void scale(const std::string& dir, const std::string& config, double factor) {
+    std::stringstream in(slurp(dir + "/samples.csv"));
+    std::string out, line;
+    int hit = 0;
+    while (std::getline(in, line)) {
+      if (line.rfind(config + ",", 0) == 0) {
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+        f[2] = std::to_string(std::stod(f[2]) * factor);
+        line.clear();
+        for (std::size_t i = 0; i < f.size(); ++i) line += (i ? "," : "") + f[i];
+        if (!f.empty() && f.size() < 6) line += ",";  // an empty last field
+        ++hit;
+      }
+      out += line + "\n";
+    }
+    ASSERT_GT(hit, 10) << config << " has samples in the fixture";
+    spit(dir + "/samples.csv", out);
+  }
+  CommandResult compare(std::vector<std::string> args) {
+    args.insert(args.begin(), "compare");
+    return runTexbench(args, {}, 120);
+  }
+};
+
+}  // namespace
+
+TEST_F(Compare, ARunAgainstItselfPasses) {
+  const CommandResult r = compare({TEXBENCH_RUN_FIXTURE, std::string(TEXBENCH_RUN_FIXTURE) + "/results.json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("regressed "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("geometric mean ratio 1.0000"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unchanged"), std::string::npos);
+}
+
+TEST_F(Compare, ASlowedConfigRegressesAndExitsOne) {
+  const std::string current = copy("current");
+  scale(current, kSlowed, 1.3);
+  const CommandResult r = compare({TEXBENCH_RUN_FIXTURE, current, "--format", "json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["failed"]);
+  EXPECT_EQ(j["counts"]["regressed"], 1);
+  EXPECT_EQ(j["configs"][0]["name"], kSlowed) << "the slowest first";
+  EXPECT_EQ(j["configs"][0]["verdict"], "regressed");
+  EXPECT_NEAR(j["configs"][0]["ratio"].get<double>(), 1.3, 0.01);
+  EXPECT_GT(j["configs"][0]["ci_low"].get<double>(), 1.05);
+  EXPECT_EQ(lines(r.err).size(), 1u) << "one line on stderr: " << r.err;
+  // Markdown for CI comments.
+  const CommandResult md = compare({TEXBENCH_RUN_FIXTURE, current, "--format", "markdown"});
+  EXPECT_EQ(md.exit_code, 1);
+  EXPECT_NE(md.out.find("| " + kSlowed + " | regressed |"), std::string::npos) << md.out;
+  // Normalised to the slowed config itself, it is unchanged and the others look faster.
+  const CommandResult n = compare({TEXBENCH_RUN_FIXTURE, current, "--normalize-to", kSlowed, "--format", "json"});
+  const auto nj = nlohmann::json::parse(n.out);
+  EXPECT_EQ(nj["normalized_to"], kSlowed);
+  EXPECT_EQ(nj["counts"].value("regressed", 0), 0);
+}
+
+TEST_F(Compare, AChangedImageFailsTheGate) {
+  const std::string current = copy("current");
+  // Another frame for one config: a different picture under its name, and a different hash.
+  std::string file = kSlowed;
+  std::replace(file.begin(), file.end(), ':', '_');  // as --save-images names it
+  const std::string image = current + "/images/" + file + ".png";
+  ASSERT_TRUE(fs::exists(image));
+  fs::copy_file(current + "/images/texture_view=45.png", image, fs::copy_options::overwrite_existing);
+  std::string csv = slurp(current + "/results.csv");
+  const std::size_t row = csv.find("\n" + kSlowed + ",");
+  ASSERT_NE(row, std::string::npos);
+  const std::size_t line_end = csv.find('\n', row + 1);
+  std::string line = csv.substr(row + 1, line_end - row - 1);
+  // The image hash is the only 16-hex-digit field of the row; replace it.
+  std::size_t pos = 0;
+  for (std::size_t i = 0; i + 16 <= line.size(); ++i) {
+    if ((i == 0 || line[i - 1] == ',') && (i + 16 == line.size() || line[i + 16] == ',') &&
+        line.substr(i, 16).find_first_not_of("0123456789abcdef") == std::string::npos) {
+      pos = i;
+      break;
+    }
+  }
+  ASSERT_GT(pos, 0u);
+  line.replace(pos, 16, "0123456789abcdef");
+  csv.replace(row + 1, line_end - row - 1, line);
+  spit(current + "/results.csv", csv);
+  const CommandResult r = compare({TEXBENCH_RUN_FIXTURE, current, "--format", "json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["counts"]["image-changed"], 1) << r.out;
+}
+
+TEST_F(Compare, MissingAndNewConfigsAreReportedNotFailed) {
+  const std::string current = copy("current");
+  // Drop the slowed config from the current run altogether.
+  for (const char* file : {"results.csv", "samples.csv"}) {
+    std::stringstream in(slurp(current + "/" + file));
+    std::string out, line;
+    while (std::getline(in, line))
+      if (line.rfind(kSlowed + ",", 0) != 0) out += line + "\n";
+    spit(current + "/" + file, out);
+  }
+  const CommandResult r = compare({TEXBENCH_RUN_FIXTURE, current, "--format", "json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["counts"]["missing"], 1);
+  const CommandResult back = compare({current, TEXBENCH_RUN_FIXTURE, "--format", "json"});
+  EXPECT_EQ(back.exit_code, 0) << back.err;
+  EXPECT_EQ(nlohmann::json::parse(back.out)["counts"]["new"], 1);
+}
+
+TEST_F(Compare, RunsThatCannotBeComparedExitTwo) {
+  const std::string other = copy("other");
+  std::string meta = slurp(other + "/meta.json");
+  const std::size_t at = meta.find("llvmpipe");
+  ASSERT_NE(at, std::string::npos);
+  meta.replace(at, 8, "NVIDIA H100");
+  spit(other + "/meta.json", meta);
+  expectUsageError(compare({TEXBENCH_RUN_FIXTURE, other}), "differ in renderer");
+  const CommandResult allowed = compare({TEXBENCH_RUN_FIXTURE, other, "--allow-mismatch"});
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.err;
+  EXPECT_NE(allowed.out.find("mismatch allowed: renderer"), std::string::npos);
+  expectUsageError(compare({TEXBENCH_RUN_FIXTURE, path("nowhere")}), "no run directory");
+  const std::string garbage = copy("garbage");
+  spit(garbage + "/results.csv", "this is not, a results file\n");
+  expectUsageError(compare({TEXBENCH_RUN_FIXTURE, garbage}), "results.csv");
+  const std::string future = copy("future");
+  meta = slurp(future + "/meta.json");
+  meta.replace(meta.find("\"schema\": 1"), 11, "\"schema\": 7");
+  spit(future + "/meta.json", meta);
+  expectUsageError(compare({TEXBENCH_RUN_FIXTURE, future}), "schema 7");
+  expectUsageError(compare({TEXBENCH_RUN_FIXTURE, TEXBENCH_RUN_FIXTURE, "--threshold", "-1"}), "--threshold");
+  expectUsageError(compare({TEXBENCH_RUN_FIXTURE, TEXBENCH_RUN_FIXTURE, "--format", "xml"}), "--format");
+  expectUsageError(compare({TEXBENCH_RUN_FIXTURE, TEXBENCH_RUN_FIXTURE, "--normalize-to", "nope"}),
+                   "--normalize-to");
+  expectUsageError(compare({TEXBENCH_RUN_FIXTURE}), "current");
+}
+
+}  // namespace texbench::testing

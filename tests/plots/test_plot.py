@@ -1,0 +1,130 @@
+"""scripts/plot on a recorded run (tests/data/runs/fixture, written by texbench run): every plot
+drawn, non-empty and of the expected size; index.html references each plot and holds every
+config's row; the two-run page marks a known regression; bad inputs exit 2 with one line.
+
+Run: /usr/bin/python3 -m unittest tests/plots/test_plot.py (ctest does, label `plots`).
+"""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import matplotlib.image
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+PLOT = os.path.join(ROOT, "scripts", "plot")
+FIXTURE = os.path.join(ROOT, "tests", "data", "runs", "fixture")
+PLOTS = ["techniques", "triangles", "steps", "ratios", "unrolling", "views"]
+
+
+def plot(*args):
+    return subprocess.run([sys.executable, PLOT, *args], capture_output=True, text=True, timeout=300)
+
+
+class Plot(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.mkdtemp(prefix="texbench-plot-")
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp)
+
+    def copy_fixture(self, name):
+        dest = os.path.join(self.tmp, name)
+        shutil.copytree(FIXTURE, dest)
+        return dest
+
+    def assert_bad(self, result, needle):
+        self.assertEqual(result.returncode, 2, result.stderr)
+        lines = result.stderr.strip().splitlines()
+        self.assertEqual(len(lines), 1, result.stderr)
+        self.assertTrue(lines[0].startswith("plot: "), lines[0])
+        self.assertIn(needle, lines[0])
+
+    def test_every_plot_and_the_page(self):
+        run = self.copy_fixture("run")
+        r = plot(run, "--format", "both")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = os.path.join(run, "plots")
+        with open(os.path.join(out, "index.html")) as f:
+            page = f.read()
+        for stem in PLOTS:
+            png = os.path.join(out, stem + ".png")
+            self.assertGreater(os.path.getsize(png), 10000, stem)
+            self.assertGreater(os.path.getsize(os.path.join(out, stem + ".svg")), 10000, stem)
+            height, width = matplotlib.image.imread(png).shape[:2]
+            self.assertEqual(width, 1000, stem)
+            self.assertGreaterEqual(height, 600, stem)
+            self.assertIn(f'src="{stem}.png"', page)
+        with open(os.path.join(FIXTURE, "results.csv"), newline="") as f:
+            names = [row["name"] for row in csv.DictReader(f)]
+        for name in names:
+            self.assertIn(f"<td>{name}</td>", page.replace("&quot;", '"'), name)
+        self.assertIn("llvmpipe", page)
+        self.assertNotIn("http", page.replace("http-equiv", ""), "no network references")
+
+    def test_two_runs_mark_a_known_regression(self):
+        base = self.copy_fixture("base")
+        current = self.copy_fixture("current")
+        # Make one config 30% slower in the current run, samples and summary alike.
+        slow = "phong:mesh=torus:tess=32:view=45"
+        for name, column in (("samples.csv", None), ("results.csv", None)):
+            path = os.path.join(current, name)
+            with open(path, newline="") as f:
+                rows = list(csv.DictReader(f))
+                fields = list(rows[0].keys())
+            key = "config" if name == "samples.csv" else "name"
+            hit = 0
+            for row in rows:
+                if row[key] == slow:
+                    hit += 1
+                    for c in ("cpu_ms", "median_ms", "ci_low_ms", "ci_high_ms", "cpu_median_ms"):
+                        if c in row and row[c]:
+                            row[c] = repr(float(row[c]) * 1.3)
+            self.assertGreater(hit, 0, f"{slow} is in the fixture's {name}")
+            with open(path, "w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=fields)
+                w.writeheader()
+                w.writerows(rows)
+        r = plot(base, current, "--out", os.path.join(self.tmp, "cmp"))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.tmp, "cmp", "index.html")) as f:
+            page = f.read()
+        self.assertIn('<tr class="regressed"><td>' + slow + "</td><td>regressed</td>", page)
+        self.assertEqual(page.count('<tr class="regressed">'), 1, "only the slowed config")
+        self.assertGreater(os.path.getsize(os.path.join(self.tmp, "cmp", "compare.png")), 10000)
+
+    def test_bad_inputs(self):
+        self.assert_bad(plot(os.path.join(self.tmp, "nowhere")), "no run directory")
+        empty = os.path.join(self.tmp, "empty")
+        os.makedirs(empty)
+        self.assert_bad(plot(empty), "is empty")
+        run = self.copy_fixture("cols")
+        with open(os.path.join(run, "results.csv"), "w") as f:
+            f.write("name,technique\nphong,phong\n")
+        self.assert_bad(plot(run), "lacks the column")
+        self.assertFalse(os.path.exists(os.path.join(run, "plots")), "nothing half-written")
+        none_ok = self.copy_fixture("failed")
+        path = os.path.join(none_ok, "results.csv")
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+            fields = list(rows[0].keys())
+        for row in rows:
+            row["status"] = "failed"
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=fields)
+            w.writeheader()
+            w.writerows(rows)
+        self.assert_bad(plot(none_ok), "no successful config")
+        self.assert_bad(plot(FIXTURE, "--format", "gif"), "--format")
+        self.assert_bad(plot(FIXTURE, FIXTURE, FIXTURE), "one run directory, or two")
+        garbage = self.copy_fixture("garbage")
+        with open(os.path.join(garbage, "meta.json"), "w") as f:
+            f.write("{nope")
+        self.assert_bad(plot(garbage), "not valid JSON")
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,205 @@
+// The gate's decision rule on seeded synthetic samples with known shifts: false alarms and power
+// measured by simulation; Holm's procedure; the comparison of two runs' data.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "gate/comparison.hpp"
+#include "gate/rule.hpp"
+#include "suite/summary.hpp"
+#include "timing/statistics.hpp"
+
+namespace texbench {
+namespace {
+
+// Frame times with log-normal noise of coefficient `cv` around `median` (seeded).
+std::vector<double> frames(double median, double cv, int n, SplitMix64& rng) {
+  std::vector<double> out;
+  const double sigma = std::sqrt(std::log(1 + cv * cv));
+  for (int i = 0; i < n; ++i) {
+    const double u1 = (static_cast<double>(rng.next() >> 11) + 0.5) * 0x1.0p-53;
+    const double u2 = static_cast<double>(rng.next() >> 11) * 0x1.0p-53;
+    out.push_back(median * std::exp(sigma * std::sqrt(-2 * std::log(u1)) * std::cos(2 * M_PI * u2)));
+  }
+  return out;
+}
+
+struct Simulated {
+  int regressed = 0, improved = 0, unchanged = 0, inconclusive = 0;
+};
+
+// `configs` configs compared at once (one gate decision, Holm over all), each with `n` frames a
+// run, CV 10% (what llvmpipe frames show here), the current run slower by `shift`.
+Simulated simulate(int configs, int n, double shift, std::uint64_t seed, int resamples = 300,
+                   double threshold = 0.05) {
+  SplitMix64 rng(seed);
+  GateSettings s;
+  s.resamples = resamples;
+  s.threshold = threshold;
+  std::vector<std::vector<double>> base, current;
+  std::vector<RatioEstimate> est;
+  for (int c = 0; c < configs; ++c) {
+    const double ms = 2.0 + c % 7;
+    base.push_back(frames(ms, 0.10, n, rng));
+    current.push_back(frames(ms * (1 + shift), 0.10, n, rng));
+    const Clusters b{std::span<const double>(base.back())}, cur{std::span<const double>(current.back())};
+    est.push_back(estimateRatio(b, cur, nullptr, nullptr, s, seed + static_cast<std::uint64_t>(c)));
+  }
+  std::vector<double> ps, pf;
+  for (const auto& e : est) ps.push_back(e.p_slower), pf.push_back(e.p_faster);
+  const auto slower = holmRejections(ps, s.alpha), faster = holmRejections(pf, s.alpha);
+  Simulated out;
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    switch (judge(est[i], slower[i], faster[i], s.threshold)) {
+      case Verdict::regressed: ++out.regressed; break;
+      case Verdict::improved: ++out.improved; break;
+      case Verdict::unchanged: ++out.unchanged; break;
+      default: ++out.inconclusive; break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Holm, StepsDownAndStops) {
+  const std::vector<double> p{0.01, 0.04, 0.03, 0.005};
+  EXPECT_EQ(holmRejections(p, 0.05), (std::vector<bool>{true, false, false, true}));
+  EXPECT_EQ(holmRejections(std::vector<double>{0.001, 0.001}, 0.05), (std::vector<bool>{true, true}));
+  EXPECT_TRUE(holmRejections(std::vector<double>{}, 0.05).empty());
+}
+
+TEST(GateRule, NoFalseAlarmsWithoutAChange) {
+  // Twenty gate decisions over 40 unchanged configs each: Holm holds the chance that a decision
+  // flags anything at 5%; the 1 + threshold requirement makes it far smaller still.
+  int decisions_flagged = 0, flagged = 0;
+  for (int d = 0; d < 20; ++d) {
+    const Simulated s = simulate(40, 100, 0.0, 1000 + static_cast<std::uint64_t>(d), 200);
+    decisions_flagged += s.regressed + s.improved > 0 ? 1 : 0;
+    flagged += s.regressed + s.improved;
+  }
+  EXPECT_LE(decisions_flagged, 1);
+  EXPECT_LE(flagged, 1);
+  // With frames enough for intervals tighter than half the band, no change reads as unchanged.
+  const Simulated tight = simulate(40, 2000, 0.0, 77, 200);
+  EXPECT_GE(tight.unchanged, 38);
+  EXPECT_EQ(tight.regressed + tight.improved, 0);
+}
+
+TEST(GateRule, PowerAgainstTenAndFivePercent) {
+  const Simulated ten = simulate(100, 400, 0.10, 7);
+  EXPECT_GE(ten.regressed, 95) << "95% or more of a real 10% slowdown flagged";
+  EXPECT_EQ(ten.unchanged + ten.improved, 0);
+  // A 5% slowdown sits on the default threshold: flagged only when its interval clears 1.05,
+  // inconclusive otherwise, never unchanged or improved.
+  const Simulated five = simulate(100, 200, 0.05, 8);
+  EXPECT_EQ(five.unchanged + five.improved, 0);
+  EXPECT_EQ(five.regressed + five.inconclusive, 100);
+  const Simulated five_long = simulate(100, 2000, 0.05, 9, 200);
+  EXPECT_EQ(five_long.unchanged + five_long.improved, 0);
+  // Where the noise allows it (enough frames) and the threshold is set below the change, 5% is
+  // caught nearly always.
+  const Simulated five_caught = simulate(100, 2000, 0.05, 10, 200, 0.025);
+  EXPECT_GE(five_caught.regressed, 95);
+}
+
+TEST(GateRule, RepetitionsBecomeTheUnitAndNormalisingCancelsDrift) {
+  SplitMix64 rng(11);
+  GateSettings s;
+  // Three launches a run, each shifted by a launch effect of a few percent.
+  std::vector<std::vector<double>> b, c, rb, rc;
+  const double launch[] = {1.0, 1.04, 0.97};
+  for (int k = 0; k < 3; ++k) {
+    b.push_back(frames(5.0 * launch[k], 0.05, 100, rng));
+    c.push_back(frames(5.0 * 1.2 * launch[2 - k], 0.05, 100, rng));  // the whole machine 20% slower
+    rb.push_back(frames(2.0 * launch[k], 0.05, 100, rng));
+    rc.push_back(frames(2.0 * 1.2 * launch[2 - k], 0.05, 100, rng));
+  }
+  const Clusters cb(b.begin(), b.end()), cc(c.begin(), c.end()), crb(rb.begin(), rb.end()), crc(rc.begin(), rc.end());
+  const RatioEstimate raw = estimateRatio(cb, cc, nullptr, nullptr, s, 1);
+  EXPECT_TRUE(raw.by_repetition);
+  EXPECT_NEAR(raw.ratio, 1.2, 0.05);
+  const RatioEstimate frames_only = estimateRatio({cb.begin(), cb.begin() + 1}, cc, nullptr, nullptr, s, 1);
+  EXPECT_FALSE(frames_only.by_repetition) << "one launch in the base: frames are the unit";
+  const RatioEstimate normalised = estimateRatio(cb, cc, &crb, &crc, s, 1);
+  EXPECT_NEAR(normalised.ratio, 1.0, 0.03);
+  EXPECT_LT(normalised.low, 1.0);
+  EXPECT_GT(normalised.high, 1.0);
+}
+
+namespace {
+
+ConfigResult result(const std::string& name, double ms, int n, std::uint64_t seed, const std::string& hash = "aa") {
+  SplitMix64 rng(seed);
+  ConfigResult r;
+  r.spec.name = name;
+  r.timing_source = "cpu-wall";
+  r.cpu_ms = frames(ms, 0.05, n, rng);
+  r.gpu_ms.assign(r.cpu_ms.size(), -1);
+  r.image_hash = hash;
+  summarise(r, 1);
+  return r;
+}
+
+RunData run(const std::string& dir, std::vector<ConfigResult> results) {
+  RunData d;
+  d.dir = dir;
+  d.meta = {{"renderer", "llvmpipe"}, {"version", "4.5 Mesa 22.3.6"}, {"backend", "egl"},
+            {"width", 512}, {"height", 512}, {"schema", 1}};
+  d.results = std::move(results);
+  return d;
+}
+
+Verdict verdictOf(const Comparison& c, const std::string& name) {
+  for (const auto& row : c.configs)
+    if (row.name == name) return row.verdict;
+  ADD_FAILURE() << name;
+  return Verdict::failed;
+}
+
+}  // namespace
+
+TEST(CompareRuns, VerdictsForEveryCase) {
+  const RunData base = run("base", {result("a", 2, 300, 1), result("b", 3, 300, 2), result("gone", 1, 100, 3),
+                                    result("broken", 1, 100, 4), result("drawn", 1, 300, 5, "aa")});
+  ConfigResult broken;
+  broken.spec.name = "broken";
+  broken.status = "failed";
+  broken.error = "link error";
+  const RunData current = run("current", {result("a", 2, 300, 11), result("b", 3.6, 300, 12), result("fresh", 1, 100, 13),
+                                          broken, result("drawn", 0.8, 300, 15, "bb")});
+  const Comparison c = compareRuns(base, current, {}, {{"drawn", 21.5}});
+  EXPECT_EQ(verdictOf(c, "a"), Verdict::unchanged);
+  EXPECT_EQ(verdictOf(c, "b"), Verdict::regressed);
+  EXPECT_EQ(verdictOf(c, "gone"), Verdict::missing);
+  EXPECT_EQ(verdictOf(c, "fresh"), Verdict::added);
+  EXPECT_EQ(verdictOf(c, "broken"), Verdict::failed);
+  EXPECT_EQ(verdictOf(c, "drawn"), Verdict::image_changed) << "faster, but it draws something else";
+  EXPECT_TRUE(c.failed());
+  EXPECT_EQ(c.configs.front().name, "b") << "sorted by ratio, the slowest first";
+  EXPECT_EQ(c.unit, "frames");
+  // The same runs without the slow, broken and changed configs pass.
+  const RunData fine = run("fine", {result("a", 2, 300, 11)});
+  EXPECT_FALSE(compareRuns(run("b", {result("a", 2, 300, 1)}), fine, {}, {}).failed());
+}
+
+TEST(CompareRuns, RefusesWhatCannotBeCompared) {
+  const RunData base = run("base", {result("a", 2, 100, 1)});
+  RunData other = run("other", {result("a", 2, 100, 2)});
+  other.meta["width"] = 256;
+  EXPECT_THROW(compareRuns(base, other, {}, {}), UsageError);
+  ComparisonOptions allow;
+  allow.allow_mismatch = true;
+  const Comparison c = compareRuns(base, other, allow, {});
+  ASSERT_EQ(c.mismatches.size(), 1u);
+  EXPECT_NE(c.mismatches[0].find("width"), std::string::npos);
+  RunData future = run("future", {result("a", 2, 100, 2)});
+  future.meta["schema"] = 2;
+  EXPECT_THROW(compareRuns(base, future, {}, {}), UsageError);
+  ComparisonOptions norm;
+  norm.normalize_to = "nope";
+  EXPECT_THROW(compareRuns(base, run("c", {result("a", 2, 100, 3)}), norm, {}), UsageError);
+}
+
+}  // namespace texbench
