@@ -14,6 +14,13 @@ WIDTH, HEIGHT, DPI = 10, 6, 100  # 1000x600 pixels
 FORM_STYLE = {"unrolled": "o-", "const": "s--", "uniform": "^-.", "dynamic": "d:", "none": "o-"}
 
 
+def colours(names):
+    """One distinct colour a technique, the same in every panel (tab20 holds all sixteen)."""
+    tab20 = plt.get_cmap("tab20").colors
+    palette = tab20[0::2] + tab20[1::2]  # the strong shades first, then their light partners
+    return {n: palette[i % len(palette)] for i, n in enumerate(sorted(names))}
+
+
 def figure(title, run_text, rows_high=1, cols=1, height=HEIGHT):
     fig, axes = plt.subplots(rows_high, cols, figsize=(WIDTH, height), dpi=DPI, squeeze=False)
     fig.suptitle(title, fontsize=13)
@@ -69,15 +76,20 @@ def technique_times(run):
 
 
 def triangles(run):
-    rows = [r for r in run.ok_rows() if r["ratio"] in (None, 1)]
-    series = defaultdict(list)  # (mesh, technique) -> rows
+    # Lone configs only: a form sweep's members share a triangle count and would stack up.
+    rows = [r for r in run.ok_rows() if r.get("group") is None]
+    series = defaultdict(dict)  # (mesh, technique) -> triangles -> row (the plainest at each count)
     for r in rows:
-        series[(r["mesh"], r["technique"])].append(r)
+        at = series[(r["mesh"], r["technique"])]
+        if r["triangles"] not in at or r["name"].count(":") < at[r["triangles"]]["name"].count(":"):
+            at[r["triangles"]] = r
+    series = {k: list(v.values()) for k, v in series.items()}
     series = {k: sorted(v, key=lambda r: r["triangles"]) for k, v in series.items()
               if len({r["triangles"] for r in v}) > 1}
     if not series:
         return None
     meshes = sorted({m for m, _ in series})
+    colour = colours({t for _, t in series})
     fig, axes = figure("Frame time against triangle count: the cost of tessellation", run.describe(),
                        1, len(meshes))
     for ax, mesh in zip(axes[0], meshes):
@@ -85,7 +97,7 @@ def triangles(run):
             if m != mesh:
                 continue
             ax.errorbar([p["triangles"] for p in pts], [p["median_ms"] for p in pts], yerr=error_bars(pts),
-                        marker="o", markersize=3, capsize=2, label=technique)
+                        marker="o", markersize=3, capsize=2, label=technique, color=colour[technique])
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_title(mesh, fontsize=10)
@@ -99,11 +111,12 @@ def triangles(run):
 
 
 def loop_rows(run):
-    """Rows of loop-based techniques on one mesh with a step sweep: technique -> form -> rows."""
+    """Step sweeps of loop-based techniques, from their paired groups (a form sweep) so that
+    every form was measured alike: (technique, mesh, view, tessellation) -> form -> rows."""
     out = defaultdict(lambda: defaultdict(list))
     for r in run.ok_rows():
-        if r["linear_steps"] and r["form"] not in ("none", "one-pass", "multi-pass"):
-            out[(r["technique"], r["mesh"], r["view"])][r["form"]].append(r)
+        if r.get("group") is not None and r["linear_steps"] and r["form"] not in ("none", "one-pass", "multi-pass"):
+            out[(r["technique"], r["mesh"], r["view"], r["tessellation"])][r["form"]].append(r)
     return {k: {f: sorted(v, key=lambda r: r["linear_steps"]) for f, v in forms.items()}
             for k, forms in out.items()
             if any(len({r["linear_steps"] for r in v}) > 1 for v in forms.values())}
@@ -133,7 +146,7 @@ def steps(run):
                         fmt=FORM_STYLE.get(form, "o-"), markersize=4, capsize=2, label=form)
         pts = next(iter(series[key].values()))
         ax.set_xticks([p["linear_steps"] for p in pts], [step_label(p) for p in pts])
-        ax.set_title(f"{key[0]} on {key[1]}, {key[2]:g} degrees", fontsize=10)
+        ax.set_title(f"{key[0]} on {key[1]} (tess {key[3]}), {key[2]:g} degrees", fontsize=10)
         ax.set_xlabel("linear(+binary) steps")
         ax.set_ylabel("median frame time (ms)")
         ax.grid(True, alpha=0.3)
@@ -214,14 +227,21 @@ def views(run):
         return None
     fig, ax = figure("The same technique across views", run.describe())
     ax = ax[0][0]
+    colour = colours(by_technique)
+    # Relative to each technique's first view: techniques a hundred times apart share one axis.
     for technique, pts in sorted(by_technique.items()):
-        ax.errorbar([p["view"] for p in pts], [p["median_ms"] for p in pts], yerr=error_bars(pts),
-                    marker="o", markersize=4, capsize=2, label=technique)
+        first = pts[0]["median_ms"]
+        rel = [dict(p, median_ms=p["median_ms"] / first,
+                    ci_low_ms=(p["ci_low_ms"] or p["median_ms"]) / first,
+                    ci_high_ms=(p["ci_high_ms"] or p["median_ms"]) / first) for p in pts]
+        ax.errorbar([p["view"] for p in rel], [p["median_ms"] for p in rel], yerr=error_bars(rel),
+                    marker="o", markersize=4, capsize=2, color=colour[technique],
+                    label=f"{technique} ({first:.2f} ms at {pts[0]['view']:g} deg)")
     ax.set_xlabel("view angle from the surface normal (degrees)")
-    ax.set_ylabel("median frame time (ms)")
-    ax.set_yscale("log")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, ncol=2, loc="center left", bbox_to_anchor=(1.0, 0.5))
+    ax.set_ylabel("median frame time relative to the first view")
+    ax.axhline(1.0, color="black", linewidth=0.8)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
     fig.tight_layout(rect=(0, 0.04, 1, 0.95))
     return fig
 
@@ -239,8 +259,9 @@ def compare(base, current, threshold):
         if name not in bs or name not in cs or bs[name].size == 0 or cs[name].size == 0:
             continue
         ratio, low, high = run_data.ratio_ci(bs[name], cs[name])
+        # texbench compare's bands (without its Holm correction): unchanged within half the threshold.
         verdict = "regressed" if low > 1 + threshold else "improved" if high < 1 - threshold else \
-                  "unchanged" if low >= 1 - threshold and high <= 1 + threshold else "inconclusive"
+                  "unchanged" if low >= 1 - threshold / 2 and high <= 1 + threshold / 2 else "inconclusive"
         table.append({"name": name, "base_ms": base_rows[name]["median_ms"],
                       "current_ms": cur_rows[name]["median_ms"], "ratio": ratio, "low": low, "high": high,
                       "verdict": verdict})
@@ -254,7 +275,9 @@ def compare(base, current, threshold):
         ax.errorbar([t["ratio"]], [i], xerr=[[t["ratio"] - t["low"]], [t["high"] - t["ratio"]]], fmt="o",
                     capsize=3, color=colours[t["verdict"]])
     ax.axvline(1.0, color="black", linewidth=0.8)
-    ax.axvspan(1 - threshold, 1 + threshold, color="#dddddd", alpha=0.5, zorder=0)
+    ax.axvspan(1 - threshold / 2, 1 + threshold / 2, color="#dddddd", alpha=0.5, zorder=0)
+    for edge in (1 - threshold, 1 + threshold):
+        ax.axvline(edge, color="#888888", linewidth=0.8, linestyle="--")
     ax.set_yticks(range(len(table)), [short(t["name"]) for t in table], fontsize=7)
     ax.set_xlabel("ratio of median frame times, current / base, 95% bootstrap CI")
     handles = [plt.Line2D([], [], marker="o", linestyle="", color=c, label=v) for v, c in colours.items()

@@ -23,14 +23,9 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-}  // namespace
-
-CommandResult runTexbench(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
-                          int timeout_s) {
-  char out_path[] = "/tmp/texbench-cli-out-XXXXXX";
-  char err_path[] = "/tmp/texbench-cli-err-XXXXXX";
-  const int out_fd = mkstemp(out_path);
-  const int err_fd = mkstemp(err_path);
+// Starts TEXBENCH_BINARY with stdout and stderr on the given descriptors.
+pid_t start(const std::vector<std::string>& args, int out_fd, int err_fd,
+            const std::map<std::string, std::string>& env) {
   const pid_t pid = fork();
   if (pid == 0) {
     dup2(out_fd, 1);
@@ -42,7 +37,11 @@ CommandResult runTexbench(const std::vector<std::string>& args, const std::map<s
     execv(argv[0], argv.data());
     _exit(127);
   }
-  CommandResult result;
+  return pid;
+}
+
+// Waits for it, killing it after the timeout, so a hang fails a test instead of stalling it.
+int waitStatus(pid_t pid, int timeout_s) {
   int status = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
   while (waitpid(pid, &status, WNOHANG) == 0) {
@@ -53,6 +52,19 @@ CommandResult runTexbench(const std::vector<std::string>& args, const std::map<s
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
+  return status;
+}
+
+}  // namespace
+
+CommandResult runTexbench(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                          int timeout_s) {
+  char out_path[] = "/tmp/texbench-cli-out-XXXXXX";
+  char err_path[] = "/tmp/texbench-cli-err-XXXXXX";
+  const int out_fd = mkstemp(out_path);
+  const int err_fd = mkstemp(err_path);
+  const int status = waitStatus(start(args, out_fd, err_fd, env), timeout_s);
+  CommandResult result;
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
   close(out_fd);
@@ -65,31 +77,14 @@ CommandResult runTexbench(const std::vector<std::string>& args, const std::map<s
 }
 
 int spawnTexbench(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int null = open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    dup2(null, 2);
-    std::vector<char*> argv{const_cast<char*>(TEXBENCH_BINARY)};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
+  const int null = open("/dev/null", O_WRONLY);
+  const pid_t pid = start(args, null, null, {});
+  close(null);
   return pid;
 }
 
 int waitTexbench(int pid, int timeout_s) {
-  int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(timeout_s);
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  const int status = waitStatus(pid, timeout_s);
   return WIFSIGNALED(status) ? -WTERMSIG(status) : WEXITSTATUS(status);
 }
 
