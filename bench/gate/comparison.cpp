@@ -124,6 +124,13 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
     rows.push_back(std::move(row));
   }
 
+  // Runs made apart differ by more than their frames show: widen every interval by the spread
+  // the configs themselves reveal, before any verdict.
+  std::vector<RatioEstimate> raw;
+  for (std::size_t i : estimated) raw.push_back(*rows[i].estimate);
+  out.between_run_spread = betweenRunSpread(raw);
+  for (std::size_t i : estimated) rows[i].estimate = withSpread(*rows[i].estimate, out.between_run_spread, o.gate.level);
+
   std::vector<double> p_slower, p_faster;
   for (std::size_t i : estimated) {
     p_slower.push_back(rows[i].estimate->p_slower);

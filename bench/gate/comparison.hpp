@@ -33,6 +33,7 @@ struct Comparison {
   double geomean_ratio = 1;  // over the configs with a ratio
   std::string unit;          // "repetitions" or "frames": what the intervals resample
   std::string normalized_to;
+  double between_run_spread = 0;        // tau: added to every config's uncertainty (see rule.hpp)
   std::vector<std::string> mismatches;  // allowed differences of the two runs ("size 512x512 against 256x256")
   // Something regressed, drew something else, or no longer runs (failed or skipped where the
   // base ran it): the gate's exit 1.

@@ -61,7 +61,41 @@ RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const
   const double z = se > 0 ? std::log(e.ratio) / se : (e.ratio > 1 ? INFINITY : e.ratio < 1 ? -INFINITY : 0);
   e.p_slower = 1 - normalCdf(z);
   e.p_faster = normalCdf(z);
+  e.log_se = se;
   return e;
+}
+
+double betweenRunSpread(std::span<const RatioEstimate> estimates) {
+  if (estimates.size() < 8) return 0;
+  std::vector<double> x, se2;
+  for (const RatioEstimate& e : estimates) {
+    x.push_back(std::log(e.ratio));
+    se2.push_back(e.log_se * e.log_se);
+  }
+  const double m = median(x);
+  std::vector<double> dev;
+  for (double v : x) dev.push_back(std::abs(v - m));
+  const double spread = 1.4826 * median(dev);
+  return std::sqrt(std::max(0.0, spread * spread - median(se2)));
+}
+
+RatioEstimate withSpread(const RatioEstimate& e, double tau, double level) {
+  if (tau <= 0) return e;
+  RatioEstimate out = e;
+  const double se = std::sqrt(e.log_se * e.log_se + tau * tau);
+  // The normal quantile of the two-sided level, by bisection on the CDF (no table, any level).
+  double lo = 0, hi = 10;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = (lo + hi) / 2;
+    (normalCdf(mid) < (1 + level) / 2 ? lo : hi) = mid;
+  }
+  const double l = std::log(e.ratio);
+  out.low = std::exp(l - lo * se);
+  out.high = std::exp(l + lo * se);
+  out.p_slower = 1 - normalCdf(l / se);
+  out.p_faster = normalCdf(l / se);
+  out.log_se = se;
+  return out;
 }
 
 std::vector<bool> holmRejections(std::span<const double> p, double alpha) {

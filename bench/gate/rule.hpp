@@ -27,7 +27,19 @@ struct RatioEstimate {
   double p_slower = 1;           // one-sided p-value of "current is slower" (ratio > 1)
   double p_faster = 1;           // and of "current is faster"
   bool by_repetition = false;    // clusters (launches) were the sampling unit
+  double log_se = 0;             // bootstrap standard error of log(ratio)
 };
+
+// Between-run spread. Frames of one process, even repetitions of one run, cannot show how much
+// a config's median moves between runs made at different times; the scatter of the log ratios
+// across all configs compared can. tau^2 = max(0, (1.4826 MAD)^2 - median(se^2)) over the
+// configs' log ratios (a robust random-effects estimate; MAD about the median, so a change
+// that moves every config alike is not absorbed into it). 0 with fewer than 8 configs.
+double betweenRunSpread(std::span<const RatioEstimate> estimates);
+
+// The estimate with the spread added to its uncertainty: the interval becomes
+// exp(log r +- z sqrt(se^2 + tau^2)) and the p-values follow. Unchanged when tau is 0.
+RatioEstimate withSpread(const RatioEstimate& e, double tau, double level);
 
 // Bootstraps each run's median independently (the runs were measured apart): two-level over
 // repetitions when both runs have two or more, else over frames. With a reference config

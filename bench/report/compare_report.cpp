@@ -17,6 +17,7 @@ std::string method(const Comparison& c, const ComparisonOptions& o) {
   std::string m = "ratio current/base of medians, " + fmt("%.0f%%", o.gate.level * 100) + " bootstrap CI over " +
                   (c.unit.empty() ? "frames" : c.unit) + "; threshold " + fmt("%g%%", o.gate.threshold * 100) +
                   ", Holm-corrected alpha " + fmt("%g", o.gate.alpha);
+  m += "; between-run spread " + fmt("%.2f%%", (std::exp(c.between_run_spread) - 1) * 100) + " added";
   if (!c.normalized_to.empty()) m += "; normalized to " + c.normalized_to;
   for (const std::string& x : c.mismatches) m += "; mismatch allowed: " + x;
   return m;
@@ -109,6 +110,7 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
   j["alpha"] = o.gate.alpha;
   j["level"] = o.gate.level;
   j["normalized_to"] = c.normalized_to;
+  j["between_run_spread"] = std::exp(c.between_run_spread) - 1;
   j["mismatches"] = c.mismatches;
   nlohmann::ordered_json counts = nlohmann::ordered_json::object();
   for (const auto& [v, n] : c.counts) counts[std::string(verdictName(v))] = n;

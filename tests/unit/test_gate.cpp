@@ -128,6 +128,48 @@ TEST(GateRule, RepetitionsBecomeTheUnitAndNormalisingCancelsDrift) {
   EXPECT_GT(normalised.high, 1.0);
 }
 
+TEST(GateRule, BetweenRunSpreadStopsFalseAlarmsButNotAUniformChange) {
+  // 40 configs whose medians each move by a run effect of about 6% between the runs (what
+  // separate runs show here), with tight frames: frame-level intervals call many of them changed.
+  SplitMix64 rng(21);
+  GateSettings s;
+  s.resamples = 300;
+  const auto run_effect = [&] { return std::exp(0.06 * (frames(1.0, 1.0, 1, rng)[0] > 1 ? 1 : -1) *
+                                                static_cast<double>(rng.below(1000)) / 1000.0); };
+  const auto decide = [&](double shift, bool floor) {
+    std::vector<std::vector<double>> b, c;
+    std::vector<RatioEstimate> est;
+    for (int i = 0; i < 40; ++i) {
+      b.push_back(frames(3.0, 0.05, 400, rng));
+      c.push_back(frames(3.0 * shift * run_effect(), 0.05, 400, rng));
+      est.push_back(estimateRatio({std::span<const double>(b.back())}, {std::span<const double>(c.back())},
+                                  nullptr, nullptr, s, static_cast<std::uint64_t>(i)));
+    }
+    const double tau = floor ? betweenRunSpread(est) : 0;
+    std::vector<double> ps, pf;
+    for (auto& e : est) {
+      e = withSpread(e, tau, s.level);
+      ps.push_back(e.p_slower), pf.push_back(e.p_faster);
+    }
+    const auto slower = holmRejections(ps, s.alpha), faster = holmRejections(pf, s.alpha);
+    int regressed = 0, improved = 0;
+    for (std::size_t i = 0; i < est.size(); ++i) {
+      const Verdict v = judge(est[i], slower[i], faster[i], s.threshold);
+      regressed += v == Verdict::regressed, improved += v == Verdict::improved;
+    }
+    return std::pair{regressed, improved};
+  };
+  const auto [r0, i0] = decide(1.0, false);
+  EXPECT_GT(r0 + i0, 0) << "without the floor, run effects read as changes";
+  const auto [r1, i1] = decide(1.0, true);
+  EXPECT_EQ(r1 + i1, 0) << "with it, nothing";
+  const auto [r2, i2] = decide(1.25, true);
+  EXPECT_GE(r2, 36) << "a change of every config alike is not absorbed by the spread";
+  EXPECT_EQ(i2, 0);
+  std::vector<RatioEstimate> few(5);
+  EXPECT_EQ(betweenRunSpread(few), 0) << "too few configs to estimate it";
+}
+
 namespace {
 
 ConfigResult result(const std::string& name, double ms, int n, std::uint64_t seed, const std::string& hash = "aa") {
