@@ -42,6 +42,7 @@ add_library(texbench_core STATIC
   report/run_reader.cpp
   report/run_writer.cpp
   render/camera.cpp
+  render/fidelity.cpp
   render/render_once.cpp
   render/scene.cpp
   render/technique_program.cpp

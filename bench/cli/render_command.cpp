@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -14,6 +16,7 @@
 #include "core/parse.hpp"
 #include "geometry/mesh_source.hpp"
 #include "render/camera.hpp"
+#include "render/fidelity.hpp"
 #include "render/render_once.hpp"
 #include "techniques/registry.hpp"
 #include "textures/image_io.hpp"
@@ -36,6 +39,7 @@ struct RenderOptions {
   std::string size = "512x512";
   std::string out;
   int frames = 1;
+  bool fidelity = false;
   bool json = false;
 };
 
@@ -49,6 +53,7 @@ struct Parsed {
   TargetSpec target;
   std::string out;
   int frames = 1;
+  bool fidelity = false;
 };
 
 TechniqueRequest techniqueRequest(const RenderOptions& o) {
@@ -91,6 +96,13 @@ Parsed parse(const RenderOptions& o) {
   if (o.frames < 1 || o.frames > 10000)
     throw UsageError("--frames " + std::to_string(o.frames) + " is outside 1..10000");
   p.frames = o.frames;
+  p.fidelity = o.fidelity;
+  if (p.fidelity && !hasHeightField(*p.technique)) {
+    throw UsageError("--fidelity: " + std::string(p.technique->name) +
+                     " has no height field to compare with real geometry; use a technique that takes --scale");
+  }
+  if (p.fidelity && p.mesh.name() != "plane")
+    throw UsageError("--fidelity needs --mesh plane: the reference is the height field as a displaced plane");
   return p;
 }
 
@@ -105,6 +117,12 @@ int runRender(const RenderOptions& o) {
   const double frame_median = median(r.frame_ms);
   const double frame_min = *std::min_element(r.frame_ms.begin(), r.frame_ms.end());
   writeImage(r.image, p.out);
+  std::optional<Fidelity> fidelity;
+  if (p.fidelity) {
+    const Image reference = renderReference(*context, caps, texture, p.technique->value(p.config, "scale"), p.view,
+                                            p.target);
+    fidelity = measureFidelity(r.image, reference);
+  }
   const std::string form(formName(p.config.form));
   if (o.json) {
     nlohmann::ordered_json j{{"technique", p.technique->name},
@@ -128,6 +146,12 @@ int runRender(const RenderOptions& o) {
                              {"timing", "wall time to glFinish per frame (cpu-wall)"},
                              {"out", p.out},
                              {"renderer", caps.renderer}};
+    if (fidelity) {
+      j["psnr_db"] = std::isinf(fidelity->psnr_db) ? nlohmann::ordered_json("inf")
+                                                   : nlohmann::ordered_json(fidelity->psnr_db);
+      j["ssim"] = fidelity->ssim;
+      j["fidelity_reference"] = "displacement on a plane of one vertex per texel, covered pixels";
+    }
     std::cout << j.dump(2) << '\n';
     return 0;
   }
@@ -146,6 +170,12 @@ int runRender(const RenderOptions& o) {
                 r.build_ms, r.program_bytes, r.source_hash.c_str(), frame_median, frame_min,
                 r.frame_ms.size(), caps.renderer.c_str());
   std::cout << buf;
+  if (fidelity) {
+    std::snprintf(buf, sizeof buf,
+                  "fidelity against the height field as geometry (covered pixels): PSNR %.2f dB, SSIM %.4f\n",
+                  fidelity->psnr_db, fidelity->ssim);
+    std::cout << buf;
+  }
   return 0;
 }
 
@@ -170,6 +200,8 @@ std::function<int()> addRenderCommand(CLI::App& app) {
   cmd->add_option(
       "--frames", o->frames,
       "Time this many frames after two warm-up frames and report their median (default 1, no warm-up)");
+  cmd->add_flag("--fidelity", o->fidelity,
+                "Also render the height field as real geometry and report PSNR and SSIM against it (plane only)");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   return [cmd, o]() -> int { return cmd->parsed() ? runRender(*o) : -1; };
 }

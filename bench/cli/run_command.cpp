@@ -45,6 +45,7 @@ struct RunOptions {
   std::string gpu_queries = "auto";
   bool save_images = false;
   bool plots = false;
+  bool fidelity = false;
   bool quiet = false;
   bool list = false;
   std::string filter;
@@ -112,6 +113,7 @@ RunSettings settings(const RunOptions& o) {
   // Each repetition interleaves in its own order; repetition 0 keeps the run's seed.
   s.seed = o.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(o.worker_repetition);
   s.save_images = o.save_images;
+  s.fidelity = o.fidelity;
   return s;
 }
 
@@ -132,6 +134,7 @@ std::vector<std::string> childArgs(const RunOptions& o, TimingSource source, boo
   if (o.context.device >= 0) a.insert(a.end(), {"--device", std::to_string(o.context.device)});
   if (!o.filter.empty()) a.insert(a.end(), {"--filter", o.filter});
   if (!o.shard.empty()) a.insert(a.end(), {"--shard", o.shard});
+  if (o.fidelity) a.push_back("--fidelity");
   return a;
 }
 
@@ -203,6 +206,7 @@ int runSuiteCommand(const RunOptions& o) {
   meta["height"] = s.height;
   meta["repetitions"] = o.repetitions;
   meta["isolate"] = launched;
+  meta["fidelity"] = o.fidelity;
   if (launched) meta["config_timeout_s"] = o.config_timeout;
   meta["command_line"] = o.argv;
   meta["executable"] = o.argv.empty() ? "" : o.argv.front();
@@ -285,6 +289,8 @@ std::function<int()> addRunCommand(CLI::App& app, std::vector<std::string> argv)
   cmd->add_option("--shard", o->shard, "I/N: only the I-th of N deterministic parts of the suite");
   cmd->add_flag("--list", o->list, "Print the expanded config names and exit");
   cmd->add_flag("--save-images", o->save_images, "Write each config's final frame as DIR/images/NAME.png");
+  cmd->add_flag("--fidelity", o->fidelity,
+                "psnr_db and ssim of each height-field config on the plane against the height field as geometry");
   cmd->add_flag("--plots", o->plots, "Draw DIR/plots/ with scripts/plot at the end (needs matplotlib)");
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
   // The parent of --isolate/--repetitions talks to its children through these.

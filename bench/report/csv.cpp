@@ -1,5 +1,6 @@
 #include "report/csv.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/errors.hpp"
@@ -45,7 +46,7 @@ const std::vector<std::string>& resultColumns() {
       "status", "error",
       // After the documented core, in this order: more statistics and the group.
       "p5_ms", "p99_ms", "mad_ms", "outliers", "warmup_frames", "group", "index", "repetitions",
-      "repetition_cv"};
+      "repetition_cv", "psnr_db", "ssim"};
   return columns;
 }
 
@@ -94,7 +95,9 @@ std::vector<std::string> resultFields(const ConfigResult& r) {
           r.spec.group >= 0 ? std::to_string(r.spec.group) : "",
           r.spec.index >= 0 ? std::to_string(r.spec.index) : "",
           timed ? std::to_string(r.repetitions) : "",
-          optional(r.repetition_cv, timed && r.repetitions > 1)};
+          optional(r.repetition_cv, timed && r.repetitions > 1),
+          r.has_fidelity ? (std::isinf(r.psnr_db) ? std::string("inf") : num(r.psnr_db)) : "",
+          r.has_fidelity ? num(r.ssim) : ""};
 }
 
 CsvFile::CsvFile(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -53,6 +54,10 @@ void addCounters(nlohmann::ordered_json& e, const ConfigResult& r) {
     e["ratio_ci_high"] = r.ratio_ci_high;
   }
   e["image_hash"] = r.image_hash;
+  if (r.has_fidelity) {
+    e["psnr_db"] = std::isinf(r.psnr_db) ? nlohmann::ordered_json("inf") : nlohmann::ordered_json(r.psnr_db);
+    e["ssim"] = r.ssim;
+  }
 }
 
 nlohmann::ordered_json entry(const ConfigResult& r, const std::string& name, const char* run_type, int index,

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 
 #include "core/errors.hpp"
@@ -89,6 +90,10 @@ ConfigResult resultOf(const Row& row) {
   r.ratio_ci_high = row.number("ratio_ci_high");
   r.repetitions = static_cast<int>(row.integer("repetitions", 1));
   r.repetition_cv = row.number("repetition_cv");
+  // Fidelity: empty when not measured; "inf" for a frame identical to its reference.
+  r.has_fidelity = !row.text("psnr_db").empty();
+  r.psnr_db = row.text("psnr_db") == "inf" ? std::numeric_limits<double>::infinity() : row.number("psnr_db");
+  r.ssim = row.number("ssim");
   return r;
 }
 

@@ -41,6 +41,11 @@ struct ConfigResult {
   double ci_low_ms = 0, ci_high_ms = 0;
   double cpu_median_ms = 0, gpu_median_ms = -1;
   int outliers = 0;
+  // Fidelity (--fidelity): the final frame against the height field as real geometry, over the
+  // covered pixels; absent for techniques without a height field and for meshes other than the
+  // plane.
+  bool has_fidelity = false;
+  double psnr_db = 0, ssim = 0;
   // Against the first member of its paired group (1 for that member; 0 when alone): the median
   // over rounds of the round's ratio (see summary.hpp), with its 95% interval.
   double ratio = 0, ratio_ci_low = 0, ratio_ci_high = 0;

@@ -11,6 +11,7 @@
 #include "geometry/mesh_source.hpp"
 #include "gl/offscreen_target.hpp"
 #include "render/camera.hpp"
+#include "render/fidelity.hpp"
 #include "report/run_files.hpp"
 #include "render/scene.hpp"
 #include "render/technique_program.hpp"
@@ -43,7 +44,9 @@ struct InputCache {
     }
     return it->second;
   }
-  const SceneMaps& sceneMaps(const ConfigSpec& c, unsigned bits, float scale) {
+  std::map<std::string, Image> references;
+
+  const HeightTexture& texture(const ConfigSpec& c) {
     const std::string tkey = c.texture + "|" + std::to_string(c.texture_size);
     auto t = textures.find(tkey);
     if (t == textures.end()) {
@@ -51,9 +54,25 @@ struct InputCache {
       spec.size = c.texture_size;
       t = textures.emplace(tkey, loadTexture(spec)).first;
     }
-    const std::string key = tkey + "|" + std::to_string(bits) + "|" + std::to_string(scale);
+    return t->second;
+  }
+  const SceneMaps& sceneMaps(const ConfigSpec& c, unsigned bits, float scale) {
+    const HeightTexture& tex = texture(c);
+    const std::string key = c.texture + "|" + std::to_string(c.texture_size) + "|" + std::to_string(bits) + "|" +
+                            std::to_string(scale);
     auto it = maps.find(key);
-    if (it == maps.end()) it = maps.emplace(key, deriveMaps(t->second, bits, scale)).first;
+    if (it == maps.end()) it = maps.emplace(key, deriveMaps(tex, bits, scale)).first;
+    return it->second;
+  }
+  // The height field as real geometry, rendered once per texture, scale, view and size.
+  const Image& reference(Context& context, const GlCapabilities& caps, const ConfigSpec& c, double scale,
+                         const RunSettings& s) {
+    const std::string key = c.texture + "|" + std::to_string(c.texture_size) + "|" + std::to_string(scale) + "|" +
+                            std::to_string(c.view);
+    auto it = references.find(key);
+    if (it == references.end())
+      it = references.emplace(key, renderReference(context, caps, texture(c), scale, c.view,
+                                                   {s.width, s.height, 0})).first;
     return it->second;
   }
 };
@@ -66,6 +85,7 @@ struct Member {
   std::unique_ptr<FrameTimer> timer;
   std::vector<double> cpu_all, gpu_all;  // warm-up frames included
   std::vector<int> rounds;                // the timed frames' rounds
+  Image final_image;                      // kept for the fidelity measure
 };
 
 void prepare(Member& m, Context& context, const GlCapabilities& caps, InputCache& cache,
@@ -207,6 +227,22 @@ void finalFrames(std::vector<Member*>& members, const OffscreenTarget& target, c
     const Image img = target.read();
     m->result.image_hash = hashImage(img);
     if (s.save_images) writeImage(img, s.image_dir + "/" + imageFileName(m->result.spec.name));
+    if (s.fidelity) m->final_image = img;
+  }
+}
+
+// After the group's final frames: the reference draws into its own target, so the run's target
+// is bound again by the next group before it draws.
+void fidelity(std::vector<Member*>& members, Context& context, const GlCapabilities& caps, InputCache& cache,
+              const RunSettings& s) {
+  for (Member* m : members) {
+    if (!hasHeightField(*m->technique) || m->result.spec.mesh != "plane") continue;
+    const double scale = m->technique->value(m->config, "scale");
+    const Fidelity f = measureFidelity(m->final_image, cache.reference(context, caps, m->result.spec, scale, s));
+    m->result.has_fidelity = true;
+    m->result.psnr_db = f.psnr_db;
+    m->result.ssim = f.ssim;
+    m->final_image = {};
   }
 }
 
@@ -238,6 +274,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
         measure(runnable, s, hooks, totals);
         const auto final_start = Clock::now();
         finalFrames(runnable, target, s);
+        if (s.fidelity) fidelity(runnable, context, caps, cache, s);
         totals.final_s += secondsSince(final_start);
         context.check("measuring " + configs[g.front()].name);
       } catch (const std::exception& e) {

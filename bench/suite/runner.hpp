@@ -27,6 +27,7 @@ struct RunSettings {
   std::string image_dir;  // with save_images
   TimingSource source = TimingSource::cpu_wall;
   bool gpu_queries = false;  // record GL_TIME_ELAPSED too
+  bool fidelity = false;     // measure each height-field config's frame against real geometry
 };
 
 struct RunHooks {

@@ -34,6 +34,33 @@ TEST_F(Render, WritesTheFrameAndReportsTheProgram) {
   EXPECT_EQ(nlohmann::json::parse(again.out)["texture"]["width"], 80);
 }
 
+TEST_F(Render, FidelityAgainstTheHeightFieldAsGeometry) {
+  const auto fidelity = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"render", "--texture", "four-shapes", "--texture-size", "128", "--size",
+                                  "128x128", "--fidelity", "--json", "--out", path("f.png")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CommandResult r = runTexbench(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return nlohmann::json::parse(r.out);
+  };
+  // Relief at the 10 linear + 5 binary steps, head-on: 35 dB or more.
+  const auto relief = fidelity({"--technique", "relief", "--steps", "10,5"});
+  EXPECT_GE(relief["psnr_db"].get<double>(), 35.0);
+  EXPECT_GT(relief["ssim"].get<double>(), 0.8);  // 0.89 at 128x128 here: shading differs in detail
+  // More steps are no worse; fewer are worse; plain parallax falls off at a grazing view.
+  const auto few = fidelity({"--technique", "relief", "--steps", "2,1", "--view", "60"});
+  const auto many = fidelity({"--technique", "relief", "--steps", "64,8", "--view", "60"});
+  EXPECT_LT(few["psnr_db"].get<double>(), many["psnr_db"].get<double>());
+  const auto flat = fidelity({"--technique", "parallax", "--view", "0"});
+  const auto grazing = fidelity({"--technique", "parallax", "--view", "75"});
+  EXPECT_LT(grazing["psnr_db"].get<double>(), flat["psnr_db"].get<double>());
+  expectUsageError(runTexbench({"render", "--technique", "phong", "--fidelity", "--out", path("p.png")}),
+                   "no height field");
+  expectUsageError(runTexbench({"render", "--technique", "relief", "--mesh", "torus", "--fidelity", "--out",
+                                path("p.png")}),
+                   "--mesh plane");
+}
+
 TEST_F(Render, BadParametersExitTwoWithOneLine) {
   const auto render = [&](std::vector<std::string> args) {
     args.insert(args.begin(), "render");

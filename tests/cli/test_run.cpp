@@ -116,6 +116,24 @@ TEST_F(Run, PlotsAtTheEnd) {
   EXPECT_FALSE(std::filesystem::exists(path("out/plot.log")));
 }
 
+TEST_F(Run, FidelityColumnsOnlyWhereThereIsAHeightField) {
+  const std::string suite =
+      write("f.suite", "relief:steps=10,5:texture=four-shapes:form=unrolled|uniform\nphong\nrelief:mesh=torus\n");
+  const CommandResult r = run({"--suite", suite, "--out", path("out"), "--fidelity"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = readCsv(path("out/results.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  const auto col = [&](const std::string& c) {
+    return static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), c) - rows[0].begin());
+  };
+  EXPECT_GE(std::stod(rows[1][col("psnr_db")]), 35.0) << "relief 10+5 head-on on four-shapes";
+  EXPECT_EQ(rows[1][col("psnr_db")], rows[2][col("psnr_db")]) << "the loop forms draw the same frame";
+  EXPECT_GT(std::stod(rows[1][col("ssim")]), 0.5);
+  EXPECT_EQ(rows[3][col("psnr_db")], "") << "phong has no height field: empty, not zero";
+  EXPECT_EQ(rows[3][col("ssim")], "");
+  EXPECT_EQ(rows[4][col("psnr_db")], "") << "the reference is a plane";
+}
+
 TEST_F(Run, SigintMidRunLeavesEveryFileValid) {
   const std::string suite =
       write("long.suite", "relief:steps=64,8:form=uniform|const|unrolled:view=15|30|45|60|75\n");
