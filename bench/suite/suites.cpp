@@ -69,6 +69,25 @@ std::string fullSuite() {
   return s;
 }
 
+// Every height-field technique on the plane with the three textures at four views, the loop
+// techniques at four step counts in their default form, and each loop form once (paired): what
+// `run --fidelity` measures quality against cost on.
+std::string fidelitySuite() {
+  std::string s = "# run with --fidelity: every height-field technique, plane, 3 textures, 4 views\n";
+  const std::string where = ":texture=four-shapes|bricks|rock:view=0|45|75|85";
+  for (const TechniqueInfo& t : techniques()) {
+    if (!t.param("scale")) continue;  // no height field
+    if (!t.steps.linear) {
+      s += std::string(t.name) + where + "\n";
+      continue;
+    }
+    const std::string steps = t.steps.binary ? "4,1|10,5|32,8|64,8" : "8|16|32|64";
+    s += std::string(t.name) + where + ":steps=" + steps + "\n";
+    s += std::string(t.name) + ":texture=four-shapes:view=45:form=" + pairedForms(t) + "\n";
+  }
+  return s;
+}
+
 std::string readFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
@@ -91,6 +110,9 @@ std::span<const BuiltinSuite> builtinSuites() {
        "every technique on plane, sphere and torus at 3 tessellations; every loop form at 3 step counts",
        defaultSuite()},
       {"full", "default, plus every technique at 4 views on 3 textures, shadows, and bunny", fullSuite()},
+      {"fidelity",
+       "every height-field technique on the plane, 3 textures, 4 views, 4 step counts, each loop form (--fidelity)",
+       fidelitySuite()},
   };
   return suites;
 }

@@ -246,6 +246,62 @@ def views(run):
     return fig
 
 
+def pareto(points):
+    """The points no other beats on both axes (less time, more fidelity), by time."""
+    front, best = [], -float("inf")
+    for p in sorted(points, key=lambda p: (p[0], -p[1])):
+        if p[1] > best:
+            front.append(p)
+            best = p[1]
+    return front
+
+
+def fidelity(run):
+    """PSNR against median frame time per technique and step count, a panel per view, the Pareto
+    frontier drawn: which technique buys the most fidelity per millisecond."""
+    cells = defaultdict(list)  # (view, technique, steps label) -> rows over textures and forms
+    for r in run.ok_rows():
+        if r.get("psnr_db") is not None and r["psnr_db"] != float("inf") and r.get("group") is None:
+            cells[(r["view"], r["technique"], step_label(r) if r["linear_steps"] else "")].append(r)
+    if not cells:
+        return None
+    views = sorted({k[0] for k in cells})
+    rows_high, cols = grid(len(views))
+    fig, axes = figure("Fidelity against cost: PSNR to real geometry over frame time (mean over textures)",
+                       run.describe(), rows_high, cols, height=max(HEIGHT, 3.6 * rows_high + 1))
+    flat = [ax for row in axes for ax in row]
+    colour = colours({k[1] for k in cells})
+    for ax, view in zip(flat, views):
+        points = []
+        for (v, technique, steps), rows in sorted(cells.items()):
+            if v != view:
+                continue
+            x = sum(r["median_ms"] for r in rows) / len(rows)
+            y = sum(r["psnr_db"] for r in rows) / len(rows)
+            points.append((x, y, technique, steps))
+        for technique in sorted({p[2] for p in points}):
+            pts = sorted((p for p in points if p[2] == technique), key=lambda p: p[0])
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", markersize=4, color=colour[technique],
+                    label=technique, linewidth=1)
+        front = pareto(points)
+        ax.step([p[0] for p in front], [p[1] for p in front], where="post", color="black", linewidth=1.2,
+                linestyle="--", label="Pareto frontier")
+        for p in front:
+            ax.annotate(f"{p[2]} {p[3]}".strip(), (p[0], p[1]), fontsize=6, xytext=(3, -8),
+                        textcoords="offset points")
+        ax.set_xscale("log")
+        ax.set_title(f"view {view:g} degrees", fontsize=10)
+        ax.set_xlabel("median frame time (ms, log)")
+        ax.set_ylabel("PSNR against real geometry (dB)")
+        ax.grid(True, which="both", alpha=0.3)
+    for ax in flat[len(views):]:
+        ax.set_visible(False)
+    handles, labels = flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="center right", fontsize=7)
+    fig.tight_layout(rect=(0, 0.04, 0.84, 0.95))
+    return fig
+
+
 def compare(base, current, threshold):
     """Per config current/base with a bootstrap CI, sorted; returns (figure, table rows)."""
     base_rows = {r["name"]: r for r in base.ok_rows()}
@@ -295,4 +351,5 @@ SINGLE_RUN = [
     ("ratios", "Paired ratios per technique", ratios),
     ("unrolling", "Compile time and program size against steps", unrolling),
     ("views", "The same technique across views", views),
+    ("fidelity", "Fidelity against cost (runs with --fidelity)", fidelity),
 ]

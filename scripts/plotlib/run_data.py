@@ -23,7 +23,7 @@ NUMERIC = {"tessellation": int, "triangles": int, "view": float, "linear_steps":
            "binary_steps": int, "width": int, "height": int, "frames": int, "median_ms": float,
            "ci_low_ms": float, "ci_high_ms": float, "ratio": float, "ratio_ci_low": float,
            "ratio_ci_high": float, "compile_ms": float, "program_bytes": int, "index": int,
-           "group": int}
+           "group": int, "psnr_db": float, "ssim": float}
 
 
 class Run:
@@ -69,6 +69,9 @@ class Run:
                     text = row[key]
                     if text in ("", None):
                         row[key] = None
+                        continue
+                    if key == "psnr_db" and text == "inf":  # a frame identical to its reference
+                        row[key] = math.inf
                         continue
                     try:
                         value = float(text)

@@ -17,7 +17,7 @@ import matplotlib.image
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PLOT = os.path.join(ROOT, "scripts", "plot")
 FIXTURE = os.path.join(ROOT, "tests", "data", "runs", "fixture")
-PLOTS = ["techniques", "triangles", "steps", "ratios", "unrolling", "views"]
+PLOTS = ["techniques", "triangles", "steps", "ratios", "unrolling", "views", "fidelity"]
 
 
 def plot(*args):
@@ -95,6 +95,12 @@ class Plot(unittest.TestCase):
         self.assertIn('<tr class="regressed"><td>' + slow + "</td><td>regressed</td>", page)
         self.assertEqual(page.count('<tr class="regressed">'), 1, "only the slowed config")
         self.assertGreater(os.path.getsize(os.path.join(self.tmp, "cmp", "compare.png")), 10000)
+
+    def test_pareto_frontier(self):
+        sys.path.insert(0, os.path.join(ROOT, "scripts"))
+        from plotlib import charts
+        points = [(1, 20, "a", ""), (2, 25, "b", ""), (3, 22, "c", ""), (4, 40, "d", ""), (0.5, 10, "e", "")]
+        self.assertEqual([p[2] for p in charts.pareto(points)], ["e", "a", "b", "d"])
 
     def test_bad_inputs(self):
         self.assert_bad(plot(os.path.join(self.tmp, "nowhere")), "no run directory")

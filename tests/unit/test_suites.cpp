@@ -95,6 +95,16 @@ TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
       if (s.request.form) forms.insert(std::string(formName(*s.request.form)));
       EXPECT_TRUE(unique.insert(s.name).second) << b.name << " repeats " << s.name;
     }
+    if (b.name == "fidelity") {
+      // Every technique with a height field, on the plane, every loop form.
+      std::set<std::string> height_field;
+      for (const TechniqueInfo& t : techniques())
+        if (t.param("scale")) height_field.insert(std::string(t.name));
+      EXPECT_EQ(techs, height_field);
+      EXPECT_EQ(forms, (std::set<std::string>{"unrolled", "const", "uniform", "dynamic"}));
+      for (const ConfigSpec& s : c) EXPECT_EQ(s.mesh, "plane") << s.name;
+      continue;
+    }
     EXPECT_EQ(techs.size(), techniques().size()) << b.name;
     EXPECT_EQ(forms,
               (std::set<std::string>{"unrolled", "const", "uniform", "dynamic", "one-pass", "multi-pass"}))
