@@ -14,10 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-bool stopped(const RunHooks& h) {
-  return h.stop && *h.stop;
-}
-
 std::string joinIndices(const std::vector<std::size_t>& unit) {
   std::string out;
   for (std::size_t i : unit) out += (out.empty() ? "" : ",") + std::to_string(i);
@@ -102,9 +98,9 @@ LaunchTotals runLaunched(const std::vector<ConfigSpec>& configs, const LaunchPla
   fs::create_directories(plan.work_dir);
   std::size_t done = 0;
   for (const auto& unit : measurementUnits(configs)) {
-    if (stopped(hooks)) break;
+    if (hooks.stopRequested()) break;
     std::vector<std::vector<ConfigResult>> per_config(unit.size());
-    for (int rep = 0; rep < plan.repetitions && !stopped(hooks); ++rep) {
+    for (int rep = 0; rep < plan.repetitions && !hooks.stopRequested(); ++rep) {
       if (hooks.progress) {
         std::string what = configs[unit.front()].name;
         if (plan.repetitions > 1)
@@ -112,10 +108,10 @@ LaunchTotals runLaunched(const std::vector<ConfigSpec>& configs, const LaunchPla
         hooks.progress(done, configs.size(), what);
       }
       auto results = launch(configs, unit, rep, plan, hooks, totals);
-      if (stopped(hooks)) break;
+      if (hooks.stopRequested()) break;
       for (std::size_t k = 0; k < unit.size(); ++k) per_config[k].push_back(std::move(results[configs[unit[k]].name]));
     }
-    if (stopped(hooks)) break;  // an interrupted unit is not reported half-measured
+    if (hooks.stopRequested()) break;  // an interrupted unit is not reported half-measured
     std::vector<ConfigResult> results;
     for (std::size_t k = 0; k < unit.size(); ++k) {
       ConfigResult r = combineRepetitions(std::move(per_config[k]), plan.seed);

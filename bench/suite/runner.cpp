@@ -134,14 +134,10 @@ void frame(Member& m, int round = -1) {
   if (round >= 0) m.rounds.push_back(round);
 }
 
-bool stopped(const RunHooks& h) {
-  return h.stop && *h.stop;
-}
-
 // Frames until the last ten are stable (split halves within 5%), at least 3, at most 60 or 2 s.
 void warmUp(Member& m, const RunHooks& hooks) {
   const auto start = Clock::now();
-  while (!stopped(hooks)) {
+  while (!hooks.stopRequested()) {
     frame(m);
     const std::size_t n = m.cpu_all.size();
     if (n >= 3 && (splitHalfStable(m.cpu_all, 10, 0.05) || n >= 60 || secondsSince(start) > 2.0)) break;
@@ -188,11 +184,11 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
   const double n = static_cast<double>(members.size());
   double last_check = 0;
   std::vector<Member*> order = members;
-  for (int round = 0; !stopped(hooks); ++round) {
+  for (int round = 0; !hooks.stopRequested(); ++round) {
     // Fisher-Yates with the seeded generator: a fresh order every round.
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
     for (Member* m : order)
-      for (int b = 0; b < s.block_frames && !stopped(hooks); ++b) frame(*m, round);
+      for (int b = 0; b < s.block_frames && !hooks.stopRequested(); ++b) frame(*m, round);
     const double elapsed = secondsSince(start);
     if (elapsed >= s.max_time_s * n) break;
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.
@@ -256,7 +252,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
   const auto groups = measurementUnits(configs);
   std::size_t done = 0;
   for (const auto& g : groups) {
-    if (stopped(hooks)) break;
+    if (hooks.stopRequested()) break;
     if (hooks.progress) hooks.progress(done, configs.size(), configs[g.front()].name);
     std::vector<Member> members(g.size());
     std::vector<Member*> runnable;
@@ -283,7 +279,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
           m->result.error = oneLine(e.what());
         }
       }
-      if (stopped(hooks)) break;  // an interrupted group is not reported half-measured
+      if (hooks.stopRequested()) break;  // an interrupted group is not reported half-measured
       for (Member* m : runnable) summarise(m->result, s.seed);
     }
     std::vector<ConfigResult> results;

@@ -34,6 +34,7 @@ struct RunHooks {
   std::function<void(const std::vector<ConfigResult>&)> group_done;  // results of one finished group
   std::function<void(std::size_t done, std::size_t total, const std::string& current)> progress;
   const volatile std::sig_atomic_t* stop = nullptr;  // set by a signal: finish the frame, then stop
+  bool stopRequested() const { return stop && *stop; }
 };
 
 // Where a run's time went, for its meta.json and the harness's own-cost figures: setup (inputs,
