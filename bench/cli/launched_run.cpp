@@ -5,6 +5,7 @@
 
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
+#include "report/json_report.hpp"
 #include "report/run_reader.hpp"
 #include "suite/suites.hpp"
 #include "suite/summary.hpp"
@@ -20,16 +21,10 @@ std::string joinIndices(const std::vector<std::size_t>& unit) {
   return out;
 }
 
-double totalsField(const nlohmann::ordered_json& meta, const char* key) {
-  const auto t = meta.find("totals");
-  if (t == meta.end() || !t->contains(key) || !(*t)[key].is_number()) return 0;
-  return (*t)[key].get<double>();
-}
-
 // One launch of one unit: the child's results by name, or every config failed with the reason.
 std::map<std::string, ConfigResult> launch(const std::vector<ConfigSpec>& configs,
                                            const std::vector<std::size_t>& unit, int repetition,
-                                           const LaunchPlan& plan, const RunHooks& hooks, LaunchTotals& totals) {
+                                           const LaunchPlan& plan, const RunHooks& hooks, RunTotals& totals) {
   const std::string tag = "u" + std::to_string(unit.front()) + "-r" + std::to_string(repetition);
   const std::string out = plan.work_dir + "/" + tag;
   fs::create_directories(out);
@@ -49,15 +44,9 @@ std::map<std::string, ConfigResult> launch(const std::vector<ConfigSpec>& config
     try {
       RunData run = readRun(out);
       for (ConfigResult& r : run.results) by_name.emplace(r.spec.name, std::move(r));
-      const double own = totalsField(run.meta, "setup_s") + totalsField(run.meta, "warmup_s") +
-                         totalsField(run.meta, "measure_s") + totalsField(run.meta, "final_s");
-      totals.run.setup_s += totalsField(run.meta, "setup_s");
-      totals.run.warmup_s += totalsField(run.meta, "warmup_s");
-      totals.run.measure_s += totalsField(run.meta, "measure_s");
-      totals.run.final_s += totalsField(run.meta, "final_s");
-      totals.run.frame_s += totalsField(run.meta, "frame_s");
-      totals.run.frames += static_cast<std::size_t>(totalsField(run.meta, "frames"));
-      totals.launch_s += std::max(0.0, outcome.seconds - own);
+      const RunTotals child = totalsFromJson(run.meta.value("totals", nlohmann::ordered_json()));
+      totals += child;
+      totals.launch_s += std::max(0.0, outcome.seconds - child.ownSeconds());
     } catch (const std::exception& e) {
       error = std::string("its output could not be read: ") + oneLine(e.what());
     }
@@ -93,8 +82,8 @@ std::map<std::string, ConfigResult> launch(const std::vector<ConfigSpec>& config
 
 }  // namespace
 
-LaunchTotals runLaunched(const std::vector<ConfigSpec>& configs, const LaunchPlan& plan, const RunHooks& hooks) {
-  LaunchTotals totals;
+RunTotals runLaunched(const std::vector<ConfigSpec>& configs, const LaunchPlan& plan, const RunHooks& hooks) {
+  RunTotals totals;
   fs::create_directories(plan.work_dir);
   std::size_t done = 0;
   for (const auto& unit : measurementUnits(configs)) {

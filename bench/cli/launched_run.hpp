@@ -27,12 +27,7 @@ struct LaunchPlan {
 
 // Runs `configs` (the run's selection) as the plan says; results reach hooks.group_done a unit
 // at a time, as the in-process runner's do. Returns the children's summed RunTotals, with the
-// launch cost (process start, context creation, calibration skipped) in `launch_s`.
-struct LaunchTotals {
-  RunTotals run;
-  double launch_s = 0;  // child wall time not spent in its own setup/warm-up/measuring/final frame
-  int launches = 0;
-};
-LaunchTotals runLaunched(const std::vector<ConfigSpec>& configs, const LaunchPlan& plan, const RunHooks& hooks);
+// number of launches and their start-up cost (process start, context creation) in `launch_s`.
+RunTotals runLaunched(const std::vector<ConfigSpec>& configs, const LaunchPlan& plan, const RunHooks& hooks);
 
 }  // namespace texbench

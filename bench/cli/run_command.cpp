@@ -13,6 +13,7 @@
 #include "core/errors.hpp"
 #include "core/parse.hpp"
 #include "gl/offscreen_target.hpp"
+#include "report/json_report.hpp"
 #include "report/machine.hpp"
 #include "report/run_writer.hpp"
 #include "suite/runner.hpp"
@@ -146,16 +147,6 @@ void progress(std::size_t done, std::size_t total, const std::string& current, C
   std::cerr << buf << current << '\n';
 }
 
-nlohmann::ordered_json totalsJson(const RunTotals& t) {
-  nlohmann::ordered_json j{{"setup_s", t.setup_s}, {"warmup_s", t.warmup_s}, {"measure_s", t.measure_s},
-                           {"final_s", t.final_s}, {"frame_s", t.frame_s},   {"frames", t.frames}};
-  // The harness's own work per frame outside the timed region: the interleaving, the stopping
-  // rule, the bookkeeping.
-  if (t.frames > 0)
-    j["overhead_ms_per_frame"] = (t.warmup_s + t.measure_s - t.frame_s) * 1000.0 / static_cast<double>(t.frames);
-  return j;
-}
-
 int runSuiteCommand(const RunOptions& o) {
   const std::vector<ConfigSpec> configs = selectConfigs(o);
   RunSettings s = settings(o);  // bad flags are refused even with --list
@@ -238,10 +229,7 @@ int runSuiteCommand(const RunOptions& o) {
     plan.log_dir = dir + "/logs";
     plan.image_dir = s.image_dir;
     plan.save_images = s.save_images;
-    const LaunchTotals t = runLaunched(configs, plan, hooks);
-    extra["totals"] = totalsJson(t.run);
-    extra["totals"]["launches"] = t.launches;
-    extra["totals"]["launch_s"] = t.launch_s;
+    extra["totals"] = totalsJson(runLaunched(configs, plan, hooks));
   } else {
     extra["totals"] = totalsJson(runConfigs(*context, caps, configs, s, hooks));
   }

@@ -125,6 +125,33 @@ nlohmann::ordered_json benchmarkEntries(const ConfigResult& r) {
   return out;
 }
 
+nlohmann::ordered_json totalsJson(const RunTotals& t) {
+  nlohmann::ordered_json j{{"setup_s", t.setup_s}, {"warmup_s", t.warmup_s}, {"measure_s", t.measure_s},
+                           {"final_s", t.final_s}, {"frame_s", t.frame_s},   {"frames", t.frames}};
+  if (t.frames > 0) j["overhead_ms_per_frame"] = t.overheadMsPerFrame();
+  if (t.launches > 0) {
+    j["launches"] = t.launches;
+    j["launch_s"] = t.launch_s;
+  }
+  return j;
+}
+
+RunTotals totalsFromJson(const nlohmann::ordered_json& j) {
+  const auto number = [&](const char* key) {
+    return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
+  };
+  RunTotals t;
+  t.setup_s = number("setup_s");
+  t.warmup_s = number("warmup_s");
+  t.measure_s = number("measure_s");
+  t.final_s = number("final_s");
+  t.frame_s = number("frame_s");
+  t.frames = static_cast<std::size_t>(number("frames"));
+  t.launches = static_cast<int>(number("launches"));
+  t.launch_s = number("launch_s");
+  return t;
+}
+
 void writeJsonAtomically(const std::string& path, const nlohmann::ordered_json& doc) {
   const std::string temp = path + ".tmp" + std::to_string(::getpid());
   {

@@ -21,6 +21,11 @@ nlohmann::ordered_json benchmarkContext(const nlohmann::ordered_json& meta);
 // NAME_median, NAME_stddev, NAME_cv (run_type "aggregate") over the repetitions' medians.
 nlohmann::ordered_json benchmarkEntries(const ConfigResult& r);
 
+// meta.json's `totals` and back (absent fields read as 0), so that a parent reading its
+// children and a merge reading its shards sum the same numbers the runs wrote.
+nlohmann::ordered_json totalsJson(const RunTotals& t);
+RunTotals totalsFromJson(const nlohmann::ordered_json& totals);
+
 // Writes `doc` to `path` through a temporary and a rename: the file is always whole.
 void writeJsonAtomically(const std::string& path, const nlohmann::ordered_json& doc);
 

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "core/errors.hpp"
+#include "report/json_report.hpp"
 #include "suite/suites.hpp"
 
 namespace texbench {
@@ -70,25 +71,17 @@ RunData mergeRuns(const std::vector<RunData>& runs, bool allow_partial) {
   std::set<std::string> names;
   bool complete = true;
   double wall = 0;
-  nlohmann::ordered_json totals = nlohmann::ordered_json::object();
+  RunTotals totals;
   for (const RunData& run : runs) {
     out.meta["merged_from"].push_back(run.dir);
     complete = complete && text(run.meta, "status") == "complete";
     if (run.meta.contains("wall_s") && run.meta["wall_s"].is_number()) wall += run.meta["wall_s"].get<double>();
-    if (run.meta.contains("totals") && run.meta["totals"].is_object()) {
-      for (const auto& [k, v] : run.meta["totals"].items())
-        if (v.is_number() && k != "overhead_ms_per_frame") totals[k] = totals.value(k, 0.0) + v.get<double>();
-    }
+    totals += totalsFromJson(run.meta.value("totals", nlohmann::ordered_json()));
     for (const ConfigResult& r : run.results) {
       if (!names.insert(r.spec.name).second)
         throw UsageError("config '" + r.spec.name + "' is in more than one of the runs (" + run.dir + ")");
       out.results.push_back(r);
     }
-  }
-  if (totals.contains("frames") && totals["frames"].get<double>() > 0) {
-    totals["overhead_ms_per_frame"] =
-        (totals.value("warmup_s", 0.0) + totals.value("measure_s", 0.0) - totals.value("frame_s", 0.0)) * 1000.0 /
-        totals["frames"].get<double>();
   }
   // Suite order, as one unsharded run would have written them.
   std::stable_sort(out.results.begin(), out.results.end(),
@@ -96,7 +89,7 @@ RunData mergeRuns(const std::vector<RunData>& runs, bool allow_partial) {
   out.meta["configs"] = out.results.size();
   out.meta["status"] = complete ? "complete" : "interrupted";
   out.meta["wall_s"] = wall;
-  out.meta["totals"] = totals;
+  out.meta["totals"] = totalsJson(totals);
   return out;
 }
 

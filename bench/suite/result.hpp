@@ -51,4 +51,28 @@ struct ConfigResult {
   double ratio = 0, ratio_ci_low = 0, ratio_ci_high = 0;
 };
 
+// Where a run's time went, for its meta.json and the harness's own-cost figures: setup (inputs,
+// uploads, compiles), warm-up, the measuring loop, the final frame and its readback; frame_s
+// sums the timed frames (warm-up included). With child processes (--isolate/--repetitions),
+// the children's totals summed, and `launches` and `launch_s` (their wall time not spent in
+// any of those: process start, context creation).
+struct RunTotals {
+  double setup_s = 0, warmup_s = 0, measure_s = 0, final_s = 0, frame_s = 0;
+  std::size_t frames = 0;
+  int launches = 0;
+  double launch_s = 0;
+
+  double ownSeconds() const { return setup_s + warmup_s + measure_s + final_s; }
+  // The harness's own work per frame outside the timed region (the interleaving, the stopping
+  // rule, the bookkeeping), in ms; 0 without frames.
+  double overheadMsPerFrame() const {
+    return frames > 0 ? (warmup_s + measure_s - frame_s) * 1000.0 / static_cast<double>(frames) : 0;
+  }
+  RunTotals& operator+=(const RunTotals& o) {
+    setup_s += o.setup_s, warmup_s += o.warmup_s, measure_s += o.measure_s, final_s += o.final_s;
+    frame_s += o.frame_s, frames += o.frames, launches += o.launches, launch_s += o.launch_s;
+    return *this;
+  }
+};
+
 }  // namespace texbench

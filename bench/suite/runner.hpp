@@ -37,15 +37,6 @@ struct RunHooks {
   bool stopRequested() const { return stop && *stop; }
 };
 
-// Where a run's time went, for its meta.json and the harness's own-cost figures: setup (inputs,
-// uploads, compiles), warm-up, the measuring loop, the final frame and its readback; frame_s
-// sums the timed frames (warm-up included), so (warmup_s + measure_s - frame_s) / frames is
-// the harness's bookkeeping per frame outside the timed region.
-struct RunTotals {
-  double setup_s = 0, warmup_s = 0, measure_s = 0, final_s = 0, frame_s = 0;
-  std::size_t frames = 0;
-};
-
 // Runs every config; a config that cannot run is recorded (skipped/failed) and the run goes on.
 RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
                      const RunSettings& settings, const RunHooks& hooks);
