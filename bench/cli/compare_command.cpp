@@ -37,24 +37,24 @@ std::string runDir(const std::string& arg) {
   return arg;
 }
 
-// PSNR of each config whose final frame both runs saved and whose hashes differ.
+// PSNR of each config whose final frame both runs hashed: infinite where the hashes agree, measured
+// from the saved images where they differ and both runs saved them.
 std::map<std::string, double> imageDifferences(const RunData& base, const RunData& current) {
   std::map<std::string, double> out;
+  const auto base_index = resultsByName(base);
   for (const ConfigResult& c : current.results) {
-    for (const ConfigResult& b : base.results) {
-      if (b.spec.name != c.spec.name) continue;
-      if (b.image_hash.empty() || c.image_hash.empty()) break;
-      if (b.image_hash == c.image_hash) {
-        out[c.spec.name] = std::numeric_limits<double>::infinity();
-        break;
-      }
-      const std::string pb = base.dir + "/images/" + imageFileName(b.spec.name);
-      const std::string pc = current.dir + "/images/" + imageFileName(c.spec.name);
-      std::error_code ec;
-      if (!fs::exists(pb, ec) || !fs::exists(pc, ec)) break;
-      out[c.spec.name] = compareImages(readImage(pb), readImage(pc)).psnr;
-      break;
+    const auto it = base_index.find(c.spec.name);
+    if (it == base_index.end()) continue;
+    const ConfigResult& b = *it->second;
+    if (b.image_hash.empty() || c.image_hash.empty()) continue;
+    if (b.image_hash == c.image_hash) {
+      out[c.spec.name] = std::numeric_limits<double>::infinity();
+      continue;
     }
+    const std::string pb = base.dir + "/images/" + imageFileName(b.spec.name);
+    const std::string pc = current.dir + "/images/" + imageFileName(c.spec.name);
+    std::error_code ec;
+    if (fs::exists(pb, ec) && fs::exists(pc, ec)) out[c.spec.name] = compareImages(readImage(pb), readImage(pc)).psnr;
   }
   return out;
 }

@@ -27,20 +27,10 @@ void checkSchema(const RunData& run) {
   }
 }
 
-// Each repetition's frames of the reported clock, as the rule's clusters.
-struct Samples {
-  RepetitionSplit split;
-  Clusters clusters() const { return split.spans; }
-};
-
-Samples samplesOf(const ConfigResult& r) {
-  return {splitByRepetition(r)};
-}
-
-const ConfigResult* find(const RunData& run, const std::string& name) {
-  for (const ConfigResult& r : run.results)
-    if (r.spec.name == name) return &r;
-  return nullptr;
+// The result of `name` in a run's index, or null.
+const ConfigResult* find(const std::map<std::string, const ConfigResult*>& index, const std::string& name) {
+  const auto it = index.find(name);
+  return it == index.end() ? nullptr : it->second;
 }
 
 }  // namespace
@@ -68,19 +58,19 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
     out.mismatches.push_back(what);
   }
 
-  std::optional<Samples> ref_base, ref_current;
+  const auto base_index = resultsByName(base), current_index = resultsByName(current);
+  // Each run's frames of the reported clock, a cluster per repetition, as the rule takes them.
+  std::optional<RepetitionSplit> ref_base, ref_current;
   if (!o.normalize_to.empty()) {
-    const ConfigResult *a = find(base, o.normalize_to), *b = find(current, o.normalize_to);
+    const ConfigResult *a = find(base_index, o.normalize_to), *b = find(current_index, o.normalize_to);
     if (!a || !b || a->status != "ok" || b->status != "ok" || a->cpu_ms.empty() || b->cpu_ms.empty()) {
       throw UsageError("--normalize-to '" + o.normalize_to +
                        "' is not a config measured in both runs; pick one from either results.csv");
     }
-    ref_base = samplesOf(*a);
-    ref_current = samplesOf(*b);
+    ref_base = splitByRepetition(*a);
+    ref_current = splitByRepetition(*b);
     out.normalized_to = o.normalize_to;
   }
-  const Clusters rb = ref_base ? ref_base->clusters() : Clusters{};
-  const Clusters rc = ref_current ? ref_current->clusters() : Clusters{};
 
   // Estimates first: Holm needs every p-value before any verdict.
   std::vector<ConfigComparison> rows;
@@ -90,7 +80,7 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   for (const ConfigResult& c : current.results) {
     ConfigComparison row;
     row.name = c.spec.name;
-    const ConfigResult* b = find(base, c.spec.name);
+    const ConfigResult* b = find(base_index, c.spec.name);
     if (!b) {
       row.verdict = Verdict::added;
       row.note = "not in the base run";
@@ -104,9 +94,9 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
     } else {
       row.base_ms = b->median_ms;
       row.current_ms = c.median_ms;
-      const Samples sb = samplesOf(*b), sc = samplesOf(c);
-      row.estimate = estimateRatio(sb.clusters(), sc.clusters(), ref_base ? &rb : nullptr,
-                                   ref_current ? &rc : nullptr, o.gate, seed++);
+      const RepetitionSplit sb = splitByRepetition(*b), sc = splitByRepetition(c);
+      row.estimate = estimateRatio(sb.spans, sc.spans, ref_base ? &ref_base->spans : nullptr,
+                                   ref_current ? &ref_current->spans : nullptr, o.gate, seed++);
       any_by_repetition = any_by_repetition || row.estimate->by_repetition;
       all_by_repetition = all_by_repetition && row.estimate->by_repetition;
       if (const auto it = image_psnr.find(c.spec.name); it != image_psnr.end()) row.image_psnr_db = it->second;
@@ -115,7 +105,7 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
     rows.push_back(std::move(row));
   }
   for (const ConfigResult& b : base.results) {
-    if (find(current, b.spec.name)) continue;
+    if (find(current_index, b.spec.name)) continue;
     ConfigComparison row;
     row.name = b.spec.name;
     row.verdict = Verdict::missing;

@@ -111,6 +111,12 @@ nlohmann::ordered_json readMeta(const std::string& path) {
 
 }  // namespace
 
+std::map<std::string, const ConfigResult*> resultsByName(const RunData& run) {
+  std::map<std::string, const ConfigResult*> out;
+  for (const ConfigResult& r : run.results) out.emplace(r.spec.name, &r);
+  return out;
+}
+
 RunData readRun(const std::string& dir) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) throw UsageError("no run directory '" + dir + "'");

@@ -2,6 +2,7 @@
 // Reads a run directory that `texbench run` wrote (meta.json, results.csv, samples.csv) back into
 // the plain data the runner produced, samples attached: what `texbench merge`, the multi-process
 // runner and the gate start from. The inverse of the reporters, checked against them in tests.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,9 @@ struct RunData {
   nlohmann::ordered_json meta;
   std::vector<ConfigResult> results;  // in file order
 };
+
+// The run's results by config name (pointers into run.results), for matching two runs.
+std::map<std::string, const ConfigResult*> resultsByName(const RunData& run);
 
 // Throws UsageError, one line naming the file (and line) and what is wrong: a missing
 // directory or file, JSON that does not parse, a column absent, a value that does not parse,
