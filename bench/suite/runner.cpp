@@ -32,6 +32,9 @@ struct InputCache {
   std::map<std::string, LoadedMesh> meshes;
   std::map<std::string, HeightTexture> textures;
   std::map<std::string, SceneMaps> maps;
+  std::map<std::string, Image> references;
+
+  static std::string textureKey(const ConfigSpec& c) { return c.texture + "|" + std::to_string(c.texture_size); }
 
   const LoadedMesh& mesh(const ConfigSpec& c) {
     const std::string key = c.mesh + "|" + std::to_string(c.tess.value_or(-1)) + "|" + c.mapping;
@@ -44,22 +47,18 @@ struct InputCache {
     }
     return it->second;
   }
-  std::map<std::string, Image> references;
-
   const HeightTexture& texture(const ConfigSpec& c) {
-    const std::string tkey = c.texture + "|" + std::to_string(c.texture_size);
-    auto t = textures.find(tkey);
+    auto t = textures.find(textureKey(c));
     if (t == textures.end()) {
       TextureSpec spec = parseTextureSpec(c.texture);
       spec.size = c.texture_size;
-      t = textures.emplace(tkey, loadTexture(spec)).first;
+      t = textures.emplace(textureKey(c), loadTexture(spec)).first;
     }
     return t->second;
   }
   const SceneMaps& sceneMaps(const ConfigSpec& c, unsigned bits, float scale) {
     const HeightTexture& tex = texture(c);
-    const std::string key = c.texture + "|" + std::to_string(c.texture_size) + "|" + std::to_string(bits) + "|" +
-                            std::to_string(scale);
+    const std::string key = textureKey(c) + "|" + std::to_string(bits) + "|" + std::to_string(scale);
     auto it = maps.find(key);
     if (it == maps.end()) it = maps.emplace(key, deriveMaps(tex, bits, scale)).first;
     return it->second;
@@ -67,8 +66,7 @@ struct InputCache {
   // The height field as real geometry, rendered once per texture, scale, view and size.
   const Image& reference(Context& context, const GlCapabilities& caps, const ConfigSpec& c, double scale,
                          const RunSettings& s) {
-    const std::string key = c.texture + "|" + std::to_string(c.texture_size) + "|" + std::to_string(scale) + "|" +
-                            std::to_string(c.view);
+    const std::string key = textureKey(c) + "|" + std::to_string(scale) + "|" + std::to_string(c.view);
     auto it = references.find(key);
     if (it == references.end())
       it = references.emplace(key, renderReference(context, caps, texture(c), scale, c.view,
