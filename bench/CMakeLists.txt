@@ -11,6 +11,7 @@ add_library(texbench_core STATIC
   core/errors.cpp
   core/memory_budget.cpp
   core/parse.cpp
+  core/stop_signal.cpp
   gate/comparison.cpp
   gate/rule.cpp
   geometry/mapping.cpp
@@ -75,6 +76,7 @@ add_library(texbench_core STATIC
   textures/noise.cpp
   textures/procedural.cpp
   textures/texture_source.cpp
+  timing/distributions.cpp
   timing/frame_timer.cpp
   timing/statistics.cpp
   timing/timer_calibration.cpp
@@ -103,6 +105,7 @@ target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -
 
 add_executable(texbench
   cli/main.cpp
+  cli/ab_command.cpp
   cli/compare_command.cpp
   cli/context_options.cpp
   cli/info_command.cpp
@@ -113,6 +116,7 @@ add_executable(texbench
   cli/plot_step.cpp
   cli/render_command.cpp
   cli/run_command.cpp
+  cli/run_options.cpp
   cli/scene_options.cpp
   cli/shaders_command.cpp)
 target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)

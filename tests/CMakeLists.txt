@@ -6,6 +6,7 @@ add_executable(texbench_unit_tests
   unit/test_backend.cpp
   unit/test_capabilities.cpp
   unit/test_child_process.cpp
+  unit/test_distributions.cpp
   unit/test_embedded_files.cpp
   unit/test_errors.cpp
   unit/test_gate.cpp

@@ -1,33 +1,60 @@
 #pragma once
-// The multi-process runner behind `texbench run --isolate` and `--repetitions R`: every
-// measurement unit (a paired group, or a lone config) is measured by a fresh `texbench run`
-// child, once per repetition, round-robin (unit 1 repetitions 1..R, then unit 2, ...), so that
-// launch-to-launch variation is sampled close in time and a crash or hang costs one unit.
-// Children write ordinary run directories into a scratch folder; this side reads them back
-// (report/run_reader), combines the repetitions (suite/summary) and hands finished results on.
+// The multi-process runner behind `texbench run --isolate`, `--repetitions R` and `texbench ab`:
+// every measurement unit (a paired group, or a lone config) is measured by a fresh
+// `texbench run` child, once per repetition and side, round-robin (unit 1 repetitions 1..R, then
+// unit 2, ...), so that launch-to-launch variation is sampled close in time and a crash or hang
+// costs one unit. With two sides (ab: a base and a current executable), each repetition launches
+// both back to back, in alternating order (base first in even repetitions, current first in odd
+// ones: ABBA), so that drift of the machine lands on both sides alike and a launch's position
+// favours neither. Children write ordinary run directories into a scratch folder; this side reads
+// them back (report/run_reader), combines the repetitions (suite/summary) and hands finished
+// results on.
+#include <functional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "suite/runner.hpp"
 
 namespace texbench {
 
-struct LaunchPlan {
-  // `texbench run` arguments every child shares: the suite and its selection, size, times, seed,
-  // context, timing source. Each child adds --worker-configs, --worker-repetition and --out.
+struct LaunchSide {
+  std::string name;        // "" for a plain run; "base" / "current" for ab (progress, log names)
+  std::string executable;  // the texbench to start
+  // Its `texbench run` arguments: the suite and its selection, size, times, seed, context, timing
+  // source. Each child adds --worker-configs, --worker-repetition and --out.
   std::vector<std::string> child_args;
-  int repetitions = 1;
-  double config_timeout_s = 120;  // per config of a unit, for each launch
-  std::uint64_t seed = 1;
-  std::string work_dir;   // scratch for the children's run directories (removed after)
   std::string log_dir;    // where the output of a launch that failed is kept
   std::string image_dir;  // with save_images: repetition 1's final frames end up here
+};
+
+struct LaunchPlan {
+  std::vector<LaunchSide> sides;
+  int repetitions = 1;  // launches per unit and side; with two sides and a pair target, the least
+  // With two sides: pairs are added to a unit, up to max_repetitions, until every config's paired
+  // interval (gate/rule's pairedInterval at `level`, log scale) is no wider than
+  // pair_half_width. 0: exactly `repetitions`. Stopping on the interval's width, which does not
+  // depend on the ratio itself, keeps the interval's coverage.
+  int max_repetitions = 0;
+  double pair_half_width = 0;
+  double level = 0.95;
+  double config_timeout_s = 120;  // per config of a unit, for each launch
+  std::uint64_t seed = 1;
+  std::string work_dir;  // scratch for the children's run directories (removed after)
   bool save_images = false;
 };
 
-// Runs `configs` (the run's selection) as the plan says; results reach hooks.group_done a unit
-// at a time, as the in-process runner's do. Returns the children's summed RunTotals, with the
-// number of launches and their start-up cost (process start, context creation) in `launch_s`.
-RunTotals runLaunched(const std::vector<ConfigSpec>& configs, const LaunchPlan& plan, const RunHooks& hooks);
+struct SideOutcome {
+  RunTotals totals;  // the side's children summed, with launches and their start-up cost (launch_s)
+  nlohmann::ordered_json child_meta;  // the first child's meta.json that could be read (or null)
+};
+
+using GroupSink = std::function<void(const std::vector<ConfigResult>&)>;
+
+// Runs `configs` (the run's selection) as the plan says; each side's results reach its sink a
+// unit at a time, as the in-process runner's reach hooks.group_done (which is not used here).
+std::vector<SideOutcome> runLaunched(const std::vector<ConfigSpec>& configs, const LaunchPlan& plan,
+                                     const RunHooks& hooks, const std::vector<GroupSink>& sinks);
 
 }  // namespace texbench

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/ab_command.hpp"
 #include "cli/compare_command.hpp"
 #include "cli/info_command.hpp"
 #include "cli/inspect_command.hpp"
@@ -42,7 +43,8 @@ int run(int argc, char** argv) {
       addInfoCommand(app),    addListCommand(app),
       addInspectCommand(app), addRenderCommand(app),
       addShadersCommand(app), addRunCommand(app, std::vector<std::string>(argv, argv + argc)),
-      addMergeCommand(app),   addCompareCommand(app)};
+      addMergeCommand(app),   addCompareCommand(app),
+      addAbCommand(app, std::vector<std::string>(argv, argv + argc))};
 
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !isCommand(app, argv[1])) {

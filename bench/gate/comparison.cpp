@@ -33,6 +33,13 @@ const ConfigResult* find(const std::map<std::string, const ConfigResult*>& index
   return it == index.end() ? nullptr : it->second;
 }
 
+// The id `texbench ab` gives both of its run directories, or "".
+std::string pairId(const RunData& run) {
+  if (!run.meta.contains("ab") || !run.meta["ab"].is_object()) return "";
+  const auto& ab = run.meta["ab"];
+  return ab.contains("pair_id") && ab["pair_id"].is_string() ? ab["pair_id"].get<std::string>() : "";
+}
+
 }  // namespace
 
 bool Comparison::failed() const {
@@ -59,6 +66,8 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   }
 
   const auto base_index = resultsByName(base), current_index = resultsByName(current);
+  // Measured together by one `texbench ab`: repetition r of each side is a pair of launches.
+  const bool paired = !pairId(base).empty() && pairId(base) == pairId(current);
   // Each run's frames of the reported clock, a cluster per repetition, as the rule takes them.
   std::optional<RepetitionSplit> ref_base, ref_current;
   if (!o.normalize_to.empty()) {
@@ -75,7 +84,7 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   // Estimates first: Holm needs every p-value before any verdict.
   std::vector<ConfigComparison> rows;
   std::vector<std::size_t> estimated;
-  bool any_by_repetition = false, all_by_repetition = true;
+  bool any_by_repetition = false, all_by_repetition = true, any_paired = false, all_paired = true;
   std::uint64_t seed = o.gate.seed;
   for (const ConfigResult& c : current.results) {
     ConfigComparison row;
@@ -95,8 +104,15 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
       row.base_ms = b->median_ms;
       row.current_ms = c.median_ms;
       const RepetitionSplit sb = splitByRepetition(*b), sc = splitByRepetition(c);
-      row.estimate = estimateRatio(sb.spans, sc.spans, ref_base ? &ref_base->spans : nullptr,
-                                   ref_current ? &ref_current->spans : nullptr, o.gate, seed++);
+      const Clusters* rb = ref_base ? &ref_base->spans : nullptr;
+      const Clusters* rc = ref_current ? &ref_current->spans : nullptr;
+      const bool pairs = paired && sb.spans.size() >= 2 && sb.spans.size() == sc.spans.size() &&
+                         (!rb || (rb->size() == sb.spans.size() && rc->size() == sb.spans.size()));
+      row.estimate = pairs ? estimatePairedRatio(sb.spans, sc.spans, rb, rc, o.gate.level)
+                           : estimateRatio(sb.spans, sc.spans, rb, rc, o.gate, seed);
+      ++seed;
+      any_paired = any_paired || pairs;
+      all_paired = all_paired && pairs;
       any_by_repetition = any_by_repetition || row.estimate->by_repetition;
       all_by_repetition = all_by_repetition && row.estimate->by_repetition;
       if (const auto it = image_psnr.find(c.spec.name); it != image_psnr.end()) row.image_psnr_db = it->second;
@@ -115,11 +131,15 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   }
 
   // Runs made apart differ by more than their frames show: widen every interval by the spread
-  // the configs themselves reveal, before any verdict.
+  // the configs themselves reveal, before any verdict. Pairs of launches show that variation
+  // themselves, and their drift cancels: their intervals are left as they are.
   std::vector<RatioEstimate> raw;
-  for (std::size_t i : estimated) raw.push_back(*rows[i].estimate);
+  for (std::size_t i : estimated)
+    if (!rows[i].estimate->paired) raw.push_back(*rows[i].estimate);
   out.between_run_spread = betweenRunSpread(raw);
-  for (std::size_t i : estimated) rows[i].estimate = withSpread(*rows[i].estimate, out.between_run_spread, o.gate.level);
+  for (std::size_t i : estimated)
+    if (!rows[i].estimate->paired)
+      rows[i].estimate = withSpread(*rows[i].estimate, out.between_run_spread, o.gate.level);
 
   std::vector<double> p_slower, p_faster;
   for (std::size_t i : estimated) {
@@ -143,7 +163,11 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
     }
   }
   out.geomean_ratio = estimated.empty() ? 1 : std::exp(log_sum / static_cast<double>(estimated.size()));
-  out.unit = estimated.empty() ? "" : all_by_repetition ? "repetitions" : any_by_repetition ? "mixed" : "frames";
+  out.unit = estimated.empty()                    ? ""
+             : all_paired                         ? "pairs"
+             : any_paired || (any_by_repetition && !all_by_repetition) ? "mixed"
+             : all_by_repetition                  ? "repetitions"
+                                                  : "frames";
   std::stable_sort(rows.begin(), rows.end(), [](const ConfigComparison& a, const ConfigComparison& b) {
     if (a.estimate.has_value() != b.estimate.has_value()) return a.estimate.has_value();
     return a.estimate && a.estimate->ratio > b.estimate->ratio;  // the slowest first

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
+#include "timing/distributions.hpp"
 #include "timing/statistics.hpp"
 
 namespace texbench {
@@ -22,10 +24,6 @@ double pooledMedian(const Clusters& c) {
   std::vector<double> pooled;
   for (const auto& s : c) pooled.insert(pooled.end(), s.begin(), s.end());
   return median(pooled);
-}
-
-double normalCdf(double z) {
-  return 0.5 * std::erfc(-z / std::sqrt(2.0));
 }
 
 }  // namespace
@@ -65,6 +63,64 @@ RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const
   return e;
 }
 
+std::vector<double> pairLogRatios(const Clusters& base, const Clusters& current) {
+  if (base.size() != current.size() || base.size() < 2)
+    throw std::invalid_argument("paired runs need the same number of repetitions on both sides, at least 2");
+  std::vector<double> d;
+  for (std::size_t r = 0; r < base.size(); ++r) d.push_back(std::log(median(current[r]) / median(base[r])));
+  return d;
+}
+
+PairedInterval pairedInterval(std::span<const double> log_ratios, double level) {
+  if (log_ratios.size() < 2) throw std::invalid_argument("a paired interval needs two pairs");
+  std::vector<double> d(log_ratios.begin(), log_ratios.end());
+  std::sort(d.begin(), d.end());
+  const std::size_t n = d.size();
+  const std::size_t g = n >= 5 ? static_cast<std::size_t>(std::floor(0.2 * static_cast<double>(n))) : 0;
+  const std::size_t h = n - 2 * g;
+  double trimmed = 0;
+  for (std::size_t i = g; i < n - g; ++i) trimmed += d[i];
+  trimmed /= static_cast<double>(h);
+  // Winsorised: the g smallest set to the (g+1)-th, the g largest to the (n-g)-th.
+  std::vector<double> w(d);
+  for (std::size_t i = 0; i < g; ++i) {
+    w[i] = d[g];
+    w[n - 1 - i] = d[n - 1 - g];
+  }
+  PairedInterval out;
+  out.centre = trimmed;
+  out.df = static_cast<double>(h - 1);
+  // Yuen's standard error: sqrt(sum of squared winsorised deviations / (h (h - 1))); with nothing
+  // trimmed, sd / sqrt(n).
+  const double hd = static_cast<double>(h);
+  out.se = stddev(w) * std::sqrt((static_cast<double>(n) - 1) / (hd * (hd - 1)));
+  out.half = studentTQuantile((1 + level) / 2, out.df) * out.se;
+  return out;
+}
+
+RatioEstimate estimatePairedRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
+                                  const Clusters* ref_current, double level) {
+  std::vector<double> d = pairLogRatios(base, current);
+  if (ref_base && ref_current) {
+    const std::vector<double> ref = pairLogRatios(*ref_base, *ref_current);
+    if (ref.size() != d.size()) throw std::invalid_argument("the reference config has another number of pairs");
+    for (std::size_t r = 0; r < d.size(); ++r) d[r] -= ref[r];
+  }
+  const PairedInterval p = pairedInterval(d, level);
+  RatioEstimate e;
+  e.by_repetition = true;
+  e.paired = true;
+  e.pairs = static_cast<int>(d.size());
+  e.ratio = std::exp(p.centre);
+  e.low = std::exp(p.centre - p.half);
+  e.high = std::exp(p.centre + p.half);
+  e.log_se = p.se;
+  const double z = p.se > 0 ? p.centre / p.se : (p.centre > 0 ? INFINITY : p.centre < 0 ? -INFINITY : 0);
+  e.p_slower = 1 - studentTCdf(z, p.df);
+  e.p_faster = studentTCdf(z, p.df);
+  return e;
+}
+
 double betweenRunSpread(std::span<const RatioEstimate> estimates) {
   if (estimates.size() < 8) return 0;
   std::vector<double> x, se2;
@@ -83,15 +139,10 @@ RatioEstimate withSpread(const RatioEstimate& e, double tau, double level) {
   if (tau <= 0) return e;
   RatioEstimate out = e;
   const double se = std::sqrt(e.log_se * e.log_se + tau * tau);
-  // The normal quantile of the two-sided level, by bisection on the CDF (no table, any level).
-  double lo = 0, hi = 10;
-  for (int i = 0; i < 100; ++i) {
-    const double mid = (lo + hi) / 2;
-    (normalCdf(mid) < (1 + level) / 2 ? lo : hi) = mid;
-  }
+  const double z = normalQuantile((1 + level) / 2);
   const double l = std::log(e.ratio);
-  out.low = std::exp(l - lo * se);
-  out.high = std::exp(l + lo * se);
+  out.low = std::exp(l - z * se);
+  out.high = std::exp(l + z * se);
   out.p_slower = 1 - normalCdf(l / se);
   out.p_faster = normalCdf(l / se);
   out.log_se = se;

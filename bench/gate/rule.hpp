@@ -27,7 +27,9 @@ struct RatioEstimate {
   double p_slower = 1;           // one-sided p-value of "current is slower" (ratio > 1)
   double p_faster = 1;           // and of "current is faster"
   bool by_repetition = false;    // clusters (launches) were the sampling unit
-  double log_se = 0;             // bootstrap standard error of log(ratio)
+  bool paired = false;           // pairs of launches (texbench ab) were the sampling unit
+  int pairs = 0;                 // how many, when paired
+  double log_se = 0;             // standard error of log(ratio): bootstrap's, or the pairs'
 };
 
 // Between-run spread. Frames of one process, even repetitions of one run, cannot show how much
@@ -49,6 +51,30 @@ RatioEstimate withSpread(const RatioEstimate& e, double tau, double level);
 // 1/resamples, which Holm's correction over hundreds of configs needs.
 RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
                             const Clusters* ref_current, const GateSettings& settings, std::uint64_t seed);
+
+// Runs measured together by `texbench ab`: repetition r of each side was launched back to back,
+// so each pair's log ratio d_r = log median(current_r) - log median(base_r) (less the reference
+// config's, with --normalize-to) is free of the machine's slow drift, and the pairs are
+// independent samples of the launch-to-launch variation that frames cannot show. A shared
+// machine also has short slowdowns that catch one launch of a pair and not the other (+-20% on
+// a few launches in a hundred, measured here), so the centre is a 20% trimmed mean of the d_r
+// and the interval Yuen's: t with h - 1 degrees of freedom (h pairs left after trimming) times
+// the winsorised standard error. Below 5 pairs nothing is trimmed (Student's paired t).
+// The ratio is exp(centre); the p-values are the same test's. Pairs are matched by position;
+// both sides need the same number (at least 2).
+struct PairedInterval {
+  double centre = 0;  // trimmed mean of the log ratios
+  double half = 0;    // half-width at the level asked, log scale
+  double se = 0;      // the winsorised standard error of the centre
+  double df = 1;      // degrees of freedom
+};
+PairedInterval pairedInterval(std::span<const double> log_ratios, double level);
+
+RatioEstimate estimatePairedRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
+                                  const Clusters* ref_current, double level);
+
+// The pairs' log ratios as estimatePairedRatio takes them (without a reference).
+std::vector<double> pairLogRatios(const Clusters& base, const Clusters& current);
 
 // Holm's step-down procedure: which of the hypotheses with these p-values are rejected at
 // family-wise level alpha.

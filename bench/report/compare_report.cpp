@@ -14,10 +14,15 @@ std::string fmt(const char* f, double v) {
 }
 
 std::string method(const Comparison& c, const ComparisonOptions& o) {
-  std::string m = "ratio current/base of medians, " + fmt("%.0f%%", o.gate.level * 100) + " bootstrap CI over " +
-                  (c.unit.empty() ? "frames" : c.unit) + "; threshold " + fmt("%g%%", o.gate.threshold * 100) +
-                  ", Holm-corrected alpha " + fmt("%g", o.gate.alpha);
-  m += "; between-run spread " + fmt("%.2f%%", (std::exp(c.between_run_spread) - 1) * 100) + " added";
+  const std::string level = fmt("%.0f%%", o.gate.level * 100);
+  std::string m = c.unit == "pairs"
+                      ? "ratio current/base: geometric mean of the pairs' ratios of medians, " + level +
+                            " t interval over pairs of launches (texbench ab)"
+                      : "ratio current/base of medians, " + level + " bootstrap CI over " +
+                            (c.unit.empty() ? "frames" : c.unit);
+  m += "; threshold " + fmt("%g%%", o.gate.threshold * 100) + ", Holm-corrected alpha " + fmt("%g", o.gate.alpha);
+  if (c.unit != "pairs")
+    m += "; between-run spread " + fmt("%.2f%%", (std::exp(c.between_run_spread) - 1) * 100) + " added";
   if (!c.normalized_to.empty()) m += "; normalized to " + c.normalized_to;
   for (const std::string& x : c.mismatches) m += "; mismatch allowed: " + x;
   return m;
@@ -124,6 +129,7 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
       e["ci_high"] = r.estimate->high;
       e["p_slower"] = r.estimate->p_slower;
       e["p_faster"] = r.estimate->p_faster;
+      if (r.estimate->paired) e["pairs"] = r.estimate->pairs;
     }
     e["base_ms"] = r.base_ms;
     e["current_ms"] = r.current_ms;

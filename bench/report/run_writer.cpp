@@ -29,6 +29,10 @@ void RunWriter::finish(const std::string& status, const nlohmann::ordered_json& 
   meta_["configs_done"] = done_;
   for (const auto& [k, v] : extra.items()) meta_[k] = v;
   writeJsonAtomically(dir_ + "/meta.json", meta_);
+  // `extra` may correct what the context said (texbench ab learns each side's driver and size
+  // from its children), and results.json's context is a view of meta.
+  json_["context"] = benchmarkContext(meta_);
+  writeJsonAtomically(dir_ + "/results.json", json_);
 }
 
 }  // namespace texbench

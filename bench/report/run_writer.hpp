@@ -24,7 +24,7 @@ class RunWriter {
   void add(const ConfigResult& r);
 
   // Rewrites meta.json with the final status ("complete", "interrupted"), configs_done and
-  // the fields of `extra`.
+  // the fields of `extra` (which replace fields of the same name), and results.json's context.
   void finish(const std::string& status, const nlohmann::ordered_json& extra);
 
   std::size_t done() const { return done_; }

@@ -172,6 +172,123 @@ TEST(GateRule, BetweenRunSpreadStopsFalseAlarmsButNotAUniformChange) {
 
 namespace {
 
+// One gate decision over runs measured by `texbench ab`: `configs` configs, each measured in
+// pairs of launches. Every pair shares a drift factor (the machine's load at that moment, 10%
+// spread: more than the changes to be caught), every launch has its own launch effect of
+// `launch_sd`, frames have CV 10% (200 a launch). The current side is slower by `shift`. With a target, pairs
+// are added from `pairs` up to `max_pairs` until the paired interval is that narrow (what
+// `texbench ab --target-ratio-ci` does).
+Simulated simulatePaired(int configs, int pairs, double shift, double launch_sd, std::uint64_t seed,
+                         double target = 0, int max_pairs = 0) {
+  SplitMix64 rng(seed);
+  const auto normal = [&] { return std::log(frames(1.0, 1.0, 1, rng)[0]) / std::sqrt(std::log(2.0)); };
+  std::vector<RatioEstimate> est;
+  for (int c = 0; c < configs; ++c) {
+    const double ms = 2.0 + c % 7;
+    std::vector<std::vector<double>> b, cur;
+    for (int r = 0; r < std::max(pairs, max_pairs); ++r) {
+      const double drift = std::exp(0.10 * normal());
+      b.push_back(frames(ms * drift * std::exp(launch_sd * normal()), 0.10, 200, rng));
+      cur.push_back(frames(ms * (1 + shift) * drift * std::exp(launch_sd * normal()), 0.10, 200, rng));
+      if (static_cast<int>(b.size()) < pairs) continue;
+      const Clusters cb(b.begin(), b.end()), cc(cur.begin(), cur.end());
+      if (target <= 0 || pairedInterval(pairLogRatios(cb, cc), 0.95).half <= target) break;
+    }
+    const Clusters cb(b.begin(), b.end()), cc(cur.begin(), cur.end());
+    est.push_back(estimatePairedRatio(cb, cc, nullptr, nullptr, 0.95));
+  }
+  std::vector<double> ps, pf;
+  for (const auto& e : est) ps.push_back(e.p_slower), pf.push_back(e.p_faster);
+  const auto slower = holmRejections(ps, 0.05), faster = holmRejections(pf, 0.05);
+  Simulated out;
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    switch (judge(est[i], slower[i], faster[i], 0.05)) {
+      case Verdict::regressed: ++out.regressed; break;
+      case Verdict::improved: ++out.improved; break;
+      case Verdict::unchanged: ++out.unchanged; break;
+      default: ++out.inconclusive; break;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(GateRule, PairedRatioCancelsDriftAndFollowsTheT) {
+  // Drift of 30% between pairs, the same on both sides of each: the ratio sees none of it.
+  std::vector<std::vector<double>> b{{10, 10, 10}, {13, 13, 13}, {8, 8, 8}, {11, 11, 11}};
+  std::vector<std::vector<double>> c{{11, 11, 11}, {14.3, 14.3, 14.3}, {8.8, 8.8, 8.8}, {12.1, 12.1, 12.1}};
+  const Clusters cb(b.begin(), b.end()), cc(c.begin(), c.end());
+  const RatioEstimate e = estimatePairedRatio(cb, cc, nullptr, nullptr, 0.95);
+  EXPECT_TRUE(e.paired);
+  EXPECT_EQ(e.pairs, 4);
+  EXPECT_NEAR(e.ratio, 1.1, 1e-12);
+  EXPECT_NEAR(e.low, 1.1, 1e-9);
+  EXPECT_NEAR(e.high, 1.1, 1e-9);
+  EXPECT_LT(e.p_slower, 1e-12);
+  // Log ratios +-1% about 5%: the interval is the t interval with 3 degrees of freedom.
+  const std::vector<double> d{std::log(1.05) + 0.01, std::log(1.05) - 0.01, std::log(1.05) + 0.01,
+                              std::log(1.05) - 0.01};
+  std::vector<std::vector<double>> b2, c2;
+  for (double x : d) b2.push_back({1.0}), c2.push_back({std::exp(x)});
+  const RatioEstimate t = estimatePairedRatio(Clusters(b2.begin(), b2.end()), Clusters(c2.begin(), c2.end()),
+                                              nullptr, nullptr, 0.95);
+  const double half = 3.182446 * 0.0115470 / 2;  // t(0.975, 3) * sd / sqrt(4)
+  EXPECT_NEAR(std::log(t.high) - std::log(1.05), half, 1e-5);
+  EXPECT_NEAR(pairedInterval(d, 0.95).half, half, 1e-5);
+  // From five pairs on, the outer 20% are trimmed: one launch caught by a 25% slowdown of the
+  // machine moves neither the centre nor, much, the interval.
+  const std::vector<double> clean{0.010, -0.010, 0.005, -0.005, 0.0, 0.002, -0.002, 0.008, -0.008, 0.001};
+  std::vector<double> spoilt = clean;
+  spoilt[3] = std::log(1.25);
+  const PairedInterval pc = pairedInterval(clean, 0.95), ps = pairedInterval(spoilt, 0.95);
+  EXPECT_EQ(ps.df, 5) << "10 pairs, 2 trimmed at each end";
+  EXPECT_LT(std::abs(ps.centre), 0.005);
+  EXPECT_LT(ps.half, 2 * pc.half);
+  EXPECT_LT(ps.half, 0.02);
+  // The reference's pairs are divided out pair by pair.
+  const RatioEstimate n = estimatePairedRatio(cc, cc, &cb, &cc, 0.95);
+  EXPECT_NEAR(n.ratio, 1 / 1.1, 1e-12);
+  EXPECT_THROW(estimatePairedRatio({cb.begin(), cb.begin() + 3}, cc, nullptr, nullptr, 0.95), std::invalid_argument)
+      << "pairs are matched by position: both sides need as many";
+}
+
+TEST(GateRule, PairsHoldFalseAlarmsAndCatchTenPercentThroughDrift) {
+  // Twenty decisions over 26 configs (the quick suite), ten pairs each, drift 10% between pairs,
+  // launch effects of 1.5%.
+  int flagged = 0, decisions_flagged = 0;
+  for (int d = 0; d < 20; ++d) {
+    const Simulated s = simulatePaired(26, 10, 0.0, 0.015, 500 + static_cast<std::uint64_t>(d));
+    flagged += s.regressed + s.improved;
+    decisions_flagged += s.regressed + s.improved > 0 ? 1 : 0;
+  }
+  EXPECT_LE(decisions_flagged, 1);
+  EXPECT_LE(flagged, 1);
+  const Simulated ten = simulatePaired(100, 10, 0.10, 0.015, 31);
+  EXPECT_GE(ten.regressed, 95) << "95% or more of a real 10% slowdown flagged";
+  EXPECT_EQ(ten.unchanged + ten.improved, 0);
+  const Simulated five = simulatePaired(100, 10, 0.05, 0.015, 32);
+  EXPECT_EQ(five.unchanged + five.improved, 0) << "5%: flagged or inconclusive, never unchanged";
+}
+
+TEST(GateRule, AddingPairsToATargetKeepsItsCoverage) {
+  // Launch effects of 2%: four pairs are too few for 10%; pairs are added until the interval is
+  // +-2.5% (at most 16). Stopping on the interval's width, not on the ratio, keeps false alarms
+  // away.
+  const Simulated fixed = simulatePaired(100, 4, 0.10, 0.02, 41);
+  const Simulated adaptive = simulatePaired(100, 4, 0.10, 0.02, 41, std::log1p(0.025), 16);
+  EXPECT_LT(fixed.regressed, 90);
+  EXPECT_GE(adaptive.regressed, 95);
+  int flagged = 0;
+  for (int d = 0; d < 20; ++d) {
+    const Simulated s = simulatePaired(26, 4, 0.0, 0.02, 600 + static_cast<std::uint64_t>(d), std::log1p(0.025), 16);
+    flagged += s.regressed + s.improved;
+  }
+  EXPECT_LE(flagged, 1);
+}
+
+namespace {
+
 ConfigResult result(const std::string& name, double ms, int n, std::uint64_t seed, const std::string& hash = "aa") {
   SplitMix64 rng(seed);
   ConfigResult r;
@@ -242,6 +359,30 @@ TEST(CompareRuns, RefusesWhatCannotBeCompared) {
   ComparisonOptions norm;
   norm.normalize_to = "nope";
   EXPECT_THROW(compareRuns(base, run("c", {result("a", 2, 100, 3)}), norm, {}), UsageError);
+}
+
+TEST(CompareRuns, RunsOfOneAbArePairedAndNeedNoSpread) {
+  // Three pairs of launches; the machine drifts by 20% between pairs, alike on both sides.
+  const auto launches = [](double ms, std::uint64_t seed) {
+    std::vector<ConfigResult> reps;
+    const double drift[] = {1.0, 1.2, 0.9};
+    for (int r = 0; r < 3; ++r) reps.push_back(result("x", ms * drift[r], 200, seed + static_cast<std::uint64_t>(r)));
+    for (ConfigResult& r : reps) r.spec.name = "a";
+    return combineRepetitions(reps, 1);
+  };
+  RunData base = run("base", {launches(2, 1)}), current = run("current", {launches(2.4, 11)});
+  EXPECT_EQ(compareRuns(base, current, {}, {}).unit, "repetitions") << "not from one ab: runs apart";
+  base.meta["ab"] = {{"pair_id", "p1"}, {"side", "base"}};
+  current.meta["ab"] = {{"pair_id", "p1"}, {"side", "current"}};
+  const Comparison c = compareRuns(base, current, {}, {});
+  EXPECT_EQ(c.unit, "pairs");
+  ASSERT_TRUE(c.configs.front().estimate);
+  EXPECT_TRUE(c.configs.front().estimate->paired);
+  EXPECT_EQ(c.configs.front().estimate->pairs, 3);
+  EXPECT_NEAR(c.configs.front().estimate->ratio, 1.2, 0.03);
+  EXPECT_EQ(c.between_run_spread, 0);
+  current.meta["ab"]["pair_id"] = "p2";
+  EXPECT_EQ(compareRuns(base, current, {}, {}).unit, "repetitions") << "two different ab runs are not pairs";
 }
 
 }  // namespace texbench

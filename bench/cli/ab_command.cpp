@@ -1,0 +1,197 @@
+#include "cli/ab_command.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "cli/launched_run.hpp"
+#include "cli/run_options.hpp"
+#include "core/child_process.hpp"
+#include "core/errors.hpp"
+#include "core/parse.hpp"
+#include "core/stop_signal.hpp"
+#include "gl/offscreen_target.hpp"
+#include "report/json_report.hpp"
+#include "report/run_writer.hpp"
+
+namespace texbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct AbOptions {
+  RunOptions run;  // the shared measurement flags; repetitions = the least pairs of launches
+  std::string base_exe, current_exe, base_args, current_args;
+  int max_repetitions = 12;
+  double target_ratio_ci = 0.025;
+};
+
+struct Side {
+  std::string name, executable, dir;
+  RunOptions options;  // the shared flags with this side's --*-args applied
+};
+
+// What a side's child said about itself replaces what the parent assumed: the executable may be
+// another texbench build, and its args another backend or size.
+constexpr const char* kChildKeys[] = {"renderer", "vendor", "version", "glsl_version", "backend", "device",
+                                      "width", "height", "size", "git_commit", "build_type",
+                                      "texbench_version", "executable"};
+
+RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, const std::string& args) {
+  RunOptions side = shared;
+  if (args.empty()) return side;
+  CLI::App parser{"side"};
+  addSideOptions(parser, side);
+  try {
+    parser.parse(args, false);
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(flag + " '" + args + "': " + oneLine(e.what()) +
+                     "; a side may set only --backend, --device, --size, --min-time, --max-time, --target-ci, "
+                     "--gpu-queries");
+  }
+  return side;
+}
+
+// The executable must be a texbench: anything else would fail every launch with a less clear reason.
+void checkExecutable(const std::string& flag, const std::string& path, const std::string& scratch) {
+  if (path.empty() || access(path.c_str(), X_OK) != 0 || fs::is_directory(path))
+    throw UsageError(flag + " '" + path + "' is not an executable file; give the path of a texbench build");
+  const std::string log = scratch + "/version.log";
+  const ChildOutcome o = runChild({path, "--version"}, log, 30, nullptr);
+  const std::string said = lastLine(log);
+  std::error_code ec;
+  fs::remove(log, ec);
+  if (!o.ok() || said.rfind("texbench ", 0) != 0)
+    throw UsageError(flag + " '" + path + "' is not a texbench ('--version' " +
+                     (o.ok() ? "said '" + said + "'" : o.describe()) + ")");
+}
+
+std::string pairId() {
+  const auto now = std::chrono::system_clock::now().time_since_epoch().count();
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%llx-%x", static_cast<unsigned long long>(now), static_cast<unsigned>(getpid()));
+  return buf;
+}
+
+int abCommand(AbOptions& a) {
+  RunOptions& o = a.run;
+  if (o.repetitions < 2)
+    throw UsageError("--repetitions " + std::to_string(o.repetitions) +
+                     ": ab needs at least 2 pairs of launches (their scatter is the interval)");
+  if (a.max_repetitions < o.repetitions || a.max_repetitions > 1000)
+    throw UsageError("--max-repetitions " + std::to_string(a.max_repetitions) + " is not in --repetitions (" +
+                     std::to_string(o.repetitions) + ") .. 1000");
+  if (!(a.target_ratio_ci >= 0 && a.target_ratio_ci < 1))
+    throw UsageError("--target-ratio-ci is a fraction in [0, 1), e.g. 0.025 (0: always --repetitions pairs)");
+  const std::vector<ConfigSpec> configs = selectConfigs(o);
+  runSettings(o);
+  std::vector<Side> sides{{"base", a.base_exe, "", applySideArgs(o, "--base-args", a.base_args)},
+                          {"current", a.current_exe.empty() ? selfExecutable() : a.current_exe, "",
+                           applySideArgs(o, "--current-args", a.current_args)}};
+  std::vector<RunSettings> side_settings;
+  for (const Side& s : sides) side_settings.push_back(runSettings(s.options));
+  const std::string dir = o.out.empty() ? "reports/ab/" + fs::path(defaultOutDir()).filename().string() : o.out;
+  makeRunDir(dir, false);
+  checkExecutable("--base-exe", sides[0].executable, dir);
+  checkExecutable("--current-exe", sides[1].executable, dir);
+
+  MeasuringContext m = openMeasuringContext(o, side_settings[0]);
+  for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
+  const std::string id = pairId();
+  std::vector<std::unique_ptr<RunWriter>> writers;
+  LaunchPlan plan;
+  for (Side& s : sides) {
+    s.dir = dir + "/" + s.name;
+    makeRunDir(s.dir, o.save_images);
+    nlohmann::ordered_json meta = runMeta(s.options, m, configs.size(), true);
+    meta["executable"] = s.executable;
+    meta["ab"] = {{"pair_id", id},
+                  {"side", s.name},
+                  {"order", "alternating launches per unit and repetition (ABBA)"},
+                  {"min_pairs", o.repetitions},
+                  {"max_pairs", a.max_repetitions},
+                  {"target_ratio_ci", a.target_ratio_ci},
+                  {"base_executable", sides[0].executable},
+                  {"current_executable", sides[1].executable},
+                  {"base_args", a.base_args},
+                  {"current_args", a.current_args}};
+    writers.push_back(std::make_unique<RunWriter>(s.dir, std::move(meta)));
+    plan.sides.push_back({s.name, s.executable, childArgs(s.options, m.trust.source, m.gpu_queries),
+                          s.dir + "/logs", s.dir + "/images"});
+  }
+  m.context.reset();  // the children make their own
+  plan.repetitions = o.repetitions;
+  plan.max_repetitions = a.max_repetitions;
+  plan.pair_half_width = std::log1p(a.target_ratio_ci);
+  plan.config_timeout_s = o.config_timeout;
+  plan.seed = o.seed;
+  plan.work_dir = dir + "/.launches";
+  plan.save_images = o.save_images;
+
+  const StopOnSignal stop;
+  const auto start = Clock::now();
+  RunHooks hooks;
+  hooks.stop = stop.flag();
+  if (!o.quiet) {
+    hooks.progress = [&](std::size_t done, std::size_t total, const std::string& current) {
+      printProgress(done, total, current, start);
+    };
+  }
+  std::vector<GroupSink> sinks;
+  for (auto& w : writers) {
+    RunWriter* writer = w.get();
+    sinks.push_back([writer](const std::vector<ConfigResult>& group) {
+      for (const ConfigResult& r : group) writer->add(r);
+    });
+  }
+  const std::vector<SideOutcome> outcomes = runLaunched(configs, plan, hooks, sinks);
+  const double wall = secondsSince(start);
+  for (std::size_t k = 0; k < sides.size(); ++k) {
+    nlohmann::ordered_json extra;
+    for (const char* key : kChildKeys)
+      if (outcomes[k].child_meta.is_object() && outcomes[k].child_meta.contains(key))
+        extra[key] = outcomes[k].child_meta[key];
+    extra["totals"] = totalsJson(outcomes[k].totals);
+    extra["wall_s"] = wall;
+    writers[k]->finish(stop.stopped() ? "interrupted" : "complete", extra);
+  }
+  if (!o.quiet) {
+    std::cerr << "texbench: ab: " << writers[0]->done() << " of " << configs.size() << " configs, "
+              << outcomes[0].totals.launches << " pairs of launches, in " << dir << "/base and " << dir << "/current ("
+              << writers[0]->failed() + writers[1]->failed() << " failed); judge with: texbench compare " << dir
+              << "/base " << dir << "/current\n";
+  }
+  return stop.stopped() ? 130 : 0;
+}
+
+}  // namespace
+
+std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) {
+  CLI::App* cmd = app.add_subcommand(
+      "ab", "Measure a suite with two executables (or settings) in alternating launches, for compare");
+  auto a = std::make_shared<AbOptions>();
+  a->run.argv = std::move(argv);
+  a->run.repetitions = 4;
+  addMeasurementOptions(*cmd, a->run);
+  cmd->add_option("--base-exe", a->base_exe, "The baseline texbench executable")->required();
+  cmd->add_option("--current-exe", a->current_exe, "The texbench to judge (default: this one)");
+  cmd->add_option("--base-args", a->base_args, "Flags for the base side only, e.g. '--backend osmesa'");
+  cmd->add_option("--current-args", a->current_args, "Flags for the current side only, e.g. '--size 512x563'");
+  cmd->add_option("--out", a->run.out, "Directory for DIR/base and DIR/current (default reports/ab/<UTC timestamp>)");
+  cmd->add_option("--repetitions", a->run.repetitions,
+                  "Pairs of launches per config at least (default 4, at least 2): the gate's sampling unit");
+  cmd->add_option("--max-repetitions", a->max_repetitions, "Pairs of launches per config at most (default 12)");
+  cmd->add_option("--target-ratio-ci", a->target_ratio_ci,
+                  "Add pairs until each ratio's 95% interval is +- this fraction (default 0.025; 0: no more)");
+  return [cmd, a]() -> int {
+    if (!cmd->parsed()) return -1;
+    return abCommand(*a);
+  };
+}
+
+}  // namespace texbench

@@ -1,0 +1,182 @@
+#include "cli/run_options.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+
+#include "core/errors.hpp"
+#include "core/parse.hpp"
+#include "gl/offscreen_target.hpp"
+#include "report/machine.hpp"
+#include "suite/suites.hpp"
+#include "timing/timer_calibration.hpp"
+
+namespace texbench {
+namespace {
+
+// A worker measures the configs its parent names by position in the same selection.
+std::vector<ConfigSpec> workerConfigs(const std::vector<ConfigSpec>& all, const std::string& list) {
+  std::vector<ConfigSpec> out;
+  std::size_t pos = 0;
+  while (pos <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', pos), list.size());
+    const double index = parseNumber("--worker-configs", list.substr(pos, comma - pos));
+    if (index < 0 || index >= static_cast<double>(all.size()) || index != static_cast<int>(index))
+      throw UsageError("--worker-configs " + list + ": no config " + list.substr(pos, comma - pos));
+    out.push_back(all[static_cast<std::size_t>(index)]);
+    pos = comma + 1;
+  }
+  return out;
+}
+
+std::string exact(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+void addSideOptions(CLI::App& cmd, RunOptions& o) {
+  addContextOptions(cmd, o.context);
+  cmd.add_option("--size", o.size, "Frame size WIDTHxHEIGHT (default 512x512)");
+  cmd.add_option("--min-time", o.min_time, "Seconds each config is sampled at least (default 0.5)");
+  cmd.add_option("--max-time", o.max_time, "Seconds each config is sampled at most (default 3)");
+  cmd.add_option("--target-ci", o.target_ci,
+                 "Stop once the median's (and a group's ratios') 95% CI half-width is this fraction (0.01)");
+  cmd.add_option("--gpu-queries", o.gpu_queries,
+                 "Record GL_TIME_ELAPSED beside wall time: auto (when the driver has them), on, off");
+}
+
+void addMeasurementOptions(CLI::App& cmd, RunOptions& o) {
+  addSideOptions(cmd, o);
+  cmd.add_option("--suite", o.suite, "quick (default), default, full, or a suite file");
+  cmd.add_option("--seed", o.seed, "Seed of the interleaving order and the bootstrap (default 1)");
+  cmd.add_option("--config-timeout", o.config_timeout,
+                 "With child processes: seconds a config may take before it is killed (120)");
+  cmd.add_option("--filter", o.filter, "Only configs whose name matches this regex (groups kept whole)");
+  cmd.add_option("--shard", o.shard, "I/N: only the I-th of N deterministic parts of the suite");
+  cmd.add_flag("--save-images", o.save_images, "Write each config's final frame as DIR/images/NAME.png");
+  cmd.add_flag("--quiet", o.quiet, "No progress on stderr");
+}
+
+std::string defaultOutDir() {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
+  return std::string("reports/runs/") + stamp;
+}
+
+std::vector<ConfigSpec> selectConfigs(const RunOptions& o) {
+  std::vector<ConfigSpec> configs = loadSuite(o.suite);
+  if (!o.filter.empty()) configs = filterConfigs(std::move(configs), o.filter);
+  if (!o.shard.empty()) configs = shardConfigs(configs, parseShard(o.shard));
+  if (configs.empty()) throw UsageError("no configs left to run after --filter/--shard");
+  if (isWorker(o)) configs = workerConfigs(configs, o.worker_configs);
+  return configs;
+}
+
+RunSettings runSettings(const RunOptions& o) {
+  RunSettings s;
+  const auto [w, h] = parseSize(o.size);
+  s.width = w;
+  s.height = h;
+  if (!(o.min_time >= 0 && o.max_time > 0 && o.min_time <= o.max_time)) {
+    throw UsageError("--min-time and --max-time need 0 <= min <= max, max > 0 (seconds)");
+  }
+  if (!(o.target_ci > 0 && o.target_ci < 1))
+    throw UsageError("--target-ci is a fraction in (0, 1), e.g. 0.01");
+  if (o.repetitions < 1 || o.repetitions > 1000)
+    throw UsageError("--repetitions " + std::to_string(o.repetitions) + " is not in 1..1000");
+  if (!(o.config_timeout > 0)) throw UsageError("--config-timeout is a positive number of seconds");
+  if (o.gpu_queries != "auto" && o.gpu_queries != "on" && o.gpu_queries != "off")
+    throw UsageError("--gpu-queries '" + o.gpu_queries + "': use auto, on or off");
+  toContextRequest(o.context);  // an unknown backend is refused before anything runs
+  s.min_time_s = o.min_time;
+  s.max_time_s = o.max_time;
+  s.target_ci = o.target_ci;
+  // Each repetition interleaves in its own order; repetition 0 keeps the run's seed.
+  s.seed = o.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(o.worker_repetition);
+  s.save_images = o.save_images;
+  s.fidelity = o.fidelity;
+  return s;
+}
+
+std::vector<std::string> childArgs(const RunOptions& o, TimingSource source, bool gpu_queries) {
+  std::vector<std::string> a{"run", "--suite", o.suite, "--size", o.size, "--min-time", exact(o.min_time),
+                             "--max-time", exact(o.max_time), "--target-ci", exact(o.target_ci),
+                             "--seed", std::to_string(o.seed), "--backend", o.context.backend,
+                             "--timing-source", std::string(timingSourceName(source)),
+                             "--gpu-queries", gpu_queries ? "on" : "off"};
+  if (o.context.device >= 0) a.insert(a.end(), {"--device", std::to_string(o.context.device)});
+  if (!o.filter.empty()) a.insert(a.end(), {"--filter", o.filter});
+  if (!o.shard.empty()) a.insert(a.end(), {"--shard", o.shard});
+  if (o.fidelity) a.push_back("--fidelity");
+  return a;
+}
+
+MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s) {
+  MeasuringContext m;
+  m.context = createContext(toContextRequest(o.context));
+  m.caps = queryCapabilities(*m.context);
+  // A size the driver refuses is bad input: refuse it before any report file exists.
+  { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
+  if (o.gpu_queries == "on" && m.caps.timer_query_bits == 0)
+    throw EnvironmentError("--gpu-queries on: this driver has no timer queries; use auto or off");
+  if (!o.timing_source.empty()) {
+    m.trust.source = parseTimingSource(o.timing_source);
+    m.trust.reason = "given by the parent run";
+  } else {
+    m.trust = judgeTimerTrust(runTimerCalibration(*m.context, m.caps), m.caps.timer_query_bits);
+  }
+  m.gpu_queries = m.caps.timer_query_bits > 0 && o.gpu_queries != "off";
+  return m;
+}
+
+nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, std::size_t configs, bool launched) {
+  const auto [w, h] = parseSize(o.size);
+  nlohmann::ordered_json meta = machineInfo();
+  meta["renderer"] = m.caps.renderer;
+  meta["vendor"] = m.caps.vendor;
+  meta["version"] = m.caps.version;
+  meta["glsl_version"] = m.caps.glsl_version;
+  meta["backend"] = backendName(m.context->info().backend);
+  meta["device"] = m.context->info().device.name;
+  meta["timing_source"] = timingSourceName(m.trust.source);
+  meta["timer_trust"] = m.trust.reason;
+  meta["gpu_queries"] = m.gpu_queries;
+  meta["suite"] = o.suite;
+  meta["filter"] = o.filter;
+  meta["shard"] = o.shard;
+  meta["configs"] = configs;
+  meta["seed"] = o.seed;
+  meta["size"] = o.size;
+  meta["width"] = w;
+  meta["height"] = h;
+  meta["repetitions"] = o.repetitions;
+  meta["isolate"] = launched;
+  meta["fidelity"] = o.fidelity;
+  if (launched) meta["config_timeout_s"] = o.config_timeout;
+  meta["command_line"] = o.argv;
+  meta["executable"] = o.argv.empty() ? "" : o.argv.front();
+  return meta;
+}
+
+void makeRunDir(const std::string& dir, bool images) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw UsageError("cannot create --out directory '" + dir + "': " + ec.message());
+  if (images) std::filesystem::create_directories(dir + "/images", ec);
+  if (ec) throw UsageError("cannot create '" + dir + "/images': " + ec.message());
+}
+
+void printProgress(std::size_t done, std::size_t total, const std::string& current, Clock::time_point start) {
+  const double elapsed = secondsSince(start);
+  const double left = done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : 0;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "[%zu/%zu] %.0fs elapsed, ~%.0fs left ", done, total, elapsed, left);
+  std::cerr << buf << current << '\n';
+}
+
+}  // namespace texbench

@@ -1,0 +1,92 @@
+#pragma once
+// What `texbench run` and `texbench ab` share: the measurement flags, the selection they make,
+// the settings and child command lines built from them, the measuring context opened once by
+// the parent, and the meta.json a run directory starts with. Strings become typed values here.
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/context_options.hpp"
+#include "gl/capabilities.hpp"
+#include "gl/context.hpp"
+#include "suite/runner.hpp"
+#include "timing/clock.hpp"
+#include "timing/timer_trust.hpp"
+
+namespace texbench {
+
+struct RunOptions {
+  ContextOptions context;
+  std::string suite = "quick";
+  std::string size = "512x512";
+  std::string out;
+  double min_time = 0.5;
+  double max_time = 3.0;
+  double target_ci = 0.01;
+  std::uint64_t seed = 1;
+  int repetitions = 1;
+  bool isolate = false;
+  double config_timeout = 120;
+  std::string gpu_queries = "auto";
+  bool save_images = false;
+  bool plots = false;
+  bool fidelity = false;
+  bool quiet = false;
+  bool list = false;
+  std::string filter;
+  std::string shard;
+  // Set only on the children of a launched run (hidden flags).
+  std::string worker_configs;
+  int worker_repetition = 0;
+  std::string timing_source;
+  std::vector<std::string> argv;
+};
+
+inline bool isWorker(const RunOptions& o) {
+  return !o.worker_configs.empty();
+}
+
+// The flags both commands take: context, suite and selection, size, sampling times, seed,
+// repetitions, per-config timeout, GPU queries, images, quiet.
+void addMeasurementOptions(CLI::App& cmd, RunOptions& o);
+
+// The flags one side of `texbench ab` may change (--base-args/--current-args): how it is
+// measured, never what (the selection must be the same on both sides).
+void addSideOptions(CLI::App& cmd, RunOptions& o);
+
+std::string defaultOutDir();  // reports/runs/<UTC timestamp>
+
+// The suite, filtered and sharded, or a worker's part of it; throws UsageError when empty.
+std::vector<ConfigSpec> selectConfigs(const RunOptions& o);
+
+// Every flag checked; throws UsageError naming the bad one.
+RunSettings runSettings(const RunOptions& o);
+
+// The `texbench run` arguments every child of a launched run shares: the same selection and
+// settings, the parent's timing source (so no child repeats the calibration).
+std::vector<std::string> childArgs(const RunOptions& o, TimingSource source, bool gpu_queries);
+
+// The parent's context: checked against the size and --gpu-queries, the timing source judged
+// (or taken from the parent when this is a worker).
+struct MeasuringContext {
+  std::unique_ptr<Context> context;
+  GlCapabilities caps;
+  TimerTrust trust;
+  bool gpu_queries = false;
+};
+MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s);
+
+// meta.json's first content: the machine, the driver, the timing source and the run's settings.
+nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, std::size_t configs, bool launched);
+
+// Creates the run directory (and images/ when asked); throws UsageError if it cannot.
+void makeRunDir(const std::string& dir, bool images);
+
+// One progress line on stderr: "[done/total] elapsed, ~left  current".
+void printProgress(std::size_t done, std::size_t total, const std::string& current, Clock::time_point start);
+
+}  // namespace texbench
