@@ -12,6 +12,7 @@ add_library(texbench_core STATIC
   core/memory_budget.cpp
   core/parse.cpp
   core/stop_signal.cpp
+  core/turns.cpp
   gate/comparison.cpp
   gate/rule.cpp
   geometry/mapping.cpp

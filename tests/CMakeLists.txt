@@ -23,6 +23,7 @@ add_executable(texbench_unit_tests
   unit/test_tangents.cpp
   unit/test_techniques.cpp
   unit/test_textures.cpp
+  unit/test_turns.cpp
   unit/test_timer_trust.cpp)
 target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main)
 target_include_directories(texbench_unit_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -48,6 +49,7 @@ gtest_discover_tests(texbench_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl)
 
 add_executable(texbench_cli_tests
   cli/run_command.cpp
+  cli/test_ab.cpp
   cli/test_cli_errors.cpp
   cli/test_compare.cpp
   cli/test_info.cpp

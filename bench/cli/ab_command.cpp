@@ -58,10 +58,11 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
 }
 
 // The executable must be a texbench: anything else would fail every launch with a less clear reason.
-void checkExecutable(const std::string& flag, const std::string& path, const std::string& scratch) {
+void checkExecutable(const std::string& flag, const std::string& path) {
   if (path.empty() || access(path.c_str(), X_OK) != 0 || fs::is_directory(path))
     throw UsageError(flag + " '" + path + "' is not an executable file; give the path of a texbench build");
-  const std::string log = scratch + "/version.log";
+  const std::string log =
+      (fs::temp_directory_path() / ("texbench-version-" + std::to_string(getpid()) + ".log")).string();
   const ChildOutcome o = runChild({path, "--version"}, log, 30, nullptr);
   const std::string said = lastLine(log);
   std::error_code ec;
@@ -94,14 +95,20 @@ int abCommand(AbOptions& a) {
                           {"current", a.current_exe.empty() ? selfExecutable() : a.current_exe, "",
                            applySideArgs(o, "--current-args", a.current_args)}};
   std::vector<RunSettings> side_settings;
-  for (const Side& s : sides) side_settings.push_back(runSettings(s.options));
-  const std::string dir = o.out.empty() ? "reports/ab/" + fs::path(defaultOutDir()).filename().string() : o.out;
-  makeRunDir(dir, false);
-  checkExecutable("--base-exe", sides[0].executable, dir);
-  checkExecutable("--current-exe", sides[1].executable, dir);
-
+  for (const Side& s : sides) {
+    try {
+      side_settings.push_back(runSettings(s.options));
+    } catch (const UsageError& e) {
+      throw UsageError("--" + s.name + "-args: " + e.what());
+    }
+  }
+  checkExecutable("--base-exe", sides[0].executable);
+  checkExecutable("--current-exe", sides[1].executable);
   MeasuringContext m = openMeasuringContext(o, side_settings[0]);
   for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
+  // Only now, with every input checked, does anything reach the disk.
+  const std::string dir = o.out.empty() ? "reports/ab/" + fs::path(defaultOutDir()).filename().string() : o.out;
+  makeRunDir(dir, false);
   const std::string id = pairId();
   std::vector<std::unique_ptr<RunWriter>> writers;
   LaunchPlan plan;

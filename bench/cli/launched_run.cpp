@@ -7,7 +7,8 @@
 
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
-#include "gate/rule.hpp"
+#include "core/turns.hpp"
+#include "gate/comparison.hpp"
 #include "report/json_report.hpp"
 #include "report/run_reader.hpp"
 #include "suite/suites.hpp"
@@ -35,25 +36,36 @@ std::string foreignConfig(const RunData& run, const std::vector<ConfigSpec>& con
   return "";
 }
 
-// One launch of one unit on one side: the child's results by name, or every config failed with
-// the reason.
-std::map<std::string, ConfigResult> launch(const std::vector<ConfigSpec>& configs,
-                                           const std::vector<std::size_t>& unit, int repetition,
-                                           const LaunchSide& side, const LaunchPlan& plan, const RunHooks& hooks,
-                                           SideOutcome& outcome_of_side) {
-  const std::string tag = (side.name.empty() ? "" : side.name + "-") + "u" + std::to_string(unit.front()) +
-                          "-r" + std::to_string(repetition);
-  const std::string out = plan.work_dir + "/" + tag;
-  fs::create_directories(out);
-  std::vector<std::string> args{side.executable};
-  args.insert(args.end(), side.child_args.begin(), side.child_args.end());
-  args.insert(args.end(), {"--worker-configs", joinIndices(unit), "--worker-repetition", std::to_string(repetition),
-                           "--out", out, "--quiet"});
-  const bool images = plan.save_images && repetition == 0;
-  if (images) args.push_back("--save-images");
-  const std::string log = plan.work_dir + "/" + tag + ".log";
-  const ChildOutcome outcome =
-      runChild(args, log, plan.config_timeout_s * static_cast<double>(unit.size()), hooks.stop);
+// One launch of one unit on one side: where its run directory and log go, its command line.
+struct Launch {
+  std::string tag, out, log;
+  std::vector<std::string> argv;
+  bool images = false;
+};
+
+Launch plan_launch(const std::vector<ConfigSpec>& configs, const std::vector<std::size_t>& unit, int repetition,
+                   const LaunchSide& side, const LaunchPlan& p) {
+  Launch l;
+  l.tag = (side.name.empty() ? "" : side.name + "-") + "u" + std::to_string(unit.front()) + "-r" +
+          std::to_string(repetition);
+  l.out = p.work_dir + "/" + l.tag;
+  l.log = p.work_dir + "/" + l.tag + ".log";
+  fs::create_directories(l.out);
+  l.argv = {side.executable};
+  l.argv.insert(l.argv.end(), side.child_args.begin(), side.child_args.end());
+  l.argv.insert(l.argv.end(), {"--worker-configs", joinIndices(unit), "--worker-repetition",
+                               std::to_string(repetition), "--out", l.out, "--quiet"});
+  l.images = p.save_images && repetition == 0;
+  if (l.images) l.argv.push_back("--save-images");
+  return l;
+}
+
+// What a finished launch measured: the child's results by name, or every config of the unit
+// failed with the reason. Empty when the launch was stopped.
+std::map<std::string, ConfigResult> collect(const Launch& l, const ChildOutcome& outcome,
+                                            const std::vector<ConfigSpec>& configs,
+                                            const std::vector<std::size_t>& unit, const LaunchSide& side,
+                                            SideOutcome& outcome_of_side) {
   RunTotals& totals = outcome_of_side.totals;
   ++totals.launches;
   std::map<std::string, ConfigResult> by_name;
@@ -61,7 +73,7 @@ std::map<std::string, ConfigResult> launch(const std::vector<ConfigSpec>& config
   std::string error;
   if (outcome.ok()) {
     try {
-      RunData run = readRun(out);
+      RunData run = readRun(l.out);
       if (const std::string other = foreignConfig(run, configs, unit); !other.empty()) {
         error = "measured '" + other + "', not what this texbench's suite has at those positions: " +
                 "the executables' suites differ; give both the same suite file";
@@ -77,7 +89,7 @@ std::map<std::string, ConfigResult> launch(const std::vector<ConfigSpec>& config
     }
   } else {
     error = outcome.describe();
-    const std::string last = lastLine(log);
+    const std::string last = lastLine(l.log);
     if (outcome.kind == ChildOutcome::Kind::exited && !last.empty()) error += ": " + last;
   }
   for (std::size_t i : unit) {
@@ -92,25 +104,17 @@ std::map<std::string, ConfigResult> launch(const std::vector<ConfigSpec>& config
     // Keep what the child said for the user; its name says which unit and repetition.
     fs::create_directories(side.log_dir);
     std::error_code ec;
-    fs::copy_file(log, side.log_dir + "/" + tag + ".log", fs::copy_options::overwrite_existing, ec);
+    fs::copy_file(l.log, side.log_dir + "/" + l.tag + ".log", fs::copy_options::overwrite_existing, ec);
   }
-  if (images) {
+  if (l.images) {
     std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(out + "/images", ec))
+    for (const auto& entry : fs::directory_iterator(l.out + "/images", ec))
       fs::rename(entry.path(), fs::path(side.image_dir) / entry.path().filename(), ec);
   }
   std::error_code ec;
-  fs::remove_all(out, ec);
-  fs::remove(log, ec);
+  fs::remove_all(l.out, ec);
+  fs::remove(l.log, ec);
   return by_name;
-}
-
-// Which side launches first in a repetition: in turn, so that over two repetitions each side
-// has been first and second once (ABBA).
-std::vector<std::size_t> launchOrder(std::size_t sides, int repetition) {
-  std::vector<std::size_t> order;
-  for (std::size_t k = 0; k < sides; ++k) order.push_back((k + static_cast<std::size_t>(repetition)) % sides);
-  return order;
 }
 
 // Whether a unit has pairs enough: every config's paired interval within the target, or a
@@ -121,8 +125,10 @@ bool pairsEnough(const std::vector<std::vector<std::vector<ConfigResult>>>& laun
     std::vector<double> d;
     for (std::size_t r = 0; r < launches[0][k].size() && r < launches[1][k].size(); ++r) {
       const ConfigResult &b = launches[0][k][r], &c = launches[1][k][r];
-      if (b.status != "ok" || c.status != "ok" || !(b.median_ms > 0) || !(c.median_ms > 0)) return true;
-      d.push_back(std::log(c.median_ms / b.median_ms));
+      if (b.status != "ok" || c.status != "ok" || b.cpu_ms.empty() || c.cpu_ms.empty()) return true;
+      // The gate's own pair ratio: round by round where the launches took turns.
+      const RepetitionSplit sb = splitByRepetition(b), sc = splitByRepetition(c);
+      d.push_back(pairLogRatio(launchesOf(sb).front(), launchesOf(sc).front()));
     }
     if (d.size() >= 2 && pairedInterval(d, plan.level).half > plan.pair_half_width) return false;
   }
@@ -143,20 +149,30 @@ std::vector<SideOutcome> runLaunched(const std::vector<ConfigSpec>& configs, con
         plan.sides.size(), std::vector<std::vector<ConfigResult>>(unit.size()));
     const int most = std::max(plan.repetitions, plan.max_repetitions);
     for (int rep = 0; rep < most && !hooks.stopRequested(); ++rep) {
-      for (std::size_t s : launchOrder(plan.sides.size(), rep)) {
-        const LaunchSide& side = plan.sides[s];
-        if (hooks.progress) {
-          std::string what = configs[unit.front()].name;
-          if (plan.repetitions > 1 || !side.name.empty()) {
-            what += " (";
-            if (most > 1) what += "repetition " + std::to_string(rep + 1) + "/" + std::to_string(most);
-            if (!side.name.empty()) what += std::string(most > 1 ? ", " : "") + side.name;
-            what += ")";
-          }
-          hooks.progress(done, configs.size(), what);
+      if (hooks.progress) {
+        std::string what = configs[unit.front()].name;
+        if (most > 1) what += " (repetition " + std::to_string(rep + 1) + "/" + std::to_string(most) + ")";
+        hooks.progress(done, configs.size(), what);
+      }
+      std::vector<Launch> launches;
+      for (const LaunchSide& side : plan.sides) launches.push_back(plan_launch(configs, unit, rep, side, plan));
+      const double timeout = plan.config_timeout_s * static_cast<double>(unit.size());
+      std::vector<ChildOutcome> outcomes_now;
+      if (plan.sides.size() == 1) {
+        outcomes_now.push_back(runChild(launches[0].argv, launches[0].log, timeout, hooks.stop));
+      } else {
+        // Both sides at once, taking turns; the side that goes first alternates by repetition.
+        std::vector<TurnChild> children;
+        for (Launch& l : launches) {
+          l.argv.insert(l.argv.end(), {"--worker-turns", std::to_string(kTurnReadFd) + "," + std::to_string(kTurnWriteFd)});
+          // Each waits for the other's turns too: its time limit covers both.
+          children.push_back({l.argv, l.log, timeout * static_cast<double>(plan.sides.size())});
         }
-        auto results = launch(configs, unit, rep, side, plan, hooks, outcomes[s]);
-        if (hooks.stopRequested()) break;
+        outcomes_now = runTakingTurns(children, static_cast<std::size_t>(rep) % plan.sides.size(), hooks.stop);
+      }
+      if (hooks.stopRequested()) break;
+      for (std::size_t s = 0; s < plan.sides.size(); ++s) {
+        auto results = collect(launches[s], outcomes_now[s], configs, unit, plan.sides[s], outcomes[s]);
         for (std::size_t k = 0; k < unit.size(); ++k)
           per_config[s][k].push_back(std::move(results[configs[unit[k]].name]));
       }

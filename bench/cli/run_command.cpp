@@ -2,13 +2,16 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cli/launched_run.hpp"
 #include "cli/plot_step.hpp"
 #include "cli/run_options.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
+#include "core/parse.hpp"
 #include "core/stop_signal.hpp"
+#include "core/turns.hpp"
 #include "report/json_report.hpp"
 #include "report/run_writer.hpp"
 #include "suite/runner.hpp"
@@ -23,7 +26,17 @@ int runSuiteCommand(const RunOptions& o) {
     for (const ConfigSpec& c : configs) std::cout << c.name << '\n';
     return 0;
   }
+  // A child of texbench ab works only in its turns, starting up included.
+  std::optional<TurnClient> turns;
+  if (!o.worker_turns.empty()) {
+    const std::size_t comma = o.worker_turns.find(',');
+    if (comma == std::string::npos) throw UsageError("--worker-turns " + o.worker_turns + ": READ_FD,WRITE_FD");
+    turns.emplace(static_cast<int>(parseNumber("--worker-turns", o.worker_turns.substr(0, comma))),
+                  static_cast<int>(parseNumber("--worker-turns", o.worker_turns.substr(comma + 1))));
+    turns->take();
+  }
   MeasuringContext m = openMeasuringContext(o, s);
+  if (turns) turns->give();
   const std::string dir = o.out.empty() ? defaultOutDir() : o.out;
   makeRunDir(dir, s.save_images);
   s.image_dir = dir + "/images";
@@ -36,6 +49,7 @@ int runSuiteCommand(const RunOptions& o) {
   const auto start = Clock::now();
   RunHooks hooks;
   hooks.stop = stop.flag();
+  hooks.turns = turns ? &*turns : nullptr;
   const GroupSink write = [&](const std::vector<ConfigResult>& group) {
     for (const ConfigResult& r : group) writer.add(r);
   };
@@ -94,6 +108,7 @@ std::function<int()> addRunCommand(CLI::App& app, std::vector<std::string> argv)
   cmd->add_option("--worker-configs", o->worker_configs)->group("");
   cmd->add_option("--worker-repetition", o->worker_repetition)->group("");
   cmd->add_option("--timing-source", o->timing_source)->group("");
+  cmd->add_option("--worker-turns", o->worker_turns)->group("");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     return runSuiteCommand(*o);

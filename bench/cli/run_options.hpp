@@ -43,6 +43,7 @@ struct RunOptions {
   std::string worker_configs;
   int worker_repetition = 0;
   std::string timing_source;
+  std::string worker_turns;  // "READ_FD,WRITE_FD": the child of texbench ab works in turns
   std::vector<std::string> argv;
 };
 

@@ -59,13 +59,14 @@ std::string ChildOutcome::describe() const {
   return "";
 }
 
-ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,
-                      const volatile std::sig_atomic_t* stop, double grace_s) {
+Child::Child(const std::vector<std::string>& argv, const std::string& log_path,
+             const std::vector<std::pair<int, int>>& fds) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  for (const auto& [from, to] : fds) posix_spawn_file_actions_adddup2(&actions, from, to);
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -73,38 +74,66 @@ ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& l
   const int rc = ::posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) throw std::runtime_error("cannot start " + argv[0] + ": " + std::strerror(rc));
+  pid_ = pid;
+  started_ = Clock::now();
+}
 
-  const auto start = Clock::now();
+Child::~Child() {
+  if (pid_ > 0) kill();
+}
+
+double Child::seconds() const {
+  return secondsSince(started_);
+}
+
+bool Child::finished(ChildOutcome& outcome) {
+  if (pid_ <= 0) return true;
   int status = 0;
-  while (!reap(pid, status)) {
+  if (!reap(pid_, status)) return false;
+  pid_ = -1;
+  outcome = outcomeOf(status);
+  outcome.seconds = seconds();
+  return true;
+}
+
+void Child::kill() {
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGKILL);
+  int status = 0;
+  ::waitpid(pid_, &status, 0);
+  pid_ = -1;
+}
+
+void Child::stop(double grace_s) {
+  if (pid_ <= 0) return;
+  ::kill(pid_, SIGTERM);
+  const double asked = seconds();
+  ChildOutcome ignored;
+  while (!finished(ignored)) {
+    if (seconds() - asked > grace_s) return kill();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,
+                      const volatile std::sig_atomic_t* stop, double grace_s) {
+  Child child(argv, log_path);
+  ChildOutcome o;
+  while (!child.finished(o)) {
     if (stop && *stop) {
-      ::kill(pid, SIGTERM);
-      const auto asked = Clock::now();
-      while (!reap(pid, status)) {
-        if (secondsSince(asked) > grace_s) {
-          ::kill(pid, SIGKILL);
-          ::waitpid(pid, &status, 0);
-          break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      }
-      ChildOutcome o;
+      o.seconds = child.seconds();
+      child.stop(grace_s);
       o.kind = ChildOutcome::Kind::stopped;
-      o.seconds = secondsSince(start);
       return o;
     }
-    if (secondsSince(start) > timeout_s) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      ChildOutcome o;
+    if (child.seconds() > timeout_s) {
+      child.kill();
       o.kind = ChildOutcome::Kind::timed_out;
       o.seconds = timeout_s;
       return o;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  ChildOutcome o = outcomeOf(status);
-  o.seconds = secondsSince(start);
   return o;
 }
 

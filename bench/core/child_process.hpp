@@ -3,7 +3,10 @@
 // on, so that a driver crash or hang costs one config and not the run.
 #include <csignal>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "timing/clock.hpp"
 
 namespace texbench {
 
@@ -24,6 +27,29 @@ struct ChildOutcome {
 // Throws std::runtime_error if the process cannot be started.
 ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,
                       const volatile std::sig_atomic_t* stop, double grace_s = 10);
+
+// A started child process (posix_spawn: stdin /dev/null, stdout and stderr into a log). Not
+// copyable; whoever holds it reaps it (finished), or kills it.
+class Child {
+ public:
+  // `fds`: parent descriptors the child gets as the given numbers (dup2), e.g. a pipe's end as 3.
+  Child(const std::vector<std::string>& argv, const std::string& log_path,
+        const std::vector<std::pair<int, int>>& fds = {});
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+  ~Child();  // kills and reaps a child still running: nothing outlives its parent's scope
+
+  // Whether it has exited (then `outcome` says how); never blocks.
+  bool finished(ChildOutcome& outcome);
+  // SIGTERM, then SIGKILL after grace_s; reaped either way.
+  void stop(double grace_s);
+  void kill();  // SIGKILL, reaped
+  double seconds() const;
+
+ private:
+  int pid_ = -1;
+  Clock::time_point started_;
+};
 
 // This executable's path (/proc/self/exe), for running texbench as its own child.
 std::string selfExecutable();

@@ -5,7 +5,6 @@
 #include <cstdio>
 
 #include "core/errors.hpp"
-#include "suite/summary.hpp"
 
 namespace texbench {
 namespace {
@@ -41,6 +40,12 @@ std::string pairId(const RunData& run) {
 }
 
 }  // namespace
+
+Launches launchesOf(const RepetitionSplit& split) {
+  Launches out;
+  for (std::size_t r = 0; r < split.spans.size(); ++r) out.push_back({split.spans[r], split.rounds[r]});
+  return out;
+}
 
 bool Comparison::failed() const {
   const auto count = [&](Verdict v) {
@@ -108,8 +113,14 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
       const Clusters* rc = ref_current ? &ref_current->spans : nullptr;
       const bool pairs = paired && sb.spans.size() >= 2 && sb.spans.size() == sc.spans.size() &&
                          (!rb || (rb->size() == sb.spans.size() && rc->size() == sb.spans.size()));
-      row.estimate = pairs ? estimatePairedRatio(sb.spans, sc.spans, rb, rc, o.gate.level)
-                           : estimateRatio(sb.spans, sc.spans, rb, rc, o.gate, seed);
+      if (pairs) {
+        const Launches lb = launchesOf(sb), lc = launchesOf(sc);
+        std::optional<Launches> lrb, lrc;
+        if (ref_base) lrb = launchesOf(*ref_base), lrc = launchesOf(*ref_current);
+        row.estimate = estimatePairedRatio(lb, lc, lrb ? &*lrb : nullptr, lrc ? &*lrc : nullptr, o.gate.level);
+      } else {
+        row.estimate = estimateRatio(sb.spans, sc.spans, rb, rc, o.gate, seed);
+      }
       ++seed;
       any_paired = any_paired || pairs;
       all_paired = all_paired && pairs;

@@ -8,6 +8,7 @@
 
 #include "gate/rule.hpp"
 #include "report/run_reader.hpp"
+#include "suite/summary.hpp"
 
 namespace texbench {
 
@@ -39,6 +40,10 @@ struct Comparison {
   // base ran it): the gate's exit 1.
   bool failed() const;
 };
+
+// A result's launches (repetitions) with their rounds, as the paired rule takes them; points
+// into `split`.
+Launches launchesOf(const RepetitionSplit& split);
 
 // The keys of meta.json that must agree (renderer, driver version, backend, size) unless
 // allow_mismatch; throws UsageError naming the first difference otherwise, or an unknown

@@ -63,13 +63,28 @@ RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const
   return e;
 }
 
-std::vector<double> pairLogRatios(const Clusters& base, const Clusters& current) {
+double pairLogRatio(const LaunchFrames& base, const LaunchFrames& current) {
+  if (base.rounds.size() == base.ms.size() && current.rounds.size() == current.ms.size() && !base.ms.empty()) {
+    std::vector<double> r = pairedBlockRatios(base.ms, base.rounds, current.ms, current.rounds);
+    if (r.size() >= 3) {
+      for (double& x : r) x = std::log(x);
+      return median(r);
+    }
+  }
+  return std::log(median(current.ms) / median(base.ms));
+}
+
+namespace {
+
+std::vector<double> pairLogRatios(const Launches& base, const Launches& current) {
   if (base.size() != current.size() || base.size() < 2)
     throw std::invalid_argument("paired runs need the same number of repetitions on both sides, at least 2");
   std::vector<double> d;
-  for (std::size_t r = 0; r < base.size(); ++r) d.push_back(std::log(median(current[r]) / median(base[r])));
+  for (std::size_t r = 0; r < base.size(); ++r) d.push_back(pairLogRatio(base[r], current[r]));
   return d;
 }
+
+}  // namespace
 
 PairedInterval pairedInterval(std::span<const double> log_ratios, double level) {
   if (log_ratios.size() < 2) throw std::invalid_argument("a paired interval needs two pairs");
@@ -98,8 +113,8 @@ PairedInterval pairedInterval(std::span<const double> log_ratios, double level) 
   return out;
 }
 
-RatioEstimate estimatePairedRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
-                                  const Clusters* ref_current, double level) {
+RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current, const Launches* ref_base,
+                                  const Launches* ref_current, double level) {
   std::vector<double> d = pairLogRatios(base, current);
   if (ref_base && ref_current) {
     const std::vector<double> ref = pairLogRatios(*ref_base, *ref_current);

@@ -52,16 +52,17 @@ RatioEstimate withSpread(const RatioEstimate& e, double tau, double level);
 RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
                             const Clusters* ref_current, const GateSettings& settings, std::uint64_t seed);
 
-// Runs measured together by `texbench ab`: repetition r of each side was launched back to back,
-// so each pair's log ratio d_r = log median(current_r) - log median(base_r) (less the reference
-// config's, with --normalize-to) is free of the machine's slow drift, and the pairs are
-// independent samples of the launch-to-launch variation that frames cannot show. A shared
-// machine also has short slowdowns that catch one launch of a pair and not the other (+-20% on
-// a few launches in a hundred, measured here), so the centre is a 20% trimmed mean of the d_r
-// and the interval Yuen's: t with h - 1 degrees of freedom (h pairs left after trimming) times
-// the winsorised standard error. Below 5 pairs nothing is trimmed (Student's paired t).
-// The ratio is exp(centre); the p-values are the same test's. Pairs are matched by position;
-// both sides need the same number (at least 2).
+// Runs measured together by `texbench ab`: repetition r of each side was a pair of launches
+// that ran at the same time taking turns, a round of frames each (core/turns.hpp), so round k
+// of one side was drawn within a turn of round k of the other. A pair's log ratio d_r is the
+// median over the rounds both drew of log(median of current's frames in round k / median of
+// base's), free of the machine's changes slower than a turn (less the reference config's, with
+// --normalize-to); without rounds, the log ratio of the launches' medians. The pairs are
+// independent samples of what frames cannot show: launch-to-launch variation. A shared machine
+// still catches a few pairs unevenly, so the centre is a 20% trimmed mean of the d_r and the
+// interval Yuen's: t with h - 1 degrees of freedom (h pairs left after trimming) times the
+// winsorised standard error. Below 5 pairs nothing is trimmed (Student's paired t). The ratio
+// is exp(centre); the p-values are the same test's.
 struct PairedInterval {
   double centre = 0;  // trimmed mean of the log ratios
   double half = 0;    // half-width at the level asked, log scale
@@ -70,11 +71,19 @@ struct PairedInterval {
 };
 PairedInterval pairedInterval(std::span<const double> log_ratios, double level);
 
-RatioEstimate estimatePairedRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
-                                  const Clusters* ref_current, double level);
+// One launch's frames of the reported clock and each frame's round (empty: unknown).
+struct LaunchFrames {
+  std::span<const double> ms;
+  std::span<const int> rounds;
+};
+using Launches = std::vector<LaunchFrames>;
 
-// The pairs' log ratios as estimatePairedRatio takes them (without a reference).
-std::vector<double> pairLogRatios(const Clusters& base, const Clusters& current);
+// d for one pair of launches, as above.
+double pairLogRatio(const LaunchFrames& base, const LaunchFrames& current);
+
+// Pairs are matched by position; both sides need the same number (at least 2).
+RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current, const Launches* ref_base,
+                                  const Launches* ref_current, double level);
 
 // Holm's step-down procedure: which of the hypotheses with these p-values are rejected at
 // family-wise level alpha.

@@ -5,9 +5,11 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "core/errors.hpp"
 #include "core/fnv_hash.hpp"
+#include "core/turns.hpp"
 #include "geometry/mesh_source.hpp"
 #include "gl/offscreen_target.hpp"
 #include "render/camera.hpp"
@@ -170,24 +172,53 @@ bool precise(const std::vector<Member*>& members, double target) {
   return true;
 }
 
-void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks& hooks, RunTotals& totals) {
+// One turn of a child of `texbench ab` for as long as it lives (nothing without turns): taken
+// on construction, given back on destruction, exceptions included.
+class Turn {
+ public:
+  explicit Turn(const RunHooks& hooks) : turns_(hooks.turns) {
+    if (turns_) turns_->take();
+  }
+  ~Turn() {
+    try {
+      if (turns_) turns_->give();
+    } catch (const std::exception&) {
+      // The parent has gone; the next take() says so.
+    }
+  }
+  Turn(const Turn&) = delete;
+  Turn& operator=(const Turn&) = delete;
+
+ private:
+  TurnClient* turns_;
+};
+
+void warmUpAll(std::vector<Member*>& members, const RunHooks& hooks, RunTotals& totals) {
   const auto warm_start = Clock::now();
   for (Member* m : members) {
     m->frame->scene.bindTextures();
     warmUp(*m, hooks);
   }
   totals.warmup_s += secondsSince(warm_start);
+}
+
+void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks& hooks, RunTotals& totals) {
   SplitMix64 rng(s.seed ^ (0x9E37u * static_cast<std::uint64_t>(members.front()->result.spec.group + 2)));
-  const auto start = Clock::now();
   const double n = static_cast<double>(members.size());
   double last_check = 0;
+  // The time this process spent sampling: with turns, the other side's turns are not ours.
+  double elapsed = 0;
   std::vector<Member*> order = members;
   for (int round = 0; !hooks.stopRequested(); ++round) {
-    // Fisher-Yates with the seeded generator: a fresh order every round.
-    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
-    for (Member* m : order)
-      for (int b = 0; b < s.block_frames && !hooks.stopRequested(); ++b) frame(*m, round);
-    const double elapsed = secondsSince(start);
+    {
+      const Turn turn(hooks);
+      const auto round_start = Clock::now();
+      // Fisher-Yates with the seeded generator: a fresh order every round.
+      for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+      for (Member* m : order)
+        for (int b = 0; b < s.block_frames && !hooks.stopRequested(); ++b) frame(*m, round);
+      elapsed += secondsSince(round_start);
+    }
     if (elapsed >= s.max_time_s * n) break;
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.
     if (elapsed >= s.min_time_s * n && elapsed - last_check > 0.2) {
@@ -195,7 +226,7 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
       if (precise(members, s.target_ci)) break;
     }
   }
-  totals.measure_s += secondsSince(start);
+  totals.measure_s += elapsed;
   for (Member* m : members) {
     for (double ms : m->cpu_all) totals.frame_s += ms / 1000.0;
     totals.frames += m->cpu_all.size();
@@ -254,6 +285,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
     if (hooks.progress) hooks.progress(done, configs.size(), configs[g.front()].name);
     std::vector<Member> members(g.size());
     std::vector<Member*> runnable;
+    std::optional<Turn> setup_turn(std::in_place, hooks);  // setup and warm-up: one turn
     const auto setup_start = Clock::now();
     for (std::size_t k = 0; k < g.size(); ++k) {
       members[k].result.spec = configs[g[k]];
@@ -265,13 +297,17 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
     if (!runnable.empty()) {
       target.bind();
       try {
+        warmUpAll(runnable, hooks, totals);
+        setup_turn.reset();
         measure(runnable, s, hooks, totals);
+        const Turn final_turn(hooks);
         const auto final_start = Clock::now();
         finalFrames(runnable, target, s);
         if (s.fidelity) fidelity(runnable, context, caps, cache, s);
         totals.final_s += secondsSince(final_start);
         context.check("measuring " + configs[g.front()].name);
       } catch (const std::exception& e) {
+        setup_turn.reset();
         for (Member* m : runnable) {
           m->result.status = "failed";
           m->result.error = oneLine(e.what());
@@ -280,6 +316,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
       if (hooks.stopRequested()) break;  // an interrupted group is not reported half-measured
       for (Member* m : runnable) summarise(m->result, s.seed);
     }
+    setup_turn.reset();
     std::vector<ConfigResult> results;
     for (Member& m : members) results.push_back(std::move(m.result));
     pairRatios(results, s.seed);

@@ -30,11 +30,17 @@ struct RunSettings {
   bool fidelity = false;     // measure each height-field config's frame against real geometry
 };
 
+class TurnClient;
+
 struct RunHooks {
   std::function<void(const std::vector<ConfigResult>&)> group_done;  // results of one finished group
   std::function<void(std::size_t done, std::size_t total, const std::string& current)> progress;
   const volatile std::sig_atomic_t* stop = nullptr;  // set by a signal: finish the frame, then stop
   bool stopRequested() const { return stop && *stop; }
+  // Set in a child of `texbench ab`: the process works only in its turns (core/turns.hpp):
+  // setup and warm-up of a group is one turn, every interleaving round one, the final frames
+  // one, so that round k of both sides' children is drawn within a turn of each other.
+  TurnClient* turns = nullptr;
 };
 
 // Runs every config; a config that cannot run is recorded (skipped/failed) and the run goes on.

@@ -35,8 +35,13 @@ RepetitionSplit splitByRepetition(const ConfigResult& r) {
     out.values.push_back(gpu ? r.gpu_ms[i] : r.cpu_ms[i]);
   }
   starts.push_back(out.values.size());
-  for (std::size_t k = 0; k + 1 < starts.size(); ++k)
+  const bool rounds = !r.round.empty() && r.round.size() == r.cpu_ms.size();
+  if (rounds) out.round_values = r.round;
+  for (std::size_t k = 0; k + 1 < starts.size(); ++k) {
     out.spans.emplace_back(out.values.data() + starts[k], starts[k + 1] - starts[k]);
+    out.rounds.push_back(rounds ? std::span<const int>(out.round_values.data() + starts[k], starts[k + 1] - starts[k])
+                                : std::span<const int>());
+  }
   return out;
 }
 

@@ -31,11 +31,14 @@ std::vector<std::vector<double>> roundRatios(const ConfigResult& base, const Con
 // launch failed (the error names it), skipped if every launch skipped. Summarised.
 ConfigResult combineRepetitions(std::vector<ConfigResult> launches, std::uint64_t seed);
 
-// The samples of the reported clock, split by repetition (one span per launch, in order).
+// The samples of the reported clock, split by repetition (one span per launch, in order), with
+// each frame's interleaving round where the result has them (else empty spans).
 // Move-only: the spans point into `values`, which a copy would not carry along.
 struct RepetitionSplit {
   std::vector<double> values;                  // the reported clock's frames
   std::vector<std::span<const double>> spans;  // into values, one per repetition
+  std::vector<int> round_values;               // the frames' rounds, or empty
+  std::vector<std::span<const int>> rounds;    // into round_values, one per repetition
   RepetitionSplit() = default;
   RepetitionSplit(RepetitionSplit&&) = default;
   RepetitionSplit& operator=(RepetitionSplit&&) = default;

@@ -172,12 +172,23 @@ TEST(GateRule, BetweenRunSpreadStopsFalseAlarmsButNotAUniformChange) {
 
 namespace {
 
+// Launches as `texbench ab` records them: frames with their rounds, owned here.
+struct SimLaunches {
+  std::vector<std::vector<double>> ms;
+  std::vector<std::vector<int>> rounds;
+  Launches view() const {
+    Launches out;
+    for (std::size_t r = 0; r < ms.size(); ++r) out.push_back({ms[r], rounds[r]});
+    return out;
+  }
+};
+
 // One gate decision over runs measured by `texbench ab`: `configs` configs, each measured in
-// pairs of launches. Every pair shares a drift factor (the machine's load at that moment, 10%
-// spread: more than the changes to be caught), every launch has its own launch effect of
-// `launch_sd`, frames have CV 10% (200 a launch). The current side is slower by `shift`. With a target, pairs
-// are added from `pairs` up to `max_pairs` until the paired interval is that narrow (what
-// `texbench ab --target-ratio-ci` does).
+// pairs of launches that took turns, 20 rounds of 4 frames a launch. The machine changes speed
+// as this one does: each round it runs at 1x or, a third of the time, 1.4x slower, the same for
+// both sides' turns of that round. Each launch has its own launch effect of `launch_sd`; frames
+// have CV 10%. The current side is slower by `shift`. With a target, pairs are added from `pairs`
+// up to `max_pairs` until the paired interval is that narrow (texbench ab --target-ratio-ci).
 Simulated simulatePaired(int configs, int pairs, double shift, double launch_sd, std::uint64_t seed,
                          double target = 0, int max_pairs = 0) {
   SplitMix64 rng(seed);
@@ -185,17 +196,22 @@ Simulated simulatePaired(int configs, int pairs, double shift, double launch_sd,
   std::vector<RatioEstimate> est;
   for (int c = 0; c < configs; ++c) {
     const double ms = 2.0 + c % 7;
-    std::vector<std::vector<double>> b, cur;
+    SimLaunches b, cur;
     for (int r = 0; r < std::max(pairs, max_pairs); ++r) {
-      const double drift = std::exp(0.10 * normal());
-      b.push_back(frames(ms * drift * std::exp(launch_sd * normal()), 0.10, 200, rng));
-      cur.push_back(frames(ms * (1 + shift) * drift * std::exp(launch_sd * normal()), 0.10, 200, rng));
-      if (static_cast<int>(b.size()) < pairs) continue;
-      const Clusters cb(b.begin(), b.end()), cc(cur.begin(), cur.end());
-      if (target <= 0 || pairedInterval(pairLogRatios(cb, cc), 0.95).half <= target) break;
+      const double lb = std::exp(launch_sd * normal()), lc = std::exp(launch_sd * normal());
+      b.ms.emplace_back(), b.rounds.emplace_back(), cur.ms.emplace_back(), cur.rounds.emplace_back();
+      for (int k = 0; k < 20; ++k) {
+        const double speed = rng.below(3) == 0 ? 1.4 : 1.0;
+        for (double x : frames(ms * speed * lb, 0.10, 4, rng)) b.ms.back().push_back(x), b.rounds.back().push_back(k);
+        for (double x : frames(ms * (1 + shift) * speed * lc, 0.10, 4, rng))
+          cur.ms.back().push_back(x), cur.rounds.back().push_back(k);
+      }
+      if (static_cast<int>(b.ms.size()) < pairs) continue;
+      std::vector<double> d;
+      for (std::size_t i = 0; i < b.ms.size(); ++i) d.push_back(pairLogRatio(b.view()[i], cur.view()[i]));
+      if (target <= 0 || pairedInterval(d, 0.95).half <= target) break;
     }
-    const Clusters cb(b.begin(), b.end()), cc(cur.begin(), cur.end());
-    est.push_back(estimatePairedRatio(cb, cc, nullptr, nullptr, 0.95));
+    est.push_back(estimatePairedRatio(b.view(), cur.view(), nullptr, nullptr, 0.95));
   }
   std::vector<double> ps, pf;
   for (const auto& e : est) ps.push_back(e.p_slower), pf.push_back(e.p_faster);
@@ -212,13 +228,20 @@ Simulated simulatePaired(int configs, int pairs, double shift, double launch_sd,
   return out;
 }
 
+// Launches without rounds (one value each), for the rule's arithmetic.
+Launches plain(const std::vector<std::vector<double>>& v) {
+  Launches out;
+  for (const auto& x : v) out.push_back({x, {}});
+  return out;
+}
+
 }  // namespace
 
 TEST(GateRule, PairedRatioCancelsDriftAndFollowsTheT) {
   // Drift of 30% between pairs, the same on both sides of each: the ratio sees none of it.
   std::vector<std::vector<double>> b{{10, 10, 10}, {13, 13, 13}, {8, 8, 8}, {11, 11, 11}};
   std::vector<std::vector<double>> c{{11, 11, 11}, {14.3, 14.3, 14.3}, {8.8, 8.8, 8.8}, {12.1, 12.1, 12.1}};
-  const Clusters cb(b.begin(), b.end()), cc(c.begin(), c.end());
+  const Launches cb = plain(b), cc = plain(c);
   const RatioEstimate e = estimatePairedRatio(cb, cc, nullptr, nullptr, 0.95);
   EXPECT_TRUE(e.paired);
   EXPECT_EQ(e.pairs, 4);
@@ -231,8 +254,7 @@ TEST(GateRule, PairedRatioCancelsDriftAndFollowsTheT) {
                               std::log(1.05) - 0.01};
   std::vector<std::vector<double>> b2, c2;
   for (double x : d) b2.push_back({1.0}), c2.push_back({std::exp(x)});
-  const RatioEstimate t = estimatePairedRatio(Clusters(b2.begin(), b2.end()), Clusters(c2.begin(), c2.end()),
-                                              nullptr, nullptr, 0.95);
+  const RatioEstimate t = estimatePairedRatio(plain(b2), plain(c2), nullptr, nullptr, 0.95);
   const double half = 3.182446 * 0.0115470 / 2;  // t(0.975, 3) * sd / sqrt(4)
   EXPECT_NEAR(std::log(t.high) - std::log(1.05), half, 1e-5);
   EXPECT_NEAR(pairedInterval(d, 0.95).half, half, 1e-5);
@@ -253,9 +275,19 @@ TEST(GateRule, PairedRatioCancelsDriftAndFollowsTheT) {
       << "pairs are matched by position: both sides need as many";
 }
 
+TEST(GateRule, RoundsPairTheTurnsOfTwoLaunches) {
+  // The machine is 40% slower in rounds 1 and 2, for both sides' turns; current is 10% slower
+  // throughout but drew more of its frames in the slow rounds. Round by round, the 10% shows;
+  // the launches' medians would say 1.54.
+  const std::vector<double> b{10, 10, 14, 14, 10, 10}, c{11, 15.4, 15.4, 15.4, 15.4, 11};
+  const std::vector<int> rb{0, 0, 1, 2, 3, 3}, rc{0, 1, 1, 2, 2, 3};
+  EXPECT_NEAR(std::exp(pairLogRatio({b, rb}, {c, rc})), 1.1, 1e-12);
+  EXPECT_NEAR(std::exp(pairLogRatio({b, {}}, {c, {}})), 1.54, 1e-12) << "without rounds: the medians";
+}
+
 TEST(GateRule, PairsHoldFalseAlarmsAndCatchTenPercentThroughDrift) {
-  // Twenty decisions over 26 configs (the quick suite), ten pairs each, drift 10% between pairs,
-  // launch effects of 1.5%.
+  // Twenty decisions over 26 configs (the quick suite), ten pairs each, the machine switching
+  // between two speeds 40% apart, launch effects of 1.5%.
   int flagged = 0, decisions_flagged = 0;
   for (int d = 0; d < 20; ++d) {
     const Simulated s = simulatePaired(26, 10, 0.0, 0.015, 500 + static_cast<std::uint64_t>(d));

@@ -1,0 +1,178 @@
+#include "core/turns.hpp"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+namespace texbench {
+namespace {
+
+// A descriptor closed when it goes out of scope.
+class Fd {
+ public:
+  explicit Fd(int fd = -1) : fd_(fd) {}
+  Fd(Fd&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+  Fd& operator=(Fd&& o) noexcept {
+    std::swap(fd_, o.fd_);
+    return *this;
+  }
+  ~Fd() { reset(); }
+  void reset() {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+  }
+  int get() const { return fd_; }
+
+ private:
+  int fd_;
+};
+
+// A pipe whose ends are above the descriptors the children get (3, 4), so that mapping one end
+// onto 3 or 4 never overwrites the other; close-on-exec, so no other child inherits them.
+std::pair<Fd, Fd> makePipe() {
+  int p[2];
+  if (::pipe(p) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+  const int r = ::fcntl(p[0], F_DUPFD_CLOEXEC, 10), w = ::fcntl(p[1], F_DUPFD_CLOEXEC, 10);
+  ::close(p[0]);
+  ::close(p[1]);
+  if (r < 0 || w < 0) throw std::runtime_error(std::string("fcntl: ") + std::strerror(errno));
+  return {Fd(r), Fd(w)};
+}
+
+// SIGPIPE ignored while turns are given: writing to a child that has exited is an EPIPE to
+// handle, not the parent's death.
+class IgnoreSigpipe {
+ public:
+  IgnoreSigpipe() : old_(std::signal(SIGPIPE, SIG_IGN)) {}
+  ~IgnoreSigpipe() { std::signal(SIGPIPE, old_); }
+
+ private:
+  void (*old_)(int);
+};
+
+struct Slot {
+  std::unique_ptr<Child> child;
+  Fd token;    // parent writes: "your turn"
+  Fd release;  // parent reads: "done" (a byte) or the child's exit (end of file)
+  double timeout_s = 0;
+  bool done = false;
+  ChildOutcome outcome;
+};
+
+enum class TurnEnd { released, exited, timed_out, stopped };
+
+// Gives slot `s` the turn and waits until it gives it back, exits, runs out of time, or a stop
+// is asked.
+TurnEnd turn(Slot& s, const volatile std::sig_atomic_t* stop) {
+  const char t = 't';
+  if (::write(s.token.get(), &t, 1) != 1) return TurnEnd::exited;  // EPIPE: it has gone
+  for (;;) {
+    if (stop && *stop) return TurnEnd::stopped;
+    if (s.child->seconds() > s.timeout_s) return TurnEnd::timed_out;
+    pollfd p{s.release.get(), POLLIN, 0};
+    const int n = ::poll(&p, 1, 20);
+    if (n < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
+    if (n <= 0) continue;
+    char b;
+    const ssize_t got = ::read(s.release.get(), &b, 1);
+    if (got == 1) return TurnEnd::released;
+    if (got == 0) return TurnEnd::exited;
+    if (errno != EINTR) return TurnEnd::exited;
+  }
+}
+
+// The child has closed its end: wait for its exit status (briefly; it is on its way out).
+void reapExited(Slot& s, double grace_s) {
+  const double asked = s.child->seconds();
+  while (!s.child->finished(s.outcome)) {
+    if (s.child->seconds() - asked > grace_s) {
+      s.child->kill();
+      s.outcome.kind = ChildOutcome::Kind::timed_out;
+      s.outcome.seconds = s.child->seconds();
+      break;
+    }
+    ::usleep(2000);
+  }
+  s.done = true;
+}
+
+}  // namespace
+
+void TurnClient::take() {
+  char b;
+  for (;;) {
+    const ssize_t got = ::read(read_fd_, &b, 1);
+    if (got == 1) return;
+    if (got < 0 && errno == EINTR) continue;
+    throw std::runtime_error("the parent run stopped giving turns");
+  }
+}
+
+void TurnClient::give() {
+  const char b = 'd';
+  while (::write(write_fd_, &b, 1) < 0) {
+    if (errno != EINTR) throw std::runtime_error("the parent run stopped taking turns back");
+  }
+}
+
+std::vector<ChildOutcome> runTakingTurns(const std::vector<TurnChild>& children, std::size_t first,
+                                         const volatile std::sig_atomic_t* stop, double grace_s) {
+  const IgnoreSigpipe sigpipe;
+  std::vector<Slot> slots(children.size());
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    auto [token_r, token_w] = makePipe();
+    auto [release_r, release_w] = makePipe();
+    slots[i].child = std::make_unique<Child>(
+        children[i].argv, children[i].log_path,
+        std::vector<std::pair<int, int>>{{token_r.get(), kTurnReadFd}, {release_w.get(), kTurnWriteFd}});
+    slots[i].token = std::move(token_w);
+    slots[i].release = std::move(release_r);
+    slots[i].timeout_s = children[i].timeout_s;
+    // The child's ends close here, so the parent sees end of file when the child exits.
+  }
+  const std::size_t n = slots.size();
+  bool stopped = false;
+  for (std::size_t cycle = 0; !stopped; ++cycle) {
+    bool any = false;
+    for (std::size_t k = 0; k < n && !stopped; ++k) {
+      // 0 1, then 1 0, ...: each child is first in every other cycle.
+      const std::size_t i = (first + (cycle % 2 == 0 ? k : n - 1 - k)) % n;
+      Slot& s = slots[i];
+      if (s.done) continue;
+      any = true;
+      switch (turn(s, stop)) {
+        case TurnEnd::released: break;
+        case TurnEnd::exited: reapExited(s, grace_s); break;
+        case TurnEnd::timed_out:
+          s.child->kill();
+          s.outcome.kind = ChildOutcome::Kind::timed_out;
+          s.outcome.seconds = s.timeout_s;
+          s.done = true;
+          break;
+        case TurnEnd::stopped: stopped = true; break;
+      }
+    }
+    if (!any) break;
+  }
+  std::vector<ChildOutcome> out;
+  for (Slot& s : slots) {
+    if (stopped && !s.done) {
+      s.token.reset();  // a child waiting for its turn sees the end of the pipe and gives up
+      const double at = s.child->seconds();
+      s.child->stop(grace_s);
+      s.outcome.kind = ChildOutcome::Kind::stopped;
+      s.outcome.seconds = at;
+    } else if (stopped) {
+      s.outcome.kind = ChildOutcome::Kind::stopped;
+    }
+    out.push_back(s.outcome);
+  }
+  return out;
+}
+
+}  // namespace texbench

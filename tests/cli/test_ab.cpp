@@ -1,0 +1,145 @@
+// `texbench ab`: both sides launched in alternating pairs into DIR/base and DIR/current, one
+// side's flags changed alone, a baseline with another suite caught, and the bad inputs; then
+// `texbench compare` judging the two as pairs.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "run_command.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace texbench::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kFast = {"--size", "48x48", "--min-time", "0.05", "--max-time", "0.15"};
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+std::size_t col(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << name;
+  return static_cast<std::size_t>(it - header.begin());
+}
+
+class Ab : public ScratchDir {
+ protected:
+  CommandResult ab(std::vector<std::string> args, bool quiet = true) {
+    args.insert(args.begin(), {"ab", "--base-exe", TEXBENCH_BINARY});
+    args.insert(args.end(), kFast.begin(), kFast.end());
+    if (quiet) args.push_back("--quiet");
+    return runTexbench(args, {}, 300);
+  }
+};
+
+}  // namespace
+
+TEST_F(Ab, PairsOfLaunchesAlternateAndCompareJudgesThemAsPairs) {
+  const std::string suite = write("s.suite", "phong:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\n");
+  const CommandResult r = ab({"--suite", suite, "--out", path("ab"), "--repetitions", "2", "--max-repetitions", "3"},
+                             false);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // ABBA: base first in the first pair, current first in the second.
+  const std::size_t b1 = r.err.find("phong:view=45 (repetition 1/3, base)");
+  const std::size_t c1 = r.err.find("phong:view=45 (repetition 1/3, current)");
+  const std::size_t c2 = r.err.find("phong:view=45 (repetition 2/3, current)");
+  const std::size_t b2 = r.err.find("phong:view=45 (repetition 2/3, base)");
+  ASSERT_NE(b1, std::string::npos) << r.err;
+  ASSERT_NE(b2, std::string::npos) << r.err;
+  EXPECT_LT(b1, c1);
+  EXPECT_LT(c1, c2);
+  EXPECT_LT(c2, b2);
+  EXPECT_NE(r.err.find("texbench compare " + path("ab") + "/base " + path("ab") + "/current"), std::string::npos);
+
+  const nlohmann::json mb = readJson(path("ab/base/meta.json")), mc = readJson(path("ab/current/meta.json"));
+  EXPECT_EQ(mb["status"], "complete");
+  EXPECT_EQ(mb["ab"]["pair_id"], mc["ab"]["pair_id"]);
+  EXPECT_EQ(mb["ab"]["side"], "base");
+  EXPECT_EQ(mc["ab"]["side"], "current");
+  EXPECT_EQ(mb["executable"], TEXBENCH_BINARY);
+  const auto base = readCsv(path("ab/base/results.csv")), current = readCsv(path("ab/current/results.csv"));
+  ASSERT_EQ(base.size(), 4u);
+  ASSERT_EQ(current.size(), 4u);
+  for (std::size_t i = 1; i < base.size(); ++i) {
+    EXPECT_EQ(base[i][col(base[0], "status")], "ok") << base[i][col(base[0], "error")];
+    EXPECT_EQ(base[i][col(base[0], "config")], current[i][col(current[0], "config")]);
+    const int reps = std::stoi(base[i][col(base[0], "repetitions")]);
+    EXPECT_GE(reps, 2);
+    EXPECT_LE(reps, 3);
+    EXPECT_EQ(current[i][col(current[0], "repetitions")], base[i][col(base[0], "repetitions")]) << "pairs";
+  }
+  EXPECT_FALSE(fs::exists(path("ab/.launches")));
+
+  const CommandResult c = runTexbench({"compare", path("ab/base"), path("ab/current"), "--format", "json"}, {}, 60);
+  ASSERT_TRUE(c.exit_code == 0 || c.exit_code == 1) << c.err;
+  const nlohmann::json j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j["unit"], "pairs");
+  ASSERT_EQ(j["configs"].size(), 3u);
+  for (const auto& e : j["configs"]) EXPECT_GE(e["pairs"].get<int>(), 2) << e.dump();
+  const CommandResult text = runTexbench({"compare", path("ab/base"), path("ab/current")}, {}, 60);
+  EXPECT_NE(text.out.find("t interval over pairs of launches"), std::string::npos) << text.out;
+}
+
+TEST_F(Ab, OneSideTakesItsOwnFlags) {
+  const std::string suite = write("s.suite", "phong:view=45\n");
+  const CommandResult r = ab({"--suite", suite, "--out", path("ab"), "--repetitions", "2", "--max-repetitions", "2",
+                              "--current-args", "--size 48x96"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(readJson(path("ab/base/meta.json"))["height"], 48);
+  EXPECT_EQ(readJson(path("ab/current/meta.json"))["height"], 96) << "the side's child says what it measured";
+  EXPECT_EQ(readJson(path("ab/current/results.json"))["context"]["height"], 96);
+  const CommandResult refused = runTexbench({"compare", path("ab/base"), path("ab/current")}, {}, 60);
+  expectUsageError(refused, "height");
+  const CommandResult allowed = runTexbench({"compare", path("ab/base"), path("ab/current"), "--allow-mismatch"}, {}, 60);
+  EXPECT_TRUE(allowed.exit_code == 0 || allowed.exit_code == 1) << allowed.err;
+  EXPECT_NE(allowed.out.find("mismatch allowed: height"), std::string::npos) << allowed.out;
+}
+
+TEST_F(Ab, ABaselineWithAnotherSuiteIsCaught) {
+  // An older texbench's built-in suite would list other configs at the same positions: a
+  // wrapper that hands the base side another suite file stands in for it.
+  const std::string ours = write("ours.suite", "phong:view=45\n");
+  const std::string theirs = write("theirs.suite", "gouraud:view=45\n");
+  const std::string wrapper = write("old-texbench", "#!/bin/sh\nfor a; do\n  shift\n  if [ \"$a\" = \"" + ours +
+                                                         "\" ]; then a=\"" + theirs + "\"; fi\n  set -- \"$@\" \"$a\"\n"
+                                                         "done\nexec " TEXBENCH_BINARY " \"$@\"\n");
+  chmod(wrapper.c_str(), 0755);
+  CommandResult r = runTexbench({"ab", "--base-exe", wrapper, "--suite", ours, "--out", path("ab"), "--repetitions",
+                                 "2", "--max-repetitions", "2", "--size", "48x48", "--min-time", "0.05",
+                                 "--max-time", "0.1", "--quiet"},
+                                {}, 120);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto base = readCsv(path("ab/base/results.csv"));
+  ASSERT_EQ(base.size(), 2u);
+  EXPECT_EQ(base[1][col(base[0], "status")], "failed");
+  EXPECT_NE(base[1][col(base[0], "error")].find("suites differ"), std::string::npos) << base[1][col(base[0], "error")];
+  EXPECT_EQ(readCsv(path("ab/current/results.csv"))[1][col(base[0], "status")], "ok");
+}
+
+TEST_F(Ab, BadInputsAreRefusedBeforeAnythingIsWritten) {
+  const std::string suite = write("s.suite", "phong:view=45\n");
+  const std::string out = path("ab");
+  expectUsageError(runTexbench({"ab", "--suite", suite, "--out", out}), "--base-exe");
+  expectUsageError(runTexbench({"ab", "--base-exe", path("nope"), "--suite", suite, "--out", out}),
+                   "is not an executable file");
+  expectUsageError(runTexbench({"ab", "--base-exe", "/bin/true", "--suite", suite, "--out", out}), "is not a texbench");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--repetitions", "1"}), "at least 2 pairs");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--repetitions", "5", "--max-repetitions", "3"}),
+                   "--max-repetitions 3");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--target-ratio-ci", "2"}), "--target-ratio-ci");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--current-args", "--suite quick"}), "--current-args");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--base-args", "--size 0x0"}), "--size");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--base-args", "--backend vulkan"}), "vulkan");
+  EXPECT_FALSE(fs::exists(out)) << "nothing half-written";
+}
+
+}  // namespace texbench::testing
