@@ -119,7 +119,8 @@ int abCommand(AbOptions& a) {
     meta["executable"] = s.executable;
     meta["ab"] = {{"pair_id", id},
                   {"side", s.name},
-                  {"order", "alternating launches per unit and repetition (ABBA)"},
+                  {"order", "each pair's two launches at once, taking turns a block of frames each (ABBA); "
+                            "the side that goes first alternates by repetition"},
                   {"min_pairs", o.repetitions},
                   {"max_pairs", a.max_repetitions},
                   {"target_ratio_ci", a.target_ratio_ci},

@@ -3,10 +3,10 @@
 // every measurement unit (a paired group, or a lone config) is measured by a fresh
 // `texbench run` child, once per repetition and side, round-robin (unit 1 repetitions 1..R, then
 // unit 2, ...), so that launch-to-launch variation is sampled close in time and a crash or hang
-// costs one unit. With two sides (ab: a base and a current executable), each repetition launches
-// both back to back, in alternating order (base first in even repetitions, current first in odd
-// ones: ABBA), so that drift of the machine lands on both sides alike and a launch's position
-// favours neither. Children write ordinary run directories into a scratch folder; this side reads
+// costs one unit. With two sides (ab: a base and a current executable), each repetition starts
+// both at once and they take turns (core/turns.hpp: a block of frames each, ABBA, the side first
+// alternating by repetition), so that both see the machine as it is within a turn and a
+// position favours neither. Children write ordinary run directories into a scratch folder; this side reads
 // them back (report/run_reader), combines the repetitions (suite/summary) and hands finished
 // results on.
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 // Processes that take turns: `texbench ab` runs the base and the current child at the same time
-// and lets one work while the other waits, a round of frames each, so that both sides see the
+// and lets one work while the other waits, a block of frames each, so that both sides see the
 // machine as it is within a fraction of a second (a shared machine here changes speed by 40%
 // within seconds: launches even back to back do not see the same machine). A token goes to one
 // child through a pipe; the child works its turn and hands it back through another; the parent

@@ -53,7 +53,7 @@ RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const
                             const Clusters* ref_current, const GateSettings& settings, std::uint64_t seed);
 
 // Runs measured together by `texbench ab`: repetition r of each side was a pair of launches
-// that ran at the same time taking turns, a round of frames each (core/turns.hpp), so round k
+// that ran at the same time taking turns, a block of frames each (core/turns.hpp), so round k
 // of one side was drawn within a turn of round k of the other. A pair's log ratio d_r is the
 // median over the rounds both drew of log(median of current's frames in round k / median of
 // base's), free of the machine's changes slower than a turn (less the reference config's, with

@@ -210,14 +210,14 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
   double elapsed = 0;
   std::vector<Member*> order = members;
   for (int round = 0; !hooks.stopRequested(); ++round) {
-    {
-      const Turn turn(hooks);
-      const auto round_start = Clock::now();
-      // Fisher-Yates with the seeded generator: a fresh order every round.
-      for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
-      for (Member* m : order)
-        for (int b = 0; b < s.block_frames && !hooks.stopRequested(); ++b) frame(*m, round);
-      elapsed += secondsSince(round_start);
+    // Fisher-Yates with the seeded generator: a fresh order every round (the same on both sides
+    // of texbench ab, which share the seed, so their turns line up block for block).
+    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+    for (Member* m : order) {
+      const Turn turn(hooks);  // with turns, every member's block is one
+      const auto block_start = Clock::now();
+      for (int b = 0; b < s.block_frames && !hooks.stopRequested(); ++b) frame(*m, round);
+      elapsed += secondsSince(block_start);
     }
     if (elapsed >= s.max_time_s * n) break;
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.

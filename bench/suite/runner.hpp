@@ -38,8 +38,9 @@ struct RunHooks {
   const volatile std::sig_atomic_t* stop = nullptr;  // set by a signal: finish the frame, then stop
   bool stopRequested() const { return stop && *stop; }
   // Set in a child of `texbench ab`: the process works only in its turns (core/turns.hpp):
-  // setup and warm-up of a group is one turn, every interleaving round one, the final frames
-  // one, so that round k of both sides' children is drawn within a turn of each other.
+  // setup and warm-up of a group is one turn, every member's block of every interleaving round
+  // one, the final frames one, so that a member's block k on both sides is drawn within a turn
+  // of each other.
   TurnClient* turns = nullptr;
 };
 

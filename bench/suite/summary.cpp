@@ -1,7 +1,6 @@
 #include "suite/summary.hpp"
 
 #include <algorithm>
-#include <map>
 #include <string>
 
 #include "timing/statistics.hpp"
@@ -77,39 +76,13 @@ void summarise(ConfigResult& r, std::uint64_t seed) {
   r.ci_high_ms = ci.high;
 }
 
-namespace {
-
-// The reported clock's frames of one repetition, and their rounds.
-struct RepetitionFrames {
-  std::vector<double> values;
-  std::vector<int> rounds;
-};
-
-std::map<int, RepetitionFrames> framesByRepetition(const ConfigResult& r) {
-  std::map<int, RepetitionFrames> out;
-  const bool gpu = reportsGpu(r);
-  for (std::size_t i = 0; i < r.cpu_ms.size(); ++i) {
-    RepetitionFrames& f = out[repetitionOf(r, i)];
-    f.values.push_back(gpu ? r.gpu_ms[i] : r.cpu_ms[i]);
-    f.rounds.push_back(r.round[i]);
-  }
-  return out;
-}
-
-bool hasRounds(const ConfigResult& r) {
-  return !r.round.empty() && r.round.size() == r.cpu_ms.size();
-}
-
-}  // namespace
-
 std::vector<std::vector<double>> roundRatios(const ConfigResult& base, const ConfigResult& r) {
   std::vector<std::vector<double>> out;
-  if (!hasRounds(base) || !hasRounds(r)) return out;
-  const auto a = framesByRepetition(base), b = framesByRepetition(r);
-  for (const auto& [rep, fa] : a) {
-    const auto it = b.find(rep);
-    if (it == b.end()) continue;
-    auto ratios = pairedBlockRatios(fa.values, fa.rounds, it->second.values, it->second.rounds);
+  const RepetitionSplit a = splitByRepetition(base), b = splitByRepetition(r);
+  if (a.round_values.empty() || b.round_values.empty()) return out;
+  // A group's members come from the same launches: repetition k of one is repetition k of the other.
+  for (std::size_t k = 0; k < a.spans.size() && k < b.spans.size(); ++k) {
+    auto ratios = pairedBlockRatios(a.spans[k], a.rounds[k], b.spans[k], b.rounds[k]);
     if (!ratios.empty()) out.push_back(std::move(ratios));
   }
   return out;

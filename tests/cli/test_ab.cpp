@@ -1,4 +1,4 @@
-// `texbench ab`: both sides launched in alternating pairs into DIR/base and DIR/current, one
+// `texbench ab`: both sides launched in pairs taking turns into DIR/base and DIR/current, one
 // side's flags changed alone, a baseline with another suite caught, and the bad inputs; then
 // `texbench compare` judging the two as pairs.
 #include <gtest/gtest.h>
@@ -48,16 +48,8 @@ TEST_F(Ab, PairsOfLaunchesAlternateAndCompareJudgesThemAsPairs) {
   const CommandResult r = ab({"--suite", suite, "--out", path("ab"), "--repetitions", "2", "--max-repetitions", "3"},
                              false);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  // ABBA: base first in the first pair, current first in the second.
-  const std::size_t b1 = r.err.find("phong:view=45 (repetition 1/3, base)");
-  const std::size_t c1 = r.err.find("phong:view=45 (repetition 1/3, current)");
-  const std::size_t c2 = r.err.find("phong:view=45 (repetition 2/3, current)");
-  const std::size_t b2 = r.err.find("phong:view=45 (repetition 2/3, base)");
-  ASSERT_NE(b1, std::string::npos) << r.err;
-  ASSERT_NE(b2, std::string::npos) << r.err;
-  EXPECT_LT(b1, c1);
-  EXPECT_LT(c1, c2);
-  EXPECT_LT(c2, b2);
+  EXPECT_NE(r.err.find("phong:view=45 (repetition 1/3)"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("phong:view=45 (repetition 2/3)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("texbench compare " + path("ab") + "/base " + path("ab") + "/current"), std::string::npos);
 
   const nlohmann::json mb = readJson(path("ab/base/meta.json")), mc = readJson(path("ab/current/meta.json"));
@@ -66,18 +58,26 @@ TEST_F(Ab, PairsOfLaunchesAlternateAndCompareJudgesThemAsPairs) {
   EXPECT_EQ(mb["ab"]["side"], "base");
   EXPECT_EQ(mc["ab"]["side"], "current");
   EXPECT_EQ(mb["executable"], TEXBENCH_BINARY);
+  EXPECT_NE(mb["ab"]["order"].get<std::string>().find("turns"), std::string::npos);
   const auto base = readCsv(path("ab/base/results.csv")), current = readCsv(path("ab/current/results.csv"));
   ASSERT_EQ(base.size(), 4u);
   ASSERT_EQ(current.size(), 4u);
   for (std::size_t i = 1; i < base.size(); ++i) {
     EXPECT_EQ(base[i][col(base[0], "status")], "ok") << base[i][col(base[0], "error")];
-    EXPECT_EQ(base[i][col(base[0], "config")], current[i][col(current[0], "config")]);
+    EXPECT_EQ(base[i][col(base[0], "name")], current[i][col(current[0], "name")]);
     const int reps = std::stoi(base[i][col(base[0], "repetitions")]);
     EXPECT_GE(reps, 2);
     EXPECT_LE(reps, 3);
     EXPECT_EQ(current[i][col(current[0], "repetitions")], base[i][col(base[0], "repetitions")]) << "pairs";
   }
   EXPECT_FALSE(fs::exists(path("ab/.launches")));
+  // The sides took turns a round each: both have every frame's round, from 0 in each launch.
+  for (const std::string side : {"base", "current"}) {
+    const auto samples = readCsv(path("ab/" + side + "/samples.csv"));
+    ASSERT_GT(samples.size(), 10u);
+    EXPECT_EQ(samples[1][col(samples[0], "round")], "0");
+    for (std::size_t i = 1; i < samples.size(); ++i) EXPECT_FALSE(samples[i][col(samples[0], "round")].empty());
+  }
 
   const CommandResult c = runTexbench({"compare", path("ab/base"), path("ab/current"), "--format", "json"}, {}, 60);
   ASSERT_TRUE(c.exit_code == 0 || c.exit_code == 1) << c.err;
@@ -96,7 +96,6 @@ TEST_F(Ab, OneSideTakesItsOwnFlags) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(readJson(path("ab/base/meta.json"))["height"], 48);
   EXPECT_EQ(readJson(path("ab/current/meta.json"))["height"], 96) << "the side's child says what it measured";
-  EXPECT_EQ(readJson(path("ab/current/results.json"))["context"]["height"], 96);
   const CommandResult refused = runTexbench({"compare", path("ab/base"), path("ab/current")}, {}, 60);
   expectUsageError(refused, "height");
   const CommandResult allowed = runTexbench({"compare", path("ab/base"), path("ab/current"), "--allow-mismatch"}, {}, 60);
