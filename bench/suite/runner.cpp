@@ -174,10 +174,14 @@ bool precise(const std::vector<Member*>& members, double target) {
 
 // One turn of a child of `texbench ab` for as long as it lives (nothing without turns): taken
 // on construction, given back on destruction, exceptions included.
+// `waited`, when given, adds the time spent waiting for the turn: the other side's, not ours.
 class Turn {
  public:
-  explicit Turn(const RunHooks& hooks) : turns_(hooks.turns) {
-    if (turns_) turns_->take();
+  explicit Turn(const RunHooks& hooks, double* waited = nullptr) : turns_(hooks.turns) {
+    if (!turns_) return;
+    const auto start = Clock::now();
+    turns_->take();
+    if (waited) *waited += secondsSince(start);
   }
   ~Turn() {
     try {
@@ -206,19 +210,20 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
   SplitMix64 rng(s.seed ^ (0x9E37u * static_cast<std::uint64_t>(members.front()->result.spec.group + 2)));
   const double n = static_cast<double>(members.size());
   double last_check = 0;
-  // The time this process spent sampling: with turns, the other side's turns are not ours.
-  double elapsed = 0;
+  // The time this process spent sampling, its own overhead included: with turns, the other
+  // side's turns are not ours.
+  const auto start = Clock::now();
+  double waited = 0, elapsed = 0;
   std::vector<Member*> order = members;
   for (int round = 0; !hooks.stopRequested(); ++round) {
     // Fisher-Yates with the seeded generator: a fresh order every round (the same on both sides
     // of texbench ab, which share the seed, so their turns line up block for block).
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
     for (Member* m : order) {
-      const Turn turn(hooks);  // with turns, every member's block is one
-      const auto block_start = Clock::now();
+      const Turn turn(hooks, &waited);  // with turns, every member's block is one
       for (int b = 0; b < s.block_frames && !hooks.stopRequested(); ++b) frame(*m, round);
-      elapsed += secondsSince(block_start);
     }
+    elapsed = secondsSince(start) - waited;
     if (elapsed >= s.max_time_s * n) break;
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.
     if (elapsed >= s.min_time_s * n && elapsed - last_check > 0.2) {
