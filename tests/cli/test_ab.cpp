@@ -5,10 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
 #include <sys/stat.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "run_command.hpp"
 #include "support/scratch_dir.hpp"
@@ -122,6 +125,33 @@ TEST_F(Ab, ABaselineWithAnotherSuiteIsCaught) {
   EXPECT_EQ(base[1][col(base[0], "status")], "failed");
   EXPECT_NE(base[1][col(base[0], "error")].find("suites differ"), std::string::npos) << base[1][col(base[0], "error")];
   EXPECT_EQ(readCsv(path("ab/current/results.csv"))[1][col(base[0], "status")], "ok");
+}
+
+TEST_F(Ab, SigintStopsBothSidesAndLeavesTheirFilesWhole) {
+  const std::string suite = write("long.suite", "phong:view=15|30|45|60|75\nnormal:view=15|30|45|60|75\n");
+  const int pid = spawnTexbench({"ab", "--base-exe", TEXBENCH_BINARY, "--suite", suite, "--out", path("ab"), "--size",
+                                 "48x48", "--min-time", "0.1", "--max-time", "0.2", "--repetitions", "2",
+                                 "--max-repetitions", "2", "--quiet"});
+  // Wait for the first unit finished on both sides, then interrupt.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (!fs::exists(path("ab/current/results.csv")) || readCsv(path("ab/current/results.csv")).size() < 2))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGINT);
+  EXPECT_EQ(waitTexbench(pid), 130);
+  const auto base = readCsv(path("ab/base/results.csv")), current = readCsv(path("ab/current/results.csv"));
+  EXPECT_GE(current.size(), 2u);
+  EXPECT_LT(current.size(), 11u) << "it stopped early";
+  EXPECT_EQ(base.size(), current.size()) << "a unit is reported on both sides or on neither";
+  for (const std::string side : {"base", "current"}) {
+    EXPECT_EQ(readJson(path("ab/" + side + "/meta.json"))["status"], "interrupted");
+    std::size_t medians = 0;  // one median aggregate per config measured in repetitions
+    const nlohmann::json results = readJson(path("ab/" + side + "/results.json"));
+    for (const auto& e : results["benchmarks"])
+      medians += e.value("aggregate_name", std::string()) == "median" ? 1 : 0;
+    EXPECT_EQ(medians, current.size() - 1);
+  }
+  EXPECT_FALSE(fs::exists(path("ab/.launches"))) << "the children's scratch is removed";
 }
 
 TEST_F(Ab, BadInputsAreRefusedBeforeAnythingIsWritten) {
