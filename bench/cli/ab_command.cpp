@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -57,19 +58,23 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
   return side;
 }
 
-// The executable must be a texbench: anything else would fail every launch with a less clear reason.
+// The executable must be a texbench that has `ab` (and so the turn-taking its children need):
+// anything else, an older texbench included, would fail every launch with a less clear reason.
 void checkExecutable(const std::string& flag, const std::string& path) {
   if (path.empty() || access(path.c_str(), X_OK) != 0 || fs::is_directory(path))
     throw UsageError(flag + " '" + path + "' is not an executable file; give the path of a texbench build");
   const std::string log =
-      (fs::temp_directory_path() / ("texbench-version-" + std::to_string(getpid()) + ".log")).string();
-  const ChildOutcome o = runChild({path, "--version"}, log, 30, nullptr);
-  const std::string said = lastLine(log);
+      (fs::temp_directory_path() / ("texbench-probe-" + std::to_string(getpid()) + ".log")).string();
+  const ChildOutcome o = runChild({path, "ab", "--help"}, log, 30, nullptr);
+  std::ifstream in(log);
+  bool names_the_flag = false;  // the help lists --base-exe: the flag is part of ab's contract
+  for (std::string line; std::getline(in, line);) names_the_flag = names_the_flag || line.find("--base-exe") != std::string::npos;
   std::error_code ec;
   fs::remove(log, ec);
-  if (!o.ok() || said.rfind("texbench ", 0) != 0)
-    throw UsageError(flag + " '" + path + "' is not a texbench ('--version' " +
-                     (o.ok() ? "said '" + said + "'" : o.describe()) + ")");
+  if (!o.ok() || !names_the_flag)
+    throw UsageError(flag + " '" + path + "' is not a texbench that has `ab` ('ab --help' " +
+                     (o.ok() ? std::string("does not list --base-exe") : o.describe()) +
+                     "); build the baseline from this version or later");
 }
 
 std::string pairId() {
@@ -181,7 +186,7 @@ int abCommand(AbOptions& a) {
 
 std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) {
   CLI::App* cmd = app.add_subcommand(
-      "ab", "Measure a suite with two executables (or settings) in alternating launches, for compare");
+      "ab", "Measure a suite with two executables (or settings) side by side, taking turns, for compare");
   auto a = std::make_shared<AbOptions>();
   a->run.argv = std::move(argv);
   a->run.repetitions = 4;

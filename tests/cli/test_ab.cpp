@@ -160,7 +160,8 @@ TEST_F(Ab, BadInputsAreRefusedBeforeAnythingIsWritten) {
   expectUsageError(runTexbench({"ab", "--suite", suite, "--out", out}), "--base-exe");
   expectUsageError(runTexbench({"ab", "--base-exe", path("nope"), "--suite", suite, "--out", out}),
                    "is not an executable file");
-  expectUsageError(runTexbench({"ab", "--base-exe", "/bin/true", "--suite", suite, "--out", out}), "is not a texbench");
+  expectUsageError(runTexbench({"ab", "--base-exe", "/bin/true", "--suite", suite, "--out", out}),
+                   "is not a texbench that has `ab`");
   expectUsageError(ab({"--suite", suite, "--out", out, "--repetitions", "1"}), "at least 2 pairs");
   expectUsageError(ab({"--suite", suite, "--out", out, "--repetitions", "5", "--max-repetitions", "3"}),
                    "--max-repetitions 3");
