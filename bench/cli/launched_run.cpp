@@ -61,11 +61,13 @@ Launch plan_launch(const std::vector<ConfigSpec>& configs, const std::vector<std
 }
 
 // What a finished launch measured: the child's results by name, or every config of the unit
-// failed with the reason. Empty when the launch was stopped.
+// failed with the reason. Empty when the launch was stopped. `own_s` gets the child's own
+// working time (its totals), 0 when it reported none.
 std::map<std::string, ConfigResult> collect(const Launch& l, const ChildOutcome& outcome,
                                             const std::vector<ConfigSpec>& configs,
                                             const std::vector<std::size_t>& unit, const LaunchSide& side,
-                                            SideOutcome& outcome_of_side) {
+                                            SideOutcome& outcome_of_side, double& own_s) {
+  own_s = 0;
   RunTotals& totals = outcome_of_side.totals;
   ++totals.launches;
   std::map<std::string, ConfigResult> by_name;
@@ -83,7 +85,7 @@ std::map<std::string, ConfigResult> collect(const Launch& l, const ChildOutcome&
       }
       const RunTotals child = totalsFromJson(run.meta.value("totals", nlohmann::ordered_json()));
       totals += child;
-      totals.launch_s += std::max(0.0, outcome.seconds - child.ownSeconds());
+      own_s = child.ownSeconds();
     } catch (const std::exception& e) {
       error = std::string("its output could not be read: ") + oneLine(e.what());
     }
@@ -171,11 +173,20 @@ std::vector<SideOutcome> runLaunched(const std::vector<ConfigSpec>& configs, con
         outcomes_now = runTakingTurns(children, static_cast<std::size_t>(rep) % plan.sides.size(), hooks.stop);
       }
       if (hooks.stopRequested()) break;
+      // Start-up cost: the wall time no child spent working. Children taking turns wait for
+      // each other, so theirs is the pair's wall time less both children's work, shared.
+      double wall = 0, own_all = 0;
+      std::vector<double> own(plan.sides.size(), 0);
       for (std::size_t s = 0; s < plan.sides.size(); ++s) {
-        auto results = collect(launches[s], outcomes_now[s], configs, unit, plan.sides[s], outcomes[s]);
+        auto results = collect(launches[s], outcomes_now[s], configs, unit, plan.sides[s], outcomes[s], own[s]);
         for (std::size_t k = 0; k < unit.size(); ++k)
           per_config[s][k].push_back(std::move(results[configs[unit[k]].name]));
+        wall = std::max(wall, outcomes_now[s].seconds);
+        own_all += own[s];
       }
+      for (std::size_t s = 0; s < plan.sides.size(); ++s)
+        if (own[s] > 0)
+          outcomes[s].totals.launch_s += std::max(0.0, wall - own_all) / static_cast<double>(plan.sides.size());
       if (rep + 1 >= plan.repetitions && pairsEnough(per_config, plan)) break;
     }
     if (hooks.stopRequested()) break;  // an interrupted unit is not reported half-measured
