@@ -104,15 +104,20 @@ void Child::kill() {
   pid_ = -1;
 }
 
+bool Child::waitFor(double wait_s, ChildOutcome& outcome) {
+  const double asked = seconds();
+  while (!finished(outcome)) {
+    if (seconds() - asked > wait_s) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
 void Child::stop(double grace_s) {
   if (pid_ <= 0) return;
   ::kill(pid_, SIGTERM);
-  const double asked = seconds();
   ChildOutcome ignored;
-  while (!finished(ignored)) {
-    if (seconds() - asked > grace_s) return kill();
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  if (!waitFor(grace_s, ignored)) kill();
 }
 
 ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,

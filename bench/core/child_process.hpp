@@ -41,6 +41,8 @@ class Child {
 
   // Whether it has exited (then `outcome` says how); never blocks.
   bool finished(ChildOutcome& outcome);
+  // Waits up to `seconds` for it to exit; whether it did (then `outcome` says how).
+  bool waitFor(double seconds, ChildOutcome& outcome);
   // SIGTERM, then SIGKILL after grace_s; reaped either way.
   void stop(double grace_s);
   void kill();  // SIGKILL, reaped

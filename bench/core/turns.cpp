@@ -88,15 +88,10 @@ TurnEnd turn(Slot& s, const volatile std::sig_atomic_t* stop) {
 
 // The child has closed its end: wait for its exit status (briefly; it is on its way out).
 void reapExited(Slot& s, double grace_s) {
-  const double asked = s.child->seconds();
-  while (!s.child->finished(s.outcome)) {
-    if (s.child->seconds() - asked > grace_s) {
-      s.child->kill();
-      s.outcome.kind = ChildOutcome::Kind::timed_out;
-      s.outcome.seconds = s.child->seconds();
-      break;
-    }
-    ::usleep(2000);
+  if (!s.child->waitFor(grace_s, s.outcome)) {
+    s.outcome.kind = ChildOutcome::Kind::timed_out;
+    s.outcome.seconds = s.child->seconds();
+    s.child->kill();
   }
   s.done = true;
 }

@@ -85,6 +85,9 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
     ref_current = splitByRepetition(*b);
     out.normalized_to = o.normalize_to;
   }
+  // The reference's launches as the paired rule takes them, once for every config.
+  std::optional<Launches> ref_launches_base, ref_launches_current;
+  if (ref_base) ref_launches_base = launchesOf(*ref_base), ref_launches_current = launchesOf(*ref_current);
 
   // Estimates first: Holm needs every p-value before any verdict.
   std::vector<ConfigComparison> rows;
@@ -114,10 +117,9 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
       const bool pairs = paired && sb.spans.size() >= 2 && sb.spans.size() == sc.spans.size() &&
                          (!rb || (rb->size() == sb.spans.size() && rc->size() == sb.spans.size()));
       if (pairs) {
-        const Launches lb = launchesOf(sb), lc = launchesOf(sc);
-        std::optional<Launches> lrb, lrc;
-        if (ref_base) lrb = launchesOf(*ref_base), lrc = launchesOf(*ref_current);
-        row.estimate = estimatePairedRatio(lb, lc, lrb ? &*lrb : nullptr, lrc ? &*lrc : nullptr, o.gate.level);
+        row.estimate = estimatePairedRatio(launchesOf(sb), launchesOf(sc),
+                                           ref_launches_base ? &*ref_launches_base : nullptr,
+                                           ref_launches_current ? &*ref_launches_current : nullptr, o.gate.level);
       } else {
         row.estimate = estimateRatio(sb.spans, sc.spans, rb, rc, o.gate, seed);
       }
