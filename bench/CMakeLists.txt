@@ -43,6 +43,7 @@ add_library(texbench_core STATIC
   report/run_merge.cpp
   report/run_reader.cpp
   report/run_writer.cpp
+  report/stack.cpp
   render/camera.cpp
   render/fidelity.cpp
   render/render_once.cpp
@@ -119,6 +120,7 @@ add_executable(texbench
   cli/run_command.cpp
   cli/run_options.cpp
   cli/scene_options.cpp
-  cli/shaders_command.cpp)
+  cli/shaders_command.cpp
+  cli/stacks.cpp)
 target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(texbench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

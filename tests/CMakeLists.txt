@@ -18,6 +18,7 @@ add_executable(texbench_unit_tests
   unit/test_run_files.cpp
   unit/test_shader_log.cpp
   unit/test_shapes.cpp
+  unit/test_stack.cpp
   unit/test_statistics.cpp
   unit/test_suites.cpp
   unit/test_tangents.cpp
@@ -33,6 +34,7 @@ add_executable(texbench_gl_tests
   gl/test_context.cpp
   gl/test_rendering.cpp
   gl/test_program.cpp
+  gl/test_query_clock.cpp
   gl/test_golden.cpp
   gl/test_relief_shadow.cpp
   gl/test_techniques.cpp
@@ -55,6 +57,7 @@ add_executable(texbench_cli_tests
   cli/test_info.cpp
   cli/test_render.cpp
   cli/test_run.cpp
+  cli/test_query_clock.cpp
   cli/test_run_processes.cpp
   cli/test_scene_inputs.cpp)
 target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)

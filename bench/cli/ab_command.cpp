@@ -40,7 +40,7 @@ struct Side {
 // What a side's child said about itself replaces what the parent assumed: the executable may be
 // another texbench build, and its args another backend or size.
 constexpr const char* kChildKeys[] = {"renderer", "vendor", "version", "glsl_version", "backend", "device",
-                                      "width", "height", "size", "git_commit", "build_type",
+                                      "stack", "width", "height", "size", "git_commit", "build_type",
                                       "texbench_version", "executable"};
 
 RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, const std::string& args) {
@@ -52,7 +52,7 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
     parser.parse(args, false);
   } catch (const CLI::ParseError& e) {
     throw UsageError(flag + " '" + args + "': " + oneLine(e.what()) +
-                     "; a side may set only --backend, --device, --size, --min-time, --max-time, --target-ci, "
+                     "; a side may set only --backend, --device, --driver, --size, --min-time, --max-time, --target-ci, "
                      "--gpu-queries");
   }
   return side;

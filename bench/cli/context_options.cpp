@@ -9,6 +9,9 @@ void addContextOptions(CLI::App& command, ContextOptions& options) {
   command.add_option("--device", options.device,
                      "Device index from `texbench info` (default: the first hardware device, "
                      "else the software one)");
+  command.add_option("--driver", options.driver,
+                     "With --backend osmesa: Mesa's Gallium driver, llvmpipe or softpipe "
+                     "(default: Mesa's choice); `texbench info --all` lists the stacks");
 }
 
 ContextRequest toContextRequest(const ContextOptions& options) {
@@ -19,7 +22,15 @@ ContextRequest toContextRequest(const ContextOptions& options) {
                      " is negative; use an index from `texbench info`");
   }
   if (options.device >= 0) request.device = options.device;
+  if (!options.driver.empty()) request.driver = parseDriver(options.driver, request.backend);
   return request;
+}
+
+std::vector<std::string> contextArgs(const ContextOptions& options) {
+  std::vector<std::string> a{"--backend", options.backend};
+  if (options.device >= 0) a.insert(a.end(), {"--device", std::to_string(options.device)});
+  if (!options.driver.empty()) a.insert(a.end(), {"--driver", options.driver});
+  return a;
 }
 
 }  // namespace texbench

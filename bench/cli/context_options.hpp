@@ -1,5 +1,5 @@
 #pragma once
-// The flags every GL-using subcommand shares (--backend, --device), parsed once into a
+// The flags every GL-using subcommand shares (--backend, --device, --driver), parsed once into a
 // ContextRequest at the edge.
 #include <CLI/CLI.hpp>
 
@@ -11,12 +11,17 @@ namespace texbench {
 
 struct ContextOptions {
   std::string backend = "egl";
-  int device = -1;  // -1: not given, prefer hardware
+  int device = -1;     // -1: not given, prefer hardware
+  std::string driver;  // empty: not given, Mesa's default (or the user's GALLIUM_DRIVER)
 };
 
 void addContextOptions(CLI::App& command, ContextOptions& options);
 
-// Throws UsageError for an unknown backend or a negative device.
+// Throws UsageError for an unknown backend or driver, a driver on EGL, or a negative device.
 ContextRequest toContextRequest(const ContextOptions& options);
+
+// The same options as command-line arguments, for a child process that must make the same
+// context ("--backend osmesa --driver softpipe").
+std::vector<std::string> contextArgs(const ContextOptions& options);
 
 }  // namespace texbench

@@ -7,8 +7,12 @@
 #include <memory>
 
 #include "cli/context_options.hpp"
+#include "cli/stacks.hpp"
+#include "core/child_process.hpp"
+#include "core/errors.hpp"
 #include "gl/capabilities.hpp"
 #include "gl/context.hpp"
+#include "report/stack.hpp"
 #include "timing/timer_calibration.hpp"
 #include "timing/timer_trust.hpp"
 
@@ -79,6 +83,7 @@ nlohmann::ordered_json toJson(const InfoReport& r) {
           {"iterations", r.timer_samples.iterations}}},
         {"reason", r.timer.reason}}},
       {"timing_source", timingSourceName(r.timer.source)},
+      {"driver", r.context.driver ? std::string(driverName(*r.context.driver)) : std::string()},
       {"limitations", limits},
       {"notes", r.context.notes},
   };
@@ -114,6 +119,72 @@ void printText(const InfoReport& r, std::ostream& out) {
   for (const std::string& note : r.context.notes) line("note", note);
 }
 
+// One entry of `info --all`: which flags pick the stack, whether it works, and what the child
+// `info` said about it (renderer, GL version, the timer's trust and figures, limitations).
+nlohmann::ordered_json stackJson(const StackProbe& p) {
+  nlohmann::ordered_json e = {{"flags", p.flags},
+                              {"backend", backendName(p.stack.backend)},
+                              {"device_index", p.stack.device.value_or(0)},
+                              {"driver", p.stack.driver ? std::string(driverName(*p.stack.driver)) : std::string()},
+                              {"available", p.available},
+                              {"reason", p.reason}};
+  if (!p.available) return e;
+  e["label"] = stackLabel(p.info.value("renderer", ""), backendName(p.stack.backend));
+  for (const auto& [key, value] : p.info.items())
+    if (!e.contains(key)) e[key] = value;
+  return e;
+}
+
+std::string timerLine(const nlohmann::ordered_json& info) {
+  const auto& t = info["timer_query"];
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s (query %.3g ms against %.3g ms of wall time, ratio %.3f) -> %s",
+                t.value("trusted", false) ? "trusted" : "not trusted", t.value("gpu_median_ms", 0.0),
+                t.value("wall_median_ms", 0.0), t.value("ratio", 0.0), info.value("timing_source", "").c_str());
+  return buf;
+}
+
+void printStacks(const std::vector<StackProbe>& stacks, const std::vector<std::string>& notes, std::ostream& out) {
+  for (std::size_t i = 0; i < stacks.size(); ++i) {
+    const StackProbe& p = stacks[i];
+    out << "stack " << i + 1 << "  " << p.flags
+        << (p.available ? "  = " + stackLabel(p.info.value("renderer", ""), backendName(p.stack.backend)) : "") << '\n';
+    if (!p.available) {
+      out << "  unavailable     " << p.reason << '\n';
+      continue;
+    }
+    const auto& j = p.info;
+    out << "  renderer        " << j.value("renderer", "") << " (" << j["device"].value("name", "") << ")\n";
+    out << "  OpenGL          " << j.value("version", "") << " (context " << j.value("context_version", "")
+        << " core)\n";
+    out << "  timer queries   " << timerLine(j) << '\n';
+    for (const auto& l : j["limitations"]) {
+      out << "  limitation      " << l.value("feature", "") << " missing (needs " << l.value("needs", "")
+          << "): " << l.value("affects", "") << '\n';
+    }
+  }
+  for (const std::string& n : notes) out << "note: " << n << '\n';
+}
+
+int infoAll(bool json) {
+  std::vector<std::string> notes;
+  std::vector<StackProbe> stacks;
+  const std::string exe = selfExecutable();
+  for (const StackRequest& s : candidateStacks(notes)) stacks.push_back(probeStack(exe, s));
+  if (json) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const StackProbe& p : stacks) list.push_back(stackJson(p));
+    const nlohmann::ordered_json doc = {{"schema_version", kInfoSchemaVersion},
+                                        {"texbench_version", TEXBENCH_VERSION},
+                                        {"stacks", list},
+                                        {"notes", notes}};
+    std::cout << doc.dump(2) << '\n';
+  } else {
+    printStacks(stacks, notes, std::cout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 std::function<int()> addInfoCommand(CLI::App& app) {
@@ -123,9 +194,19 @@ std::function<int()> addInfoCommand(CLI::App& app) {
   auto options = std::make_shared<ContextOptions>();
   auto json = std::make_shared<bool>(false);
   addContextOptions(*cmd, *options);
+  auto all = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "Print one JSON object instead of text");
-  return [cmd, options, json]() -> int {
+  cmd->add_flag("--all", *all,
+                "List every stack texbench can make here (each EGL device, OSMesa with each Gallium "
+                "driver), each probed in its own process, with the reason where one fails");
+  return [cmd, options, json, all]() -> int {
     if (!cmd->parsed()) return -1;
+    if (*all) {
+      for (const char* flag : {"--backend", "--device", "--driver"})
+        if (cmd->count(flag) > 0)
+          throw UsageError(std::string("info --all lists every stack; drop ") + flag + ", or drop --all to describe one");
+      return infoAll(*json);
+    }
     const InfoReport report = gatherInfo(toContextRequest(*options));
     if (*json)
       std::cout << toJson(report).dump(2) << '\n';

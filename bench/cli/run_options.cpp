@@ -9,6 +9,7 @@
 #include "core/parse.hpp"
 #include "gl/offscreen_target.hpp"
 #include "report/machine.hpp"
+#include "report/stack.hpp"
 #include "suite/suites.hpp"
 #include "timing/timer_calibration.hpp"
 
@@ -106,10 +107,11 @@ RunSettings runSettings(const RunOptions& o) {
 std::vector<std::string> childArgs(const RunOptions& o, TimingSource source, bool gpu_queries) {
   std::vector<std::string> a{"run", "--suite", o.suite, "--size", o.size, "--min-time", exact(o.min_time),
                              "--max-time", exact(o.max_time), "--target-ci", exact(o.target_ci),
-                             "--seed", std::to_string(o.seed), "--backend", o.context.backend,
+                             "--seed", std::to_string(o.seed),
                              "--timing-source", std::string(timingSourceName(source)),
                              "--gpu-queries", gpu_queries ? "on" : "off"};
-  if (o.context.device >= 0) a.insert(a.end(), {"--device", std::to_string(o.context.device)});
+  const std::vector<std::string> stack = contextArgs(o.context);
+  a.insert(a.end(), stack.begin(), stack.end());
   if (!o.filter.empty()) a.insert(a.end(), {"--filter", o.filter});
   if (!o.shard.empty()) a.insert(a.end(), {"--shard", o.shard});
   if (o.fidelity) a.push_back("--fidelity");
@@ -143,6 +145,7 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, s
   meta["glsl_version"] = m.caps.glsl_version;
   meta["backend"] = backendName(m.context->info().backend);
   meta["device"] = m.context->info().device.name;
+  meta["stack"] = stackMeta(m.context->info(), m.caps);
   meta["timing_source"] = timingSourceName(m.trust.source);
   meta["timer_trust"] = m.trust.reason;
   meta["gpu_queries"] = m.gpu_queries;

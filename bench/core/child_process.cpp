@@ -60,12 +60,15 @@ std::string ChildOutcome::describe() const {
 }
 
 Child::Child(const std::vector<std::string>& argv, const std::string& log_path,
-             const std::vector<std::pair<int, int>>& fds) {
+             const std::vector<std::pair<int, int>>& fds, const std::string& err_path) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  if (err_path.empty())
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  else
+    posix_spawn_file_actions_addopen(&actions, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   for (const auto& [from, to] : fds) posix_spawn_file_actions_adddup2(&actions, from, to);
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -121,8 +124,8 @@ void Child::stop(double grace_s) {
 }
 
 ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,
-                      const volatile std::sig_atomic_t* stop, double grace_s) {
-  Child child(argv, log_path);
+                      const volatile std::sig_atomic_t* stop, double grace_s, const std::string& err_path) {
+  Child child(argv, log_path, {}, err_path);
   ChildOutcome o;
   while (!child.finished(o)) {
     if (stop && *stop) {

@@ -25,16 +25,18 @@ struct ChildOutcome {
 // waits, a set `stop` flag (the parent's SIGINT/SIGTERM) is passed on as SIGTERM, the child given
 // `grace_s` to finish its frame and write its files, and the outcome is `stopped`.
 // Throws std::runtime_error if the process cannot be started.
+// `err_path`, when given, takes stderr apart from stdout (a child whose stdout is a document).
 ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,
-                      const volatile std::sig_atomic_t* stop, double grace_s = 10);
+                      const volatile std::sig_atomic_t* stop, double grace_s = 10, const std::string& err_path = "");
 
 // A started child process (posix_spawn: stdin /dev/null, stdout and stderr into a log). Not
 // copyable; whoever holds it reaps it (finished), or kills it.
 class Child {
  public:
   // `fds`: parent descriptors the child gets as the given numbers (dup2), e.g. a pipe's end as 3.
+  // `err_path`: stderr's own file; empty sends it to the log with stdout.
   Child(const std::vector<std::string>& argv, const std::string& log_path,
-        const std::vector<std::pair<int, int>>& fds = {});
+        const std::vector<std::pair<int, int>>& fds = {}, const std::string& err_path = "");
   Child(const Child&) = delete;
   Child& operator=(const Child&) = delete;
   ~Child();  // kills and reaps a child still running: nothing outlives its parent's scope

@@ -1,5 +1,7 @@
 #include "gl/backend.hpp"
 
+#include <array>
+
 #include "core/errors.hpp"
 
 namespace texbench {
@@ -18,6 +20,40 @@ std::string_view backendName(Backend backend) {
       return "osmesa";
   }
   return "unknown";
+}
+
+std::span<const GalliumDriver> galliumDrivers() {
+  static constexpr std::array<GalliumDriver, 2> kAll = {GalliumDriver::llvmpipe, GalliumDriver::softpipe};
+  return kAll;
+}
+
+std::string_view driverName(GalliumDriver driver) {
+  switch (driver) {
+    case GalliumDriver::llvmpipe:
+      return "llvmpipe";
+    case GalliumDriver::softpipe:
+      return "softpipe";
+  }
+  return "unknown";
+}
+
+GalliumDriver parseDriver(std::string_view text, Backend backend) {
+  std::string names;
+  for (GalliumDriver d : galliumDrivers()) names.append(names.empty() ? "" : ", ").append(driverName(d));
+  if (backend != Backend::osmesa) {
+    throw UsageError("--driver " + std::string(text) + " needs --backend osmesa (OSMesa's Gallium driver: " +
+                     names + "); EGL picks its driver by --device");
+  }
+  for (GalliumDriver d : galliumDrivers())
+    if (driverName(d) == text) return d;
+  throw UsageError("unknown --driver '" + std::string(text) + "'; OSMesa's drivers are " + names);
+}
+
+std::string stackFlags(const StackRequest& stack) {
+  std::string s = "--backend " + std::string(backendName(stack.backend));
+  if (stack.device) s += " --device " + std::to_string(*stack.device);
+  if (stack.driver) s += " --driver " + std::string(driverName(*stack.driver));
+  return s;
 }
 
 }  // namespace texbench

@@ -1,4 +1,6 @@
 #pragma once
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -11,5 +13,25 @@ enum class Backend { egl, osmesa };
 // Parses a --backend value; throws UsageError naming the value and the choices.
 Backend parseBackend(std::string_view text);
 std::string_view backendName(Backend backend);
+
+// The Gallium drivers Debian's OSMesa is built with: Mesa's two CPU rasterisers. llvmpipe
+// compiles shaders to SIMD code and rasterises in threads; softpipe interprets them on one
+// thread, slowly, but its timer queries measure the rendering (platform notes).
+enum class GalliumDriver { llvmpipe, softpipe };
+
+std::span<const GalliumDriver> galliumDrivers();
+std::string_view driverName(GalliumDriver driver);
+// Parses a --driver value for `backend`; throws UsageError for an unknown name (listing the
+// drivers) or for a backend that does not take one (EGL picks its driver by device).
+GalliumDriver parseDriver(std::string_view text, Backend backend);
+
+// The stack a context was asked for, as the user names it on the command line:
+// "--backend osmesa --driver softpipe", "--backend egl --device 1".
+struct StackRequest {
+  Backend backend = Backend::egl;
+  std::optional<int> device;
+  std::optional<GalliumDriver> driver;
+};
+std::string stackFlags(const StackRequest& stack);
 
 }  // namespace texbench

@@ -63,9 +63,21 @@ void Context::check(std::string_view where) {
 }
 
 std::unique_ptr<Context> createContext(const ContextRequest& request) {
-  std::unique_ptr<Context> context = request.backend == Backend::egl ? createEglContext(request.device, request.debug)
-                                                                     : createOsmesaContext(request.device);
+  std::unique_ptr<Context> context = request.backend == Backend::egl
+                                         ? createEglContext(request.device, request.debug)
+                                         : createOsmesaContext(request.device, request.driver);
   context->loadGl(request.debug);
+  if (request.driver) {
+    // Mesa falls back to its default driver when GALLIUM_DRIVER names one it lacks; a run that
+    // says softpipe must be softpipe, so the renderer string is checked, not trusted.
+    const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string_view asked = driverName(*request.driver);
+    if (renderer == nullptr || std::string_view(renderer).substr(0, asked.size()) != asked) {
+      throw EnvironmentError("--driver " + std::string(asked) + ": OSMesa made a '" +
+                             (renderer ? renderer : "?") + "' context instead; this Mesa lacks " +
+                             std::string(asked) + ", see `texbench info --all`");
+    }
+  }
   return context;
 }
 

@@ -31,6 +31,7 @@ inline constexpr bool kDebugBuild = true;
 struct ContextRequest {
   Backend backend = Backend::egl;
   std::optional<int> device;  // index into the backend's device list; none = prefer hardware
+  std::optional<GalliumDriver> driver;  // OSMesa only: GALLIUM_DRIVER, set before the context
   bool debug = kDebugBuild;   // KHR_debug messages of high severity become GlErrors
 };
 
@@ -45,6 +46,7 @@ struct ContextInfo {
   Backend backend = Backend::egl;
   DeviceInfo device;                // the one that runs
   std::vector<DeviceInfo> devices;  // every device the backend listed
+  std::optional<GalliumDriver> driver;  // the one asked for (--driver); none = Mesa's default
   GlVersion version;                // what the context reports, at least the one asked for
   std::vector<std::string> notes;   // what was tried and refused on the way, for the user
 };
@@ -81,7 +83,8 @@ class Context {
 };
 
 // Makes the context the request names, current on this thread, with GL loaded. Throws
-// EnvironmentError (no device, no context of 3.3 core or better) or UsageError (bad --device).
+// EnvironmentError (no device, no context of 3.3 core or better, a --driver the library did not
+// honour) or UsageError (bad --device).
 std::unique_ptr<Context> createContext(const ContextRequest& request);
 
 // The devices a backend offers, without making a context (for `texbench info`).

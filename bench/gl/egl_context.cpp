@@ -190,7 +190,7 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
       return nullptr;
     }
   }
-  ContextInfo info{Backend::egl, device.info, all, {}, {}};
+  ContextInfo info{Backend::egl, device.info, all, std::nullopt, {}, {}};
   for (const GlVersion& v : contextVersionLadder()) {
     // clang-format off: one attribute pair a line
     const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,

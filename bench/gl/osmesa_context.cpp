@@ -7,6 +7,7 @@
 // clang-format on
 
 #include <array>
+#include <cstdlib>
 #include <string>
 
 #include "core/errors.hpp"
@@ -48,12 +49,15 @@ std::vector<DeviceInfo> listOsmesaDevices() {
   return {osmesaDevice()};
 }
 
-std::unique_ptr<Context> createOsmesaContext(std::optional<int> device) {
+std::unique_ptr<Context> createOsmesaContext(std::optional<int> device, std::optional<GalliumDriver> driver) {
   if (device && *device != 0) {
     throw UsageError("--device " + std::to_string(*device) +
                      " is out of range: OSMesa has one device (0: Mesa software rasteriser)");
   }
-  ContextInfo info{Backend::osmesa, osmesaDevice(), listOsmesaDevices(), {}, {}};
+  // Mesa has no API for the choice: the environment is the interface, read once per process,
+  // which is also texbench's lifetime of a context (one per process).
+  if (driver) ::setenv("GALLIUM_DRIVER", std::string(driverName(*driver)).c_str(), 1);
+  ContextInfo info{Backend::osmesa, osmesaDevice(), listOsmesaDevices(), driver, {}, {}};
   for (const GlVersion& v : contextVersionLadder()) {
     // The default framebuffer is never drawn to (texbench renders into FBOs): no depth here.
     const int attribs[] = {OSMESA_FORMAT,

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+
 #include "run_command.hpp"
 
 namespace texbench::testing {
@@ -66,6 +68,52 @@ TEST(Info, LowerGlVersionIsAcceptedAndReported) {
   EXPECT_EQ(j["context_version"], "3.3");
   ASSERT_FALSE(j["notes"].empty());
   EXPECT_NE(j["notes"][0].get<std::string>().find("4.5 core refused"), std::string::npos);
+}
+
+TEST(InfoAll, ListsEveryStackWithItsTimerVerdict) {
+  // This machine's stacks: llvmpipe through EGL's device platform, llvmpipe and softpipe through
+  // OSMesa. Only softpipe's queries measure the rendering.
+  const CommandResult r = runTexbench({"info", "--all", "--json"}, {}, 180);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j["stacks"].is_array());
+  std::map<std::string, nlohmann::json> by_flags;
+  for (const auto& s : j["stacks"]) by_flags[s["flags"].get<std::string>()] = s;
+  ASSERT_TRUE(by_flags.count("--backend egl --device 0")) << r.out;
+  ASSERT_TRUE(by_flags.count("--backend osmesa --driver llvmpipe")) << r.out;
+  ASSERT_TRUE(by_flags.count("--backend osmesa --driver softpipe")) << r.out;
+  for (const auto& [flags, s] : by_flags) {
+    ASSERT_EQ(s["available"], true) << flags << ": " << s["reason"];
+    for (const char* key : {"label", "backend", "driver", "renderer", "version", "context_version", "timer_query",
+                            "timing_source", "limitations"})
+      EXPECT_TRUE(s.contains(key)) << flags << " lacks " << key;
+  }
+  const auto& soft = by_flags["--backend osmesa --driver softpipe"];
+  EXPECT_EQ(soft["renderer"], "softpipe");
+  EXPECT_EQ(soft["label"], "softpipe (osmesa)");
+  EXPECT_EQ(soft["timer_query"]["trusted"], true);
+  EXPECT_EQ(soft["timing_source"], "gpu-query");
+  ASSERT_EQ(soft["limitations"].size(), 1u);
+  EXPECT_NE(soft["limitations"][0]["affects"].get<std::string>().find("tess-displacement"), std::string::npos);
+  const auto& egl = by_flags["--backend egl --device 0"];
+  EXPECT_EQ(egl["label"], "llvmpipe (egl)");
+  EXPECT_EQ(egl["timer_query"]["trusted"], false);
+  EXPECT_EQ(by_flags["--backend osmesa --driver llvmpipe"]["timing_source"], "cpu-wall");
+}
+
+TEST(InfoAll, AStackThatCannotMakeAContextIsListedWithItsReason) {
+  // Below the 3.3 floor every stack refuses; the listing still completes, naming why.
+  const CommandResult r = runTexbench({"info", "--all", "--json"}, {{"MESA_GL_VERSION_OVERRIDE", "3.1"}}, 180);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_GE(j["stacks"].size(), 3u);
+  for (const auto& s : j["stacks"]) {
+    EXPECT_EQ(s["available"], false) << s.dump();
+    EXPECT_NE(s["reason"].get<std::string>().find("3.3 core"), std::string::npos) << s.dump();
+  }
+  const CommandResult text = runTexbench({"info", "--all"}, {{"MESA_GL_VERSION_OVERRIDE", "3.1"}}, 180);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("unavailable"), std::string::npos) << text.out;
 }
 
 }  // namespace texbench::testing

@@ -27,3 +27,45 @@ TEST(Backend, UnknownNameIsAUsageErrorNamingTheValueAndTheChoices) {
 }
 
 }  // namespace texbench
+
+namespace texbench {
+
+TEST(GalliumDriver, ParsesTheDriversOsmesaTakes) {
+  EXPECT_EQ(parseDriver("llvmpipe", Backend::osmesa), GalliumDriver::llvmpipe);
+  EXPECT_EQ(parseDriver("softpipe", Backend::osmesa), GalliumDriver::softpipe);
+  for (GalliumDriver d : galliumDrivers()) EXPECT_EQ(parseDriver(driverName(d), Backend::osmesa), d);
+  EXPECT_EQ(galliumDrivers().size(), 2u);
+}
+
+TEST(GalliumDriver, UnknownDriverIsRefusedWithTheList) {
+  try {
+    parseDriver("swr", Backend::osmesa);
+    FAIL() << "expected UsageError";
+  } catch (const UsageError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("'swr'"), std::string::npos) << what;
+    EXPECT_NE(what.find("llvmpipe, softpipe"), std::string::npos) << what;
+  }
+  EXPECT_THROW(parseDriver("Softpipe", Backend::osmesa), UsageError);
+  EXPECT_THROW(parseDriver("", Backend::osmesa), UsageError);
+}
+
+TEST(GalliumDriver, EglTakesNoDriver) {
+  // EGL's device platform chooses the driver by device; GALLIUM_DRIVER there could silently
+  // swap the renderer under a run that names a device.
+  try {
+    parseDriver("softpipe", Backend::egl);
+    FAIL() << "expected UsageError";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs --backend osmesa"), std::string::npos) << e.what();
+  }
+}
+
+TEST(StackFlags, NameOnlyWhatPicksTheStack) {
+  EXPECT_EQ(stackFlags({Backend::egl, 1, std::nullopt}), "--backend egl --device 1");
+  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, GalliumDriver::softpipe}),
+            "--backend osmesa --driver softpipe");
+  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, std::nullopt}), "--backend osmesa");
+}
+
+}  // namespace texbench

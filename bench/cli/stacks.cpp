@@ -1,0 +1,83 @@
+#include "cli/stacks.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/child_process.hpp"
+#include "core/errors.hpp"
+#include "gl/context.hpp"
+
+namespace texbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> splitFlags(const std::string& flags) {
+  std::istringstream in(flags);
+  std::vector<std::string> out;
+  for (std::string word; in >> word;) out.push_back(word);
+  return out;
+}
+
+std::string readAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The child's last stderr line, without the "texbench: " every error of ours starts with.
+std::string childReason(const std::string& err_path, const ChildOutcome& o) {
+  std::string line = lastLine(err_path);
+  constexpr std::string_view prefix = "texbench: ";
+  if (line.rfind(prefix, 0) == 0) line.erase(0, prefix.size());
+  return line.empty() ? "`texbench info` " + o.describe() : line;
+}
+
+}  // namespace
+
+std::vector<StackRequest> candidateStacks(std::vector<std::string>& notes) {
+  std::vector<StackRequest> out;
+  try {
+    for (const DeviceInfo& d : listDevices(Backend::egl)) out.push_back({Backend::egl, d.index, std::nullopt});
+  } catch (const std::exception& e) {
+    notes.push_back(std::string("EGL devices could not be listed: ") + e.what());
+  }
+  for (GalliumDriver driver : galliumDrivers()) out.push_back({Backend::osmesa, std::nullopt, driver});
+  return out;
+}
+
+StackProbe probeStack(const std::string& exe, const StackRequest& stack, double timeout_s) {
+  StackProbe p{stack, stackFlags(stack), false, "", {}};
+  const std::string base = (fs::temp_directory_path() / ("texbench-stack-" + std::to_string(getpid()) + "-")).string();
+  const std::string out_path = base + "out.json", err_path = base + "err.log";
+  std::vector<std::string> argv{exe, "info"};
+  for (std::string& f : splitFlags(p.flags)) argv.push_back(std::move(f));
+  argv.push_back("--json");
+  ChildOutcome o;
+  try {
+    o = runChild(argv, out_path, timeout_s, nullptr, 10, err_path);
+  } catch (const std::exception& e) {
+    p.reason = e.what();
+    return p;
+  }
+  if (o.ok()) {
+    try {
+      p.info = nlohmann::ordered_json::parse(readAll(out_path));
+      p.available = true;
+    } catch (const nlohmann::json::exception& e) {
+      p.reason = std::string("`texbench info` printed no JSON (") + e.what() + ")";
+    }
+  } else {
+    p.reason = childReason(err_path, o);
+  }
+  std::error_code ec;
+  fs::remove(out_path, ec);
+  fs::remove(err_path, ec);
+  return p;
+}
+
+}  // namespace texbench
