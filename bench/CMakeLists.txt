@@ -44,6 +44,10 @@ add_library(texbench_core STATIC
   report/run_reader.cpp
   report/run_writer.cpp
   report/stack.cpp
+  report/matrix_report.cpp
+  matrix/matrix.cpp
+  matrix/findings.cpp
+  core/atomic_file.cpp
   render/camera.cpp
   render/fidelity.cpp
   render/render_once.cpp
@@ -114,6 +118,7 @@ add_executable(texbench
   cli/launched_run.cpp
   cli/inspect_command.cpp
   cli/list_command.cpp
+  cli/matrix_command.cpp
   cli/merge_command.cpp
   cli/plot_step.cpp
   cli/render_command.cpp

@@ -11,6 +11,7 @@
 
 #include "cli/ab_command.hpp"
 #include "cli/compare_command.hpp"
+#include "cli/matrix_command.hpp"
 #include "cli/info_command.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/list_command.hpp"
@@ -44,7 +45,7 @@ int run(int argc, char** argv) {
       addInspectCommand(app), addRenderCommand(app),
       addShadersCommand(app), addRunCommand(app, std::vector<std::string>(argv, argv + argc)),
       addMergeCommand(app),   addCompareCommand(app),
-      addAbCommand(app, std::vector<std::string>(argv, argv + argc))};
+      addAbCommand(app, std::vector<std::string>(argv, argv + argc)), addMatrixCommand(app)};
 
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !isCommand(app, argv[1])) {

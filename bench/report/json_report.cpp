@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "suite/summary.hpp"
 #include "timing/statistics.hpp"
@@ -153,18 +154,7 @@ RunTotals totalsFromJson(const nlohmann::ordered_json& j) {
 }
 
 void writeJsonAtomically(const std::string& path, const nlohmann::ordered_json& doc) {
-  const std::string temp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(temp);
-    out << doc.dump(2) << '\n';
-    if (!out) {
-      std::remove(temp.c_str());
-      throw UsageError("cannot write '" + path + "'");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, path, ec);
-  if (ec) throw UsageError("cannot write '" + path + "': " + ec.message());
+  writeFileAtomically(path, doc.dump(2) + "\n");
 }
 
 }  // namespace texbench

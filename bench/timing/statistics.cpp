@@ -54,6 +54,24 @@ double median(std::span<const double> samples) {
   return medianInPlace(v);
 }
 
+double kendallTauB(std::span<const double> x, std::span<const double> y) {
+  if (x.size() != y.size()) throw std::invalid_argument("kendallTauB needs two samples of one length");
+  requireSamples(x, 2, "kendallTauB");
+  double concordant = 0, discordant = 0, ties_x = 0, ties_y = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t j = i + 1; j < x.size(); ++j) {
+      const double dx = x[i] - x[j], dy = y[i] - y[j];
+      if (dx == 0) ties_x += 1;
+      if (dy == 0) ties_y += 1;
+      if (dx == 0 || dy == 0) continue;
+      (dx * dy > 0 ? concordant : discordant) += 1;
+    }
+  }
+  const double n = static_cast<double>(x.size()), pairs = n * (n - 1) / 2;
+  const double denominator = std::sqrt((pairs - ties_x) * (pairs - ties_y));
+  return denominator > 0 ? (concordant - discordant) / denominator : std::nan("");
+}
+
 double mean(std::span<const double> samples) {
   requireSamples(samples, 1, "mean");
   return std::accumulate(samples.begin(), samples.end(), 0.0) / static_cast<double>(samples.size());

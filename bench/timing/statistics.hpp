@@ -24,6 +24,12 @@ struct Outliers {
 };
 Outliers tukeyOutliers(std::span<const double> samples);
 
+// Kendall's tau-b of paired observations (x[i], y[i]): (concordant - discordant pairs) over
+// sqrt((n0 - ties in x)(n0 - ties in y)), n0 = n(n-1)/2; tau-b rather than tau-a so that tied
+// values (equal costs, or configs drawn twice by a bootstrap) neither count for nor against.
+// NaN when either side is constant; throws on fewer than 2 pairs or unequal lengths. O(n^2).
+double kendallTauB(std::span<const double> x, std::span<const double> y);
+
 // A small, fast, seedable generator (splitmix64): the same seed gives the same intervals on
 // every platform, which std::mt19937 with std:: distributions does not promise.
 class SplitMix64 {

@@ -134,3 +134,28 @@ TEST(SplitHalf, StableOnlyWhenBothHalvesAgree) {
 }
 
 }  // namespace texbench
+
+namespace texbench {
+
+TEST(KendallTauB, KnownValues) {
+  // x = 1..5, y = 3 4 1 2 5: of the 10 pairs, 6 concordant and 4 discordant: (6 - 4) / 10.
+  EXPECT_DOUBLE_EQ(kendallTauB(std::vector<double>{1, 2, 3, 4, 5}, std::vector<double>{3, 4, 1, 2, 5}), 0.2);
+  // Reversed order: every pair discordant.
+  EXPECT_DOUBLE_EQ(kendallTauB(std::vector<double>{1, 2, 3, 4}, std::vector<double>{4, 3, 2, 1}), -1.0);
+  // Same order under any monotone map: +1.
+  EXPECT_DOUBLE_EQ(kendallTauB(std::vector<double>{0.1, 5, 30}, std::vector<double>{2, 3, 1000}), 1.0);
+}
+
+TEST(KendallTauB, TiesAreLeftOutOfBothCountAndScale) {
+  // x = 1 2 2 3, y = 1 3 2 2: 3 concordant, 1 discordant, one tie in x, one in y, n0 = 6:
+  // (3 - 1) / sqrt(5 * 5) = 0.4 (scipy.stats.kendalltau gives the same).
+  EXPECT_DOUBLE_EQ(kendallTauB(std::vector<double>{1, 2, 2, 3}, std::vector<double>{1, 3, 2, 2}), 0.4);
+  EXPECT_TRUE(std::isnan(kendallTauB(std::vector<double>{1, 1, 1}, std::vector<double>{1, 2, 3})));
+}
+
+TEST(KendallTauB, TooFewOrUnequalThrows) {
+  EXPECT_THROW(kendallTauB(std::vector<double>{1}, std::vector<double>{1}), std::invalid_argument);
+  EXPECT_THROW(kendallTauB(std::vector<double>{1, 2}, std::vector<double>{1}), std::invalid_argument);
+}
+
+}  // namespace texbench

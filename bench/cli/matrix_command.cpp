@@ -1,0 +1,75 @@
+#include "cli/matrix_command.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "matrix/matrix.hpp"
+#include "report/matrix_report.hpp"
+#include "report/run_reader.hpp"
+
+namespace texbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct MatrixCommandOptions {
+  std::vector<std::string> runs;
+  std::string out;
+  std::string reference;
+  std::string format = "text";
+  std::uint64_t seed = 1;
+};
+
+std::string render(const Matrix& m, const std::string& format) {
+  if (format == "json") return matrixJson(m).dump(2) + "\n";
+  if (format == "csv") return matrixCsv(m);
+  if (format == "markdown") return matrixMarkdown(m);
+  return matrixText(m);
+}
+
+int matrix(const MatrixCommandOptions& o) {
+  if (o.format != "text" && o.format != "markdown" && o.format != "json" && o.format != "csv")
+    throw UsageError("--format '" + o.format + "': use text, markdown, json or csv");
+  if (o.runs.size() < 2)
+    throw UsageError("matrix needs two or more run directories (runs of one suite on different stacks)");
+  std::vector<RunData> runs;
+  for (const std::string& dir : o.runs) runs.push_back(readRun(dir));
+  MatrixOptions options;
+  options.reference = o.reference;
+  options.seed = o.seed;
+  const Matrix m = buildMatrix(runs, options);
+  if (!o.out.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    if (ec) throw UsageError("cannot create --out directory '" + o.out + "': " + ec.message());
+    writeFileAtomically(o.out + "/matrix.json", matrixJson(m).dump(2) + "\n");
+    writeFileAtomically(o.out + "/matrix.csv", matrixCsv(m));
+    writeFileAtomically(o.out + "/matrix.md", matrixMarkdown(m));
+  }
+  std::cout << render(m, o.format);
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addMatrixCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("matrix",
+                                     "Runs of one suite on different stacks side by side: costs relative to a "
+                                     "reference config, loop-form ratios, rank agreement, findings that hold where");
+  auto o = std::make_shared<MatrixCommandOptions>();
+  cmd->add_option("runs", o->runs, "Run directories (two or more), one per stack")->required();
+  cmd->add_option("--out", o->out, "Also write matrix.json, matrix.csv and matrix.md into this directory");
+  cmd->add_option("--reference", o->reference,
+                  "Config every cost is relative to (default: the texture config, else phong's, else the first)");
+  cmd->add_option("--format", o->format, "What to print: text (default), markdown, json or csv");
+  cmd->add_option("--seed", o->seed, "Seed of the rank-agreement bootstrap (default 1)");
+  return [cmd, o]() -> int {
+    if (!cmd->parsed()) return -1;
+    return matrix(*o);
+  };
+}
+
+}  // namespace texbench
