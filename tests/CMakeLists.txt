@@ -13,6 +13,7 @@ add_executable(texbench_unit_tests
   unit/test_handles.cpp
   unit/test_image_diff.cpp
   unit/test_mapping.cpp
+  unit/test_matrix.cpp
   unit/test_obj.cpp
   unit/test_reports.cpp
   unit/test_run_files.cpp
@@ -57,6 +58,7 @@ add_executable(texbench_cli_tests
   cli/test_info.cpp
   cli/test_render.cpp
   cli/test_run.cpp
+  cli/test_matrix.cpp
   cli/test_query_clock.cpp
   cli/test_run_processes.cpp
   cli/test_scene_inputs.cpp)

@@ -90,9 +90,10 @@ void addThesisClaims(const Matrix& m, std::vector<Finding>& out, std::set<std::p
     if (!row.ranked) continue;
     if (row.technique == "normal") {
       // "Normal mapping costs little over plain texturing": little taken as under 25% more.
+      // A bound, not an order: the pair stays open to the order findings.
       if (const MatrixRow* t = counterpart(m, row, "texture"))
-        pairUp(row, *t, {"within", "thesis", row.name + " costs within 25% of " + t->name, row.name, t->name, 1.25,
-                         false, {}, {}, {}, {}, {}, ""});
+        out.push_back({"within", "thesis", row.name + " costs within 25% of " + t->name, row.name, t->name, 1.25,
+                       false, {}, {}, {}, {}, {}, ""});
     }
     if (row.technique == "relief") {
       // "Relief costs far more than the other per-pixel techniques, but not more than displacement."

@@ -139,8 +139,8 @@ void fillRanks(Matrix& m) {
   }
 }
 
-// Each replicate draws the configs with replacement and each drawn median from a normal on the
-// log scale with its own standard error, then takes tau-b of the two renderers' draws.
+// Each replicate draws every config's median from a normal on the log scale with its own
+// standard error, then the configs with replacement, and takes tau-b of the two renderers' draws.
 Agreement agreementOf(const Matrix& m, std::size_t a, std::size_t b, const MatrixOptions& o) {
   Agreement g{a, b, 0, {}};
   std::vector<double> xa, xb, sa, sb;
@@ -163,12 +163,18 @@ Agreement agreementOf(const Matrix& m, std::size_t a, std::size_t b, const Matri
     const double u2 = static_cast<double>(rng.next() >> 11) / 9007199254740992.0;
     return std::sqrt(-2 * std::log(u1)) * std::cos(6.283185307179586 * u2);
   };
-  std::vector<double> taus, ra(xa.size()), rb(xa.size());
+  // One draw per config and replicate: a config picked twice is one config, tied with itself
+  // on both sides (which tau-b leaves out), not two configs in a random order.
+  std::vector<double> taus, da(xa.size()), db(xa.size()), ra(xa.size()), rb(xa.size());
   for (int k = 0; k < o.resamples; ++k) {
     for (std::size_t i = 0; i < xa.size(); ++i) {
+      da[i] = xa[i] + sa[i] * gaussian();
+      db[i] = xb[i] + sb[i] * gaussian();
+    }
+    for (std::size_t i = 0; i < xa.size(); ++i) {
       const std::size_t j = rng.below(xa.size());
-      ra[i] = xa[j] + sa[j] * gaussian();
-      rb[i] = xb[j] + sb[j] * gaussian();
+      ra[i] = da[j];
+      rb[i] = db[j];
     }
     const double t = kendallTauB(ra, rb);
     if (!std::isnan(t)) taus.push_back(t);
