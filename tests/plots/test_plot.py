@@ -5,6 +5,7 @@ config's row; the two-run page marks a known regression; bad inputs exit 2 with 
 Run: /usr/bin/python3 -m unittest tests/plots/test_plot.py (ctest does, label `plots`).
 """
 import csv
+import json
 import os
 import shutil
 import subprocess
@@ -17,6 +18,8 @@ import matplotlib.image
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PLOT = os.path.join(ROOT, "scripts", "plot")
 FIXTURE = os.path.join(ROOT, "tests", "data", "runs", "fixture")
+MATRIX_FIXTURE = os.path.join(ROOT, "tests", "data", "matrix", "fixture")
+MATRIX_PLOTS = ["ranks", "relative", "form_ratios"]
 PLOTS = ["techniques", "triangles", "steps", "ratios", "unrolling", "views", "fidelity"]
 
 
@@ -64,6 +67,35 @@ class Plot(unittest.TestCase):
             self.assertIn(f"<td>{name}</td>", page.replace("&quot;", '"'), name)
         self.assertIn("llvmpipe", page)
         self.assertNotIn("http", page.replace("http-equiv", ""), "no network references")
+
+    def test_matrix_page(self):
+        matrix = os.path.join(self.tmp, "matrix")
+        shutil.copytree(MATRIX_FIXTURE, matrix)
+        r = plot(matrix)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = os.path.join(matrix, "plots")
+        with open(os.path.join(out, "index.html")) as f:
+            page = f.read().replace("&quot;", '"').replace("&#x27;", "'")
+        for stem in MATRIX_PLOTS:
+            png = os.path.join(out, stem + ".png")
+            self.assertGreater(os.path.getsize(png), 10000, stem)
+            self.assertEqual(matplotlib.image.imread(png).shape[1], 1000, stem)
+            self.assertIn(f'src="{stem}.png"', page)
+        with open(os.path.join(MATRIX_FIXTURE, "matrix.json")) as f:
+            doc = json.load(f)
+        for finding in doc["findings"]:
+            self.assertIn(finding["statement"], page)
+        for renderer in doc["renderers"]:
+            self.assertIn(renderer["label"], page)
+        self.assertIn("<th>kendall_tau</th>", page)
+        self.assertNotIn("http", page.replace("http-equiv", ""), "no network references")
+
+    def test_matrix_without_its_keys_is_refused(self):
+        matrix = os.path.join(self.tmp, "broken")
+        os.makedirs(matrix)
+        with open(os.path.join(matrix, "matrix.json"), "w") as f:
+            json.dump({"schema_version": 1, "renderers": []}, f)
+        self.assert_bad(plot(matrix), "lacks")
 
     def test_two_runs_mark_a_known_regression(self):
         base = self.copy_fixture("base")
