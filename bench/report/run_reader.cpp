@@ -117,7 +117,7 @@ std::map<std::string, const ConfigResult*> resultsByName(const RunData& run) {
   return out;
 }
 
-RunData readRun(const std::string& dir) {
+RunData readRun(const std::string& dir, Samples samples_wanted) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) throw UsageError("no run directory '" + dir + "'");
   RunData run;
@@ -133,6 +133,7 @@ RunData readRun(const std::string& dir) {
                        run.results.back().spec.name + "' appears twice");
     }
   }
+  if (samples_wanted == Samples::if_present && !std::filesystem::exists(dir + "/samples.csv", ec)) return run;
   const CsvTable samples = readCsv(dir + "/samples.csv");
   for (const std::string& c : sampleColumns()) samples.column(c);
   for (std::size_t i = 0; i < samples.rows.size(); ++i) {

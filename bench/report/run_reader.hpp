@@ -24,6 +24,10 @@ std::map<std::string, const ConfigResult*> resultsByName(const RunData& run);
 // Throws UsageError, one line naming the file (and line) and what is wrong: a missing
 // directory or file, JSON that does not parse, a column absent, a value that does not parse,
 // samples of a config results.csv does not hold, or a frame count that disagrees.
-RunData readRun(const std::string& dir);
+// Samples::if_present reads a directory without samples.csv as results alone (no frames
+// attached): committed baselines leave large sample files out, and the matrix needs only the
+// medians and their intervals. Everything else needs the frames.
+enum class Samples { required, if_present };
+RunData readRun(const std::string& dir, Samples samples = Samples::required);
 
 }  // namespace texbench

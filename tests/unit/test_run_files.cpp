@@ -146,6 +146,20 @@ TEST_F(RunFiles, ReaderErrorsNameTheFileAndTheProblem) {
   EXPECT_NE(message(path("r")).find("is empty"), std::string::npos);
 }
 
+TEST_F(RunFiles, ABaselineWithoutSamplesReadsAsResultsWhereThatIsAsked) {
+  std::filesystem::create_directories(path("r"));
+  {
+    RunWriter w(path("r"), {{"renderer", "x"}});
+    w.add(timed("phong:view=45", 2.0, -1, 20));
+  }
+  std::filesystem::remove(path("r/samples.csv"));
+  EXPECT_THROW(readRun(path("r")), UsageError) << "compare and merge need the frames";
+  const RunData run = readRun(path("r"), Samples::if_present);
+  ASSERT_EQ(run.results.size(), 1u);
+  EXPECT_NEAR(run.results[0].median_ms, 2.05, 0.05);  // 2 + up to 0.1 of seeded noise
+  EXPECT_TRUE(run.results[0].cpu_ms.empty());
+}
+
 TEST(CsvReader, QuotedFieldsAndErrors) {
   const CsvTable t = parseCsv("a,b,c\r\n\"x,1\",\"say \"\"hi\"\"\",\"two\nlines\"\nlast,,\"\"", "t.csv");
   ASSERT_EQ(t.rows.size(), 2u);
