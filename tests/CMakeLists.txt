@@ -65,7 +65,8 @@ add_executable(texbench_cli_tests
 target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(texbench_cli_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_FILE:texbench>"
-  TEXBENCH_RUN_FIXTURE="${CMAKE_CURRENT_SOURCE_DIR}/data/runs/fixture")
+  TEXBENCH_RUN_FIXTURE="${CMAKE_CURRENT_SOURCE_DIR}/data/runs/fixture"
+  TEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(texbench_cli_tests texbench)
 gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
 

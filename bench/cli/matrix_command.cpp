@@ -36,7 +36,7 @@ int matrix(const MatrixCommandOptions& o) {
   if (o.runs.size() < 2)
     throw UsageError("matrix needs two or more run directories (runs of one suite on different stacks)");
   std::vector<RunData> runs;
-  for (const std::string& dir : o.runs) runs.push_back(readRun(dir, Samples::if_present));
+  for (const std::string& dir : o.runs) runs.push_back(readRun(dir, Samples::skipped));
   MatrixOptions options;
   options.reference = o.reference;
   options.seed = o.seed;

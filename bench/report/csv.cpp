@@ -6,12 +6,17 @@
 #include "core/errors.hpp"
 
 namespace texbench {
-namespace {
 
-std::string num(double v, const char* fmt = "%.6g") {
+std::string formatNumber(double v, const char* fmt) {
   char buf[40];
   std::snprintf(buf, sizeof buf, fmt, v);
   return buf;
+}
+
+namespace {
+
+std::string num(double v, const char* fmt = "%.6g") {
+  return formatNumber(v, fmt);
 }
 
 // Empty, not zero, where a value does not exist (no GPU time, no group ratio, no timing at all).

@@ -11,6 +11,8 @@
 namespace texbench {
 
 std::string csvField(const std::string& value);
+// A number as the reports write it: printf's `fmt` (six significant digits by default).
+std::string formatNumber(double v, const char* fmt = "%.6g");
 std::string csvRow(const std::vector<std::string>& fields);
 
 // results.csv's columns, in order (the README documents each).

@@ -8,10 +8,8 @@
 namespace texbench {
 namespace {
 
-std::string num(double v, const char* format = "%.4g") {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
+std::string num(double v, const char* format) {
+  return formatNumber(v, format);
 }
 
 nlohmann::ordered_json estimateJson(const Estimate& e) {

@@ -133,7 +133,7 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
                        run.results.back().spec.name + "' appears twice");
     }
   }
-  if (samples_wanted == Samples::if_present && !std::filesystem::exists(dir + "/samples.csv", ec)) return run;
+  if (samples_wanted == Samples::skipped) return run;
   const CsvTable samples = readCsv(dir + "/samples.csv");
   for (const std::string& c : sampleColumns()) samples.column(c);
   for (std::size_t i = 0; i < samples.rows.size(); ++i) {

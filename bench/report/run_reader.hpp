@@ -24,10 +24,11 @@ std::map<std::string, const ConfigResult*> resultsByName(const RunData& run);
 // Throws UsageError, one line naming the file (and line) and what is wrong: a missing
 // directory or file, JSON that does not parse, a column absent, a value that does not parse,
 // samples of a config results.csv does not hold, or a frame count that disagrees.
-// Samples::if_present reads a directory without samples.csv as results alone (no frames
-// attached): committed baselines leave large sample files out, and the matrix needs only the
-// medians and their intervals. Everything else needs the frames.
-enum class Samples { required, if_present };
+// Samples::skipped reads results.csv and meta.json alone, no frames attached, whether or not
+// samples.csv is there: the matrix needs only the medians and their intervals (and reading a
+// default run's 3 MB of samples would be most of its time), and committed baselines leave large
+// sample files out. Everything else needs the frames.
+enum class Samples { required, skipped };
 RunData readRun(const std::string& dir, Samples samples = Samples::required);
 
 }  // namespace texbench

@@ -15,6 +15,21 @@ def renderer_colours(labels):
     return {label: palette[i % len(palette)] for i, label in enumerate(labels)}
 
 
+def interval_points(rows, k, key, step, n):
+    """Renderer k's estimates `key` of the rows that have one: y (the row's slot, offset by k so
+    that the renderers stand side by side), value, and the interval's distances below and above."""
+    ys, vs, lo, hi = [], [], [], []
+    for i, c in enumerate(rows):
+        e = c["renderers"][k].get(key)
+        if not e:
+            continue
+        ys.append(i + (k - (n - 1) / 2) * step)
+        vs.append(e["value"])
+        lo.append(max(e["value"] - e["ci_low"], 0))
+        hi.append(max(e["ci_high"] - e["value"], 0))
+    return ys, vs, lo, hi
+
+
 def ranks(m):
     """A bump chart: x is the renderer, y a config's rank (1 = cheapest) there; lines that cross
     are techniques whose order the renderers disagree on."""
@@ -61,15 +76,7 @@ def relative(m):
     fig.suptitle(f"Cost relative to {m.reference} (same run), log scale", fontsize=13)
     height = 0.8 / n
     for k, label in enumerate(m.labels):
-        ys, vs, lo, hi = [], [], [], []
-        for i, c in enumerate(rows):
-            e = c["renderers"][k].get("relative")
-            if not e:
-                continue
-            ys.append(i + (k - (n - 1) / 2) * height)
-            vs.append(e["value"])
-            lo.append(max(e["value"] - e["ci_low"], 0))
-            hi.append(max(e["ci_high"] - e["value"], 0))
+        ys, vs, lo, hi = interval_points(rows, k, "relative", height, n)
         ax.barh(ys, vs, height=height, color=colours[label], label=label, xerr=[lo, hi], capsize=2,
                 error_kw={"elinewidth": 0.8})
     ax.set_yticks(range(len(rows)))
@@ -95,15 +102,7 @@ def ratios(m):
     fig.suptitle("Loop forms against their group's first form (unrolled; one-pass for emboss)", fontsize=13)
     step = 0.7 / n
     for k, label in enumerate(m.labels):
-        ys, vs, lo, hi = [], [], [], []
-        for i, c in enumerate(rows):
-            e = c["renderers"][k].get("ratio")
-            if not e:
-                continue
-            ys.append(i + (k - (n - 1) / 2) * step)
-            vs.append(e["value"])
-            lo.append(max(e["value"] - e["ci_low"], 0))
-            hi.append(max(e["ci_high"] - e["value"], 0))
+        ys, vs, lo, hi = interval_points(rows, k, "ratio", step, n)
         ax.errorbar(vs, ys, xerr=[lo, hi], fmt=MARKERS[k % len(MARKERS)], color=colours[label], label=label,
                     capsize=3, markersize=5)
     ax.set_yticks(range(len(rows)))

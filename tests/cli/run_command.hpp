@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace texbench::testing {
 
 struct CommandResult {
@@ -30,6 +32,15 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path);
 
 // Lines of text without the trailing newline.
 std::vector<std::string> lines(const std::string& text);
+
+// A JSON file texbench wrote, parsed (throws, failing the test, on garbage).
+nlohmann::json readJson(const std::string& path);
+
+// The index of column `name` in a CSV header; a failed expectation (and the size) when absent.
+std::size_t col(const std::vector<std::string>& header, const std::string& name);
+
+// `args` followed by `more`: a command line from shared pieces.
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more);
 
 // The bad-input contract: not killed, exit 2, nothing on stdout, exactly one line on stderr
 // starting "texbench: " and containing `needle`.

@@ -23,17 +23,6 @@ namespace fs = std::filesystem;
 
 const std::vector<std::string> kFast = {"--size", "48x48", "--min-time", "0.05", "--max-time", "0.15"};
 
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
-std::size_t col(const std::vector<std::string>& header, const std::string& name) {
-  const auto it = std::find(header.begin(), header.end(), name);
-  EXPECT_NE(it, header.end()) << name;
-  return static_cast<std::size_t>(it - header.begin());
-}
-
 class Ab : public ScratchDir {
  protected:
   CommandResult ab(std::vector<std::string> args, bool quiet = true) {

@@ -17,11 +17,6 @@ namespace fs = std::filesystem;
 
 const char kSuite[] = "texture:view=45\nnormal:view=45\nrelief:steps=6,2:form=unrolled|uniform:view=45\n";
 
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
 class MatrixCli : public ScratchDir {
  protected:
   void measure(const std::string& out, const std::string& suite_text, std::vector<std::string> stack) {
@@ -100,6 +95,32 @@ TEST_F(MatrixCli, RunsOfOtherSuitesShareTheirCommonConfigsAndTheRestIsNamed) {
   expectUsageError(runTexbench({"matrix", path("a"), path("b"), "--format", "html"}), "--format 'html'");
   expectUsageError(runTexbench({"matrix", path("a"), path("nothing-here")}), "nothing-here");
   EXPECT_FALSE(fs::exists(path("m"))) << "no output for refused input";
+}
+
+}  // namespace texbench::testing
+
+namespace texbench::testing {
+
+TEST(MatrixBaselines, TheCommittedMatrixIsWhatItsRunsGive) {
+  // reports/baselines holds three runs (no samples.csv) and their matrix; rebuilt with the same
+  // arguments, the seeded matrix must come out the same, so the committed figures stay what the
+  // committed runs say.
+  const std::string base = std::string(TEXBENCH_SOURCE_DIR) + "/reports/baselines/";
+  const CommandResult r = runTexbench({"matrix", base + "llvmpipe-egl/quick-128x128", base + "llvmpipe-osmesa/quick-128x128",
+                                       base + "softpipe-osmesa/quick-128x128", "--format", "json"},
+                                      {}, 60);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  nlohmann::json fresh = nlohmann::json::parse(r.out);
+  nlohmann::json committed = readJson(base + "matrix/quick-128x128/matrix.json");
+  for (const char* key : {"reference", "configs", "agreement", "findings", "notes"})
+    EXPECT_EQ(fresh[key], committed[key]) << key;
+  ASSERT_EQ(fresh["renderers"].size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    fresh["renderers"][i].erase("dir");  // committed from the repository's root: relative there
+    committed["renderers"][i].erase("dir");
+  }
+  EXPECT_EQ(fresh["renderers"], committed["renderers"]);
+  EXPECT_EQ(fresh["renderers"][2]["timing_source"], "gpu-query");
 }
 
 }  // namespace texbench::testing

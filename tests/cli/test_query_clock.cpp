@@ -20,35 +20,19 @@ const std::vector<std::string> kSoftpipe = {"--backend", "osmesa", "--driver", "
 const std::vector<std::string> kFast = {"--size", "32x32", "--min-time", "0.1", "--max-time", "0.4", "--quiet"};
 const char kSuite[] = "phong:view=45\nrelief:steps=6,2:form=unrolled|uniform:view=45\n";
 
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
-std::size_t col(const std::vector<std::string>& header, const std::string& name) {
-  const auto it = std::find(header.begin(), header.end(), name);
-  EXPECT_NE(it, header.end()) << name;
-  return static_cast<std::size_t>(it - header.begin());
-}
-
-std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b) {
-  a.insert(a.end(), b.begin(), b.end());
-  return a;
-}
-
 class QueryClock : public ScratchDir {
  protected:
   CommandResult run(const std::string& out, std::vector<std::string> extra = {}) {
     const std::string suite = write("s.suite", kSuite);
-    std::vector<std::string> args = concat(concat({"run", "--suite", suite, "--out", out}, kSoftpipe), kFast);
-    return runTexbench(concat(args, extra), {}, 120);
+    std::vector<std::string> args = with(with({"run", "--suite", suite, "--out", out}, kSoftpipe), kFast);
+    return runTexbench(with(args, extra), {}, 120);
   }
 };
 
 }  // namespace
 
 TEST(QueryClockInfo, SoftpipeIsJudgedTrustedAndSaysSo) {
-  const CommandResult r = runTexbench(concat({"info", "--json"}, kSoftpipe), {}, 60);
+  const CommandResult r = runTexbench(with({"info", "--json"}, kSoftpipe), {}, 60);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["renderer"], "softpipe");
@@ -129,7 +113,7 @@ TEST_F(QueryClock, CompareJudgesQueryTimedRunsOnTheQueryClock) {
 
 TEST_F(QueryClock, AbMeasuresBothSidesOnTheQueryClock) {
   const std::string suite = write("s.suite", kSuite);
-  const CommandResult r = runTexbench(concat(concat({"ab", "--base-exe", TEXBENCH_BINARY, "--suite", suite, "--out",
+  const CommandResult r = runTexbench(with(with({"ab", "--base-exe", TEXBENCH_BINARY, "--suite", suite, "--out",
                                                      path("ab"), "--repetitions", "2", "--max-repetitions", "2"},
                                                     kSoftpipe),
                                              kFast),

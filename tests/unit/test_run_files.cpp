@@ -154,7 +154,7 @@ TEST_F(RunFiles, ABaselineWithoutSamplesReadsAsResultsWhereThatIsAsked) {
   }
   std::filesystem::remove(path("r/samples.csv"));
   EXPECT_THROW(readRun(path("r")), UsageError) << "compare and merge need the frames";
-  const RunData run = readRun(path("r"), Samples::if_present);
+  const RunData run = readRun(path("r"), Samples::skipped);
   ASSERT_EQ(run.results.size(), 1u);
   EXPECT_NEAR(run.results[0].median_ms, 2.05, 0.05);  // 2 + up to 0.1 of seeded noise
   EXPECT_TRUE(run.results[0].cpu_ms.empty());
