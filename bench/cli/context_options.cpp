@@ -22,14 +22,14 @@ ContextRequest toContextRequest(const ContextOptions& options) {
                      " is negative; use an index from `texbench info`");
   }
   if (options.device >= 0) request.device = options.device;
-  if (!options.driver.empty()) request.driver = parseDriver(options.driver, request.backend);
+  if (options.driver) request.driver = parseDriver(*options.driver, request.backend);
   return request;
 }
 
 std::vector<std::string> contextArgs(const ContextOptions& options) {
   std::vector<std::string> a{"--backend", options.backend};
   if (options.device >= 0) a.insert(a.end(), {"--device", std::to_string(options.device)});
-  if (!options.driver.empty()) a.insert(a.end(), {"--driver", options.driver});
+  if (options.driver) a.insert(a.end(), {"--driver", *options.driver});
   return a;
 }
 

@@ -3,6 +3,7 @@
 // ContextRequest at the edge.
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 
 #include "gl/context.hpp"
@@ -12,7 +13,7 @@ namespace texbench {
 struct ContextOptions {
   std::string backend = "egl";
   int device = -1;     // -1: not given, prefer hardware
-  std::string driver;  // empty: not given, Mesa's default (or the user's GALLIUM_DRIVER)
+  std::optional<std::string> driver;  // not given: Mesa's default (or the user's GALLIUM_DRIVER)
 };
 
 void addContextOptions(CLI::App& command, ContextOptions& options);

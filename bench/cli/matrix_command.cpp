@@ -23,8 +23,14 @@ struct MatrixCommandOptions {
   std::uint64_t seed = 1;
 };
 
+// Labels and paths come from the runs' own files: bytes that are not UTF-8 are replaced, not
+// an exception half-way through the output.
+std::string jsonText(const Matrix& m) {
+  return matrixJson(m).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
 std::string render(const Matrix& m, const std::string& format) {
-  if (format == "json") return matrixJson(m).dump(2) + "\n";
+  if (format == "json") return jsonText(m);
   if (format == "csv") return matrixCsv(m);
   if (format == "markdown") return matrixMarkdown(m);
   return matrixText(m);
@@ -41,15 +47,18 @@ int matrix(const MatrixCommandOptions& o) {
   options.reference = o.reference;
   options.seed = o.seed;
   const Matrix m = buildMatrix(runs, options);
+  // Every text is made before anything is written, so a failure leaves no partial directory.
+  const std::string printed = render(m, o.format);
   if (!o.out.empty()) {
+    const std::string json = jsonText(m), csv = matrixCsv(m), markdown = matrixMarkdown(m);
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (ec) throw UsageError("cannot create --out directory '" + o.out + "': " + ec.message());
-    writeFileAtomically(o.out + "/matrix.json", matrixJson(m).dump(2) + "\n");
-    writeFileAtomically(o.out + "/matrix.csv", matrixCsv(m));
-    writeFileAtomically(o.out + "/matrix.md", matrixMarkdown(m));
+    writeFileAtomically(o.out + "/matrix.json", json);
+    writeFileAtomically(o.out + "/matrix.csv", csv);
+    writeFileAtomically(o.out + "/matrix.md", markdown);
   }
-  std::cout << render(m, o.format);
+  std::cout << printed;
   return 0;
 }
 
@@ -65,7 +74,8 @@ std::function<int()> addMatrixCommand(CLI::App& app) {
   cmd->add_option("--reference", o->reference,
                   "Config every cost is relative to (default: the texture config, else phong's, else the first)");
   cmd->add_option("--format", o->format, "What to print: text (default), markdown, json or csv");
-  cmd->add_option("--seed", o->seed, "Seed of the rank-agreement bootstrap (default 1)");
+  cmd->add_option("--seed", o->seed, "Seed of the rank-agreement bootstrap (default 1)")
+      ->check(CLI::NonNegativeNumber);
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     return matrix(*o);

@@ -19,6 +19,30 @@ std::string metaString(const RunData& run, const char* key) {
   return it != run.meta.end() && it->is_string() ? it->get<std::string>() : "";
 }
 
+// The last components of `dir`, as few as tell it from every other run's directory:
+// "tuesday", or "tue/runs/llvmpipe-egl-0" where scripts/matrix named both runs alike.
+std::string distinctPath(const std::string& dir, const std::vector<MatrixRenderer>& all) {
+  const auto parts = [](const std::string& d) {
+    std::vector<std::string> v;
+    for (const auto& p : std::filesystem::path(d).lexically_normal())
+      if (!p.empty() && p != "/") v.push_back(p.string());
+    return v;
+  };
+  const std::vector<std::string> mine = parts(dir);
+  for (std::size_t n = 1; n <= mine.size(); ++n) {
+    const auto tail = [&](const std::vector<std::string>& v) {
+      std::string t;
+      for (std::size_t i = v.size() >= n ? v.size() - n : 0; i < v.size(); ++i) t += (t.empty() ? "" : "/") + v[i];
+      return t;
+    };
+    bool unique = true;
+    for (const MatrixRenderer& other : all)
+      if (other.dir != dir && tail(parts(other.dir)) == tail(mine)) unique = false;
+    if (unique) return tail(mine);
+  }
+  return dir;
+}
+
 // Labels name the stack; two runs on one stack (two machines, two dates) get their directory's
 // name beside it so that every column stays distinguishable.
 std::vector<MatrixRenderer> renderersOf(const std::vector<RunData>& runs) {
@@ -33,13 +57,16 @@ std::vector<MatrixRenderer> renderersOf(const std::vector<RunData>& runs) {
     r.size = metaString(run, "size");
     r.suite = metaString(run, "suite");
     const auto stack = run.meta.find("stack");
-    if (stack != run.meta.end() && stack->is_object()) r.driver = stack->value("driver", "");
+    if (stack != run.meta.end() && stack->is_object()) {
+      const auto driver = stack->find("driver");
+      if (driver != stack->end() && driver->is_string()) r.driver = driver->get<std::string>();
+    }
     r.label = stackLabel(r.renderer.empty() ? "unknown renderer" : r.renderer, r.backend.empty() ? "?" : r.backend);
     ++uses[r.label];
     out.push_back(std::move(r));
   }
   for (MatrixRenderer& r : out) {
-    if (uses[r.label] > 1) r.label += " [" + std::filesystem::path(r.dir).filename().string() + "]";
+    if (uses[r.label] > 1) r.label += " [" + distinctPath(r.dir, out) + "]";
   }
   return out;
 }
@@ -147,15 +174,19 @@ Agreement agreementOf(const Matrix& m, std::size_t a, std::size_t b, const Matri
   for (const MatrixRow& row : m.rows) {
     const MatrixCell &ca = row.cells[a], &cb = row.cells[b];
     if (!row.ranked || !ca.ok() || !cb.ok()) continue;
+    const double ea = logStandardError(ca.ci_low_ms, ca.ci_high_ms, o.level);
+    const double eb = logStandardError(cb.ci_low_ms, cb.ci_high_ms, o.level);
+    if (std::isnan(ea) || std::isnan(eb)) continue;  // precision unknown: left out of the ranking's test
     xa.push_back(std::log(ca.median_ms));
     xb.push_back(std::log(cb.median_ms));
-    sa.push_back(logStandardError(ca.ci_low_ms, ca.ci_high_ms, o.level));
-    sb.push_back(logStandardError(cb.ci_low_ms, cb.ci_high_ms, o.level));
+    sa.push_back(ea);
+    sb.push_back(eb);
   }
   g.configs = static_cast<int>(xa.size());
   if (xa.size() < 3) return g;  // two points always agree or disagree entirely: no information
-  g.tau.present = true;
-  g.tau.value = kendallTauB(xa, xb);
+  const double tau = kendallTauB(xa, xb);
+  if (std::isnan(tau)) return g;  // one renderer gave every config the same time: no ranking
+  g.tau.value = tau;
   SplitMix64 rng(o.seed * 0x9E3779B97F4A7C15ull + a * 1000 + b);
   const auto gaussian = [&rng] {
     // Box-Muller from two uniforms in (0, 1].
@@ -180,6 +211,7 @@ Agreement agreementOf(const Matrix& m, std::size_t a, std::size_t b, const Matri
     if (!std::isnan(t)) taus.push_back(t);
   }
   if (taus.empty()) return g;
+  g.tau.present = true;
   const Interval iv = percentileInterval(taus, o.level);
   g.tau.low = iv.low;
   g.tau.high = iv.high;
@@ -189,13 +221,16 @@ Agreement agreementOf(const Matrix& m, std::size_t a, std::size_t b, const Matri
 }  // namespace
 
 double logStandardError(double low, double high, double level) {
-  if (!(low > 0) || !(high >= low)) return 0;
+  if (!(low > 0) || !(high >= low) || !std::isfinite(high)) return std::nan("");
   return (std::log(high) - std::log(low)) / (2 * normalQuantile((1 + level) / 2));
 }
 
 Estimate ratioOfMedians(double a, double a_low, double a_high, double b, double b_low, double b_high, double level) {
   if (!(a > 0) || !(b > 0)) return {};
+  // A median without a usable interval has no known precision: no estimate, rather than an
+  // exact one.
   const double se = std::hypot(logStandardError(a_low, a_high, level), logStandardError(b_low, b_high, level));
+  if (std::isnan(se)) return {};
   const double z = normalQuantile((1 + level) / 2), r = a / b;
   return {true, r, r * std::exp(-z * se), r * std::exp(z * se)};
 }
@@ -203,6 +238,14 @@ Estimate ratioOfMedians(double a, double a_low, double a_high, double b, double 
 Matrix buildMatrix(const std::vector<RunData>& runs, const MatrixOptions& o) {
   if (runs.size() < 2)
     throw UsageError("matrix needs two or more run directories (runs of one suite on different stacks)");
+  std::set<std::string> seen;
+  for (const RunData& run : runs) {
+    std::error_code ec;
+    std::filesystem::path canonical = std::filesystem::weakly_canonical(run.dir, ec);
+    if (!canonical.has_filename()) canonical = canonical.parent_path();  // "dir/" is "dir"
+    if (!seen.insert(ec ? run.dir : canonical.string()).second)
+      throw UsageError("run directory '" + run.dir + "' is given twice; give each stack's run once");
+  }
   Matrix m;
   m.level = o.level;
   m.renderers = renderersOf(runs);
@@ -215,9 +258,11 @@ Matrix buildMatrix(const std::vector<RunData>& runs, const MatrixOptions& o) {
   for (const RunData& run : runs) index.push_back(resultsByName(run));
   // A group's first member in the first run's file order, whether or not every run has it:
   // its members' ratios are to that config.
-  std::map<int, std::string> first_of_group;
-  for (const ConfigResult& r : runs[0].results)
-    if (r.spec.group >= 0) first_of_group.try_emplace(r.spec.group, r.spec.name);
+  std::vector<std::map<int, std::string>> firsts(runs.size());
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    for (const ConfigResult& r : runs[k].results)
+      if (r.spec.group >= 0) firsts[k].try_emplace(r.spec.group, r.spec.name);
+  std::map<int, std::string>& first_of_group = firsts[0];
   for (const std::string& name : names) {
     const ConfigResult& first = *lookup(index[0], name);
     MatrixRow row{name, first.spec.technique, first.form, first.spec.mesh, first.spec.texture, first.spec.view,
@@ -229,7 +274,10 @@ Matrix buildMatrix(const std::vector<RunData>& runs, const MatrixOptions& o) {
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const ConfigResult& r = *lookup(index[k], name);
       row.cells.push_back(cellOf(r));
-      if (!row.group_first.empty() && r.status == "ok" && r.ratio > 0)
+      // A run whose group starts with another config (another suite file, a --filter) measured
+      // its ratio against that one: not the same statement, so none here.
+      const bool same_first = r.spec.group >= 0 && firsts[k][r.spec.group] == row.group_first;
+      if (!row.group_first.empty() && same_first && r.status == "ok" && r.ratio > 0)
         row.cells.back().ratio = {true, r.ratio, r.ratio_ci_low, r.ratio_ci_high};
     }
     m.rows.push_back(std::move(row));

@@ -83,16 +83,17 @@ struct Matrix {
   double level = 0.95;
 };
 
-// Throws UsageError: fewer than two runs, no config in common, a --reference that is not a
-// config every run measured ok.
+// Throws UsageError: fewer than two runs, one directory given twice, no config in common, a
+// --reference that is not a config every run measured ok.
 Matrix buildMatrix(const std::vector<RunData>& runs, const MatrixOptions& options);
 
 // The log-scale standard error of a median from its reported interval (the runs' own bootstrap,
-// clustered by repetition where there were several): (log high - log low) / (2 z).
+// clustered by repetition where there were several): (log high - log low) / (2 z); NaN for an
+// interval that is missing or impossible (low <= 0, high < low).
 double logStandardError(double low, double high, double level);
 
 // a over b from two independently measured medians with their intervals: the log ratio's
-// standard errors add in quadrature.
+// standard errors add in quadrature. Absent when a median is not positive or an interval unusable.
 Estimate ratioOfMedians(double a, double a_low, double a_high, double b, double b_low, double b_high, double level);
 
 }  // namespace texbench

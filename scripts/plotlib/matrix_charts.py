@@ -58,7 +58,7 @@ def ranks(m):
     agreement = "; ".join(
         f"{g['a']} ~ {g['b']}: tau {g['kendall_tau']['value']:.2f} "
         f"[{g['kendall_tau']['ci_low']:.2f}, {g['kendall_tau']['ci_high']:.2f}]"
-        for g in m.agreement if g.get("kendall_tau"))
+        for g in m.agreement if g.get("kendall_tau") and g["kendall_tau"].get("value") is not None)
     fig.text(0.5, 0.01, "Kendall's tau-b with 95% bootstrap interval: " + agreement, ha="center", fontsize=8,
              color="#555555")
     return finish(fig)

@@ -94,6 +94,8 @@ TEST_F(MatrixCli, RunsOfOtherSuitesShareTheirCommonConfigsAndTheRestIsNamed) {
   expectUsageError(runTexbench({"matrix", path("a"), path("b"), "--reference", "relief"}), "--reference 'relief'");
   expectUsageError(runTexbench({"matrix", path("a"), path("b"), "--format", "html"}), "--format 'html'");
   expectUsageError(runTexbench({"matrix", path("a"), path("nothing-here")}), "nothing-here");
+  expectUsageError(runTexbench({"matrix", path("a"), path("a") + "/"}), "given twice");
+  expectUsageError(runTexbench({"matrix", path("a"), path("b"), "--seed", "-1"}), "--seed");
   EXPECT_FALSE(fs::exists(path("m"))) << "no output for refused input";
 }
 

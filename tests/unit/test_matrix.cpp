@@ -214,3 +214,47 @@ TEST(MatrixReport, CsvHasARowPerConfigAndRenderer) {
 }
 
 }  // namespace texbench
+
+namespace texbench {
+
+TEST(MatrixEdges, OneDirectoryTwiceIsRefusedAndLabelsTakeWhatTellsThemApart) {
+  const std::vector<ConfigResult> one = {config("texture", "texture", 1), config("bump", "bump", 2)};
+  EXPECT_THROW(buildMatrix({run("x", one, "/tmp/a"), run("x", one, "/tmp/a/")}, {}), UsageError);
+  const Matrix m = buildMatrix({run("x", one, "/m/mon/runs/x-0"), run("x", one, "/m/tue/runs/x-0")}, {});
+  EXPECT_EQ(m.renderers[0].label, "x (egl) [mon/runs/x-0]");
+  EXPECT_EQ(m.renderers[1].label, "x (egl) [tue/runs/x-0]");
+}
+
+TEST(MatrixEdges, AMedianWithoutAnIntervalHasNoKnownPrecision) {
+  std::vector<RunData> runs = twoRenderers();
+  runs[1].results[1].ci_low_ms = 0;  // normal on slow: interval missing
+  runs[1].results[1].ci_high_ms = 0;
+  const Matrix m = buildMatrix(runs, {});
+  EXPECT_FALSE(row(m, "normal").cells[1].relative.present);
+  EXPECT_EQ(finding(m, "relief:form=unrolled costs more than normal").untested, std::vector<std::string>{"slow (egl)"});
+  EXPECT_EQ(m.agreement[0].configs, 2) << "left out of the ranking's test";
+  EXPECT_FALSE(m.agreement[0].tau.present);
+}
+
+TEST(MatrixEdges, ARatioToAnotherFirstMemberIsNotTheSameStatement) {
+  std::vector<RunData> runs = twoRenderers();
+  // The slow run's group starts with its uniform member: its ratios are to that one.
+  std::swap(runs[1].results[2], runs[1].results[3]);
+  const Matrix m = buildMatrix(runs, {});
+  const Finding& uniform = finding(m, "uniform is slower than unrolled for relief");
+  EXPECT_EQ(uniform.untested, std::vector<std::string>{"slow (egl)"});
+  EXPECT_EQ(uniform.holds, std::vector<std::string>{"fast (egl)"});
+}
+
+TEST(MatrixEdges, ARendererThatTimedEverythingAlikeHasNoRanking) {
+  std::vector<ConfigResult> a, b;
+  for (const char* n : {"texture", "bump", "normal"}) {
+    a.push_back(config(n, n, 1 + a.size()));
+    b.push_back(config(n, n, 5));
+  }
+  const Matrix m = buildMatrix({run("x", a), run("y", b)}, {});
+  EXPECT_FALSE(m.agreement[0].tau.present);
+  EXPECT_TRUE(matrixJson(m)["agreement"][0]["kendall_tau"].is_null());
+}
+
+}  // namespace texbench
