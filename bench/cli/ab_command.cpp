@@ -39,7 +39,7 @@ struct Side {
 
 // What a side's child said about itself replaces what the parent assumed: the executable may be
 // another texbench build, and its args another backend or size.
-constexpr const char* kChildKeys[] = {"renderer", "vendor", "version", "glsl_version", "backend", "device",
+constexpr const char* kChildKeys[] = {"renderer", "vendor", "version", "glsl_version", "backend", "device", "context_notes",
                                       "stack", "width", "height", "size", "git_commit", "build_type",
                                       "texbench_version", "executable"};
 

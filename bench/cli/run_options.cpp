@@ -122,6 +122,9 @@ MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s)
   MeasuringContext m;
   m.context = createContext(toContextRequest(o.context));
   m.caps = queryCapabilities(*m.context);
+  // A device that failed before the one that runs is said at once, not only in meta.json.
+  for (const std::string& note : m.context->info().notes)
+    if (note.rfind("fell back", 0) == 0) std::cerr << "texbench: note: " << note << '\n';
   // A size the driver refuses is bad input: refuse it before any report file exists.
   { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
   if (o.gpu_queries == "on" && m.caps.timer_query_bits == 0)
@@ -146,6 +149,7 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, s
   meta["backend"] = backendName(m.context->info().backend);
   meta["device"] = m.context->info().device.name;
   meta["stack"] = stackMeta(m.context->info(), m.caps);
+  meta["context_notes"] = m.context->info().notes;  // versions refused, devices fallen back from
   meta["timing_source"] = timingSourceName(m.trust.source);
   meta["timer_trust"] = m.trust.reason;
   meta["gpu_queries"] = m.gpu_queries;

@@ -165,8 +165,10 @@ class EglContext final : public Context {
 };
 
 // Tries each version of the ladder on one device; returns the context or the reason it failed.
+// `earlier` names the devices that failed before it: a context made after a fallback says so.
 std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& device,
-                                   const std::vector<DeviceInfo>& all, bool debug, std::string& failure) {
+                                   const std::vector<DeviceInfo>& all, bool debug, std::string& failure,
+                                   const std::string& earlier) {
   EGLDisplay display = api.getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device.handle, nullptr);
   EGLint major = 0;
   EGLint minor = 0;
@@ -191,6 +193,11 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
     }
   }
   ContextInfo info{Backend::egl, device.info, all, std::nullopt, {}, {}};
+  if (!earlier.empty()) {
+    // Not silent: the renderer that runs is not the one preferred, and the user must see why.
+    info.notes.push_back("fell back to device " + std::to_string(device.info.index) + " (" + device.info.name +
+                         ") because " + earlier + "; pass --device to choose");
+  }
   for (const GlVersion& v : contextVersionLadder()) {
     // clang-format off: one attribute pair a line
     const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
@@ -249,7 +256,7 @@ std::unique_ptr<Context> createEglContext(std::optional<int> device, bool debug)
   std::string failures;
   for (const EglDevice* d : order) {
     std::string failure;
-    if (auto context = tryDevice(api, *d, infos, debug, failure)) return context;
+    if (auto context = tryDevice(api, *d, infos, debug, failure, failures)) return context;
     if (!failures.empty()) failures += "; ";
     failures += "device " + std::to_string(d->info.index) + " (" + d->info.name + "): " + failure;
   }
