@@ -33,7 +33,13 @@ std::pair<int, int> parseSize(std::string_view text) {
   const std::size_t x = text.find('x');
   if (x == std::string_view::npos)
     throw UsageError("--size '" + std::string(text) + "' is not WIDTHxHEIGHT (e.g. 512x512)");
-  return {positiveInt("--size", text.substr(0, x)), positiveInt("--size", text.substr(x + 1))};
+  // The whole value in the message: "--size '9x'" says more than "'' is not a whole number".
+  try {
+    return {positiveInt("--size", text.substr(0, x)), positiveInt("--size", text.substr(x + 1))};
+  } catch (const UsageError&) {
+    throw UsageError("--size '" + std::string(text) +
+                     "' is not WIDTHxHEIGHT in positive whole pixels (e.g. 512x512)");
+  }
 }
 
 bool parseOnOff(std::string_view flag, std::string_view text) {

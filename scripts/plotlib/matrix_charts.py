@@ -67,7 +67,10 @@ def ranks(m):
 def relative(m):
     """Horizontal bars, log scale: each representative config's cost over the reference config
     of its own run, one bar per renderer, with 95% intervals."""
-    rows = [c for c in m.ranked() if any(cell.get("relative") for cell in c["renderers"])]
+    # `null` draws nothing (softpipe times it at a few microseconds of GPU time): on a log axis
+    # it would stretch the scale over five decades and crowd every technique into one.
+    rows = [c for c in m.ranked()
+            if c["technique"] != "null" and any(cell.get("relative") for cell in c["renderers"])]
     if not rows:
         return None
     colours = renderer_colours(m.labels)
@@ -87,6 +90,8 @@ def relative(m):
     ax.set_xlabel(f"median / median of {m.reference}")
     ax.legend(fontsize=8, loc="lower right")
     ax.grid(axis="x", alpha=0.3, which="both")
+    fig.text(0.5, 0.01, "null (the empty frame) left out; each bar is over its own run's reference",
+             ha="center", fontsize=8, color="#555555")
     return finish(fig)
 
 

@@ -171,6 +171,11 @@ TEST(Parse, StepsSizesSwitchesAndParams) {
     EXPECT_THROW(parseSteps(bad), UsageError) << bad;
   EXPECT_EQ(parseSize("640x480"), (std::pair{640, 480}));
   for (const char* bad : {"640", "0x10", "ax3", "10x"}) EXPECT_THROW(parseSize(bad), UsageError) << bad;
+  try {
+    parseSize("9x");
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--size '9x' is not WIDTHxHEIGHT"), std::string::npos) << e.what();
+  }
   EXPECT_TRUE(parseOnOff("--shadow", "on"));
   EXPECT_FALSE(parseOnOff("--shadow", "off"));
   EXPECT_THROW(parseOnOff("--shadow", "yes"), UsageError);
