@@ -94,3 +94,8 @@ add_test(NAME plots.scripts_plot
          COMMAND /usr/bin/python3 -m unittest -v test_plot
          WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/plots")
 set_tests_properties(plots.scripts_plot PROPERTIES LABELS plots ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
+# scripts: the user-facing scripts end to end on the build under test.
+add_test(NAME scripts.matrix
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_matrix.sh" "$<TARGET_FILE:texbench>")
+set_tests_properties(scripts.matrix PROPERTIES LABELS scripts TIMEOUT 300)
