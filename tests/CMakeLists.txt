@@ -93,7 +93,9 @@ set_tests_properties(shaders.every_technique_program PROPERTIES LABELS shaders)
 add_test(NAME plots.scripts_plot
          COMMAND /usr/bin/python3 -m unittest -v test_plot
          WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/plots")
-set_tests_properties(plots.scripts_plot PROPERTIES LABELS plots ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+# The two-run page asks the build under test's `texbench compare` for its verdicts.
+set_tests_properties(plots.scripts_plot PROPERTIES LABELS plots
+                     ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;TEXBENCH=$<TARGET_FILE:texbench>")
 
 # scripts: the user-facing scripts end to end on the build under test.
 add_test(NAME scripts.matrix

@@ -302,40 +302,31 @@ def fidelity(run):
     return fig
 
 
-def compare(base, current, threshold):
-    """Per config current/base with a bootstrap CI, sorted; returns (figure, table rows)."""
-    base_rows = {r["name"]: r for r in base.ok_rows()}
-    cur_rows = {r["name"]: r for r in current.ok_rows()}
-    common = [n for n in cur_rows if n in base_rows]
-    if not common:
+def compare(base, current, decided, threshold):
+    """Per config current/base as `texbench compare` judged it (`decided`: its JSON), sorted by
+    ratio; returns (figure, table rows). No rule of its own: verdicts, ratios and intervals are
+    the gate's."""
+    table = [{"name": c["name"], "verdict": c["verdict"], "ratio": c["ratio"], "low": c["ci_low"],
+              "high": c["ci_high"], "base_ms": c.get("base_ms"), "current_ms": c.get("current_ms")}
+             for c in decided["configs"] if c.get("ratio") is not None and c.get("ci_low") is not None]
+    if not table:
         raise run_data.InputError(f"'{base.dir}' and '{current.dir}' have no successful config in common")
-    bs, cs = base.samples(), current.samples()
-    table = []
-    for name in common:
-        if name not in bs or name not in cs or bs[name].size == 0 or cs[name].size == 0:
-            continue
-        ratio, low, high = run_data.ratio_ci(bs[name], cs[name])
-        # texbench compare's bands (without its Holm correction): unchanged within half the threshold.
-        verdict = "regressed" if low > 1 + threshold else "improved" if high < 1 - threshold else \
-                  "unchanged" if low >= 1 - threshold / 2 and high <= 1 + threshold / 2 else "inconclusive"
-        table.append({"name": name, "base_ms": base_rows[name]["median_ms"],
-                      "current_ms": cur_rows[name]["median_ms"], "ratio": ratio, "low": low, "high": high,
-                      "verdict": verdict})
     table.sort(key=lambda t: t["ratio"])
     height = max(HEIGHT, 0.22 * len(table) + 1.5)
-    fig, ax = figure(f"Current over base, per config (regressed: whole 95% CI above {1 + threshold:g})",
+    fig, ax = figure(f"Current over base, per config, as texbench compare judged it (threshold {threshold:g})",
                      f"base: {base.describe()}\ncurrent: {current.describe()}", height=height)
     ax = ax[0][0]
-    colours = {"regressed": "#c44e52", "improved": "#55a868", "unchanged": "#4878a8", "inconclusive": "#999999"}
+    colours = {"regressed": "#c44e52", "improved": "#55a868", "unchanged": "#4878a8", "inconclusive": "#999999",
+               "image-changed": "#8172b2", "failed": "#333333"}
     for i, t in enumerate(table):
-        ax.errorbar([t["ratio"]], [i], xerr=[[t["ratio"] - t["low"]], [t["high"] - t["ratio"]]], fmt="o",
-                    capsize=3, color=colours[t["verdict"]])
+        ax.errorbar([t["ratio"]], [i], xerr=[[max(t["ratio"] - t["low"], 0)], [max(t["high"] - t["ratio"], 0)]],
+                    fmt="o", capsize=3, color=colours.get(t["verdict"], "#999999"))
     ax.axvline(1.0, color="black", linewidth=0.8)
     ax.axvspan(1 - threshold / 2, 1 + threshold / 2, color="#dddddd", alpha=0.5, zorder=0)
     for edge in (1 - threshold, 1 + threshold):
         ax.axvline(edge, color="#888888", linewidth=0.8, linestyle="--")
     ax.set_yticks(range(len(table)), [short(t["name"]) for t in table], fontsize=7)
-    ax.set_xlabel("ratio of median frame times, current / base, 95% bootstrap CI")
+    ax.set_xlabel(f"ratio current / base, {decided.get('level', 0.95) * 100:g}% interval ({decided.get('unit', '')})")
     handles = [plt.Line2D([], [], marker="o", linestyle="", color=c, label=v) for v, c in colours.items()
                if any(t["verdict"] == v for t in table)]
     ax.legend(handles=handles, fontsize=8, loc="lower right")

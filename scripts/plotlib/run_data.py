@@ -114,14 +114,3 @@ class Run:
         size = f"{m.get('width', '?')}x{m.get('height', '?')}" if "width" in m else m.get("size", "?")
         return (f"{m.get('renderer', '?')} ({m.get('backend', '?')}), {size}, "
                 f"timing {m.get('timing_source', '?')}, suite {m.get('suite', '?')}, {m.get('date', '?')}")
-
-
-def ratio_ci(base, current, resamples=2000, seed=1, level=0.95):
-    """Ratio of medians current/base and its percentile-bootstrap interval (independent resampling:
-    the two runs were measured apart)."""
-    rng = np.random.default_rng(seed)
-    b = rng.choice(base, size=(resamples, base.size), replace=True)
-    c = rng.choice(current, size=(resamples, current.size), replace=True)
-    ratios = np.median(c, axis=1) / np.median(b, axis=1)
-    low, high = np.quantile(ratios, [(1 - level) / 2, (1 + level) / 2])
-    return float(np.median(current) / np.median(base)), float(low), float(high)

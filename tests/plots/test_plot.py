@@ -126,6 +126,15 @@ class Plot(unittest.TestCase):
             page = f.read()
         self.assertIn('<tr class="regressed"><td>' + slow + "</td><td>regressed</td>", page)
         self.assertEqual(page.count('<tr class="regressed">'), 1, "only the slowed config")
+        # No rule of its own: every config's class on the page is texbench compare's verdict.
+        decided = json.loads(subprocess.run(
+            [os.environ["TEXBENCH"], "compare", base, current, "--format", "json", "--allow-mismatch"],
+            capture_output=True, text=True, timeout=300).stdout)
+        self.assertIn("texbench compare: " + decided["summary"], page.replace("&#x27;", "'"))
+        for c in decided["configs"]:
+            if c.get("ratio") is not None:
+                self.assertIn(f'<tr class="{c["verdict"]}"><td>{c["name"]}</td>', page.replace("&quot;", '"'),
+                              c["name"])
         self.assertGreater(os.path.getsize(os.path.join(self.tmp, "cmp", "compare.png")), 10000)
 
     def test_pareto_frontier(self):
