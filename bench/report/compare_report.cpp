@@ -16,8 +16,9 @@ std::string fmt(const char* f, double v) {
 std::string method(const Comparison& c, const ComparisonOptions& o) {
   const std::string level = fmt("%.0f%%", o.gate.level * 100);
   std::string m = c.unit == "pairs"
-                      ? "ratio current/base: geometric mean of the pairs' ratios of medians, " + level +
-                            " t interval over pairs of launches (texbench ab)"
+                      ? "ratio current/base: exp of the 20% trimmed mean of the pairs' log ratios (each the "
+                        "median over their common rounds; untrimmed below 5 pairs), " + level +
+                            " Yuen's t interval over pairs of launches (texbench ab)"
                       : "ratio current/base of medians, " + level + " bootstrap CI over " +
                             (c.unit.empty() ? "frames" : c.unit);
   m += "; threshold " + fmt("%g%%", o.gate.threshold * 100) + ", Holm-corrected alpha " + fmt("%g", o.gate.alpha);
