@@ -6,6 +6,9 @@
 
 #include "core/errors.hpp"
 #include "core/parse.hpp"
+#include "geometry/mapping.hpp"
+#include "geometry/mesh_source.hpp"
+#include "textures/texture_source.hpp"
 
 namespace texbench {
 namespace {
@@ -44,18 +47,25 @@ int integer(const std::string& key, const std::string& v) {
   return static_cast<int>(d);
 }
 
-// Applies one field's single value to the spec.
+// Applies one field's single value to the spec. The scene fields go through the parsers
+// `render` uses, so a typo (`mesh=plnae`) is refused with the line and the known names before
+// anything runs, not found mid-run as a failed config.
 void apply(ConfigSpec& c, const TechniqueInfo& t, const std::string& key, const std::string& v) {
-  if (key == "mesh")
+  if (key == "mesh") {
+    parseMeshSpec(v);
     c.mesh = v;
-  else if (key == "tess")
+  } else if (key == "tess")
     c.tess = integer("tess", v);
-  else if (key == "mapping")
+  else if (key == "mapping") {
+    parseMapping(v);
     c.mapping = v;
-  else if (key == "texture")
+  } else if (key == "texture") {
+    parseTextureSpec(v);
     c.texture = v;
-  else if (key == "texture-size")
+  } else if (key == "texture-size") {
     c.texture_size = integer("texture-size", v);
+    validateTextureSize(c.texture_size);
+  }
   else if (key == "view")
     c.view = parseNumber("view", v);
   else if (key == "steps") {

@@ -1,6 +1,9 @@
 // Every bad input: one line on stderr naming what failed and what to try, exit 2, no crash.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "run_command.hpp"
 
 namespace texbench::testing {
@@ -52,6 +55,15 @@ TEST(Cli, HelpAndVersionExitZero) {
   const CommandResult version = runTexbench({"--version"});
   EXPECT_EQ(version.exit_code, 0);
   EXPECT_NE(version.out.find("texbench "), std::string::npos);
+}
+
+TEST(SuiteErrors, ATypoInASuiteFieldIsRefusedBeforeAnythingIsWritten) {
+  const std::string suite = "/tmp/texbench-typo.suite", out = "/tmp/texbench-typo-out";
+  std::filesystem::remove_all(out);
+  std::ofstream(suite) << "phong:view=45\nphong:mesh=plnae:view=45\n";
+  expectUsageError(runTexbench({"run", "--suite", suite, "--out", out}), suite + ":2: unknown mesh 'plnae'");
+  EXPECT_FALSE(std::filesystem::exists(out)) << "nothing written for a refused suite";
+  std::filesystem::remove(suite);
 }
 
 }  // namespace texbench::testing

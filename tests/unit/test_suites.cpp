@@ -68,6 +68,17 @@ TEST(ConfigSpec, BadFieldsNameThemselves) {
   EXPECT_NE(error("relief:view=1:view=2").find("given twice"), std::string::npos);
   EXPECT_NE(error("tess-displacement:level=100").find("level 100 is outside"), std::string::npos);
   EXPECT_NE(error("relief:tess=8.5").find("not a whole number"), std::string::npos);
+  // The scene fields, refused up front with the names they could have been.
+  EXPECT_NE(error("phong:mesh=plnae").find("unknown mesh 'plnae'; use one of plane, "), std::string::npos)
+      << error("phong:mesh=plnae");
+  EXPECT_NE(error("phong:texture=brick").find("unknown texture 'brick'; use one of bricks"), std::string::npos)
+      << error("phong:texture=brick");
+  EXPECT_NE(error("phong:mapping=planer").find("planer"), std::string::npos);
+  EXPECT_NE(error("phong:texture-size=300").find("300"), std::string::npos) << error("phong:texture-size=300");
+  // A sweep is checked value by value: the bad one is named even after good ones.
+  EXPECT_NE(error("phong:mesh=plane|sphere|toros").find("unknown mesh 'toros'"), std::string::npos);
+  EXPECT_TRUE(error("phong:mesh=plane|bunny:texture=rock:mapping=box").empty());
+  EXPECT_TRUE(error("phong:mesh=/some/model.obj:texture=/some/height.png").empty()) << "paths load later";
 }
 
 TEST(Suites, FilesSkipCommentsAndNameBadLines) {
