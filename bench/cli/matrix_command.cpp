@@ -69,7 +69,8 @@ std::function<int()> addMatrixCommand(CLI::App& app) {
                                      "Runs of one suite on different stacks side by side: costs relative to a "
                                      "reference config, loop-form ratios, rank agreement, findings that hold where");
   auto o = std::make_shared<MatrixCommandOptions>();
-  cmd->add_option("runs", o->runs, "Run directories (two or more), one per stack")->required();
+  // Not required() for CLI11: the command says what it needs in its own words.
+  cmd->add_option("runs", o->runs, "Run directories (two or more), one per stack");
   cmd->add_option("--out", o->out, "Also write matrix.json, matrix.csv and matrix.md into this directory");
   cmd->add_option("--reference", o->reference,
                   "Config every cost is relative to (default: the texture config, else phong's, else the first)");

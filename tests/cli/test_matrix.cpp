@@ -91,6 +91,7 @@ TEST_F(MatrixCli, RunsOfOtherSuitesShareTheirCommonConfigsAndTheRestIsNamed) {
   measure(path("c"), "bump:view=45\n", {});
   expectUsageError(runTexbench({"matrix", path("a"), path("c")}), "no config in common");
   expectUsageError(runTexbench({"matrix", path("a")}), "two or more run directories");
+  expectUsageError(runTexbench({"matrix"}), "two or more run directories");
   expectUsageError(runTexbench({"matrix", path("a"), path("b"), "--reference", "relief"}), "--reference 'relief'");
   expectUsageError(runTexbench({"matrix", path("a"), path("b"), "--format", "html"}), "--format 'html'");
   expectUsageError(runTexbench({"matrix", path("a"), path("nothing-here")}), "nothing-here");
