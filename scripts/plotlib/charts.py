@@ -162,8 +162,10 @@ def ratios(run):
         return None
     rows.sort(key=lambda r: (r["technique"], r["form"], r["name"]))
     height = max(HEIGHT, 0.22 * len(rows) + 1.5)
-    fig, ax = figure("Paired ratios: each form's frame time over its group's first (unrolled)", run.describe(),
-                     height=height)
+    # Name the bases the run has (unrolled for the loops, one-pass for emboss), not one for all.
+    firsts = sorted({r["form"] for r in run.ok_rows() if r.get("group") is not None and r["ratio"] == 1})
+    fig, ax = figure("Paired ratios: each form's frame time over its group's first form (" +
+                     ", ".join(firsts or ["its first member"]) + ")", run.describe(), height=height)
     ax = ax[0][0]
     colours = {"uniform": "#c44e52", "const": "#4878a8", "dynamic": "#8172b2", "multi-pass": "#55a868"}
     y = list(range(len(rows)))
