@@ -6,7 +6,9 @@ STYLE = """
 body { font-family: sans-serif; margin: 2em; color: #222; }
 table { border-collapse: collapse; font-size: 12px; margin-bottom: 2em; }
 th, td { border: 1px solid #ccc; padding: 2px 6px; text-align: left; }
-th { background: #eee; cursor: pointer; user-select: none; }
+th { background: #eee; user-select: none; }
+table.sortable th { cursor: pointer; }
+table.sortable th::after { content: attr(data-arrow); }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
 tr.regressed td { background: #f6d5d5; }
 tr.improved td { background: #d8efd8; }
@@ -15,21 +17,40 @@ img { max-width: 100%; border: 1px solid #ddd; margin-bottom: 0.5em; }
 .note { color: #666; font-style: italic; }
 """
 
-# Click a header to sort by it; numbers sort as numbers, empty cells last.
+# Click a header (or focus it and press Enter or Space) to sort by it; the header shows the
+# direction (aria-sort and an arrow). A cell is a number only when all of it is one, so hashes
+# such as "1f85..." sort as text; empty cells sort last either way.
 SCRIPT = """
+function isNumber(text) {
+  return /^[-+]?(\\d+\\.?\\d*|\\.\\d+)([eE][-+]?\\d+)?$/.test(text.trim());
+}
+function compareCells(x, y) {
+  if (x === "" || y === "") return (x === "") - (y === "");
+  if (isNumber(x) && isNumber(y)) return parseFloat(x) - parseFloat(y);
+  return x.localeCompare(y);
+}
 document.querySelectorAll("table.sortable").forEach(function (table) {
-  table.querySelectorAll("th").forEach(function (th, col) {
-    th.addEventListener("click", function () {
+  var headers = table.querySelectorAll("th");
+  headers.forEach(function (th, col) {
+    th.tabIndex = 0;
+    th.setAttribute("role", "button");
+    var sort = function () {
       var body = table.tBodies[0], rows = Array.from(body.rows);
-      var up = th.dataset.dir !== "up"; th.dataset.dir = up ? "up" : "down";
+      var up = th.getAttribute("aria-sort") !== "ascending";
+      headers.forEach(function (h) { h.removeAttribute("aria-sort"); h.dataset.arrow = ""; });
+      th.setAttribute("aria-sort", up ? "ascending" : "descending");
+      th.dataset.arrow = up ? " \u25b2" : " \u25bc";
       rows.sort(function (a, b) {
         var x = a.cells[col].textContent, y = b.cells[col].textContent;
         if (x === "" || y === "") return (x === "") - (y === "");
-        var nx = parseFloat(x), ny = parseFloat(y);
-        var r = (!isNaN(nx) && !isNaN(ny)) ? nx - ny : x.localeCompare(y);
+        var r = compareCells(x, y);
         return up ? r : -r;
       });
       rows.forEach(function (r) { body.appendChild(r); });
+    };
+    th.addEventListener("click", sort);
+    th.addEventListener("keydown", function (e) {
+      if (e.key === "Enter" || e.key === " ") { e.preventDefault(); sort(); }
     });
   });
 });
@@ -52,8 +73,8 @@ def is_number(text):
         return False
 
 
-def table(columns, rows, row_class=None):
-    out = ['<table class="sortable"><thead><tr>']
+def table(columns, rows, row_class=None, sortable=True):
+    out = ['<table class="sortable"><thead><tr>' if sortable else "<table><thead><tr>"]
     out += [f"<th>{esc(c)}</th>" for c in columns]
     out.append("</tr></thead><tbody>")
     for r in rows:
@@ -71,7 +92,7 @@ def table(columns, rows, row_class=None):
 def meta_table(meta):
     rows = [{"field": k, "value": meta[k] if not isinstance(meta[k], (list, dict)) else str(meta[k])}
             for k in META_KEYS if k in meta]
-    return table(["field", "value"], rows)
+    return table(["field", "value"], rows, sortable=False)  # a record, not a list: its order is meaning
 
 
 def plots(entries):

@@ -137,6 +137,35 @@ class Plot(unittest.TestCase):
                               c["name"])
         self.assertGreater(os.path.getsize(os.path.join(self.tmp, "cmp", "compare.png")), 10000)
 
+    @unittest.skipUnless(shutil.which("node"), "node is not installed")
+    def test_table_sorting_compares_whole_numbers_only(self):
+        # The page's own comparator, run by node: hashes that start with digits sort as text,
+        # numbers as numbers, empty cells last.
+        sys.path.insert(0, os.path.join(ROOT, "scripts"))
+        from plotlib import page
+        functions = page.SCRIPT[:page.SCRIPT.index("document.querySelectorAll")]
+        check = functions + """
+const assert = require("assert");
+assert(compareCells("1ad0ff", "1f85aa") < 0, "hashes as text");
+assert(compareCells("1f85aa", "1ad0ff") > 0, "hashes as text");
+assert(compareCells("9", "10") < 0, "numbers as numbers");
+assert(compareCells("2.5e-3", "0.01") < 0, "exponents are numbers");
+assert(compareCells("-1", "0.5") < 0, "signs are numbers");
+assert(compareCells("", "3") > 0 && compareCells("3", "") < 0, "empty last");
+assert(!isNumber("1f85") && !isNumber("12 ms") && isNumber(" 42 ") && isNumber(".5"));
+"""
+        r = subprocess.run(["node", "-e", check], capture_output=True, text=True, timeout=60)
+        self.assertEqual(r.returncode, 0, r.stderr)
+
+    def test_metadata_tables_are_not_sortable(self):
+        run = self.copy_fixture("run")
+        self.assertEqual(plot(run).returncode, 0)
+        with open(os.path.join(run, "plots", "index.html")) as f:
+            page = f.read()
+        first_table = page[page.index("<table"):page.index(">", page.index("<table")) + 1]
+        self.assertEqual(first_table, "<table>", "the Run table is a record: no sorting")
+        self.assertIn('<table class="sortable">', page, "the results table still sorts")
+
     def test_pareto_frontier(self):
         sys.path.insert(0, os.path.join(ROOT, "scripts"))
         from plotlib import charts
