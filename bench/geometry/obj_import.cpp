@@ -3,6 +3,8 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -42,12 +44,21 @@ struct CornerHash {
 };
 
 // Centre on the bounding box, largest side 2.
-void normalise(MeshData& mesh) {
+void normalise(MeshData& mesh, const std::string& path) {
   const Bounds b = bounds(mesh);
   const glm::vec3 s = b.size();
   const float side = std::max({s.x, s.y, s.z});
-  const float scale = side > 0 ? 2.0f / side : 1.0f;
-  for (Vertex& v : mesh.vertices) v.position = (v.position - b.centre()) * scale;
+  // Both ends of single precision: a span beyond it is infinite, and 2/side overflows for a
+  // mesh smaller than about 1e-38 (the scale would be infinite, the positions NaN).
+  const double scale = side > 0 ? 2.0 / static_cast<double>(side) : 1.0;
+  if (!std::isfinite(side) || !std::isfinite(static_cast<float>(scale)) || !std::isfinite(b.centre().x) ||
+      !std::isfinite(b.centre().y) || !std::isfinite(b.centre().z)) {
+    char size[32];
+    std::snprintf(size, sizeof size, "%g", static_cast<double>(side));
+    throw UsageError("mesh file '" + path + "' spans " + size +
+                     " units, beyond what single precision can scale to a side of 2; rescale the model");
+  }
+  for (Vertex& v : mesh.vertices) v.position = (v.position - b.centre()) * static_cast<float>(scale);
 }
 
 // Drops triangles with a repeated corner or (near) zero area; returns how many.
@@ -96,6 +107,14 @@ MeshData importObj(const std::string& path, const MemoryBudget& budget) {
       const CornerKey key{i.vertex_index, i.texcoord_index, i.normal_index};
       auto [it, inserted] = seen.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
       if (inserted) {
+        // The validator has checked every index; this holds the line should the two parsers
+        // ever read a corner differently (they did: "1/ 3" was read as texture index 3).
+        const auto fits = [](int index, std::size_t count, std::size_t width) {
+          return index < 0 || static_cast<std::size_t>(index) * width + width <= count;
+        };
+        if (i.vertex_index < 0 || !fits(i.vertex_index, attrib.vertices.size(), 3) ||
+            !fits(i.normal_index, attrib.normals.size(), 3) || !fits(i.texcoord_index, attrib.texcoords.size(), 2))
+          throw UsageError("mesh file '" + path + "' has a face index beyond the data it defines");
         Vertex v;
         const auto p = static_cast<std::size_t>(i.vertex_index) * 3;
         v.position = {attrib.vertices[p], attrib.vertices[p + 1], attrib.vertices[p + 2]};
@@ -112,7 +131,7 @@ MeshData importObj(const std::string& path, const MemoryBudget& budget) {
       mesh.indices.push_back(it->second);
     }
   }
-  normalise(mesh);
+  normalise(mesh, path);
   mesh.dropped_degenerate = dropDegenerate(mesh);
   if (mesh.indices.empty()) throw UsageError("mesh file '" + path + "' has no triangles with any area");
   if (all_normals) {

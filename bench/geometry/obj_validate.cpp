@@ -39,6 +39,8 @@ double number(std::string_view token, const Problem& fail) {
   const double v = std::strtod(s.c_str(), &end);
   if (end != s.c_str() + s.size() || s.empty()) fail("'" + s + "' is not a number");
   if (!std::isfinite(v)) fail("coordinate '" + s + "' is not finite (NaN or infinity)");
+  // Meshes are single precision: 1e39 is finite as a double and infinite as a float.
+  if (!std::isfinite(static_cast<float>(v))) fail("coordinate '" + s + "' is beyond single precision (about 3.4e38)");
   return v;
 }
 
@@ -65,9 +67,17 @@ void corner(std::string_view token, const ObjStatistics& s, const Problem& fail)
   if (!index(v, s.positions, "vertex", fail))
     fail("face corner '" + std::string(token) + "' has no vertex index");
   if (a == std::string_view::npos) return;
-  index(token.substr(a + 1, b == std::string_view::npos ? std::string_view::npos : b - a - 1), s.texcoords,
-        "texture coordinate", fail);
-  if (b != std::string_view::npos) index(token.substr(b + 1), s.normals, "normal", fail);
+  // "v/" and "v//" name an index and then give none: tinyobjloader would read the next
+  // corner's number as it (its atoi skips the space), so they are refused here. "v//n" (no
+  // texture coordinate) is the one corner with an empty field.
+  const bool texcoord = index(token.substr(a + 1, b == std::string_view::npos ? std::string_view::npos : b - a - 1),
+                              s.texcoords, "texture coordinate", fail);
+  if (b == std::string_view::npos) {
+    if (!texcoord) fail("face corner '" + std::string(token) + "' ends in '/' with no texture coordinate index");
+    return;
+  }
+  if (!index(token.substr(b + 1), s.normals, "normal", fail))
+    fail("face corner '" + std::string(token) + "' ends in '/' with no normal index");
 }
 
 }  // namespace

@@ -96,6 +96,12 @@ TEST_F(ObjTest, EveryMalformedFileNamesItsLine) {
       {"hello world\nv 0 0 0\n", ":1: unknown statement 'hello'"},
       {"v 0 0\nv 1 0 0\n", ":1: 'v' needs 3 numbers"},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", ":4: 'x' is not an index"},
+      // A slash with no index after it: tinyobjloader read the next corner's number as the
+      // index, unbounded (an out-of-bounds read before the validator refused these).
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/ 3 2\n", ":5: face corner '1/' ends in '/' with no texture"},
+      {"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1// 3 2\n", ":5: face corner '1//' ends in '/' with no normal"},
+      // Finite as a double, infinite as the float a mesh holds.
+      {"v 0 0 0\nv 0 1e39 0\nv 0 1 0\nf 1 2 3\n", ":2: coordinate '1e39' is beyond single precision"},
       {"# only a comment\n", "has no faces"},
       {std::string("\x7f"
                    "ELF\x02\x01\x01\x00\x00",
@@ -110,6 +116,20 @@ TEST_F(ObjTest, EveryMalformedFileNamesItsLine) {
     EXPECT_NE(what.find(c.expect), std::string::npos) << "for\n" << c.text << "got: " << what;
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
+}
+
+TEST_F(ObjTest, GoodCornerFormsStillImport) {
+  // v, v/t, v/t/n and v//n are all OBJ; only the dangling slashes are refused.
+  const std::string path = write("forms.obj",
+                                 "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n"
+                                 "f 1/1 2/2 3/3\nf 1//1 2//1 3//1\nf 1/1/1 2/2/1 3/3/1\nf 1 2 3\n");
+  EXPECT_EQ(error(path), "");
+}
+
+TEST_F(ObjTest, AMeshTooSmallToScaleIsRefusedNotNaN) {
+  // Side 1e-44: valid floats, but 2/side overflows single precision.
+  const std::string path = write("tiny.obj", "v 0 0 0\nv 1e-44 0 0\nv 0 1e-44 0\nf 1 2 3\n");
+  EXPECT_NE(error(path).find("beyond what single precision can scale"), std::string::npos) << error(path);
 }
 
 TEST_F(ObjTest, MissingFileDirectoryAndOversizedFileAreRefused) {
