@@ -68,6 +68,8 @@ int compare(const CompareOptions& o) {
     throw UsageError("--format '" + o.format + "': use text, markdown or json");
   const RunData base = readRun(runDir(o.base));
   const RunData current = readRun(runDir(o.current));
+  requireFinished(base);  // a crashed build's run must not pass the gate as "missing"
+  requireFinished(current);
   ComparisonOptions co;
   co.gate.threshold = o.threshold_pct / 100;
   co.gate.alpha = o.alpha;

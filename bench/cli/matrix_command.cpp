@@ -42,7 +42,10 @@ int matrix(const MatrixCommandOptions& o) {
   if (o.runs.size() < 2)
     throw UsageError("matrix needs two or more run directories (runs of one suite on different stacks)");
   std::vector<RunData> runs;
-  for (const std::string& dir : o.runs) runs.push_back(readRun(dir, Samples::skipped));
+  for (const std::string& dir : o.runs) {
+    runs.push_back(readRun(dir, Samples::skipped));
+    requireFinished(runs.back());
+  }
   MatrixOptions options;
   options.reference = o.reference;
   options.seed = o.seed;

@@ -111,6 +111,14 @@ nlohmann::ordered_json readMeta(const std::string& path) {
 
 }  // namespace
 
+void requireFinished(const RunData& run) {
+  const auto it = run.meta.find("status");
+  if (it != run.meta.end() && it->is_string() && it->get<std::string>() == "running") {
+    throw UsageError("'" + run.dir + "' is a run that never finished (meta.json status 'running': it was killed, " +
+                     "or is still running); give a finished run");
+  }
+}
+
 std::map<std::string, const ConfigResult*> resultsByName(const RunData& run) {
   std::map<std::string, const ConfigResult*> out;
   for (const ConfigResult& r : run.results) out.emplace(r.spec.name, &r);

@@ -18,6 +18,11 @@ struct RunData {
   std::vector<ConfigResult> results;  // in file order
 };
 
+// Throws UsageError for a run that never finished: meta.json still says "running" (its process
+// was killed, or is still at work), so its results are a fragment that must not pass a gate.
+// An interrupted run (SIGINT) says "interrupted" and is read: it stopped cleanly, and says so.
+void requireFinished(const RunData& run);
+
 // The run's results by config name (pointers into run.results), for matching two runs.
 std::map<std::string, const ConfigResult*> resultsByName(const RunData& run);
 

@@ -5,10 +5,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "run_command.hpp"
 #include "support/scratch_dir.hpp"
@@ -174,6 +178,25 @@ TEST_F(Compare, RunsThatCannotBeComparedExitTwo) {
   expectUsageError(compare({TEXBENCH_RUN_FIXTURE, TEXBENCH_RUN_FIXTURE, "--normalize-to", "nope"}),
                    "--normalize-to");
   expectUsageError(compare({TEXBENCH_RUN_FIXTURE}), "current");
+}
+
+TEST_F(Compare, ARunKilledMidwayDoesNotPassTheGate) {
+  // A crashed build's run: killed with SIGKILL while measuring, meta.json still "running".
+  // It compared as "missing N", exit 0; now it is refused whichever side it is on.
+  const std::string suite = path("long.suite");
+  spit(suite, "phong:view=15|30|45|60|75\n");
+  const int pid = spawnTexbench({"run", "--suite", suite, "--out", path("killed"), "--size", "32x32", "--min-time",
+                                 "1", "--max-time", "2", "--quiet"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && !std::filesystem::exists(path("killed/results.csv")))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, SIGKILL);
+  EXPECT_EQ(waitTexbench(pid), -SIGKILL);
+  ASSERT_NE(slurp(path("killed/meta.json")).find("\"running\""), std::string::npos);
+  expectUsageError(compare({TEXBENCH_RUN_FIXTURE, path("killed")}), "never finished");
+  expectUsageError(compare({path("killed"), TEXBENCH_RUN_FIXTURE}), "never finished");
+  expectUsageError(runTexbench({"matrix", TEXBENCH_RUN_FIXTURE, path("killed")}), "never finished");
 }
 
 }  // namespace texbench::testing
