@@ -113,13 +113,13 @@ int abCommand(AbOptions& a) {
   for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
   // Only now, with every input checked, does anything reach the disk.
   const std::string dir = o.out.empty() ? "reports/ab/" + fs::path(defaultOutDir()).filename().string() : o.out;
-  makeRunDir(dir, false);
+  makeRunDir(dir, false, true);
   const std::string id = pairId();
   std::vector<std::unique_ptr<RunWriter>> writers;
   LaunchPlan plan;
   for (Side& s : sides) {
     s.dir = dir + "/" + s.name;
-    makeRunDir(s.dir, o.save_images);
+    makeRunDir(s.dir, o.save_images, false);  // inside the directory just claimed
     nlohmann::ordered_json meta = runMeta(s.options, m, configs.size(), true);
     meta["executable"] = s.executable;
     meta["ab"] = {{"pair_id", id},

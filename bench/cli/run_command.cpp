@@ -38,7 +38,7 @@ int runSuiteCommand(const RunOptions& o) {
   MeasuringContext m = openMeasuringContext(o, s);
   if (turns) turns->give();
   const std::string dir = o.out.empty() ? defaultOutDir() : o.out;
-  makeRunDir(dir, s.save_images);
+  makeRunDir(dir, s.save_images, !isWorker(o));
   s.image_dir = dir + "/images";
   s.source = m.trust.source;
   s.gpu_queries = m.gpu_queries;

@@ -1,5 +1,8 @@
 #include "cli/run_options.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -170,10 +173,20 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, s
   return meta;
 }
 
-void makeRunDir(const std::string& dir, bool images) {
+void makeRunDir(const std::string& dir, bool images, bool fresh) {
   std::error_code ec;
+  if (fresh && std::filesystem::exists(dir, ec) && !std::filesystem::is_empty(dir, ec))
+    throw UsageError("--out " + dir + " exists and is not empty; choose a new directory");
   std::filesystem::create_directories(dir, ec);
   if (ec) throw UsageError("cannot create --out directory '" + dir + "': " + ec.message());
+  if (fresh) {
+    // Two texbench runs started into one new directory at once would interleave their rows:
+    // the first to create the claim owns it, the second is refused.
+    const int fd = ::open((dir + "/.texbench-run").c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd < 0)
+      throw UsageError("--out " + dir + " is being written by another texbench run; choose a new directory");
+    ::close(fd);
+  }
   if (images) std::filesystem::create_directories(dir + "/images", ec);
   if (ec) throw UsageError("cannot create '" + dir + "/images': " + ec.message());
 }

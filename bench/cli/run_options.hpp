@@ -85,7 +85,10 @@ MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s)
 nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, std::size_t configs, bool launched);
 
 // Creates the run directory (and images/ when asked); throws UsageError if it cannot.
-void makeRunDir(const std::string& dir, bool images);
+// `fresh`: the directory must be new or empty (a user's --out; a worker's directory is its
+// parent's to manage), and it is claimed (DIR/.texbench-run, created exclusively) so that a
+// second run started into it at the same moment is refused.
+void makeRunDir(const std::string& dir, bool images, bool fresh);
 
 // One progress line on stderr: "[done/total] elapsed, ~left  current".
 void printProgress(std::size_t done, std::size_t total, const std::string& current, Clock::time_point start);

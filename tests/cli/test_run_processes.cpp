@@ -173,4 +173,24 @@ TEST_F(Processes, MergeJoinsShardsIntoTheWholeSuite) {
   EXPECT_FALSE(std::filesystem::exists(path("m5")));
 }
 
+TEST_F(Processes, AnOutThatHoldsAnotherRunIsRefused) {
+  const std::string suite = write("s.suite", "phong:view=45\n");
+  const std::vector<std::string> run = with({"run", "--suite", suite, "--out", path("out")}, kFast);
+  ASSERT_EQ(runTexbench(run).exit_code, 0);
+  const std::string before = readCsv(path("out/results.csv")).at(1).at(0);
+  expectUsageError(runTexbench(run), "exists and is not empty");
+  EXPECT_EQ(readCsv(path("out/results.csv")).size(), 2u) << "the first run's files untouched";
+  EXPECT_EQ(readCsv(path("out/results.csv")).at(1).at(0), before);
+  // Two runs started into one new directory at once: one owns it, the other is refused.
+  const std::vector<std::string> slow = with({"run", "--suite", suite, "--out", path("both"), "--size", "48x48",
+                                              "--min-time", "0.5", "--max-time", "1", "--quiet"}, {});
+  const int a = spawnTexbench(slow), b = spawnTexbench(slow);
+  const int ra = waitTexbench(a), rb = waitTexbench(b);
+  EXPECT_EQ(std::min(ra, rb), 0) << ra << " " << rb;
+  EXPECT_EQ(std::max(ra, rb), 2) << ra << " " << rb;
+  const auto rows = readCsv(path("both/results.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].size(), rows[0].size()) << "whole rows of one run";
+}
+
 }  // namespace texbench::testing
