@@ -21,6 +21,15 @@ class Row {
   Row(const CsvTable& t, std::size_t r) : t_(t), r_(r) {}
   const std::string& text(const std::string& col) const { return t_.rows[r_][t_.column(col)]; }
   double number(const std::string& col, double if_empty = 0) const { return parse(col, text(col), if_empty); }
+  // A frame time: positive and under an hour (a config is killed long before), or the gate
+  // would take -1, 0 or 1e308 ms for a measurement. `optional` allows an empty cell (if_empty).
+  double frameTime(const std::string& col, bool optional) const {
+    if (optional && text(col).empty()) return -1;
+    const double v = number(col);
+    if (text(col).empty() || !(v >= 0) || v > 3.6e6 || (!optional && v == 0))
+      fail(col, text(col), optional ? "not a frame time (0 to 3.6e6 ms)" : "not a frame time (above 0, below 3.6e6 ms)");
+    return v;
+  }
   long integer(const std::string& col, long if_empty = 0) const {
     const double v = number(col, static_cast<double>(if_empty));
     if (v != std::floor(v)) fail(col, text(col), "not an integer");
@@ -152,8 +161,8 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
                        "' is not in results.csv");
     }
     ConfigResult& r = run.results[it->second];
-    r.cpu_ms.push_back(row.number("cpu_ms"));
-    r.gpu_ms.push_back(row.number("gpu_ms", -1));
+    r.cpu_ms.push_back(row.frameTime("cpu_ms", false));
+    r.gpu_ms.push_back(row.frameTime("gpu_ms", true));
     r.repetition.push_back(static_cast<int>(row.integer("repetition", 0)));
     r.round.push_back(static_cast<int>(row.integer("round", -1)));
   }

@@ -135,6 +135,15 @@ TEST_F(RunFiles, ReaderErrorsNameTheFileAndTheProblem) {
   }();
   write("r/samples.csv", samples + "phong:view=45,20,abc,,0,\n");
   EXPECT_NE(message(path("r")).find("column 'cpu_ms' holds 'abc'"), std::string::npos) << message(path("r"));
+  // Impossible frame times, which the gate would read as huge changes.
+  for (const char* bad : {"-1", "0", "1e308", ""}) {
+    write("r/samples.csv", samples + "phong:view=45,20," + std::string(bad) + ",,0,\n");
+    EXPECT_NE(message(path("r")).find("column 'cpu_ms' holds '" + std::string(bad) + "', not a frame time"),
+              std::string::npos)
+        << bad << ": " << message(path("r"));
+  }
+  write("r/samples.csv", samples + "phong:view=45,20,1.0,-2,0,\n");
+  EXPECT_NE(message(path("r")).find("column 'gpu_ms' holds '-2', not a frame time"), std::string::npos);
   write("r/samples.csv", samples + "other,0,1.0,,0,\n");
   EXPECT_NE(message(path("r")).find("'other' is not in results.csv"), std::string::npos);
   write("r/samples.csv", samples + "phong:view=45,20,1.0,,0,\n");
