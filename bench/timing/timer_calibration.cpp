@@ -37,17 +37,22 @@ FrameTime timedFrame(GLint iterations_location, int iterations, const Query* que
 
 }  // namespace
 
+CalibrationWorkload bindCalibrationWorkload() {
+  const ShaderSource stages[] = {embeddedShaderSource("common/fullscreen_triangle.vert"),
+                                 embeddedShaderSource("calibration/alu_loop.frag")};
+  CalibrationWorkload w{buildProgram(stages), createVertexArray(), -1};
+  glUseProgram(w.program.id());
+  glBindVertexArray(w.vao.id());
+  glDisable(GL_DEPTH_TEST);
+  w.iterations_location = glGetUniformLocation(w.program.id(), "u_iterations");
+  return w;
+}
+
 TimerSamples runTimerCalibration(Context& context, const GlCapabilities& caps, const CalibrationSpec& spec) {
   const Clock::time_point start = Clock::now();
   OffscreenTarget target({spec.width, spec.height, 0}, caps);
-  const ShaderSource stages[] = {embeddedShaderSource("common/fullscreen_triangle.vert"),
-                                 embeddedShaderSource("calibration/alu_loop.frag")};
-  const Program program = buildProgram(stages);
-  const VertexArray vao = createVertexArray();
-  glUseProgram(program.id());
-  glBindVertexArray(vao.id());
-  glDisable(GL_DEPTH_TEST);
-  const GLint location = glGetUniformLocation(program.id(), "u_iterations");
+  const CalibrationWorkload workload = bindCalibrationWorkload();
+  const GLint location = workload.iterations_location;
   const Query query = caps.timer_query_bits > 0 ? createQuery() : Query{};
   const Query* q = query ? &query : nullptr;
 

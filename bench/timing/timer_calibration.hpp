@@ -4,6 +4,8 @@
 // milliseconds, so that submission latency is small beside it on any device.
 #include "gl/capabilities.hpp"
 #include "gl/context.hpp"
+#include "gl/handles.hpp"
+#include "gl/program.hpp"
 #include "timing/timer_trust.hpp"
 
 namespace texbench {
@@ -16,6 +18,16 @@ struct CalibrationSpec {
   int max_iterations = 1 << 22;  // bounds the search on devices fast beyond measure
   double time_budget_ms = 4000;  // bounds it on devices slow beyond expectation
 };
+
+// The workload's program and vertex array, bound and ready to draw (a full-screen triangle into
+// whatever framebuffer is bound, depth test off), and its loop count's uniform: what the trust
+// check draws, and what tests draw to give frames a known cost.
+struct CalibrationWorkload {
+  Program program;
+  VertexArray vao;
+  int iterations_location = -1;
+};
+CalibrationWorkload bindCalibrationWorkload();
 
 TimerSamples runTimerCalibration(Context& context, const GlCapabilities& caps,
                                  const CalibrationSpec& spec = {});

@@ -51,14 +51,8 @@ TEST_F(SoftpipeTest, TheQueryRingGivesEachFrameItsOwnTimeSeveralFramesLate) {
   // a light frame's time. Each reading must also come late (the point of the ring: reading a
   // query right after its frame would wait for the GPU) and never exceed the frame's wall time.
   OffscreenTarget target({48, 48, 0}, caps_);
-  const ShaderSource stages[] = {embeddedShaderSource("common/fullscreen_triangle.vert"),
-                                 embeddedShaderSource("calibration/alu_loop.frag")};
-  const Program program = buildProgram(stages);
-  const VertexArray vao = createVertexArray();
-  glUseProgram(program.id());
-  glBindVertexArray(vao.id());
-  glDisable(GL_DEPTH_TEST);
-  const GLint iterations = glGetUniformLocation(program.id(), "u_iterations");
+  const CalibrationWorkload workload = bindCalibrationWorkload();
+  const GLint iterations = workload.iterations_location;
 
   constexpr std::size_t kFrames = 14;
   std::vector<double> wall(kFrames, -1), gpu(kFrames, -1);
