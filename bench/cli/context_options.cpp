@@ -27,10 +27,8 @@ ContextRequest toContextRequest(const ContextOptions& options) {
 }
 
 std::vector<std::string> contextArgs(const ContextOptions& options) {
-  std::vector<std::string> a{"--backend", options.backend};
-  if (options.device >= 0) a.insert(a.end(), {"--device", std::to_string(options.device)});
-  if (options.driver) a.insert(a.end(), {"--driver", *options.driver});
-  return a;
+  const ContextRequest r = toContextRequest(options);
+  return stackArgs({r.backend, r.device, r.driver});
 }
 
 }  // namespace texbench

@@ -22,7 +22,7 @@ void addContextOptions(CLI::App& command, ContextOptions& options);
 ContextRequest toContextRequest(const ContextOptions& options);
 
 // The same options as command-line arguments, for a child process that must make the same
-// context ("--backend osmesa --driver softpipe").
+// context ("--backend osmesa --driver softpipe"); throws as toContextRequest does.
 std::vector<std::string> contextArgs(const ContextOptions& options);
 
 }  // namespace texbench

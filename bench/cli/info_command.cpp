@@ -12,7 +12,6 @@
 #include "core/errors.hpp"
 #include "gl/capabilities.hpp"
 #include "gl/context.hpp"
-#include "report/stack.hpp"
 #include "timing/timer_calibration.hpp"
 #include "timing/timer_trust.hpp"
 
@@ -129,7 +128,7 @@ nlohmann::ordered_json stackJson(const StackProbe& p) {
                               {"available", p.available},
                               {"reason", p.reason}};
   if (!p.available) return e;
-  e["label"] = stackLabel(p.info.value("renderer", ""), backendName(p.stack.backend));
+  e["label"] = p.label;
   for (const auto& [key, value] : p.info.items())
     if (!e.contains(key)) e[key] = value;
   return e;
@@ -148,7 +147,7 @@ void printStacks(const std::vector<StackProbe>& stacks, const std::vector<std::s
   for (std::size_t i = 0; i < stacks.size(); ++i) {
     const StackProbe& p = stacks[i];
     out << "stack " << i + 1 << "  " << p.flags
-        << (p.available ? "  = " + stackLabel(p.info.value("renderer", ""), backendName(p.stack.backend)) : "") << '\n';
+        << (p.available ? "  = " + p.label : "") << '\n';
     if (!p.available) {
       out << "  unavailable     " << p.reason << '\n';
       continue;

@@ -126,8 +126,7 @@ MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s)
   m.context = createContext(toContextRequest(o.context));
   m.caps = queryCapabilities(*m.context);
   // A device that failed before the one that runs is said at once, not only in meta.json.
-  for (const std::string& note : m.context->info().notes)
-    if (note.rfind("fell back", 0) == 0) std::cerr << "texbench: note: " << note << '\n';
+  if (!m.context->info().fallback.empty()) std::cerr << "texbench: note: " << m.context->info().fallback << '\n';
   // A size the driver refuses is bad input: refuse it before any report file exists.
   { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
   if (o.gpu_queries == "on" && m.caps.timer_query_bits == 0)

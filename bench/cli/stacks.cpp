@@ -9,18 +9,12 @@
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
 #include "gl/context.hpp"
+#include "report/stack.hpp"
 
 namespace texbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::vector<std::string> splitFlags(const std::string& flags) {
-  std::istringstream in(flags);
-  std::vector<std::string> out;
-  for (std::string word; in >> word;) out.push_back(word);
-  return out;
-}
 
 std::string readAll(const std::string& path) {
   std::ifstream in(path);
@@ -51,11 +45,11 @@ std::vector<StackRequest> candidateStacks(std::vector<std::string>& notes) {
 }
 
 StackProbe probeStack(const std::string& exe, const StackRequest& stack, double timeout_s) {
-  StackProbe p{stack, stackFlags(stack), false, "", {}};
+  StackProbe p{stack, stackFlags(stack), "", false, "", {}};
   const std::string base = (fs::temp_directory_path() / ("texbench-stack-" + std::to_string(getpid()) + "-")).string();
   const std::string out_path = base + "out.json", err_path = base + "err.log";
   std::vector<std::string> argv{exe, "info"};
-  for (std::string& f : splitFlags(p.flags)) argv.push_back(std::move(f));
+  for (std::string& f : stackArgs(stack)) argv.push_back(std::move(f));
   argv.push_back("--json");
   ChildOutcome o;
   try {
@@ -68,6 +62,7 @@ StackProbe probeStack(const std::string& exe, const StackRequest& stack, double 
     try {
       p.info = nlohmann::ordered_json::parse(readAll(out_path));
       p.available = true;
+      p.label = stackLabel(p.info.value("renderer", ""), backendName(stack.backend));
     } catch (const nlohmann::json::exception& e) {
       p.reason = std::string("`texbench info` printed no JSON (") + e.what() + ")";
     }

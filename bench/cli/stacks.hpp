@@ -14,6 +14,7 @@ namespace texbench {
 struct StackProbe {
   StackRequest stack;
   std::string flags;            // the command-line flags that pick it
+  std::string label;            // "softpipe (osmesa)", when available
   bool available = false;
   std::string reason;           // why not, when not available: the child's own one-line error
   nlohmann::ordered_json info;  // the child's `info --json`, when available

@@ -49,10 +49,16 @@ GalliumDriver parseDriver(std::string_view text, Backend backend) {
   throw UsageError("unknown --driver '" + std::string(text) + "'; OSMesa's drivers are " + names);
 }
 
+std::vector<std::string> stackArgs(const StackRequest& stack) {
+  std::vector<std::string> a{"--backend", std::string(backendName(stack.backend))};
+  if (stack.device) a.insert(a.end(), {"--device", std::to_string(*stack.device)});
+  if (stack.driver) a.insert(a.end(), {"--driver", std::string(driverName(*stack.driver))});
+  return a;
+}
+
 std::string stackFlags(const StackRequest& stack) {
-  std::string s = "--backend " + std::string(backendName(stack.backend));
-  if (stack.device) s += " --device " + std::to_string(*stack.device);
-  if (stack.driver) s += " --driver " + std::string(driverName(*stack.driver));
+  std::string s;
+  for (const std::string& a : stackArgs(stack)) s += (s.empty() ? "" : " ") + a;
   return s;
 }
 

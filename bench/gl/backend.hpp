@@ -3,6 +3,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace texbench {
 
@@ -32,6 +33,8 @@ struct StackRequest {
   std::optional<int> device;
   std::optional<GalliumDriver> driver;
 };
+// The flags that pick the stack, as arguments (for a child process) and as one line (for people).
+std::vector<std::string> stackArgs(const StackRequest& stack);
 std::string stackFlags(const StackRequest& stack);
 
 }  // namespace texbench

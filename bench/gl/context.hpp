@@ -49,6 +49,7 @@ struct ContextInfo {
   std::optional<GalliumDriver> driver;  // the one asked for (--driver); none = Mesa's default
   GlVersion version;                // what the context reports, at least the one asked for
   std::vector<std::string> notes;   // what was tried and refused on the way, for the user
+  std::string fallback;             // why preferred devices were passed over; empty when none was
 };
 
 // The GL versions asked for, best first: 4.5 core is the target; lower ones are accepted

@@ -192,11 +192,12 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
       return nullptr;
     }
   }
-  ContextInfo info{Backend::egl, device.info, all, std::nullopt, {}, {}};
+  ContextInfo info{Backend::egl, device.info, all, std::nullopt, {}, {}, {}};
   if (!earlier.empty()) {
     // Not silent: the renderer that runs is not the one preferred, and the user must see why.
-    info.notes.push_back("fell back to device " + std::to_string(device.info.index) + " (" + device.info.name +
-                         ") because " + earlier + "; pass --device to choose");
+    info.fallback = "fell back to device " + std::to_string(device.info.index) + " (" + device.info.name +
+                    ") because " + earlier + "; pass --device to choose";
+    info.notes.push_back(info.fallback);
   }
   for (const GlVersion& v : contextVersionLadder()) {
     // clang-format off: one attribute pair a line

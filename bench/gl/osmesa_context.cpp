@@ -57,7 +57,7 @@ std::unique_ptr<Context> createOsmesaContext(std::optional<int> device, std::opt
   // Mesa has no API for the choice: the environment is the interface, read once per process,
   // which is also texbench's lifetime of a context (one per process).
   if (driver) ::setenv("GALLIUM_DRIVER", std::string(driverName(*driver)).c_str(), 1);
-  ContextInfo info{Backend::osmesa, osmesaDevice(), listOsmesaDevices(), driver, {}, {}};
+  ContextInfo info{Backend::osmesa, osmesaDevice(), listOsmesaDevices(), driver, {}, {}, {}};
   for (const GlVersion& v : contextVersionLadder()) {
     // The default framebuffer is never drawn to (texbench renders into FBOs): no depth here.
     const int attribs[] = {OSMESA_FORMAT,

@@ -1,10 +1,9 @@
 """A directory that `texbench matrix --out DIR` wrote, read from its matrix.json.
 
 Only what the page draws is required; anything missing is an InputError naming the file."""
-import json
 import os
 
-from .run_data import InputError
+from .run_data import InputError, read_json_object
 
 REQUIRED = ["schema_version", "reference", "renderers", "configs", "agreement", "findings", "notes"]
 
@@ -19,13 +18,7 @@ class MatrixData:
     def __init__(self, directory):
         self.dir = directory
         path = os.path.join(directory, "matrix.json")
-        try:
-            with open(path) as f:
-                doc = json.load(f)
-        except (OSError, ValueError) as e:
-            raise InputError(f"cannot read '{path}': {e}; write it with texbench matrix --out DIR")
-        if not isinstance(doc, dict):
-            raise InputError(f"'{path}' is not a JSON object")
+        doc = read_json_object(path)
         missing = [k for k in REQUIRED if k not in doc]
         if missing:
             raise InputError(f"'{path}' lacks {', '.join(missing)}; write it again with this texbench matrix")

@@ -15,6 +15,18 @@ class InputError(Exception):
     pass
 
 
+def read_json_object(path):
+    """A JSON file that must hold an object: run directories' meta.json, a matrix's matrix.json."""
+    try:
+        with open(path) as f:
+            doc = json.load(f)
+    except (OSError, ValueError) as e:
+        raise InputError(f"{path} is not valid JSON ({e})")
+    if not isinstance(doc, dict):
+        raise InputError(f"{path} is not a JSON object")
+    return doc
+
+
 REQUIRED_COLUMNS = ["name", "technique", "form", "mesh", "tessellation", "triangles", "view",
                     "linear_steps", "binary_steps", "width", "height", "frames", "median_ms",
                     "ci_low_ms", "ci_high_ms", "timing_source", "ratio", "ratio_ci_low",
@@ -41,14 +53,7 @@ class Run:
         path = os.path.join(self.dir, "meta.json")
         if not os.path.isfile(path):
             raise InputError(f"'{self.dir}' has no meta.json; give a directory that texbench run wrote")
-        try:
-            with open(path) as f:
-                meta = json.load(f)
-        except (OSError, ValueError) as e:
-            raise InputError(f"{path} is not valid JSON ({e})")
-        if not isinstance(meta, dict):
-            raise InputError(f"{path} is not a JSON object")
-        return meta
+        return read_json_object(path)
 
     def _results(self):
         path = os.path.join(self.dir, "results.csv")
