@@ -52,6 +52,8 @@ add_library(texbench_core STATIC
   render/fidelity.cpp
   render/render_once.cpp
   render/scene.cpp
+  render/step_count.cpp
+  render/work_counts.cpp
   render/technique_program.cpp
   suite/config_spec.cpp
   suite/runner.cpp

@@ -6,6 +6,7 @@ set(TEXBENCH_GL_EXTENSIONS
     GL_ARB_tessellation_shader
     GL_ARB_get_program_binary
     GL_ARB_timer_query
+    GL_ARB_pipeline_statistics_query
     GL_ARB_texture_filter_anisotropic
     GL_EXT_texture_filter_anisotropic)
 

@@ -40,6 +40,7 @@ struct RenderOptions {
   std::string out;
   int frames = 1;
   bool fidelity = false;
+  bool count_steps = false;
   bool json = false;
 };
 
@@ -54,6 +55,7 @@ struct Parsed {
   std::string out;
   int frames = 1;
   bool fidelity = false;
+  bool count_steps = false;  // and the technique marches
 };
 
 TechniqueRequest techniqueRequest(const RenderOptions& o) {
@@ -103,6 +105,9 @@ Parsed parse(const RenderOptions& o) {
   }
   if (p.fidelity && p.mesh.name() != "plane")
     throw UsageError("--fidelity needs --mesh plane: the reference is the height field as a displaced plane");
+  p.count_steps = o.count_steps && p.technique->steps.linear;
+  if (o.count_steps && !p.count_steps)
+    std::cerr << "texbench: note: --count-steps: " << p.technique->name << " marches no ray; no steps to count\n";
   return p;
 }
 
@@ -113,9 +118,16 @@ int runRender(const RenderOptions& o) {
   const auto context = createContext(p.context);
   const GlCapabilities caps = queryCapabilities(*context);
   const RenderResult r =
-      renderOnce(*context, caps, *p.technique, p.config, mesh.mesh, texture, p.view, p.target, p.frames);
+      renderOnce(*context, caps, *p.technique, p.config, mesh.mesh, texture, p.view, p.target, p.frames,
+                 p.count_steps);
   const double frame_median = median(r.frame_ms);
   const double frame_min = *std::min_element(r.frame_ms.begin(), r.frame_ms.end());
+  // Counts over no covered pixel (the mesh off screen) say nothing: left out.
+  const std::optional<StepsTaken> taken = p.count_steps && r.work.samples_passed > 0
+                                              ? std::optional(summariseStepCounts(r.step_frame))
+                                              : std::nullopt;
+  const std::string budget = stepsBudget(p.config, p.technique->steps.binary);
+  const double ns_per_fragment = r.work.fragments > 0 ? frame_median * 1e6 / static_cast<double>(r.work.fragments) : 0;
   writeImage(r.image, p.out);
   std::optional<Fidelity> fidelity;
   if (p.fidelity) {
@@ -152,6 +164,20 @@ int runRender(const RenderOptions& o) {
       j["ssim"] = fidelity->ssim;
       j["fidelity_reference"] = "displacement on a plane of one vertex per texel, covered pixels";
     }
+    j["work_source"] = r.work.source;
+    j["fragments"] = r.work.fragments;
+    if (r.work.vertices_shaded >= 0) j["vertices_shaded"] = r.work.vertices_shaded;
+    if (r.work.tess_evaluations >= 0) j["tess_evaluations"] = r.work.tess_evaluations;
+    j["samples_passed"] = r.work.samples_passed;
+    if (ns_per_fragment > 0) j["ns_per_fragment"] = ns_per_fragment;
+    if (taken) {
+      j["steps_linear_mean"] = taken->linear_mean;
+      j["steps_linear_p95"] = taken->linear_p95;
+      j["steps_binary_mean"] = taken->binary_mean;
+      j["steps_shadow_mean"] = taken->shadow_mean;
+      j["steps_budget"] = budget;
+      j["steps_pixels"] = taken->pixels;
+    }
     std::cout << j.dump(2) << '\n';
     return 0;
   }
@@ -174,6 +200,19 @@ int runRender(const RenderOptions& o) {
     std::snprintf(buf, sizeof buf,
                   "fidelity against the height field as geometry (covered pixels): PSNR %.2f dB, SSIM %.4f\n",
                   fidelity->psnr_db, fidelity->ssim);
+    std::cout << buf;
+  }
+  std::cout << "work (one more frame, " << r.work.source << "): " << r.work.fragments << " fragments shaded";
+  if (r.work.vertices_shaded >= 0) std::cout << ", " << r.work.vertices_shaded << " vertices shaded";
+  if (r.work.tess_evaluations >= 0) std::cout << ", " << r.work.tess_evaluations << " tessellation evaluations";
+  std::snprintf(buf, sizeof buf, "; %.2f ns per fragment\n", ns_per_fragment);
+  std::cout << buf;
+  if (taken) {
+    std::snprintf(buf, sizeof buf,
+                  "steps taken over %zu covered pixels (budget %s linear/binary/shadow): linear %.2f mean, "
+                  "%.0f p95; binary %.2f; shadow %.2f\n",
+                  taken->pixels, budget.c_str(), taken->linear_mean, taken->linear_p95, taken->binary_mean,
+                  taken->shadow_mean);
     std::cout << buf;
   }
   return 0;
@@ -202,6 +241,8 @@ std::function<int()> addRenderCommand(CLI::App& app) {
       "Time this many frames after two warm-up frames and report their median (default 1, no warm-up)");
   cmd->add_flag("--fidelity", o->fidelity,
                 "Also render the height field as real geometry and report PSNR and SSIM against it (plane only)");
+  cmd->add_flag("--count-steps", o->count_steps,
+                "Also count the steps each pixel's ray march took, in one more frame (steep, pom, relief, cone)");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");
   return [cmd, o]() -> int { return cmd->parsed() ? runRender(*o) : -1; };
 }

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <filesystem>
 #include <iostream>
+#include <algorithm>
 
 #include "core/errors.hpp"
 #include "core/parse.hpp"
@@ -14,6 +15,7 @@
 #include "report/machine.hpp"
 #include "report/stack.hpp"
 #include "suite/suites.hpp"
+#include "techniques/registry.hpp"
 #include "timing/timer_calibration.hpp"
 
 namespace texbench {
@@ -51,6 +53,8 @@ void addSideOptions(CLI::App& cmd, RunOptions& o) {
                  "Stop once the median's (and a group's ratios') 95% CI half-width is this fraction (0.01)");
   cmd.add_option("--gpu-queries", o.gpu_queries,
                  "Record GL_TIME_ELAPSED beside wall time: auto (when the driver has them), on, off");
+  cmd.add_flag("--count-steps", o.count_steps,
+               "After the timed frames, count each ray march's steps per pixel (steps_* columns)");
 }
 
 void addMeasurementOptions(CLI::App& cmd, RunOptions& o) {
@@ -70,6 +74,18 @@ std::string defaultOutDir() {
   const std::time_t now = std::time(nullptr);
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
   return std::string("reports/runs/") + stamp;
+}
+
+void noteUncountedTechniques(const std::vector<ConfigSpec>& configs) {
+  std::vector<std::string> names;
+  for (const ConfigSpec& c : configs) {
+    if (!findTechnique(c.technique).steps.linear && std::find(names.begin(), names.end(), c.technique) == names.end())
+      names.push_back(c.technique);
+  }
+  if (names.empty()) return;
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  std::cerr << "texbench: note: --count-steps: " << list << " march no ray; their steps_* columns stay empty\n";
 }
 
 std::vector<ConfigSpec> selectConfigs(const RunOptions& o) {
@@ -104,6 +120,7 @@ RunSettings runSettings(const RunOptions& o) {
   s.seed = o.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(o.worker_repetition);
   s.save_images = o.save_images;
   s.fidelity = o.fidelity;
+  s.count_steps = o.count_steps;
   return s;
 }
 
@@ -118,6 +135,7 @@ std::vector<std::string> childArgs(const RunOptions& o, TimingSource source, boo
   if (!o.filter.empty()) a.insert(a.end(), {"--filter", o.filter});
   if (!o.shard.empty()) a.insert(a.end(), {"--shard", o.shard});
   if (o.fidelity) a.push_back("--fidelity");
+  if (o.count_steps) a.push_back("--count-steps");
   return a;
 }
 
@@ -166,6 +184,7 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, s
   meta["repetitions"] = o.repetitions;
   meta["isolate"] = launched;
   meta["fidelity"] = o.fidelity;
+  meta["count_steps"] = o.count_steps;
   if (launched) meta["config_timeout_s"] = o.config_timeout;
   meta["command_line"] = o.argv;
   meta["executable"] = o.argv.empty() ? "" : o.argv.front();

@@ -35,6 +35,7 @@ struct RunOptions {
   bool save_images = false;
   bool plots = false;
   bool fidelity = false;
+  bool count_steps = false;
   bool quiet = false;
   bool list = false;
   std::string filter;
@@ -63,6 +64,10 @@ std::string defaultOutDir();  // reports/runs/<UTC timestamp>
 
 // The suite, filtered and sharded, or a worker's part of it; throws UsageError when empty.
 std::vector<ConfigSpec> selectConfigs(const RunOptions& o);
+
+// With --count-steps: one note on stderr naming the selected techniques that march no ray (a
+// note, not a failure: their steps columns stay empty).
+void noteUncountedTechniques(const std::vector<ConfigSpec>& configs);
 
 // Every flag checked; throws UsageError naming the bad one.
 RunSettings runSettings(const RunOptions& o);

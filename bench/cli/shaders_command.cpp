@@ -37,17 +37,22 @@ std::string extension(GLenum stage) {
 int dump(const TechniqueInfo& t, const std::string& dir) {
   int files = 0;
   for (const TechniqueRequest& r : everyVariant(t)) {
-    const TechniqueConfig c = resolveTechnique(t, r);
-    const auto passes = assembleTechnique(t, c);
-    for (std::size_t p = 0; p < passes.size(); ++p) {
-      for (const ShaderSource& s : passes[p]) {
-        const std::string name = dir + "/" + std::string(t.name) + "." + std::string(formName(c.form)) +
-                                 (c.shadow ? ".shadow" : "") + ".pass" + std::to_string(p) + "." +
-                                 extension(s.stage);
-        std::ofstream out(name, std::ios::binary);
-        out << s.text;
-        if (!out) throw UsageError("cannot write '" + name + "'");
-        ++files;
+    TechniqueConfig c = resolveTechnique(t, r);
+    // A march's step-counting variant (--count-steps) is a program the driver gets too.
+    for (const bool counting : {false, true}) {
+      if (counting && !t.steps.linear) continue;
+      c.count_steps = counting;
+      const auto passes = assembleTechnique(t, c);
+      for (std::size_t p = 0; p < passes.size(); ++p) {
+        for (const ShaderSource& s : passes[p]) {
+          const std::string name = dir + "/" + std::string(t.name) + "." + std::string(formName(c.form)) +
+                                   (c.shadow ? ".shadow" : "") + (counting ? ".count" : "") + ".pass" +
+                                   std::to_string(p) + "." + extension(s.stage);
+          std::ofstream out(name, std::ios::binary);
+          out << s.text;
+          if (!out) throw UsageError("cannot write '" + name + "'");
+          ++files;
+        }
       }
     }
   }

@@ -9,15 +9,19 @@
 namespace texbench {
 namespace {
 
-int positiveInt(std::string_view flag, std::string_view text) {
+// A whole number of at least `min` (1: positive; 0 where none is a meaningful count).
+int wholeInt(std::string_view flag, std::string_view text, int min) {
   int v = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || ptr != text.data() + text.size() || text.empty()) {
     throw UsageError(std::string(flag) + " '" + std::string(text) + "' is not a whole number");
   }
-  if (v <= 0) throw UsageError(std::string(flag) + " " + std::to_string(v) + " must be positive");
+  if (v < min)
+    throw UsageError(std::string(flag) + " " + std::to_string(v) + (min == 1 ? " must be positive" : " must be 0 or more"));
   return v;
 }
+
+int positiveInt(std::string_view flag, std::string_view text) { return wholeInt(flag, text, 1); }
 
 }  // namespace
 
@@ -25,7 +29,8 @@ StepCounts parseSteps(std::string_view text) {
   const std::size_t comma = text.find(',');
   StepCounts s;
   s.linear = positiveInt("--steps", text.substr(0, comma));
-  if (comma != std::string_view::npos) s.binary = positiveInt("--steps", text.substr(comma + 1));
+  // 0 binary steps is the linear search alone (relief, cone): the baseline for what refinement buys.
+  if (comma != std::string_view::npos) s.binary = wholeInt("--steps", text.substr(comma + 1), 0);
   return s;
 }
 

@@ -35,6 +35,7 @@ GlCapabilities queryCapabilities(const Context& context) {
   caps.tessellation_shaders = GLAD_GL_VERSION_4_0 || GLAD_GL_ARB_tessellation_shader;
   caps.khr_debug = GLAD_GL_VERSION_4_3 || GLAD_GL_KHR_debug;
   caps.program_binary_length = GLAD_GL_VERSION_4_1 || GLAD_GL_ARB_get_program_binary;
+  caps.pipeline_statistics = GLAD_GL_ARB_pipeline_statistics_query;  // the loader stops at 4.5
   return caps;
 }
 
@@ -53,6 +54,10 @@ std::vector<Limitation> limitations(const GlCapabilities& caps) {
   }
   if (!caps.program_binary_length) {
     out.push_back({"program binary size", "GL 4.1 or GL_ARB_get_program_binary", "program_bytes column"});
+  }
+  if (!caps.pipeline_statistics) {
+    out.push_back({"shader invocation counters", "GL 4.6 or GL_ARB_pipeline_statistics_query",
+                   "vertices_shaded column (fragments fall back to an occlusion query's samples)"});
   }
   if (!caps.khr_debug) {
     out.push_back({"debug output", "GL 4.3 or GL_KHR_debug",

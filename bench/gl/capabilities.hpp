@@ -22,6 +22,9 @@ struct GlCapabilities {
   bool tessellation_shaders = false;
   bool khr_debug = false;
   bool program_binary_length = false;
+  // Shader invocation counters (GL 4.6 or the ARB extension); without them, work per frame is
+  // the covered samples of an occlusion query.
+  bool pipeline_statistics = false;
 };
 
 // Reads the capabilities of the current context (GL must be loaded).

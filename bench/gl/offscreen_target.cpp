@@ -14,6 +14,7 @@ void validate(const TargetSpec& spec, const GlCapabilities& caps) {
     throw UsageError("size " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
                      " is outside 1.." + std::to_string(limit) + " (this driver's GL_MAX_RENDERBUFFER_SIZE)");
   }
+  if (spec.float_color && spec.samples != 0) throw UsageError("a float target is never multisampled");
   if (spec.samples < 0 || spec.samples > caps.max_samples) {
     throw UsageError(std::to_string(spec.samples) + " MSAA samples is outside 0.." +
                      std::to_string(caps.max_samples) + " (this driver's GL_MAX_SAMPLES)");
@@ -38,7 +39,7 @@ void requireComplete(const char* which) {
 
 OffscreenTarget::OffscreenTarget(const TargetSpec& spec, const GlCapabilities& caps) : spec_(spec) {
   validate(spec, caps);
-  color_ = storage(GL_RGBA8, spec, spec.samples);
+  color_ = storage(spec.float_color ? GL_RGBA32F : GL_RGBA8, spec, spec.samples);
   depth_ = storage(GL_DEPTH_COMPONENT24, spec, spec.samples);
   draw_fbo_ = createFramebuffer();
   glBindFramebuffer(GL_FRAMEBUFFER, draw_fbo_.id());
@@ -60,7 +61,34 @@ void OffscreenTarget::bind() const {
   glViewport(0, 0, spec_.width, spec_.height);
 }
 
+namespace {
+// GL's row 0 is the bottom; texbench's images are top row first.
+template <typename T>
+void flipRows(std::vector<T>& pixels, std::size_t row, int height) {
+  std::vector<T> scratch(row);
+  for (int y = 0; y < height / 2; ++y) {
+    T* a = &pixels[static_cast<std::size_t>(y) * row];
+    T* b = &pixels[static_cast<std::size_t>(height - 1 - y) * row];
+    std::memcpy(scratch.data(), a, row * sizeof(T));
+    std::memcpy(a, b, row * sizeof(T));
+    std::memcpy(b, scratch.data(), row * sizeof(T));
+  }
+}
+}  // namespace
+
+std::vector<float> OffscreenTarget::readFloats() const {
+  if (!spec_.float_color) throw GlError("readFloats on an RGBA8 target");
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  std::vector<float> out(static_cast<std::size_t>(spec_.width) * static_cast<std::size_t>(spec_.height) * 4);
+  glReadPixels(0, 0, spec_.width, spec_.height, GL_RGBA, GL_FLOAT, out.data());
+  flipRows(out, static_cast<std::size_t>(spec_.width) * 4, spec_.height);
+  bind();
+  return out;
+}
+
 Image OffscreenTarget::read() const {
+  if (spec_.float_color) throw GlError("read (RGBA8) on a float target; use readFloats");
   GLuint source = draw_fbo_.id();
   if (spec_.samples > 0) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, draw_fbo_.id());
@@ -73,16 +101,7 @@ Image OffscreenTarget::read() const {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   Image image = Image::blank(spec_.width, spec_.height);
   glReadPixels(0, 0, spec_.width, spec_.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-  // GL's row 0 is the bottom; flip to top-first in place.
-  const std::size_t row = static_cast<std::size_t>(spec_.width) * 4;
-  std::vector<std::uint8_t> scratch(row);
-  for (int y = 0; y < spec_.height / 2; ++y) {
-    std::uint8_t* a = &image.rgba[static_cast<std::size_t>(y) * row];
-    std::uint8_t* b = &image.rgba[static_cast<std::size_t>(spec_.height - 1 - y) * row];
-    std::memcpy(scratch.data(), a, row);
-    std::memcpy(a, b, row);
-    std::memcpy(b, scratch.data(), row);
-  }
+  flipRows(image.rgba, static_cast<std::size_t>(spec_.width) * 4, spec_.height);
   bind();
   return image;
 }

@@ -1,6 +1,9 @@
 #pragma once
 // The framebuffer every frame renders into: RGBA8 colour and 24-bit depth, W x H, optionally
-// multisampled (resolved into a single-sample framebuffer for readback).
+// multisampled (resolved into a single-sample framebuffer for readback). A float target
+// (RGBA32F, never multisampled) holds values that are not colours: the step counts.
+#include <vector>
+
 #include "gl/capabilities.hpp"
 #include "gl/handles.hpp"
 #include "textures/image.hpp"
@@ -11,6 +14,7 @@ struct TargetSpec {
   int width = 512;
   int height = 512;
   int samples = 0;  // 0 = no MSAA
+  bool float_color = false;  // RGBA32F instead of RGBA8
 };
 
 class OffscreenTarget {
@@ -23,6 +27,8 @@ class OffscreenTarget {
   void bind() const;
   // Resolves (when multisampled) and reads the colour back, top row first.
   Image read() const;
+  // A float target's RGBA values, 4 a pixel, top row first.
+  std::vector<float> readFloats() const;
 
   const TargetSpec& spec() const { return spec_; }
 

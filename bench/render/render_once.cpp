@@ -12,7 +12,8 @@ namespace texbench {
 
 RenderResult renderOnce(Context& context, const GlCapabilities& caps, const TechniqueInfo& technique,
                         const TechniqueConfig& config, const MeshData& mesh, const HeightTexture& texture,
-                        double view_degrees, const TargetSpec& target_spec, int timed_frames) {
+                        double view_degrees, const TargetSpec& target_spec, int timed_frames,
+                        bool count_steps) {
   const float scale = static_cast<float>(technique.value(config, "scale"));
   const OffscreenTarget target(target_spec, caps);
   const PreparedFrame frame =
@@ -32,6 +33,12 @@ RenderResult renderOnce(Context& context, const GlCapabilities& caps, const Tech
     if (i >= warm_up) r.frame_ms.push_back(msSince(start));
   }
   r.image = target.read();
+  // Untimed, after the image: the work one frame does, and the steps its pixels take.
+  r.work = countWork(caps, built, scene);
+  if (count_steps)
+    r.step_frame = drawStepCounts(caps, technique, config, scene,
+                                  makeView(view_degrees, target_spec.width, target_spec.height), target_spec.width,
+                                  target_spec.height);
   context.check("drawing " + std::string(technique.name));
   r.build_ms = built.build_ms;
   r.program_bytes = built.program_bytes;

@@ -9,6 +9,8 @@
 #include "gl/capabilities.hpp"
 #include "gl/context.hpp"
 #include "gl/offscreen_target.hpp"
+#include "render/step_count.hpp"
+#include "render/work_counts.hpp"
 #include "techniques/technique.hpp"
 #include "textures/procedural.hpp"
 
@@ -20,12 +22,15 @@ struct RenderResult {
   long program_bytes = 0;
   std::string source_hash;
   std::vector<double> frame_ms;  // each timed frame's wall time to glFinish, after two warm-up frames
+  WorkCounts work;               // of one more frame, under queries
+  StepCountFrame step_frame;     // with count_steps: the counting frame (empty otherwise)
 };
 
 // Throws EnvironmentError when the driver cannot run the technique (the reason named),
 // ShaderError for a program that does not build, GlError for a GL error.
 RenderResult renderOnce(Context& context, const GlCapabilities& caps, const TechniqueInfo& technique,
                         const TechniqueConfig& config, const MeshData& mesh, const HeightTexture& texture,
-                        double view_degrees, const TargetSpec& target, int timed_frames = 1);
+                        double view_degrees, const TargetSpec& target, int timed_frames = 1,
+                        bool count_steps = false);
 
 }  // namespace texbench

@@ -101,9 +101,9 @@ void applyBlend(Blend blend, bool first) {
 }
 }  // namespace
 
-void drawFrame(const BuiltTechnique& built, const Scene& scene) {
+void drawFrame(const BuiltTechnique& built, const Scene& scene, const glm::vec4& clear) {
   glEnable(GL_DEPTH_TEST);
-  glClearColor(0.08f, 0.09f, 0.11f, 1.0f);
+  glClearColor(clear.r, clear.g, clear.b, clear.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   scene.bindTextures();
   bool first = true;

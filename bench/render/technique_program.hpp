@@ -50,7 +50,10 @@ PreparedFrame prepareFrame(Context& context, const GlCapabilities& caps, const T
                            const TechniqueConfig& c, const MeshData& mesh, const SceneMaps& maps,
                            double view_degrees, int width, int height);
 
+// The colour every frame clears to.
+inline constexpr glm::vec4 kClearColor{0.08f, 0.09f, 0.11f, 1.0f};  // textures/image_diff.hpp: kBackground
+
 // Clears and draws every pass. Leaves GL state as it found it (no blending, depth test on).
-void drawFrame(const BuiltTechnique& built, const Scene& scene);
+void drawFrame(const BuiltTechnique& built, const Scene& scene, const glm::vec4& clear = kClearColor);
 
 }  // namespace texbench

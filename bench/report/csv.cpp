@@ -1,5 +1,6 @@
 #include "report/csv.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -51,8 +52,20 @@ const std::vector<std::string>& resultColumns() {
       "status", "error",
       // After the documented core, in this order: more statistics and the group.
       "p5_ms", "p99_ms", "mad_ms", "outliers", "warmup_frames", "group", "index", "repetitions",
-      "repetition_cv", "psnr_db", "ssim"};
+      "repetition_cv", "psnr_db", "ssim",
+      // Why it costs what it costs (after ssim; runs written before these lack them): steps
+      // taken (--count-steps) and work per frame.
+      "steps_linear_mean", "steps_linear_p95", "steps_binary_mean", "steps_shadow_mean", "steps_budget",
+      "fragments", "vertices_shaded", "ns_per_fragment", "tess_evaluations", "samples_passed", "work_source"};
   return columns;
+}
+
+std::size_t requiredResultColumns() {
+  static const std::size_t n = [] {
+    const auto& c = resultColumns();
+    return static_cast<std::size_t>(std::find(c.begin(), c.end(), "ssim") - c.begin()) + 1;
+  }();
+  return n;
 }
 
 std::vector<std::string> resultFields(const ConfigResult& r) {
@@ -102,7 +115,18 @@ std::vector<std::string> resultFields(const ConfigResult& r) {
           timed ? std::to_string(r.repetitions) : "",
           optional(r.repetition_cv, timed && r.repetitions > 1),
           r.has_fidelity ? (std::isinf(r.psnr_db) ? std::string("inf") : num(r.psnr_db)) : "",
-          r.has_fidelity ? num(r.ssim) : ""};
+          r.has_fidelity ? num(r.ssim) : "",
+          optional(r.steps_linear_mean, r.has_steps),
+          optional(r.steps_linear_p95, r.has_steps),
+          optional(r.steps_binary_mean, r.has_steps),
+          optional(r.steps_shadow_mean, r.has_steps),
+          r.steps_budget,
+          r.fragments >= 0 ? std::to_string(r.fragments) : "",
+          r.vertices_shaded >= 0 ? std::to_string(r.vertices_shaded) : "",
+          optional(r.nsPerFragment(), timed && r.fragments > 0),
+          r.tess_evaluations >= 0 ? std::to_string(r.tess_evaluations) : "",
+          r.samples_passed >= 0 ? std::to_string(r.samples_passed) : "",
+          r.work_source};
 }
 
 CsvFile::CsvFile(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {

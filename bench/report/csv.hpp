@@ -17,6 +17,9 @@ std::string csvRow(const std::vector<std::string>& fields);
 
 // results.csv's columns, in order (the README documents each).
 const std::vector<std::string>& resultColumns();
+// How many of resultColumns() every results.csv has (through ssim); the rest came later and a
+// reader takes them when present, so older run directories still read.
+std::size_t requiredResultColumns();
 std::vector<std::string> resultFields(const ConfigResult& r);
 
 class CsvFile {

@@ -59,6 +59,21 @@ void addCounters(nlohmann::ordered_json& e, const ConfigResult& r) {
     e["psnr_db"] = std::isinf(r.psnr_db) ? nlohmann::ordered_json("inf") : nlohmann::ordered_json(r.psnr_db);
     e["ssim"] = r.ssim;
   }
+  if (r.has_steps) {
+    e["steps_linear_mean"] = r.steps_linear_mean;
+    e["steps_linear_p95"] = r.steps_linear_p95;
+    e["steps_binary_mean"] = r.steps_binary_mean;
+    e["steps_shadow_mean"] = r.steps_shadow_mean;
+    e["steps_budget"] = r.steps_budget;
+  }
+  if (!r.work_source.empty()) {
+    e["work_source"] = r.work_source;
+    e["fragments"] = r.fragments;
+    if (r.vertices_shaded >= 0) e["vertices_shaded"] = r.vertices_shaded;
+    if (r.tess_evaluations >= 0) e["tess_evaluations"] = r.tess_evaluations;
+    e["samples_passed"] = r.samples_passed;
+    if (r.fragments > 0 && r.status == "ok") e["ns_per_fragment"] = r.nsPerFragment();
+  }
 }
 
 nlohmann::ordered_json entry(const ConfigResult& r, const std::string& name, const char* run_type, int index,
@@ -128,7 +143,8 @@ nlohmann::ordered_json benchmarkEntries(const ConfigResult& r) {
 
 nlohmann::ordered_json totalsJson(const RunTotals& t) {
   nlohmann::ordered_json j{{"setup_s", t.setup_s}, {"warmup_s", t.warmup_s}, {"measure_s", t.measure_s},
-                           {"final_s", t.final_s}, {"frame_s", t.frame_s},   {"frames", t.frames}};
+                           {"final_s", t.final_s}, {"frame_s", t.frame_s},   {"frames", t.frames},
+                           {"statistics_s", t.statistics_s}};
   if (t.frames > 0) j["overhead_ms_per_frame"] = t.overheadMsPerFrame();
   if (t.launches > 0) {
     j["launches"] = t.launches;
@@ -147,6 +163,7 @@ RunTotals totalsFromJson(const nlohmann::ordered_json& j) {
   t.measure_s = number("measure_s");
   t.final_s = number("final_s");
   t.frame_s = number("frame_s");
+  t.statistics_s = number("statistics_s");
   t.frames = static_cast<std::size_t>(number("frames"));
   t.launches = static_cast<int>(number("launches"));
   t.launch_s = number("launch_s");

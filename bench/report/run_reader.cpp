@@ -20,6 +20,7 @@ class Row {
  public:
   Row(const CsvTable& t, std::size_t r) : t_(t), r_(r) {}
   const std::string& text(const std::string& col) const { return t_.rows[r_][t_.column(col)]; }
+  bool has(const std::string& col) const { return t_.has(col); }
   double number(const std::string& col, double if_empty = 0) const { return parse(col, text(col), if_empty); }
   // A frame time: positive and under an hour (a config is killed long before), or the gate
   // would take -1, 0 or 1e308 ms for a measurement. `optional` allows an empty cell (if_empty).
@@ -103,6 +104,18 @@ ConfigResult resultOf(const Row& row) {
   r.has_fidelity = !row.text("psnr_db").empty();
   r.psnr_db = row.text("psnr_db") == "inf" ? std::numeric_limits<double>::infinity() : row.number("psnr_db");
   r.ssim = row.number("ssim");
+  if (!row.has("steps_budget")) return r;  // a run from before the work and step columns
+  r.has_steps = !row.text("steps_linear_mean").empty();
+  r.steps_linear_mean = row.number("steps_linear_mean");
+  r.steps_linear_p95 = row.number("steps_linear_p95");
+  r.steps_binary_mean = row.number("steps_binary_mean");
+  r.steps_shadow_mean = row.number("steps_shadow_mean");
+  r.steps_budget = row.text("steps_budget");
+  r.fragments = row.integer("fragments", -1);
+  r.vertices_shaded = row.integer("vertices_shaded", -1);
+  r.tess_evaluations = row.integer("tess_evaluations", -1);
+  r.samples_passed = row.integer("samples_passed", -1);
+  r.work_source = row.text("work_source");
   return r;
 }
 
@@ -141,7 +154,8 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
   run.dir = dir;
   run.meta = readMeta(dir + "/meta.json");
   const CsvTable results = readCsv(dir + "/results.csv");
-  for (const std::string& c : resultColumns()) results.column(c);  // all there, or say which is not
+  // The columns every run has, or say which is not there; later ones are read when present.
+  for (std::size_t i = 0; i < requiredResultColumns(); ++i) results.column(resultColumns()[i]);
   std::map<std::string, std::size_t> by_name;
   for (std::size_t i = 0; i < results.rows.size(); ++i) {
     run.results.push_back(resultOf(Row(results, i)));

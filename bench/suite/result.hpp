@@ -46,6 +46,21 @@ struct ConfigResult {
   // plane.
   bool has_fidelity = false;
   double psnr_db = 0, ssim = 0;
+  // Steps taken (--count-steps, ray marches only): one untimed counting frame, over covered
+  // pixels (render/step_count.hpp). steps_budget is "linear/binary/shadow" as configured.
+  bool has_steps = false;
+  std::string steps_budget;
+  double steps_linear_mean = 0, steps_linear_p95 = 0, steps_binary_mean = 0, steps_shadow_mean = 0;
+  // Work per frame, from one untimed frame under queries (render/work_counts.hpp); work_source
+  // empty where not measured, counts -1 where unknown.
+  std::string work_source;
+  std::int64_t fragments = -1, vertices_shaded = -1, tess_evaluations = -1, samples_passed = -1;
+
+  // The median frame time per fragment shaded, in ns: the unit that carries across frame sizes,
+  // views and coverage; 0 without a count.
+  double nsPerFragment() const {
+    return fragments > 0 ? median_ms * 1e6 / static_cast<double>(fragments) : 0;
+  }
   // Against the first member of its paired group (1 for that member; 0 when alone): the median
   // over rounds of the round's ratio (see summary.hpp), with its 95% interval.
   double ratio = 0, ratio_ci_low = 0, ratio_ci_high = 0;
@@ -58,6 +73,7 @@ struct ConfigResult {
 // any of those: process start, context creation).
 struct RunTotals {
   double setup_s = 0, warmup_s = 0, measure_s = 0, final_s = 0, frame_s = 0;
+  double statistics_s = 0;  // the untimed work-count and step-count frames (part of final_s)
   std::size_t frames = 0;
   int launches = 0;
   double launch_s = 0;
@@ -71,6 +87,7 @@ struct RunTotals {
   RunTotals& operator+=(const RunTotals& o) {
     setup_s += o.setup_s, warmup_s += o.warmup_s, measure_s += o.measure_s, final_s += o.final_s;
     frame_s += o.frame_s, frames += o.frames, launches += o.launches, launch_s += o.launch_s;
+    statistics_s += o.statistics_s;
     return *this;
   }
 };

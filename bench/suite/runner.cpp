@@ -16,7 +16,9 @@
 #include "render/fidelity.hpp"
 #include "report/run_files.hpp"
 #include "render/scene.hpp"
+#include "render/step_count.hpp"
 #include "render/technique_program.hpp"
+#include "render/work_counts.hpp"
 #include "suite/suites.hpp"
 #include "suite/summary.hpp"
 #include "techniques/registry.hpp"
@@ -276,6 +278,34 @@ void fidelity(std::vector<Member*>& members, Context& context, const GlCapabilit
   }
 }
 
+// Untimed frames after the final ones, never among the timed: one under queries for the work
+// (fragments, vertices), and with --count-steps one of each march's counting variant.
+void statisticsFrames(std::vector<Member*>& members, const OffscreenTarget& target, const GlCapabilities& caps,
+                      const RunSettings& s) {
+  target.bind();  // the fidelity reference drew into its own
+  for (Member* m : members) {
+    ConfigResult& r = m->result;
+    const WorkCounts w = countWork(caps, m->frame->built, m->frame->scene);
+    r.work_source = w.source;
+    r.fragments = w.fragments;
+    r.vertices_shaded = w.vertices_shaded;
+    r.tess_evaluations = w.tess_evaluations;
+    r.samples_passed = w.samples_passed;
+    if (!s.count_steps || !m->technique->steps.linear) continue;
+    r.steps_budget = stepsBudget(m->config, m->technique->steps.binary);
+    if (r.samples_passed == 0) continue;  // nothing on screen: no pixel to count over
+    const StepsTaken c = summariseStepCounts(drawStepCounts(caps, *m->technique, m->config, m->frame->scene,
+                                                            makeView(r.spec.view, s.width, s.height), s.width,
+                                                            s.height));
+    r.has_steps = true;
+    r.steps_linear_mean = c.linear_mean;
+    r.steps_linear_p95 = c.linear_p95;
+    r.steps_binary_mean = c.binary_mean;
+    r.steps_shadow_mean = c.shadow_mean;
+  }
+  target.bind();
+}
+
 }  // namespace
 
 RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
@@ -309,6 +339,9 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
         const auto final_start = Clock::now();
         finalFrames(runnable, target, s);
         if (s.fidelity) fidelity(runnable, context, caps, cache, s);
+        const auto statistics_start = Clock::now();
+        statisticsFrames(runnable, target, caps, s);
+        totals.statistics_s += secondsSince(statistics_start);
         totals.final_s += secondsSince(final_start);
         context.check("measuring " + configs[g.front()].name);
       } catch (const std::exception& e) {

@@ -28,6 +28,7 @@ struct RunSettings {
   TimingSource source = TimingSource::cpu_wall;
   bool gpu_queries = false;  // record GL_TIME_ELAPSED too
   bool fidelity = false;     // measure each height-field config's frame against real geometry
+  bool count_steps = false;  // after the timed frames, one counting frame per ray-march config
 };
 
 class TurnClient;

@@ -10,7 +10,7 @@ TechniqueInfo coneTechnique() {
   t.maps = kAlbedoMap | kNormalMap | kConeMap;
   t.height_field = true;
   t.params = {scaleParam()};
-  t.steps = {true, true, 15, 8, 1, 256};  // GPU Gems 3's 15 + 8
+  t.steps = {true, true, 15, 8, 1, 256, 0};  // GPU Gems 3's 15 + 8
   t.forms = kLoopForms;
   t.plan = [](const TechniqueConfig& c) {
     return std::vector<PassPlan>{surfacePass("techniques/cone.frag", marchDefines(c, true))};

@@ -27,6 +27,7 @@ inline std::vector<ShaderDefine> marchDefines(const TechniqueConfig& c, bool bin
     d.insert(d.end(), s.begin(), s.end());
     d.push_back({"SHADOW", "1"});
   }
+  if (c.count_steps) d.push_back({"COUNT_STEPS", "1"});
   return d;
 }
 

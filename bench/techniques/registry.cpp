@@ -46,12 +46,14 @@ void resolveSteps(const TechniqueInfo& t, const TechniqueRequest& r, TechniqueCo
   }
   c.linear_steps = r.linear_steps.value_or(t.steps.default_linear);
   c.binary_steps = t.steps.binary ? r.binary_steps.value_or(t.steps.default_binary) : 0;
-  for (const int s : {c.linear_steps, t.steps.binary ? c.binary_steps : t.steps.min}) {
-    if (s < t.steps.min || s > t.steps.max) {
-      throw UsageError("--steps " + std::to_string(s) + " is outside " + name + "'s range " +
-                       std::to_string(t.steps.min) + ".." + std::to_string(t.steps.max));
+  const auto check = [&](int s, int min, const char* which) {
+    if (s < min || s > t.steps.max) {
+      throw UsageError("--steps " + std::to_string(s) + " is outside " + name + "'s " + which + "range " +
+                       std::to_string(min) + ".." + std::to_string(t.steps.max));
     }
-  }
+  };
+  check(c.linear_steps, t.steps.min, "");
+  if (t.steps.binary) check(c.binary_steps, t.steps.binary_min, "binary-search ");
 }
 
 }  // namespace

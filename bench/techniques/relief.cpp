@@ -12,7 +12,7 @@ TechniqueInfo reliefTechnique() {
   t.height_field = true;
   t.has_shadow = true;
   t.params = {scaleParam()};
-  t.steps = {true, true, 10, 5, 1, 256};  // the paper's 10 + 5
+  t.steps = {true, true, 10, 5, 1, 256, 0};  // the paper's 10 + 5
   t.forms = kLoopForms;
   t.plan = [](const TechniqueConfig& c) {
     return std::vector<PassPlan>{surfacePass("techniques/relief.frag", marchDefines(c, true))};

@@ -45,6 +45,7 @@ struct StepsSpec {
   int default_binary = 0;
   int min = 1;
   int max = 256;
+  int binary_min = 1;  // 0 where the linear search alone is a valid config (relief, cone)
 };
 
 // A technique's settings after parsing and validation: every parameter has a value.
@@ -54,6 +55,8 @@ struct TechniqueConfig {
   Form form = Form::none;
   bool shadow = false;
   std::vector<double> params;  // in the order of TechniqueInfo::params
+  // Build the step-counting variant (shaders/common/step_count.glsl): never a timed program.
+  bool count_steps = false;
 };
 
 enum class Blend { none, add, modulate2x };  // modulate2x: dst = 2 * src * dst
@@ -80,7 +83,7 @@ struct TechniqueInfo {
   bool height_field = false;  // renders a height field (issue: fidelity against displacement)
   bool has_shadow = false;
   std::vector<ParamSpec> params;
-  StepsSpec steps;
+  StepsSpec steps;  // steps.linear: a ray march, whose steps --count-steps counts
   std::vector<Form> forms;  // first is the default; {Form::none} when it has no variants
   std::vector<PassPlan> (*plan)(const TechniqueConfig&) = nullptr;
 

@@ -1,5 +1,5 @@
 // Self-shadowing by marching from a found point towards the light (steep parallax, parallax
-// occlusion and relief mapping). Needs common/loops.glsl, common/height_field.glsl and a
+// occlusion). Needs common/loops.glsl, common/height_field.glsl, common/step_count.glsl and a
 // REPEAT_SHADOW / STEPS_SHADOW pair from the harness, which it defines with SHADOW.
 #ifdef SHADOW
 
@@ -13,6 +13,8 @@ struct LightMarch {
 };
 
 void hardShadowStep(inout LightMarch m, vec2 dx, vec2 dy) {
+  // A scalar march stops at the first occluder: the steps up to and including it did work.
+  if (m.occlusion == 0.0) COUNT_STEP(steps_shadow);
   m.uv += m.step_uv;
   m.depth -= m.step_depth;
   float d = 1.0 - textureGrad(u_height, m.uv, dx, dy).r;
@@ -22,6 +24,7 @@ void hardShadowStep(inout LightMarch m, vec2 dx, vec2 dy) {
 // Tatarchuk's soft shadow: the surface's height above the light ray, weighted down with the
 // distance from the shaded point, gives a penumbra instead of a hard edge.
 void softShadowStep(inout LightMarch m, vec2 dx, vec2 dy) {
+  COUNT_STEP(steps_shadow);  // the penumbra is the largest gap over all samples: each does work
   m.uv += m.step_uv;
   m.depth -= m.step_depth;
   m.weight -= 1.0 / float(STEPS_SHADOW);

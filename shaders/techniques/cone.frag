@@ -7,6 +7,7 @@
 #include "common/lighting.glsl"
 #include "common/height_field.glsl"
 #include "common/loops.glsl"
+#include "common/step_count.glsl"
 #include "common/relief_shading.glsl"
 
 uniform sampler2D u_cone;
@@ -20,10 +21,15 @@ struct Ray {
 void coneStep(inout Ray r, float dist, vec2 dx, vec2 dy) {
   vec2 t = textureGrad(u_cone, r.p.xy, dx, dy).rg;
   float height = clamp(t.r - r.p.z, 0.0, 1.0);
-  r.p += r.v * (t.g * height / max(dist + t.g, 1e-6));
+  float advance = t.g * height / max(dist + t.g, 1e-6);
+  // A step does work while it still moves the ray (by over 1/1000 of the relief's depth): on or
+  // inside the relief the cone is empty and a scalar march would have stopped.
+  if (advance > 1e-3) COUNT_STEP(steps_linear);
+  r.p += r.v * advance;
 }
 
 void binaryStep(inout Ray r, vec2 dx, vec2 dy) {
+  COUNT_STEP(steps_binary);
   float d = textureGrad(u_cone, r.p.xy, dx, dy).r;
   r.v *= 0.5;
   if (r.p.z < d) r.p += r.v;
@@ -40,10 +46,13 @@ void main() {
   Ray r = Ray(vec3(v_uv, 0.0), vec3(depthToUv(V), 1.0));
   float dist = length(r.v.xy);
   REPEAT_LINEAR(coneStep(r, dist, dx, dy);)
-  // Binary search between the top and the depth reached, as the book does.
-  vec3 p0 = vec3(v_uv, 0.0);
-  r.v *= r.p.z * 0.5;
-  r.p = p0 + r.v;
+  // Binary search between the top and the depth reached, as the book does; with no binary
+  // steps (steps=N,0) the cone steps' point stands, the baseline for what refinement buys.
+  if (STEPS_BINARY > 0) {
+    vec3 p0 = vec3(v_uv, 0.0);
+    r.v *= r.p.z * 0.5;
+    r.p = p0 + r.v;
+  }
   REPEAT_BINARY(binaryStep(r, dx, dy);)
-  frag_color = vec4(shadeFound(r.p.xy, dx, dy, V, L, 1.0), 1.0);
+  frag_color = countedOr(vec4(shadeFound(r.p.xy, dx, dy, V, L, 1.0), 1.0));
 }

@@ -8,6 +8,7 @@
 #include "common/lighting.glsl"
 #include "common/height_field.glsl"
 #include "common/loops.glsl"
+#include "common/step_count.glsl"
 #include "common/relief_shading.glsl"
 
 out vec4 frag_color;
@@ -30,6 +31,7 @@ void linearStep(inout Search s, vec2 dx, vec2 dy) {
 }
 
 void binaryStep(inout Search s, vec2 dx, vec2 dy) {
+  COUNT_STEP(steps_binary);  // every halving narrows the interval: all of them do work
   s.size *= 0.5;
   if (s.depth >= surfaceDepth(s, s.depth, dx, dy)) {
     s.best = s.depth;
@@ -37,6 +39,10 @@ void binaryStep(inout Search s, vec2 dx, vec2 dy) {
   }
   s.depth += s.size;
 }
+
+// How many steps a scalar search would have run before its exit: the first depth found inside
+// is k steps down (1, the last step, when none is).
+int stepsTo(float best) { return int(best * float(STEPS_LINEAR) + 0.5); }
 
 // The first depth along the ray that is inside the relief (1 when it never enters).
 float linearSearch(vec2 origin, vec2 per_depth, vec2 dx, vec2 dy) {
@@ -55,6 +61,7 @@ void main() {
   vec2 per_depth = depthToUv(V);
   // Binary search within the last linear step: from the first depth found inside, halving.
   float found = linearSearch(v_uv, per_depth, dx, dy);
+  COUNT_STEPS_ADD(steps_linear, stepsTo(found));
   Search s = Search(v_uv, per_depth, found, 1.0 / float(STEPS_LINEAR), found);
   REPEAT_BINARY(binaryStep(s, dx, dy);)
   float depth = s.best;
@@ -67,10 +74,11 @@ void main() {
     vec2 light_per_depth = depthToUv(L);
     vec2 entry = uv - light_per_depth * depth;
     float hit = linearSearch(entry, light_per_depth, dx, dy);
+    COUNT_STEPS_ADD(steps_shadow, stepsTo(hit));
     lit = hit < depth - 0.05 ? 0.4 : 1.0;
   } else {
     lit = 0.0;
   }
 #endif
-  frag_color = vec4(shadeFound(uv, dx, dy, V, L, lit), 1.0);
+  frag_color = countedOr(vec4(shadeFound(uv, dx, dy, V, L, lit), 1.0));
 }

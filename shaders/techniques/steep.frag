@@ -10,6 +10,7 @@
 #include "common/lighting.glsl"
 #include "common/height_field.glsl"
 #include "common/loops.glsl"
+#include "common/step_count.glsl"
 #include "common/relief_shading.glsl"
 #include "common/light_march.glsl"
 
@@ -26,6 +27,7 @@ struct ViewMarch {
 // One layer; true once the ray is at or below the surface (nothing moves then).
 bool viewStep(inout ViewMarch m, vec2 dx, vec2 dy) {
   if (m.depth >= m.surface) return true;
+  COUNT_STEP(steps_linear);  // a scalar march runs exactly the layers that move the ray
   m.uv += m.step_uv;
   m.depth += m.step_depth;
   m.surface = 1.0 - textureGrad(u_height, m.uv, dx, dy).r;
@@ -67,5 +69,5 @@ void main() {
   lit = hardShadow(uv, depth, L, dx, dy);
 #endif
 #endif
-  frag_color = vec4(shadeFound(uv, dx, dy, V, L, lit), 1.0);
+  frag_color = countedOr(vec4(shadeFound(uv, dx, dy, V, L, lit), 1.0));
 }

@@ -10,6 +10,7 @@
 
 #include "geometry/shapes.hpp"
 #include "gl_fixture.hpp"
+#include "support/plane_rays.hpp"
 #include "render/camera.hpp"
 #include "render/render_once.hpp"
 #include "techniques/registry.hpp"
@@ -21,15 +22,6 @@ constexpr int kMap = 32;
 constexpr int kFrame = 256;
 constexpr double kScale = 0.25;  // deep enough for shadows several texels long
 constexpr double kMargin = 0.05;  // relief.frag: a hit this far above the point occludes it
-
-// Bilinear, wrapped, in GL's orientation (v up; image rows top first).
-double depthAt(const FloatImage& h, double u, double v) {
-  const double x = u * kMap - 0.5, y = (1.0 - v) * kMap - 0.5;
-  const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
-  const double fx = x - x0, fy = y - y0;
-  const auto at = [&](int xx, int yy) { return 1.0 - h.wrapped(xx, yy); };
-  return (at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx) * (1 - fy) + (at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx) * fy;
-}
 
 // The same test relief.frag makes, finely: from where the light ray enters the relief, the
 // first depth at which it is inside; occluded when that is well above the point.
@@ -53,14 +45,6 @@ glm::dvec2 traceView(const FloatImage& h, glm::dvec2 uv0, glm::dvec2 per_depth) 
     if (z >= depthAt(h, p.x, p.y)) return p;
   }
   return uv0 + per_depth;
-}
-
-// World point on the plane's top (y = 0) seen through pixel (x, y), image rows top first.
-glm::vec3 pixelPoint(const glm::mat4& inverse_view_proj, int x, int y) {
-  const float nx = (static_cast<float>(x) + 0.5f) / kFrame * 2 - 1, ny = 1 - (static_cast<float>(y) + 0.5f) / kFrame * 2;
-  const glm::vec4 a = inverse_view_proj * glm::vec4(nx, ny, -1, 1), b = inverse_view_proj * glm::vec4(nx, ny, 1, 1);
-  const glm::vec3 p0 = glm::vec3(a) / a.w, p1 = glm::vec3(b) / b.w;
-  return p0 + (p1 - p0) * (p0.y / (p0.y - p1.y));
 }
 
 // The CPU verdict on a grid of kGrid x kGrid UV points, looked up by nearest point.
@@ -102,17 +86,14 @@ TEST_P(ReliefShadowTest, DarkensExactlyTheTexelsACpuMarchFindsOccluded) {
 
   // The tangent frame of the plane is (+X, -Z, +Y): the light in tangent space.
   const ViewSetup view = makeView(0, kFrame, kFrame);
-  const glm::dvec3 L(view.light_dir.x, -view.light_dir.z, view.light_dir.y);
-  const glm::mat4 inverse = glm::inverse(view.view_proj);
+  const glm::dvec3 L = tangentLight(view);
   const OcclusionGrid grid(tex.height, L);
   int agree = 0, judged = 0, dark = 0;
   for (int y = 0; y < kFrame; ++y) {
     for (int x = 0; x < kFrame; ++x) {
       // Where the pixel's view ray meets the relief: the point relief mapping shades.
-      const glm::vec3 top = pixelPoint(inverse, x, y);
-      const glm::vec3 to_eye = view.eye - top;
-      const glm::dvec3 V = glm::normalize(glm::dvec3(to_eye.x, -to_eye.z, to_eye.y));
-      const glm::dvec2 uv = traceView(tex.height, {(top.x + 1) / 2, (1 - top.z) / 2}, -kScale * glm::dvec2(V.x, V.y) / V.z);
+      const PixelRay ray = pixelRay(view, x, y, kFrame);
+      const glm::dvec2 uv = traceView(tex.height, ray.uv, -kScale * glm::dvec2(ray.V.x, ray.V.y) / ray.V.z);
       if (uv.x < 0.02 || uv.x > 0.98 || uv.y < 0.02 || uv.y > 0.98) continue;
       // Judge only where the verdict holds for a neighbourhood of half a texel: the pixel's
       // found point lies a little off its own UV (perspective), and edges are a matter of sampling.

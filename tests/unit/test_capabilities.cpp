@@ -15,6 +15,7 @@ GlCapabilities full45() {
   c.tessellation_shaders = true;
   c.khr_debug = true;
   c.program_binary_length = true;
+  c.pipeline_statistics = true;
   return c;
 }
 
@@ -41,8 +42,9 @@ TEST(Limitations, NoTessellationRulesOutTessDisplacementOnly) {
 TEST(Limitations, EachMissingFeatureIsReported) {
   GlCapabilities c;  // nothing at all
   const auto limits = limitations(c);
-  EXPECT_EQ(limits.size(), 5u);
+  EXPECT_EQ(limits.size(), 6u);
   EXPECT_TRUE(mentions(limits, "displacement"));
+  EXPECT_TRUE(mentions(limits, "vertices_shaded"));
   EXPECT_TRUE(mentions(limits, "program_bytes"));
   EXPECT_TRUE(mentions(limits, "gpu_ms"));
   for (const Limitation& l : limits) {

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/errors.hpp"
+#include "report/csv.hpp"
 #include "report/csv_reader.hpp"
 #include "report/run_reader.hpp"
 #include "report/run_writer.hpp"
@@ -36,6 +37,15 @@ ConfigResult timed(const std::string& name, double base, int group, int frames, 
   r.image_hash = "0123456789abcdef";
   r.warmup_frames = 5;
   r.timing_source = "cpu-wall";
+  r.has_steps = true;
+  r.steps_budget = "16/5/0";
+  r.steps_linear_mean = 6.25;
+  r.steps_linear_p95 = 14;
+  r.steps_binary_mean = 5;
+  r.work_source = "pipeline-statistics";
+  r.fragments = 3000;
+  r.vertices_shaded = 280;
+  r.samples_passed = 2048;
   SplitMix64 rng(static_cast<std::uint64_t>(base * 1000));
   for (int i = 0; i < frames; ++i) {
     r.cpu_ms.push_back(base + static_cast<double>(rng.below(1000)) / 10000.0);
@@ -96,12 +106,47 @@ TEST_F(RunFiles, WhatTheWriterWritesTheReaderReadsBack) {
     EXPECT_EQ(b.repetitions, a.repetitions);
     EXPECT_EQ(b.image_hash, a.image_hash);
     EXPECT_EQ(b.program_bytes, a.program_bytes);
+    EXPECT_TRUE(b.has_steps);
+    EXPECT_EQ(b.steps_budget, a.steps_budget);
+    EXPECT_DOUBLE_EQ(b.steps_linear_mean, a.steps_linear_mean);
+    EXPECT_DOUBLE_EQ(b.steps_linear_p95, a.steps_linear_p95);
+    EXPECT_DOUBLE_EQ(b.steps_binary_mean, a.steps_binary_mean);
+    EXPECT_EQ(b.work_source, a.work_source);
+    EXPECT_EQ(b.fragments, a.fragments);
+    EXPECT_EQ(b.vertices_shaded, a.vertices_shaded);
+    EXPECT_EQ(b.tess_evaluations, -1);
+    EXPECT_EQ(b.samples_passed, a.samples_passed);
+    EXPECT_NEAR(b.nsPerFragment(), a.median_ms * 1e6 / 3000, 1e-3);
   }
   EXPECT_EQ(run.results[1].repetitions, 3);
   // Resummarising what was read gives the statistics that were written.
   ConfigResult again = run.results[1];
   summarise(again, 1);
   EXPECT_NEAR(again.ci_high_ms, in[1].ci_high_ms, 1e-9 + 1e-5 * in[1].ci_high_ms);
+}
+
+TEST_F(RunFiles, ARunWrittenBeforeTheWorkAndStepColumnsStillReads) {
+  {
+    RunWriter w(dir_.string(), {{"renderer", "llvmpipe"}});
+    w.add(timed("steep:steps=16", 4.0, -1, 20));
+    w.finish("complete", {});
+  }
+  // Cut every column after ssim, as results.csv was before them.
+  const std::string path = (dir_ / "results.csv").string();
+  std::ifstream in(path);
+  std::string text, line;
+  while (std::getline(in, line)) {
+    std::size_t cut = 0;
+    for (std::size_t k = 0; k < requiredResultColumns(); ++k) cut = line.find(',', cut) + 1;
+    text += line.substr(0, cut - 1) + "\n";
+  }
+  in.close();
+  std::ofstream(path) << text;
+  const RunData run = readRun(dir_.string());
+  ASSERT_EQ(run.results.size(), 1u);
+  EXPECT_FALSE(run.results[0].has_steps);
+  EXPECT_EQ(run.results[0].fragments, -1);
+  EXPECT_EQ(run.results[0].work_source, "");
 }
 
 TEST_F(RunFiles, ReaderErrorsNameTheFileAndTheProblem) {

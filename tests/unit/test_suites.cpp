@@ -63,6 +63,7 @@ TEST(ConfigSpec, BadFieldsNameThemselves) {
   EXPECT_NE(error("blinn:view=45").find("unknown technique 'blinn'"), std::string::npos);
   EXPECT_NE(error("relief:colour=red").find("unknown field 'colour' for relief"), std::string::npos);
   EXPECT_NE(error("relief:steps=0").find("--steps 0 must be positive"), std::string::npos);
+  EXPECT_NE(error("relief:steps=16,-1").find("--steps -1 must be 0 or more"), std::string::npos);
   EXPECT_NE(error("relief:form=dynamic").find("relief has no form 'dynamic'"), std::string::npos);
   EXPECT_NE(error("relief:view").find("is not key=value"), std::string::npos);
   EXPECT_NE(error("relief:view=1:view=2").find("given twice"), std::string::npos);

@@ -11,6 +11,7 @@
 #include "render/camera.hpp"
 #include "render/technique_program.hpp"
 #include "techniques/loop_defines.hpp"
+#include "render/step_count.hpp"
 #include "techniques/registry.hpp"
 
 namespace texbench {
@@ -73,7 +74,16 @@ TEST(Registry, BadRequestsAreRefusedWithOneLine) {
       std::string::npos);
   r = {};
   r.binary_steps = 300;
-  EXPECT_NE(usageError([&] { resolveTechnique(relief, r); }).find("outside"), std::string::npos);
+  EXPECT_NE(usageError([&] { resolveTechnique(relief, r); }).find("outside relief's binary-search range 0..256"),
+            std::string::npos);
+  // No binary search at all is relief's and cone's linear search alone, a config of its own;
+  // steep has no binary search to leave out, and 0 linear steps is no march.
+  r = {};
+  r.binary_steps = 0;
+  EXPECT_EQ(resolveTechnique(relief, r).binary_steps, 0);
+  EXPECT_EQ(resolveTechnique(findTechnique("cone"), r).binary_steps, 0);
+  EXPECT_NE(usageError([&] { resolveTechnique(findTechnique("steep"), r); }).find("takes one step count"),
+            std::string::npos);
   r = {};
   r.form = Form::dynamic;
   EXPECT_NE(usageError([&] { resolveTechnique(relief, r); }).find("relief has no form 'dynamic'"),
@@ -163,11 +173,46 @@ TEST(ShaderAssembly, SourceHashFollowsTheFinalText) {
   EXPECT_EQ(sourceHash(sa.front()).size(), 16u);
 }
 
+TEST(ShaderAssembly, OnlyTheCountingVariantCountsSteps) {
+  for (const char* name : {"steep", "pom", "relief", "cone"}) {
+    const TechniqueInfo& t = findTechnique(name);
+    TechniqueConfig c = resolveTechnique(t, {});
+    const std::string timed = assembleTechnique(t, c).front().back().text;
+    c.count_steps = true;
+    const std::string counting = assembleTechnique(t, c).front().back().text;
+    EXPECT_EQ(timed.find("#define COUNT_STEPS 1\n"), std::string::npos) << name;
+    EXPECT_NE(counting.find("#define COUNT_STEPS 1\n"), std::string::npos) << name;
+  }
+}
+
+TEST(StepCounts, SummariseOverCoveredPixelsOnly) {
+  // Four pixels: three covered with 2, 4 and 12 linear steps, one background (alpha 0) whose
+  // values must not count.
+  StepCountFrame f{2, 2, {2, 5, 0, 1, 4, 5, 8, 1, 12, 5, 16, 1, 99, 99, 99, 0}};
+  const StepsTaken s = summariseStepCounts(f);
+  EXPECT_EQ(s.pixels, 3u);
+  EXPECT_DOUBLE_EQ(s.linear_mean, 6.0);
+  EXPECT_DOUBLE_EQ(s.linear_p95, 11.2);  // 4 + 0.9 * (12 - 4), numpy's linear rule
+  EXPECT_DOUBLE_EQ(s.binary_mean, 5.0);
+  EXPECT_DOUBLE_EQ(s.shadow_mean, 8.0);
+  f.rgba = {1, 1, 1, 0};
+  f.width = f.height = 1;
+  EXPECT_THROW(summariseStepCounts(f), std::invalid_argument);
+  TechniqueConfig c;
+  c.linear_steps = 16;
+  c.binary_steps = 4;
+  c.shadow = true;
+  EXPECT_EQ(stepsBudget(c, true), "16/4/16");
+  c.shadow = false;
+  EXPECT_EQ(stepsBudget(c, false), "16/0/0");
+}
+
 TEST(Parse, StepsSizesSwitchesAndParams) {
   EXPECT_EQ(parseSteps("16").linear, 16);
   EXPECT_EQ(parseSteps("16").binary, -1);
   EXPECT_EQ(parseSteps("10,5").binary, 5);
-  for (const char* bad : {"0", "-3", "ten", "4,", "4,x", ""})
+  EXPECT_EQ(parseSteps("16,0").binary, 0);  // the linear search alone
+  for (const char* bad : {"0", "-3", "ten", "4,", "4,x", "", "4,-1", "0,4"})
     EXPECT_THROW(parseSteps(bad), UsageError) << bad;
   EXPECT_EQ(parseSize("640x480"), (std::pair{640, 480}));
   for (const char* bad : {"640", "0x10", "ax3", "10x"}) EXPECT_THROW(parseSize(bad), UsageError) << bad;

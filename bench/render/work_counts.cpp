@@ -1,0 +1,59 @@
+#include "render/work_counts.hpp"
+
+#include <vector>
+
+#include "gl/handles.hpp"
+
+namespace texbench {
+namespace {
+
+// One query of a target, begun on construction and ended by end(); targets differ, so several
+// can be active at once.
+class ActiveQuery {
+ public:
+  explicit ActiveQuery(GLenum target) : target_(target), query_(createQuery()) {
+    glBeginQuery(target_, query_.id());
+  }
+  void end() const { glEndQuery(target_); }
+  std::int64_t result() const {
+    GLuint64 v = 0;
+    glGetQueryObjectui64v(query_.id(), GL_QUERY_RESULT, &v);  // waits for the frame
+    return static_cast<std::int64_t>(v);
+  }
+
+ private:
+  GLenum target_;
+  Query query_;
+};
+
+bool tessellated(const BuiltTechnique& built) {
+  for (const BuiltPass& p : built.passes)
+    if (p.patches) return true;
+  return false;
+}
+
+}  // namespace
+
+WorkCounts countWork(const GlCapabilities& caps, const BuiltTechnique& built, const Scene& scene) {
+  WorkCounts w;
+  const bool stats = caps.pipeline_statistics;
+  const bool tess = stats && tessellated(built);
+  std::vector<ActiveQuery> q;
+  q.reserve(4);
+  q.emplace_back(GL_SAMPLES_PASSED);
+  if (stats) {
+    q.emplace_back(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
+    q.emplace_back(GL_VERTEX_SHADER_INVOCATIONS_ARB);
+  }
+  if (tess) q.emplace_back(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB);
+  drawFrame(built, scene);
+  for (const ActiveQuery& a : q) a.end();
+  w.samples_passed = q[0].result();
+  w.source = stats ? "pipeline-statistics" : "occlusion";
+  w.fragments = stats ? q[1].result() : w.samples_passed;
+  if (stats) w.vertices_shaded = q[2].result();
+  if (tess) w.tess_evaluations = q[3].result();
+  return w;
+}
+
+}  // namespace texbench

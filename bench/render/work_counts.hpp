@@ -1,0 +1,28 @@
+#pragma once
+// Work per frame: one untimed frame drawn under GL queries, for the shader invocations the
+// driver counts (GL_ARB_pipeline_statistics_query) and the samples that passed the depth test
+// (an occlusion query, which every driver has). Frame time over fragments is the cost unit that
+// carries across frame sizes, views and coverage.
+#include <cstdint>
+#include <string>
+
+#include "gl/capabilities.hpp"
+#include "render/scene.hpp"
+#include "render/technique_program.hpp"
+
+namespace texbench {
+
+struct WorkCounts {
+  // "pipeline-statistics" (fragments = fragment shader invocations) or "occlusion" (fragments =
+  // samples passed; vertices and tessellation evaluations unknown, -1).
+  std::string source;
+  std::int64_t fragments = 0;
+  std::int64_t vertices_shaded = -1;
+  std::int64_t tess_evaluations = -1;  // -1 also where the program has no tessellation stage
+  std::int64_t samples_passed = 0;
+};
+
+// Draws one frame of `built` (the bound framebuffer, as drawFrame does) under the queries.
+WorkCounts countWork(const GlCapabilities& caps, const BuiltTechnique& built, const Scene& scene);
+
+}  // namespace texbench
