@@ -6,6 +6,7 @@ set(TEXBENCH_SHADER_FILES ${TEXBENCH_SHADER_FILES} PARENT_SCOPE)
 texbench_embed_files(texbench_shaders "${PROJECT_SOURCE_DIR}/shaders" ${TEXBENCH_SHADER_FILES})
 
 add_library(texbench_core STATIC
+  analysis/fits.cpp
   core/child_process.cpp
   core/embedded_files.cpp
   core/errors.cpp
@@ -38,6 +39,7 @@ add_library(texbench_core STATIC
   report/compare_report.cpp
   report/csv.cpp
   report/csv_reader.cpp
+  report/fits_report.cpp
   report/json_report.cpp
   report/machine.cpp
   report/run_merge.cpp

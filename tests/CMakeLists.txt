@@ -13,6 +13,7 @@ add_executable(texbench_unit_tests
   unit/test_handles.cpp
   unit/test_image_diff.cpp
   unit/test_mapping.cpp
+  unit/test_fits.cpp
   unit/test_matrix.cpp
   unit/test_obj.cpp
   unit/test_reports.cpp

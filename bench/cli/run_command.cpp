@@ -35,7 +35,7 @@ int runSuiteCommand(const RunOptions& o) {
                   static_cast<int>(parseNumber("--worker-turns", o.worker_turns.substr(comma + 1))));
     turns->take();
   }
-  if (o.count_steps && !isWorker(o) && !o.quiet) noteUncountedTechniques(configs);
+  if (o.count_steps && !isWorker(o)) noteUncountedTechniques(configs);
   MeasuringContext m = openMeasuringContext(o, s);
   if (turns) turns->give();
   const std::string dir = o.out.empty() ? defaultOutDir() : o.out;

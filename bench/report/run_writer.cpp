@@ -1,10 +1,14 @@
 #include "report/run_writer.hpp"
 
+#include "analysis/fits.hpp"
+#include "core/atomic_file.hpp"
+#include "report/fits_report.hpp"
 #include "report/json_report.hpp"
 
 namespace texbench {
 
-RunWriter::RunWriter(const std::string& dir, nlohmann::ordered_json meta) : dir_(dir), meta_(std::move(meta)) {
+RunWriter::RunWriter(const std::string& dir, nlohmann::ordered_json meta)
+    : dir_(dir), meta_(std::move(meta)) {
   meta_["schema"] = 1;  // of the run directory's files; `texbench compare` refuses others
   meta_["status"] = "running";
   writeJsonAtomically(dir_ + "/meta.json", meta_);
@@ -19,6 +23,7 @@ void RunWriter::add(const ConfigResult& r) {
   writeSamples(*samples_, r);
   for (auto& e : benchmarkEntries(r)) json_["benchmarks"].push_back(std::move(e));
   writeJsonAtomically(dir_ + "/results.json", json_);
+  results_seen_.push_back(r);
   ++done_;
   failed_ += r.status == "failed" ? 1 : 0;
   skipped_ += r.status == "skipped" ? 1 : 0;
@@ -32,6 +37,12 @@ void RunWriter::finish(const std::string& status, const nlohmann::ordered_json& 
   // `extra` may correct what the context said (texbench ab learns each side's driver and size
   // from its children), and results.json's context is a view of meta.
   json_["context"] = benchmarkContext(meta_);
+  const auto seed =
+      meta_.contains("seed") && meta_["seed"].is_number_unsigned() ? meta_["seed"].get<std::uint64_t>() : 1;
+  const std::vector<SweepFit> fits = fitSweeps(results_seen_, seed);
+  results_seen_.clear();
+  writeFileAtomically(dir_ + "/fits.csv", fitsCsv(fits));
+  for (auto& e : fitEntries(fits)) json_["benchmarks"].push_back(std::move(e));
   writeJsonAtomically(dir_ + "/results.json", json_);
 }
 

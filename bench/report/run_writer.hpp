@@ -24,7 +24,9 @@ class RunWriter {
   void add(const ConfigResult& r);
 
   // Rewrites meta.json with the final status ("complete", "interrupted"), configs_done and
-  // the fields of `extra` (which replace fields of the same name), and results.json's context.
+  // the fields of `extra` (which replace fields of the same name), and results.json's context;
+  // writes fits.csv (the step and tessellation sweeps' lines) and adds their entries to
+  // results.json.
   void finish(const std::string& status, const nlohmann::ordered_json& extra);
 
   std::size_t done() const { return done_; }
@@ -37,6 +39,7 @@ class RunWriter {
   nlohmann::ordered_json meta_;
   std::optional<CsvFile> results_, samples_;  // opened after meta.json, in that order
   nlohmann::ordered_json json_;
+  std::vector<ConfigResult> results_seen_;  // for the fits, which need every config of a sweep
   std::size_t done_ = 0;
   int failed_ = 0, skipped_ = 0;
 };

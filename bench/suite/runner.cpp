@@ -282,8 +282,8 @@ void fidelity(std::vector<Member*>& members, Context& context, const GlCapabilit
 // (fragments, vertices), and with --count-steps one of each march's counting variant.
 void statisticsFrames(std::vector<Member*>& members, const OffscreenTarget& target, const GlCapabilities& caps,
                       const RunSettings& s) {
-  target.bind();  // the fidelity reference drew into its own
   for (Member* m : members) {
+    target.bind();  // the fidelity reference and the previous counting frame drew into their own
     ConfigResult& r = m->result;
     const WorkCounts w = countWork(caps, m->frame->built, m->frame->scene);
     r.work_source = w.source;

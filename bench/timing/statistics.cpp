@@ -54,6 +54,25 @@ double median(std::span<const double> samples) {
   return medianInPlace(v);
 }
 
+LineFit fitLine(std::span<const double> x, std::span<const double> y) {
+  if (x.size() != y.size()) throw std::invalid_argument("fitLine: x and y differ in length");
+  if (x.size() < 2) throw std::invalid_argument("fitLine needs at least 2 points");
+  const double mx = mean(x), my = mean(y);
+  double sxx = 0, sxy = 0, syy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    sxx += (x[i] - mx) * (x[i] - mx);
+    sxy += (x[i] - mx) * (y[i] - my);
+    syy += (y[i] - my) * (y[i] - my);
+  }
+  if (sxx == 0) throw std::invalid_argument("fitLine: every x is the same");
+  LineFit f;
+  f.slope = sxy / sxx;
+  f.intercept = my - f.slope * mx;
+  // Residual sum of squares of the least-squares line: syy - slope * sxy.
+  f.r2 = syy > 0 ? 1.0 - std::max(0.0, syy - f.slope * sxy) / syy : 1.0;
+  return f;
+}
+
 double kendallTauB(std::span<const double> x, std::span<const double> y) {
   if (x.size() != y.size()) throw std::invalid_argument("kendallTauB needs two samples of one length");
   requireSamples(x, 2, "kendallTauB");

@@ -30,6 +30,14 @@ Outliers tukeyOutliers(std::span<const double> samples);
 // NaN when either side is constant; throws on fewer than 2 pairs or unequal lengths. O(n^2).
 double kendallTauB(std::span<const double> x, std::span<const double> y);
 
+// Ordinary least squares y = intercept + slope * x, with R^2 (1 - residual / total sum of
+// squares; 1 when y is constant and fitted exactly). Throws on fewer than 2 points, unequal
+// lengths, or x all equal (no slope to fit).
+struct LineFit {
+  double intercept = 0, slope = 0, r2 = 0;
+};
+LineFit fitLine(std::span<const double> x, std::span<const double> y);
+
 // A small, fast, seedable generator (splitmix64): the same seed gives the same intervals on
 // every platform, which std::mt19937 with std:: distributions does not promise.
 class SplitMix64 {

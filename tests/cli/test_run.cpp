@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <thread>
 
@@ -132,6 +133,51 @@ TEST_F(Run, FidelityColumnsOnlyWhereThereIsAHeightField) {
   EXPECT_EQ(rows[3][col("psnr_db")], "") << "phong has no height field: empty, not zero";
   EXPECT_EQ(rows[3][col("ssim")], "");
   EXPECT_EQ(rows[4][col("psnr_db")], "") << "the reference is a plane";
+}
+
+TEST_F(Run, CountStepsFillsTheStepColumnsOfMarchesAndFitsTheSweeps) {
+  // A paired group of two forms at three counts (each member's counting frame drawn in turn),
+  // a tessellation sweep, and phong, which marches nothing.
+  const std::string suite =
+      write("c.suite", "steep:steps=4|8|16:form=unrolled|uniform:view=45\nphong:mesh=sphere:tess=4|8|16\n");
+  const CommandResult r = run({"--suite", suite, "--out", path("out"), "--count-steps"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("note: --count-steps: phong march no ray"), std::string::npos) << r.err;
+  const auto rows = readCsv(path("out/results.csv"));
+  ASSERT_EQ(rows.size(), 10u);
+  const auto& h = rows[0];
+  for (std::size_t i = 1; i <= 6; ++i) {
+    ASSERT_EQ(rows[i][col(h, "status")], "ok") << rows[i][col(h, "error")];
+    const double mean = std::stod(rows[i][col(h, "steps_linear_mean")]);
+    const int budget = std::stoi(rows[i][col(h, "linear_steps")]);
+    EXPECT_GT(mean, 0.0);
+    EXPECT_LE(mean, budget);
+    EXPECT_LE(std::stod(rows[i][col(h, "steps_linear_p95")]), budget);
+    EXPECT_EQ(rows[i][col(h, "steps_budget")], std::to_string(budget) + "/0/0");
+    EXPECT_GT(std::stod(rows[i][col(h, "ns_per_fragment")]), 0.0);
+  }
+  // The loop forms march alike: the same counts, member by member.
+  EXPECT_EQ(rows[1][col(h, "steps_linear_mean")], rows[2][col(h, "steps_linear_mean")]);
+  for (std::size_t i = 7; i <= 9; ++i) {
+    EXPECT_EQ(rows[i][col(h, "steps_linear_mean")], "") << "phong: empty, not zero";
+    EXPECT_GT(std::stoll(rows[i][col(h, "fragments")]), 0);
+  }
+  const auto fits = readCsv(path("out/fits.csv"));
+  std::set<std::string> fitted;
+  for (std::size_t i = 1; i < fits.size(); ++i) {
+    EXPECT_EQ(fits[i][col(fits[0], "note")], "");
+    fitted.insert(fits[i][col(fits[0], "series")] + " " + fits[i][col(fits[0], "variable")]);
+  }
+  EXPECT_EQ(fitted, (std::set<std::string>{
+                        "steep:form=unrolled:view=45 steps", "steep:form=unrolled:view=45 steps_taken",
+                        "steep:form=uniform:view=45 steps", "steep:form=uniform:view=45 steps_taken",
+                        "phong:mesh=sphere triangles"}));
+  // results.json carries each fit as an aggregate entry.
+  int fit_entries = 0;
+  const nlohmann::json json = readJson(path("out/results.json"));
+  for (const auto& e : json["benchmarks"])
+    fit_entries += e.value("aggregate_name", "").starts_with("slope_per_") ? 1 : 0;
+  EXPECT_EQ(fit_entries, 5);
 }
 
 TEST_F(Run, SigintMidRunLeavesEveryFileValid) {

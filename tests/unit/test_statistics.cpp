@@ -158,4 +158,26 @@ TEST(KendallTauB, TooFewOrUnequalThrows) {
   EXPECT_THROW(kendallTauB(std::vector<double>{1, 2}, std::vector<double>{1}), std::invalid_argument);
 }
 
+TEST(FitLine, KnownValues) {
+  // Exactly on y = 1 + 2x: that line, R^2 = 1.
+  const LineFit exact = fitLine(std::vector<double>{1, 2, 3, 4}, std::vector<double>{3, 5, 7, 9});
+  EXPECT_DOUBLE_EQ(exact.slope, 2.0);
+  EXPECT_DOUBLE_EQ(exact.intercept, 1.0);
+  EXPECT_DOUBLE_EQ(exact.r2, 1.0);
+  // x = 0 1 2, y = 1 2 4: Sxx = 2, Sxy = 3, Syy = 42/9; slope 1.5, intercept 7/3 - 1.5,
+  // residual 42/9 - 4.5 = 1/6, R^2 = 1 - (1/6)/(42/9) = 27/28 (numpy.polyfit agrees).
+  const LineFit f = fitLine(std::vector<double>{0, 1, 2}, std::vector<double>{1, 2, 4});
+  EXPECT_DOUBLE_EQ(f.slope, 1.5);
+  EXPECT_NEAR(f.intercept, 7.0 / 3.0 - 1.5, 1e-12);
+  EXPECT_NEAR(f.r2, 27.0 / 28.0, 1e-12);
+  // A flat line is fitted exactly.
+  EXPECT_DOUBLE_EQ(fitLine(std::vector<double>{1, 2, 3}, std::vector<double>{5, 5, 5}).r2, 1.0);
+}
+
+TEST(FitLine, TooFewUnequalOrConstantXThrows) {
+  EXPECT_THROW(fitLine(std::vector<double>{1}, std::vector<double>{1}), std::invalid_argument);
+  EXPECT_THROW(fitLine(std::vector<double>{1, 2}, std::vector<double>{1}), std::invalid_argument);
+  EXPECT_THROW(fitLine(std::vector<double>{2, 2, 2}, std::vector<double>{1, 2, 3}), std::invalid_argument);
+}
+
 }  // namespace texbench
