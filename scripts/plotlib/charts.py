@@ -4,6 +4,7 @@ returns the figure, or None when the run holds nothing that chart can show (the 
 from collections import defaultdict
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")  # files only: no display is needed or wanted
 import matplotlib.pyplot as plt  # noqa: E402
@@ -98,6 +99,10 @@ def triangles(run):
                 continue
             ax.errorbar([p["triangles"] for p in pts], [p["median_ms"] for p in pts], yerr=error_bars(pts),
                         marker="o", markersize=3, capsize=2, label=technique, color=colour[technique])
+            fit = run.fit_for([p["name"] for p in pts], "triangles")
+            if fit:  # fits.csv's line, fixed + slope * triangles (curved on log axes)
+                xs = np.geomspace(pts[0]["triangles"], pts[-1]["triangles"], 40)
+                ax.plot(xs, fit["fixed_ms"] + fit["slope_ms"] * xs, ":", linewidth=1, color=colour[technique])
         ax.set_xscale("log")
         ax.set_yscale("log")
         ax.set_title(mesh, fontsize=10)
@@ -142,8 +147,19 @@ def steps(run):
     flat = [ax for row in axes for ax in row]
     for ax, key in zip(flat, keys):
         for form, pts in sorted(series[key].items()):
-            ax.errorbar([p["linear_steps"] for p in pts], [p["median_ms"] for p in pts], yerr=error_bars(pts),
-                        fmt=FORM_STYLE.get(form, "o-"), markersize=4, capsize=2, label=form)
+            fit = run.fit_for([p["name"] for p in pts], "steps")
+            label = form
+            if fit:
+                label += f" ({fit['slope_ms']:.3g} ms/step [{fit['slope_ci_low']:.3g}, {fit['slope_ci_high']:.3g}]"
+                taken = run.fit_for([p["name"] for p in pts], "steps_taken")
+                label += f"; {taken['slope_ms']:.3g} per step taken)" if taken else ")"
+            bars = ax.errorbar([p["linear_steps"] for p in pts], [p["median_ms"] for p in pts], yerr=error_bars(pts),
+                               fmt=FORM_STYLE.get(form, "o-"), markersize=4, capsize=2, label=label)
+            if fit:  # the line at each point's budget (linear + binary + shadow steps)
+                budget = [p["linear_steps"] + p["binary_steps"] + (p["linear_steps"] if p.get("shadow") == "on" else 0)
+                          for p in pts]
+                ax.plot([p["linear_steps"] for p in pts], [fit["fixed_ms"] + fit["slope_ms"] * b for b in budget],
+                        ":", linewidth=1, color=bars[0].get_color())
         pts = next(iter(series[key].values()))
         ax.set_xticks([p["linear_steps"] for p in pts], [step_label(p) for p in pts])
         ax.set_title(f"{key[0]} on {key[1]} (tess {key[3]}), {key[2]:g} degrees", fontsize=10)

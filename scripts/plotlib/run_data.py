@@ -35,7 +35,10 @@ NUMERIC = {"tessellation": int, "triangles": int, "view": float, "linear_steps":
            "binary_steps": int, "width": int, "height": int, "frames": int, "median_ms": float,
            "ci_low_ms": float, "ci_high_ms": float, "ratio": float, "ratio_ci_low": float,
            "ratio_ci_high": float, "compile_ms": float, "program_bytes": int, "index": int,
-           "group": int, "psnr_db": float, "ssim": float}
+           "group": int, "psnr_db": float, "ssim": float, "steps_linear_mean": float,
+           "steps_linear_p95": float, "steps_binary_mean": float, "steps_shadow_mean": float,
+           "fragments": int, "vertices_shaded": int, "ns_per_fragment": float}
+FIT_NUMERIC = ["fixed_ms", "fixed_ci_low", "fixed_ci_high", "slope_ms", "slope_ci_low", "slope_ci_high", "r2"]
 
 
 class Run:
@@ -48,6 +51,7 @@ class Run:
         self.meta = self._meta()
         self.columns, self.rows = self._results()
         self._samples = None
+        self.fits = self._fits()
 
     def _meta(self):
         path = os.path.join(self.dir, "meta.json")
@@ -87,6 +91,32 @@ class Run:
                         raise InputError(f"{path}:{line}: column '{key}' holds '{text}', not a number")
                 rows.append(row)
         return columns, rows
+
+    def _fits(self):
+        """fits.csv's fitted lines (runs written before it have none): dicts with `configs` a set
+        of config names and the numbers parsed."""
+        path = os.path.join(self.dir, "fits.csv")
+        if not os.path.isfile(path):
+            return []
+        out = []
+        with open(path, newline="") as f:
+            for line, raw in enumerate(csv.DictReader(f), start=2):
+                if raw.get("note") or not raw.get("slope_ms"):
+                    continue  # listed without a fit
+                fit = dict(raw)
+                try:
+                    for key in FIT_NUMERIC:
+                        fit[key] = float(raw[key])
+                except (KeyError, ValueError):
+                    raise InputError(f"{path}:{line}: a fit's numbers do not parse")
+                fit["configs"] = set(raw["configs"].split(";"))
+                out.append(fit)
+        return out
+
+    def fit_for(self, names, variable):
+        """The fit of exactly these configs over `variable`, or None."""
+        names = set(names)
+        return next((f for f in self.fits if f["variable"] == variable and f["configs"] == names), None)
 
     def ok_rows(self):
         return [r for r in self.rows if r["status"] == "ok" and r["median_ms"] is not None]
