@@ -6,6 +6,7 @@ set(TEXBENCH_SHADER_FILES ${TEXBENCH_SHADER_FILES} PARENT_SCOPE)
 texbench_embed_files(texbench_shaders "${PROJECT_SOURCE_DIR}/shaders" ${TEXBENCH_SHADER_FILES})
 
 add_library(texbench_core STATIC
+  analysis/claims.cpp
   analysis/fits.cpp
   core/child_process.cpp
   core/embedded_files.cpp
@@ -36,6 +37,7 @@ add_library(texbench_core STATIC
   gl/shader_assembly.cpp
   gl/shader_log.cpp
   gl/texture_upload.cpp
+  report/claims_report.cpp
   report/compare_report.cpp
   report/csv.cpp
   report/csv_reader.cpp
@@ -116,6 +118,7 @@ target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -
 add_executable(texbench
   cli/main.cpp
   cli/ab_command.cpp
+  cli/claims_command.cpp
   cli/compare_command.cpp
   cli/context_options.cpp
   cli/info_command.cpp

@@ -13,6 +13,7 @@ add_executable(texbench_unit_tests
   unit/test_handles.cpp
   unit/test_image_diff.cpp
   unit/test_mapping.cpp
+  unit/test_claims.cpp
   unit/test_fits.cpp
   unit/test_matrix.cpp
   unit/test_obj.cpp
@@ -56,6 +57,7 @@ gtest_discover_tests(texbench_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl)
 add_executable(texbench_cli_tests
   cli/run_command.cpp
   cli/test_ab.cpp
+  cli/test_claims.cpp
   cli/test_cli_errors.cpp
   cli/test_compare.cpp
   cli/test_info.cpp

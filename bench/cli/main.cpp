@@ -10,11 +10,12 @@
 #include <vector>
 
 #include "cli/ab_command.hpp"
+#include "cli/claims_command.hpp"
 #include "cli/compare_command.hpp"
-#include "cli/matrix_command.hpp"
 #include "cli/info_command.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/list_command.hpp"
+#include "cli/matrix_command.hpp"
 #include "cli/merge_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
@@ -41,11 +42,17 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   // Each entry runs its command when it was the one parsed, else returns -1.
   const std::vector<std::function<int()>> commands{
-      addInfoCommand(app),    addListCommand(app),
-      addInspectCommand(app), addRenderCommand(app),
-      addShadersCommand(app), addRunCommand(app, std::vector<std::string>(argv, argv + argc)),
-      addMergeCommand(app),   addCompareCommand(app),
-      addAbCommand(app, std::vector<std::string>(argv, argv + argc)), addMatrixCommand(app)};
+      addInfoCommand(app),
+      addListCommand(app),
+      addInspectCommand(app),
+      addRenderCommand(app),
+      addShadersCommand(app),
+      addRunCommand(app, std::vector<std::string>(argv, argv + argc)),
+      addMergeCommand(app),
+      addCompareCommand(app),
+      addAbCommand(app, std::vector<std::string>(argv, argv + argc)),
+      addMatrixCommand(app),
+      addClaimsCommand(app)};
 
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !isCommand(app, argv[1])) {

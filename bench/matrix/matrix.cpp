@@ -32,7 +32,8 @@ std::string distinctPath(const std::string& dir, const std::vector<MatrixRendere
   for (std::size_t n = 1; n <= mine.size(); ++n) {
     const auto tail = [&](const std::vector<std::string>& v) {
       std::string t;
-      for (std::size_t i = v.size() >= n ? v.size() - n : 0; i < v.size(); ++i) t += (t.empty() ? "" : "/") + v[i];
+      for (std::size_t i = v.size() >= n ? v.size() - n : 0; i < v.size(); ++i)
+        t += (t.empty() ? "" : "/") + v[i];
       return t;
     };
     bool unique = true;
@@ -41,34 +42,6 @@ std::string distinctPath(const std::string& dir, const std::vector<MatrixRendere
     if (unique) return tail(mine);
   }
   return dir;
-}
-
-// Labels name the stack; two runs on one stack (two machines, two dates) get their directory's
-// name beside it so that every column stays distinguishable.
-std::vector<MatrixRenderer> renderersOf(const std::vector<RunData>& runs) {
-  std::vector<MatrixRenderer> out;
-  std::map<std::string, int> uses;
-  for (const RunData& run : runs) {
-    MatrixRenderer r;
-    r.dir = run.dir;
-    r.renderer = metaString(run, "renderer");
-    r.backend = metaString(run, "backend");
-    r.timing_source = metaString(run, "timing_source");
-    r.size = metaString(run, "size");
-    r.suite = metaString(run, "suite");
-    const auto stack = run.meta.find("stack");
-    if (stack != run.meta.end() && stack->is_object()) {
-      const auto driver = stack->find("driver");
-      if (driver != stack->end() && driver->is_string()) r.driver = driver->get<std::string>();
-    }
-    r.label = stackLabel(r.renderer.empty() ? "unknown renderer" : r.renderer, r.backend.empty() ? "?" : r.backend);
-    ++uses[r.label];
-    out.push_back(std::move(r));
-  }
-  for (MatrixRenderer& r : out) {
-    if (uses[r.label] > 1) r.label += " [" + distinctPath(r.dir, out) + "]";
-  }
-  return out;
 }
 
 // Names every run has, in the first run's order; the rest go to a note.
@@ -150,7 +123,8 @@ void fillRelative(Matrix& m, double level) {
     for (MatrixRow& row : m.rows) {
       MatrixCell& c = row.cells[k];
       if (!c.ok()) continue;
-      c.relative = ratioOfMedians(c.median_ms, c.ci_low_ms, c.ci_high_ms, r.median_ms, r.ci_low_ms, r.ci_high_ms, level);
+      c.relative = ratioOfMedians(c.median_ms, c.ci_low_ms, c.ci_high_ms, r.median_ms, r.ci_low_ms,
+                                  r.ci_high_ms, level);
     }
     m.rows[ref].cells[k].relative = {true, 1, 1, 1};
   }
@@ -162,7 +136,8 @@ void fillRanks(Matrix& m) {
     for (std::size_t i = 0; i < m.rows.size(); ++i)
       if (m.rows[i].ranked && m.rows[i].cells[k].ok()) order.emplace_back(m.rows[i].cells[k].median_ms, i);
     std::sort(order.begin(), order.end());
-    for (std::size_t r = 0; r < order.size(); ++r) m.rows[order[r].second].cells[k].rank = static_cast<int>(r + 1);
+    for (std::size_t r = 0; r < order.size(); ++r)
+      m.rows[order[r].second].cells[k].rank = static_cast<int>(r + 1);
   }
 }
 
@@ -225,11 +200,42 @@ double logStandardError(double low, double high, double level) {
   return (std::log(high) - std::log(low)) / (2 * normalQuantile((1 + level) / 2));
 }
 
-Estimate ratioOfMedians(double a, double a_low, double a_high, double b, double b_low, double b_high, double level) {
+// Labels name the stack; two runs on one stack (two machines, two dates) get their directory's
+// name beside it so that every column stays distinguishable.
+std::vector<MatrixRenderer> renderersOf(const std::vector<RunData>& runs) {
+  std::vector<MatrixRenderer> out;
+  std::map<std::string, int> uses;
+  for (const RunData& run : runs) {
+    MatrixRenderer r;
+    r.dir = run.dir;
+    r.renderer = metaString(run, "renderer");
+    r.backend = metaString(run, "backend");
+    r.timing_source = metaString(run, "timing_source");
+    r.size = metaString(run, "size");
+    r.suite = metaString(run, "suite");
+    const auto stack = run.meta.find("stack");
+    if (stack != run.meta.end() && stack->is_object()) {
+      const auto driver = stack->find("driver");
+      if (driver != stack->end() && driver->is_string()) r.driver = driver->get<std::string>();
+    }
+    r.label =
+        stackLabel(r.renderer.empty() ? "unknown renderer" : r.renderer, r.backend.empty() ? "?" : r.backend);
+    ++uses[r.label];
+    out.push_back(std::move(r));
+  }
+  for (MatrixRenderer& r : out) {
+    if (uses[r.label] > 1) r.label += " [" + distinctPath(r.dir, out) + "]";
+  }
+  return out;
+}
+
+Estimate ratioOfMedians(double a, double a_low, double a_high, double b, double b_low, double b_high,
+                        double level) {
   if (!(a > 0) || !(b > 0)) return {};
   // A median without a usable interval has no known precision: no estimate, rather than an
   // exact one.
-  const double se = std::hypot(logStandardError(a_low, a_high, level), logStandardError(b_low, b_high, level));
+  const double se =
+      std::hypot(logStandardError(a_low, a_high, level), logStandardError(b_low, b_high, level));
   if (std::isnan(se)) return {};
   const double z = normalQuantile((1 + level) / 2), r = a / b;
   return {true, r, r * std::exp(-z * se), r * std::exp(z * se)};
@@ -251,7 +257,8 @@ Matrix buildMatrix(const std::vector<RunData>& runs, const MatrixOptions& o) {
   m.renderers = renderersOf(runs);
   const std::vector<std::string> names = commonNames(runs, m.notes);
   if (names.empty())
-    throw UsageError("the runs have no config in common; give runs of the same suite (`texbench run --suite ...`)");
+    throw UsageError(
+        "the runs have no config in common; give runs of the same suite (`texbench run --suite ...`)");
   noteDifferences(m.renderers, m.notes);
 
   std::vector<std::map<std::string, const ConfigResult*>> index;
@@ -265,8 +272,16 @@ Matrix buildMatrix(const std::vector<RunData>& runs, const MatrixOptions& o) {
   std::map<int, std::string>& first_of_group = firsts[0];
   for (const std::string& name : names) {
     const ConfigResult& first = *lookup(index[0], name);
-    MatrixRow row{name, first.spec.technique, first.form, first.spec.mesh, first.spec.texture, first.spec.view,
-                  first.tessellation, "", true, {}};
+    MatrixRow row{name,
+                  first.spec.technique,
+                  first.form,
+                  first.spec.mesh,
+                  first.spec.texture,
+                  first.spec.view,
+                  first.tessellation,
+                  "",
+                  true,
+                  {}};
     if (first.spec.group >= 0 && first_of_group[first.spec.group] != name) {
       row.group_first = first_of_group[first.spec.group];
       row.ranked = false;

@@ -92,6 +92,10 @@ Matrix buildMatrix(const std::vector<RunData>& runs, const MatrixOptions& option
 // interval that is missing or impossible (low <= 0, high < low).
 double logStandardError(double low, double high, double level);
 
+// Each run's stack as a label ("llvmpipe (egl)"), with its directory's name beside it where two
+// runs share a stack: the columns of a matrix and of `texbench claims`.
+std::vector<MatrixRenderer> renderersOf(const std::vector<RunData>& runs);
+
 // a over b from two independently measured medians with their intervals: the log ratio's
 // standard errors add in quadrature. Absent when a median is not positive or an interval unusable.
 Estimate ratioOfMedians(double a, double a_low, double a_high, double b, double b_low, double b_high, double level);

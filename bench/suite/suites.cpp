@@ -88,6 +88,25 @@ std::string fidelitySuite() {
   return s;
 }
 
+// What `texbench claims` tests, and no more (run with --fidelity and --count-steps): the
+// per-pixel techniques side by side on one plane, displacement over tessellation, parallax over
+// views, every loop form of the marches at three step counts, relief without its binary search.
+std::string claimsSuite() {
+  std::string s = "# texbench claims: run with --fidelity --count-steps\n";
+  for (const char* name : {"texture", "normal", "bump", "relief"})
+    s += std::string(name) + ":mesh=plane:tess=64:view=45\n";
+  s += "emboss:mesh=plane:tess=64:form=" + pairedForms(findTechnique("emboss")) + ":view=45\n";
+  s += "parallax:mesh=plane:tess=64:view=0|45|75|85\n";
+  s += "displacement:mesh=plane:tess=8|64|256:view=45\n";
+  for (const char* name : kLoopTechniques) {
+    const TechniqueInfo& t = findTechnique(name);
+    const std::string steps = t.steps.binary ? "8,4|16,6|32,8" : "8|16|32";
+    s += std::string(name) + ":mesh=plane:steps=" + steps + ":form=" + pairedForms(t) + ":view=45\n";
+  }
+  s += "relief:mesh=plane:tess=64:steps=16,0|16,6:view=45\ncone:mesh=plane:tess=64:steps=16,0|16,6:view=45\n";
+  return s;
+}
+
 std::string readFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
@@ -111,8 +130,14 @@ std::span<const BuiltinSuite> builtinSuites() {
        defaultSuite()},
       {"full", "default, plus every technique at 4 views on 3 textures, shadows, and bunny", fullSuite()},
       {"fidelity",
-       "every height-field technique on the plane, 3 textures, 4 views, 4 step counts, each loop form (--fidelity)",
+       "every height-field technique on the plane, 3 textures, 4 views, 4 step counts, each loop form "
+       "(--fidelity)",
        fidelitySuite()},
+      {"claims",
+       "what texbench claims tests: per-pixel techniques side by side, displacement's meshes, parallax's "
+       "views, "
+       "loop forms at 3 step counts, relief and cone without binary search (--fidelity --count-steps)",
+       claimsSuite()},
   };
   return suites;
 }
@@ -175,7 +200,8 @@ std::vector<std::vector<std::size_t>> measurementUnits(const std::vector<ConfigS
 std::vector<ConfigSpec> shardConfigs(const std::vector<ConfigSpec>& configs, Shard shard) {
   const auto units = measurementUnits(configs);
   std::vector<std::size_t> keep;
-  for (std::size_t u = static_cast<std::size_t>(shard.index); u < units.size(); u += static_cast<std::size_t>(shard.count))
+  for (std::size_t u = static_cast<std::size_t>(shard.index); u < units.size();
+       u += static_cast<std::size_t>(shard.count))
     keep.insert(keep.end(), units[u].begin(), units[u].end());
   std::sort(keep.begin(), keep.end());  // suite order
   std::vector<ConfigSpec> out;

@@ -117,6 +117,15 @@ TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
       for (const ConfigSpec& s : c) EXPECT_EQ(s.mesh, "plane") << s.name;
       continue;
     }
+    if (b.name == "claims") {
+      // What the claims test: the techniques they name, every loop form, both emboss forms, the
+      // linear searches without binary steps; and every claim has its configs (test_claims).
+      EXPECT_EQ(techs, (std::set<std::string>{"texture", "normal", "bump", "emboss", "parallax", "displacement",
+                                              "steep", "pom", "relief", "cone"}));
+      EXPECT_EQ(forms, (std::set<std::string>{"unrolled", "const", "uniform", "dynamic", "one-pass", "multi-pass"}));
+      EXPECT_TRUE(unique.count("relief:mesh=plane:tess=64:steps=16,0:view=45"));
+      continue;
+    }
     EXPECT_EQ(techs.size(), techniques().size()) << b.name;
     EXPECT_EQ(forms,
               (std::set<std::string>{"unrolled", "const", "uniform", "dynamic", "one-pass", "multi-pass"}))

@@ -1,0 +1,60 @@
+#include "cli/claims_command.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "analysis/claims.hpp"
+#include "core/errors.hpp"
+#include "report/claims_report.hpp"
+#include "report/run_reader.hpp"
+
+namespace texbench {
+namespace {
+
+struct ClaimsOptions {
+  std::vector<std::string> runs;
+  std::string format = "text";
+};
+
+int claims(const ClaimsOptions& o) {
+  if (o.format != "text" && o.format != "markdown" && o.format != "json")
+    throw UsageError("--format '" + o.format + "': use text, markdown or json");
+  if (o.runs.empty())
+    throw UsageError("claims needs one or more run directories (texbench run --suite claims)");
+  std::vector<RunData> runs;
+  for (const std::string& dir : o.runs) {
+    runs.push_back(readRun(dir, Samples::skipped));  // the claims read results.csv's medians and intervals
+    requireFinished(runs.back());
+  }
+  std::vector<std::string> labels, dirs;
+  for (const MatrixRenderer& r : renderersOf(runs)) labels.push_back(r.label), dirs.push_back(r.dir);
+  const std::vector<Claim> judged = judgeClaims(runs);
+  if (o.format == "json") {
+    std::cout << claimsJson(judged, labels, dirs)
+                     .dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
+              << '\n';
+  } else {
+    std::cout << (o.format == "markdown" ? claimsMarkdown(judged, labels) : claimsText(judged, labels));
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addClaimsCommand(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "claims",
+      "The thesis's claims about the techniques' costs and errors, judged on each run: holds, does not "
+      "hold, cannot tell");
+  auto o = std::make_shared<ClaimsOptions>();
+  cmd->add_option("runs", o->runs,
+                  "Run directories, one per renderer (texbench run --suite claims --fidelity)");
+  cmd->add_option("--format", o->format, "text (default), markdown or json");
+  return [cmd, o]() -> int {
+    if (!cmd->parsed()) return -1;
+    return claims(*o);
+  };
+}
+
+}  // namespace texbench
