@@ -211,6 +211,21 @@ ClaimOnRun psnrDifference(double gain, const std::string& figures) {
   return c;
 }
 
+// A technique's configs on the plane that have a finite PSNR (--fidelity), grouped by `key`; the
+// largest group of two or more (empty when none): the series a fidelity claim compares within.
+template <typename Key>
+std::vector<const ConfigResult*> fidelitySeries(const RunData& run, const std::string& technique, Key key) {
+  std::map<std::string, std::vector<const ConfigResult*>> by;
+  for (const ConfigResult& r : run.results)
+    if (r.spec.technique == technique && r.spec.mesh == "plane" && ok(r) && r.has_fidelity &&
+        std::isfinite(r.psnr_db))
+      by[key(r)].push_back(&r);
+  std::vector<const ConfigResult*> best;
+  for (const auto& [k, v] : by)
+    if (v.size() >= 2 && v.size() > best.size()) best = v;
+  return best;
+}
+
 Claim displacementNeedsDenseMesh(const std::vector<RunData>& runs) {
   Claim c{
       "displacement-needs-dense-mesh",
@@ -220,21 +235,16 @@ Claim displacementNeedsDenseMesh(const std::vector<RunData>& runs) {
       "dB",
       {}};
   for (const RunData& run : runs) {
-    std::map<std::string, std::vector<const ConfigResult*>> by;  // view|texture -> configs with fidelity
-    for (const ConfigResult& r : run.results)
-      if (r.spec.technique == "displacement" && r.spec.mesh == "plane" && ok(r) && r.has_fidelity &&
-          std::isfinite(r.psnr_db))
-        by[std::to_string(r.spec.view) + "|" + r.spec.texture].push_back(&r);
-    const std::vector<const ConfigResult*>* best = nullptr;
-    for (const auto& [key, v] : by)
-      if (v.size() >= 2 && (!best || v.size() > best->size())) best = &v;
-    if (!best) {
+    const std::vector<const ConfigResult*> best = fidelitySeries(
+        run, "displacement",
+        [](const ConfigResult& r) { return std::to_string(r.spec.view) + "|" + r.spec.texture; });
+    if (best.empty()) {
       c.runs.push_back(
           lacking("displacement on the plane at two or more tessellations with psnr_db (run --fidelity)"));
       continue;
     }
     const auto [lo, hi] = std::minmax_element(
-        best->begin(), best->end(),
+        best.begin(), best.end(),
         [](const ConfigResult* a, const ConfigResult* b) { return a->triangles < b->triangles; });
     const double gain = (*hi)->psnr_db - (*lo)->psnr_db;
     c.runs.push_back(psnrDifference(
@@ -284,19 +294,12 @@ Claim parallaxErrorGrowsGrazing(const std::vector<RunData>& runs) {
       "texture; holds at a loss of 3 dB or more, does not hold under 1 dB",
       {}};
   for (const RunData& run : runs) {
-    std::map<std::string, std::vector<const ConfigResult*>> by;  // texture -> views
-    for (const ConfigResult& r : run.results)
-      if (r.spec.technique == "parallax" && r.spec.mesh == "plane" && ok(r) && r.has_fidelity &&
-          std::isfinite(r.psnr_db))
-        by[r.spec.texture].push_back(&r);
-    const std::vector<const ConfigResult*>* best = nullptr;
-    for (const auto& [key, v] : by)
-      if (v.size() >= 2 && (!best || v.size() > best->size())) best = &v;
-    if (!best) {
+    std::vector<const ConfigResult*> v =
+        fidelitySeries(run, "parallax", [](const ConfigResult& r) { return r.spec.texture; });
+    if (v.empty()) {
       c.runs.push_back(lacking("parallax on the plane at two or more views with psnr_db (run --fidelity)"));
       continue;
     }
-    std::vector<const ConfigResult*> v = *best;
     std::sort(v.begin(), v.end(),
               [](const ConfigResult* a, const ConfigResult* b) { return a->spec.view < b->spec.view; });
     std::string list;

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+
 #include "run_command.hpp"
 #include "support/scratch_dir.hpp"
 
@@ -21,10 +23,12 @@ TEST_F(ClaimsCli, JudgesARunAndSaysWhatItCannotTell) {
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const CommandResult text = runTexbench({"claims", path("r")});
   ASSERT_EQ(text.exit_code, 0) << text.err;
-  EXPECT_NE(text.out.find("1. Normal mapping costs little over plain texture mapping"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("1. Normal mapping costs little over plain texture mapping"), std::string::npos)
+      << text.out;
   EXPECT_NE(text.out.find("normal/texture"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("cannot tell. not measured: displacement on the plane at two or more tessellations"),
-            std::string::npos)
+  EXPECT_NE(
+      text.out.find("cannot tell. not measured: displacement on the plane at two or more tessellations"),
+      std::string::npos)
       << text.out;
 
   const CommandResult json = runTexbench({"claims", path("r"), "--format", "json"});
@@ -50,6 +54,35 @@ TEST_F(ClaimsCli, RefusesWhatItCannotRead) {
   expectUsageError(runTexbench({"claims"}), "claims needs one or more run directories");
   expectUsageError(runTexbench({"claims", path("nowhere")}), "no run directory");
   expectUsageError(runTexbench({"claims", dir_.string(), "--format", "yaml"}), "--format 'yaml'");
+}
+
+}  // namespace texbench::testing
+
+namespace texbench::testing {
+
+TEST(ClaimsBaselines, TheCommittedRunsGiveTheReadmesVerdicts) {
+  // reports/baselines/*/claims-256x256 are the runs behind the README's table: its verdicts
+  // must stay what they say.
+  const std::string base = std::string(TEXBENCH_SOURCE_DIR) + "/reports/baselines/";
+  const CommandResult r =
+      runTexbench({"claims", base + "llvmpipe-egl/claims-256x256", base + "llvmpipe-osmesa/claims-256x256",
+                   base + "softpipe-osmesa/claims-256x256", "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  const std::map<std::string, std::vector<std::string>> expected = {
+      {"normal-over-texture", {"holds", "cannot tell", "does not hold"}},
+      {"relief-over-per-pixel", {"holds", "holds", "holds"}},
+      {"relief-vs-displacement", {"holds", "holds", "does not hold"}},
+      {"displacement-needs-dense-mesh", {"holds", "holds", "holds"}},
+      {"uniform-loops-cost-more", {"does not hold", "does not hold", "holds"}},
+      {"parallax-error-grazing", {"cannot tell", "cannot tell", "cannot tell"}},
+      {"emboss-cheap-bump", {"holds", "holds", "holds"}}};
+  ASSERT_EQ(j["claims"].size(), expected.size());
+  for (const auto& c : j["claims"]) {
+    std::vector<std::string> got;
+    for (const auto& run : c["runs"]) got.push_back(run["verdict"]);
+    EXPECT_EQ(got, expected.at(c["id"].get<std::string>())) << c["id"];
+  }
 }
 
 }  // namespace texbench::testing
