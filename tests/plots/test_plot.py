@@ -172,6 +172,32 @@ assert(!isNumber("1f85") && !isNumber("12 ms") && isNumber(" 42 ") && isNumber("
         points = [(1, 20, "a", ""), (2, 25, "b", ""), (3, 22, "c", ""), (4, 40, "d", ""), (0.5, 10, "e", "")]
         self.assertEqual([p[2] for p in charts.pareto(points)], ["e", "a", "b", "d"])
 
+    def test_fits_are_read_and_labelled_on_the_steps_chart(self):
+        # The fixture predates fits.csv (a run without one still draws); add one as texbench
+        # writes it, with one fitted series and one listed with a note.
+        sys.path.insert(0, os.path.join(ROOT, "scripts"))
+        from plotlib import charts, run_data
+        run = self.copy_fixture("run")
+        names = "pom:steps=8:form=unrolled:view=45;pom:steps=16:form=unrolled:view=45"
+        with open(os.path.join(run, "fits.csv"), "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["series", "technique", "form", "variable", "points", "x", "median_ms", "fixed_ms",
+                        "fixed_ci_low", "fixed_ci_high", "slope_ms", "slope_ci_low", "slope_ci_high", "r2",
+                        "configs", "note"])
+            w.writerow(["pom:form=unrolled:view=45", "pom", "unrolled", "steps", 2, "8;16", "1;2", 0.1, 0.05,
+                        0.15, 0.125, 0.12, 0.13, 1, names, ""])
+            w.writerow(["pom:form=uniform:view=45", "pom", "uniform", "steps", 2, "8;16", "1;2", "", "", "", "",
+                        "", "", "", "pom:steps=8:form=uniform:view=45;pom:steps=16:form=uniform:view=45",
+                        "fewer than three distinct steps values (2): no fit"])
+        loaded = run_data.Run(run)
+        self.assertEqual(len(loaded.fits), 1, "the unfitted series is listed, not drawn")
+        fit = loaded.fit_for(names.split(";"), "steps")
+        self.assertAlmostEqual(fit["slope_ms"], 0.125)
+        self.assertIsNone(loaded.fit_for(names.split(";"), "triangles"))
+        fig = charts.steps(loaded)
+        labels = [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
+        self.assertTrue(any("0.125 ms/step [0.12, 0.13]" in l for l in labels), labels)
+
     def test_bad_inputs(self):
         self.assert_bad(plot(os.path.join(self.tmp, "nowhere")), "no run directory")
         empty = os.path.join(self.tmp, "empty")
