@@ -61,6 +61,28 @@ TEST_F(Render, FidelityAgainstTheHeightFieldAsGeometry) {
                    "--mesh plane");
 }
 
+TEST_F(Render, CountStepsAndWorkPerFrame) {
+  // Relief without its binary search (steps=N,0), steps counted, work reported.
+  const CommandResult r = runTexbench({"render", "--technique", "relief", "--steps", "16,0", "--view", "45",
+                                       "--size", "64x64", "--count-steps", "--json", "--out", path("r.png")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["binary_steps"], 0);
+  EXPECT_EQ(j["steps_budget"], "16/0/0");
+  EXPECT_GT(j["steps_linear_mean"].get<double>(), 0.0);
+  EXPECT_LE(j["steps_linear_p95"].get<double>(), 16.0);
+  EXPECT_EQ(j["steps_binary_mean"].get<double>(), 0.0);
+  EXPECT_EQ(j["samples_passed"], j["steps_pixels"]) << "counted over the covered pixels";
+  EXPECT_GE(j["fragments"].get<long>(), j["samples_passed"].get<long>());
+  EXPECT_GT(j["ns_per_fragment"].get<double>(), 0.0);
+  // A technique without a march: a note, not a failure, and no step keys.
+  const CommandResult p = runTexbench(
+      {"render", "--technique", "phong", "--size", "32x32", "--count-steps", "--json", "--out", path("p.png")});
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  EXPECT_NE(p.err.find("note: --count-steps: phong marches no ray"), std::string::npos) << p.err;
+  EXPECT_FALSE(nlohmann::json::parse(p.out).contains("steps_linear_mean"));
+}
+
 TEST_F(Render, BadParametersExitTwoWithOneLine) {
   const auto render = [&](std::vector<std::string> args) {
     args.insert(args.begin(), "render");
@@ -69,6 +91,8 @@ TEST_F(Render, BadParametersExitTwoWithOneLine) {
     return runTexbench(args);
   };
   expectUsageError(render({"--technique", "relief", "--steps", "0"}), "--steps 0 must be positive");
+  expectUsageError(render({"--technique", "steep", "--steps", "16,0"}), "steep takes one step count");
+  expectUsageError(render({"--technique", "relief", "--steps", "16,-2"}), "--steps -2 must be 0 or more");
   expectUsageError(render({"--technique", "relief", "--steps", "-4"}), "--steps");
   expectUsageError(render({"--technique", "relief", "--steps", "300"}), "outside relief's range 1..256");
   expectUsageError(render({"--technique", "relief", "--form", "dynamic"}), "relief has no form 'dynamic'");
