@@ -43,8 +43,8 @@ struct Launch {
   bool images = false;
 };
 
-Launch plan_launch(const std::vector<ConfigSpec>& configs, const std::vector<std::size_t>& unit, int repetition,
-                   const LaunchSide& side, const LaunchPlan& p) {
+// One child's command line and files for a unit's repetition on one side.
+Launch planLaunch(const std::vector<std::size_t>& unit, int repetition, const LaunchSide& side, const LaunchPlan& p) {
   Launch l;
   l.tag = (side.name.empty() ? "" : side.name + "-") + "u" + std::to_string(unit.front()) + "-r" +
           std::to_string(repetition);
@@ -157,7 +157,7 @@ std::vector<SideOutcome> runLaunched(const std::vector<ConfigSpec>& configs, con
         hooks.progress(done, configs.size(), what);
       }
       std::vector<Launch> launches;
-      for (const LaunchSide& side : plan.sides) launches.push_back(plan_launch(configs, unit, rep, side, plan));
+      for (const LaunchSide& side : plan.sides) launches.push_back(planLaunch(unit, rep, side, plan));
       const double timeout = plan.config_timeout_s * static_cast<double>(unit.size());
       std::vector<ChildOutcome> outcomes_now;
       if (plan.sides.size() == 1) {

@@ -9,21 +9,10 @@
 namespace texbench {
 namespace {
 
-constexpr int kSchema = 1;
-
 std::string metaText(const nlohmann::ordered_json& meta, const char* key) {
   if (!meta.contains(key)) return "";
   const auto& v = meta[key];
   return v.is_string() ? v.get<std::string>() : v.dump();
-}
-
-void checkSchema(const RunData& run) {
-  if (!run.meta.contains("schema")) return;  // written before the field existed: version 1
-  const auto& s = run.meta["schema"];
-  if (!s.is_number_integer() || s.get<int>() != kSchema) {
-    throw UsageError(run.dir + "/meta.json has schema " + s.dump() + "; this texbench reads schema " +
-                     std::to_string(kSchema) + " (compare with the texbench that wrote it)");
-  }
 }
 
 // The result of `name` in a run's index, or null.
@@ -57,8 +46,8 @@ bool Comparison::failed() const {
 
 Comparison compareRuns(const RunData& base, const RunData& current, const ComparisonOptions& o,
                        const std::map<std::string, double>& image_psnr) {
-  checkSchema(base);
-  checkSchema(current);
+  requireSchema(base);
+  requireSchema(current);
   Comparison out;
   for (const char* key : {"renderer", "version", "backend", "width", "height"}) {
     const std::string a = metaText(base.meta, key), b = metaText(current.meta, key);

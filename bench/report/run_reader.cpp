@@ -31,18 +31,27 @@ class Row {
       fail(col, text(col), optional ? "not a frame time (0 to 3.6e6 ms)" : "not a frame time (above 0, below 3.6e6 ms)");
     return v;
   }
-  long integer(const std::string& col, long if_empty = 0) const {
+  // A whole number in lo..hi: a count or size texbench writes is never negative (-1 only
+  // where it means "none": `lo` -1), and one beyond an int (or 2^53 for the big counts) is no
+  // longer what was written, so it is refused rather than wrapped.
+  long integer(const std::string& col, long if_empty = 0, long lo = 0, long hi = kIntMax) const {
     const double v = number(col, static_cast<double>(if_empty));
     if (v != std::floor(v)) fail(col, text(col), "not an integer");
+    if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
+      fail(col, text(col), ("not an integer in " + std::to_string(lo) + ".." + std::to_string(hi)).c_str());
     return static_cast<long>(v);
   }
+  static constexpr long kIntMax = 2147483647;
+  static constexpr long kCountMax = 9007199254740992;  // 2^53: exact in a double
 
  private:
   const CsvTable& t_;
   std::size_t r_;
 
   [[noreturn]] void fail(const std::string& col, const std::string& v, const char* what) const {
-    throw UsageError(t_.path + ":" + std::to_string(t_.lines[r_]) + ": column '" + col + "' holds '" + v +
+    // A value quoted in part: a 5 MB cell is not a readable message.
+    const std::string shown = v.size() > 40 ? v.substr(0, 40) + "..." : v;
+    throw UsageError(t_.path + ":" + std::to_string(t_.lines[r_]) + ": column '" + col + "' holds '" + shown +
                      "', " + what);
   }
   double parse(const std::string& col, const std::string& v, double if_empty) const {
@@ -61,23 +70,23 @@ ConfigResult resultOf(const Row& row) {
   r.spec.mesh = row.text("mesh");
   r.spec.texture = row.text("texture");
   r.spec.view = row.number("view");
-  r.spec.group = static_cast<int>(row.integer("group", -1));
-  r.spec.index = static_cast<int>(row.integer("index", -1));
+  r.spec.group = static_cast<int>(row.integer("group", -1, -1));
+  r.spec.index = static_cast<int>(row.integer("index", -1, -1));
   r.status = row.text("status");
   if (r.status != "ok" && r.status != "failed" && r.status != "skipped")
     throw UsageError("config '" + r.spec.name + "' has status '" + r.status + "' (ok, failed or skipped expected)");
   r.error = row.text("error");
   r.form = row.text("form");
   r.tessellation = static_cast<int>(row.integer("tessellation"));
-  r.triangles = static_cast<std::uint64_t>(row.integer("triangles"));
-  r.vertices = static_cast<std::uint64_t>(row.integer("vertices"));
+  r.triangles = static_cast<std::uint64_t>(row.integer("triangles", 0, 0, Row::kCountMax));
+  r.vertices = static_cast<std::uint64_t>(row.integer("vertices", 0, 0, Row::kCountMax));
   r.linear_steps = static_cast<int>(row.integer("linear_steps"));
   r.binary_steps = static_cast<int>(row.integer("binary_steps"));
   r.shadow = row.text("shadow") == "on";
   r.width = static_cast<int>(row.integer("width"));
   r.height = static_cast<int>(row.integer("height"));
   r.compile_ms = row.number("compile_ms");
-  r.program_bytes = row.integer("program_bytes");
+  r.program_bytes = row.integer("program_bytes", 0, 0, Row::kCountMax);
   r.image_hash = row.text("image_hash");
   r.warmup_frames = static_cast<int>(row.integer("warmup_frames"));
   r.timing_source = row.text("timing_source");
@@ -98,7 +107,7 @@ ConfigResult resultOf(const Row& row) {
   r.ratio = row.number("ratio");
   r.ratio_ci_low = row.number("ratio_ci_low");
   r.ratio_ci_high = row.number("ratio_ci_high");
-  r.repetitions = static_cast<int>(row.integer("repetitions", 1));
+  r.repetitions = static_cast<int>(row.integer("repetitions", 1, 1));
   r.repetition_cv = row.number("repetition_cv");
   // Fidelity: empty when not measured; "inf" for a frame identical to its reference.
   r.has_fidelity = !row.text("psnr_db").empty();
@@ -111,10 +120,10 @@ ConfigResult resultOf(const Row& row) {
   r.steps_binary_mean = row.number("steps_binary_mean");
   r.steps_shadow_mean = row.number("steps_shadow_mean");
   r.steps_budget = row.text("steps_budget");
-  r.fragments = row.integer("fragments", -1);
-  r.vertices_shaded = row.integer("vertices_shaded", -1);
-  r.tess_evaluations = row.integer("tess_evaluations", -1);
-  r.samples_passed = row.integer("samples_passed", -1);
+  r.fragments = row.integer("fragments", -1, -1, Row::kCountMax);
+  r.vertices_shaded = row.integer("vertices_shaded", -1, -1, Row::kCountMax);
+  r.tess_evaluations = row.integer("tess_evaluations", -1, -1, Row::kCountMax);
+  r.samples_passed = row.integer("samples_passed", -1, -1, Row::kCountMax);
   r.work_source = row.text("work_source");
   return r;
 }
@@ -132,6 +141,17 @@ nlohmann::ordered_json readMeta(const std::string& path) {
 }
 
 }  // namespace
+
+void requireSchema(const RunData& run) {
+  const auto it = run.meta.find("schema");
+  if (it == run.meta.end()) return;  // written before the field existed: version 1
+  // An integer exactly: 1.5, "1", null, [1] and 2^64+1 (a float to the parser) are not schema 1.
+  if (it->is_number_integer() && it->get<std::int64_t>() == kRunSchema) return;
+  std::string shown = it->dump();
+  if (shown.size() > 40) shown = shown.substr(0, 40) + "...";
+  throw UsageError(run.dir + "/meta.json has schema " + shown + "; this texbench reads schema " +
+                   std::to_string(kRunSchema) + " (read it with the texbench that wrote it)");
+}
 
 void requireFinished(const RunData& run) {
   const auto it = run.meta.find("status");
@@ -153,6 +173,7 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
   RunData run;
   run.dir = dir;
   run.meta = readMeta(dir + "/meta.json");
+  requireSchema(run);
   const CsvTable results = readCsv(dir + "/results.csv");
   // The columns every run has, or say which is not there; later ones are read when present.
   for (std::size_t i = 0; i < requiredResultColumns(); ++i) results.column(resultColumns()[i]);
@@ -178,7 +199,7 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
     r.cpu_ms.push_back(row.frameTime("cpu_ms", false));
     r.gpu_ms.push_back(row.frameTime("gpu_ms", true));
     r.repetition.push_back(static_cast<int>(row.integer("repetition", 0)));
-    r.round.push_back(static_cast<int>(row.integer("round", -1)));
+    r.round.push_back(static_cast<int>(row.integer("round", -1, -1)));
   }
   // Rounds are all there or not at all: a config measured apart has none.
   for (ConfigResult& r : run.results)

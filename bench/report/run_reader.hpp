@@ -21,6 +21,12 @@ struct RunData {
 // Throws UsageError for a run that never finished: meta.json still says "running" (its process
 // was killed, or is still at work), so its results are a fragment that must not pass a gate.
 // An interrupted run (SIGINT) says "interrupted" and is read: it stopped cleanly, and says so.
+// The run directory format this texbench reads: meta.json's "schema" (absent before the field
+// existed: 1). Throws UsageError for any other value, a string, a fraction or one too large
+// for an integer included, quoting at most a readable part of it. readRun calls it.
+inline constexpr int kRunSchema = 1;
+void requireSchema(const RunData& run);
+
 void requireFinished(const RunData& run);
 
 // The run's results by config name (pointers into run.results), for matching two runs.

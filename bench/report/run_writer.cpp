@@ -4,12 +4,13 @@
 #include "core/atomic_file.hpp"
 #include "report/fits_report.hpp"
 #include "report/json_report.hpp"
+#include "report/run_reader.hpp"
 
 namespace texbench {
 
 RunWriter::RunWriter(const std::string& dir, nlohmann::ordered_json meta)
     : dir_(dir), meta_(std::move(meta)) {
-  meta_["schema"] = 1;  // of the run directory's files; `texbench compare` refuses others
+  meta_["schema"] = kRunSchema;  // of the run directory's files; every reader refuses others (run_reader)
   meta_["status"] = "running";
   writeJsonAtomically(dir_ + "/meta.json", meta_);
   results_.emplace(dir_ + "/results.csv", resultColumns());

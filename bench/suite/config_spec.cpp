@@ -105,6 +105,16 @@ std::vector<ConfigSpec> expandConfigLine(std::string_view line, int& next_group)
     }
     fields.push_back(std::move(f));
   }
+  // The product is counted before anything is expanded: one short line of sweeps can ask for
+  // millions of configs, which would exhaust memory before any check said so.
+  std::size_t product = 1;
+  for (const Field& f : fields) {
+    product = f.values.size() > kMaxSuiteConfigs / product ? kMaxSuiteConfigs + 1 : product * f.values.size();
+    if (product > kMaxSuiteConfigs) break;
+  }
+  if (product > kMaxSuiteConfigs)
+    throw UsageError("the sweeps expand to more than " + std::to_string(kMaxSuiteConfigs) +
+                     " configs, texbench's limit for a suite; split the line or sweep fewer values");
   std::stable_sort(fields.begin(), fields.end(), [](const Field& a, const Field& b) {
     return rank(a.key) != rank(b.key) ? rank(a.key) < rank(b.key) : (rank(a.key) == 10 && a.key < b.key);
   });
@@ -152,6 +162,9 @@ std::vector<ConfigSpec> expandSuite(std::string_view text, std::string_view sour
     try {
       auto configs = expandConfigLine(line, next_group);
       out.insert(out.end(), configs.begin(), configs.end());
+      if (out.size() > kMaxSuiteConfigs)
+        throw UsageError("the suite expands to more than " + std::to_string(kMaxSuiteConfigs) +
+                         " configs, texbench's limit; split it into several suites");
     } catch (const UsageError& e) {
       throw UsageError(std::string(source_name) + ":" + std::to_string(line_number) + ": " + e.what());
     }

@@ -5,6 +5,7 @@
 //   relief:tess=8|64|256:form=unrolled|uniform
 // A sweep over `form` makes the configs a paired group: measured interleaved, their ratios to
 // the group's first member reported.
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -27,6 +28,10 @@ struct ConfigSpec {
   int index = -1;            // position in the expanded suite (before --filter/--shard)
   std::string name;          // canonical: fixed field order, only the fields given
 };
+
+// The most configs one suite may expand to (about 10 days of measuring at 10 s a config): a
+// larger one is refused before it is expanded.
+inline constexpr std::size_t kMaxSuiteConfigs = 100000;
 
 // Parses and expands one line (no comments). Throws UsageError naming the field or value:
 // unknown technique or field, a value that does not parse, a technique that rejects it.

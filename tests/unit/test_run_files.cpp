@@ -2,7 +2,10 @@
 // CSV reader's edge cases and errors; combining repetitions into one result.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <tuple>
+#include <iterator>
 
 #include "core/errors.hpp"
 #include "report/csv.hpp"
@@ -147,6 +150,93 @@ TEST_F(RunFiles, ARunWrittenBeforeTheWorkAndStepColumnsStillReads) {
   EXPECT_FALSE(run.results[0].has_steps);
   EXPECT_EQ(run.results[0].fragments, -1);
   EXPECT_EQ(run.results[0].work_source, "");
+}
+
+TEST_F(RunFiles, OnlySchemaOneIsRead) {
+  {
+    RunWriter w(dir_.string(), {{"renderer", "llvmpipe"}});
+    w.add(timed("phong", 1.0, -1, 12));
+    w.finish("complete", {});
+  }
+  const std::string path = (dir_ / "meta.json").string();
+  std::ifstream in(path);
+  const std::string meta((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  ASSERT_NE(meta.find("\"schema\": 1,"), std::string::npos);
+  EXPECT_NO_THROW(readRun(dir_.string()));
+  // What merge and compare once took for schema 1: a string, a fraction, other numbers, one
+  // past 2^64 (a float to the parser), null, an array, and a long value quoted only in part.
+  const std::string deep = std::string(500, '[') + std::string(500, ']');
+  for (const std::string bad : {"2", "\"1\"", "1.5", "-1", "null", "[1]", "18446744073709551617", deep.c_str()}) {
+    std::string changed = meta;
+    changed.replace(changed.find("\"schema\": 1,"), 12, "\"schema\": " + bad + ",");
+    std::ofstream(path) << changed;
+    try {
+      readRun(dir_.string());
+      ADD_FAILURE() << "schema " << bad << " was read";
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("this texbench reads schema 1"), std::string::npos) << e.what();
+      EXPECT_LT(std::string(e.what()).size(), 300u) << "the value quoted in part";
+    }
+  }
+}
+
+TEST_F(RunFiles, IntegersOutOfTheirRangeAreRefusedNotWrapped) {
+  const auto rewritten = [&](const std::string& file, const std::string& column, const std::string& value) {
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+    {
+      RunWriter w(dir_.string(), {{"renderer", "llvmpipe"}});
+      w.add(timed("phong", 1.0, -1, 12));
+      w.finish("complete", {});
+    }
+    const std::string path = (dir_ / file).string();
+    std::ifstream in(path);
+    std::string header, row, text;
+    std::getline(in, header);
+    std::size_t at = 0;
+    for (std::size_t k = 0, start = 0;; ++k) {
+      const std::size_t comma = header.find(',', start);
+      if (header.substr(start, comma - start) == column) {
+        at = k;
+        break;
+      }
+      start = comma + 1;
+    }
+    text = header + "\n";
+    while (std::getline(in, row)) {
+      std::vector<std::string> cells;
+      for (std::size_t start = 0;;) {
+        const std::size_t comma = row.find(',', start);
+        cells.push_back(row.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+      cells[at] = value;
+      for (std::size_t k = 0; k < cells.size(); ++k) text += (k ? "," : "") + cells[k];
+      text += "\n";
+    }
+    in.close();
+    std::ofstream(path) << text;
+  };
+  const std::string huge(5000, '9');
+  for (const auto& [file, column, value] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"results.csv", "width", "1e19"},
+           {"results.csv", "width", "-64"},
+           {"results.csv", "triangles", "-2"},
+           {"results.csv", "tessellation", "2147483648"},
+           {"results.csv", "fragments", huge},
+           {"samples.csv", "repetition", "2147483648"}}) {
+    rewritten(file, column, value);
+    try {
+      readRun(dir_.string());
+      ADD_FAILURE() << column << " " << value.substr(0, 20) << " was read";
+    } catch (const UsageError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("column '" + column + "'"), std::string::npos) << what;
+      EXPECT_LT(what.size(), 300u) << "the value quoted in part";
+    }
+  }
 }
 
 TEST_F(RunFiles, ReaderErrorsNameTheFileAndTheProblem) {

@@ -82,6 +82,36 @@ TEST(ConfigSpec, BadFieldsNameThemselves) {
   EXPECT_TRUE(error("phong:mesh=/some/model.obj:texture=/some/height.png").empty()) << "paths load later";
 }
 
+TEST(Suites, ASweepTooLargeToHoldIsRefusedBeforeItIsExpanded) {
+  // 100 views x 100 scales x 100 step counts: 10^6 configs, over the limit; refused at once.
+  std::string views, scales, steps, tess;
+  for (int i = 0; i < 100; ++i) {
+    const std::string sep = i ? "|" : "";
+    views += sep + std::to_string(i % 89);
+    scales += sep + std::to_string(i / 1000.0);
+    steps += sep + std::to_string(i + 1);
+    tess += sep + std::to_string(i + 1);
+  }
+  int next = 0;
+  const std::string line = "relief:view=" + views + ":scale=" + scales + ":steps=" + steps;
+  try {
+    expandConfigLine(line, next);
+    FAIL() << "a 10^6-config line was expanded";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than 100000 configs"), std::string::npos) << e.what();
+  }
+  // Lines under the limit that add up to more: refused too, with the line that crossed it.
+  std::string suite;
+  for (int i = 0; i < 11; ++i) suite += "phong:view=" + views + ":tess=" + tess + "\n";
+  try {
+    expandSuite(suite, "big.suite");
+    FAIL() << "a suite of 110000 configs was expanded";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.suite:11: the suite expands to more than 100000"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Suites, FilesSkipCommentsAndNameBadLines) {
   const auto c =
       expandSuite("# a comment\n\nphong:view=45  # trailing\nrelief:form=uniform|const\n", "mine.suite");
