@@ -88,8 +88,9 @@ Parsed parse(const RenderOptions& o) {
   p.mesh = scene.mesh;
   p.texture = scene.texture;
   if (!(o.view >= 0 && o.view <= kMaxViewDegrees)) {
-    throw UsageError("--view " + std::to_string(o.view) + " is outside 0.." +
-                     std::to_string(int(kMaxViewDegrees)) + " degrees");
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "--view %g is outside 0..%g degrees", o.view, kMaxViewDegrees);
+    throw UsageError(buf);
   }
   p.view = o.view;
   const auto [w, h] = parseSize(o.size);

@@ -191,13 +191,18 @@ MeshCounts shapeCounts(Shape shape, int tess) {
   return {};
 }
 
+void checkTessellation(Shape shape, int tess) {
+  const ShapeInfo& info = shapeInfo(shape);
+  if (tess < info.min_tess || tess > info.max_tess) {
+    throw UsageError("tessellation " + std::to_string(tess) + " is outside " + std::string(info.name) +
+                     "'s range " + std::to_string(info.min_tess) + ".." + std::to_string(info.max_tess));
+  }
+}
+
 MeshData generateShape(Shape shape, int tess, const MemoryBudget& budget) {
   const ShapeInfo& info = shapeInfo(shape);
   const std::string name(info.name);
-  if (tess < info.min_tess || tess > info.max_tess) {
-    throw UsageError("tessellation " + std::to_string(tess) + " is outside " + name + "'s range " +
-                     std::to_string(info.min_tess) + ".." + std::to_string(info.max_tess));
-  }
+  checkTessellation(shape, tess);
   const MeshCounts counts = shapeCounts(shape, tess);
   requireWithinBudget(counts.bytes(), budget,
                       name + " at tessellation " + std::to_string(tess) + " (" +

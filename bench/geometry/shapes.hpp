@@ -27,6 +27,10 @@ const ShapeInfo& shapeInfo(Shape shape);
 // Exact counts at tessellation N, without generating (for budgets and listings).
 MeshCounts shapeCounts(Shape shape, int tess);
 
+// Throws UsageError naming the shape's range when N is outside it (suites check their
+// fields with it before anything runs).
+void checkTessellation(Shape shape, int tess);
+
 // Checks N against the shape's range and the memory budget (UsageError naming the range or the
 // computed size), then generates.
 MeshData generateShape(Shape shape, int tess, const MemoryBudget& budget = {});

@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <variant>
 
 #include "core/errors.hpp"
 #include "core/parse.hpp"
 #include "geometry/mapping.hpp"
 #include "geometry/mesh_source.hpp"
+#include "geometry/shapes.hpp"
+#include "render/camera.hpp"
 #include "textures/texture_source.hpp"
 
 namespace texbench {
@@ -66,8 +69,14 @@ void apply(ConfigSpec& c, const TechniqueInfo& t, const std::string& key, const 
     c.texture_size = integer("texture-size", v);
     validateTextureSize(c.texture_size);
   }
-  else if (key == "view")
+  else if (key == "view") {
     c.view = parseNumber("view", v);
+    if (!(c.view >= 0 && c.view <= kMaxViewDegrees)) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "view %g is outside 0..%g degrees", c.view, kMaxViewDegrees);
+      throw UsageError(buf);
+    }
+  }
   else if (key == "steps") {
     const StepCounts s = parseSteps(v);
     c.request.linear_steps = s.linear;
@@ -135,6 +144,9 @@ std::vector<ConfigSpec> expandConfigLine(std::string_view line, int& next_group)
       if (fields[i].key != "form") key_without_form += ":" + fields[i].key + "=" + v;
     }
     resolveTechnique(t, c.request);  // the technique's own checks, now rather than mid-run
+    // A built-in mesh's tessellation against its range (a path's file is read when it loads).
+    if (const MeshSpec mesh = parseMeshSpec(c.mesh); c.tess && std::holds_alternative<Shape>(mesh.source))
+      checkTessellation(std::get<Shape>(mesh.source), *c.tess);
     c.name = name;
     if (form_sweep != fields.end()) {
       const auto [it, inserted] = groups.try_emplace(key_without_form, next_group);

@@ -64,6 +64,12 @@ TEST(ConfigSpec, BadFieldsNameThemselves) {
   EXPECT_NE(error("relief:colour=red").find("unknown field 'colour' for relief"), std::string::npos);
   EXPECT_NE(error("relief:steps=0").find("--steps 0 must be positive"), std::string::npos);
   EXPECT_NE(error("relief:steps=16,-1").find("--steps -1 must be 0 or more"), std::string::npos);
+  // Views and tessellations the flags refuse are refused in a suite too, before anything runs.
+  EXPECT_NE(error("phong:view=91").find("view 91 is outside 0..89 degrees"), std::string::npos);
+  EXPECT_NE(error("phong:view=-1").find("view -1 is outside"), std::string::npos);
+  EXPECT_NE(error("phong:view=1e308").find("view 1e+308 is outside"), std::string::npos);
+  EXPECT_NE(error("phong:tess=0").find("tessellation 0 is outside plane's range 1..16384"), std::string::npos);
+  EXPECT_NE(error("phong:mesh=sphere:tess=100000").find("outside sphere's range"), std::string::npos);
   EXPECT_NE(error("relief:form=dynamic").find("relief has no form 'dynamic'"), std::string::npos);
   EXPECT_NE(error("relief:view").find("is not key=value"), std::string::npos);
   EXPECT_NE(error("relief:view=1:view=2").find("given twice"), std::string::npos);
