@@ -81,11 +81,15 @@ HeightTexture loadTexture(const TextureSpec& spec, const MemoryBudget& budget) {
     return generateProcedural(*p, spec.size);
   }
   const std::string& path = std::get<std::string>(spec.source);
-  return fromImage(readFloatImage(path, [&](int w, int h, int /*channels*/) {
+  return fromImage(readFloatImage(path, [&](int w, int h, int channels) {
     const auto texels = static_cast<std::uint64_t>(w) * static_cast<std::uint64_t>(h);
-    requireWithinBudget(textureSetBytes(texels), budget,
-                        "texture '" + path + "' (" + std::to_string(w) + "x" + std::to_string(h) + ")",
-                        "use a smaller image");
+    // The file decoded as floats, every channel of it, lives beside the maps made from it: a
+    // small file of a thousand channels is a large image.
+    const std::uint64_t decoded = texels * static_cast<std::uint64_t>(channels) * sizeof(float);
+    requireWithinBudget(textureSetBytes(texels) + decoded, budget,
+                        "texture '" + path + "' (" + std::to_string(w) + "x" + std::to_string(h) + ", " +
+                            std::to_string(channels) + " channels)",
+                        "use a smaller image with fewer channels");
   }));
 }
 

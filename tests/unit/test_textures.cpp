@@ -252,6 +252,21 @@ TEST_F(TempDir, ImageFilesBecomeHeightMapsByLuminance) {
   EXPECT_THROW(loadTexture(spec, MemoryBudget{8}), UsageError);
 }
 
+TEST_F(TempDir, AnImagesChannelsCountInItsBudget) {
+  // 64x64 texels of 256 channels: 4 MiB decoded, where the maps made from it take 112 KiB; a
+  // 2 MiB budget refuses it from the header, naming the channels.
+  FloatImage many(64, 64, 256);
+  writeImage(many, path("many.exr"));
+  ASSERT_EQ(readFloatImage(path("many.exr")).channels, 256);
+  try {
+    loadTexture(parseTextureSpec(path("many.exr")), MemoryBudget{2u << 20});
+    FAIL() << "a 4 MiB decode passed a 2 MiB budget";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("256 channels"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(loadTexture(parseTextureSpec(path("many.exr")), MemoryBudget{8u << 20}));
+}
+
 TEST(TextureSource, NamesSizesAndBudgets) {
   EXPECT_EQ(parseTextureSpec("four-shapes").name(), "four-shapes");
   EXPECT_THROW(parseTextureSpec("marble"), UsageError);
