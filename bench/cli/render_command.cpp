@@ -128,7 +128,7 @@ int runRender(const RenderOptions& o) {
                                               ? std::optional(summariseStepCounts(r.step_frame))
                                               : std::nullopt;
   const std::string budget = stepsBudget(p.config, p.technique->steps.binary);
-  const double ns_per_fragment = r.work.fragments > 0 ? frame_median * 1e6 / static_cast<double>(r.work.fragments) : 0;
+  const double ns_per_fragment = nsPerFragment(frame_median, r.work.fragments);
   writeImage(r.image, p.out);
   std::optional<Fidelity> fidelity;
   if (p.fidelity) {

@@ -3,6 +3,8 @@
 #include <vector>
 
 #include "gl/handles.hpp"
+#include "render/scene.hpp"
+#include "render/technique_program.hpp"
 
 namespace texbench {
 namespace {

@@ -7,10 +7,11 @@
 #include <string>
 
 #include "gl/capabilities.hpp"
-#include "render/scene.hpp"
-#include "render/technique_program.hpp"
 
 namespace texbench {
+
+struct BuiltTechnique;  // render/technique_program.hpp
+struct Scene;           // render/scene.hpp: declared only, so plain results can use nsPerFragment
 
 struct WorkCounts {
   // "pipeline-statistics" (fragments = fragment shader invocations) or "occlusion" (fragments =
@@ -24,5 +25,11 @@ struct WorkCounts {
 
 // Draws one frame of `built` (the bound framebuffer, as drawFrame does) under the queries.
 WorkCounts countWork(const GlCapabilities& caps, const BuiltTechnique& built, const Scene& scene);
+
+// A median frame time per fragment shaded, in ns: the unit that carries across frame sizes, views
+// and coverage; 0 without a count.
+inline double nsPerFragment(double median_ms, std::int64_t fragments) {
+  return fragments > 0 ? median_ms * 1e6 / static_cast<double>(fragments) : 0;
+}
 
 }  // namespace texbench

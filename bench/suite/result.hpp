@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "render/work_counts.hpp"
 #include "suite/config_spec.hpp"
 
 namespace texbench {
@@ -56,11 +57,8 @@ struct ConfigResult {
   std::string work_source;
   std::int64_t fragments = -1, vertices_shaded = -1, tess_evaluations = -1, samples_passed = -1;
 
-  // The median frame time per fragment shaded, in ns: the unit that carries across frame sizes,
-  // views and coverage; 0 without a count.
-  double nsPerFragment() const {
-    return fragments > 0 ? median_ms * 1e6 / static_cast<double>(fragments) : 0;
-  }
+  // The median frame time per fragment shaded (render/work_counts.hpp).
+  double nsPerFragment() const { return texbench::nsPerFragment(median_ms, fragments); }
   // Against the first member of its paired group (1 for that member; 0 when alone): the median
   // over rounds of the round's ratio (see summary.hpp), with its 95% interval.
   double ratio = 0, ratio_ci_low = 0, ratio_ci_high = 0;
