@@ -106,3 +106,8 @@ set_tests_properties(plots.scripts_plot PROPERTIES LABELS plots
 add_test(NAME scripts.matrix
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_matrix.sh" "$<TARGET_FILE:texbench>")
 set_tests_properties(scripts.matrix PROPERTIES LABELS scripts TIMEOUT 300)
+
+# No directory of bench/ includes one above it (docs/architecture.md, "Layers").
+add_test(NAME scripts.check_layers COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/scripts/check-layers"
+                                           "${PROJECT_SOURCE_DIR}/bench")
+set_tests_properties(scripts.check_layers PROPERTIES LABELS scripts)

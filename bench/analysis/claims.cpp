@@ -23,7 +23,7 @@ std::string interval(const Estimate& e) {
 }
 
 bool ok(const ConfigResult& r) {
-  return r.status == "ok" && r.median_ms > 0;
+  return r.status == Status::ok && r.median_ms > 0;
 }
 
 // A config's name without its technique and without the given fields: configs that differ

@@ -1,7 +1,7 @@
 #pragma once
 // The thesis's claims, measured (`texbench claims`): each claim states what it says, which
 // configs and statistic test it, and per run a verdict with the figures and their interval.
-// Pure: run data in, claims out; report/claims_report.cpp writes them.
+// Pure: run data in, claims out; analysis/claims_report.cpp writes them.
 #include <string>
 #include <vector>
 

@@ -10,7 +10,7 @@
 #include <iostream>
 #include <memory>
 
-#include "cli/launched_run.hpp"
+#include "runner/launched_run.hpp"
 #include "cli/run_options.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
@@ -53,7 +53,7 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
   } catch (const CLI::ParseError& e) {
     throw UsageError(flag + " '" + args + "': " + oneLine(e.what()) +
                      "; a side may set only --backend, --device, --driver, --size, --min-time, --max-time, --target-ci, "
-                     "--gpu-queries");
+                     "--gpu-queries, --count-steps");
   }
   return side;
 }
@@ -117,10 +117,16 @@ int abCommand(AbOptions& a) {
   const std::string id = pairId();
   std::vector<std::unique_ptr<RunWriter>> writers;
   LaunchPlan plan;
-  for (Side& s : sides) {
+  for (std::size_t k = 0; k < sides.size(); ++k) {
+    Side& s = sides[k];
+    RunSettings& settings = side_settings[k];
+    settings.source = m.trust.source;
+    // Each side's own --gpu-queries (a side may turn them off), against the one driver.
+    settings.gpu_queries = resolveGpuQueries(settings.gpu_query_mode, m.caps);
     s.dir = dir + "/" + s.name;
     makeRunDir(s.dir, o.save_images, false);  // inside the directory just claimed
-    nlohmann::ordered_json meta = runMeta(s.options, m, configs.size(), true);
+    nlohmann::ordered_json meta = runMeta(s.options, m, settings, configs.size(), true);
+    meta["gpu_queries"] = settings.gpu_queries;
     meta["executable"] = s.executable;
     meta["ab"] = {{"pair_id", id},
                   {"side", s.name},
@@ -134,7 +140,7 @@ int abCommand(AbOptions& a) {
                   {"base_args", a.base_args},
                   {"current_args", a.current_args}};
     writers.push_back(std::make_unique<RunWriter>(s.dir, std::move(meta)));
-    plan.sides.push_back({s.name, s.executable, childArgs(s.options, m.trust.source, m.gpu_queries),
+    plan.sides.push_back({s.name, s.executable, childArgs(s.options, m.trust.source, settings.gpu_queries),
                           s.dir + "/logs", s.dir + "/images"});
   }
   m.context.reset();  // the children make their own
@@ -169,6 +175,8 @@ int abCommand(AbOptions& a) {
     for (const char* key : kChildKeys)
       if (outcomes[k].child_meta.is_object() && outcomes[k].child_meta.contains(key))
         extra[key] = outcomes[k].child_meta[key];
+    if (outcomes[k].child_meta.is_object() && outcomes[k].child_meta.contains("settings"))
+      extra["child_settings"] = outcomes[k].child_meta["settings"];
     extra["totals"] = totalsJson(outcomes[k].totals);
     extra["wall_s"] = wall;
     writers[k]->finish(stop.stopped() ? "interrupted" : "complete", extra);

@@ -6,7 +6,7 @@
 
 #include "analysis/claims.hpp"
 #include "core/errors.hpp"
-#include "report/claims_report.hpp"
+#include "analysis/claims_report.hpp"
 #include "report/run_reader.hpp"
 
 namespace texbench {

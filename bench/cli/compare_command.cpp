@@ -8,7 +8,7 @@
 
 #include "core/errors.hpp"
 #include "gate/comparison.hpp"
-#include "report/compare_report.hpp"
+#include "gate/compare_report.hpp"
 #include "report/run_files.hpp"
 #include "report/run_reader.hpp"
 #include "textures/image_diff.hpp"

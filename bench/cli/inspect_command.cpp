@@ -20,7 +20,7 @@
 #include "textures/derived_maps.hpp"
 #include "textures/image_io.hpp"
 #include "textures/texture_source.hpp"
-#include "timing/clock.hpp"
+#include "core/clock.hpp"
 
 namespace texbench {
 namespace {

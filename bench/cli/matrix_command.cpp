@@ -7,7 +7,7 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "matrix/matrix.hpp"
-#include "report/matrix_report.hpp"
+#include "matrix/matrix_report.hpp"
 #include "report/run_reader.hpp"
 
 namespace texbench {

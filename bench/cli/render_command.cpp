@@ -100,7 +100,7 @@ Parsed parse(const RenderOptions& o) {
     throw UsageError("--frames " + std::to_string(o.frames) + " is outside 1..10000");
   p.frames = o.frames;
   p.fidelity = o.fidelity;
-  if (p.fidelity && !hasHeightField(*p.technique)) {
+  if (p.fidelity && !p.technique->height_field) {
     throw UsageError("--fidelity: " + std::string(p.technique->name) +
                      " has no height field to compare with real geometry; use a technique that takes --scale");
   }
@@ -132,7 +132,7 @@ int runRender(const RenderOptions& o) {
   writeImage(r.image, p.out);
   std::optional<Fidelity> fidelity;
   if (p.fidelity) {
-    const Image reference = renderReference(*context, caps, texture, p.technique->value(p.config, "scale"), p.view,
+    const Image reference = renderReference(*context, caps, texture, p.config.heightScale(), p.view,
                                             p.target);
     fidelity = measureFidelity(r.image, reference);
   }

@@ -4,7 +4,7 @@
 #include <memory>
 #include <optional>
 
-#include "cli/launched_run.hpp"
+#include "runner/launched_run.hpp"
 #include "cli/plot_step.hpp"
 #include "cli/run_options.hpp"
 #include "core/child_process.hpp"
@@ -14,7 +14,7 @@
 #include "core/turns.hpp"
 #include "report/json_report.hpp"
 #include "report/run_writer.hpp"
-#include "suite/runner.hpp"
+#include "runner/runner.hpp"
 
 namespace texbench {
 namespace {
@@ -44,7 +44,7 @@ int runSuiteCommand(const RunOptions& o) {
   s.source = m.trust.source;
   s.gpu_queries = m.gpu_queries;
   const bool launched = !isWorker(o) && (o.isolate || o.repetitions > 1);
-  RunWriter writer(dir, runMeta(o, m, configs.size(), launched));
+  RunWriter writer(dir, runMeta(o, m, s, configs.size(), launched));
 
   const StopOnSignal stop;
   const auto start = Clock::now();
@@ -70,7 +70,10 @@ int runSuiteCommand(const RunOptions& o) {
     plan.seed = o.seed;
     plan.work_dir = dir + "/.launches";
     plan.save_images = s.save_images;
-    extra["totals"] = totalsJson(runLaunched(configs, plan, hooks, {write}).front().totals);
+    const SideOutcome outcome = runLaunched(configs, plan, hooks, {write}).front();
+    extra["totals"] = totalsJson(outcome.totals);
+    if (outcome.child_meta.is_object() && outcome.child_meta.contains("settings"))
+      extra["child_settings"] = outcome.child_meta["settings"];
   } else {
     extra["totals"] = totalsJson(runConfigs(*m.context, m.caps, configs, s, hooks));
   }
@@ -102,13 +105,11 @@ std::function<int()> addRunCommand(CLI::App& app, std::vector<std::string> argv)
                   "Measure each config R times, each time in a fresh process (default 1)");
   cmd->add_flag("--isolate", o->isolate, "Measure each config (paired group) in a child process");
   cmd->add_flag("--list", o->list, "Print the expanded config names and exit");
-  cmd->add_flag("--fidelity", o->fidelity,
-                "psnr_db and ssim of each height-field config on the plane against the height field as geometry");
+  addRunOnlyOptions(*cmd, *o);
   cmd->add_flag("--plots", o->plots, "Draw DIR/plots/ with scripts/plot at the end (needs matplotlib)");
   // The parent of a launched run talks to its children through these.
   cmd->add_option("--worker-configs", o->worker_configs)->group("");
   cmd->add_option("--worker-repetition", o->worker_repetition)->group("");
-  cmd->add_option("--timing-source", o->timing_source)->group("");
   cmd->add_option("--worker-turns", o->worker_turns)->group("");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;

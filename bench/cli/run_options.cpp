@@ -42,31 +42,88 @@ std::string exact(double v) {
   return buf;
 }
 
+// The flags a child of a launched run inherits, in three lists: registering them on a command
+// and writing them on a child's command line walk the same lists, so a flag cannot reach a
+// command without reaching its children (cli test Run.AChildMeasuresWithItsParentsSettings).
+// The context flags travel as contextArgs (the typed ContextRequest written back).
+//
+// One side of `texbench ab` may change these (--base-args/--current-args): how it is measured.
+template <class Visit>
+void sideFlags(RunOptions& o, Visit& v) {
+  v.option("--size", o.size, "Frame size WIDTHxHEIGHT (default 512x512)");
+  v.option("--min-time", o.min_time, "Seconds each config is sampled at least (default 0.5)");
+  v.option("--max-time", o.max_time, "Seconds each config is sampled at most (default 3)");
+  v.option("--target-ci", o.target_ci,
+           "Stop once the median's (and a group's ratios') 95% CI half-width is this fraction (0.01)");
+  v.option("--gpu-queries", o.gpu_queries,
+           "Record GL_TIME_ELAPSED beside wall time: auto (when the driver has them), on, off");
+  v.flag("--count-steps", o.count_steps,
+         "After the timed frames, count each ray march's steps per pixel (steps_* columns)");
+}
+// What is measured, the same on both sides of `ab`.
+template <class Visit>
+void selectionFlags(RunOptions& o, Visit& v) {
+  v.option("--suite", o.suite, "quick (default), default, full, or a suite file");
+  v.option("--seed", o.seed, "Seed of the interleaving order and the bootstrap (default 1)");
+  v.option("--filter", o.filter, "Only configs whose name matches this regex (groups kept whole)");
+  v.option("--shard", o.shard, "I/N: only the I-th of N deterministic parts of the suite");
+}
+// `run`'s own: what else each config measures, and the clock the parent judged (hidden).
+template <class Visit>
+void runFlags(RunOptions& o, Visit& v) {
+  v.flag("--fidelity", o.fidelity,
+         "psnr_db and ssim of each height-field config on the plane against the height field as geometry");
+  v.hidden("--timing-source", o.timing_source);
+}
+
+struct Registrar {
+  CLI::App& cmd;
+  template <class T>
+  void option(const char* name, T& value, const char* help) {
+    cmd.add_option(name, value, help);
+  }
+  void flag(const char* name, bool& value, const char* help) { cmd.add_flag(name, value, help); }
+  void hidden(const char* name, std::string& value) { cmd.add_option(name, value)->group(""); }
+};
+
+// Every option with a value (an empty string has none), every flag that is set; numbers exact,
+// so a child parses the very double its parent holds.
+struct ArgWriter {
+  std::vector<std::string>& out;
+  void option(const char* name, const std::string& value, const char*) {
+    if (!value.empty()) out.insert(out.end(), {name, value});
+  }
+  void option(const char* name, double value, const char*) { out.insert(out.end(), {name, exact(value)}); }
+  void option(const char* name, std::uint64_t value, const char*) {
+    out.insert(out.end(), {name, std::to_string(value)});
+  }
+  void flag(const char* name, bool value, const char*) {
+    if (value) out.emplace_back(name);
+  }
+  void hidden(const char* name, const std::string& value) { option(name, value, nullptr); }
+};
+
 }  // namespace
 
 void addSideOptions(CLI::App& cmd, RunOptions& o) {
   addContextOptions(cmd, o.context);
-  cmd.add_option("--size", o.size, "Frame size WIDTHxHEIGHT (default 512x512)");
-  cmd.add_option("--min-time", o.min_time, "Seconds each config is sampled at least (default 0.5)");
-  cmd.add_option("--max-time", o.max_time, "Seconds each config is sampled at most (default 3)");
-  cmd.add_option("--target-ci", o.target_ci,
-                 "Stop once the median's (and a group's ratios') 95% CI half-width is this fraction (0.01)");
-  cmd.add_option("--gpu-queries", o.gpu_queries,
-                 "Record GL_TIME_ELAPSED beside wall time: auto (when the driver has them), on, off");
-  cmd.add_flag("--count-steps", o.count_steps,
-               "After the timed frames, count each ray march's steps per pixel (steps_* columns)");
+  Registrar r{cmd};
+  sideFlags(o, r);
 }
 
 void addMeasurementOptions(CLI::App& cmd, RunOptions& o) {
   addSideOptions(cmd, o);
-  cmd.add_option("--suite", o.suite, "quick (default), default, full, or a suite file");
-  cmd.add_option("--seed", o.seed, "Seed of the interleaving order and the bootstrap (default 1)");
+  Registrar r{cmd};
+  selectionFlags(o, r);
   cmd.add_option("--config-timeout", o.config_timeout,
                  "With child processes: seconds a config may take before it is killed (120)");
-  cmd.add_option("--filter", o.filter, "Only configs whose name matches this regex (groups kept whole)");
-  cmd.add_option("--shard", o.shard, "I/N: only the I-th of N deterministic parts of the suite");
   cmd.add_flag("--save-images", o.save_images, "Write each config's final frame as DIR/images/NAME.png");
   cmd.add_flag("--quiet", o.quiet, "No progress on stderr");
+}
+
+void addRunOnlyOptions(CLI::App& cmd, RunOptions& o) {
+  Registrar r{cmd};
+  runFlags(o, r);
 }
 
 std::string defaultOutDir() {
@@ -110,8 +167,7 @@ RunSettings runSettings(const RunOptions& o) {
   if (o.repetitions < 1 || o.repetitions > 1000)
     throw UsageError("--repetitions " + std::to_string(o.repetitions) + " is not in 1..1000");
   if (!(o.config_timeout > 0)) throw UsageError("--config-timeout is a positive number of seconds");
-  if (o.gpu_queries != "auto" && o.gpu_queries != "on" && o.gpu_queries != "off")
-    throw UsageError("--gpu-queries '" + o.gpu_queries + "': use auto, on or off");
+  s.gpu_query_mode = parseGpuQueryMode(o.gpu_queries);
   toContextRequest(o.context);  // an unknown backend is refused before anything runs
   s.min_time_s = o.min_time;
   s.max_time_s = o.max_time;
@@ -125,18 +181,38 @@ RunSettings runSettings(const RunOptions& o) {
 }
 
 std::vector<std::string> childArgs(const RunOptions& o, TimingSource source, bool gpu_queries) {
-  std::vector<std::string> a{"run", "--suite", o.suite, "--size", o.size, "--min-time", exact(o.min_time),
-                             "--max-time", exact(o.max_time), "--target-ci", exact(o.target_ci),
-                             "--seed", std::to_string(o.seed),
-                             "--timing-source", std::string(timingSourceName(source)),
-                             "--gpu-queries", gpu_queries ? "on" : "off"};
+  RunOptions c = o;
+  c.gpu_queries = gpu_queries ? "on" : "off";  // as the parent resolved "auto"
+  c.timing_source = std::string(timingSourceName(source));  // so no child repeats the calibration
+  std::vector<std::string> a{"run"};
+  ArgWriter w{a};
+  sideFlags(c, w);
+  selectionFlags(c, w);
+  runFlags(c, w);
   const std::vector<std::string> stack = contextArgs(o.context);
   a.insert(a.end(), stack.begin(), stack.end());
-  if (!o.filter.empty()) a.insert(a.end(), {"--filter", o.filter});
-  if (!o.shard.empty()) a.insert(a.end(), {"--shard", o.shard});
-  if (o.fidelity) a.push_back("--fidelity");
-  if (o.count_steps) a.push_back("--count-steps");
   return a;
+}
+
+nlohmann::ordered_json settingsJson(const RunSettings& s) {
+  return {{"width", s.width},
+          {"height", s.height},
+          {"min_time_s", s.min_time_s},
+          {"max_time_s", s.max_time_s},
+          {"target_ci", s.target_ci},
+          {"block_frames", s.block_frames},
+          {"seed", s.seed},
+          {"save_images", s.save_images},
+          {"timing_source", timingSourceName(s.source)},
+          {"gpu_queries", s.gpu_queries},
+          {"fidelity", s.fidelity},
+          {"count_steps", s.count_steps}};
+}
+
+bool resolveGpuQueries(GpuQueryMode mode, const GlCapabilities& caps) {
+  if (mode == GpuQueryMode::on && caps.timer_query_bits == 0)
+    throw EnvironmentError("--gpu-queries on: this driver has no timer queries; use auto or off");
+  return mode != GpuQueryMode::off && caps.timer_query_bits > 0;
 }
 
 MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s) {
@@ -147,19 +223,18 @@ MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s)
   if (!m.context->info().fallback.empty()) std::cerr << "texbench: note: " << m.context->info().fallback << '\n';
   // A size the driver refuses is bad input: refuse it before any report file exists.
   { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
-  if (o.gpu_queries == "on" && m.caps.timer_query_bits == 0)
-    throw EnvironmentError("--gpu-queries on: this driver has no timer queries; use auto or off");
+  m.gpu_queries = resolveGpuQueries(s.gpu_query_mode, m.caps);
   if (!o.timing_source.empty()) {
     m.trust.source = parseTimingSource(o.timing_source);
     m.trust.reason = "given by the parent run";
   } else {
     m.trust = judgeTimerTrust(runTimerCalibration(*m.context, m.caps), m.caps.timer_query_bits);
   }
-  m.gpu_queries = m.caps.timer_query_bits > 0 && o.gpu_queries != "off";
   return m;
 }
 
-nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, std::size_t configs, bool launched) {
+nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, const RunSettings& s,
+                               std::size_t configs, bool launched) {
   const auto [w, h] = parseSize(o.size);
   nlohmann::ordered_json meta = machineInfo();
   meta["renderer"] = m.caps.renderer;
@@ -186,6 +261,7 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, s
   meta["fidelity"] = o.fidelity;
   meta["count_steps"] = o.count_steps;
   if (launched) meta["config_timeout_s"] = o.config_timeout;
+  meta["settings"] = settingsJson(s);
   meta["command_line"] = o.argv;
   meta["executable"] = o.argv.empty() ? "" : o.argv.front();
   return meta;

@@ -13,8 +13,8 @@
 #include "cli/context_options.hpp"
 #include "gl/capabilities.hpp"
 #include "gl/context.hpp"
-#include "suite/runner.hpp"
-#include "timing/clock.hpp"
+#include "runner/runner.hpp"
+#include "core/clock.hpp"
 #include "timing/timer_trust.hpp"
 
 namespace texbench {
@@ -60,6 +60,10 @@ void addMeasurementOptions(CLI::App& cmd, RunOptions& o);
 // measured, never what (the selection must be the same on both sides).
 void addSideOptions(CLI::App& cmd, RunOptions& o);
 
+// `run`'s flags that its children inherit beyond the measurement ones (--fidelity, and the
+// hidden --timing-source a parent passes down).
+void addRunOnlyOptions(CLI::App& cmd, RunOptions& o);
+
 std::string defaultOutDir();  // reports/runs/<UTC timestamp>
 
 // The suite, filtered and sharded, or a worker's part of it; throws UsageError when empty.
@@ -73,8 +77,17 @@ void noteUncountedTechniques(const std::vector<ConfigSpec>& configs);
 RunSettings runSettings(const RunOptions& o);
 
 // The `texbench run` arguments every child of a launched run shares: the same selection and
-// settings, the parent's timing source (so no child repeats the calibration).
+// settings, the parent's timing source (so no child repeats the calibration) and its resolved
+// --gpu-queries. Written from the same flag lists the commands register.
 std::vector<std::string> childArgs(const RunOptions& o, TimingSource source, bool gpu_queries);
+
+// Every RunSettings field, for meta.json's "settings" (and "child_settings": what the first
+// child of a launched run measured with, which must be the same).
+nlohmann::ordered_json settingsJson(const RunSettings& s);
+
+// Whether frames are timed by GL_TIME_ELAPSED too on this driver; throws EnvironmentError for
+// `on` where the driver has no timer queries.
+bool resolveGpuQueries(GpuQueryMode mode, const GlCapabilities& caps);
 
 // The parent's context: checked against the size and --gpu-queries, the timing source judged
 // (or taken from the parent when this is a worker).
@@ -87,7 +100,8 @@ struct MeasuringContext {
 MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s);
 
 // meta.json's first content: the machine, the driver, the timing source and the run's settings.
-nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, std::size_t configs, bool launched);
+nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, const RunSettings& s,
+                               std::size_t configs, bool launched);
 
 // Creates the run directory (and images/ when asked); throws UsageError if it cannot.
 // `fresh`: the directory must be new or empty (a user's --out; a worker's directory is its

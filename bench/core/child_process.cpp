@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "timing/clock.hpp"
+#include "core/clock.hpp"
 
 extern char** environ;
 

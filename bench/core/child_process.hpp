@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "timing/clock.hpp"
+#include "core/clock.hpp"
 
 namespace texbench {
 

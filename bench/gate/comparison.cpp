@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "core/errors.hpp"
 
@@ -44,105 +45,99 @@ bool Comparison::failed() const {
   return count(Verdict::regressed) > 0 || count(Verdict::image_changed) > 0 || count(Verdict::failed) > 0;
 }
 
-Comparison compareRuns(const RunData& base, const RunData& current, const ComparisonOptions& o,
-                       const std::map<std::string, double>& image_psnr) {
-  requireSchema(base);
-  requireSchema(current);
-  Comparison out;
+namespace {
+
+using ResultIndex = std::map<std::string, const ConfigResult*>;
+
+// Stage 1: the keys that must agree. Throws unless mismatches are allowed; returns those allowed.
+std::vector<std::string> checkLikeWithLike(const RunData& base, const RunData& current, bool allow_mismatch) {
+  std::vector<std::string> mismatches;
   for (const char* key : {"renderer", "version", "backend", "width", "height"}) {
     const std::string a = metaText(base.meta, key), b = metaText(current.meta, key);
     if (a == b) continue;
     const std::string what = std::string(key == std::string("version") ? "driver" : key) + " '" + b +
                              "' against the base's '" + a + "'";
-    if (!o.allow_mismatch)
+    if (!allow_mismatch)
       throw UsageError("the runs differ in " + what + "; compare like with like, or pass --allow-mismatch");
-    out.mismatches.push_back(what);
+    mismatches.push_back(what);
   }
+  return mismatches;
+}
 
-  const auto base_index = resultsByName(base), current_index = resultsByName(current);
-  // Measured together by one `texbench ab`: repetition r of each side is a pair of launches.
-  const bool paired = !pairId(base).empty() && pairId(base) == pairId(current);
-  // Each run's frames of the reported clock, a cluster per repetition, as the rule takes them.
-  std::optional<RepetitionSplit> ref_base, ref_current;
-  if (!o.normalize_to.empty()) {
-    const ConfigResult *a = find(base_index, o.normalize_to), *b = find(current_index, o.normalize_to);
-    if (!a || !b || a->status != "ok" || b->status != "ok" || a->cpu_ms.empty() || b->cpu_ms.empty()) {
-      throw UsageError("--normalize-to '" + o.normalize_to +
-                       "' is not a config measured in both runs; pick one from either results.csv");
-    }
-    ref_base = splitByRepetition(*a);
-    ref_current = splitByRepetition(*b);
-    out.normalized_to = o.normalize_to;
-  }
-  // The reference's launches as the paired rule takes them, once for every config.
-  std::optional<Launches> ref_launches_base, ref_launches_current;
-  if (ref_base) ref_launches_base = launchesOf(*ref_base), ref_launches_current = launchesOf(*ref_current);
+// The --normalize-to config's frames in both runs, split as each rule takes them (absent when
+// not normalising).
+struct Reference {
+  std::optional<RepetitionSplit> base, current;
+  std::optional<Launches> base_launches, current_launches;
+};
 
-  // Estimates first: Holm needs every p-value before any verdict.
-  std::vector<ConfigComparison> rows;
-  std::vector<std::size_t> estimated;
-  bool any_by_repetition = false, all_by_repetition = true, any_paired = false, all_paired = true;
-  std::uint64_t seed = o.gate.seed;
-  for (const ConfigResult& c : current.results) {
-    ConfigComparison row;
-    row.name = c.spec.name;
-    const ConfigResult* b = find(base_index, c.spec.name);
-    if (!b) {
-      row.verdict = Verdict::added;
-      row.note = "not in the base run";
-    } else if (b->status != "ok" || b->cpu_ms.empty()) {
-      row.verdict = Verdict::added;
-      row.note = "the base run has no timing (" + b->status + ")";
-    } else if (c.status != "ok" || c.cpu_ms.empty()) {
-      row.verdict = Verdict::failed;
-      row.note = c.status + ": " + c.error;
-      row.base_ms = b->median_ms;
-    } else {
-      row.base_ms = b->median_ms;
-      row.current_ms = c.median_ms;
-      const RepetitionSplit sb = splitByRepetition(*b), sc = splitByRepetition(c);
-      const Clusters* rb = ref_base ? &ref_base->spans : nullptr;
-      const Clusters* rc = ref_current ? &ref_current->spans : nullptr;
-      const bool pairs = paired && sb.spans.size() >= 2 && sb.spans.size() == sc.spans.size() &&
-                         (!rb || (rb->size() == sb.spans.size() && rc->size() == sb.spans.size()));
-      if (pairs) {
-        row.estimate = estimatePairedRatio(launchesOf(sb), launchesOf(sc),
-                                           ref_launches_base ? &*ref_launches_base : nullptr,
-                                           ref_launches_current ? &*ref_launches_current : nullptr, o.gate.level);
-      } else {
-        row.estimate = estimateRatio(sb.spans, sc.spans, rb, rc, o.gate, seed);
-      }
-      ++seed;
-      any_paired = any_paired || pairs;
-      all_paired = all_paired && pairs;
-      any_by_repetition = any_by_repetition || row.estimate->by_repetition;
-      all_by_repetition = all_by_repetition && row.estimate->by_repetition;
-      if (const auto it = image_psnr.find(c.spec.name); it != image_psnr.end()) row.image_psnr_db = it->second;
-      estimated.push_back(rows.size());
-    }
-    rows.push_back(std::move(row));
-  }
-  for (const ConfigResult& b : base.results) {
-    if (find(current_index, b.spec.name)) continue;
-    ConfigComparison row;
-    row.name = b.spec.name;
-    row.verdict = Verdict::missing;
-    row.note = "not in the current run";
-    row.base_ms = b.median_ms;
-    rows.push_back(std::move(row));
-  }
+// Stage 2: the reference, once for every config. Throws when it is not measured in both.
+Reference reference(const ResultIndex& base, const ResultIndex& current, const std::string& name) {
+  Reference ref;
+  if (name.empty()) return ref;
+  const ConfigResult *a = find(base, name), *b = find(current, name);
+  if (!a || !b || a->status != Status::ok || b->status != Status::ok || a->cpu_ms.empty() || b->cpu_ms.empty())
+    throw UsageError("--normalize-to '" + name + "' is not a config measured in both runs; pick one from either results.csv");
+  ref.base = splitByRepetition(*a);
+  ref.current = splitByRepetition(*b);
+  ref.base_launches = launchesOf(*ref.base);
+  ref.current_launches = launchesOf(*ref.current);
+  return ref;
+}
 
-  // Runs made apart differ by more than their frames show: widen every interval by the spread
-  // the configs themselves reveal, before any verdict. Pairs of launches show that variation
-  // themselves, and their drift cancels: their intervals are left as they are.
+// Stage 3, one config: what it is (added, failed) or its ratio's estimate, by pairs of launches
+// where the runs are the two sides of one `texbench ab` with the same launches, else by the
+// frames or launches of each run.
+ConfigComparison estimateConfig(const ConfigResult& c, const ConfigResult* b, bool paired, const Reference& ref,
+                                const GateSettings& gate, std::uint64_t seed) {
+  ConfigComparison row;
+  row.name = c.spec.name;
+  if (!b) {
+    row.verdict = Verdict::added;
+    row.note = "not in the base run";
+    return row;
+  }
+  if (b->status != Status::ok || b->cpu_ms.empty()) {
+    row.verdict = Verdict::added;
+    row.note = "the base run has no timing (" + std::string(statusName(b->status)) + ")";
+    return row;
+  }
+  row.base_ms = b->median_ms;
+  if (c.status != Status::ok || c.cpu_ms.empty()) {
+    row.verdict = Verdict::failed;
+    row.note = std::string(statusName(c.status)) + ": " + c.error;
+    return row;
+  }
+  row.current_ms = c.median_ms;
+  const RepetitionSplit sb = splitByRepetition(*b), sc = splitByRepetition(c);
+  const Clusters* rb = ref.base ? &ref.base->spans : nullptr;
+  const Clusters* rc = ref.current ? &ref.current->spans : nullptr;
+  const bool pairs = paired && sb.spans.size() >= 2 && sb.spans.size() == sc.spans.size() &&
+                     (!rb || (rb->size() == sb.spans.size() && rc->size() == sb.spans.size()));
+  row.estimate = pairs ? estimatePairedRatio(launchesOf(sb), launchesOf(sc),
+                                             ref.base_launches ? &*ref.base_launches : nullptr,
+                                             ref.current_launches ? &*ref.current_launches : nullptr, gate.level)
+                       : estimateRatio(sb.spans, sc.spans, rb, rc, gate, seed);
+  return row;
+}
+
+// Stage 4: runs made apart differ by more than their frames show: widen every interval by the
+// spread the configs themselves reveal, before any verdict. Pairs of launches show that
+// variation themselves, and their drift cancels: their intervals are left as they are.
+double widenBySpread(std::vector<ConfigComparison>& rows, const std::vector<std::size_t>& estimated, double level) {
   std::vector<RatioEstimate> raw;
   for (std::size_t i : estimated)
-    if (!rows[i].estimate->paired) raw.push_back(*rows[i].estimate);
-  out.between_run_spread = betweenRunSpread(raw);
+    if (rows[i].estimate->unit != SamplingUnit::pairs) raw.push_back(*rows[i].estimate);
+  const double spread = betweenRunSpread(raw);
   for (std::size_t i : estimated)
-    if (!rows[i].estimate->paired)
-      rows[i].estimate = withSpread(*rows[i].estimate, out.between_run_spread, o.gate.level);
+    if (rows[i].estimate->unit != SamplingUnit::pairs) rows[i].estimate = withSpread(*rows[i].estimate, spread, level);
+  return spread;
+}
 
+// Stage 5: the verdicts, Holm-corrected over every estimated config (so all p-values first);
+// a frame that draws something else is no improvement, however fast.
+void judgeAll(std::vector<ConfigComparison>& rows, const std::vector<std::size_t>& estimated,
+              const ComparisonOptions& o) {
   std::vector<double> p_slower, p_faster;
   for (std::size_t i : estimated) {
     p_slower.push_back(rows[i].estimate->p_slower);
@@ -150,12 +145,9 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   }
   const std::vector<bool> slower = holmRejections(p_slower, o.gate.alpha);
   const std::vector<bool> faster = holmRejections(p_faster, o.gate.alpha);
-  double log_sum = 0;
   for (std::size_t k = 0; k < estimated.size(); ++k) {
     ConfigComparison& row = rows[estimated[k]];
     row.verdict = judge(*row.estimate, slower[k], faster[k], o.gate.threshold);
-    log_sum += std::log(row.estimate->ratio);
-    // A faster frame that draws something else is no improvement.
     if (row.image_psnr_db && *row.image_psnr_db < o.image_tolerance_db) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "frame differs from the base: PSNR %.1f dB (tolerance %.0f dB)",
@@ -164,18 +156,60 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
       row.verdict = Verdict::image_changed;
     }
   }
+}
+
+// Stage 6: the figures over all configs, the rows slowest first (configs without a ratio last).
+void summariseComparison(Comparison& out, std::vector<ConfigComparison> rows, const std::vector<std::size_t>& estimated) {
+  double log_sum = 0;
+  std::set<SamplingUnit> units;
+  for (std::size_t i : estimated) {
+    log_sum += std::log(rows[i].estimate->ratio);
+    units.insert(rows[i].estimate->unit);
+  }
   out.geomean_ratio = estimated.empty() ? 1 : std::exp(log_sum / static_cast<double>(estimated.size()));
-  out.unit = estimated.empty()                    ? ""
-             : all_paired                         ? "pairs"
-             : any_paired || (any_by_repetition && !all_by_repetition) ? "mixed"
-             : all_by_repetition                  ? "repetitions"
-                                                  : "frames";
+  if (units.size() == 1) out.unit = *units.begin();
+  if (units.size() > 1) out.unit = SamplingUnit::mixed;
   std::stable_sort(rows.begin(), rows.end(), [](const ConfigComparison& a, const ConfigComparison& b) {
     if (a.estimate.has_value() != b.estimate.has_value()) return a.estimate.has_value();
-    return a.estimate && a.estimate->ratio > b.estimate->ratio;  // the slowest first
+    return a.estimate && a.estimate->ratio > b.estimate->ratio;
   });
   for (const ConfigComparison& row : rows) ++out.counts[row.verdict];
   out.configs = std::move(rows);
+}
+
+}  // namespace
+
+Comparison compareRuns(const RunData& base, const RunData& current, const ComparisonOptions& o,
+                       const std::map<std::string, double>& image_psnr) {
+  requireSchema(base);
+  requireSchema(current);
+  Comparison out;
+  out.mismatches = checkLikeWithLike(base, current, o.allow_mismatch);
+  const ResultIndex base_index = resultsByName(base), current_index = resultsByName(current);
+  const Reference ref = reference(base_index, current_index, o.normalize_to);
+  out.normalized_to = o.normalize_to;
+  // Measured together by one `texbench ab`: repetition r of each side is a pair of launches.
+  const bool paired = !pairId(base).empty() && pairId(base) == pairId(current);
+
+  std::vector<ConfigComparison> rows;
+  std::vector<std::size_t> estimated;
+  std::uint64_t seed = o.gate.seed;
+  for (const ConfigResult& c : current.results) {
+    rows.push_back(estimateConfig(c, find(base_index, c.spec.name), paired, ref, o.gate, seed));
+    if (!rows.back().estimate) continue;
+    ++seed;
+    if (const auto it = image_psnr.find(c.spec.name); it != image_psnr.end()) rows.back().image_psnr_db = it->second;
+    estimated.push_back(rows.size() - 1);
+  }
+  for (const ConfigResult& b : base.results) {
+    if (find(current_index, b.spec.name)) continue;
+    ConfigComparison row{.name = b.spec.name, .verdict = Verdict::missing, .base_ms = b.median_ms};
+    row.note = "not in the current run";
+    rows.push_back(std::move(row));
+  }
+  out.between_run_spread = widenBySpread(rows, estimated, o.gate.level);
+  judgeAll(rows, estimated, o);
+  summariseComparison(out, std::move(rows), estimated);
   return out;
 }
 

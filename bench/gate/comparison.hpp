@@ -32,7 +32,7 @@ struct Comparison {
   std::vector<ConfigComparison> configs;  // sorted by ratio (configs without one last)
   std::map<Verdict, int> counts;
   double geomean_ratio = 1;  // over the configs with a ratio
-  std::string unit;          // "pairs" (of launches, texbench ab), "repetitions", "frames" or "mixed"
+  std::optional<SamplingUnit> unit;  // the configs' common unit (or mixed); none when nothing was estimated
   std::string normalized_to;
   double between_run_spread = 0;        // tau: added to every config's uncertainty (see rule.hpp)
   std::vector<std::string> mismatches;  // allowed differences of the two runs ("size 512x512 against 256x256")

@@ -28,22 +28,33 @@ double pooledMedian(const Clusters& c) {
 
 }  // namespace
 
+std::string_view unitName(SamplingUnit u) {
+  switch (u) {
+    case SamplingUnit::repetitions: return "repetitions";
+    case SamplingUnit::pairs: return "pairs";
+    case SamplingUnit::mixed: return "mixed";
+    case SamplingUnit::frames: break;
+  }
+  return "frames";
+}
+
 RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
                             const Clusters* ref_current, const GateSettings& s, std::uint64_t seed) {
   RatioEstimate e;
   // Repetitions are the unit only when both runs have several: one launch cannot show the
   // spread between launches, and mixing units would compare unlike intervals.
-  e.by_repetition = base.size() >= 2 && current.size() >= 2;
+  bool by_repetition = base.size() >= 2 && current.size() >= 2;
   const bool normalise = ref_base && ref_current;
-  if (normalise) e.by_repetition = e.by_repetition && ref_base->size() >= 2 && ref_current->size() >= 2;
-  std::vector<double> b = replicates(base, e.by_repetition, s.resamples, seed);
-  std::vector<double> c = replicates(current, e.by_repetition, s.resamples, seed ^ 0x5DEECE66Dull);
+  if (normalise) by_repetition = by_repetition && ref_base->size() >= 2 && ref_current->size() >= 2;
+  e.unit = by_repetition ? SamplingUnit::repetitions : SamplingUnit::frames;
+  std::vector<double> b = replicates(base, by_repetition, s.resamples, seed);
+  std::vector<double> c = replicates(current, by_repetition, s.resamples, seed ^ 0x5DEECE66Dull);
   e.ratio = pooledMedian(current) / pooledMedian(base);
   std::vector<double> logs(b.size());
   for (std::size_t i = 0; i < b.size(); ++i) logs[i] = std::log(c[i] / b[i]);
   if (normalise) {
-    const std::vector<double> rb = replicates(*ref_base, e.by_repetition, s.resamples, seed ^ 0xB5ull);
-    const std::vector<double> rc = replicates(*ref_current, e.by_repetition, s.resamples, seed ^ 0xC3ull);
+    const std::vector<double> rb = replicates(*ref_base, by_repetition, s.resamples, seed ^ 0xB5ull);
+    const std::vector<double> rc = replicates(*ref_current, by_repetition, s.resamples, seed ^ 0xC3ull);
     for (std::size_t i = 0; i < logs.size(); ++i) logs[i] -= std::log(rc[i] / rb[i]);
     e.ratio /= pooledMedian(*ref_current) / pooledMedian(*ref_base);
   }
@@ -123,8 +134,7 @@ RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current,
   }
   const PairedInterval p = pairedInterval(d, level);
   RatioEstimate e;
-  e.by_repetition = true;
-  e.paired = true;
+  e.unit = SamplingUnit::pairs;
   e.pairs = static_cast<int>(d.size());
   e.ratio = std::exp(p.centre);
   e.low = std::exp(p.centre - p.half);

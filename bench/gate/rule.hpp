@@ -21,13 +21,18 @@ struct GateSettings {
 // One config's samples in one run: one cluster per repetition (separate launches), or one.
 using Clusters = std::vector<std::span<const double>>;
 
+// What a ratio's interval resamples: the frames of one launch, whole launches (repetitions of
+// a run), or pairs of launches (texbench ab). `mixed` names a comparison whose configs had
+// different units, never one estimate.
+enum class SamplingUnit { frames, repetitions, pairs, mixed };
+std::string_view unitName(SamplingUnit u);  // "frames", "repetitions", "pairs", "mixed"
+
 struct RatioEstimate {
   double ratio = 1;              // median(current) / median(base), normalised if asked
   double low = 1, high = 1;      // percentile-bootstrap interval at settings.level
   double p_slower = 1;           // one-sided p-value of "current is slower" (ratio > 1)
   double p_faster = 1;           // and of "current is faster"
-  bool by_repetition = false;    // clusters (launches) were the sampling unit
-  bool paired = false;           // pairs of launches (texbench ab) were the sampling unit
+  SamplingUnit unit = SamplingUnit::frames;
   int pairs = 0;                 // how many, when paired
   double log_se = 0;             // standard error of log(ratio): bootstrap's, or the pairs'
 };

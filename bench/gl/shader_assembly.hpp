@@ -8,9 +8,14 @@
 #include <vector>
 
 #include "gl/program.hpp"
-#include "techniques/technique.hpp"
 
 namespace texbench {
+
+// One `#define NAME VALUE` put after a stage's #version line.
+struct ShaderDefine {
+  std::string name;
+  std::string value;
+};
 
 // Throws UsageError for a missing file, a malformed #include or an include cycle.
 ShaderSource assembleShader(std::string_view path, const std::vector<ShaderDefine>& defines);

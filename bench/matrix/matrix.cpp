@@ -88,7 +88,7 @@ const ConfigResult* lookup(const std::map<std::string, const ConfigResult*>& ind
 
 MatrixCell cellOf(const ConfigResult& r) {
   MatrixCell c;
-  c.status = r.status;
+  c.status = std::string(statusName(r.status));
   c.median_ms = r.median_ms;
   c.ci_low_ms = r.ci_low_ms;
   c.ci_high_ms = r.ci_high_ms;
@@ -292,7 +292,7 @@ Matrix buildMatrix(const std::vector<RunData>& runs, const MatrixOptions& o) {
       // A run whose group starts with another config (another suite file, a --filter) measured
       // its ratio against that one: not the same statement, so none here.
       const bool same_first = r.spec.group >= 0 && firsts[k][r.spec.group] == row.group_first;
-      if (!row.group_first.empty() && same_first && r.status == "ok" && r.ratio > 0)
+      if (!row.group_first.empty() && same_first && r.status == Status::ok && r.ratio > 0)
         row.cells.back().ratio = {true, r.ratio, r.ratio_ci_low, r.ratio_ci_high};
     }
     m.rows.push_back(std::move(row));

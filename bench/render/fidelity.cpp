@@ -7,10 +7,6 @@
 
 namespace texbench {
 
-bool hasHeightField(const TechniqueInfo& t) {
-  return t.param("scale") != nullptr;
-}
-
 Image renderReference(Context& context, const GlCapabilities& caps, const HeightTexture& texture, double scale,
                       double view_degrees, const TargetSpec& target) {
   const TechniqueInfo& displacement = findTechnique("displacement");

@@ -14,10 +14,6 @@
 
 namespace texbench {
 
-// Techniques with a height field: those taking the depth `scale` (bump, normal, parallax,
-// steep, pom, relief, cone, both displacements). The others get no fidelity figures.
-bool hasHeightField(const TechniqueInfo& t);
-
 // The reference frame (top row first). Throws as renderOnce does.
 Image renderReference(Context& context, const GlCapabilities& caps, const HeightTexture& texture, double scale,
                       double view_degrees, const TargetSpec& target);

@@ -1,12 +1,11 @@
 #include "render/render_once.hpp"
 
-
 #include "core/errors.hpp"
 #include "render/camera.hpp"
 #include "render/scene.hpp"
 #include "render/technique_program.hpp"
 #include "techniques/registry.hpp"
-#include "timing/clock.hpp"
+#include "timing/frame_clock.hpp"
 
 namespace texbench {
 
@@ -14,7 +13,7 @@ RenderResult renderOnce(Context& context, const GlCapabilities& caps, const Tech
                         const TechniqueConfig& config, const MeshData& mesh, const HeightTexture& texture,
                         double view_degrees, const TargetSpec& target_spec, int timed_frames,
                         bool count_steps) {
-  const float scale = static_cast<float>(technique.value(config, "scale"));
+  const float scale = static_cast<float>(config.heightScale());
   const OffscreenTarget target(target_spec, caps);
   const PreparedFrame frame =
       prepareFrame(context, caps, technique, config, mesh, deriveMaps(texture, technique.maps, scale),
@@ -25,12 +24,10 @@ RenderResult renderOnce(Context& context, const GlCapabilities& caps, const Tech
   RenderResult r;
   // Two warm-up frames: the first draw compiles the driver's shader variant.
   const int warm_up = timed_frames > 1 ? 2 : 0;
+  const FrameClock clock(false);
   for (int i = 0; i < warm_up + timed_frames; ++i) {
-    glFinish();
-    const auto start = Clock::now();
-    drawFrame(built, scene);
-    glFinish();
-    if (i >= warm_up) r.frame_ms.push_back(msSince(start));
+    const FrameTime t = clock.time([&] { drawFrame(built, scene); });
+    if (i >= warm_up) r.frame_ms.push_back(t.cpu_ms);
   }
   r.image = target.read();
   // Untimed, after the image: the work one frame does, and the steps its pixels take.

@@ -8,7 +8,7 @@
 #include "gl/shader_assembly.hpp"
 #include "techniques/loop_defines.hpp"
 #include "techniques/registry.hpp"
-#include "timing/clock.hpp"
+#include "core/clock.hpp"
 
 namespace texbench {
 
@@ -57,11 +57,10 @@ void setUniforms(const BuiltTechnique& built, const TechniqueInfo& t, const Tech
     glUniform3fv(loc("u_light_dir"), 1, glm::value_ptr(view.light_dir));
     glUniform3f(loc("u_material"), 0.75f, 0.72f, 0.68f);
     glUniform1f(loc("u_world_per_uv"), scene.world_per_uv);
-    const float scale = static_cast<float>(t.param("scale") ? t.value(c, "scale") : 0.0);
-    glUniform1f(loc("u_scale"), scale);
-    glUniform1f(loc("u_bias"), static_cast<float>(t.value(c, "bias")) * scale);
-    glUniform1f(loc("u_emboss_shift"), static_cast<float>(t.value(c, "shift")));
-    glUniform1f(loc("u_tess_level"), static_cast<float>(t.value(c, "level")));
+    // Each parameter sets the uniform it declares.
+    for (const ParamSpec& param : t.params)
+      if (!param.uniform.empty())
+        glUniform1f(loc(std::string(param.uniform).c_str()), static_cast<float>(c.param(param.name)));
     glUniform1i(loc(loopUniform("LINEAR").c_str()), c.linear_steps);
     glUniform1i(loc(loopUniform("BINARY").c_str()), c.binary_steps);
     glUniform1i(loc(loopUniform("SHADOW").c_str()), c.linear_steps);

@@ -69,7 +69,7 @@ std::size_t requiredResultColumns() {
 }
 
 std::vector<std::string> resultFields(const ConfigResult& r) {
-  const bool timed = r.status == "ok" && !r.cpu_ms.empty();
+  const bool timed = r.status == Status::ok && !r.cpu_ms.empty();
   const bool grouped = timed && r.spec.group >= 0 && r.ratio > 0;
   return {r.spec.name,
           r.spec.technique,
@@ -103,7 +103,7 @@ std::vector<std::string> resultFields(const ConfigResult& r) {
           optional(r.compile_ms, r.compile_ms > 0),
           r.program_bytes > 0 ? std::to_string(r.program_bytes) : "",
           r.image_hash,
-          r.status,
+          std::string(statusName(r.status)),
           r.error,
           optional(r.p5_ms, timed),
           optional(r.p99_ms, timed),

@@ -15,7 +15,7 @@ std::string csvField(const std::string& value);
 std::string formatNumber(double v, const char* fmt = "%.6g");
 std::string csvRow(const std::vector<std::string>& fields);
 
-// results.csv's columns, in order (the README documents each).
+// results.csv's columns, in order (docs/outputs.md documents each).
 const std::vector<std::string>& resultColumns();
 // How many of resultColumns() every results.csv has (through ssim); the rest came later and a
 // reader takes them when present, so older run directories still read.

@@ -1,12 +1,12 @@
 #pragma once
-// fits.csv and the fits' results.json entries (analysis/fits.hpp): the columns users read and
+// fits.csv and the fits' results.json entries (suite/fits.hpp): the columns users read and
 // the shape Google Benchmark's tools take.
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/fits.hpp"
+#include "suite/fits.hpp"
 
 namespace texbench {
 

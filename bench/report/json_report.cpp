@@ -39,7 +39,7 @@ void addCounters(nlohmann::ordered_json& e, const ConfigResult& r) {
   e["technique"] = r.spec.technique;
   e["form"] = r.form;
   e["timing_source"] = r.timing_source;
-  e["status"] = r.status;
+  e["status"] = statusName(r.status);
   e["triangles"] = r.triangles;
   e["frames"] = r.cpu_ms.size();
   e["median_ms"] = r.median_ms;
@@ -72,7 +72,7 @@ void addCounters(nlohmann::ordered_json& e, const ConfigResult& r) {
     if (r.vertices_shaded >= 0) e["vertices_shaded"] = r.vertices_shaded;
     if (r.tess_evaluations >= 0) e["tess_evaluations"] = r.tess_evaluations;
     e["samples_passed"] = r.samples_passed;
-    if (r.fragments > 0 && r.status == "ok") e["ns_per_fragment"] = r.nsPerFragment();
+    if (r.fragments > 0 && r.status == Status::ok) e["ns_per_fragment"] = r.nsPerFragment();
   }
 }
 
@@ -96,11 +96,11 @@ nlohmann::ordered_json entry(const ConfigResult& r, const std::string& name, con
 
 nlohmann::ordered_json benchmarkEntries(const ConfigResult& r) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  const bool timed = r.status == "ok" && !r.cpu_ms.empty();
+  const bool timed = r.status == Status::ok && !r.cpu_ms.empty();
   if (!timed) {
     nlohmann::ordered_json e = entry(r, r.spec.name, "iteration", 0, 0, 0.0, 0.0);
     e["error_occurred"] = true;
-    e["error_message"] = r.status + ": " + r.error;
+    e["error_message"] = std::string(statusName(r.status)) + ": " + r.error;
     addCounters(e, r);
     out.push_back(e);
     return out;

@@ -72,9 +72,11 @@ ConfigResult resultOf(const Row& row) {
   r.spec.view = row.number("view");
   r.spec.group = static_cast<int>(row.integer("group", -1, -1));
   r.spec.index = static_cast<int>(row.integer("index", -1, -1));
-  r.status = row.text("status");
-  if (r.status != "ok" && r.status != "failed" && r.status != "skipped")
-    throw UsageError("config '" + r.spec.name + "' has status '" + r.status + "' (ok, failed or skipped expected)");
+  const std::string status = row.text("status");
+  const std::optional<Status> parsed = parseStatus(status);
+  if (!parsed)
+    throw UsageError("config '" + r.spec.name + "' has status '" + status + "' (ok, failed or skipped expected)");
+  r.status = *parsed;
   r.error = row.text("error");
   r.form = row.text("form");
   r.tessellation = static_cast<int>(row.integer("tessellation"));

@@ -1,6 +1,6 @@
 #include "report/run_writer.hpp"
 
-#include "analysis/fits.hpp"
+#include "suite/fits.hpp"
 #include "core/atomic_file.hpp"
 #include "report/fits_report.hpp"
 #include "report/json_report.hpp"
@@ -26,8 +26,8 @@ void RunWriter::add(const ConfigResult& r) {
   writeJsonAtomically(dir_ + "/results.json", json_);
   results_seen_.push_back(r);
   ++done_;
-  failed_ += r.status == "failed" ? 1 : 0;
-  skipped_ += r.status == "skipped" ? 1 : 0;
+  failed_ += r.status == Status::failed ? 1 : 0;
+  skipped_ += r.status == Status::skipped ? 1 : 0;
 }
 
 void RunWriter::finish(const std::string& status, const nlohmann::ordered_json& extra) {

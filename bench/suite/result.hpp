@@ -2,6 +2,8 @@
 // What a run learns about one configuration: plain data, handed from the runner to the
 // reporters (and later to the gate).
 #include <cstdint>
+#include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -10,9 +12,15 @@
 
 namespace texbench {
 
+// What became of a config: measured, failed (the error says why), or skipped (the driver cannot
+// run it: a missing feature, named in the error).
+enum class Status { ok, failed, skipped };
+std::string_view statusName(Status s);  // "ok", "failed", "skipped": the results files' words
+std::optional<Status> parseStatus(std::string_view text);
+
 struct ConfigResult {
   ConfigSpec spec;
-  std::string status = "ok";  // ok, failed, skipped
+  Status status = Status::ok;
   std::string error;
   // As run:
   std::string form;

@@ -14,7 +14,13 @@
 namespace texbench {
 namespace {
 
-const char* const kLoopTechniques[] = {"steep", "pom", "relief", "cone"};
+// The techniques with loop forms (the ray marches), in their order: derived, never listed.
+std::vector<const TechniqueInfo*> loopTechniques() {
+  std::vector<const TechniqueInfo*> out;
+  for (const TechniqueInfo& t : techniques())
+    if (t.hasLoopForms()) out.push_back(&t);
+  return out;
+}
 
 // A form sweep's members, unrolled first where there is one: a group's ratios are to its first
 // member, and uniform/unrolled and const/unrolled are the ratios people ask about (what a
@@ -46,12 +52,11 @@ std::string defaultSuite() {
       s += std::string(t.name) + ":mesh=" + mesh + ":tess=8|64|256:view=45\n";
   }
   s += "# every loop form at three step counts on the plane, at the default count on the torus\n";
-  for (const char* name : kLoopTechniques) {
-    const TechniqueInfo& t = findTechnique(name);
-    const std::string forms = pairedForms(t);
-    const std::string steps = t.steps.binary ? "8,4|16,6|32,8" : "8|16|32";
-    s += std::string(name) + ":mesh=plane:steps=" + steps + ":form=" + forms + ":view=45\n";
-    s += std::string(name) + ":mesh=torus:form=" + forms + ":view=45\n";
+  for (const TechniqueInfo* t : loopTechniques()) {
+    const std::string name(t->name), forms = pairedForms(*t);
+    const std::string steps = t->steps.binary ? "8,4|16,6|32,8" : "8|16|32";
+    s += name + ":mesh=plane:steps=" + steps + ":form=" + forms + ":view=45\n";
+    s += name + ":mesh=torus:form=" + forms + ":view=45\n";
   }
   s += "# emboss's two forms\nemboss:mesh=plane|torus:form=one-pass|multi-pass:view=45\n";
   return s;
@@ -63,8 +68,8 @@ std::string fullSuite() {
   for (const TechniqueInfo& t : techniques()) {
     s += std::string(t.name) + ":texture=bricks|four-shapes|rock:view=0|45|75|85\n";
   }
-  for (const char* name : {"steep", "pom", "relief"})
-    s += std::string(name) + ":shadow=on:form=" + pairedForms(findTechnique(name)) + ":view=45|75\n";
+  for (const TechniqueInfo& t : techniques())
+    if (t.has_shadow) s += std::string(t.name) + ":shadow=on:form=" + pairedForms(t) + ":view=45|75\n";
   s += "bump:mesh=bunny:view=45\nnormal:mesh=bunny:view=45\nprocedural:mesh=bunny:view=45\n";
   return s;
 }
@@ -76,7 +81,7 @@ std::string fidelitySuite() {
   std::string s = "# run with --fidelity: every height-field technique, plane, 3 textures, 4 views\n";
   const std::string where = ":texture=four-shapes|bricks|rock:view=0|45|75|85";
   for (const TechniqueInfo& t : techniques()) {
-    if (!t.param("scale")) continue;  // no height field
+    if (!t.height_field) continue;
     if (!t.steps.linear) {
       s += std::string(t.name) + where + "\n";
       continue;
@@ -98,10 +103,9 @@ std::string claimsSuite() {
   s += "emboss:mesh=plane:tess=64:form=" + pairedForms(findTechnique("emboss")) + ":view=45\n";
   s += "parallax:mesh=plane:tess=64:view=0|45|75|85\n";
   s += "displacement:mesh=plane:tess=8|64|256:view=45\n";
-  for (const char* name : kLoopTechniques) {
-    const TechniqueInfo& t = findTechnique(name);
-    const std::string steps = t.steps.binary ? "8,4|16,6|32,8" : "8|16|32";
-    s += std::string(name) + ":mesh=plane:steps=" + steps + ":form=" + pairedForms(t) + ":view=45\n";
+  for (const TechniqueInfo* t : loopTechniques()) {
+    const std::string steps = t->steps.binary ? "8,4|16,6|32,8" : "8|16|32";
+    s += std::string(t->name) + ":mesh=plane:steps=" + steps + ":form=" + pairedForms(*t) + ":view=45\n";
   }
   s += "relief:mesh=plane:tess=64:steps=16,0|16,6:view=45\ncone:mesh=plane:tess=64:steps=16,0|16,6:view=45\n";
   return s;

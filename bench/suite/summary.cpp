@@ -6,6 +6,21 @@
 #include "timing/statistics.hpp"
 
 namespace texbench {
+
+std::string_view statusName(Status s) {
+  switch (s) {
+    case Status::failed: return "failed";
+    case Status::skipped: return "skipped";
+    case Status::ok: break;
+  }
+  return "ok";
+}
+
+std::optional<Status> parseStatus(std::string_view text) {
+  for (const Status s : {Status::ok, Status::failed, Status::skipped})
+    if (statusName(s) == text) return s;
+  return std::nullopt;
+}
 namespace {
 
 constexpr int kResamples = 2000;
@@ -91,10 +106,10 @@ std::vector<std::vector<double>> roundRatios(const ConfigResult& base, const Con
 void pairRatios(std::vector<ConfigResult>& group, std::uint64_t seed) {
   if (group.size() < 2 || group.front().spec.group < 0) return;
   const ConfigResult& base = group.front();
-  if (base.status != "ok" || base.median_ms <= 0) return;
+  if (base.status != Status::ok || base.median_ms <= 0) return;
   const RepetitionSplit a = splitByRepetition(base);
   for (ConfigResult& r : group) {
-    if (r.status != "ok" || r.cpu_ms.empty()) continue;
+    if (r.status != Status::ok || r.cpu_ms.empty()) continue;
     if (&r == &base) {
       r.ratio = r.ratio_ci_low = r.ratio_ci_high = 1;
       continue;
@@ -132,29 +147,29 @@ ConfigResult combineRepetitions(std::vector<ConfigResult> launches, std::uint64_
   int skipped = 0;
   for (std::size_t k = 0; k < launches.size(); ++k) {
     const ConfigResult& l = launches[k];
-    if (l.status == "failed" && out.status != "failed") {
-      out.status = "failed";
+    if (l.status == Status::failed && out.status != Status::failed) {
+      out.status = Status::failed;
       out.error = "repetition " + std::to_string(k + 1) + ": " + l.error;
     }
-    skipped += l.status == "skipped" ? 1 : 0;
+    skipped += l.status == Status::skipped ? 1 : 0;
     if (l.compile_ms > 0) compile.push_back(l.compile_ms);
-    if (l.status != "ok") continue;
+    if (l.status != Status::ok) continue;
     out.cpu_ms.insert(out.cpu_ms.end(), l.cpu_ms.begin(), l.cpu_ms.end());
     for (std::size_t i = 0; i < l.cpu_ms.size(); ++i) out.gpu_ms.push_back(i < l.gpu_ms.size() ? l.gpu_ms[i] : -1);
     out.repetition.insert(out.repetition.end(), l.cpu_ms.size(), static_cast<int>(k));
     if (l.round.size() == l.cpu_ms.size()) out.round.insert(out.round.end(), l.round.begin(), l.round.end());
     // A frame that differs between launches of the same config is a bug worth seeing.
-    if (out.status == "ok" && l.image_hash != out.image_hash) {
-      out.status = "failed";
+    if (out.status == Status::ok && l.image_hash != out.image_hash) {
+      out.status = Status::failed;
       out.error = "repetition " + std::to_string(k + 1) + " drew a different image (hash " + l.image_hash +
                   " against " + out.image_hash + ")";
     }
   }
-  if (skipped == static_cast<int>(launches.size())) out.status = "skipped";
+  if (skipped == static_cast<int>(launches.size())) out.status = Status::skipped;
   if (out.round.size() != out.cpu_ms.size()) out.round.clear();  // some launch had none
   if (!compile.empty()) out.compile_ms = median(compile);
   out.ratio = out.ratio_ci_low = out.ratio_ci_high = 0;
-  if (out.status == "ok") summarise(out, seed);
+  if (out.status == Status::ok) summarise(out, seed);
   return out;
 }
 

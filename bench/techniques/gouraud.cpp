@@ -1,19 +1,19 @@
 // gouraud: the thesis's baseline, fixed-function style per-vertex lighting.
-#include "techniques/registry_entries.hpp"
+#include "techniques/plans.hpp"
 
 namespace texbench {
 
 TechniqueInfo gouraudTechnique() {
-  TechniqueInfo t;
-  t.name = "gouraud";
-  t.description = "per-vertex Phong lighting, interpolated (Gouraud), times the albedo";
-  t.maps = kAlbedoMap;
-  t.forms = {Form::none};
-  t.plan = [](const TechniqueConfig&) {
-    return std::vector<PassPlan>{
-        {{"techniques/gouraud.vert", "techniques/gouraud.frag"}, {}, Blend::none, false}};
+  return {
+      .name = "gouraud",
+      .description = "per-vertex Phong lighting, interpolated (Gouraud), times the albedo",
+      .order = 10,
+      .maps = kAlbedoMap,
+      .plan =
+          [](const TechniqueConfig&) {
+            return std::vector<PassPlan>{{.stages = {"techniques/gouraud.vert", "techniques/gouraud.frag"}}};
+          },
   };
-  return t;
 }
 
 }  // namespace texbench

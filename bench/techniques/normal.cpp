@@ -1,20 +1,22 @@
 // normal: tangent-space normal mapping (Peercy 1997, "Dot3").
-#include "techniques/registry_entries.hpp"
+#include "techniques/plans.hpp"
 
 namespace texbench {
 
 TechniqueInfo normalTechnique() {
-  TechniqueInfo t;
-  t.name = "normal";
-  t.description = "tangent-space normal mapping (Peercy 1997): n = 2 * tex.rgb - 1 through the TBN frame";
-  t.maps = kAlbedoMap | kNormalMap;
-  t.params = {scaleParam()};  // the relief the normal map is derived for
-  t.forms = {Form::none};
-  t.plan = [](const TechniqueConfig&) {
-    return std::vector<PassPlan>{
-        surfacePass("techniques/shade.frag", {{"ALBEDO_TEXTURE", "1"}, {"NORMAL_MAP", "1"}})};
+  return {
+      .name = "normal",
+      .description = "tangent-space normal mapping (Peercy 1997): n = 2 * tex.rgb - 1 through the TBN frame",
+      .order = 60,
+      .maps = kAlbedoMap | kNormalMap,
+      .height_field = true,      // its normal map is the height field's, derived for `scale`
+      .params = {scaleParam()},  // the relief the normal map is derived for
+      .plan =
+          [](const TechniqueConfig&) {
+            return std::vector<PassPlan>{
+                surfacePass("techniques/shade.frag", {{"ALBEDO_TEXTURE", "1"}, {"NORMAL_MAP", "1"}})};
+          },
   };
-  return t;
 }
 
 }  // namespace texbench

@@ -1,39 +1,47 @@
 // parallax and parallax-limited: one height fetch shifts the UV (Kaneko 2001; Welsh 2004).
-#include "techniques/registry_entries.hpp"
+#include "techniques/plans.hpp"
 
 namespace texbench {
 namespace {
 
-TechniqueInfo parallaxBase() {
-  TechniqueInfo t;
-  t.maps = kAlbedoMap | kHeightMap | kNormalMap;
-  t.height_field = true;
-  t.params = {scaleParam(),
-              {"bias", -0.5, -1.0, 1.0, "offset bias as a fraction of scale (thesis: b = -s/2)"}};
-  t.forms = {Form::none};
-  return t;
+// The two share everything but the division by V.z.
+std::vector<ParamSpec> parallaxParams() {
+  return {scaleParam(),
+          {.name = "bias",
+           .default_value = -0.5,
+           .min = -1.0,
+           .max = 1.0,
+           .description = "offset bias as a fraction of scale (thesis: b = -s/2)",
+           .uniform = "u_bias"}};
 }
 
 }  // namespace
 
 TechniqueInfo parallaxTechnique() {
-  TechniqueInfo t = parallaxBase();
-  t.name = "parallax";
-  t.description = "parallax mapping (Kaneko 2001): uv' = uv + (s*h + b) * V.xy / V.z";
-  t.plan = [](const TechniqueConfig&) {
-    return std::vector<PassPlan>{surfacePass("techniques/parallax.frag")};
+  return {
+      .name = "parallax",
+      .description = "parallax mapping (Kaneko 2001): uv' = uv + (s*h + b) * V.xy / V.z",
+      .order = 90,
+      .maps = kAlbedoMap | kHeightMap | kNormalMap,
+      .height_field = true,
+      .params = parallaxParams(),
+      .plan = [](const TechniqueConfig&) { return std::vector<PassPlan>{surfacePass("techniques/parallax.frag")}; },
   };
-  return t;
 }
 
 TechniqueInfo parallaxLimitedTechnique() {
-  TechniqueInfo t = parallaxBase();
-  t.name = "parallax-limited";
-  t.description = "parallax with offset limiting (Welsh 2004): uv' = uv + (s*h + b) * V.xy";
-  t.plan = [](const TechniqueConfig&) {
-    return std::vector<PassPlan>{surfacePass("techniques/parallax.frag", {{"OFFSET_LIMITING", "1"}})};
+  return {
+      .name = "parallax-limited",
+      .description = "parallax with offset limiting (Welsh 2004): uv' = uv + (s*h + b) * V.xy",
+      .order = 100,
+      .maps = kAlbedoMap | kHeightMap | kNormalMap,
+      .height_field = true,
+      .params = parallaxParams(),
+      .plan =
+          [](const TechniqueConfig&) {
+            return std::vector<PassPlan>{surfacePass("techniques/parallax.frag", {{"OFFSET_LIMITING", "1"}})};
+          },
   };
-  return t;
 }
 
 }  // namespace texbench

@@ -1,5 +1,7 @@
 #pragma once
-// Building blocks the technique files share to describe their passes.
+// What a technique file includes: the building blocks the technique files share to describe
+// their passes. A technique file defines `TechniqueInfo nameTechnique() {` at the start of a
+// line, which the build registers (bench/CMakeLists.txt).
 #include <string>
 #include <vector>
 
@@ -10,7 +12,7 @@ namespace texbench {
 
 // One pass through common/surface.vert and the given fragment shader.
 inline PassPlan surfacePass(const std::string& fragment, std::vector<ShaderDefine> defines = {}) {
-  return PassPlan{{"common/surface.vert", fragment}, std::move(defines), Blend::none, false};
+  return PassPlan{.stages = {"common/surface.vert", fragment}, .defines = std::move(defines)};
 }
 
 // The loop defines of a ray-marching technique: LINEAR always, BINARY when it has a binary
@@ -33,7 +35,12 @@ inline std::vector<ShaderDefine> marchDefines(const TechniqueConfig& c, bool bin
 
 // The height scale every height-field technique takes: the relief's depth in UV units.
 inline ParamSpec scaleParam(double default_value = 0.05) {
-  return {"scale", default_value, 0.0, 0.5, "depth of the relief in UV units"};
+  return {.name = "scale",
+          .default_value = default_value,
+          .min = 0.0,
+          .max = 0.5,
+          .description = "depth of the relief in UV units",
+          .uniform = "u_scale"};
 }
 
 inline const std::vector<Form> kLoopForms = {Form::uniform, Form::constant, Form::unrolled};

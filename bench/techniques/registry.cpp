@@ -5,28 +5,16 @@
 #include <vector>
 
 #include "core/errors.hpp"
-#include "techniques/registry_entries.hpp"
+#include "techniques/technique_list.hpp"
 
 namespace texbench {
 namespace {
 
+// Every technique the build found (techniques/technique_list.hpp, generated), in their order.
 std::vector<TechniqueInfo> build() {
-  return {nullTechnique(),
-          gouraudTechnique(),
-          phongTechnique(),
-          textureTechnique(),
-          bumpTechnique(),
-          embossTechnique(),
-          normalTechnique(),
-          displacementTechnique(),
-          tessDisplacementTechnique(),
-          parallaxTechnique(),
-          parallaxLimitedTechnique(),
-          steepTechnique(),
-          pomTechnique(),
-          reliefTechnique(),
-          coneTechnique(),
-          proceduralTechnique()};
+  std::vector<TechniqueInfo> all = definedTechniques();
+  std::sort(all.begin(), all.end(), [](const TechniqueInfo& x, const TechniqueInfo& y) { return x.order < y.order; });
+  return all;
 }
 
 std::string number(double v) {
@@ -82,8 +70,7 @@ std::string unsupportedReason(const TechniqueInfo& t, const GlCapabilities& caps
     return std::string(t.name) + " needs GL " + toString(t.min_version) + "; the context is " +
            toString(caps.context_version);
   }
-  if ((t.maps & kHeightMap) && t.name.find("displacement") != std::string_view::npos &&
-      caps.max_vertex_texture_units <= 0) {
+  if (t.needs_vertex_texture_fetch && caps.max_vertex_texture_units <= 0) {
     return std::string(t.name) + " needs vertex texture fetch, which " + caps.renderer + " lacks";
   }
   return {};
@@ -115,7 +102,7 @@ TechniqueConfig resolveTechnique(const TechniqueInfo& t, const TechniqueRequest&
   }
   c.shadow = r.shadow.value_or(false);
   if (c.shadow && !t.has_shadow) throw UsageError(name + " has no self-shadowing; drop --shadow on");
-  for (const ParamSpec& p : t.params) c.params.push_back(p.default_value);
+  for (const ParamSpec& p : t.params) c.params.push_back({p.name, p.default_value});
   for (const auto& [key, value] : r.params) {
     const ParamSpec* p = t.param(key);
     if (!p) {
@@ -128,7 +115,7 @@ TechniqueConfig resolveTechnique(const TechniqueInfo& t, const TechniqueRequest&
       throw UsageError(key + " " + number(value) + " is outside " + name + "'s range " + number(p->min) +
                        ".." + number(p->max));
     }
-    c.params[static_cast<std::size_t>(p - t.params.data())] = value;
+    c.params[static_cast<std::size_t>(p - t.params.data())].value = value;
   }
   return c;
 }

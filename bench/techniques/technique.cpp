@@ -1,5 +1,9 @@
 #include "techniques/technique.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
 namespace texbench {
 namespace {
 constexpr std::pair<Form, std::string_view> kFormNames[] = {
@@ -40,9 +44,19 @@ const ParamSpec* TechniqueInfo::param(std::string_view n) const {
   return nullptr;
 }
 
-double TechniqueInfo::value(const TechniqueConfig& c, std::string_view n) const {
-  for (std::size_t i = 0; i < params.size(); ++i)
-    if (params[i].name == n) return i < c.params.size() ? c.params[i] : params[i].default_value;
+bool TechniqueInfo::hasLoopForms() const {
+  return std::find(forms.begin(), forms.end(), Form::unrolled) != forms.end();
+}
+
+double TechniqueConfig::param(std::string_view n) const {
+  for (const ParamValue& p : params)
+    if (p.name == n) return p.value;
+  throw std::logic_error("no parameter '" + std::string(n) + "' in this technique's config");
+}
+
+double TechniqueConfig::heightScale() const {
+  for (const ParamValue& p : params)
+    if (p.name == "scale") return p.value;
   return 0;
 }
 

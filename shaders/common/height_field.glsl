@@ -5,7 +5,7 @@
 uniform sampler2D u_height;      // R16: h
 uniform sampler2D u_normal_map;  // RGBA8: tangent-space normal * 0.5 + 0.5, alpha h
 uniform float u_scale;
-uniform float u_bias;            // plain parallax's offset bias (thesis: -scale / 2)
+uniform float u_bias;            // plain parallax's offset bias, a fraction of u_scale (thesis: -1/2)
 
 // The normal map's normal in tangent space.
 vec3 mappedNormal(vec2 uv) { return normalize(texture(u_normal_map, uv).xyz * 2.0 - 1.0); }

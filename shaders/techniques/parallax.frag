@@ -14,7 +14,7 @@ void main() {
   mat3 to_tangent = transpose(tbn);
   vec3 V = normalize(to_tangent * (u_eye - v_world));
   vec3 L = to_tangent * u_light_dir;
-  float h = u_scale * texture(u_height, v_uv).r + u_bias;
+  float h = u_scale * (texture(u_height, v_uv).r + u_bias);
 #ifdef OFFSET_LIMITING
   vec2 uv = v_uv + h * V.xy;
 #else

@@ -71,6 +71,63 @@ TEST_F(Processes, RepetitionsRunInFreshProcessesAndStayApart) {
   EXPECT_FALSE(std::filesystem::exists(path("out/.launches"))) << "scratch removed";
 }
 
+// The settings a child measures with are its parent's, every one of them: a flag that did not
+// reach the children would revert to its default there (the children's meta.json says what
+// they used; the parent keeps the first child's as child_settings). Every setting is given a
+// value other than its default.
+TEST_F(Processes, AChildMeasuresWithItsParentsSettings) {
+  const std::string suite = write("s.suite", "phong:view=45\nsteep:steps=8:form=uniform|unrolled:view=30\n");
+  const CommandResult r = runTexbench({"run", "--suite", suite, "--out", path("out"), "--isolate", "--quiet",
+                                       "--size", "40x32", "--min-time", "0.05", "--max-time", "0.15",
+                                       "--target-ci", "0.3", "--seed", "7", "--gpu-queries", "off",
+                                       "--count-steps", "--fidelity", "--save-images", "--backend", "osmesa",
+                                       "--filter", "phong|steep"},
+                                      {}, 180);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json meta = nlohmann::json::parse(std::ifstream(path("out/meta.json")));
+  ASSERT_TRUE(meta.contains("settings")) << meta.dump();
+  ASSERT_TRUE(meta.contains("child_settings")) << "the parent kept no child's settings";
+  EXPECT_EQ(meta["child_settings"], meta["settings"]);
+  const nlohmann::json& s = meta["settings"];
+  EXPECT_EQ(s["width"], 40);
+  EXPECT_EQ(s["height"], 32);
+  EXPECT_EQ(s["min_time_s"], 0.05);
+  EXPECT_EQ(s["max_time_s"], 0.15);
+  EXPECT_EQ(s["target_ci"], 0.3);
+  EXPECT_EQ(s["seed"], 7);
+  EXPECT_EQ(s["gpu_queries"], false);
+  EXPECT_EQ(s["count_steps"], true);
+  EXPECT_EQ(s["fidelity"], true);
+  EXPECT_EQ(s["save_images"], true);
+  // The context too: the children drew with OSMesa, as the parent was asked to.
+  EXPECT_EQ(meta["backend"], "osmesa");
+}
+
+// The same through `texbench ab`, whose two sides may differ in how they measure: each side's
+// children measure with that side's settings (here the current side turns the queries off and
+// samples longer, on a driver whose queries `auto` would take).
+TEST_F(Processes, EachSideOfAbMeasuresWithItsOwnSettings) {
+  const std::string suite = write("s.suite", "phong:view=45\n");
+  const CommandResult r =
+      runTexbench({"ab", "--suite", suite, "--out", path("ab"), "--base-exe", TEXBENCH_BINARY, "--repetitions", "2",
+                   "--max-repetitions", "2", "--quiet", "--size", "40x32", "--min-time", "0.05", "--max-time", "0.1",
+                   "--backend", "osmesa", "--driver", "softpipe", "--current-args",
+                   "--gpu-queries off --max-time 0.2"},
+                  {}, 240);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* side : {"base", "current"}) {
+    const nlohmann::json meta = nlohmann::json::parse(std::ifstream(path(std::string("ab/") + side + "/meta.json")));
+    ASSERT_TRUE(meta.contains("child_settings")) << side;
+    EXPECT_EQ(meta["child_settings"], meta["settings"]) << side;
+  }
+  const nlohmann::json base = nlohmann::json::parse(std::ifstream(path("ab/base/meta.json")));
+  const nlohmann::json current = nlohmann::json::parse(std::ifstream(path("ab/current/meta.json")));
+  EXPECT_EQ(base["settings"]["gpu_queries"], true) << "softpipe has timer queries: auto takes them";
+  EXPECT_EQ(current["settings"]["gpu_queries"], false);
+  EXPECT_EQ(base["settings"]["max_time_s"], 0.1);
+  EXPECT_EQ(current["settings"]["max_time_s"], 0.2);
+}
+
 TEST_F(Processes, IsolatedCrashCostsOnlyThatConfig) {
   const std::string suite = write("s.suite", "phong:view=45\nrelief:steps=32,5:view=30\ntexture:view=45\n");
   const int pid = spawnTexbench({"run", "--suite", suite, "--out", path("out"), "--isolate", "--size", "64x64",

@@ -1,6 +1,6 @@
 // The query clock on a renderer whose GL_TIME_ELAPSED measures the rendering: Mesa's softpipe
 // through OSMesa, the one such renderer on a machine without a GPU. What a GPU run relies on is
-// checked here: the trust check's verdict, and the lagged ring giving each frame its own time.
+// checked here: the trust check's verdict, and the frame clock giving each frame its own time.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -9,7 +9,7 @@
 #include "gl/handles.hpp"
 #include "gl/offscreen_target.hpp"
 #include "gl/program.hpp"
-#include "timing/frame_timer.hpp"
+#include "timing/frame_clock.hpp"
 #include "timing/timer_calibration.hpp"
 
 namespace texbench::testing {
@@ -45,45 +45,44 @@ TEST_F(SoftpipeTest, IsSoftpipeAndItsQueriesAreTrusted) {
   EXPECT_LE(t.ratio, kMaxAgreement) << t.reason;
 }
 
-TEST_F(SoftpipeTest, TheQueryRingGivesEachFrameItsOwnTimeSeveralFramesLate) {
+TEST_F(SoftpipeTest, TheFrameClockGivesEachFrameItsOwnGpuTime) {
   // Frames alternate between a heavy and a light workload (the ALU loop at 600 and 6
   // iterations), so a reading handed to the wrong frame shows at once: a heavy frame would get
-  // a light frame's time. Each reading must also come late (the point of the ring: reading a
-  // query right after its frame would wait for the GPU) and never exceed the frame's wall time.
+  // a light frame's time. No reading may exceed the wall time around it.
   OffscreenTarget target({48, 48, 0}, caps_);
   const CalibrationWorkload workload = bindCalibrationWorkload();
   const GLint iterations = workload.iterations_location;
 
   constexpr std::size_t kFrames = 14;
-  std::vector<double> wall(kFrames, -1), gpu(kFrames, -1);
-  std::vector<std::size_t> delivered_at(kFrames, 0);
-  std::size_t drawn = 0;
-  FrameTimer timer(true);
-  const auto late = [&](std::size_t frame, double ms) {
-    ASSERT_LT(frame, kFrames);
-    EXPECT_LT(gpu[frame], 0) << "frame " << frame << " read twice";
-    gpu[frame] = ms;
-    delivered_at[frame] = drawn;
-  };
+  std::vector<FrameTime> t(kFrames);
+  const FrameClock clock(true);
+  ASSERT_TRUE(clock.timesGpu());
   for (std::size_t i = 0; i < kFrames; ++i) {
-    wall[i] = timer.frame([&] {
+    t[i] = clock.time([&] {
       glUniform1i(iterations, i % 2 == 0 ? 600 : 6);
       glDrawArrays(GL_TRIANGLES, 0, 3);
-    }, late);
-    ++drawn;
+    });
   }
-  timer.drain(late);
-
   for (std::size_t i = 0; i < kFrames; ++i) {
-    ASSERT_GE(gpu[i], 0) << "frame " << i << " never got its query read";
-    EXPECT_LE(gpu[i], wall[i]) << "frame " << i << ": the query read more than the wall clock around it";
-    if (i + 4 <= kFrames) EXPECT_GE(delivered_at[i], i + 3) << "frame " << i << " was read too early";
+    ASSERT_GE(t[i].gpu_ms, 0) << "frame " << i << " got no query reading";
+    EXPECT_LE(t[i].gpu_ms, t[i].cpu_ms) << "frame " << i << ": the query read more than the wall clock around it";
   }
   for (std::size_t i = 0; i + 1 < kFrames; i += 2) {
     // 100x the loop: the heavy frame's query must read several times the light one's.
-    EXPECT_GT(gpu[i], 5 * gpu[i + 1]) << "frames " << i << " and " << i + 1 << ": readings swapped or lost";
+    EXPECT_GT(t[i].gpu_ms, 5 * t[i + 1].gpu_ms) << "frames " << i << " and " << i + 1 << ": readings swapped or lost";
   }
-  context_->check("query ring");
+  context_->check("frame clock");
+}
+
+TEST_F(SoftpipeTest, AFrameClockWithoutQueriesReportsNoGpuTime) {
+  OffscreenTarget target({16, 16, 0}, caps_);
+  const CalibrationWorkload workload = bindCalibrationWorkload();
+  glUniform1i(workload.iterations_location, 4);
+  const FrameClock clock(false);
+  EXPECT_FALSE(clock.timesGpu());
+  const FrameTime t = clock.time([] { glDrawArrays(GL_TRIANGLES, 0, 3); });
+  EXPECT_EQ(t.gpu_ms, -1);
+  EXPECT_GT(t.cpu_ms, 0);
 }
 
 }  // namespace texbench::testing

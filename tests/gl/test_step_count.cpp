@@ -153,23 +153,21 @@ TEST_P(StepCountTest, ReliefLinearSearchMatchesACpuMarchAndBinaryStepsAreAllCoun
 }
 
 TEST_P(StepCountTest, EveryLoopFormCountsTheSameStepsOnEveryPixel) {
-  struct Case {
-    const char* technique;
-    bool binary;
-  };
-  for (const Case c : {Case{"steep", false}, Case{"pom", false}, Case{"relief", true}, Case{"cone", true}}) {
+  for (const TechniqueInfo& t : techniques()) {
+    if (!t.hasLoopForms()) continue;
+    const std::string name(t.name);
     TechniqueRequest r;
     r.linear_steps = 20;
-    if (c.binary) r.binary_steps = 4;
-    r.shadow = findTechnique(c.technique).has_shadow;
+    if (t.steps.binary) r.binary_steps = 4;
+    r.shadow = t.has_shadow;
     r.form = Form::unrolled;
-    const StepCountFrame unrolled = counts(c.technique, r);
+    const StepCountFrame unrolled = counts(name, r);
     double total = 0;
     for (std::size_t i = 0; i < unrolled.rgba.size(); i += 4) total += unrolled.rgba[i];
-    EXPECT_GT(total, 0) << c.technique << ": the march should take steps";
+    EXPECT_GT(total, 0) << name << ": the march should take steps";
     for (const Form form : {Form::constant, Form::uniform}) {
       r.form = form;
-      EXPECT_TRUE(counts(c.technique, r).rgba == unrolled.rgba) << c.technique << " " << formName(form);
+      EXPECT_TRUE(counts(name, r).rgba == unrolled.rgba) << name << " " << formName(form);
     }
   }
 }

@@ -1,6 +1,7 @@
 // Rendering oracles for the techniques, on llvmpipe through both backends.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -89,6 +90,24 @@ TEST_P(TechniqueTest, PhongEqualsTextureOfItsOwnMaterialColour) {
               0.5, "phong-vs-texture");
 }
 
+TEST_P(TechniqueTest, SobelEqualsBumpWhereTheHeightVariesAlongOneAxis) {
+  // Sobel's kernel is bump's central difference smoothed 1-2-1 across the other axis, and
+  // smoothing a field constant along that axis changes nothing: on waves along u (periodic, so
+  // the repeat at the border is seamless) the two gradients are the same numbers and so are
+  // the frames. On the bricks, with corners, the smoothing shows but the shading stays close.
+  HeightTexture waves = flat(0.0f);
+  const int n = waves.height.width;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x)
+      waves.height.at(x, y, 0) = 0.5f + 0.4f * std::sin(6.2831853f * 3.0f * static_cast<float>(x) / static_cast<float>(n));
+  expectClose(render("sobel", withScale(0.1), waves), render("bump", withScale(0.1), waves), 1, 0.05,
+              "sobel-vs-bump-waves");
+  const HeightTexture bricks = generateProcedural(Procedural::bricks, 64);
+  const ImageDiff d = compareImages(render("sobel", {}, bricks), render("bump", {}, bricks));
+  EXPECT_GT(d.psnr, 25.0) << "sobel and bump should shade the same bricks";
+  EXPECT_GT(d.max, 0) << "at the bricks' corners the Sobel kernel smooths: the frames should differ there";
+}
+
 TEST_P(TechniqueTest, BumpMatchesNormalMappingWithTheDerivedMap) {
   // The same central differences, once per pixel and once per texel in 8 bits.
   const HeightTexture tex = generateProcedural(Procedural::four_shapes, 64);
@@ -98,8 +117,9 @@ TEST_P(TechniqueTest, BumpMatchesNormalMappingWithTheDerivedMap) {
 }
 
 TEST_P(TechniqueTest, EveryLoopFormRendersTheSameImage) {
-  for (const char* name : {"steep", "pom", "relief", "cone"}) {
-    const TechniqueInfo& t = findTechnique(name);
+  for (const TechniqueInfo& t : techniques()) {
+    if (!t.hasLoopForms()) continue;
+    const std::string name(t.name);
     for (const bool shadow : {false, true}) {
       if (shadow && !t.has_shadow) continue;
       std::map<Form, Image> images;
@@ -109,7 +129,7 @@ TEST_P(TechniqueTest, EveryLoopFormRendersTheSameImage) {
         r.shadow = shadow;
         images[form] = render(name, r, shapes_, 60);
       }
-      const std::string what = std::string(name) + (shadow ? "-shadow" : "");
+      const std::string what = name + (shadow ? "-shadow" : "");
       expectClose(images[Form::constant], images[Form::uniform], 1, 0.01, what + "-const-vs-uniform");
       expectClose(images[Form::unrolled], images[Form::uniform], 1, 0.01, what + "-unrolled-vs-uniform");
     }

@@ -2,7 +2,7 @@
 // interval, the series over steps taken, and the note where a sweep has too few values.
 #include <gtest/gtest.h>
 
-#include "analysis/fits.hpp"
+#include "suite/fits.hpp"
 #include "report/fits_report.hpp"
 #include "suite/summary.hpp"
 #include "timing/statistics.hpp"
@@ -95,7 +95,7 @@ TEST(Fits, TessellationSweepsFitOverTriangles) {
     rs.push_back(r);
   }
   rs.push_back(rs.back());
-  rs.back().status = "failed";  // not a point
+  rs.back().status = Status::failed;  // not a point
   const std::vector<SweepFit> fits = fitSweeps(rs, 1);
   ASSERT_EQ(fits.size(), 1u);
   EXPECT_EQ(fits[0].series, "phong:mesh=sphere:view=45");

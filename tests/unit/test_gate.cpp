@@ -118,10 +118,10 @@ TEST(GateRule, RepetitionsBecomeTheUnitAndNormalisingCancelsDrift) {
   }
   const Clusters cb(b.begin(), b.end()), cc(c.begin(), c.end()), crb(rb.begin(), rb.end()), crc(rc.begin(), rc.end());
   const RatioEstimate raw = estimateRatio(cb, cc, nullptr, nullptr, s, 1);
-  EXPECT_TRUE(raw.by_repetition);
+  EXPECT_EQ(raw.unit, SamplingUnit::repetitions);
   EXPECT_NEAR(raw.ratio, 1.2, 0.05);
   const RatioEstimate frames_only = estimateRatio({cb.begin(), cb.begin() + 1}, cc, nullptr, nullptr, s, 1);
-  EXPECT_FALSE(frames_only.by_repetition) << "one launch in the base: frames are the unit";
+  EXPECT_EQ(frames_only.unit, SamplingUnit::frames) << "one launch in the base: frames are the unit";
   const RatioEstimate normalised = estimateRatio(cb, cc, &crb, &crc, s, 1);
   EXPECT_NEAR(normalised.ratio, 1.0, 0.03);
   EXPECT_LT(normalised.low, 1.0);
@@ -243,7 +243,7 @@ TEST(GateRule, PairedRatioCancelsDriftAndFollowsTheT) {
   std::vector<std::vector<double>> c{{11, 11, 11}, {14.3, 14.3, 14.3}, {8.8, 8.8, 8.8}, {12.1, 12.1, 12.1}};
   const Launches cb = plain(b), cc = plain(c);
   const RatioEstimate e = estimatePairedRatio(cb, cc, nullptr, nullptr, 0.95);
-  EXPECT_TRUE(e.paired);
+  EXPECT_EQ(e.unit, SamplingUnit::pairs);
   EXPECT_EQ(e.pairs, 4);
   EXPECT_NEAR(e.ratio, 1.1, 1e-12);
   EXPECT_NEAR(e.low, 1.1, 1e-9);
@@ -356,7 +356,7 @@ TEST(CompareRuns, VerdictsForEveryCase) {
                                     result("broken", 1, 100, 4), result("drawn", 1, 300, 5, "aa")});
   ConfigResult broken;
   broken.spec.name = "broken";
-  broken.status = "failed";
+  broken.status = Status::failed;
   broken.error = "link error";
   const RunData current = run("current", {result("a", 2, 300, 11), result("b", 3.6, 300, 12), result("fresh", 1, 100, 13),
                                           broken, result("drawn", 0.8, 300, 15, "bb")});
@@ -369,7 +369,7 @@ TEST(CompareRuns, VerdictsForEveryCase) {
   EXPECT_EQ(verdictOf(c, "drawn"), Verdict::image_changed) << "faster, but it draws something else";
   EXPECT_TRUE(c.failed());
   EXPECT_EQ(c.configs.front().name, "b") << "sorted by ratio, the slowest first";
-  EXPECT_EQ(c.unit, "frames");
+  EXPECT_EQ(c.unit, SamplingUnit::frames);
   // The same runs without the slow, broken and changed configs pass.
   const RunData fine = run("fine", {result("a", 2, 300, 11)});
   EXPECT_FALSE(compareRuns(run("b", {result("a", 2, 300, 1)}), fine, {}, {}).failed());
@@ -403,18 +403,18 @@ TEST(CompareRuns, RunsOfOneAbArePairedAndNeedNoSpread) {
     return combineRepetitions(reps, 1);
   };
   RunData base = run("base", {launches(2, 1)}), current = run("current", {launches(2.4, 11)});
-  EXPECT_EQ(compareRuns(base, current, {}, {}).unit, "repetitions") << "not from one ab: runs apart";
+  EXPECT_EQ(compareRuns(base, current, {}, {}).unit, SamplingUnit::repetitions) << "not from one ab: runs apart";
   base.meta["ab"] = {{"pair_id", "p1"}, {"side", "base"}};
   current.meta["ab"] = {{"pair_id", "p1"}, {"side", "current"}};
   const Comparison c = compareRuns(base, current, {}, {});
-  EXPECT_EQ(c.unit, "pairs");
+  EXPECT_EQ(c.unit, SamplingUnit::pairs);
   ASSERT_TRUE(c.configs.front().estimate);
-  EXPECT_TRUE(c.configs.front().estimate->paired);
+  EXPECT_EQ(c.configs.front().estimate->unit, SamplingUnit::pairs);
   EXPECT_EQ(c.configs.front().estimate->pairs, 3);
   EXPECT_NEAR(c.configs.front().estimate->ratio, 1.2, 0.03);
   EXPECT_EQ(c.between_run_spread, 0);
   current.meta["ab"]["pair_id"] = "p2";
-  EXPECT_EQ(compareRuns(base, current, {}, {}).unit, "repetitions") << "two different ab runs are not pairs";
+  EXPECT_EQ(compareRuns(base, current, {}, {}).unit, SamplingUnit::repetitions) << "two different ab runs are not pairs";
 }
 
 }  // namespace texbench

@@ -7,7 +7,7 @@
 #include "core/errors.hpp"
 #include "matrix/findings.hpp"
 #include "matrix/matrix.hpp"
-#include "report/matrix_report.hpp"
+#include "matrix/matrix_report.hpp"
 
 namespace texbench {
 namespace {
@@ -131,7 +131,7 @@ TEST(Matrix, UnclearAndUntestedAreToldApart) {
   std::vector<RunData> runs = twoRenderers();
   runs[1].results[3].ratio_ci_low = 0.8;  // slow's uniform ratio now straddles 1
   runs[1].results[3].ratio_ci_high = 1.1;
-  runs[0].results[1].status = "skipped";  // fast did not measure normal
+  runs[0].results[1].status = Status::skipped;  // fast did not measure normal
   const Matrix m = buildMatrix(runs, {});
   const Finding& uniform = finding(m, "uniform is slower than unrolled for relief");
   EXPECT_EQ(uniform.unclear, std::vector<std::string>{"slow (egl)"});
@@ -172,7 +172,7 @@ TEST(Matrix, ReferenceFallsBackAndIsChecked) {
   EXPECT_DOUBLE_EQ(row(buildMatrix(runs, o), "phong").cells[1].relative.value, 0.75);
   o.reference = "relief";
   EXPECT_THROW(buildMatrix(runs, o), UsageError);
-  runs[1].results[0].status = "failed";
+  runs[1].results[0].status = Status::failed;
   EXPECT_EQ(buildMatrix(runs, {}).reference, "bump") << "phong did not run everywhere";
 }
 

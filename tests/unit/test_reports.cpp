@@ -61,7 +61,7 @@ TEST(Csv, TimedFieldsParseAndAbsentOnesAreEmpty) {
   EXPECT_EQ(at("status"), "ok");
   ConfigResult skipped;
   skipped.spec.name = "tess-displacement";
-  skipped.status = "skipped";
+  skipped.status = Status::skipped;
   skipped.error = "needs GL 4.0";
   const auto s = resultFields(skipped);
   EXPECT_EQ(s[15], "") << "median_ms of a skipped config";

@@ -64,7 +64,7 @@ ConfigResult skipped(const std::string& name) {
   ConfigResult r;
   r.spec.name = name;
   r.spec.technique = "tess-displacement";
-  r.status = "skipped";
+  r.status = Status::skipped;
   r.error = "needs GL 4.0, \"tessellation\"";
   return r;
 }
@@ -101,7 +101,7 @@ TEST_F(RunFiles, WhatTheWriterWritesTheReaderReadsBack) {
       EXPECT_EQ(b.repetition[f], a.repetition[f]);
       EXPECT_EQ(b.round[f], a.round[f]);
     }
-    if (a.status != "ok") continue;
+    if (a.status != Status::ok) continue;
     EXPECT_NEAR(b.median_ms, a.median_ms, 1e-5 * a.median_ms);
     EXPECT_NEAR(b.ci_low_ms, a.ci_low_ms, 1e-5 * a.median_ms);
     EXPECT_NEAR(b.ratio, a.ratio, 1e-5);
@@ -328,7 +328,7 @@ TEST(CombineRepetitions, PoolsTagsAndJudges) {
   std::vector<ConfigResult> launches{timed("a", 4.0, -1, 30), timed("a", 4.4, -1, 40), timed("a", 4.2, -1, 50)};
   launches[1].compile_ms = 20;
   const ConfigResult c = combineRepetitions(launches, 1);
-  EXPECT_EQ(c.status, "ok");
+  EXPECT_EQ(c.status, Status::ok);
   EXPECT_EQ(c.cpu_ms.size(), 120u);
   EXPECT_EQ(c.repetitions, 3);
   EXPECT_EQ(c.repetition.front(), 0);
@@ -341,17 +341,17 @@ TEST(CombineRepetitions, PoolsTagsAndJudges) {
   EXPECT_GT(c.ci_high_ms - c.ci_low_ms, launches[0].ci_high_ms - launches[0].ci_low_ms);
 
   auto broken = launches;
-  broken[2].status = "failed";
+  broken[2].status = Status::failed;
   broken[2].error = "GL_OUT_OF_MEMORY";
   const ConfigResult f = combineRepetitions(broken, 1);
-  EXPECT_EQ(f.status, "failed");
+  EXPECT_EQ(f.status, Status::failed);
   EXPECT_EQ(f.error, "repetition 3: GL_OUT_OF_MEMORY");
   auto other = launches;
   other[1].image_hash = "ffffffffffffffff";
-  EXPECT_EQ(combineRepetitions(other, 1).status, "failed");
+  EXPECT_EQ(combineRepetitions(other, 1).status, Status::failed);
   EXPECT_NE(combineRepetitions(other, 1).error.find("different image"), std::string::npos);
   const ConfigResult s = combineRepetitions({skipped("t"), skipped("t")}, 1);
-  EXPECT_EQ(s.status, "skipped");
+  EXPECT_EQ(s.status, Status::skipped);
   EXPECT_EQ(s.error, skipped("t").error);
 }
 

@@ -82,6 +82,14 @@ TEST(ConfigSpec, BadFieldsNameThemselves) {
       << error("phong:texture=brick");
   EXPECT_NE(error("phong:mapping=planer").find("planer"), std::string::npos);
   EXPECT_NE(error("phong:texture-size=300").find("300"), std::string::npos) << error("phong:texture-size=300");
+  // The technique's fields, each with what it takes.
+  EXPECT_NE(error("relief:form=unroled").find("unknown form 'unroled'"), std::string::npos) << error("relief:form=unroled");
+  EXPECT_NE(error("relief:shadow=maybe").find("maybe"), std::string::npos) << error("relief:shadow=maybe");
+  EXPECT_NE(error("relief:scale=2").find("scale 2 is outside relief's range 0..0.5"), std::string::npos)
+      << error("relief:scale=2");
+  EXPECT_NE(error("relief:steps=ten").find("ten"), std::string::npos) << error("relief:steps=ten");
+  EXPECT_NE(error("phong:shadow=on").find("phong has no self-shadowing"), std::string::npos) << error("phong:shadow=on");
+  EXPECT_NE(error("sobel:steps=8").find("sobel takes no --steps"), std::string::npos) << error("sobel:steps=8");
   // A sweep is checked value by value: the bad one is named even after good ones.
   EXPECT_NE(error("phong:mesh=plane|sphere|toros").find("unknown mesh 'toros'"), std::string::npos);
   EXPECT_TRUE(error("phong:mesh=plane|bunny:texture=rock:mapping=box").empty());
@@ -147,7 +155,7 @@ TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
       // Every technique with a height field, on the plane, every loop form.
       std::set<std::string> height_field;
       for (const TechniqueInfo& t : techniques())
-        if (t.param("scale")) height_field.insert(std::string(t.name));
+        if (t.height_field) height_field.insert(std::string(t.name));
       EXPECT_EQ(techs, height_field);
       EXPECT_EQ(forms, (std::set<std::string>{"unrolled", "const", "uniform", "dynamic"}));
       for (const ConfigSpec& s : c) EXPECT_EQ(s.mesh, "plane") << s.name;

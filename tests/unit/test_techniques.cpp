@@ -34,21 +34,57 @@ std::string usageError(const std::function<void()>& f) {
 
 }  // namespace
 
-TEST(Registry, ListsTheSixteenTechniquesOnce) {
+TEST(Registry, ListsEveryTechniqueOnceInItsOrder) {
   std::set<std::string_view> names;
+  std::set<int> orders;
+  int last = -1;
   for (const TechniqueInfo& t : techniques()) {
     EXPECT_TRUE(names.insert(t.name).second) << t.name;
+    EXPECT_TRUE(orders.insert(t.order).second) << t.name << ": order " << t.order << " taken twice";
+    EXPECT_GT(t.order, last) << t.name;
+    last = t.order;
     EXPECT_FALSE(t.description.empty()) << t.name;
     ASSERT_FALSE(t.forms.empty()) << t.name;
     ASSERT_NE(t.plan, nullptr) << t.name;
   }
+  // The thesis's techniques and those after it are all there (the build registers whatever
+  // bench/techniques/ defines, so a lost file would show here).
   for (const char* n :
        {"null", "gouraud", "phong", "texture", "bump", "emboss", "normal", "displacement", "tess-displacement",
         "parallax", "parallax-limited", "steep", "pom", "relief", "cone", "procedural"}) {
     EXPECT_TRUE(names.count(n)) << n;
   }
-  EXPECT_EQ(names.size(), 16u);
   EXPECT_NE(usageError([] { findTechnique("blinn"); }).find("unknown technique 'blinn'"), std::string::npos);
+}
+
+TEST(Registry, ATechniquesNeedsAreItsOwnFlags) {
+  for (const TechniqueInfo& t : techniques()) {
+    // A height field is measured against itself as geometry at its `scale`.
+    EXPECT_EQ(t.height_field, t.param("scale") != nullptr) << t.name;
+    if (t.marches()) EXPECT_TRUE(t.height_field) << t.name << ": a march marches a height field";
+    if (t.has_shadow) EXPECT_TRUE(t.marches()) << t.name << ": its shadow is a march";
+    for (const ParamSpec& p : t.params) {
+      EXPECT_LE(p.min, p.default_value) << t.name << " " << p.name;
+      EXPECT_LE(p.default_value, p.max) << t.name << " " << p.name;
+      if (!p.uniform.empty()) EXPECT_TRUE(p.uniform.starts_with("u_")) << t.name << " " << p.name;
+    }
+  }
+  EXPECT_TRUE(findTechnique("displacement").needs_vertex_texture_fetch);
+  EXPECT_FALSE(findTechnique("tess-displacement").needs_vertex_texture_fetch);  // samples in the TES
+  EXPECT_TRUE(findTechnique("tess-displacement").needs_tessellation);
+  EXPECT_TRUE(findTechnique("bump").height_field);
+}
+
+TEST(Registry, AConfigsParametersAreReadByName) {
+  const TechniqueInfo& d = findTechnique("displacement");
+  TechniqueRequest r;
+  r.params = {{"normal-map", 0.0}};
+  const TechniqueConfig c = resolveTechnique(d, r);
+  EXPECT_EQ(c.param("normal-map"), 0.0);
+  EXPECT_EQ(c.param("scale"), 0.05);
+  EXPECT_EQ(c.heightScale(), 0.05);
+  EXPECT_THROW(c.param("bias"), std::logic_error);  // another technique's parameter: a bug
+  EXPECT_EQ(resolveTechnique(findTechnique("phong"), {}).heightScale(), 0.0);
 }
 
 TEST(Registry, DefaultsAreThePublishedOnes) {
@@ -62,7 +98,7 @@ TEST(Registry, DefaultsAreThePublishedOnes) {
   EXPECT_EQ(pom.form, Form::dynamic);
   EXPECT_EQ(pom.linear_steps, 32);  // 32 down to 8: LearnOpenGL
   const TechniqueInfo& parallax = findTechnique("parallax");
-  EXPECT_DOUBLE_EQ(parallax.value(resolveTechnique(parallax, {}), "bias"), -0.5);  // b = -s/2
+  EXPECT_DOUBLE_EQ(resolveTechnique(parallax, {}).param("bias"), -0.5);  // b = -s/2
 }
 
 TEST(Registry, BadRequestsAreRefusedWithOneLine) {
@@ -174,8 +210,9 @@ TEST(ShaderAssembly, SourceHashFollowsTheFinalText) {
 }
 
 TEST(ShaderAssembly, OnlyTheCountingVariantCountsSteps) {
-  for (const char* name : {"steep", "pom", "relief", "cone"}) {
-    const TechniqueInfo& t = findTechnique(name);
+  for (const TechniqueInfo& t : techniques()) {
+    if (!t.marches()) continue;
+    const std::string_view name = t.name;
     TechniqueConfig c = resolveTechnique(t, {});
     const std::string timed = assembleTechnique(t, c).front().back().text;
     c.count_steps = true;

@@ -1,4 +1,4 @@
-#include "report/compare_report.hpp"
+#include "gate/compare_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,14 +15,15 @@ std::string fmt(const char* f, double v) {
 
 std::string method(const Comparison& c, const ComparisonOptions& o) {
   const std::string level = fmt("%.0f%%", o.gate.level * 100);
-  std::string m = c.unit == "pairs"
+  const bool pairs = c.unit == SamplingUnit::pairs;
+  std::string m = pairs
                       ? "ratio current/base: exp of the 20% trimmed mean of the pairs' log ratios (each the "
                         "median over their common rounds; untrimmed below 5 pairs), " + level +
                             " Yuen's t interval over pairs of launches (texbench ab)"
                       : "ratio current/base of medians, " + level + " bootstrap CI over " +
-                            (c.unit.empty() ? "frames" : c.unit);
+                            std::string(unitName(c.unit.value_or(SamplingUnit::frames)));
   m += "; threshold " + fmt("%g%%", o.gate.threshold * 100) + ", Holm-corrected alpha " + fmt("%g", o.gate.alpha);
-  if (c.unit != "pairs")
+  if (!pairs)
     m += "; between-run spread " + fmt("%.2f%%", (std::exp(c.between_run_spread) - 1) * 100) + " added";
   if (!c.normalized_to.empty()) m += "; normalized to " + c.normalized_to;
   for (const std::string& x : c.mismatches) m += "; mismatch allowed: " + x;
@@ -111,7 +112,7 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
   j["summary"] = compareSummary(c);
   j["failed"] = c.failed();
   j["geomean_ratio"] = c.geomean_ratio;
-  j["unit"] = c.unit;
+  j["unit"] = c.unit ? std::string(unitName(*c.unit)) : std::string();
   j["threshold"] = o.gate.threshold;
   j["alpha"] = o.gate.alpha;
   j["level"] = o.gate.level;
@@ -130,7 +131,7 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
       e["ci_high"] = r.estimate->high;
       e["p_slower"] = r.estimate->p_slower;
       e["p_faster"] = r.estimate->p_faster;
-      if (r.estimate->paired) e["pairs"] = r.estimate->pairs;
+      if (r.estimate->unit == SamplingUnit::pairs) e["pairs"] = r.estimate->pairs;
     }
     e["base_ms"] = r.base_ms;
     e["current_ms"] = r.current_ms;

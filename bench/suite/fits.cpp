@@ -1,4 +1,4 @@
-#include "analysis/fits.hpp"
+#include "suite/fits.hpp"
 
 #include <algorithm>
 #include <map>
@@ -104,7 +104,7 @@ std::vector<SweepFit> fitSweeps(const std::vector<ConfigResult>& results, std::u
     std::vector<std::string> order;
     std::map<std::string, std::vector<const ConfigResult*>> series;
     for (const ConfigResult& r : results) {
-      if (r.status != "ok" || r.cpu_ms.empty()) continue;
+      if (r.status != Status::ok || r.cpu_ms.empty()) continue;
       const std::string key = withoutField(r.spec.name, field);
       if (key.empty()) continue;
       auto [it, fresh] = series.try_emplace(key);

@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdint>
 #include <functional>
+#include <string_view>
 #include <vector>
 
 #include "gl/capabilities.hpp"
@@ -14,6 +15,13 @@
 #include "timing/timer_trust.hpp"
 
 namespace texbench {
+
+// --gpu-queries: GL_TIME_ELAPSED beside wall time where the driver has timer queries (automatic),
+// always (on: a driver without them is refused) or never.
+enum class GpuQueryMode { automatic, on, off };
+std::string_view gpuQueryModeName(GpuQueryMode mode);  // "auto", "on", "off"
+// Throws UsageError naming the value and the three modes.
+GpuQueryMode parseGpuQueryMode(std::string_view text);
 
 struct RunSettings {
   int width = 512;
@@ -26,7 +34,8 @@ struct RunSettings {
   bool save_images = false;
   std::string image_dir;  // with save_images
   TimingSource source = TimingSource::cpu_wall;
-  bool gpu_queries = false;  // record GL_TIME_ELAPSED too
+  GpuQueryMode gpu_query_mode = GpuQueryMode::automatic;  // as asked
+  bool gpu_queries = false;  // as resolved against the driver: record GL_TIME_ELAPSED too
   bool fidelity = false;     // measure each height-field config's frame against real geometry
   bool count_steps = false;  // after the timed frames, one counting frame per ray-march config
 };

@@ -1,4 +1,4 @@
-#include "report/claims_report.hpp"
+#include "analysis/claims_report.hpp"
 
 namespace texbench {
 namespace {

@@ -1,4 +1,4 @@
-#include "suite/runner.hpp"
+#include "runner/runner.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,8 +24,8 @@
 #include "techniques/registry.hpp"
 #include "textures/image_io.hpp"
 #include "textures/texture_source.hpp"
-#include "timing/clock.hpp"
-#include "timing/frame_timer.hpp"
+#include "core/clock.hpp"
+#include "timing/frame_clock.hpp"
 #include "timing/statistics.hpp"
 
 namespace texbench {
@@ -84,8 +84,8 @@ struct Member {
   const TechniqueInfo* technique = nullptr;
   TechniqueConfig config;
   std::unique_ptr<PreparedFrame> frame;
-  std::unique_ptr<FrameTimer> timer;
-  std::vector<double> cpu_all, gpu_all;  // warm-up frames included
+  std::unique_ptr<FrameClock> clock;
+  std::vector<double> cpu_all, gpu_all;  // warm-up frames included; gpu -1 without queries
   std::vector<int> rounds;                // the timed frames' rounds
   Image final_image;                      // kept for the fidelity measure
 };
@@ -110,29 +110,26 @@ void prepare(Member& m, Context& context, const GlCapabilities& caps, InputCache
     r.tessellation = mesh.tess;
     r.triangles = mesh.mesh.triangleCount();
     r.vertices = mesh.mesh.vertices.size();
-    const float scale = static_cast<float>(m.technique->value(m.config, "scale"));
+    const float scale = static_cast<float>(m.config.heightScale());
     m.frame = std::make_unique<PreparedFrame>(prepareFrame(context, caps, *m.technique, m.config, mesh.mesh,
                                                            cache.sceneMaps(r.spec, m.technique->maps, scale),
                                                            r.spec.view, s.width, s.height));
     r.compile_ms = m.frame->built.build_ms;
     r.program_bytes = m.frame->built.program_bytes;
-    m.timer = std::make_unique<FrameTimer>(s.gpu_queries);
+    m.clock = std::make_unique<FrameClock>(s.gpu_queries);
   } catch (const EnvironmentError& e) {
-    r.status = "skipped";
+    r.status = Status::skipped;
     r.error = oneLine(e.what());
   } catch (const std::exception& e) {
-    r.status = "failed";
+    r.status = Status::failed;
     r.error = oneLine(e.what());
   }
 }
 
 void frame(Member& m, int round = -1) {
-  const double cpu = m.timer->frame([&] { drawFrame(m.frame->built, m.frame->scene); },
-                                    [&](std::size_t i, double gpu) {
-                                      if (i < m.gpu_all.size()) m.gpu_all[i] = gpu;
-                                    });
-  m.cpu_all.push_back(cpu);
-  m.gpu_all.push_back(-1);
+  const FrameTime t = m.clock->time([&] { drawFrame(m.frame->built, m.frame->scene); });
+  m.cpu_all.push_back(t.cpu_ms);
+  m.gpu_all.push_back(t.gpu_ms);
   if (round >= 0) m.rounds.push_back(round);
 }
 
@@ -237,9 +234,6 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
   for (Member* m : members) {
     for (double ms : m->cpu_all) totals.frame_s += ms / 1000.0;
     totals.frames += m->cpu_all.size();
-    m->timer->drain([&](std::size_t i, double gpu) {
-      if (i < m->gpu_all.size()) m->gpu_all[i] = gpu;
-    });
     const auto w = static_cast<std::ptrdiff_t>(m->result.warmup_frames);
     m->result.cpu_ms.assign(m->cpu_all.begin() + w, m->cpu_all.end());
     m->result.gpu_ms.assign(m->gpu_all.begin() + w, m->gpu_all.end());
@@ -268,8 +262,8 @@ void finalFrames(std::vector<Member*>& members, const OffscreenTarget& target, c
 void fidelity(std::vector<Member*>& members, Context& context, const GlCapabilities& caps, InputCache& cache,
               const RunSettings& s) {
   for (Member* m : members) {
-    if (!hasHeightField(*m->technique) || m->result.spec.mesh != "plane") continue;
-    const double scale = m->technique->value(m->config, "scale");
+    if (!m->technique->height_field || m->result.spec.mesh != "plane") continue;
+    const double scale = m->config.heightScale();
     const Fidelity f = measureFidelity(m->final_image, cache.reference(context, caps, m->result.spec, scale, s));
     m->result.has_fidelity = true;
     m->result.psnr_db = f.psnr_db;
@@ -308,6 +302,21 @@ void statisticsFrames(std::vector<Member*>& members, const OffscreenTarget& targ
 
 }  // namespace
 
+std::string_view gpuQueryModeName(GpuQueryMode mode) {
+  switch (mode) {
+    case GpuQueryMode::on: return "on";
+    case GpuQueryMode::off: return "off";
+    case GpuQueryMode::automatic: break;
+  }
+  return "auto";
+}
+
+GpuQueryMode parseGpuQueryMode(std::string_view text) {
+  for (const GpuQueryMode m : {GpuQueryMode::automatic, GpuQueryMode::on, GpuQueryMode::off})
+    if (gpuQueryModeName(m) == text) return m;
+  throw UsageError("--gpu-queries '" + std::string(text) + "': use auto, on or off");
+}
+
 RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
                      const RunSettings& s, const RunHooks& hooks) {
   RunTotals totals;
@@ -326,7 +335,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
       members[k].result.spec = configs[g[k]];
       members[k].result.timing_source = std::string(timingSourceName(s.source));
       prepare(members[k], context, caps, cache, s);
-      if (members[k].result.status == "ok") runnable.push_back(&members[k]);
+      if (members[k].result.status == Status::ok) runnable.push_back(&members[k]);
     }
     totals.setup_s += secondsSince(setup_start);
     if (!runnable.empty()) {
@@ -347,7 +356,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
       } catch (const std::exception& e) {
         setup_turn.reset();
         for (Member* m : runnable) {
-          m->result.status = "failed";
+          m->result.status = Status::failed;
           m->result.error = oneLine(e.what());
         }
       }

@@ -15,7 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "suite/runner.hpp"
+#include "runner/runner.hpp"
 
 namespace texbench {
 

@@ -1,4 +1,4 @@
-#include "cli/launched_run.hpp"
+#include "runner/launched_run.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -98,7 +98,7 @@ std::map<std::string, ConfigResult> collect(const Launch& l, const ChildOutcome&
     if (error.empty() && by_name.count(configs[i].name)) continue;
     ConfigResult failed;
     failed.spec = configs[i];
-    failed.status = "failed";
+    failed.status = Status::failed;
     failed.error = error.empty() ? "the measuring process did not report it" : "measuring process " + error;
     by_name[configs[i].name] = std::move(failed);
   }
@@ -127,7 +127,7 @@ bool pairsEnough(const std::vector<std::vector<std::vector<ConfigResult>>>& laun
     std::vector<double> d;
     for (std::size_t r = 0; r < launches[0][k].size() && r < launches[1][k].size(); ++r) {
       const ConfigResult &b = launches[0][k][r], &c = launches[1][k][r];
-      if (b.status != "ok" || c.status != "ok" || b.cpu_ms.empty() || c.cpu_ms.empty()) return true;
+      if (b.status != Status::ok || c.status != Status::ok || b.cpu_ms.empty() || c.cpu_ms.empty()) return true;
       // The gate's own pair ratio: round by round where the launches took turns.
       const RepetitionSplit sb = splitByRepetition(b), sc = splitByRepetition(c);
       d.push_back(pairLogRatio(launchesOf(sb).front(), launchesOf(sc).front()));

@@ -1,4 +1,4 @@
-#include "report/matrix_report.hpp"
+#include "matrix/matrix_report.hpp"
 
 #include <cstdio>
 #include <sstream>
