@@ -10,6 +10,25 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(TEXBENCH_BUILD_TESTS "Build the test suite" ON)
+# AddressSanitizer and UndefinedBehaviorSanitizer (with float-cast-overflow, which GCC's
+# -fsanitize=undefined leaves out: a double too large for an int is undefined behaviour) on
+# everything texbench builds; any finding aborts the process, so a test that triggers one fails.
+# scripts/build asan; scripts/test runs every test this way (tests/sanitizers/ holds the
+# suppressions of the system libraries' own leaks).
+option(TEXBENCH_SANITIZE "Build with ASan and UBSan" OFF)
+# libFuzzer builds of the fuzz targets (clang only; scripts/fuzz): the core instrumented for
+# coverage, ASan and UBSan; tests/CMakeLists.txt then builds the fuzzers alone.
+option(TEXBENCH_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(TEXBENCH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(TEXBENCH_SANITIZE)
+  # -O1: what ASan's authors advise, and the unit tests' simulations run twice as fast as at -O0.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -O1)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 

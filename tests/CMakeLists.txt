@@ -1,5 +1,24 @@
 include(GoogleTest)
 
+# Fuzz targets (tests/fuzz/): every parser of outside input. In a libFuzzer build (clang,
+# TEXBENCH_FUZZ: scripts/fuzz) they are fuzzers and nothing else is built; in every other build
+# they are replayed over their committed corpus and crashers as ordinary tests (label fuzz).
+set(TEXBENCH_FUZZ_TARGETS obj suite run_dir image)
+if(TEXBENCH_FUZZ)
+  foreach(target IN LISTS TEXBENCH_FUZZ_TARGETS)
+    add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE texbench_core)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+  return()
+endif()
+foreach(target IN LISTS TEXBENCH_FUZZ_TARGETS)
+  add_executable(replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(replay_${target} PRIVATE texbench_core)
+  add_test(NAME fuzz.replay_${target} COMMAND replay_${target} "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}")
+  set_tests_properties(fuzz.replay_${target} PROPERTIES LABELS fuzz)
+endforeach()
+
 # unit: no GL at all. gl: headless GL on llvmpipe through both backends. cli: the binary end to
 # end. shaders: Debian's glslangValidator on every GLSL file. Labels select them: ctest -L unit.
 add_executable(texbench_unit_tests
@@ -31,7 +50,8 @@ add_executable(texbench_unit_tests
   unit/test_timer_trust.cpp)
 target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main)
 target_include_directories(texbench_unit_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-gtest_discover_tests(texbench_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit)
+gtest_discover_tests(texbench_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit
+                     DISCOVERY_TIMEOUT 120)  # a sanitizer build lists its tests slowly
 
 add_executable(texbench_gl_tests
   gl/test_context.cpp
@@ -52,7 +72,8 @@ target_compile_definitions(texbench_gl_tests PRIVATE
   TEXBENCH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/golden")
 # The CPU oracles march millions of samples; optimise them even in debug builds.
 set_source_files_properties(gl/test_relief_shadow.cpp gl/test_step_count.cpp PROPERTIES COMPILE_OPTIONS "-O2")
-gtest_discover_tests(texbench_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl)
+gtest_discover_tests(texbench_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl
+                     DISCOVERY_TIMEOUT 120)  # a sanitizer build lists its tests slowly
 
 add_executable(texbench_cli_tests
   cli/run_command.cpp
@@ -60,6 +81,7 @@ add_executable(texbench_cli_tests
   cli/test_claims.cpp
   cli/test_cli_errors.cpp
   cli/test_compare.cpp
+  cli/test_disk_full.cpp
   cli/test_info.cpp
   cli/test_render.cpp
   cli/test_run.cpp
@@ -73,7 +95,8 @@ target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_
   TEXBENCH_RUN_FIXTURE="${CMAKE_CURRENT_SOURCE_DIR}/data/runs/fixture"
   TEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(texbench_cli_tests texbench)
-gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli)
+gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli
+                     DISCOVERY_TIMEOUT 120)  # a sanitizer build lists its tests slowly
 
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # Files that stand alone (no #include, no harness defines) are validated as they are; the
@@ -111,3 +134,11 @@ set_tests_properties(scripts.matrix PROPERTIES LABELS scripts TIMEOUT 300)
 add_test(NAME scripts.check_layers COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/scripts/check-layers"
                                            "${PROJECT_SOURCE_DIR}/bench")
 set_tests_properties(scripts.check_layers PROPERTIES LABELS scripts)
+
+# The sanitizer build's no-op dlclose (tests/sanitizers/no_dlclose.c), preloaded by scripts/test.
+if(TEXBENCH_SANITIZE)
+  add_library(texbench_no_dlclose SHARED sanitizers/no_dlclose.c)
+  # Built without the sanitizers: it is loaded beside them, not checked by them.
+  target_compile_options(texbench_no_dlclose PRIVATE -fno-sanitize=all)
+  target_link_options(texbench_no_dlclose PRIVATE -fno-sanitize=all)
+endif()

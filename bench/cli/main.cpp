@@ -25,8 +25,9 @@
 namespace texbench {
 namespace {
 
-int fail(ExitCode code, const std::string& message) {
-  std::cerr << "texbench: " << message << '\n';
+// Every error ends here: one printable line (a shader's log keeps its lines: one diagnostic each).
+int fail(ExitCode code, const std::string& message, bool lines = false) {
+  std::cerr << "texbench: " << (lines ? message : printableMessage(message)) << '\n';
   return static_cast<int>(code);
 }
 
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
   } catch (const texbench::EnvironmentError& e) {
     return fail(ExitCode::bad_input, oneLine(e.what()));
   } catch (const texbench::ShaderError& e) {
-    return fail(ExitCode::failure, e.what());  // multi-line on purpose: one diagnostic a line
+    return fail(ExitCode::failure, e.what(), true);  // multi-line on purpose: one diagnostic a line
   } catch (const std::exception& e) {
     return fail(ExitCode::failure, oneLine(e.what()));
   } catch (...) {

@@ -28,7 +28,10 @@ int merge(const MergeOptions& o) {
   if (fs::exists(o.out, ec) && !(fs::is_directory(o.out, ec) && fs::is_empty(o.out, ec)))
     throw UsageError("--out " + o.out + " exists and is not empty; choose a new directory");
   std::vector<RunData> runs;
-  for (const std::string& dir : o.runs) runs.push_back(readRun(dir));
+  for (const std::string& dir : o.runs) {
+    runs.push_back(readRun(dir));
+    requireFinished(runs.back());  // a shard killed mid-run would merge as a whole one
+  }
   const RunData merged = mergeRuns(runs, o.allow_partial);
 
   // Written beside the destination and renamed into place: a merge that fails half-way leaves

@@ -3,7 +3,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -277,8 +279,10 @@ void makeRunDir(const std::string& dir, bool images, bool fresh) {
     // Two texbench runs started into one new directory at once would interleave their rows:
     // the first to create the claim owns it, the second is refused.
     const int fd = ::open((dir + "/.texbench-run").c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
-    if (fd < 0)
+    if (fd < 0 && errno == EEXIST)
       throw UsageError("--out " + dir + " is being written by another texbench run; choose a new directory");
+    if (fd < 0)
+      throw UsageError("cannot write into --out " + dir + ": " + std::strerror(errno) + "; give a writable directory");
     ::close(fd);
   }
   if (images) std::filesystem::create_directories(dir + "/images", ec);

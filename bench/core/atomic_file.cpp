@@ -17,13 +17,13 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
   out.close();
   if (!out) {
     std::remove(temp.c_str());
-    throw UsageError("cannot write '" + path + "' (disk full or not writable?)");
+    throw WriteError("cannot write '" + path + "' (disk full or not writable?)");
   }
   std::error_code ec;
   std::filesystem::rename(temp, path, ec);
   if (ec) {
     std::remove(temp.c_str());
-    throw UsageError("cannot write '" + path + "': " + ec.message());
+    throw WriteError("cannot write '" + path + "': " + ec.message());
   }
 }
 

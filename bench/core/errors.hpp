@@ -3,6 +3,7 @@
 // line a user can act on: what failed and what to try.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace texbench {
 
@@ -23,6 +24,13 @@ struct EnvironmentError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A file that could not be written while the command ran (a full disk, a directory made
+// read-only, a quota): the run itself failed, exit 1. Nothing half-written is left to pass for
+// whole (core/atomic_file.hpp, report/csv.hpp). A bad --out given up front is a UsageError.
+struct WriteError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // A GL failure at run time: a GL error, a KHR_debug message of high severity, an incomplete
 // framebuffer.
 struct GlError : std::runtime_error {
@@ -37,5 +45,15 @@ struct ShaderError : GlError {
 
 // Joins the lines of a multi-line text with "; " so that it fits the one-line error rule.
 std::string oneLine(const std::string& text);
+
+// A value as an error message quotes it: in single quotes, control characters (a NUL, which
+// would end the line a terminal shows) written as \xNN, and at most `cap` characters of it
+// followed by "... (N characters)", so that a 5 MB token makes a message one can read.
+std::string quoteValue(std::string_view value, std::size_t cap = 40);
+
+// The whole message as printed: one line (oneLine), control characters escaped, at most
+// kMaxMessage characters (a backstop for a message that quotes something long unquoted).
+inline constexpr std::size_t kMaxMessage = 600;
+std::string printableMessage(const std::string& message);
 
 }  // namespace texbench

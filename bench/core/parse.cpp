@@ -14,7 +14,7 @@ int wholeInt(std::string_view flag, std::string_view text, int min) {
   int v = 0;
   const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || ptr != text.data() + text.size() || text.empty()) {
-    throw UsageError(std::string(flag) + " '" + std::string(text) + "' is not a whole number");
+    throw UsageError(std::string(flag) + " " + quoteValue(text) + " is not a whole number");
   }
   if (v < min)
     throw UsageError(std::string(flag) + " " + std::to_string(v) + (min == 1 ? " must be positive" : " must be 0 or more"));
@@ -50,7 +50,7 @@ std::pair<int, int> parseSize(std::string_view text) {
 bool parseOnOff(std::string_view flag, std::string_view text) {
   if (text == "on") return true;
   if (text == "off") return false;
-  throw UsageError(std::string(flag) + " '" + std::string(text) + "' is neither on nor off");
+  throw UsageError(std::string(flag) + " " + quoteValue(text) + " is neither on nor off");
 }
 
 double parseNumber(std::string_view flag, std::string_view text) {
@@ -58,7 +58,7 @@ double parseNumber(std::string_view flag, std::string_view text) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) {
-    throw UsageError(std::string(flag) + " '" + s + "' is not a number");
+    throw UsageError(std::string(flag) + " " + quoteValue(s) + " is not a number");
   }
   return v;
 }

@@ -16,6 +16,7 @@ std::string metaText(const nlohmann::ordered_json& meta, const char* key) {
   return v.is_string() ? v.get<std::string>() : v.dump();
 }
 
+
 // The result of `name` in a run's index, or null.
 const ConfigResult* find(const std::map<std::string, const ConfigResult*>& index, const std::string& name) {
   const auto it = index.find(name);
@@ -55,8 +56,8 @@ std::vector<std::string> checkLikeWithLike(const RunData& base, const RunData& c
   for (const char* key : {"renderer", "version", "backend", "width", "height"}) {
     const std::string a = metaText(base.meta, key), b = metaText(current.meta, key);
     if (a == b) continue;
-    const std::string what = std::string(key == std::string("version") ? "driver" : key) + " '" + b +
-                             "' against the base's '" + a + "'";
+    const std::string what = std::string(key == std::string("version") ? "driver" : key) + " " + quoteValue(b, 120) +
+                             " against the base's " + quoteValue(a, 120);
     if (!allow_mismatch)
       throw UsageError("the runs differ in " + what + "; compare like with like, or pass --allow-mismatch");
     mismatches.push_back(what);
@@ -203,7 +204,10 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   }
   for (const ConfigResult& b : base.results) {
     if (find(current_index, b.spec.name)) continue;
-    ConfigComparison row{.name = b.spec.name, .verdict = Verdict::missing, .base_ms = b.median_ms};
+    ConfigComparison row;
+    row.name = b.spec.name;
+    row.verdict = Verdict::missing;
+    row.base_ms = b.median_ms;
     row.note = "not in the current run";
     rows.push_back(std::move(row));
   }

@@ -30,7 +30,7 @@ MeshSpec parseMeshSpec(std::string_view text) {
     spec.source = std::string(text);
     return spec;
   }
-  throw UsageError("unknown mesh '" + std::string(text) + "'; use one of " + names +
+  throw UsageError("unknown mesh " + quoteValue(text) + "; use one of " + names +
                    "bunny, or a path to an .obj file");
 }
 

@@ -37,10 +37,10 @@ double number(std::string_view token, const Problem& fail) {
   const std::string s(token);
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (end != s.c_str() + s.size() || s.empty()) fail("'" + s + "' is not a number");
-  if (!std::isfinite(v)) fail("coordinate '" + s + "' is not finite (NaN or infinity)");
+  if (end != s.c_str() + s.size() || s.empty()) fail(quoteValue(s) + " is not a number");
+  if (!std::isfinite(v)) fail("coordinate " + quoteValue(s) + " is not finite (NaN or infinity)");
   // Meshes are single precision: 1e39 is finite as a double and infinite as a float.
-  if (!std::isfinite(static_cast<float>(v))) fail("coordinate '" + s + "' is beyond single precision (about 3.4e38)");
+  if (!std::isfinite(static_cast<float>(v))) fail("coordinate " + quoteValue(s) + " is beyond single precision (about 3.4e38)");
   return v;
 }
 
@@ -50,7 +50,7 @@ bool index(std::string_view part, long count, const char* what, const Problem& f
   long v = 0;
   const auto [ptr, ec] = std::from_chars(part.data(), part.data() + part.size(), v);
   if (ec != std::errc() || ptr != part.data() + part.size())
-    fail("'" + std::string(part) + "' is not an index");
+    fail(quoteValue(part) + " is not an index");
   if (v == 0) fail(std::string(what) + " index 0 (OBJ indices start at 1)");
   const long resolved = v > 0 ? v : count + v + 1;
   if (resolved < 1 || resolved > count) {
@@ -65,7 +65,7 @@ void corner(std::string_view token, const ObjStatistics& s, const Problem& fail)
   const std::size_t b = a == std::string_view::npos ? a : token.find('/', a + 1);
   const std::string_view v = token.substr(0, a);
   if (!index(v, s.positions, "vertex", fail))
-    fail("face corner '" + std::string(token) + "' has no vertex index");
+    fail("face corner " + quoteValue(token) + " has no vertex index");
   if (a == std::string_view::npos) return;
   // "v/" and "v//" name an index and then give none: tinyobjloader would read the next
   // corner's number as it (its atoi skips the space), so they are refused here. "v//n" (no
@@ -73,11 +73,11 @@ void corner(std::string_view token, const ObjStatistics& s, const Problem& fail)
   const bool texcoord = index(token.substr(a + 1, b == std::string_view::npos ? std::string_view::npos : b - a - 1),
                               s.texcoords, "texture coordinate", fail);
   if (b == std::string_view::npos) {
-    if (!texcoord) fail("face corner '" + std::string(token) + "' ends in '/' with no texture coordinate index");
+    if (!texcoord) fail("face corner " + quoteValue(token) + " ends in '/' with no texture coordinate index");
     return;
   }
   if (!index(token.substr(b + 1), s.normals, "normal", fail))
-    fail("face corner '" + std::string(token) + "' ends in '/' with no normal index");
+    fail("face corner " + quoteValue(token) + " ends in '/' with no normal index");
 }
 
 }  // namespace
@@ -103,9 +103,12 @@ ObjStatistics validateObj(const std::string& path, const std::string& text) {
     if (t.empty() || t[0].front() == '#') continue;
     const std::string_view key = t[0];
     if (key == "v" || key == "vn" || key == "vt") {
-      const std::size_t need = key == "vt" ? 1 : 3;
-      if (t.size() - 1 < need || t.size() - 1 > (key == "v" ? 7 : 3))
-        fail(std::string(1, '\'').append(key).append("' needs ").append(std::to_string(need)).append(" numbers"));
+      // v: x y z [w], or x y z r g b; vn: x y z; vt: u [v [w]].
+      const std::size_t least = key == "vt" ? 1 : 3, most = key == "v" ? 7 : 3, given = t.size() - 1;
+      if (given < least || given > most) {
+        const std::string range = least == most ? std::to_string(least) : std::to_string(least) + " to " + std::to_string(most);
+        fail("'" + std::string(key) + "' takes " + range + " numbers; this line has " + std::to_string(given));
+      }
       for (std::size_t i = 1; i < t.size(); ++i) number(t[i], fail);
       (key == "v" ? s.positions : key == "vn" ? s.normals : s.texcoords)++;
     } else if (key == "f") {
@@ -114,7 +117,7 @@ ObjStatistics validateObj(const std::string& path, const std::string& text) {
       ++s.faces;
     } else if (key != "o" && key != "g" && key != "s" && key != "usemtl" && key != "mtllib" && key != "l" &&
                key != "p" && key != "vp") {
-      fail("unknown statement '" + std::string(key) + "'");
+      fail("unknown statement " + quoteValue(key));
     }
   }
   if (s.faces == 0) throw UsageError(path + ": has no faces; is it an OBJ mesh?");

@@ -1,6 +1,7 @@
 #include "report/csv.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 
@@ -131,14 +132,24 @@ std::vector<std::string> resultFields(const ConfigResult& r) {
 
 CsvFile::CsvFile(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {
   if (!out_) throw UsageError("cannot write '" + path + "'");
-  out_ << csvRow(header);
+  const std::string text = csvRow(header);
+  out_ << text;
   out_.flush();
+  if (!out_) throw WriteError("cannot write '" + path_ + "' (disk full?)");
+  whole_ = text.size();
 }
 
 void CsvFile::row(const std::vector<std::string>& fields) {
-  out_ << csvRow(fields);
+  const std::string text = csvRow(fields);
+  out_ << text;
   out_.flush();
-  if (!out_) throw UsageError("cannot write '" + path_ + "' (disk full?)");
+  if (!out_) {
+    out_.close();
+    std::error_code ec;
+    std::filesystem::resize_file(path_, whole_, ec);  // no half row left behind
+    throw WriteError("cannot write '" + path_ + "' (disk full?); it ends at its last whole row");
+  }
+  whole_ += text.size();
 }
 
 const std::vector<std::string>& sampleColumns() {

@@ -26,11 +26,14 @@ class CsvFile {
  public:
   // Creates (truncates) the file and writes the header. Throws UsageError if it cannot.
   CsvFile(const std::string& path, const std::vector<std::string>& header);
+  // Appends one row and flushes it. A row that cannot be written whole (a full disk) is cut
+  // off again, so the file ends at its last whole row, and WriteError is thrown.
   void row(const std::vector<std::string>& fields);
 
  private:
   std::string path_;
   std::ofstream out_;
+  std::uintmax_t whole_ = 0;  // bytes up to the end of the last whole row
 };
 
 // samples.csv: config, frame (from 0 within each repetition), cpu_ms, gpu_ms (empty where none),

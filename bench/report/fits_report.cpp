@@ -69,9 +69,8 @@ nlohmann::ordered_json fitEntries(const std::vector<SweepFit>& fits) {
                    {"real_time", f.slope_ms},
                    {"cpu_time", f.slope_ms},
                    {"time_unit", "ms"},
-                   {"technique", f.technique},
-                   {"form", f.form},
-                   {"variable", fitVariableName(f.variable)},
+                   {"label", "technique=" + f.technique + (f.form.empty() ? "" : " form=" + f.form) +
+                                 " variable=" + std::string(fitVariableName(f.variable))},
                    {"fixed_ms", f.fixed_ms},
                    {"fixed_ci_low", f.fixed_ci_low},
                    {"fixed_ci_high", f.fixed_ci_high},

@@ -17,7 +17,8 @@ namespace texbench {
 
 nlohmann::ordered_json benchmarkContext(const nlohmann::ordered_json& meta) {
   const auto get = [&](const char* k) { return meta.contains(k) ? meta[k] : nlohmann::ordered_json(); };
-  return {{"date", get("date")},
+  return {{"json_schema_version", 1},
+          {"date", get("date")},
           {"host_name", get("host")},
           {"executable", get("executable")},
           {"num_cpus", get("cores")},
@@ -34,50 +35,75 @@ nlohmann::ordered_json benchmarkContext(const nlohmann::ordered_json& meta) {
 
 namespace {
 
-// texbench's own fields, the same on every entry of a config.
-void addCounters(nlohmann::ordered_json& e, const ConfigResult& r) {
-  e["technique"] = r.spec.technique;
-  e["form"] = r.form;
-  e["timing_source"] = r.timing_source;
-  e["status"] = statusName(r.status);
-  e["triangles"] = r.triangles;
-  e["frames"] = r.cpu_ms.size();
-  e["median_ms"] = r.median_ms;
-  e["ci_low_ms"] = r.ci_low_ms;
-  e["ci_high_ms"] = r.ci_high_ms;
-  e["cv"] = r.cv;
-  e["gpu_median_ms"] = r.gpu_median_ms;
-  e["compile_ms"] = r.compile_ms;
-  e["program_bytes"] = r.program_bytes;
-  if (r.spec.group >= 0 && r.ratio > 0) {
-    e["ratio"] = r.ratio;
-    e["ratio_ci_low"] = r.ratio_ci_low;
-    e["ratio_ci_high"] = r.ratio_ci_high;
-  }
-  e["image_hash"] = r.image_hash;
-  if (r.has_fidelity) {
-    e["psnr_db"] = std::isinf(r.psnr_db) ? nlohmann::ordered_json("inf") : nlohmann::ordered_json(r.psnr_db);
-    e["ssim"] = r.ssim;
-  }
-  if (r.has_steps) {
-    e["steps_linear_mean"] = r.steps_linear_mean;
-    e["steps_linear_p95"] = r.steps_linear_p95;
-    e["steps_binary_mean"] = r.steps_binary_mean;
-    e["steps_shadow_mean"] = r.steps_shadow_mean;
-    e["steps_budget"] = r.steps_budget;
-  }
-  if (!r.work_source.empty()) {
-    e["work_source"] = r.work_source;
-    e["fragments"] = r.fragments;
-    if (r.vertices_shaded >= 0) e["vertices_shaded"] = r.vertices_shaded;
-    if (r.tess_evaluations >= 0) e["tess_evaluations"] = r.tess_evaluations;
-    e["samples_passed"] = r.samples_passed;
-    if (r.fragments > 0 && r.status == Status::ok) e["ns_per_fragment"] = r.nsPerFragment();
-  }
+// A config's strings: in `label`, the one free-text field Google Benchmark's format has, as
+// space-separated key=value pairs, because every other key of an entry is read as a number
+// (a counter) by the tools that read the format.
+std::string label(const ConfigResult& r) {
+  std::string out = "technique=" + r.spec.technique;
+  const auto add = [&](const char* key, const std::string& value) {
+    if (!value.empty()) out += std::string(" ") + key + "=" + value;
+  };
+  add("form", r.form);
+  add("timing_source", r.timing_source);
+  add("status", std::string(statusName(r.status)));
+  add("image_hash", r.image_hash);
+  add("steps_budget", r.has_steps ? r.steps_budget : "");
+  add("work_source", r.work_source);
+  if (r.has_fidelity && std::isinf(r.psnr_db)) add("psnr_db", "inf");  // JSON has no infinity
+  return out;
 }
 
-nlohmann::ordered_json entry(const ConfigResult& r, const std::string& name, const char* run_type, int index,
-                             std::size_t iterations, double real_time, double cpu_time) {
+// The counters every entry of a config carries that do not vary between its launches: what it
+// drew and the work it did. Numbers only; a value that does not exist is absent, never -1 or 0.
+nlohmann::ordered_json constantCounters(const ConfigResult& r) {
+  nlohmann::ordered_json c = nlohmann::ordered_json::object();
+  if (r.triangles > 0) c["triangles"] = r.triangles;
+  if (r.compile_ms > 0) c["compile_ms"] = r.compile_ms;
+  if (r.program_bytes > 0) c["program_bytes"] = r.program_bytes;
+  if (r.has_fidelity) {
+    if (!std::isinf(r.psnr_db)) c["psnr_db"] = r.psnr_db;
+    c["ssim"] = r.ssim;
+  }
+  if (r.has_steps) {
+    c["steps_linear_mean"] = r.steps_linear_mean;
+    c["steps_linear_p95"] = r.steps_linear_p95;
+    c["steps_binary_mean"] = r.steps_binary_mean;
+    c["steps_shadow_mean"] = r.steps_shadow_mean;
+  }
+  if (!r.work_source.empty()) {
+    if (r.fragments >= 0) c["fragments"] = r.fragments;
+    if (r.vertices_shaded >= 0) c["vertices_shaded"] = r.vertices_shaded;
+    if (r.tess_evaluations >= 0) c["tess_evaluations"] = r.tess_evaluations;
+    if (r.samples_passed >= 0) c["samples_passed"] = r.samples_passed;
+  }
+  return c;
+}
+
+// The timing counters of one set of frames (a whole config, or one launch of it).
+struct FramesSummary {
+  std::size_t frames = 0;
+  double median_ms = 0, ci_low_ms = 0, ci_high_ms = 0, cv = 0, cpu_median_ms = 0;
+  double gpu_median_ms = -1;  // -1: no GPU time
+};
+
+nlohmann::ordered_json timingCounters(const FramesSummary& f, const ConfigResult& r) {
+  nlohmann::ordered_json c = nlohmann::ordered_json::object();
+  c["frames"] = f.frames;
+  c["median_ms"] = f.median_ms;
+  c["ci_low_ms"] = f.ci_low_ms;
+  c["ci_high_ms"] = f.ci_high_ms;
+  c["cv"] = f.cv;
+  if (f.gpu_median_ms >= 0) c["gpu_median_ms"] = f.gpu_median_ms;
+  if (r.spec.group >= 0 && r.ratio > 0) {
+    c["ratio"] = r.ratio;
+    c["ratio_ci_low"] = r.ratio_ci_low;
+    c["ratio_ci_high"] = r.ratio_ci_high;
+  }
+  if (r.fragments > 0) c["ns_per_fragment"] = nsPerFragment(f.median_ms, r.fragments);
+  return c;
+}
+
+nlohmann::ordered_json entry(const ConfigResult& r, const std::string& name, const char* run_type, int index) {
   return {{"name", name},
           {"family_index", std::max(r.spec.index, 0)},
           {"per_family_instance_index", 0},
@@ -85,59 +111,129 @@ nlohmann::ordered_json entry(const ConfigResult& r, const std::string& name, con
           {"run_type", run_type},
           {"repetitions", r.repetitions},
           {"repetition_index", index},
-          {"threads", 1},
-          {"iterations", iterations},
-          {"real_time", real_time},
-          {"cpu_time", cpu_time},
-          {"time_unit", "ms"}};
+          {"threads", 1}};
 }
+
+void addTimes(nlohmann::ordered_json& e, std::size_t iterations, double real_time, double cpu_time) {
+  e["iterations"] = iterations;
+  e["real_time"] = real_time;
+  e["cpu_time"] = cpu_time;
+  e["time_unit"] = "ms";
+}
+
+void addCounters(nlohmann::ordered_json& e, const nlohmann::ordered_json& counters) {
+  for (const auto& [key, value] : counters.items()) e[key] = value;
+}
+
+// One launch's frames of a config measured in repetitions, summarised as the whole config is.
+FramesSummary launchSummary(std::span<const double> reported, std::span<const double> wall,
+                            std::span<const double> gpu) {
+  FramesSummary f;
+  f.frames = reported.size();
+  f.median_ms = median(reported);
+  f.cpu_median_ms = median(wall);
+  if (reported.size() >= 10) {
+    const Interval ci = medianCiOrderStatistics(reported);
+    f.ci_low_ms = ci.low;
+    f.ci_high_ms = ci.high;
+  } else {
+    f.ci_low_ms = f.ci_high_ms = f.median_ms;
+  }
+  f.cv = reported.size() > 1 ? cv(reported) : 0;
+  std::vector<double> g;
+  for (double v : gpu)
+    if (v >= 0) g.push_back(v);
+  if (!g.empty() && g.size() == reported.size()) f.gpu_median_ms = median(g);
+  return f;
+}
+
+// Each numeric counter of the launches' entries aggregated across them, as Google Benchmark
+// aggregates user counters (its mean, median, stddev and cv of the per-repetition values).
+nlohmann::ordered_json aggregateCounters(const std::vector<nlohmann::ordered_json>& launches,
+                                         double (*statistic)(std::span<const double>)) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& [key, first] : launches.front().items()) {
+    std::vector<double> values;
+    for (const auto& l : launches)
+      if (l.contains(key) && l[key].is_number()) values.push_back(l[key].get<double>());
+    if (values.size() != launches.size()) continue;
+    const double v = statistic(values);
+    if (std::isfinite(v)) out[key] = v;  // the cv of a counter that is 0 in every launch has none
+  }
+  return out;
+}
+
+double medianOf(std::span<const double> x) { return median(x); }
+double meanOf(std::span<const double> x) { return mean(x); }
+double stddevOf(std::span<const double> x) { return x.size() > 1 ? stddev(x) : 0.0; }
+double cvOf(std::span<const double> x) { return x.size() > 1 ? cv(x) : 0.0; }
 
 }  // namespace
 
 nlohmann::ordered_json benchmarkEntries(const ConfigResult& r) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   const bool timed = r.status == Status::ok && !r.cpu_ms.empty();
+  const nlohmann::ordered_json constants = constantCounters(r);
   if (!timed) {
-    nlohmann::ordered_json e = entry(r, r.spec.name, "iteration", 0, 0, 0.0, 0.0);
+    // As Google Benchmark writes an error: no time at all, so that no reader takes one of 0 ms.
+    nlohmann::ordered_json e = entry(r, r.spec.name, "iteration", 0);
     e["error_occurred"] = true;
     e["error_message"] = std::string(statusName(r.status)) + ": " + r.error;
-    addCounters(e, r);
+    e["label"] = label(r);
+    addCounters(e, constants);
     out.push_back(e);
     return out;
   }
   if (r.repetitions <= 1) {
-    nlohmann::ordered_json e = entry(r, r.spec.name, "iteration", 0, r.cpu_ms.size(), r.median_ms, r.cpu_median_ms);
-    addCounters(e, r);
+    nlohmann::ordered_json e = entry(r, r.spec.name, "iteration", 0);
+    addTimes(e, r.cpu_ms.size(), r.median_ms, r.cpu_median_ms);
+    e["label"] = label(r);
+    addCounters(e, constants);
+    addCounters(e, timingCounters({r.cpu_ms.size(), r.median_ms, r.ci_low_ms, r.ci_high_ms, r.cv, r.cpu_median_ms,
+                                   r.gpu_median_ms},
+                                  r));
     out.push_back(e);
     return out;
   }
-  // As Google Benchmark writes repetitions: one iteration entry per launch, then aggregates.
+  // As Google Benchmark writes repetitions: one iteration entry per launch with that launch's
+  // figures, then the aggregates of the launches' values (times and counters alike).
   const RepetitionSplit split = splitByRepetition(r);
   std::vector<double> reported, wall;
+  std::vector<nlohmann::ordered_json> launch_counters;
   std::size_t offset = 0;
   for (std::size_t k = 0; k < split.spans.size(); ++k) {
-    const std::span<const double> cpu(r.cpu_ms.data() + offset, split.spans[k].size());
-    offset += cpu.size();
-    reported.push_back(median(split.spans[k]));
-    wall.push_back(median(cpu));
-    nlohmann::ordered_json e =
-        entry(r, r.spec.name, "iteration", static_cast<int>(k), cpu.size(), reported.back(), wall.back());
-    addCounters(e, r);
+    const std::size_t n = split.spans[k].size();
+    const std::span<const double> cpu(r.cpu_ms.data() + offset, n);
+    const std::span<const double> gpu = r.gpu_ms.size() == r.cpu_ms.size()
+                                            ? std::span<const double>(r.gpu_ms.data() + offset, n)
+                                            : std::span<const double>();
+    offset += n;
+    const FramesSummary f = launchSummary(split.spans[k], cpu, gpu);
+    reported.push_back(f.median_ms);
+    wall.push_back(f.cpu_median_ms);
+    nlohmann::ordered_json counters = constants;
+    addCounters(counters, timingCounters(f, r));
+    nlohmann::ordered_json e = entry(r, r.spec.name, "iteration", static_cast<int>(k));
+    addTimes(e, n, f.median_ms, f.cpu_median_ms);
+    e["label"] = label(r);
+    addCounters(e, counters);
     out.push_back(e);
+    launch_counters.push_back(std::move(counters));
   }
-  const auto aggregate = [&](const char* what, const char* unit, double real_time, double cpu_time) {
-    nlohmann::ordered_json e =
-        entry(r, r.spec.name + "_" + what, "aggregate", 0, split.spans.size(), real_time, cpu_time);
+  const auto aggregate = [&](const char* what, const char* unit, double (*statistic)(std::span<const double>)) {
+    nlohmann::ordered_json e = entry(r, r.spec.name + "_" + what, "aggregate", 0);
     e.erase("repetition_index");
     e["aggregate_name"] = what;
     e["aggregate_unit"] = unit;
-    addCounters(e, r);
+    addTimes(e, split.spans.size(), statistic(reported), statistic(wall));
+    e["label"] = label(r);
+    addCounters(e, aggregateCounters(launch_counters, statistic));
     out.push_back(e);
   };
-  aggregate("mean", "time", mean(reported), mean(wall));
-  aggregate("median", "time", median(reported), median(wall));
-  aggregate("stddev", "time", stddev(reported), stddev(wall));
-  aggregate("cv", "percentage", cv(reported), cv(wall));
+  aggregate("mean", "time", meanOf);
+  aggregate("median", "time", medianOf);
+  aggregate("stddev", "time", stddevOf);
+  aggregate("cv", "percentage", cvOf);
   return out;
 }
 

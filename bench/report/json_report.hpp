@@ -16,9 +16,12 @@ nlohmann::ordered_json benchmarkContext(const nlohmann::ordered_json& meta);
 
 // A result's entries: name, run_name, run_type "iteration", repetitions, repetition_index,
 // threads, iterations (timed frames), real_time (median, reported clock), cpu_time (median wall
-// time), time_unit "ms", and texbench's own fields as counters. With several repetitions, as
-// Google Benchmark does: one iteration entry per repetition, then the aggregates NAME_mean,
-// NAME_median, NAME_stddev, NAME_cv (run_type "aggregate") over the repetitions' medians.
+// time), time_unit "ms", `label` (texbench's strings as key=value pairs) and texbench's numbers
+// as counters (numbers only; one that does not exist is absent). With several repetitions, as
+// Google Benchmark does: one iteration entry per repetition with that launch's figures, then
+// the aggregates NAME_mean, NAME_median, NAME_stddev, NAME_cv (run_type "aggregate") of the
+// launches' times and counters. A failed or skipped config is one entry with error_occurred
+// and error_message and no time at all (no real_time a reader could take for 0 ms).
 nlohmann::ordered_json benchmarkEntries(const ConfigResult& r);
 
 // meta.json's `totals` and back (absent fields read as 0), so that a parent reading its

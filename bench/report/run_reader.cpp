@@ -11,6 +11,8 @@
 #include "core/errors.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
+#include "suite/summary.hpp"
+#include "timing/statistics.hpp"
 
 namespace texbench {
 namespace {
@@ -50,9 +52,8 @@ class Row {
 
   [[noreturn]] void fail(const std::string& col, const std::string& v, const char* what) const {
     // A value quoted in part: a 5 MB cell is not a readable message.
-    const std::string shown = v.size() > 40 ? v.substr(0, 40) + "..." : v;
-    throw UsageError(t_.path + ":" + std::to_string(t_.lines[r_]) + ": column '" + col + "' holds '" + shown +
-                     "', " + what);
+    throw UsageError(t_.path + ":" + std::to_string(t_.lines[r_]) + ": column '" + col + "' holds " + quoteValue(v) +
+                     ", " + what);
   }
   double parse(const std::string& col, const std::string& v, double if_empty) const {
     if (v.empty()) return if_empty;
@@ -130,15 +131,55 @@ ConfigResult resultOf(const Row& row) {
   return r;
 }
 
+// How deep a value of meta.json may nest: texbench writes 3 levels; the writers and readers that
+// walk a value recurse, so a hostile file nested 100000 deep would overflow their stack.
+constexpr int kMaxMetaDepth = 64;
+
+// The depth of the deepest value, walked without recursion (the check must not be what
+// overflows).
+int nestingDepth(const nlohmann::ordered_json& root) {
+  std::vector<std::pair<const nlohmann::ordered_json*, int>> todo{{&root, 1}};
+  int deepest = 0;
+  while (!todo.empty()) {
+    const auto [v, depth] = todo.back();
+    todo.pop_back();
+    deepest = std::max(deepest, depth);
+    if (depth > kMaxMetaDepth) break;
+    if (v->is_structured())
+      for (const auto& child : *v) todo.emplace_back(&child, depth + 1);
+  }
+  return deepest;
+}
+
 nlohmann::ordered_json readMeta(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw UsageError("cannot read '" + path + "'; is the directory one that `texbench run` wrote?");
   try {
     auto meta = nlohmann::ordered_json::parse(in);
     if (!meta.is_object()) throw UsageError(path + " is not a JSON object");
+    if (nestingDepth(meta) > kMaxMetaDepth)
+      throw UsageError(path + " nests values more than " + std::to_string(kMaxMetaDepth) +
+                       " levels deep; texbench writes 3: it is not a meta.json texbench wrote");
     return meta;
   } catch (const nlohmann::json::exception& e) {
     throw UsageError(path + " is not valid JSON: " + oneLine(e.what()));
+  }
+}
+
+// A measured config's median_ms is the median of its samples of the reported clock: the two
+// files are written from the same frames, so a difference beyond the files' rounding (%.6g
+// against %.6f) means they are not one run's, or were edited, and no figure of either can be
+// trusted.
+void requireMedianOfSamples(const ConfigResult& r, const std::string& path) {
+  if (r.status != Status::ok || r.cpu_ms.empty()) return;
+  if (reportsGpu(r) && std::find(r.gpu_ms.begin(), r.gpu_ms.end(), -1.0) != r.gpu_ms.end())
+    throw UsageError(path + ": config '" + r.spec.name +
+                     "' reports gpu-query times but samples.csv lacks a frame's gpu_ms");
+  const double of_samples = median(splitByRepetition(r).values);
+  if (std::abs(of_samples - r.median_ms) > 1e-5 * std::abs(of_samples) + 1e-6) {
+    throw UsageError(path + ": config '" + r.spec.name + "' has median_ms " + formatNumber(r.median_ms, "%.6g") +
+                     " but its samples' median is " + formatNumber(of_samples, "%.6g") +
+                     ": results.csv and samples.csv are not one run's");
   }
 }
 
@@ -213,6 +254,7 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
       throw UsageError(results.path + ": config '" + r.spec.name + "' has " + results.rows[i][frames_col] +
                        " frames but samples.csv holds " + std::to_string(r.cpu_ms.size()));
     }
+    requireMedianOfSamples(r, results.path);
   }
   return run;
 }

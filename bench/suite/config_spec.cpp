@@ -46,7 +46,7 @@ std::string_view trim(std::string_view s) {
 
 int integer(const std::string& key, const std::string& v) {
   const double d = parseNumber(key, v);
-  if (d != static_cast<int>(d)) throw UsageError(key + " '" + v + "' is not a whole number");
+  if (d != static_cast<int>(d)) throw UsageError(key + " " + quoteValue(v) + " is not a whole number");
   return static_cast<int>(d);
 }
 
@@ -83,13 +83,13 @@ void apply(ConfigSpec& c, const TechniqueInfo& t, const std::string& key, const 
     if (s.binary >= 0) c.request.binary_steps = s.binary;
   } else if (key == "form") {
     c.request.form = parseForm(v);
-    if (!c.request.form || *c.request.form == Form::none) throw UsageError("unknown form '" + v + "'");
+    if (!c.request.form || *c.request.form == Form::none) throw UsageError("unknown form " + quoteValue(v));
   } else if (key == "shadow")
     c.request.shadow = parseOnOff("shadow", v);
   else if (t.param(key))
     c.request.params.emplace_back(key, parseNumber(key, v));
   else
-    throw UsageError("unknown field '" + key + "' for " + std::string(t.name));
+    throw UsageError("unknown field " + quoteValue(key) + " for " + std::string(t.name));
 }
 
 int rank(const std::string& key) {
@@ -106,7 +106,7 @@ std::vector<ConfigSpec> expandConfigLine(std::string_view line, int& next_group)
   for (std::size_t i = 1; i < parts.size(); ++i) {
     const std::size_t eq = parts[i].find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == parts[i].size()) {
-      throw UsageError("field '" + parts[i] + "' is not key=value");
+      throw UsageError("field " + quoteValue(parts[i]) + " is not key=value");
     }
     Field f{parts[i].substr(0, eq), split(parts[i].substr(eq + 1), '|')};
     if (std::any_of(fields.begin(), fields.end(), [&](const Field& g) { return g.key == f.key; })) {

@@ -21,13 +21,13 @@ std::optional<Status> parseStatus(std::string_view text) {
     if (statusName(s) == text) return s;
   return std::nullopt;
 }
-namespace {
-
-constexpr int kResamples = 2000;
-
 bool reportsGpu(const ConfigResult& r) {
   return r.timing_source == "gpu-query";
 }
+
+namespace {
+
+constexpr int kResamples = 2000;
 
 int repetitionOf(const ConfigResult& r, std::size_t i) {
   return i < r.repetition.size() ? r.repetition[i] : 0;

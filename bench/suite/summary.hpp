@@ -45,6 +45,10 @@ struct RepetitionSplit {
   RepetitionSplit(const RepetitionSplit&) = delete;
   RepetitionSplit& operator=(const RepetitionSplit&) = delete;
 };
+// Whether the result's statistics are of GL_TIME_ELAPSED (timing_source gpu-query) rather than
+// the wall clock.
+bool reportsGpu(const ConfigResult& r);
+
 RepetitionSplit splitByRepetition(const ConfigResult& r);
 
 }  // namespace texbench

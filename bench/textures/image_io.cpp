@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "core/errors.hpp"
 
@@ -19,35 +20,6 @@ std::string lowerExtension(const std::string& path) {
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
-}
-
-// Writes through a temporary in the target's directory, renamed into place on success.
-void writeAtomically(const std::string& path, int width, int height, int channels, OIIO::TypeDesc file_type,
-                     OIIO::TypeDesc memory_type, const void* pixels) {
-  const std::filesystem::path target(path);
-  // The extension stays last so that OpenImageIO picks the format from the temporary's name too.
-  std::filesystem::path temp = target;
-  // (Built with append: GCC 12 misreports "literal" + string here as an overlapping memcpy.)
-  temp.replace_filename(std::string(".")
-                            .append(target.stem().string())
-                            .append(".tmp")
-                            .append(std::to_string(::getpid()))
-                            .append(target.extension().string()));
-  auto out = OIIO::ImageOutput::create(temp.string());
-  if (!out) throw UsageError("cannot write image '" + path + "': " + oneLine(OIIO::geterror()));
-  const OIIO::ImageSpec spec(width, height, channels, file_type);
-  const bool ok = out->open(temp.string(), spec) && out->write_image(memory_type, pixels) && out->close();
-  if (!ok) {
-    const std::string why = out->geterror();
-    std::remove(temp.string().c_str());
-    throw UsageError("cannot write image '" + path + "': " + oneLine(why));
-  }
-  std::error_code ec;
-  std::filesystem::rename(temp, target, ec);
-  if (ec) {
-    std::remove(temp.string().c_str());
-    throw UsageError("cannot write image '" + path + "': " + ec.message());
-  }
 }
 
 // libpng prints its own "libpng error: ..." lines to stderr on a corrupt file before OpenImageIO
@@ -87,6 +59,59 @@ std::unique_ptr<OIIO::ImageInput> openInput(const std::string& path) {
   if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
     throw UsageError("image '" + path + "' has no pixels");
   return in;
+}
+
+// Why the file just written does not read back whole at its size, or "" when it does.
+std::string unreadableReason(const std::string& path, int width, int height) {
+  std::unique_ptr<OIIO::ImageInput> in;
+  {
+    const QuietStderr quiet;
+    in = OIIO::ImageInput::open(path);
+  }
+  if (!in) return "it does not read back: " + OIIO::geterror();
+  const OIIO::ImageSpec spec = in->spec();
+  if (spec.width != width || spec.height != height) return "it reads back at another size";
+  std::vector<float> pixels(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
+                            static_cast<std::size_t>(spec.nchannels));
+  bool ok = false;
+  {
+    const QuietStderr quiet;
+    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
+  }
+  return ok ? "" : "it does not read back whole: " + in->geterror();
+}
+
+// Writes through a temporary in the target's directory, renamed into place on success.
+void writeAtomically(const std::string& path, int width, int height, int channels, OIIO::TypeDesc file_type,
+                     OIIO::TypeDesc memory_type, const void* pixels) {
+  const std::filesystem::path target(path);
+  // The extension stays last so that OpenImageIO picks the format from the temporary's name too.
+  std::filesystem::path temp = target;
+  // (Built with append: GCC 12 misreports "literal" + string here as an overlapping memcpy.)
+  temp.replace_filename(std::string(".")
+                            .append(target.stem().string())
+                            .append(".tmp")
+                            .append(std::to_string(::getpid()))
+                            .append(target.extension().string()));
+  auto out = OIIO::ImageOutput::create(temp.string());
+  if (!out) throw UsageError("cannot write image '" + path + "': " + oneLine(OIIO::geterror()));
+  const auto fail = [&](const std::string& why) {
+    std::remove(temp.string().c_str());
+    throw WriteError("cannot write image '" + path + "': " + oneLine(why));
+  };
+  const OIIO::ImageSpec spec(width, height, channels, file_type);
+  // A file that cannot be created (no such directory, not writable) is a bad path, exit 2; one
+  // that cannot be written once open (a full disk) is a failed run, exit 1.
+  if (!out->open(temp.string(), spec))
+    throw UsageError("cannot write image '" + path + "': " + oneLine(out->geterror()));
+  if (!(out->write_image(memory_type, pixels) && out->close())) fail(out->geterror());
+  // OpenImageIO's PNG writer can report success for a file the disk had no room for (a 0-byte
+  // PNG, measured on a full tmpfs): the file is read back whole before it takes the name.
+  if (const std::string why = unreadableReason(temp.string(), width, height); !why.empty())
+    fail(why + " (disk full?)");
+  std::error_code ec;
+  std::filesystem::rename(temp, target, ec);
+  if (ec) fail(ec.message());
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ TextureSpec parseTextureSpec(std::string_view text) {
     spec.source = std::string(text);
     return spec;
   }
-  throw UsageError("unknown texture '" + std::string(text) + "'; use one of " + names +
+  throw UsageError("unknown texture " + quoteValue(text) + "; use one of " + names +
                    "or a path to an image file");
 }
 

@@ -62,6 +62,34 @@ class Compare : public ScratchDir {
     }
     ASSERT_GT(hit, 10) << config << " has samples in the fixture";
     spit(dir + "/samples.csv", out);
+    // And its row of results.csv, as a run that measured those frames would have written it:
+    // readers check that median_ms is the samples' median.
+    std::stringstream rin(slurp(dir + "/results.csv"));
+    std::string rout, header;
+    std::getline(rin, header);
+    std::vector<std::string> columns;
+    {
+      std::stringstream hs(header);
+      for (std::string x; std::getline(hs, x, ',');) columns.push_back(x);
+    }
+    rout = header + "\n";
+    while (std::getline(rin, line)) {
+      if (line.rfind(config + ",", 0) == 0) {
+        std::vector<std::string> f;
+        std::stringstream ls(line);
+        for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+        for (std::size_t i = 0; i < f.size() && i < columns.size(); ++i) {
+          const std::string& c = columns[i];
+          const bool frame_time = c.size() > 3 && c.ends_with("_ms") && c != "compile_ms" && c != "gpu_median_ms";
+          if (frame_time && !f[i].empty()) f[i] = std::to_string(std::stod(f[i]) * factor);
+        }
+        line.clear();
+        for (std::size_t i = 0; i < f.size(); ++i) line += (i ? "," : "") + f[i];
+        if (f.size() < columns.size()) line += ",";  // getline drops an empty last field
+      }
+      rout += line + "\n";
+    }
+    spit(dir + "/results.csv", rout);
   }
   CommandResult compare(std::vector<std::string> args) {
     args.insert(args.begin(), "compare");
@@ -197,6 +225,8 @@ TEST_F(Compare, ARunKilledMidwayDoesNotPassTheGate) {
   expectUsageError(compare({TEXBENCH_RUN_FIXTURE, path("killed")}), "never finished");
   expectUsageError(compare({path("killed"), TEXBENCH_RUN_FIXTURE}), "never finished");
   expectUsageError(runTexbench({"matrix", TEXBENCH_RUN_FIXTURE, path("killed")}), "never finished");
+  expectUsageError(runTexbench({"merge", path("killed"), "--out", path("merged")}), "never finished");
+  EXPECT_FALSE(std::filesystem::exists(path("merged"))) << "nothing merged from a killed shard";
 }
 
 }  // namespace texbench::testing

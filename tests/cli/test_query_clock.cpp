@@ -91,7 +91,8 @@ TEST_F(QueryClock, EveryOutputSaysGpuQueryAndGpuTimeNeverExceedsWallTime) {
 
   const nlohmann::json results = readJson(path("run/results.json"));
   EXPECT_EQ(results["context"]["timing_source"], "gpu-query");
-  for (const auto& b : results["benchmarks"]) EXPECT_EQ(b["timing_source"], "gpu-query") << b.dump();
+  for (const auto& b : results["benchmarks"])
+    EXPECT_NE(b["label"].get<std::string>().find("timing_source=gpu-query"), std::string::npos) << b.dump();
 }
 
 TEST_F(QueryClock, CompareJudgesQueryTimedRunsOnTheQueryClock) {

@@ -131,7 +131,11 @@ TEST(ListTechniques, HoldsEveryTechniqueWithFormsAndParameters) {
   const CommandResult r = runTexbench({"list", "--techniques", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out)["techniques"];
-  ASSERT_EQ(j.size(), 16u);
+  // One technique per golden image (each technique's recipe adds one): no count written here.
+  std::size_t goldens = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(TEXBENCH_SOURCE_DIR) + "/tests/data/golden"))
+    goldens += e.path().extension() == ".png" ? 1 : 0;
+  ASSERT_EQ(j.size(), goldens);
   bool found = false;
   for (const auto& t : j) {
     if (t["name"] != "pom") continue;

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -83,6 +84,71 @@ TEST_F(Run, WritesEveryReportWithEveryColumnParseable) {
   }
   EXPECT_EQ(meta["status"], "complete");
   EXPECT_TRUE(std::filesystem::exists(path("out/images/phong_view=45.png")));
+}
+
+namespace {
+
+// The keys Google Benchmark's format gives strings or objects; every other key of an entry is a
+// counter, which the tools that read the format take as a number.
+bool isGoogleBenchmarkTextKey(const std::string& key) {
+  static const std::set<std::string> text = {"name",  "run_name",  "run_type",       "aggregate_name",
+                                             "aggregate_unit", "time_unit", "label", "error_message"};
+  return text.count(key) > 0;
+}
+
+}  // namespace
+
+// results.json read the way the tools that read Google Benchmark's format read it (their rules
+// restated, nothing of theirs vendored): compare.py (tools/gbench/report.py) compares an entry
+// only when it has time_unit, real_time and cpu_time; github-action-benchmark's googlecpp
+// parser takes every entry's real_time as its value. A failed or skipped config must be neither
+// comparable nor a value; every counter a number; aggregates the aggregate of the launches.
+TEST_F(Run, ResultsJsonReadsAsGoogleBenchmarkReadersReadIt) {
+  const std::string suite = write("s.suite", "phong:view=45\nsteep:steps=8:view=30\ntess-displacement\n");
+  const CommandResult r = run({"--suite", suite, "--out", path("out"), "--repetitions", "2", "--fidelity"},
+                              {{"MESA_GL_VERSION_OVERRIDE", "3.3"}});  // tess-displacement cannot run
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = readJson(path("out/results.json"));
+  EXPECT_EQ(j["context"]["json_schema_version"], 1);
+  std::map<std::string, std::vector<nlohmann::json>> iterations;
+  int errors = 0;
+  for (const auto& e : j["benchmarks"]) {
+    for (const auto& [key, value] : e.items()) {
+      if (isGoogleBenchmarkTextKey(key)) {
+        EXPECT_TRUE(value.is_string()) << key << " in " << e["name"];
+      } else {
+        EXPECT_TRUE(value.is_number() || value.is_boolean()) << key << " = " << value << " in " << e["name"];
+      }
+    }
+    const bool comparable = e.contains("time_unit") && e.contains("real_time") && e.contains("cpu_time");
+    if (e.value("error_occurred", false)) {
+      ++errors;
+      EXPECT_FALSE(comparable) << "compare.py would compare a failed config: " << e.dump();
+      EXPECT_FALSE(e.contains("real_time")) << "github-action-benchmark would read it as a time: " << e.dump();
+      EXPECT_NE(e["error_message"].get<std::string>().find("skipped: "), std::string::npos);
+      continue;
+    }
+    EXPECT_TRUE(comparable) << e.dump();
+    EXPECT_GT(e["real_time"].get<double>(), 0) << e.dump();
+    EXPECT_NE(e["label"].get<std::string>().find("timing_source=cpu-wall"), std::string::npos) << e.dump();
+    if (e["run_type"] == "iteration") iterations[e["run_name"]].push_back(e);
+  }
+  EXPECT_EQ(errors, 1);
+  // The aggregates aggregate: the mean entry's times and counters are the means of the two
+  // launches' entries, the stddev entry their standard deviation (counters that do not vary
+  // between launches have one of 0).
+  for (const auto& e : j["benchmarks"]) {
+    if (e["run_type"] != "aggregate" || e.value("aggregate_name", "") != "mean") continue;
+    const auto& its = iterations[e["run_name"]];
+    ASSERT_EQ(its.size(), 2u) << e["run_name"];
+    for (const char* key : {"real_time", "cpu_time", "median_ms", "frames", "triangles"}) {
+      const double mean = (its[0][key].get<double>() + its[1][key].get<double>()) / 2;
+      EXPECT_NEAR(e[key].get<double>(), mean, 1e-9 * mean) << key << " of " << e["name"];
+    }
+    EXPECT_NE(its[0]["median_ms"], its[1]["median_ms"]) << "each launch has its own median";
+  }
+  for (const auto& e : j["benchmarks"])
+    if (e.value("aggregate_name", "") == "stddev") EXPECT_EQ(e["triangles"], 0) << e["name"];
 }
 
 TEST_F(Run, ListFilterAndShardSelectConfigs) {

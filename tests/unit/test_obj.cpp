@@ -94,7 +94,13 @@ TEST_F(ObjTest, EveryMalformedFileNamesItsLine) {
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", ":4: a face needs at least three corners"},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/5 2 3\n", ":4: texture coordinate index 5 is out of range"},
       {"hello world\nv 0 0 0\n", ":1: unknown statement 'hello'"},
-      {"v 0 0\nv 1 0 0\n", ":1: 'v' needs 3 numbers"},
+      {"v 0 0\nv 1 0 0\n", ":1: 'v' takes 3 to 7 numbers; this line has 2"},
+      // The count named is the line's, not the least the statement takes.
+      {"v 0 0 0\nvt 0 0 0 0\n", ":2: 'vt' takes 1 to 3 numbers; this line has 4"},
+      {"vn 0 0\n", ":1: 'vn' takes 3 numbers; this line has 2"},
+      // A huge token is quoted in part, a NUL in it shown, so the message stays one short line.
+      {"v 0 0 0\nv 1 " + std::string(5000000, '9') + "x 0\n", "... (5000001 characters) is not a number"},
+      {std::string("v 0 0 0\nv 1 2\x00" "3 0\n", 16), "not an OBJ text file"},
       {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", ":4: 'x' is not an index"},
       // A slash with no index after it: tinyobjloader read the next corner's number as the
       // index, unbounded (an out-of-bounds read before the validator refused these).
@@ -115,6 +121,7 @@ TEST_F(ObjTest, EveryMalformedFileNamesItsLine) {
     EXPECT_NE(what.find(path), std::string::npos) << what;
     EXPECT_NE(what.find(c.expect), std::string::npos) << "for\n" << c.text << "got: " << what;
     EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_LT(what.size(), path.size() + 200) << "a message one can read: " << what.substr(0, 300);
   }
 }
 

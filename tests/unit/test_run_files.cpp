@@ -2,6 +2,8 @@
 // CSV reader's edge cases and errors; combining repetitions into one result.
 #include <gtest/gtest.h>
 
+#include <sstream>
+
 #include <filesystem>
 #include <fstream>
 #include <tuple>
@@ -166,7 +168,7 @@ TEST_F(RunFiles, OnlySchemaOneIsRead) {
   EXPECT_NO_THROW(readRun(dir_.string()));
   // What merge and compare once took for schema 1: a string, a fraction, other numbers, one
   // past 2^64 (a float to the parser), null, an array, and a long value quoted only in part.
-  const std::string deep = std::string(500, '[') + std::string(500, ']');
+  const std::string deep = std::string(60, '[') + std::string(60, ']');  // deeper is refused before (64 levels)
   for (const std::string bad : {"2", "\"1\"", "1.5", "-1", "null", "[1]", "18446744073709551617", deep.c_str()}) {
     std::string changed = meta;
     changed.replace(changed.find("\"schema\": 1,"), 12, "\"schema\": " + bad + ",");
@@ -283,7 +285,39 @@ TEST_F(RunFiles, ReaderErrorsNameTheFileAndTheProblem) {
   EXPECT_NE(message(path("r")).find("'other' is not in results.csv"), std::string::npos);
   write("r/samples.csv", samples + "phong:view=45,20,1.0,,0,\n");
   EXPECT_NE(message(path("r")).find("has 20 frames but samples.csv holds 21"), std::string::npos);
+  // Every frame time possible, but not the frames results.csv was summarised from: its median
+  // is no longer theirs (the gate would judge frames nobody reported).
+  {
+    std::istringstream lines(samples);
+    std::string doubled, line;
+    std::getline(lines, line);
+    doubled = line + "\n";
+    while (std::getline(lines, line)) {
+      std::vector<std::string> f;
+      std::stringstream fields(line);
+      for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+      f[2] = std::to_string(2 * std::stod(f[2]));
+      for (std::size_t k = 0; k < f.size(); ++k) doubled += (k ? "," : "") + f[k];
+      doubled += (line.back() == ',' ? ",\n" : "\n");
+    }
+    write("r/samples.csv", doubled);
+    EXPECT_NE(message(path("r")).find("results.csv and samples.csv are not one run's"), std::string::npos)
+        << message(path("r"));
+  }
   write("r/samples.csv", samples);
+  EXPECT_EQ(message(path("r")), "no error");
+  // A meta.json nested far deeper than texbench writes: refused before anything walks it (the
+  // serializers recurse; 100000 levels overflowed the stack of compare and merge).
+  {
+    const std::string meta = [&] {
+      std::ifstream in(path("r/meta.json"));
+      return std::string(std::istreambuf_iterator<char>(in), {});
+    }();
+    write("r/meta.json", "{\"renderer\": " + std::string(100000, '[') + std::string(100000, ']') + "}");
+    EXPECT_NE(message(path("r")).find("nests values more than 64 levels deep"), std::string::npos)
+        << message(path("r")).substr(0, 200);
+    write("r/meta.json", meta);
+  }
   write("r/results.csv", "name,technique\nphong,phong\n");
   EXPECT_NE(message(path("r")).find("no 'form' column"), std::string::npos);
   write("r/results.csv", "");

@@ -1,0 +1,43 @@
+#pragma once
+// What the fuzz targets share: the input as text, a scratch directory of the process's own
+// for parsers that read files (OBJ import, run directories, images), and the rule of every
+// target: a parser of outside input may refuse it only with texbench's UsageError (the one-line
+// error a user sees, exit 2); any other exception, a crash or a sanitizer report is a finding.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace texbench::fuzz {
+
+inline std::string text(const std::uint8_t* data, std::size_t size) {
+  return std::string(reinterpret_cast<const char*>(data), size);
+}
+
+// DIR/name written with `bytes`; DIR is this process's, made once.
+inline std::string scratchFile(const std::string& name, const std::string& bytes) {
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() / ("texbench-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
+  }();
+  const std::filesystem::path p = dir / name;
+  std::ofstream(p, std::ios::binary) << bytes;
+  return p.string();
+}
+
+// Runs `parse`; refusing the input with a UsageError is the expected outcome for bad input.
+template <class Parse>
+void refusedOrAccepted(Parse&& parse) {
+  try {
+    parse();
+  } catch (const UsageError&) {
+  }
+}
+
+}  // namespace texbench::fuzz
