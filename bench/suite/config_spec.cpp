@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <variant>
 
@@ -46,7 +48,11 @@ std::string_view trim(std::string_view s) {
 
 int integer(const std::string& key, const std::string& v) {
   const double d = parseNumber(key, v);
-  if (d != static_cast<int>(d)) throw UsageError(key + " " + quoteValue(v) + " is not a whole number");
+  // Range first: casting a double beyond int is undefined behaviour (found by fuzzing:
+  // texture-size=1.6e76).
+  if (!(d >= std::numeric_limits<int>::min() && d <= std::numeric_limits<int>::max()))
+    throw UsageError(key + " " + quoteValue(v) + " is out of range");
+  if (d != std::floor(d)) throw UsageError(key + " " + quoteValue(v) + " is not a whole number");
   return static_cast<int>(d);
 }
 

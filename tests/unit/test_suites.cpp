@@ -75,6 +75,10 @@ TEST(ConfigSpec, BadFieldsNameThemselves) {
   EXPECT_NE(error("relief:view=1:view=2").find("given twice"), std::string::npos);
   EXPECT_NE(error("tess-displacement:level=100").find("level 100 is outside"), std::string::npos);
   EXPECT_NE(error("relief:tess=8.5").find("not a whole number"), std::string::npos);
+  // Beyond an int: refused, never cast (undefined behaviour; found by fuzzing).
+  EXPECT_NE(error("relief:texture-size=1e76").find("texture-size '1e76' is out of range"), std::string::npos)
+      << error("relief:texture-size=1e76");
+  EXPECT_NE(error("relief:tess=-3e9").find("out of range"), std::string::npos);
   // The scene fields, refused up front with the names they could have been.
   EXPECT_NE(error("phong:mesh=plnae").find("unknown mesh 'plnae'; use one of plane, "), std::string::npos)
       << error("phong:mesh=plnae");
