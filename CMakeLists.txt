@@ -25,9 +25,26 @@ if(TEXBENCH_FUZZ)
 endif()
 if(TEXBENCH_SANITIZE)
   # -O1: what ASan's authors advise, and the unit tests' simulations run twice as fast as at -O0.
+  # -Wno-maybe-uninitialized: GCC 12's flow analysis of instrumented code at -O1 flags
+  # std::function inside <regex> (a false positive; the debug and release builds keep the warning).
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer -O1)
+                      -fno-omit-frame-pointer -O1 -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  # Every executable of this build links tests/sanitizers/no_dlclose.c's no-op dlclose, so the
+  # GL drivers Mesa unloads stay mapped until LeakSanitizer names them (lsan.supp). Linked, not
+  # preloaded: a preload would reach every child a test starts (/bin/sh, python3) as well.
+  # --no-as-needed: nothing calls into it by name, yet it must stay among the libraries.
+  add_library(texbench_no_dlclose SHARED tests/sanitizers/no_dlclose.c)
+  target_compile_options(texbench_no_dlclose PRIVATE -fno-sanitize=all)
+  target_link_options(texbench_no_dlclose PRIVATE -fno-sanitize=all)
+  add_link_options(LINKER:--no-as-needed)
+  link_libraries(texbench_no_dlclose)
+endif()
+
+# A unity build (scripts/build asan) includes each .cpp into a batch file, so GCC takes it for a
+# header and warns of every test fixture in an anonymous namespace: not a fault in a .cpp.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-subobject-linkage>)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")

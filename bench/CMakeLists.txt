@@ -136,8 +136,10 @@ target_link_libraries(texbench_core
   PUBLIC glad_gl glm::glm
   PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO tinyobjloader::tinyobjloader Threads::Threads
           nlohmann_json::nlohmann_json)
+# -Wno-missing-field-initializers: techniques are designated initialisers that leave the fields
+# they do not use at their defaults on purpose, which GCC 12 warns of anyway.
 target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
-                                             -Wno-sign-conversion)
+                                             -Wno-sign-conversion -Wno-missing-field-initializers)
 
 add_executable(texbench
   cli/main.cpp

@@ -135,10 +135,20 @@ add_test(NAME scripts.check_layers COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DI
                                            "${PROJECT_SOURCE_DIR}/bench")
 set_tests_properties(scripts.check_layers PROPERTIES LABELS scripts)
 
-# The sanitizer build's no-op dlclose (tests/sanitizers/no_dlclose.c), preloaded by scripts/test.
+
+# The sanitizer build checks itself: each canary commits one fault on purpose and its test
+# passes only on the sanitizer's report (a suppression or option that hid it would fail it).
 if(TEXBENCH_SANITIZE)
-  add_library(texbench_no_dlclose SHARED sanitizers/no_dlclose.c)
-  # Built without the sanitizers: it is loaded beside them, not checked by them.
-  target_compile_options(texbench_no_dlclose PRIVATE -fno-sanitize=all)
-  target_link_options(texbench_no_dlclose PRIVATE -fno-sanitize=all)
+  add_executable(sanitizer_canary sanitizers/canary.cpp)
+  foreach(mode_report IN ITEMS "leak|LeakSanitizer: detected memory leaks"
+                               "heap-overflow|AddressSanitizer: heap-buffer-overflow"
+                               "float-cast|runtime error: 1e\\+300 is outside the range")
+    string(REPLACE "|" ";" parts "${mode_report}")
+    list(GET parts 0 mode)
+    list(GET parts 1 report)
+    add_test(NAME sanitizers.${mode} COMMAND sanitizer_canary ${mode})
+    # abort_on_error=0 here alone: ctest fails a test a signal ended whatever it printed.
+    set_tests_properties(sanitizers.${mode} PROPERTIES LABELS sanitizers PASS_REGULAR_EXPRESSION "${report}"
+                         ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::abort_on_error=0")
+  endforeach()
 endif()

@@ -57,7 +57,7 @@ float longitude(const glm::vec3& d) {
   return u < 0 ? u + 1.0f : u;
 }
 
-struct Context {
+struct MappingFrame {
   Mapping mapping;
   glm::vec3 centre;
   float scale;  // largest bounding-box side
@@ -66,7 +66,7 @@ struct Context {
 };
 
 // The UVs of one triangle's corners under the mapping, seams resolved within the triangle.
-std::array<glm::vec2, 3> triangleUvs(const Context& c, const std::array<glm::vec3, 3>& p) {
+std::array<glm::vec2, 3> triangleUvs(const MappingFrame& c, const std::array<glm::vec3, 3>& p) {
   std::array<glm::vec3, 3> d{p[0] - c.centre, p[1] - c.centre, p[2] - c.centre};
   std::array<glm::vec2, 3> uv{};
   switch (c.mapping) {
@@ -120,14 +120,14 @@ std::array<glm::vec2, 3> triangleUvs(const Context& c, const std::array<glm::vec
   return uv;
 }
 
-struct CornerKey {
+struct UvCornerKey {
   std::uint32_t vertex;
   std::uint32_t u_bits;
   std::uint32_t v_bits;
-  bool operator==(const CornerKey&) const = default;
+  bool operator==(const UvCornerKey&) const = default;
 };
-struct CornerHash {
-  std::size_t operator()(const CornerKey& k) const noexcept {
+struct UvCornerHash {
+  std::size_t operator()(const UvCornerKey& k) const noexcept {
     std::uint64_t h = k.vertex * 0x9E3779B97F4A7C15ull;
     h ^= (static_cast<std::uint64_t>(k.u_bits) << 32 | k.v_bits) + 0x7F4A7C15ull + (h << 6) + (h >> 2);
     return static_cast<std::size_t>(h);
@@ -173,10 +173,10 @@ void applyMapping(MeshData& mesh, Mapping mapping) {
   }
   const Bounds b = bounds(mesh);
   const glm::vec3 size = b.size();
-  const Context c{mapping, b.centre(), std::max({size.x, size.y, size.z, 1e-30f}), b.min.y, size.y};
+  const MappingFrame c{mapping, b.centre(), std::max({size.x, size.y, size.z, 1e-30f}), b.min.y, size.y};
   std::vector<Vertex> out;
   out.reserve(mesh.vertices.size() + mesh.vertices.size() / 8);
-  std::unordered_map<CornerKey, std::uint32_t, CornerHash> seen;
+  std::unordered_map<UvCornerKey, std::uint32_t, UvCornerHash> seen;
   seen.reserve(mesh.vertices.size() * 2);
   for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const std::array<std::uint32_t, 3> idx{mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
@@ -184,7 +184,7 @@ void applyMapping(MeshData& mesh, Mapping mapping) {
                                      mesh.vertices[idx[2]].position};
     const std::array<glm::vec2, 3> uv = triangleUvs(c, p);
     for (int i = 0; i < 3; ++i) {
-      const CornerKey key{idx[i], bits(uv[i].x), bits(uv[i].y)};
+      const UvCornerKey key{idx[i], bits(uv[i].x), bits(uv[i].y)};
       auto [it, inserted] = seen.try_emplace(key, static_cast<std::uint32_t>(out.size()));
       if (inserted) {
         Vertex v = mesh.vertices[idx[i]];

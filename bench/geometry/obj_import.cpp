@@ -32,12 +32,12 @@ std::string readText(const std::string& path, const MemoryBudget& budget) {
   return ss.str();
 }
 
-struct CornerKey {
+struct ObjCornerKey {
   int v, vt, vn;
-  bool operator==(const CornerKey&) const = default;
+  bool operator==(const ObjCornerKey&) const = default;
 };
-struct CornerHash {
-  std::size_t operator()(const CornerKey& k) const noexcept {
+struct ObjCornerHash {
+  std::size_t operator()(const ObjCornerKey& k) const noexcept {
     return (static_cast<std::size_t>(k.v) * 73856093u) ^ (static_cast<std::size_t>(k.vt + 1) * 19349663u) ^
            (static_cast<std::size_t>(k.vn + 1) * 83492791u);
   }
@@ -97,14 +97,14 @@ MeshData importObj(const std::string& path, const MemoryBudget& budget) {
   }
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
   MeshData mesh;
-  std::unordered_map<CornerKey, std::uint32_t, CornerHash> seen;
+  std::unordered_map<ObjCornerKey, std::uint32_t, ObjCornerHash> seen;
   bool all_normals = true;
   bool all_uvs = true;
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     for (const tinyobj::index_t& i : shape.mesh.indices) {
       all_normals = all_normals && i.normal_index >= 0;
       all_uvs = all_uvs && i.texcoord_index >= 0;
-      const CornerKey key{i.vertex_index, i.texcoord_index, i.normal_index};
+      const ObjCornerKey key{i.vertex_index, i.texcoord_index, i.normal_index};
       auto [it, inserted] = seen.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
       if (inserted) {
         // The validator has checked every index; this holds the line should the two parsers

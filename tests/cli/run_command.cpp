@@ -15,7 +15,6 @@
 #include <thread>
 
 namespace texbench::testing {
-namespace {
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -23,6 +22,8 @@ std::string slurp(const std::string& path) {
   ss << in.rdbuf();
   return ss.str();
 }
+
+namespace {
 
 // Starts TEXBENCH_BINARY with stdout and stderr on the given descriptors.
 pid_t start(const std::vector<std::string>& args, int out_fd, int err_fd,

@@ -30,6 +30,9 @@ int waitTexbench(int pid, int timeout_s = 120);
 // texbench's CSV with code that is not texbench's.
 std::vector<std::vector<std::string>> readCsv(const std::string& path);
 
+// A whole file as bytes ("" when it cannot be read: the caller's expectation then fails).
+std::string slurp(const std::string& path);
+
 // Lines of text without the trailing newline.
 std::vector<std::string> lines(const std::string& text);
 

@@ -21,13 +21,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kFast = {"--size", "48x48", "--min-time", "0.05", "--max-time", "0.15"};
+const std::vector<std::string> kAbFast = {"--size", "48x48", "--min-time", "0.05", "--max-time", "0.15"};
 
 class Ab : public ScratchDir {
  protected:
   CommandResult ab(std::vector<std::string> args, bool quiet = true) {
     args.insert(args.begin(), {"ab", "--base-exe", TEXBENCH_BINARY});
-    args.insert(args.end(), kFast.begin(), kFast.end());
+    args.insert(args.end(), kAbFast.begin(), kAbFast.end());
     if (quiet) args.push_back("--quiet");
     return runTexbench(args, {}, 300);
   }

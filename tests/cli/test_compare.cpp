@@ -24,13 +24,6 @@ namespace fs = std::filesystem;
 
 const std::string kSlowed = "phong:mesh=torus:tess=32:view=45";
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 void spit(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;
 }

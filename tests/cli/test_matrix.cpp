@@ -15,7 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char kSuite[] = "texture:view=45\nnormal:view=45\nrelief:steps=6,2:form=unrolled|uniform:view=45\n";
+const char kMatrixSuite[] = "texture:view=45\nnormal:view=45\nrelief:steps=6,2:form=unrolled|uniform:view=45\n";
 
 class MatrixCli : public ScratchDir {
  protected:
@@ -32,8 +32,8 @@ class MatrixCli : public ScratchDir {
 }  // namespace
 
 TEST_F(MatrixCli, TwoStacksSideBySide) {
-  measure(path("llvmpipe"), kSuite, {});
-  measure(path("softpipe"), kSuite, {"--backend", "osmesa", "--driver", "softpipe"});
+  measure(path("llvmpipe"), kMatrixSuite, {});
+  measure(path("softpipe"), kMatrixSuite, {"--backend", "osmesa", "--driver", "softpipe"});
   const CommandResult r = runTexbench({"matrix", path("llvmpipe"), path("softpipe"), "--out", path("m")}, {}, 60);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("4 configs on 2 renderers (llvmpipe (egl), softpipe (osmesa))"), std::string::npos) << r.out;

@@ -17,14 +17,14 @@ namespace texbench::testing {
 namespace {
 
 const std::vector<std::string> kSoftpipe = {"--backend", "osmesa", "--driver", "softpipe"};
-const std::vector<std::string> kFast = {"--size", "32x32", "--min-time", "0.1", "--max-time", "0.4", "--quiet"};
-const char kSuite[] = "phong:view=45\nrelief:steps=6,2:form=unrolled|uniform:view=45\n";
+const std::vector<std::string> kQueryFast = {"--size", "32x32", "--min-time", "0.1", "--max-time", "0.4", "--quiet"};
+const char kQuerySuite[] = "phong:view=45\nrelief:steps=6,2:form=unrolled|uniform:view=45\n";
 
 class QueryClock : public ScratchDir {
  protected:
   CommandResult run(const std::string& out, std::vector<std::string> extra = {}) {
-    const std::string suite = write("s.suite", kSuite);
-    std::vector<std::string> args = with(with({"run", "--suite", suite, "--out", out}, kSoftpipe), kFast);
+    const std::string suite = write("s.suite", kQuerySuite);
+    std::vector<std::string> args = with(with({"run", "--suite", suite, "--out", out}, kSoftpipe), kQueryFast);
     return runTexbench(with(args, extra), {}, 120);
   }
 };
@@ -113,11 +113,11 @@ TEST_F(QueryClock, CompareJudgesQueryTimedRunsOnTheQueryClock) {
 }
 
 TEST_F(QueryClock, AbMeasuresBothSidesOnTheQueryClock) {
-  const std::string suite = write("s.suite", kSuite);
+  const std::string suite = write("s.suite", kQuerySuite);
   const CommandResult r = runTexbench(with(with({"ab", "--base-exe", TEXBENCH_BINARY, "--suite", suite, "--out",
                                                      path("ab"), "--repetitions", "2", "--max-repetitions", "2"},
                                                     kSoftpipe),
-                                             kFast),
+                                             kQueryFast),
                                       {}, 300);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   for (const std::string side : {"base", "current"}) {

@@ -21,14 +21,14 @@
 namespace texbench::testing {
 namespace {
 
-const std::vector<std::string> kFast = {"--size",     "48x48", "--min-time", "0.05",
+const std::vector<std::string> kRunFast = {"--size",     "48x48", "--min-time", "0.05",
                                         "--max-time", "0.2",   "--quiet"};
 
 class Run : public ScratchDir {
  protected:
   CommandResult run(std::vector<std::string> args, const std::map<std::string, std::string>& env = {}) {
     args.insert(args.begin(), "run");
-    args.insert(args.end(), kFast.begin(), kFast.end());
+    args.insert(args.end(), kRunFast.begin(), kRunFast.end());
     return runTexbench(args, env, 120);
   }
 };

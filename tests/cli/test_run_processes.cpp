@@ -19,7 +19,7 @@
 namespace texbench::testing {
 namespace {
 
-const std::vector<std::string> kFast = {"--size", "48x48", "--min-time", "0.05", "--max-time", "0.2", "--quiet"};
+const std::vector<std::string> kProcessFast = {"--size", "48x48", "--min-time", "0.05", "--max-time", "0.2", "--quiet"};
 
 // The child processes of `pid` (Linux's /proc/PID/task/PID/children).
 std::vector<int> childrenOf(int pid) {
@@ -36,7 +36,7 @@ class Processes : public ScratchDir {};
 TEST_F(Processes, RepetitionsRunInFreshProcessesAndStayApart) {
   const std::string suite = write("s.suite", "phong:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\n");
   const CommandResult r =
-      runTexbench(with({"run", "--suite", suite, "--out", path("out"), "--repetitions", "2"}, kFast), {}, 180);
+      runTexbench(with({"run", "--suite", suite, "--out", path("out"), "--repetitions", "2"}, kProcessFast), {}, 180);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = readCsv(path("out/results.csv"));
   ASSERT_EQ(rows.size(), 4u);
@@ -196,7 +196,7 @@ TEST_F(Processes, MergeJoinsShardsIntoTheWholeSuite) {
   ASSERT_EQ(whole.size(), 6u);
   for (const char* s : {"1/3", "2/3", "3/3"}) {
     const std::string dir = path(std::string("shard") + s[0]);
-    const CommandResult r = runTexbench(with({"run", "--suite", suite, "--shard", s, "--out", dir}, kFast), {}, 120);
+    const CommandResult r = runTexbench(with({"run", "--suite", suite, "--shard", s, "--out", dir}, kProcessFast), {}, 120);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   const CommandResult m =
@@ -232,7 +232,7 @@ TEST_F(Processes, MergeJoinsShardsIntoTheWholeSuite) {
 
 TEST_F(Processes, AnOutThatHoldsAnotherRunIsRefused) {
   const std::string suite = write("s.suite", "phong:view=45\n");
-  const std::vector<std::string> run = with({"run", "--suite", suite, "--out", path("out")}, kFast);
+  const std::vector<std::string> run = with({"run", "--suite", suite, "--out", path("out")}, kProcessFast);
   ASSERT_EQ(runTexbench(run).exit_code, 0);
   const std::string before = readCsv(path("out/results.csv")).at(1).at(0);
   expectUsageError(runTexbench(run), "exists and is not empty");
