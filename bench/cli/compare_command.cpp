@@ -28,6 +28,7 @@ struct CompareOptions {
   std::string normalize_to;
   std::string format = "text";
   std::uint64_t seed = 1;
+  double drift_pct = kDriftCv * 100;
 };
 
 // A run directory, or its results.json (or any file in it).
@@ -64,6 +65,8 @@ int compare(const CompareOptions& o) {
     throw UsageError("--threshold is a percentage in [0, 100), e.g. 5");
   if (!(o.alpha > 0 && o.alpha < 1)) throw UsageError("--alpha is a probability in (0, 1), e.g. 0.05");
   if (!(o.image_tolerance > 0)) throw UsageError("--image-tolerance is a PSNR in dB above 0, e.g. 40");
+  if (!(o.drift_pct >= 0 && o.drift_pct < 100))
+    throw UsageError("--drift-allowance is a percentage in [0, 100), e.g. 6.8 (0: none)");
   if (o.format != "text" && o.format != "markdown" && o.format != "json")
     throw UsageError("--format '" + o.format + "': use text, markdown or json");
   const RunData base = readRun(runDir(o.base));
@@ -77,6 +80,7 @@ int compare(const CompareOptions& o) {
   co.allow_mismatch = o.allow_mismatch;
   co.normalize_to = o.normalize_to;
   co.image_tolerance_db = o.image_tolerance;
+  co.drift_cv = o.drift_pct / 100;
   const Comparison c = compareRuns(base, current, co, imageDifferences(base, current));
   if (o.format == "json")
     std::cout << compareJson(c, co).dump(2) << '\n';
@@ -103,6 +107,9 @@ std::function<int()> addCompareCommand(CLI::App& app) {
                   "Divide every ratio by this config's ratio (a reference measured in both runs)");
   cmd->add_option("--format", o->format, "text (default), markdown or json");
   cmd->add_option("--seed", o->seed, "Seed of the bootstrap (default 1)");
+  cmd->add_option("--drift-allowance", o->drift_pct,
+                  "Percent a config's median moves between runs, added where the runs cannot show it: "
+                  "single launches, fewer than 8 configs, no --normalize-to (default 6.8; 0: none)");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     return compare(*o);

@@ -23,11 +23,24 @@ std::string method(const Comparison& c, const ComparisonOptions& o) {
                       : "ratio current/base of medians, " + level + " bootstrap CI over " +
                             std::string(unitName(c.unit.value_or(SamplingUnit::frames)));
   m += "; threshold " + fmt("%g%%", o.gate.threshold * 100) + ", Holm-corrected alpha " + fmt("%g", o.gate.alpha);
-  if (!pairs)
+  if (c.drift_widened > 0)
+    m += "; drift allowance added (" + fmt("%.1f%%", o.drift_cv * 100) + " between-run CV)";
+  else if (!pairs)
     m += "; between-run spread " + fmt("%.2f%%", (std::exp(c.between_run_spread) - 1) * 100) + " added";
   if (!c.normalized_to.empty()) m += "; normalized to " + c.normalized_to;
   for (const std::string& x : c.mismatches) m += "; mismatch allowed: " + x;
   return m;
+}
+
+// Why the intervals are wide when the drift allowance was added, and what answers sharper.
+std::string driftNote(const Comparison& c, const ComparisonOptions& o) {
+  if (c.drift_widened == 0) return "";
+  return "note: nothing here shows how far a config moves between launches (" + std::to_string(c.drift_widened) +
+         " configs timed by single launches, fewer than " + std::to_string(kMinConfigsForSpread) +
+         " to estimate the between-run spread, no --normalize-to), so their intervals are widened by the drift "
+         "allowance: config medians vary " + fmt("%.1f%%", o.drift_cv * 100) +
+         " between runs on texbench's machines (--drift-allowance). For a sharper answer measure both builds with "
+         "`texbench ab`, or both runs with --repetitions 3, or pass --normalize-to a config of both.";
 }
 
 std::string interval(double low, double high) {
@@ -86,6 +99,7 @@ std::string compareText(const Comparison& c, const ComparisonOptions& o, bool ma
     out += "|---|---|---:|---|---:|---:|---|---|\n";
     for (const auto& r : rows) out += line(r);
     out += "\n" + method(c, o) + ".\n";
+    if (c.drift_widened > 0) out += "\n" + driftNote(c, o) + "\n";
     return out;
   }
   std::vector<std::size_t> width(kHeader.size());
@@ -104,6 +118,7 @@ std::string compareText(const Comparison& c, const ComparisonOptions& o, bool ma
   out += line(kHeader);
   for (const auto& r : rows) out += line(r);
   out += "\n" + compareSummary(c) + "\n" + method(c, o) + "\n";
+  if (c.drift_widened > 0) out += driftNote(c, o) + "\n";
   return out;
 }
 
@@ -118,6 +133,9 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
   j["level"] = o.gate.level;
   j["normalized_to"] = c.normalized_to;
   j["between_run_spread"] = std::exp(c.between_run_spread) - 1;
+  j["drift_allowance"] = c.drift_widened > 0 ? o.drift_cv : 0.0;  // the between-run CV it stands for
+  j["drift_widened"] = c.drift_widened;
+  j["drift_note"] = driftNote(c, o);
   j["mismatches"] = c.mismatches;
   nlohmann::ordered_json counts = nlohmann::ordered_json::object();
   for (const auto& [v, n] : c.counts) counts[std::string(verdictName(v))] = n;

@@ -122,17 +122,29 @@ ConfigComparison estimateConfig(const ConfigResult& c, const ConfigResult* b, bo
   return row;
 }
 
-// Stage 4: runs made apart differ by more than their frames show: widen every interval by the
-// spread the configs themselves reveal, before any verdict. Pairs of launches show that
-// variation themselves, and their drift cancels: their intervals are left as they are.
-double widenBySpread(std::vector<ConfigComparison>& rows, const std::vector<std::size_t>& estimated, double level) {
+// Stage 4: runs made apart differ by more than their frames show. Every interval is widened
+// before any verdict: by the spread the configs themselves reveal; or, where nothing in the
+// evidence can show it (single launches, fewer configs than the spread needs, no reference
+// config), by the drift allowance, since frames of one launch cannot back a verdict on runs
+// made apart. Pairs of launches show that variation themselves, and their drift cancels: their
+// intervals are left as they are.
+void widenBySpread(Comparison& out, std::vector<ConfigComparison>& rows, const std::vector<std::size_t>& estimated,
+                   const ComparisonOptions& o) {
   std::vector<RatioEstimate> raw;
   for (std::size_t i : estimated)
     if (rows[i].estimate->unit != SamplingUnit::pairs) raw.push_back(*rows[i].estimate);
-  const double spread = betweenRunSpread(raw);
-  for (std::size_t i : estimated)
-    if (rows[i].estimate->unit != SamplingUnit::pairs) rows[i].estimate = withSpread(*rows[i].estimate, spread, level);
-  return spread;
+  out.between_run_spread = betweenRunSpread(raw);
+  const bool unmeasured = raw.size() < kMinConfigsForSpread && o.normalize_to.empty() && o.drift_cv > 0;
+  for (std::size_t i : estimated) {
+    RatioEstimate& e = *rows[i].estimate;
+    if (e.unit == SamplingUnit::pairs) continue;
+    double tau = out.between_run_spread;
+    if (unmeasured && e.unit == SamplingUnit::frames) {
+      tau = out.drift_allowance = driftAllowance(o.drift_cv);
+      ++out.drift_widened;
+    }
+    e = withSpread(e, tau, o.gate.level);
+  }
 }
 
 // Stage 5: the verdicts, Holm-corrected over every estimated config (so all p-values first);
@@ -211,7 +223,7 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
     row.note = "not in the current run";
     rows.push_back(std::move(row));
   }
-  out.between_run_spread = widenBySpread(rows, estimated, o.gate.level);
+  widenBySpread(out, rows, estimated, o);
   judgeAll(rows, estimated, o);
   summariseComparison(out, std::move(rows), estimated);
   return out;

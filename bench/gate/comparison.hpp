@@ -17,6 +17,7 @@ struct ComparisonOptions {
   bool allow_mismatch = false;
   std::string normalize_to;            // a config name measured in both runs, or ""
   double image_tolerance_db = 40;      // a frame below this PSNR against the base drew something else
+  double drift_cv = kDriftCv;          // the drift allowance's between-run CV (0: none; rule.hpp)
 };
 
 struct ConfigComparison {
@@ -35,6 +36,10 @@ struct Comparison {
   std::optional<SamplingUnit> unit;  // the configs' common unit (or mixed); none when nothing was estimated
   std::string normalized_to;
   double between_run_spread = 0;        // tau: added to every config's uncertainty (see rule.hpp)
+  // Where the evidence holds no between-launch variation: the drift allowance (log scale)
+  // added to the uncertainty of the configs timed by frames of single launches, and how many.
+  double drift_allowance = 0;
+  int drift_widened = 0;
   std::vector<std::string> mismatches;  // allowed differences of the two runs ("size 512x512 against 256x256")
   // Something regressed, drew something else, or no longer runs (failed or skipped where the
   // base ran it): the gate's exit 1.

@@ -147,7 +147,7 @@ RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current,
 }
 
 double betweenRunSpread(std::span<const RatioEstimate> estimates) {
-  if (estimates.size() < 8) return 0;
+  if (estimates.size() < kMinConfigsForSpread) return 0;
   std::vector<double> x, se2;
   for (const RatioEstimate& e : estimates) {
     x.push_back(std::log(e.ratio));
@@ -159,6 +159,8 @@ double betweenRunSpread(std::span<const RatioEstimate> estimates) {
   const double spread = 1.4826 * median(dev);
   return std::sqrt(std::max(0.0, spread * spread - median(se2)));
 }
+
+double driftAllowance(double cv) { return cv > 0 ? std::sqrt(2.0) * std::log1p(cv) : 0; }
 
 RatioEstimate withSpread(const RatioEstimate& e, double tau, double level) {
   if (tau <= 0) return e;

@@ -2,6 +2,7 @@
 // The regression gate's decision rule, pure: samples in, a ratio with its interval, a p-value
 // and a verdict out. `texbench compare` feeds it run directories; the tests feed it seeded
 // synthetic samples with known shifts and measure its false-alarm rate and power.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -41,8 +42,18 @@ struct RatioEstimate {
 // a config's median moves between runs made at different times; the scatter of the log ratios
 // across all configs compared can. tau^2 = max(0, (1.4826 MAD)^2 - median(se^2)) over the
 // configs' log ratios (a robust random-effects estimate; MAD about the median, so a change
-// that moves every config alike is not absorbed into it). 0 with fewer than 8 configs.
+// that moves every config alike is not absorbed into it). 0 with fewer than
+// kMinConfigsForSpread configs: too few to tell a spread from a change.
+inline constexpr std::size_t kMinConfigsForSpread = 8;
 double betweenRunSpread(std::span<const RatioEstimate> estimates);
+
+// The drift allowance: what stands in for the spread when the evidence cannot show it (single
+// launches, too few configs to estimate it, no reference config). A config's median moving
+// with coefficient of variation `cv` between runs made apart moves the log ratio of two such
+// runs by sqrt(2) log(1 + cv) (one standard deviation). texbench's own figure here is
+// kDriftCv: config medians varied 6.8% between runs (median CV over five runs, docs/gate.md).
+inline constexpr double kDriftCv = 0.068;
+double driftAllowance(double cv);
 
 // The estimate with the spread added to its uncertainty: the interval becomes
 // exp(log r +- z sqrt(se^2 + tau^2)) and the p-values follow. Unchanged when tau is 0.

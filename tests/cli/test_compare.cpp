@@ -174,6 +174,54 @@ TEST_F(Compare, MissingAndNewConfigsAreReportedNotFailed) {
   EXPECT_EQ(nlohmann::json::parse(back.out)["counts"]["new"], 1);
 }
 
+TEST_F(Compare, ThreeSingleLaunchConfigsGetTheDriftAllowanceAndSaySo) {
+  // The fixture cut to three configs (one launch each): too few to estimate the between-run
+  // spread, so a 10% move, which drift between runs alone makes here, is not flagged, and the
+  // output says why and what to run instead; four times the time is still a regression.
+  const std::vector<std::string> keep = {"phong:mesh=torus:tess=32:view=45", "texture:view=45", "normal:view=45"};
+  const auto cut = [&](const std::string& dir) {
+    for (const char* file : {"results.csv", "samples.csv"}) {
+      std::stringstream in(slurp(dir + "/" + file));
+      std::string out, line;
+      std::getline(in, line);
+      out += line + "\n";
+      while (std::getline(in, line))
+        for (const std::string& k : keep)
+          if (line.rfind(k + ",", 0) == 0) out += line + "\n";
+      spit(dir + "/" + file, out);
+    }
+  };
+  const std::string base = copy("base"), drifted = copy("drifted"), quadrupled = copy("quadrupled");
+  for (const std::string& d : {base, drifted, quadrupled}) cut(d);
+  scale(drifted, keep[0], 1.10);
+  scale(drifted, keep[1], 0.92);
+  for (const std::string& k : keep) scale(quadrupled, k, 4);
+
+  const CommandResult r = compare({base, drifted, "--format", "json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["counts"].value("regressed", 0) + j["counts"].value("improved", 0), 0) << r.out;
+  EXPECT_EQ(j["drift_widened"], 3);
+  EXPECT_NEAR(j["drift_allowance"].get<double>(), 0.068, 1e-12);
+  EXPECT_NE(j["drift_note"].get<std::string>().find("texbench ab"), std::string::npos);
+  const CommandResult text = compare({base, drifted});
+  EXPECT_NE(text.out.find("note: nothing here shows how far a config moves between launches"), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("--repetitions 3"), std::string::npos);
+  EXPECT_NE(text.out.find("drift allowance added (6.8% between-run CV)"), std::string::npos);
+
+  const CommandResult off = compare({base, drifted, "--format", "json", "--drift-allowance", "0"});
+  EXPECT_EQ(off.exit_code, 1) << "the frames alone flag the drift";
+  EXPECT_EQ(nlohmann::json::parse(off.out)["drift_widened"], 0);
+
+  const CommandResult big = compare({base, quadrupled, "--format", "json"});
+  EXPECT_EQ(big.exit_code, 1) << big.out;
+  EXPECT_EQ(nlohmann::json::parse(big.out)["counts"]["regressed"], 3);
+
+  expectUsageError(compare({base, drifted, "--drift-allowance", "-1"}), "--drift-allowance");
+  expectUsageError(compare({base, drifted, "--drift-allowance", "100"}), "--drift-allowance");
+}
+
 TEST_F(Compare, RunsThatCannotBeComparedExitTwo) {
   const std::string other = copy("other");
   std::string meta = slurp(other + "/meta.json");

@@ -360,7 +360,9 @@ TEST(CompareRuns, VerdictsForEveryCase) {
   broken.error = "link error";
   const RunData current = run("current", {result("a", 2, 300, 11), result("b", 3.6, 300, 12), result("fresh", 1, 100, 13),
                                           broken, result("drawn", 0.8, 300, 15, "bb")});
-  const Comparison c = compareRuns(base, current, {}, {{"drawn", 21.5}});
+  ComparisonOptions frames_only;  // the rule on the frames alone (the drift allowance: below)
+  frames_only.drift_cv = 0;
+  const Comparison c = compareRuns(base, current, frames_only, {{"drawn", 21.5}});
   EXPECT_EQ(verdictOf(c, "a"), Verdict::unchanged);
   EXPECT_EQ(verdictOf(c, "b"), Verdict::regressed);
   EXPECT_EQ(verdictOf(c, "gone"), Verdict::missing);
@@ -372,7 +374,74 @@ TEST(CompareRuns, VerdictsForEveryCase) {
   EXPECT_EQ(c.unit, SamplingUnit::frames);
   // The same runs without the slow, broken and changed configs pass.
   const RunData fine = run("fine", {result("a", 2, 300, 11)});
-  EXPECT_FALSE(compareRuns(run("b", {result("a", 2, 300, 1)}), fine, {}, {}).failed());
+  EXPECT_FALSE(compareRuns(run("b", {result("a", 2, 300, 1)}), fine, frames_only, {}).failed());
+}
+
+TEST(GateRule, TheDriftAllowanceIsTheLogRatioOfTwoRunsMovingByTheCv) {
+  // sqrt(2) ln(1.068) = 1.414214 x 0.065787 = 0.093037: one standard deviation of the log ratio
+  // of two runs whose medians each move 6.8% (the between-run CV docs/gate.md measured).
+  EXPECT_NEAR(driftAllowance(kDriftCv), 0.093037, 1e-6);
+  EXPECT_NEAR(driftAllowance(0.10), std::sqrt(2.0) * std::log(1.1), 1e-12);
+  EXPECT_EQ(driftAllowance(0), 0);
+}
+
+TEST(CompareRuns, SingleLaunchesOfFewConfigsCannotBackAVerdictBeyondTheDrift) {
+  // Three configs, one launch each, 300 frames of 5% noise: the frames alone give intervals of
+  // about +-0.6%, so a run made later and 7 to 10% apart by drift alone would be "regressed" and
+  // "improved" (issue 18's three back-to-back runs). With the allowance (+-1.96 x 0.093 on the
+  // log scale, +-20%) nothing is flagged; a change far beyond it (4x the pixels) still is.
+  const RunData base = run("base", {result("p", 2, 300, 1), result("r", 3, 300, 2), result("n", 4, 300, 3)});
+  const RunData later = run("later", {result("p", 2 * 1.08, 300, 11), result("r", 3 * 0.93, 300, 12),
+                                      result("n", 4 * 1.10, 300, 13)});
+  const Comparison c = compareRuns(base, later, {}, {});
+  EXPECT_EQ(c.drift_widened, 3);
+  EXPECT_NEAR(c.drift_allowance, 0.093037, 1e-6);
+  for (const char* name : {"p", "r", "n"}) EXPECT_EQ(verdictOf(c, name), Verdict::inconclusive) << name;
+  EXPECT_FALSE(c.failed());
+  ComparisonOptions none;
+  none.drift_cv = 0;
+  const Comparison bare = compareRuns(base, later, none, {});
+  EXPECT_EQ(bare.drift_widened, 0);
+  EXPECT_EQ(verdictOf(bare, "n"), Verdict::regressed) << "the frames alone flag drift as a regression";
+  EXPECT_EQ(verdictOf(bare, "r"), Verdict::improved);
+
+  const RunData quadrupled = run("4x", {result("p", 2 * 3.2, 300, 21), result("r", 3 * 3.6, 300, 22),
+                                        result("n", 4 * 3.9, 300, 23)});
+  const Comparison big = compareRuns(base, quadrupled, {}, {});
+  for (const char* name : {"p", "r", "n"}) EXPECT_EQ(verdictOf(big, name), Verdict::regressed) << name;
+  EXPECT_TRUE(big.failed());
+}
+
+TEST(CompareRuns, WhereTheEvidenceShowsTheVariationItJudgesAsBefore) {
+  const auto few = [](double factor, std::uint64_t seed) {
+    return std::vector<ConfigResult>{result("p", 2 * factor, 300, seed), result("r", 3, 300, seed + 1),
+                                     result("n", 4, 300, seed + 2)};
+  };
+  // A reference config: drift of the machine cancels in it, so no allowance.
+  ComparisonOptions norm;
+  norm.normalize_to = "r";
+  const Comparison normalised = compareRuns(run("b", few(1, 1)), run("c", few(1.3, 11)), norm, {});
+  EXPECT_EQ(normalised.drift_widened, 0);
+  EXPECT_EQ(verdictOf(normalised, "p"), Verdict::regressed);
+  // Enough configs to estimate the between-run spread: it, not the allowance, is added.
+  std::vector<ConfigResult> eight_base, eight_current;
+  for (int i = 0; i < 8; ++i) {
+    const std::string name = "c" + std::to_string(i);
+    eight_base.push_back(result(name, 2 + i, 300, 100 + static_cast<std::uint64_t>(i)));
+    eight_current.push_back(result(name, (2 + i) * (i == 0 ? 1.3 : 1.0), 300, 200 + static_cast<std::uint64_t>(i)));
+  }
+  const Comparison many = compareRuns(run("b", eight_base), run("c", eight_current), {}, {});
+  EXPECT_EQ(many.drift_widened, 0);
+  EXPECT_EQ(verdictOf(many, "c0"), Verdict::regressed);
+  // Repetitions on both sides: the intervals resample launches, which show the variation.
+  const auto launches = [](const std::string& name, double ms, std::uint64_t seed) {
+    std::vector<ConfigResult> reps;
+    for (int r = 0; r < 3; ++r) reps.push_back(result(name, ms, 200, seed + static_cast<std::uint64_t>(r)));
+    return combineRepetitions(reps, 1);
+  };
+  const Comparison reps = compareRuns(run("b", {launches("p", 2, 1)}), run("c", {launches("p", 2.02, 11)}), {}, {});
+  EXPECT_EQ(reps.unit, SamplingUnit::repetitions);
+  EXPECT_EQ(reps.drift_widened, 0);
 }
 
 TEST(CompareRuns, RefusesWhatCannotBeCompared) {
