@@ -50,6 +50,7 @@ add_library(texbench_core STATIC
   core/child_process.cpp
   core/embedded_files.cpp
   core/errors.cpp
+  core/machine_load.cpp
   core/memory_budget.cpp
   core/parse.cpp
   core/stop_signal.cpp

@@ -14,6 +14,7 @@
 #include "cli/run_options.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
+#include "core/machine_load.hpp"
 #include "core/parse.hpp"
 #include "core/stop_signal.hpp"
 #include "gl/offscreen_target.hpp"
@@ -162,10 +163,14 @@ int abCommand(AbOptions& a) {
     };
   }
   std::vector<GroupSink> sinks;
+  BusyTally busy;  // over both sides' results
   for (auto& w : writers) {
     RunWriter* writer = w.get();
-    sinks.push_back([writer](const std::vector<ConfigResult>& group) {
-      for (const ConfigResult& r : group) writer->add(r);
+    sinks.push_back([writer, &busy](const std::vector<ConfigResult>& group) {
+      for (const ConfigResult& r : group) {
+        writer->add(r);
+        busy.add(r.other_cpu);
+      }
     });
   }
   const std::vector<SideOutcome> outcomes = runLaunched(configs, plan, hooks, sinks);
@@ -187,6 +192,8 @@ int abCommand(AbOptions& a) {
               << writers[0]->failed() + writers[1]->failed() << " failed); judge with: texbench compare " << dir
               << "/base " << dir << "/current\n";
   }
+  // Never silent, --quiet or not (counted over both directories' configs).
+  if (busy.busy > 0) std::cerr << "texbench: ab: " << busy.warning(static_cast<int>(2 * configs.size())) << '\n';
   return stop.stopped() ? 130 : 0;
 }
 

@@ -9,6 +9,7 @@
 #include "cli/run_options.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
+#include "core/machine_load.hpp"
 #include "core/parse.hpp"
 #include "core/stop_signal.hpp"
 #include "core/turns.hpp"
@@ -51,8 +52,12 @@ int runSuiteCommand(const RunOptions& o) {
   RunHooks hooks;
   hooks.stop = stop.flag();
   hooks.turns = turns ? &*turns : nullptr;
+  BusyTally busy;
   const GroupSink write = [&](const std::vector<ConfigResult>& group) {
-    for (const ConfigResult& r : group) writer.add(r);
+    for (const ConfigResult& r : group) {
+      writer.add(r);
+      busy.add(r.other_cpu);
+    }
   };
   hooks.group_done = write;
   if (!o.quiet) {
@@ -84,6 +89,8 @@ int runSuiteCommand(const RunOptions& o) {
               << writer.failed() << " failed, " << writer.skipped() << " skipped; timing "
               << timingSourceName(m.trust.source) << ")\n";
   }
+  // Never silent, --quiet or not: a busy machine moves every number the run wrote.
+  if (!isWorker(o) && busy.busy > 0) std::cerr << "texbench: " << busy.warning(static_cast<int>(configs.size())) << '\n';
   if (stop.stopped()) return 130;
   if (o.plots && !isWorker(o)) {
     const PlotOutcome plots = drawPlots(dir);

@@ -57,7 +57,9 @@ const std::vector<std::string>& resultColumns() {
       // Why it costs what it costs (after ssim; runs written before these lack them): steps
       // taken (--count-steps) and work per frame.
       "steps_linear_mean", "steps_linear_p95", "steps_binary_mean", "steps_shadow_mean", "steps_budget",
-      "fragments", "vertices_shaded", "ns_per_fragment", "tess_evaluations", "samples_passed", "work_source"};
+      "fragments", "vertices_shaded", "ns_per_fragment", "tess_evaluations", "samples_passed", "work_source",
+      // The machine's state while it was measured (after work_source; runs before it lack them).
+      "load_avg", "other_cpu"};
   return columns;
 }
 
@@ -127,7 +129,9 @@ std::vector<std::string> resultFields(const ConfigResult& r) {
           optional(r.nsPerFragment(), timed && r.fragments > 0),
           r.tess_evaluations >= 0 ? std::to_string(r.tess_evaluations) : "",
           r.samples_passed >= 0 ? std::to_string(r.samples_passed) : "",
-          r.work_source};
+          r.work_source,
+          optional(r.load_avg, timed && r.load_avg >= 0),
+          optional(r.other_cpu, timed && r.other_cpu >= 0)};
 }
 
 CsvFile::CsvFile(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {

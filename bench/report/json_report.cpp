@@ -76,6 +76,9 @@ nlohmann::ordered_json constantCounters(const ConfigResult& r) {
     if (r.tess_evaluations >= 0) c["tess_evaluations"] = r.tess_evaluations;
     if (r.samples_passed >= 0) c["samples_passed"] = r.samples_passed;
   }
+  // The machine's state (over launches, the busiest's): a config's, not a launch's, here.
+  if (r.load_avg >= 0) c["load_avg"] = r.load_avg;
+  if (r.other_cpu >= 0) c["other_cpu"] = r.other_cpu;
   return c;
 }
 

@@ -128,6 +128,9 @@ ConfigResult resultOf(const Row& row) {
   r.tess_evaluations = row.integer("tess_evaluations", -1, -1, Row::kCountMax);
   r.samples_passed = row.integer("samples_passed", -1, -1, Row::kCountMax);
   r.work_source = row.text("work_source");
+  if (!row.has("other_cpu")) return r;  // a run from before the machine-state columns
+  r.load_avg = row.number("load_avg", -1);
+  r.other_cpu = row.number("other_cpu", -1);
   return r;
 }
 

@@ -9,6 +9,7 @@
 
 #include "core/errors.hpp"
 #include "core/fnv_hash.hpp"
+#include "core/machine_load.hpp"
 #include "core/turns.hpp"
 #include "geometry/mesh_source.hpp"
 #include "gl/offscreen_target.hpp"
@@ -214,13 +215,19 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
   const auto start = Clock::now();
   double waited = 0, elapsed = 0;
   std::vector<Member*> order = members;
+  // The machine's load over the frames: the whole loop alone; with turns, our turns only (the
+  // other side is meant to run between them).
+  LoadMeter load;
+  if (!hooks.turns) load.begin();
   for (int round = 0; !hooks.stopRequested(); ++round) {
     // Fisher-Yates with the seeded generator: a fresh order every round (the same on both sides
     // of texbench ab, which share the seed, so their turns line up block for block).
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
     for (Member* m : order) {
       const Turn turn(hooks, &waited);  // with turns, every member's block is one
+      if (hooks.turns) load.begin();
       for (int b = 0; b < s.block_frames && !hooks.stopRequested(); ++b) frame(*m, round);
+      if (hooks.turns) load.end();
     }
     elapsed = secondsSince(start) - waited;
     if (elapsed >= s.max_time_s * n) break;
@@ -230,8 +237,12 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
       if (precise(members, s.target_ci)) break;
     }
   }
+  if (!hooks.turns) load.end();
   totals.measure_s += elapsed;
+  const MachineLoad machine = load.result();
   for (Member* m : members) {
+    m->result.load_avg = machine.load_avg;
+    m->result.other_cpu = machine.other_cpu;
     for (double ms : m->cpu_all) totals.frame_s += ms / 1000.0;
     totals.frames += m->cpu_all.size();
     const auto w = static_cast<std::ptrdiff_t>(m->result.warmup_frames);

@@ -64,6 +64,9 @@ struct ConfigResult {
   // empty where not measured, counts -1 where unknown.
   std::string work_source;
   std::int64_t fragments = -1, vertices_shaded = -1, tess_evaluations = -1, samples_passed = -1;
+  // How busy the machine was while it was measured (core/machine_load.hpp; -1: unknown); over
+  // repetitions, the busiest launch's.
+  double load_avg = -1, other_cpu = -1;
 
   // The median frame time per fragment shaded (render/work_counts.hpp).
   double nsPerFragment() const { return texbench::nsPerFragment(median_ms, fragments); }

@@ -151,6 +151,33 @@ TEST_F(Run, ResultsJsonReadsAsGoogleBenchmarkReadersReadIt) {
     if (e.value("aggregate_name", "") == "stddev") EXPECT_EQ(e["triangles"], 0) << e["name"];
 }
 
+TEST_F(Run, EachConfigRecordsTheMachinesLoadAndABusyMachineIsWarnedOf) {
+  const std::string suite = write("one.suite", "phong:mesh=sphere:tess=16:view=45\n");
+  // A child spinning beside the run takes most of a core from it: other_cpu shows it, and the
+  // run says so on stderr although --quiet.
+  const pid_t spinner = fork();
+  ASSERT_GE(spinner, 0);
+  if (spinner == 0) {
+    volatile unsigned spins = 0;
+    while (true) spins = spins + 1;
+  }
+  const CommandResult r = runTexbench({"run", "--suite", suite, "--out", path("busy"), "--size", "48x48", "--min-time",
+                                       "0.6", "--max-time", "1", "--quiet"}, {}, 120);
+  kill(spinner, SIGKILL);
+  waitpid(spinner, nullptr, 0);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = readCsv(path("busy/results.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  const double other = std::stod(rows[1][col(rows[0], "other_cpu")]);
+  EXPECT_GE(std::stod(rows[1][col(rows[0], "load_avg")]), 0);
+  EXPECT_GE(other, 0.25) << "a spinning child is most of a core";
+  EXPECT_NE(r.err.find("texbench: warning: the machine was busy: other processes took up to"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("1 of 1 configs"), std::string::npos) << r.err;
+  const auto j = readJson(path("busy/results.json"));
+  EXPECT_NEAR(j["benchmarks"][0]["other_cpu"].get<double>(), other, 1e-4) << "a numeric counter as well";
+}
+
 TEST_F(Run, ListFilterAndShardSelectConfigs) {
   const CommandResult all = run({"--suite", "default", "--list"});
   ASSERT_EQ(all.exit_code, 0) << all.err;

@@ -51,6 +51,8 @@ ConfigResult timed(const std::string& name, double base, int group, int frames, 
   r.fragments = 3000;
   r.vertices_shaded = 280;
   r.samples_passed = 2048;
+  r.load_avg = 1.25;
+  r.other_cpu = 0.875;
   SplitMix64 rng(static_cast<std::uint64_t>(base * 1000));
   for (int i = 0; i < frames; ++i) {
     r.cpu_ms.push_back(base + static_cast<double>(rng.below(1000)) / 10000.0);
@@ -121,6 +123,8 @@ TEST_F(RunFiles, WhatTheWriterWritesTheReaderReadsBack) {
     EXPECT_EQ(b.vertices_shaded, a.vertices_shaded);
     EXPECT_EQ(b.tess_evaluations, -1);
     EXPECT_EQ(b.samples_passed, a.samples_passed);
+    EXPECT_DOUBLE_EQ(b.load_avg, a.load_avg);
+    EXPECT_DOUBLE_EQ(b.other_cpu, a.other_cpu);
     EXPECT_NEAR(b.nsPerFragment(), a.median_ms * 1e6 / 3000, 1e-3);
   }
   EXPECT_EQ(run.results[1].repetitions, 3);
@@ -152,6 +156,8 @@ TEST_F(RunFiles, ARunWrittenBeforeTheWorkAndStepColumnsStillReads) {
   EXPECT_FALSE(run.results[0].has_steps);
   EXPECT_EQ(run.results[0].fragments, -1);
   EXPECT_EQ(run.results[0].work_source, "");
+  EXPECT_EQ(run.results[0].other_cpu, -1) << "unknown in a run from before the machine-state columns";
+  EXPECT_EQ(run.results[0].load_avg, -1);
 }
 
 TEST_F(RunFiles, OnlySchemaOneIsRead) {

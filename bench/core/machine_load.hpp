@@ -1,0 +1,63 @@
+#pragma once
+// How busy the machine was while a config was measured. On a shared machine another process
+// that takes a core takes it from llvmpipe's rasteriser threads too, and frame times move with
+// it; recording it per config lets a reader (and the run's own warning) tell a slow config
+// from a crowded one. Linux's /proc; unknown (-1) where it cannot be read.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace texbench {
+
+struct MachineLoad {
+  double load_avg = -1;   // the 1-minute load average when the measuring ended
+  double other_cpu = -1;  // cores' worth of CPU time other processes took while it was measured
+};
+
+// Other processes count as busy at or above this many cores (a quarter of one).
+inline constexpr double kBusyOtherCpu = 0.25;
+
+// The aggregate "cpu" line of /proc/stat in clock ticks: busy (user, nice, system, irq,
+// softirq, steal; guest time is already inside user) and everything (idle and iowait added).
+struct CpuTicks {
+  std::uint64_t busy = 0, total = 0;
+};
+std::optional<CpuTicks> parseProcStat(std::string_view text);
+// The first field of /proc/loadavg.
+std::optional<double> parseLoadAvg(std::string_view text);
+
+// Other processes' share of the machine over an interval: all CPUs' busy seconds less this
+// process's own (every thread's), per second of wall time; never below 0 (the kernel's tick
+// accounting and rusage disagree by a tick or two).
+double otherCpu(double machine_busy_s, double own_cpu_s, double wall_s);
+
+// Configs measured while other processes took kBusyOtherCpu cores or more, and the worst.
+struct BusyTally {
+  int busy = 0;
+  double worst = 0;
+  void add(double other_cpu);
+  // The one-line warning a run prints when any config was measured busy; "" when none was.
+  std::string warning(int configs) const;
+};
+
+// Brackets the intervals a config was measured in: begin() and end() around each (one for a
+// run alone; one per turn with texbench ab, whose other side is expected to run between them).
+class LoadMeter {
+ public:
+  void begin();
+  void end();
+  MachineLoad result() const;
+
+ private:
+  struct Reading {
+    std::optional<CpuTicks> ticks;
+    double own_s = 0, wall_s = 0;
+  };
+  static Reading read();
+  Reading start_;
+  double busy_s_ = 0, own_s_ = 0, wall_s_ = 0;
+  bool known_ = true;
+};
+
+}  // namespace texbench

@@ -1,0 +1,96 @@
+// The machine's load per config (core/machine_load.hpp): /proc's formats parsed, other
+// processes' CPU from the machine's and this process's, the busy tally and its warning, and a
+// real meter that sees a busy child process.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "core/machine_load.hpp"
+
+namespace texbench {
+namespace {
+
+TEST(MachineLoad, ProcStatsCpuLineGivesBusyAndTotalTicks) {
+  // user nice system idle iowait irq softirq steal guest guest_nice, as Linux 6 writes them:
+  // busy = 4705 + 150 + 1335 + 0 + 40 + 0 = 6230; total = busy + 362645 + 123 = 368998.
+  const auto t = parseProcStat("cpu  4705 150 1335 362645 123 0 40 0 0 0\ncpu0 2352 75 667 181322 61 0 20 0 0 0\n");
+  ASSERT_TRUE(t);
+  EXPECT_EQ(t->busy, 6230u);
+  EXPECT_EQ(t->total, 368998u);
+  // An old kernel's four fields.
+  const auto old = parseProcStat("cpu 10 20 30 40\n");
+  ASSERT_TRUE(old);
+  EXPECT_EQ(old->busy, 60u);
+  EXPECT_EQ(old->total, 100u);
+  EXPECT_FALSE(parseProcStat(""));
+  EXPECT_FALSE(parseProcStat("cpu0 1 2 3 4\n")) << "the aggregate line comes first";
+  EXPECT_FALSE(parseProcStat("cpu 1 2 x 4\n"));
+  EXPECT_FALSE(parseProcStat("cpu 1 2\n"));
+}
+
+TEST(MachineLoad, LoadAvgIsItsFirstField) {
+  EXPECT_DOUBLE_EQ(parseLoadAvg("1.52 0.98 0.61 2/311 12345\n").value(), 1.52);
+  EXPECT_FALSE(parseLoadAvg(""));
+  EXPECT_FALSE(parseLoadAvg("busy"));
+}
+
+TEST(MachineLoad, OtherCpuIsTheMachinesBusyTimeLessOursPerSecond) {
+  EXPECT_DOUBLE_EQ(otherCpu(3.0, 1.0, 2.0), 1.0) << "2 s of others' CPU in 2 s: one core";
+  EXPECT_DOUBLE_EQ(otherCpu(1.0, 1.02, 1.0), 0.0) << "tick rounding never makes it negative";
+  EXPECT_EQ(otherCpu(1.0, 0.5, 0.0), -1) << "no interval, no figure";
+}
+
+TEST(MachineLoad, TheTallyWarnsOnlyOfBusyConfigsAndNamesTheWorst) {
+  BusyTally tally;
+  tally.add(-1);   // unknown
+  tally.add(0.1);  // quiet
+  EXPECT_EQ(tally.warning(3), "");
+  tally.add(0.97);
+  tally.add(kBusyOtherCpu);
+  EXPECT_EQ(tally.busy, 2);
+  const std::string w = tally.warning(4);
+  EXPECT_NE(w.find("up to 0.97 cores while 2 of 4 configs"), std::string::npos) << w;
+  EXPECT_NE(w.find("other_cpu"), std::string::npos);
+  EXPECT_EQ(w.find('\n'), std::string::npos) << "one line";
+}
+
+TEST(MachineLoad, AMeterSeesAChildThatSpinsAndNotItsOwnWork) {
+  // Our own spinning is ours; a child's is another process's. Generous bounds: the machine
+  // may have other tenants, but a spinning child is most of a core over 0.6 s.
+  const auto spin = [](double seconds) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    volatile unsigned x = 0;
+    while (std::chrono::steady_clock::now() < end) x = x + 1;
+  };
+  LoadMeter alone;
+  alone.begin();
+  spin(0.6);
+  alone.end();
+  const MachineLoad own = alone.result();
+  ASSERT_GE(own.other_cpu, 0) << "/proc/stat is readable here";
+  EXPECT_GE(own.load_avg, 0);
+
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    spin(5);
+    _exit(0);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  LoadMeter crowded;
+  crowded.begin();
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  crowded.end();
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  EXPECT_GT(crowded.result().other_cpu, own.other_cpu + kBusyOtherCpu)
+      << "alone " << own.other_cpu << ", beside a spinning child " << crowded.result().other_cpu;
+}
+
+}  // namespace
+}  // namespace texbench
