@@ -48,6 +48,7 @@ add_library(texbench_core STATIC
   analysis/claims.cpp
   suite/fits.cpp
   core/child_process.cpp
+  core/cpu_placement.cpp
   core/embedded_files.cpp
   core/errors.cpp
   core/machine_load.cpp

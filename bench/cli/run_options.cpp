@@ -11,6 +11,7 @@
 #include <iostream>
 #include <algorithm>
 
+#include "core/cpu_placement.hpp"
 #include "core/errors.hpp"
 #include "core/parse.hpp"
 #include "gl/offscreen_target.hpp"
@@ -61,6 +62,9 @@ void sideFlags(RunOptions& o, Visit& v) {
            "Record GL_TIME_ELAPSED beside wall time: auto (when the driver has them), on, off");
   v.flag("--count-steps", o.count_steps,
          "After the timed frames, count each ray march's steps per pixel (steps_* columns)");
+  v.option("--lp-threads", o.lp_threads,
+           "llvmpipe's rasteriser threads (sets LP_NUM_THREADS; 0: none, the calling thread draws)");
+  v.option("--cpus", o.cpus, "Pin the run (and its children) to these CPUs, e.g. 0 or 0-1,3 (sched_setaffinity)");
 }
 // What is measured, the same on both sides of `ab`.
 template <class Visit>
@@ -179,6 +183,13 @@ RunSettings runSettings(const RunOptions& o) {
   s.save_images = o.save_images;
   s.fidelity = o.fidelity;
   s.count_steps = o.count_steps;
+  if (!o.lp_threads.empty()) {
+    const double t = parseNumber("--lp-threads", o.lp_threads);
+    if (t < 0 || t > 256 || t != static_cast<int>(t))
+      throw UsageError("--lp-threads " + quoteValue(o.lp_threads) + " is not a thread count in 0..256");
+    s.lp_threads = static_cast<int>(t);
+  }
+  if (!o.cpus.empty()) s.cpus = parseCpuList("--cpus", o.cpus);
   return s;
 }
 
@@ -208,7 +219,9 @@ nlohmann::ordered_json settingsJson(const RunSettings& s) {
           {"timing_source", timingSourceName(s.source)},
           {"gpu_queries", s.gpu_queries},
           {"fidelity", s.fidelity},
-          {"count_steps", s.count_steps}};
+          {"count_steps", s.count_steps},
+          {"lp_threads", s.lp_threads >= 0 ? nlohmann::ordered_json(s.lp_threads) : nlohmann::ordered_json()},
+          {"cpus", s.cpus}};
 }
 
 bool resolveGpuQueries(GpuQueryMode mode, const GlCapabilities& caps) {
@@ -219,6 +232,9 @@ bool resolveGpuQueries(GpuQueryMode mode, const GlCapabilities& caps) {
 
 MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s) {
   MeasuringContext m;
+  // Before the driver loads: it reads LP_NUM_THREADS once, and its threads inherit the affinity.
+  if (s.lp_threads >= 0) setRasteriserThreads(s.lp_threads);
+  if (!s.cpus.empty()) pinToCpus(s.cpus);
   m.context = createContext(toContextRequest(o.context));
   m.caps = queryCapabilities(*m.context);
   // A device that failed before the one that runs is said at once, not only in meta.json.

@@ -36,6 +36,8 @@ struct RunOptions {
   bool plots = false;
   bool fidelity = false;
   bool count_steps = false;
+  std::string lp_threads;  // "" leaves LP_NUM_THREADS as the environment has it
+  std::string cpus;        // "" leaves the affinity as it is
   bool quiet = false;
   bool list = false;
   std::string filter;

@@ -178,6 +178,21 @@ TEST_F(Run, EachConfigRecordsTheMachinesLoadAndABusyMachineIsWarnedOf) {
   EXPECT_NEAR(j["benchmarks"][0]["other_cpu"].get<double>(), other, 1e-4) << "a numeric counter as well";
 }
 
+TEST_F(Run, BadPlacementIsRefusedBeforeAnythingIsWritten) {
+  const std::string suite = write("one.suite", "phong:view=45\n");
+  for (const char* cpus : {"1-0", "x", "0,0"})
+    expectUsageError(runTexbench({"run", "--suite", suite, "--out", path("p"), "--cpus", cpus}), "--cpus");
+  for (const char* threads : {"-1", "many", "1.5"})
+    expectUsageError(runTexbench({"run", "--suite", suite, "--out", path("p"), "--lp-threads", threads}),
+                     "--lp-threads");
+  // A CPU the machine lacks: the kernel refuses it, said in one line.
+  const CommandResult r = runTexbench({"run", "--suite", suite, "--out", path("p"), "--cpus", "1000"});
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(lines(r.err).size(), 1u) << r.err;
+  EXPECT_NE(r.err.find("--cpus"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(path("p"))) << "nothing written";
+}
+
 TEST_F(Run, ListFilterAndShardSelectConfigs) {
   const CommandResult all = run({"--suite", "default", "--list"});
   ASSERT_EQ(all.exit_code, 0) << all.err;

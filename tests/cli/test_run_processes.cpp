@@ -81,7 +81,7 @@ TEST_F(Processes, AChildMeasuresWithItsParentsSettings) {
                                        "--size", "40x32", "--min-time", "0.05", "--max-time", "0.15",
                                        "--target-ci", "0.3", "--seed", "7", "--gpu-queries", "off",
                                        "--count-steps", "--fidelity", "--save-images", "--backend", "osmesa",
-                                       "--filter", "phong|steep"},
+                                       "--filter", "phong|steep", "--lp-threads", "1", "--cpus", "0"},
                                       {}, 180);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json meta = nlohmann::json::parse(std::ifstream(path("out/meta.json")));
@@ -99,6 +99,8 @@ TEST_F(Processes, AChildMeasuresWithItsParentsSettings) {
   EXPECT_EQ(s["count_steps"], true);
   EXPECT_EQ(s["fidelity"], true);
   EXPECT_EQ(s["save_images"], true);
+  EXPECT_EQ(s["lp_threads"], 1);
+  EXPECT_EQ(s["cpus"], nlohmann::json::array({0}));
   // The context too: the children drew with OSMesa, as the parent was asked to.
   EXPECT_EQ(meta["backend"], "osmesa");
 }

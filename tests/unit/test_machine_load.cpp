@@ -3,6 +3,7 @@
 // real meter that sees a busy child process.
 #include <gtest/gtest.h>
 
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +11,8 @@
 #include <chrono>
 #include <thread>
 
+#include "core/cpu_placement.hpp"
+#include "core/errors.hpp"
 #include "core/machine_load.hpp"
 
 namespace texbench {
@@ -90,6 +93,32 @@ TEST(MachineLoad, AMeterSeesAChildThatSpinsAndNotItsOwnWork) {
   waitpid(child, nullptr, 0);
   EXPECT_GT(crowded.result().other_cpu, own.other_cpu + kBusyOtherCpu)
       << "alone " << own.other_cpu << ", beside a spinning child " << crowded.result().other_cpu;
+}
+
+TEST(CpuPlacement, CpuListsParseAndBadOnesAreRefusedByName) {
+  EXPECT_EQ(parseCpuList("--cpus", "0"), std::vector<int>({0}));
+  EXPECT_EQ(parseCpuList("--cpus", "0-1,3"), std::vector<int>({0, 1, 3}));
+  EXPECT_EQ(parseCpuList("--cpus", "2,5-6"), std::vector<int>({2, 5, 6}));
+  for (const char* bad : {"", "x", "1-0", "1,1", "3,1", "-1", "0,", "99999", "0.5"}) {
+    try {
+      parseCpuList("--cpus", bad);
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("--cpus"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(CpuPlacement, PinningToTheFirstCpuHoldsForTheProcess) {
+  cpu_set_t before;
+  ASSERT_EQ(sched_getaffinity(0, sizeof before, &before), 0);
+  pinToCpus({0});
+  cpu_set_t now;
+  ASSERT_EQ(sched_getaffinity(0, sizeof now, &now), 0);
+  EXPECT_EQ(CPU_COUNT(&now), 1);
+  EXPECT_TRUE(CPU_ISSET(0, &now));
+  ASSERT_EQ(sched_setaffinity(0, sizeof before, &before), 0);  // the other tests run unpinned
+  EXPECT_THROW(pinToCpus({CPU_SETSIZE - 1}), EnvironmentError) << "no machine here has that CPU";
 }
 
 }  // namespace
