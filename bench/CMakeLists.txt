@@ -131,6 +131,21 @@ target_compile_definitions(texbench_core PUBLIC TEXBENCH_VERSION="${PROJECT_VERS
 # Only machine.cpp sees them, so a new commit rebuilds one file.
 set_source_files_properties(report/machine.cpp PROPERTIES COMPILE_DEFINITIONS
   "TEXBENCH_GIT_COMMIT=\"${TEXBENCH_GIT_COMMIT}\";TEXBENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+# Test only, never set by scripts/build: TECHNIQUE:N gives that technique's fragment shader N
+# more dependent multiply-adds per pixel (the hook is in steep.frag, so pom or steep), a code
+# change of known cost to measure the gate against (docs/gate.md, "What it catches"). Such a
+# build says so in every meta.json (machine.cpp).
+set(TEXBENCH_TEST_EXTRA_ALU "" CACHE STRING "Test only: pom:N or steep:N, N extra ALU steps per pixel")
+if(TEXBENCH_TEST_EXTRA_ALU)
+  if(NOT TEXBENCH_TEST_EXTRA_ALU MATCHES "^(pom|steep):[1-9][0-9]*$")
+    message(FATAL_ERROR "TEXBENCH_TEST_EXTRA_ALU '${TEXBENCH_TEST_EXTRA_ALU}': use pom:N or steep:N with N above 0")
+  endif()
+  string(REPLACE ":" ";" extra_alu "${TEXBENCH_TEST_EXTRA_ALU}")
+  list(GET extra_alu 0 extra_alu_technique)
+  list(GET extra_alu 1 extra_alu_steps)
+  set_property(SOURCE render/technique_program.cpp report/machine.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    "TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE=\"${extra_alu_technique}\"" "TEXBENCH_TEST_EXTRA_ALU_STEPS=${extra_alu_steps}")
+endif()
 # scripts/plot is found where the source tree was (texbench run --plots).
 set_source_files_properties(cli/plot_step.cpp PROPERTIES COMPILE_DEFINITIONS
   "TEXBENCH_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -31,6 +31,7 @@ struct AbOptions {
   std::string base_exe, current_exe, base_args, current_args;
   int max_repetitions = 12;
   double target_ratio_ci = 0.025;
+  bool launch_per_unit = false;  // a pair of launches per unit and repetition (before: the only way)
 };
 
 struct Side {
@@ -61,7 +62,9 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
 
 // The executable must be a texbench that has `ab` (and so the turn-taking its children need):
 // anything else, an older texbench included, would fail every launch with a less clear reason.
-void checkExecutable(const std::string& flag, const std::string& path) {
+// Returns whether its children can measure several units a launch (its `ab` lists
+// --launch-per-unit, the flag that came with them): one that cannot is launched a unit at a time.
+bool checkExecutable(const std::string& flag, const std::string& path) {
   if (path.empty() || access(path.c_str(), X_OK) != 0 || fs::is_directory(path))
     throw UsageError(flag + " '" + path + "' is not an executable file; give the path of a texbench build");
   const std::string log =
@@ -69,13 +72,18 @@ void checkExecutable(const std::string& flag, const std::string& path) {
   const ChildOutcome o = runChild({path, "ab", "--help"}, log, 30, nullptr);
   std::ifstream in(log);
   bool names_the_flag = false;  // the help lists --base-exe: the flag is part of ab's contract
-  for (std::string line; std::getline(in, line);) names_the_flag = names_the_flag || line.find("--base-exe") != std::string::npos;
+  bool batches = false;
+  for (std::string line; std::getline(in, line);) {
+    names_the_flag = names_the_flag || line.find("--base-exe") != std::string::npos;
+    batches = batches || line.find("--launch-per-unit") != std::string::npos;
+  }
   std::error_code ec;
   fs::remove(log, ec);
   if (!o.ok() || !names_the_flag)
     throw UsageError(flag + " '" + path + "' is not a texbench that has `ab` ('ab --help' " +
                      (o.ok() ? std::string("does not list --base-exe") : o.describe()) +
                      "); build the baseline from this version or later");
+  return batches;
 }
 
 std::string pairId() {
@@ -108,8 +116,13 @@ int abCommand(AbOptions& a) {
       throw UsageError("--" + s.name + "-args: " + e.what());
     }
   }
-  checkExecutable("--base-exe", sides[0].executable);
-  checkExecutable("--current-exe", sides[1].executable);
+  const bool base_batches = checkExecutable("--base-exe", sides[0].executable);
+  const bool current_batches = checkExecutable("--current-exe", sides[1].executable);
+  const bool batched = !a.launch_per_unit && base_batches && current_batches;
+  if (!a.launch_per_unit && !batched && !o.quiet)
+    std::cerr << "texbench: ab: " << (base_batches ? "--current-exe" : "--base-exe")
+              << " predates launches of several units (no --launch-per-unit in its `ab --help`): every unit gets "
+                 "a pair of launches of its own, which is slower\n";
   MeasuringContext m = openMeasuringContext(o, side_settings[0]);
   for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
   // Only now, with every input checked, does anything reach the disk.
@@ -131,8 +144,13 @@ int abCommand(AbOptions& a) {
     meta["executable"] = s.executable;
     meta["ab"] = {{"pair_id", id},
                   {"side", s.name},
-                  {"order", "each pair's two launches at once, taking turns a block of frames each (ABBA); "
-                            "the side that goes first alternates by repetition"},
+                  {"order", batched ? "each repetition one pair of launches measures every unit still short of "
+                                      "pairs, the two at once, taking turns a block of frames each (ABBA) and "
+                                      "starting each unit together; the side that goes first alternates by "
+                                      "repetition and unit"
+                                    : "each pair's two launches at once, taking turns a block of frames each "
+                                      "(ABBA); the side that goes first alternates by repetition"},
+                  {"launches", batched ? "per-repetition" : "per-unit"},
                   {"min_pairs", o.repetitions},
                   {"max_pairs", a.max_repetitions},
                   {"target_ratio_ci", a.target_ratio_ci},
@@ -152,6 +170,7 @@ int abCommand(AbOptions& a) {
   plan.seed = o.seed;
   plan.work_dir = dir + "/.launches";
   plan.save_images = o.save_images;
+  plan.batched = batched;
 
   const StopOnSignal stop;
   const auto start = Clock::now();
@@ -205,6 +224,10 @@ std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) 
   auto a = std::make_shared<AbOptions>();
   a->run.argv = std::move(argv);
   a->run.repetitions = 4;
+  // A launch is one of several pairs whose scatter is the interval: a short one each suffices
+  // (docs/gate.md, "What it costs").
+  a->run.min_time = 0.1;
+  a->run.max_time = 0.2;
   addMeasurementOptions(*cmd, a->run);
   cmd->add_option("--base-exe", a->base_exe, "The baseline texbench executable")->required();
   cmd->add_option("--current-exe", a->current_exe, "The texbench to judge (default: this one)");
@@ -216,6 +239,9 @@ std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) 
   cmd->add_option("--max-repetitions", a->max_repetitions, "Pairs of launches per config at most (default 12)");
   cmd->add_option("--target-ratio-ci", a->target_ratio_ci,
                   "Add pairs until each ratio's 95% interval is +- this fraction (default 0.025; 0: no more)");
+  cmd->add_flag("--launch-per-unit", a->launch_per_unit,
+                "A fresh pair of launches for every unit and repetition, not one a repetition for all units "
+                "(slower; a crash then costs only the unit's launch)");
   return [cmd, a]() -> int {
     if (!cmd->parsed()) return -1;
     return abCommand(*a);

@@ -81,6 +81,13 @@ int runSuiteCommand(const RunOptions& o) {
       extra["child_settings"] = outcome.child_meta["settings"];
   } else {
     extra["totals"] = totalsJson(runConfigs(*m.context, m.caps, configs, s, hooks));
+    // A child taking turns writes its files in a turn, never kept: it exits, which hands it back
+    // and leaves the other side's last frames undisturbed.
+    try {
+      if (turns) turns->take();
+    } catch (const std::exception&) {
+      // The parent has stopped giving turns (it was stopped): write what was measured anyway.
+    }
   }
   extra["wall_s"] = secondsSince(start);
   writer.finish(stop.stopped() ? "interrupted" : "complete", extra);
@@ -118,6 +125,7 @@ std::function<int()> addRunCommand(CLI::App& app, std::vector<std::string> argv)
   cmd->add_option("--worker-configs", o->worker_configs)->group("");
   cmd->add_option("--worker-repetition", o->worker_repetition)->group("");
   cmd->add_option("--worker-turns", o->worker_turns)->group("");
+  cmd->add_flag("--worker-brief", o->worker_brief)->group("");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     return runSuiteCommand(*o);

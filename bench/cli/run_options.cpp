@@ -54,8 +54,8 @@ std::string exact(double v) {
 template <class Visit>
 void sideFlags(RunOptions& o, Visit& v) {
   v.option("--size", o.size, "Frame size WIDTHxHEIGHT (default 512x512)");
-  v.option("--min-time", o.min_time, "Seconds each config is sampled at least (default 0.5)");
-  v.option("--max-time", o.max_time, "Seconds each config is sampled at most (default 3)");
+  v.option("--min-time", o.min_time, "Seconds each config is sampled at least (default 0.5; ab: 0.1 a launch)");
+  v.option("--max-time", o.max_time, "Seconds each config is sampled at most (default 3; ab: 0.2 a launch)");
   v.option("--target-ci", o.target_ci,
            "Stop once the median's (and a group's ratios') 95% CI half-width is this fraction (0.01)");
   v.option("--gpu-queries", o.gpu_queries,
@@ -178,6 +178,16 @@ RunSettings runSettings(const RunOptions& o) {
   s.min_time_s = o.min_time;
   s.max_time_s = o.max_time;
   s.target_ci = o.target_ci;
+  if (o.worker_brief) {
+    // One of many short pairs of batched `texbench ab` (launched_run.hpp): a warm-up of a few
+    // stable frames, at least 8 rounds of blocks of about 4 ms (one frame where frames are
+    // longer), and the work counts, which every launch would repeat, from repetition 0 only.
+    s.warmup_window = 4;
+    s.warmup_max_s = 0.5;
+    s.block_ms = 4;
+    s.min_rounds = 8;
+    s.statistics_frames = o.worker_repetition == 0;
+  }
   // Each repetition interleaves in its own order; repetition 0 keeps the run's seed.
   s.seed = o.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(o.worker_repetition);
   s.save_images = o.save_images;
@@ -214,6 +224,11 @@ nlohmann::ordered_json settingsJson(const RunSettings& s) {
           {"max_time_s", s.max_time_s},
           {"target_ci", s.target_ci},
           {"block_frames", s.block_frames},
+          {"warmup_window", s.warmup_window},
+          {"warmup_max_s", s.warmup_max_s},
+          {"block_ms", s.block_ms},
+          {"min_rounds", s.min_rounds},
+          {"statistics_frames", s.statistics_frames},
           {"seed", s.seed},
           {"save_images", s.save_images},
           {"timing_source", timingSourceName(s.source)},

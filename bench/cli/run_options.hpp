@@ -47,6 +47,7 @@ struct RunOptions {
   int worker_repetition = 0;
   std::string timing_source;
   std::string worker_turns;  // "READ_FD,WRITE_FD": the child of texbench ab works in turns
+  bool worker_brief = false;  // a launch of batched ab: the brief pace (runSettings)
   std::vector<std::string> argv;
 };
 

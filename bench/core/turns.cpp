@@ -55,35 +55,63 @@ class IgnoreSigpipe {
   void (*old_)(int);
 };
 
+// What a child writes when it gives the turn back: a turn done, or its unit's last turn.
+constexpr char kTurnDone = 'd', kUnitDone = 'u';
+
 struct Slot {
   std::unique_ptr<Child> child;
   Fd token;    // parent writes: "your turn"
   Fd release;  // parent reads: "done" (a byte) or the child's exit (end of file)
   double timeout_s = 0;
+  std::vector<double> unit_timeouts_s;
+  double unit_began_s = 0;  // when the children started the unit this one is in (its seconds)
+  std::size_t units = 0;    // units it has ended
+  bool waiting = false;     // it has ended a unit that another child has not
   bool done = false;
   ChildOutcome outcome;
+  // Its seconds at which the first of its time limits, the launch's or the unit's, runs out.
+  double limit() const {
+    if (units >= unit_timeouts_s.size()) return timeout_s;
+    return std::min(timeout_s, unit_began_s + unit_timeouts_s[units]);
+  }
 };
 
-enum class TurnEnd { released, exited, timed_out, stopped };
+enum class TurnEnd { released, unit_ended, exited, timed_out, stopped };
 
 // Gives slot `s` the turn and waits until it gives it back, exits, runs out of time, or a stop
 // is asked.
 TurnEnd turn(Slot& s, const volatile std::sig_atomic_t* stop) {
   const char t = 't';
   if (::write(s.token.get(), &t, 1) != 1) return TurnEnd::exited;  // EPIPE: it has gone
+  const double limit = s.limit();
   for (;;) {
     if (stop && *stop) return TurnEnd::stopped;
-    if (s.child->seconds() > s.timeout_s) return TurnEnd::timed_out;
+    if (s.child->seconds() > limit) return TurnEnd::timed_out;
     pollfd p{s.release.get(), POLLIN, 0};
     const int n = ::poll(&p, 1, 20);
     if (n < 0 && errno != EINTR) throw std::runtime_error(std::string("poll: ") + std::strerror(errno));
     if (n <= 0) continue;
     char b;
     const ssize_t got = ::read(s.release.get(), &b, 1);
-    if (got == 1) return TurnEnd::released;
+    if (got == 1) return b == kUnitDone ? TurnEnd::unit_ended : TurnEnd::released;
     if (got == 0) return TurnEnd::exited;
     if (errno != EINTR) return TurnEnd::exited;
   }
+}
+
+// Every child still running has ended its unit: all start the next one now.
+bool releaseBarrier(std::vector<Slot>& slots) {
+  bool any = false;
+  for (const Slot& s : slots) {
+    if (s.done) continue;
+    if (!s.waiting) return false;
+    any = true;
+  }
+  for (Slot& s : slots) {
+    s.waiting = false;
+    if (!s.done) s.unit_began_s = s.child->seconds();
+  }
+  return any;
 }
 
 // The child has closed its end: wait for its exit status (briefly; it is on its way out).
@@ -108,15 +136,16 @@ void TurnClient::take() {
   }
 }
 
-void TurnClient::give() {
-  const char b = 'd';
+void TurnClient::give(bool unit_end) {
+  const char b = unit_end ? kUnitDone : kTurnDone;
   while (::write(write_fd_, &b, 1) < 0) {
     if (errno != EINTR) throw std::runtime_error("the parent run stopped taking turns back");
   }
 }
 
 std::vector<ChildOutcome> runTakingTurns(const std::vector<TurnChild>& children, std::size_t first,
-                                         const volatile std::sig_atomic_t* stop, double grace_s) {
+                                         const volatile std::sig_atomic_t* stop, double grace_s,
+                                         const UnitEnded& unit_ended) {
   const IgnoreSigpipe sigpipe;
   std::vector<Slot> slots(children.size());
   for (std::size_t i = 0; i < children.size(); ++i) {
@@ -128,31 +157,45 @@ std::vector<ChildOutcome> runTakingTurns(const std::vector<TurnChild>& children,
     slots[i].token = std::move(token_w);
     slots[i].release = std::move(release_r);
     slots[i].timeout_s = children[i].timeout_s;
+    slots[i].unit_timeouts_s = children[i].unit_timeouts_s;
     // The child's ends close here, so the parent sees end of file when the child exits.
   }
   const std::size_t n = slots.size();
   bool stopped = false;
-  for (std::size_t cycle = 0; !stopped; ++cycle) {
+  std::size_t cycle = 0;
+  while (!stopped) {
     bool any = false;
     for (std::size_t k = 0; k < n && !stopped; ++k) {
       // 0 1, then 1 0, ...: each child is first in every other cycle.
       const std::size_t i = (first + (cycle % 2 == 0 ? k : n - 1 - k)) % n;
       Slot& s = slots[i];
-      if (s.done) continue;
+      if (s.done || s.waiting) continue;
       any = true;
+      const double limit = s.limit();
       switch (turn(s, stop)) {
         case TurnEnd::released: break;
+        case TurnEnd::unit_ended:
+          s.waiting = true;
+          ++s.units;
+          if (unit_ended) unit_ended(i, s.units);
+          break;
         case TurnEnd::exited: reapExited(s, grace_s); break;
         case TurnEnd::timed_out:
           s.child->kill();
           s.outcome.kind = ChildOutcome::Kind::timed_out;
-          s.outcome.seconds = s.timeout_s;
+          s.outcome.seconds = limit;
           s.done = true;
           break;
         case TurnEnd::stopped: stopped = true; break;
       }
     }
-    if (!any) break;
+    ++cycle;
+    if (releaseBarrier(slots)) {
+      first = (first + 1) % n;  // the side that starts a unit alternates unit by unit
+      cycle = 0;
+    } else if (!any) {
+      break;
+    }
   }
   std::vector<ChildOutcome> out;
   for (Slot& s : slots) {

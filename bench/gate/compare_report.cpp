@@ -100,6 +100,7 @@ std::string compareText(const Comparison& c, const ComparisonOptions& o, bool ma
     for (const auto& r : rows) out += line(r);
     out += "\n" + method(c, o) + ".\n";
     if (c.drift_widened > 0) out += "\n" + driftNote(c, o) + "\n";
+    if (c.busy.busy > 0) out += "\n" + c.busy.warning(c.measured) + "\n";
     return out;
   }
   std::vector<std::size_t> width(kHeader.size());
@@ -119,6 +120,7 @@ std::string compareText(const Comparison& c, const ComparisonOptions& o, bool ma
   for (const auto& r : rows) out += line(r);
   out += "\n" + compareSummary(c) + "\n" + method(c, o) + "\n";
   if (c.drift_widened > 0) out += driftNote(c, o) + "\n";
+  if (c.busy.busy > 0) out += c.busy.warning(c.measured) + "\n";
   return out;
 }
 
@@ -137,6 +139,9 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
   j["drift_widened"] = c.drift_widened;
   j["drift_note"] = driftNote(c, o);
   j["mismatches"] = c.mismatches;
+  j["busy_configs"] = c.busy.busy;
+  j["busy_worst_other_cpu"] = c.busy.worst;
+  j["busy_note"] = c.busy.warning(c.measured);
   nlohmann::ordered_json counts = nlohmann::ordered_json::object();
   for (const auto& [v, n] : c.counts) counts[std::string(verdictName(v))] = n;
   j["counts"] = counts;

@@ -208,7 +208,12 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   std::vector<std::size_t> estimated;
   std::uint64_t seed = o.gate.seed;
   for (const ConfigResult& c : current.results) {
-    rows.push_back(estimateConfig(c, find(base_index, c.spec.name), paired, ref, o.gate, seed));
+    const ConfigResult* b = find(base_index, c.spec.name);
+    if (c.status == Status::ok) {
+      out.busy.add(std::max(c.other_cpu, b ? b->other_cpu : -1.0));
+      ++out.measured;
+    }
+    rows.push_back(estimateConfig(c, b, paired, ref, o.gate, seed));
     if (!rows.back().estimate) continue;
     ++seed;
     if (const auto it = image_psnr.find(c.spec.name); it != image_psnr.end()) rows.back().image_psnr_db = it->second;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/machine_load.hpp"
 #include "gate/rule.hpp"
 #include "report/run_reader.hpp"
 #include "suite/summary.hpp"
@@ -41,6 +42,10 @@ struct Comparison {
   double drift_allowance = 0;
   int drift_widened = 0;
   std::vector<std::string> mismatches;  // allowed differences of the two runs ("size 512x512 against 256x256")
+  // How busy the machine was: configs whose other_cpu (the larger of the two runs') reached
+  // kBusyOtherCpu, out of `measured`; a verdict from a crowded machine says so.
+  BusyTally busy;
+  int measured = 0;
   // Something regressed, drew something else, or no longer runs (failed or skipped where the
   // base ran it): the gate's exit 1.
   bool failed() const;

@@ -18,11 +18,23 @@ std::vector<ShaderSource> assemblePass(const PassPlan& pass) {
   for (const std::string& path : pass.stages) stages.push_back(assembleShader(path, pass.defines));
   return stages;
 }
+
+// The technique's passes; in a test-only build (cmake -DTEXBENCH_TEST_EXTRA_ALU=TECHNIQUE:N,
+// bench/CMakeLists.txt) that technique's shaders also get TEXBENCH_EXTRA_ALU N: more work of a
+// known kind and the same image, the code change the gate is measured against.
+std::vector<PassPlan> plansOf(const TechniqueInfo& t, const TechniqueConfig& c) {
+  std::vector<PassPlan> plans = t.plan(c);
+#ifdef TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE
+  if (t.name == TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE)
+    for (PassPlan& p : plans) p.defines.push_back({"TEXBENCH_EXTRA_ALU", std::to_string(TEXBENCH_TEST_EXTRA_ALU_STEPS)});
+#endif
+  return plans;
+}
 }  // namespace
 
 std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t, const TechniqueConfig& c) {
   std::vector<std::vector<ShaderSource>> out;
-  for (const PassPlan& pass : t.plan(c)) out.push_back(assemblePass(pass));
+  for (const PassPlan& pass : plansOf(t, c)) out.push_back(assemblePass(pass));
   return out;
 }
 
@@ -30,7 +42,7 @@ BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c) 
   const auto start = Clock::now();
   BuiltTechnique built;
   std::vector<ShaderSource> all;
-  for (const PassPlan& plan : t.plan(c)) {
+  for (const PassPlan& plan : plansOf(t, c)) {
     std::vector<ShaderSource> sources = assemblePass(plan);
     built.passes.push_back({buildProgram(sources), plan.blend, plan.patches});
     // Querying the program makes a driver that links lazily link now, inside the timed span.

@@ -70,7 +70,7 @@ nlohmann::ordered_json machineInfo() {
   double load[3] = {0, 0, 0};
   getloadavg(load, 3);
   const std::string mhz = cpuField("cpu MHz");
-  return {{"date", date},
+  nlohmann::ordered_json m = {{"date", date},
           {"host", host},
           {"os", std::string(u.sysname) + " " + u.release},
           {"os_release", firstLine("/etc/debian_version")},
@@ -82,6 +82,11 @@ nlohmann::ordered_json machineInfo() {
           {"git_commit", TEXBENCH_GIT_COMMIT},
           {"build_type", TEXBENCH_BUILD_TYPE},
           {"texbench_version", TEXBENCH_VERSION}};
+#ifdef TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE
+  // A test-only build (docs/gate.md): its numbers are never a release's.
+  m["test_extra_alu"] = {{"technique", TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE}, {"steps", TEXBENCH_TEST_EXTRA_ALU_STEPS}};
+#endif
+  return m;
 }
 
 }  // namespace texbench

@@ -5,8 +5,9 @@
 // unit 2, ...), so that launch-to-launch variation is sampled close in time and a crash or hang
 // costs one unit. With two sides (ab: a base and a current executable), each repetition starts
 // both at once and they take turns (core/turns.hpp: a block of frames each, ABBA, the side first
-// alternating by repetition), so that both see the machine as it is within a turn and a
-// position favours neither. Children write ordinary run directories into a scratch folder; this side reads
+// alternating by repetition and unit), so that both see the machine as it is within a turn and a
+// position favours neither; batched, one pair of launches a repetition measures every unit that
+// still needs pairs (repetition 1 of every unit, then 2, ...). Children write ordinary run directories into a scratch folder; this side reads
 // them back (report/run_reader), combines the repetitions (suite/summary) and hands finished
 // results on.
 #include <functional>
@@ -43,6 +44,12 @@ struct LaunchPlan {
   std::uint64_t seed = 1;
   std::string work_dir;  // scratch for the children's run directories (removed after)
   bool save_images = false;
+  // With two sides: one pair of launches per repetition measures every unit still short of
+  // pairs (the sides held together unit by unit, core/turns.hpp), so start-up, context and
+  // inputs are paid once a repetition and not once a unit. Every unit still gets a fresh pair of
+  // launches per repetition, the launch effect sampled as before. A launch that fails costs the
+  // unit it was measuring; the units after it are measured again in a launch of their own.
+  bool batched = false;
 };
 
 struct SideOutcome {

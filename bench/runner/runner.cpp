@@ -89,6 +89,7 @@ struct Member {
   std::vector<double> cpu_all, gpu_all;  // warm-up frames included; gpu -1 without queries
   std::vector<int> rounds;                // the timed frames' rounds
   Image final_image;                      // kept for the fidelity measure
+  int block = 4;                          // frames per block, from the settings and its warm-up
 };
 
 void prepare(Member& m, Context& context, const GlCapabilities& caps, InputCache& cache,
@@ -135,14 +136,23 @@ void frame(Member& m, int round = -1) {
 }
 
 // Frames until the last ten are stable (split halves within 5%), at least 3, at most 60 or 2 s.
-void warmUp(Member& m, const RunHooks& hooks) {
+void warmUp(Member& m, const RunSettings& s, const RunHooks& hooks) {
   const auto start = Clock::now();
   while (!hooks.stopRequested()) {
     frame(m);
     const std::size_t n = m.cpu_all.size();
-    if (n >= 3 && (splitHalfStable(m.cpu_all, 10, 0.05) || n >= 60 || secondsSince(start) > 2.0)) break;
+    if (n >= 3 && (splitHalfStable(m.cpu_all, s.warmup_window, 0.05) || n >= 60 || secondsSince(start) > s.warmup_max_s))
+      break;
   }
   m.result.warmup_frames = static_cast<int>(m.cpu_all.size());
+  m.block = s.block_frames;
+  if (s.block_ms > 0 && !m.cpu_all.empty()) {
+    // Expensive frames get blocks of one, so that a short launch still has rounds to pair;
+    // cheap ones keep several, so that a block outlasts the turn's hand-over.
+    const std::size_t k = std::min<std::size_t>(4, m.cpu_all.size());
+    const double ms = median(std::span<const double>(m.cpu_all).last(k));
+    m.block = std::clamp(static_cast<int>(std::lround(s.block_ms / std::max(ms, 1e-3))), 1, s.block_frames);
+  }
 }
 
 std::span<const double> timedFrames(const Member& m) {
@@ -175,9 +185,12 @@ bool precise(const std::vector<Member*>& members, double target) {
 // One turn of a child of `texbench ab` for as long as it lives (nothing without turns): taken
 // on construction, given back on destruction, exceptions included.
 // `waited`, when given, adds the time spent waiting for the turn: the other side's, not ours.
+// `ends_unit`: the unit's last turn, after which the parent holds this side until the other
+// has ended the unit too (core/turns.hpp).
 class Turn {
  public:
-  explicit Turn(const RunHooks& hooks, double* waited = nullptr) : turns_(hooks.turns) {
+  explicit Turn(const RunHooks& hooks, double* waited = nullptr, bool ends_unit = false)
+      : turns_(hooks.turns), ends_unit_(ends_unit) {
     if (!turns_) return;
     const auto start = Clock::now();
     turns_->take();
@@ -185,7 +198,7 @@ class Turn {
   }
   ~Turn() {
     try {
-      if (turns_) turns_->give();
+      if (turns_) turns_->give(ends_unit_);
     } catch (const std::exception&) {
       // The parent has gone; the next take() says so.
     }
@@ -195,13 +208,14 @@ class Turn {
 
  private:
   TurnClient* turns_;
+  bool ends_unit_;
 };
 
-void warmUpAll(std::vector<Member*>& members, const RunHooks& hooks, RunTotals& totals) {
+void warmUpAll(std::vector<Member*>& members, const RunSettings& s, const RunHooks& hooks, RunTotals& totals) {
   const auto warm_start = Clock::now();
   for (Member* m : members) {
     m->frame->scene.bindTextures();
-    warmUp(*m, hooks);
+    warmUp(*m, s, hooks);
   }
   totals.warmup_s += secondsSince(warm_start);
 }
@@ -226,10 +240,11 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
     for (Member* m : order) {
       const Turn turn(hooks, &waited);  // with turns, every member's block is one
       if (hooks.turns) load.begin();
-      for (int b = 0; b < s.block_frames && !hooks.stopRequested(); ++b) frame(*m, round);
+      for (int b = 0; b < m->block && !hooks.stopRequested(); ++b) frame(*m, round);
       if (hooks.turns) load.end();
     }
     elapsed = secondsSince(start) - waited;
+    if (round + 1 < s.min_rounds) continue;
     if (elapsed >= s.max_time_s * n) break;
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.
     if (elapsed >= s.min_time_s * n && elapsed - last_check > 0.2) {
@@ -352,7 +367,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
     if (!runnable.empty()) {
       target.bind();
       try {
-        warmUpAll(runnable, hooks, totals);
+        warmUpAll(runnable, s, hooks, totals);
         setup_turn.reset();
         measure(runnable, s, hooks, totals);
         const Turn final_turn(hooks);
@@ -360,7 +375,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
         finalFrames(runnable, target, s);
         if (s.fidelity) fidelity(runnable, context, caps, cache, s);
         const auto statistics_start = Clock::now();
-        statisticsFrames(runnable, target, caps, s);
+        if (s.statistics_frames) statisticsFrames(runnable, target, caps, s);
         totals.statistics_s += secondsSince(statistics_start);
         totals.final_s += secondsSince(final_start);
         context.check("measuring " + configs[g.front()].name);
@@ -379,7 +394,12 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
     for (Member& m : members) results.push_back(std::move(m.result));
     pairRatios(results, s.seed);
     done += results.size();
-    if (hooks.group_done) hooks.group_done(results);
+    {
+      // Written in a turn of its own, which ends the unit: with several units a launch, the
+      // sides start the next one together.
+      const Turn unit_end(hooks, nullptr, true);
+      if (hooks.group_done) hooks.group_done(results);
+    }
   }
   if (hooks.progress) hooks.progress(done, configs.size(), "");
   return totals;

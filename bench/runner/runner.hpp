@@ -29,7 +29,14 @@ struct RunSettings {
   double min_time_s = 0.5;  // per config: keep sampling at least this long
   double max_time_s = 3.0;  // per config: stop here whatever the interval
   double target_ci = 0.01;  // stop once the median's 95% CI half-width is within this fraction
-  int block_frames = 4;     // frames per member per turn
+  int block_frames = 4;     // frames per member per turn (at most, with block_ms)
+  // A launch of batched `texbench ab` is one of many pairs, each short: its pace is brief so
+  // that a pair costs little beyond its frames (cli/run_options.cpp's --worker-brief sets these).
+  int warmup_window = 10;         // warm-up ends once this many frames are stable (split halves within 5%)
+  double warmup_max_s = 2.0;      // or after this long
+  double block_ms = 0;            // > 0: a block is as many frames (1..block_frames) as last about this long
+  int min_rounds = 0;             // neither time limit ends sampling before this many rounds
+  bool statistics_frames = true;  // the untimed work-count (and step-count) frames after the final ones
   std::uint64_t seed = 1;
   bool save_images = false;
   std::string image_dir;  // with save_images
@@ -52,7 +59,8 @@ struct RunHooks {
   // Set in a child of `texbench ab`: the process works only in its turns (core/turns.hpp):
   // setup and warm-up of a group is one turn, every member's block of every interleaving round
   // one, the final frames one, so that a member's block k on both sides is drawn within a turn
-  // of each other.
+  // of each other; writing the group's results is the last, which ends the unit (the parent
+  // starts both sides' next unit together).
   TurnClient* turns = nullptr;
 };
 

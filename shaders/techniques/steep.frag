@@ -69,5 +69,13 @@ void main() {
   lit = hardShadow(uv, depth, L, dx, dy);
 #endif
 #endif
+#ifdef TEXBENCH_EXTRA_ALU
+  // Test-only builds (cmake -DTEXBENCH_TEST_EXTRA_ALU): a chain of dependent multiply-adds the
+  // compiler cannot drop, whose result never changes the image (x * x * 0.5 + uv.x stays above
+  // -1 for the small uv offsets a march makes): a code change of known cost for the gate.
+  float extra = uv.x;
+  for (int i = 0; i < TEXBENCH_EXTRA_ALU; ++i) extra = extra * extra * 0.5 + uv.x;
+  if (extra == -1.0) lit *= 0.5;
+#endif
   frag_color = countedOr(vec4(shadeFound(uv, dx, dy, V, L, lit), 1.0));
 }

@@ -116,11 +116,110 @@ TEST_F(Ab, ABaselineWithAnotherSuiteIsCaught) {
   EXPECT_EQ(readCsv(path("ab/current/results.csv"))[1][col(base[0], "status")], "ok");
 }
 
+TEST_F(Ab, OneLaunchAPairMeasuresEveryUnitAndTheSidesStartEachUnitTogether) {
+  const std::string suite =
+      write("s.suite", "phong:view=45\nnormal:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\n");
+  const CommandResult r = ab({"--suite", suite, "--out", path("ab"), "--repetitions", "3", "--max-repetitions", "3"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json mb = readJson(path("ab/base/meta.json"));
+  EXPECT_EQ(mb["ab"]["launches"], "per-repetition");
+  EXPECT_EQ(mb["totals"]["launches"], 3) << "one launch a repetition, not one a unit and repetition (9)";
+  const auto base = readCsv(path("ab/base/results.csv")), current = readCsv(path("ab/current/results.csv"));
+  ASSERT_EQ(base.size(), 5u);
+  const std::vector<std::string> order{"phong:view=45", "normal:view=45", "relief:steps=8,3:form=uniform:view=30",
+                                       "relief:steps=8,3:form=unrolled:view=30"};
+  for (std::size_t i = 1; i < base.size(); ++i) {
+    EXPECT_EQ(base[i][col(base[0], "name")], order[i - 1]) << "suite order";
+    EXPECT_EQ(base[i][col(base[0], "status")], "ok") << base[i][col(base[0], "error")];
+    EXPECT_EQ(base[i][col(base[0], "repetitions")], "3");
+    EXPECT_EQ(current[i][col(current[0], "repetitions")], "3");
+  }
+  // Both sides start every unit together, so each unit's rounds pair up from 0 on both sides.
+  const CommandResult c = runTexbench({"compare", path("ab/base"), path("ab/current"), "--format", "json"}, {}, 60);
+  ASSERT_TRUE(c.exit_code == 0 || c.exit_code == 1) << c.err;
+  const nlohmann::json j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j["unit"], "pairs");
+  for (const auto& e : j["configs"]) EXPECT_EQ(e["pairs"].get<int>(), 3) << e.dump();
+}
+
+TEST_F(Ab, ABaselineThatPredatesBatchedLaunchesIsLaunchedAUnitAtATime) {
+  // An older texbench's `ab --help` lacks --launch-per-unit: a wrapper that hides it stands in.
+  const std::string wrapper = write("old-texbench", "#!/bin/sh\nif [ \"$1 $2\" = \"ab --help\" ]; then " TEXBENCH_BINARY
+                                                    " ab --help | grep -v -- --launch-per-unit; exit 0; fi\n"
+                                                    "exec " TEXBENCH_BINARY " \"$@\"\n");
+  chmod(wrapper.c_str(), 0755);
+  const std::string suite = write("s.suite", "phong:view=45\nnormal:view=45\n");
+  CommandResult r = runTexbench({"ab", "--base-exe", wrapper, "--suite", suite, "--out", path("ab"), "--repetitions",
+                                 "2", "--max-repetitions", "2", "--size", "48x48", "--min-time", "0.05",
+                                 "--max-time", "0.1"},
+                                {}, 120);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("--base-exe predates launches of several units"), std::string::npos) << r.err;
+  const nlohmann::json mb = readJson(path("ab/base/meta.json"));
+  EXPECT_EQ(mb["ab"]["launches"], "per-unit");
+  EXPECT_EQ(mb["totals"]["launches"], 4);
+  const auto base = readCsv(path("ab/base/results.csv"));
+  ASSERT_EQ(base.size(), 3u);
+  for (std::size_t i = 1; i < base.size(); ++i) EXPECT_EQ(base[i][col(base[0], "status")], "ok");
+}
+
+TEST_F(Ab, ALaunchThatCrashesCostsTheUnitItWasMeasuringAndTheRestAreMeasuredAgain) {
+  // The base's first launch is killed (SIGSEGV) once it has reported its first unit.
+  const std::string wrapper = write(
+      "crashing-texbench",
+      "#!/bin/sh\nout=; prev=\nfor a; do [ \"$prev\" = --out ] && out=$a; prev=$a; done\n"
+      "case \"$out\" in\n*base-r0-a0)\n  " TEXBENCH_BINARY " \"$@\" &\n  pid=$!\n"
+      "  while [ \"$(cat \"$out/results.csv\" 2>/dev/null | wc -l)\" -lt 2 ] && kill -0 $pid 2>/dev/null; do\n"
+      "    sleep 0.01\n  done\n  kill -SEGV $pid; wait $pid; exit $? ;;\n*) exec " TEXBENCH_BINARY " \"$@\" ;;\nesac\n");
+  chmod(wrapper.c_str(), 0755);
+  const std::string suite = write("s.suite", "phong:view=45\nnormal:view=45\ngouraud:view=45\n");
+  CommandResult r = runTexbench({"ab", "--base-exe", wrapper, "--suite", suite, "--out", path("ab"), "--repetitions",
+                                 "2", "--max-repetitions", "2", "--size", "48x48", "--min-time", "0.3",
+                                 "--max-time", "0.4", "--quiet"},
+                                {}, 180);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto base = readCsv(path("ab/base/results.csv")), current = readCsv(path("ab/current/results.csv"));
+  ASSERT_EQ(base.size(), 4u);
+  EXPECT_EQ(base[1][col(base[0], "status")], "ok") << "reported before the crash: " << base[1][col(base[0], "error")];
+  EXPECT_EQ(base[2][col(base[0], "status")], "failed");
+  EXPECT_NE(base[2][col(base[0], "error")].find("measuring process exited with status 139"), std::string::npos)
+      << base[2][col(base[0], "error")];
+  EXPECT_EQ(base[3][col(base[0], "status")], "ok") << "measured again: " << base[3][col(base[0], "error")];
+  EXPECT_EQ(base[3][col(base[0], "repetitions")], "2");
+  for (std::size_t i = 1; i < current.size(); ++i) EXPECT_EQ(current[i][col(current[0], "status")], "ok");
+  EXPECT_TRUE(fs::exists(path("ab/base/logs/base-r0-a0.log"))) << "the failed launch's output is kept";
+  EXPECT_EQ(readJson(path("ab/base/meta.json"))["totals"]["launches"], 3) << "r0 twice (the rest again), r1 once";
+}
+
+TEST_F(Ab, SigintMidRepetitionReportsTheUnitsWithTheirLeastPairsOnBothSides) {
+  const std::string suite = write("long.suite", "phong:view=15|30|45|60|75\nnormal:view=15|30|45|60|75\n");
+  // Never precise enough: after the least 2 pairs it goes on to 6, and is stopped in the third.
+  const int pid = spawnTexbench({"ab", "--base-exe", TEXBENCH_BINARY, "--suite", suite, "--out", path("ab"), "--size",
+                                 "48x48", "--min-time", "0.05", "--max-time", "0.1", "--repetitions", "2",
+                                 "--max-repetitions", "6", "--target-ratio-ci", "0.000001", "--quiet"});
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline && !fs::exists(path("ab/.launches/current-r2-a0.log")))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, SIGINT);
+  EXPECT_EQ(waitTexbench(pid), 130);
+  const auto base = readCsv(path("ab/base/results.csv")), current = readCsv(path("ab/current/results.csv"));
+  ASSERT_EQ(current.size(), 11u) << "every unit had its least pairs";
+  ASSERT_EQ(base.size(), current.size());
+  for (std::size_t i = 1; i < current.size(); ++i) {
+    EXPECT_EQ(current[i][col(current[0], "repetitions")], "2") << "the third repetition, stopped, is dropped";
+    EXPECT_EQ(base[i][col(base[0], "repetitions")], "2");
+  }
+  for (const std::string side : {"base", "current"})
+    EXPECT_EQ(readJson(path("ab/" + side + "/meta.json"))["status"], "interrupted");
+  EXPECT_FALSE(fs::exists(path("ab/.launches")));
+}
+
 TEST_F(Ab, SigintStopsBothSidesAndLeavesTheirFilesWhole) {
+  // A launch a unit (--launch-per-unit): a unit is reported on both sides or on neither.
   const std::string suite = write("long.suite", "phong:view=15|30|45|60|75\nnormal:view=15|30|45|60|75\n");
   const int pid = spawnTexbench({"ab", "--base-exe", TEXBENCH_BINARY, "--suite", suite, "--out", path("ab"), "--size",
                                  "48x48", "--min-time", "0.1", "--max-time", "0.2", "--repetitions", "2",
-                                 "--max-repetitions", "2", "--quiet"});
+                                 "--max-repetitions", "2", "--launch-per-unit", "--quiet"});
   // Wait for the first unit finished on both sides, then interrupt.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline &&

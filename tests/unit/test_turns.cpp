@@ -1,11 +1,13 @@
 // Processes taking turns (core/turns.hpp) with real child processes: the order of the turns
 // (ABBA), a child that exits leaving the rotation, one that keeps its turn past its time limit,
-// and the stop flag.
+// the stop flag, and units: a child that ends one waits for the others to end it too.
 #include <gtest/gtest.h>
 
 #include <csignal>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "core/turns.hpp"
 #include "support/scratch_dir.hpp"
@@ -17,10 +19,15 @@ class Turns : public testing::ScratchDir {
  protected:
   // A child that takes `n` turns, appending NAME<i> to the shared log in each.
   TurnChild child(const std::string& name, int n, const std::string& extra = "") {
-    const std::string script = "for i in $(seq " + std::to_string(n) +
-                               "); do dd bs=1 count=1 <&3 >/dev/null 2>&1; echo " + name + "$i >> " + path("order") +
-                               "; " + extra + "printf d >&4; done";
-    return {{"/bin/sh", "-c", script}, path(name + ".log"), 20};
+    return units(name, std::string(static_cast<std::size_t>(n), 'd'), extra);
+  }
+  // A child whose i-th turn ends with gives[i]: d (a turn) or u (a unit's last turn).
+  TurnChild units(const std::string& name, const std::string& gives, const std::string& extra = "") {
+    std::string list;
+    for (char c : gives) list += std::string(1, c) + " ";
+    const std::string script = "i=0; for g in " + list + "; do i=$((i+1)); dd bs=1 count=1 <&3 >/dev/null 2>&1; echo " +
+                               name + "$i >> " + path("order") + "; " + extra + "printf $g >&4; done";
+    return {{"/bin/sh", "-c", script}, path(name + ".log"), 20, {}};
   }
   std::string order() {
     std::ifstream in(path("order"));
@@ -52,6 +59,36 @@ TEST_F(Turns, AChildKeepingItsTurnTooLongIsKilled) {
   EXPECT_EQ(outcomes[0].kind, ChildOutcome::Kind::timed_out);
   EXPECT_TRUE(outcomes[1].ok()) << "the other goes on";
   EXPECT_EQ(order(), "A1 B1 B2 ");
+}
+
+TEST_F(Turns, AChildThatEndsAUnitWaitsUntilEveryOtherHasEndedItThenTheOtherStartsTheNext) {
+  // A ends its first unit at its 2nd turn, B at its 3rd: B takes the 3rd alone. Then B starts
+  // unit 2 (the first side alternates by unit), and A's exit after unit 2 lets B finish alone.
+  std::vector<std::pair<std::size_t, std::size_t>> ended;
+  const auto outcomes = runTakingTurns({units("A", "du"), units("B", "ddudu")}, 0, nullptr, 10,
+                                       [&](std::size_t c, std::size_t n) { ended.emplace_back(c, n); });
+  EXPECT_EQ(order(), "A1 B1 B2 A2 B3 B4 B5 ");
+  for (const ChildOutcome& o : outcomes) EXPECT_TRUE(o.ok()) << o.describe();
+  const std::vector<std::pair<std::size_t, std::size_t>> expected{{0, 1}, {1, 1}, {1, 2}};
+  EXPECT_EQ(ended, expected);
+}
+
+TEST_F(Turns, BothStartEachUnitTogetherTheSideFirstAlternating) {
+  // Two units of two turns each on both sides: A B | B A (B first in unit 2), ABBA within each.
+  const auto outcomes = runTakingTurns({units("A", "dudu"), units("B", "dudu")}, 0, nullptr);
+  EXPECT_EQ(order(), "A1 B1 B2 A2 B3 A3 A4 B4 ");
+  for (const ChildOutcome& o : outcomes) EXPECT_TRUE(o.ok()) << o.describe();
+}
+
+TEST_F(Turns, AUnitPastItsOwnTimeLimitIsKilledAndTheOtherGoesOn) {
+  // A's second unit sleeps past its 1 s limit (the launch's own limit, 20 s, is far off).
+  TurnChild slow = units("A", "duu", "[ $i = 3 ] && sleep 30; ");
+  slow.unit_timeouts_s = {10, 1, 10};
+  const auto outcomes = runTakingTurns({slow, units("B", "dudu")}, 0, nullptr);
+  EXPECT_EQ(outcomes[0].kind, ChildOutcome::Kind::timed_out);
+  EXPECT_LT(outcomes[0].seconds, 10) << "the unit's limit, not the launch's";
+  EXPECT_TRUE(outcomes[1].ok()) << "the other goes on";
+  EXPECT_EQ(order(), "A1 B1 B2 A2 B3 A3 B4 ");
 }
 
 TEST_F(Turns, TheStopFlagStopsEveryChild) {
