@@ -131,6 +131,10 @@ add_test(NAME scripts.matrix
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_matrix.sh" "$<TARGET_FILE:texbench>")
 set_tests_properties(scripts.matrix PROPERTIES LABELS scripts TIMEOUT 300)
 
+add_test(NAME scripts.gate
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_gate.sh" "$<TARGET_FILE:texbench>")
+set_tests_properties(scripts.gate PROPERTIES LABELS scripts TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # No directory of bench/ includes one above it (docs/architecture.md, "Layers").
 add_test(NAME scripts.check_layers COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/scripts/check-layers"
                                            "${PROJECT_SOURCE_DIR}/bench")

@@ -180,11 +180,13 @@ RunSettings runSettings(const RunOptions& o) {
   s.target_ci = o.target_ci;
   if (o.worker_brief) {
     // One of many short pairs of batched `texbench ab` (launched_run.hpp): a warm-up of a few
-    // stable frames, at least 8 rounds of blocks of about 4 ms (one frame where frames are
-    // longer), and the work counts, which every launch would repeat, from repetition 0 only.
+    // stable frames, at least 8 rounds of blocks of about 20 ms (4 frames where frames take
+    // under 5 ms, as run's blocks, so cheap frames still follow warm ones; one frame where they
+    // take over 13 ms, so expensive configs get rounds to pair), and the work counts, which
+    // every launch would repeat, from repetition 0 only.
     s.warmup_window = 4;
     s.warmup_max_s = 0.5;
-    s.block_ms = 4;
+    s.block_ms = 20;
     s.min_rounds = 8;
     s.statistics_frames = o.worker_repetition == 0;
   }

@@ -148,7 +148,8 @@ void warmUp(Member& m, const RunSettings& s, const RunHooks& hooks) {
   m.block = s.block_frames;
   if (s.block_ms > 0 && !m.cpu_all.empty()) {
     // Expensive frames get blocks of one, so that a short launch still has rounds to pair;
-    // cheap ones keep several, so that a block outlasts the turn's hand-over.
+    // cheap ones keep several, so that most of a block's frames follow a warm one, not the
+    // other side's turn.
     const std::size_t k = std::min<std::size_t>(4, m.cpu_all.size());
     const double ms = median(std::span<const double>(m.cpu_all).last(k));
     m.block = std::clamp(static_cast<int>(std::lround(s.block_ms / std::max(ms, 1e-3))), 1, s.block_frames);

@@ -31,6 +31,16 @@ class Ab : public ScratchDir {
     if (quiet) args.push_back("--quiet");
     return runTexbench(args, {}, 300);
   }
+  // ab of `suite` with another baseline (a wrapper standing in for another build), two pairs
+  // exactly, each config sampled `min_time` to `max_time` seconds a launch.
+  CommandResult abWithBase(const std::string& base_exe, const std::string& suite, const std::string& min_time,
+                           const std::string& max_time, bool quiet = true) {
+    std::vector<std::string> args{"ab", "--base-exe", base_exe, "--suite", suite, "--out", path("ab"),
+                                  "--repetitions", "2", "--max-repetitions", "2", "--size", "48x48",
+                                  "--min-time", min_time, "--max-time", max_time};
+    if (quiet) args.push_back("--quiet");
+    return runTexbench(args, {}, 180);
+  }
 };
 
 }  // namespace
@@ -104,10 +114,7 @@ TEST_F(Ab, ABaselineWithAnotherSuiteIsCaught) {
                                                          "\" ]; then a=\"" + theirs + "\"; fi\n  set -- \"$@\" \"$a\"\n"
                                                          "done\nexec " TEXBENCH_BINARY " \"$@\"\n");
   chmod(wrapper.c_str(), 0755);
-  CommandResult r = runTexbench({"ab", "--base-exe", wrapper, "--suite", ours, "--out", path("ab"), "--repetitions",
-                                 "2", "--max-repetitions", "2", "--size", "48x48", "--min-time", "0.05",
-                                 "--max-time", "0.1", "--quiet"},
-                                {}, 120);
+  const CommandResult r = abWithBase(wrapper, ours, "0.05", "0.1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto base = readCsv(path("ab/base/results.csv"));
   ASSERT_EQ(base.size(), 2u);
@@ -149,10 +156,7 @@ TEST_F(Ab, ABaselineThatPredatesBatchedLaunchesIsLaunchedAUnitAtATime) {
                                                     "exec " TEXBENCH_BINARY " \"$@\"\n");
   chmod(wrapper.c_str(), 0755);
   const std::string suite = write("s.suite", "phong:view=45\nnormal:view=45\n");
-  CommandResult r = runTexbench({"ab", "--base-exe", wrapper, "--suite", suite, "--out", path("ab"), "--repetitions",
-                                 "2", "--max-repetitions", "2", "--size", "48x48", "--min-time", "0.05",
-                                 "--max-time", "0.1"},
-                                {}, 120);
+  const CommandResult r = abWithBase(wrapper, suite, "0.05", "0.1", false);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("--base-exe predates launches of several units"), std::string::npos) << r.err;
   const nlohmann::json mb = readJson(path("ab/base/meta.json"));
@@ -173,10 +177,7 @@ TEST_F(Ab, ALaunchThatCrashesCostsTheUnitItWasMeasuringAndTheRestAreMeasuredAgai
       "    sleep 0.01\n  done\n  kill -SEGV $pid; wait $pid; exit $? ;;\n*) exec " TEXBENCH_BINARY " \"$@\" ;;\nesac\n");
   chmod(wrapper.c_str(), 0755);
   const std::string suite = write("s.suite", "phong:view=45\nnormal:view=45\ngouraud:view=45\n");
-  CommandResult r = runTexbench({"ab", "--base-exe", wrapper, "--suite", suite, "--out", path("ab"), "--repetitions",
-                                 "2", "--max-repetitions", "2", "--size", "48x48", "--min-time", "0.3",
-                                 "--max-time", "0.4", "--quiet"},
-                                {}, 180);
+  const CommandResult r = abWithBase(wrapper, suite, "0.3", "0.4");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto base = readCsv(path("ab/base/results.csv")), current = readCsv(path("ab/current/results.csv"));
   ASSERT_EQ(base.size(), 4u);

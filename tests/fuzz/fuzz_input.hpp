@@ -19,14 +19,30 @@ inline std::string text(const std::uint8_t* data, std::size_t size) {
   return std::string(reinterpret_cast<const char*>(data), size);
 }
 
-// DIR/name written with `bytes`; DIR is this process's, made once.
+// This process's scratch directory, made on first use and removed when the process exits
+// normally (libFuzzer's and the replay's ends both do), so campaigns leave no directories behind.
+class ScratchDirectory {
+ public:
+  ScratchDirectory()
+      : path_(std::filesystem::temp_directory_path() / ("texbench-fuzz-" + std::to_string(::getpid()))) {
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDirectory() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDirectory(const ScratchDirectory&) = delete;
+  ScratchDirectory& operator=(const ScratchDirectory&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// DIR/name written with `bytes`; DIR is this process's.
 inline std::string scratchFile(const std::string& name, const std::string& bytes) {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("texbench-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  const std::filesystem::path p = dir / name;
+  static const ScratchDirectory dir;
+  const std::filesystem::path p = dir.path() / name;
   std::ofstream(p, std::ios::binary) << bytes;
   return p.string();
 }

@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# scripts/gate end to end, with the build under test standing in for both builds (its base is
+# put in the cache as scripts/gate leaves one, and TEXBENCH names the working tree's build):
+# the whole gate, the same gate as two shards run as separate processes and joined, and the
+# refusals: an unknown ref, a base that does not build, a working tree that does not build, bad
+# flags; each one line, exit 2, nothing written. Usage: test_gate.sh TEXBENCH_BINARY
+set -euo pipefail
+root=$(cd "$(dirname "$0")/../.." && pwd)
+exe=$1
+git -C "$root" rev-parse HEAD >/dev/null 2>&1 || { echo "scripts/gate: skipped (not a git clone)"; exit 77; }
+tmp=$(mktemp -d /tmp/texbench-scripts-gate-XXXXXX)
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+export TEXBENCH=$exe TEXBENCH_GATE_CACHE=$tmp/cache
+head=$(git -C "$root" rev-parse HEAD)
+mkdir -p "$TEXBENCH_GATE_CACHE/$head"
+cp "$exe" "$TEXBENCH_GATE_CACHE/$head/texbench"
+printf 'phong:view=45\nnormal:view=45\nrelief:steps=4,1:form=unrolled|uniform:view=45\n' >"$tmp/s.suite"
+fast="--size 16x16 --min-time 0.02 --max-time 0.05 --repetitions 2 --max-repetitions 2 --quiet"
+
+# The whole gate: the summary on stdout and in DIR/summary.md, compare's exit code.
+status=0
+"$root/scripts/gate" --out "$tmp/g" --ab-args "$fast" HEAD "$tmp/s.suite" >"$tmp/stdout" 2>"$tmp/stderr" || status=$?
+[ "$status" -le 1 ] || fail "scripts/gate exited $status: $(tail -n 3 "$tmp/stderr")"
+grep -q "is cached" "$tmp/stderr" || fail "the cached base was not used: $(cat "$tmp/stderr")"
+cmp -s "$tmp/stdout" "$tmp/g/summary.md" || fail "stdout is not DIR/summary.md"
+head -n 1 "$tmp/g/summary.md" | grep -q '^\*\*texbench compare\*\*' || fail "no markdown summary: $(head -n 3 "$tmp/g/summary.md")"
+again=0
+"$exe" compare "$tmp/g/ab/base" "$tmp/g/ab/current" >/dev/null 2>&1 || again=$?
+[ "$status" -eq "$again" ] || fail "scripts/gate exited $status, compare on its directories $again"
+/usr/bin/python3 - "$tmp/g/ab/base/meta.json" "$TEXBENCH_GATE_CACHE/$head/texbench" <<'PY' || fail "the base side"
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["ab"]["base_executable"] == sys.argv[2], m["ab"]["base_executable"]
+assert m["status"] == "complete" and m["configs_done"] == 4, (m["status"], m["configs_done"])
+PY
+
+# The same gate in two shards, each its own process (a CI matrix job, a Slurm array task),
+# then joined: every config once, judged as pairs.
+for i in 1 2; do
+  "$root/scripts/gate" --shard "$i/2" --out "$tmp/shard$i" --ab-args "$fast" HEAD "$tmp/s.suite" \
+    >"$tmp/shard$i.out" 2>"$tmp/shard$i.err" || fail "shard $i exited $?: $(tail -n 3 "$tmp/shard$i.err")"
+  [ ! -e "$tmp/shard$i/summary.md" ] || fail "a shard judged itself"
+done
+status=0
+"$root/scripts/gate" --join --out "$tmp/joined" "$tmp/shard1" "$tmp/shard2" >"$tmp/join.out" 2>"$tmp/join.err" || status=$?
+[ "$status" -le 1 ] || fail "--join exited $status: $(tail -n 3 "$tmp/join.err")"
+"$exe" compare "$tmp/joined/ab/base" "$tmp/joined/ab/current" --format json >"$tmp/j.json" 2>/dev/null || true
+/usr/bin/python3 - "$tmp/j.json" <<'PY' || fail "the joined comparison"
+import json, sys
+j = json.load(open(sys.argv[1]))
+names = sorted(c["name"] for c in j["configs"])
+assert len(names) == 4 and len(set(names)) == 4, names
+assert j["unit"] == "pairs", j["unit"]
+PY
+
+# Refusals, each one line and exit 2, nothing left behind.
+# The error is stderr's last line; before it there may be progress lines ("building ...",
+# "is cached"), never another error.
+expect_refused() {  # WHAT PATTERN COMMAND...
+  local what=$1 pattern=$2; shift 2
+  local s=0
+  "$@" >"$tmp/r.out" 2>"$tmp/r.err" || s=$?
+  [ "$s" -eq 2 ] || fail "$what: exit $s, not 2 ($(cat "$tmp/r.err"))"
+  tail -n 1 "$tmp/r.err" | grep -q -- "$pattern" || fail "$what: the last line lacks '$pattern': $(cat "$tmp/r.err")"
+  [ "$(grep -v -e ' is cached: ' -e ': building ' "$tmp/r.err" | grep -c .)" -eq 1 ] ||
+    fail "$what: more than the one line of error: $(cat "$tmp/r.err")"
+  [ ! -s "$tmp/r.out" ] || fail "$what: wrote to stdout: $(cat "$tmp/r.out")"
+}
+expect_refused "an unknown ref" "unknown ref 'no-such-ref'" "$root/scripts/gate" --out "$tmp/x" no-such-ref
+expect_refused "an unknown flag" "unknown flag '--frobnicate'" "$root/scripts/gate" --frobnicate HEAD
+expect_refused "a bad shard" "--shard '3/2'" "$root/scripts/gate" --shard 3/2 HEAD
+expect_refused "a missing suite" "neither quick" "$root/scripts/gate" --out "$tmp/x" HEAD "$tmp/nope.suite"
+expect_refused "a join of no shard" "has no ab/base" "$root/scripts/gate" --join --out "$tmp/x" "$tmp"
+expect_refused "a full --out" "not empty" "$root/scripts/gate" --out "$tmp/g" HEAD
+expect_refused "bad ab flags" "--size '0x0'" \
+  "$root/scripts/gate" --out "$tmp/x" --ab-args "--size 0x0 --quiet" HEAD "$tmp/s.suite"
+[ ! -e "$tmp/x" ] || fail "a refused gate left $tmp/x"
+
+# A base that does not build, and a working tree that does not build: a clone with a commit
+# that breaks the configure step (fast), this scripts/gate in it.
+git clone -q "$root" "$tmp/repo"
+cp "$root/scripts/gate" "$tmp/repo/scripts/gate"
+good=$(git -C "$tmp/repo" rev-parse HEAD)
+echo 'message(FATAL_ERROR "broken on purpose by test_gate.sh")' >>"$tmp/repo/CMakeLists.txt"
+git -C "$tmp/repo" -c user.name=test -c user.email=test@example.com commit -qam "break the build"
+broken=$(git -C "$tmp/repo" rev-parse HEAD)
+expect_refused "a base that does not build" "does not build" "$tmp/repo/scripts/gate" --out "$tmp/y" "$broken"
+[ ! -e "$tmp/y" ] || fail "a base that did not build left $tmp/y"
+[ ! -e "$TEXBENCH_GATE_CACHE/$broken" ] || fail "a base that did not build was cached"
+[ "$(git -C "$tmp/repo" worktree list | wc -l)" -eq 1 ] || fail "a worktree was left: $(git -C "$tmp/repo" worktree list)"
+ls "$TEXBENCH_GATE_CACHE" | grep -q '^\.' && fail "temporary build files were left: $(ls -A "$TEXBENCH_GATE_CACHE")"
+mkdir -p "$TEXBENCH_GATE_CACHE/$good"
+cp "$exe" "$TEXBENCH_GATE_CACHE/$good/texbench"
+expect_refused "a working tree that does not build" "the working tree does not build" \
+  env -u TEXBENCH "$tmp/repo/scripts/gate" --out "$tmp/y" "$good"
+[ ! -e "$tmp/y" ] || fail "a working tree that did not build left $tmp/y"
+echo "scripts/gate: ok"
