@@ -119,6 +119,14 @@ int abCommand(AbOptions& a) {
   const bool base_batches = checkExecutable("--base-exe", sides[0].executable);
   const bool current_batches = checkExecutable("--current-exe", sides[1].executable);
   const bool batched = !a.launch_per_unit && base_batches && current_batches;
+  if (batched) {
+    // Its children measure at the brief pace (runSettings, --worker-brief): what each side's
+    // meta.json says it was measured with says so too.
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      sides[k].options.worker_brief = true;
+      side_settings[k] = runSettings(sides[k].options);
+    }
+  }
   if (!a.launch_per_unit && !batched && !o.quiet)
     std::cerr << "texbench: ab: " << (base_batches ? "--current-exe" : "--base-exe")
               << " predates launches of several units (no --launch-per-unit in its `ab --help`): every unit gets "
