@@ -324,9 +324,15 @@ void makeRunDir(const std::string& dir, bool images, bool fresh) {
 
 void printProgress(std::size_t done, std::size_t total, const std::string& current, Clock::time_point start) {
   const double elapsed = secondsSince(start);
-  const double left = done > 0 ? elapsed / static_cast<double>(done) * static_cast<double>(total - done) : 0;
   char buf[96];
-  std::snprintf(buf, sizeof buf, "[%zu/%zu] %.0fs elapsed, ~%.0fs left ", done, total, elapsed, left);
+  // Nothing finished yet (batched ab finishes its first units only after its least pairs): no
+  // estimate, rather than "~0s left".
+  if (done == 0) {
+    std::snprintf(buf, sizeof buf, "[0/%zu] %.0fs elapsed ", total, elapsed);
+  } else {
+    const double left = elapsed / static_cast<double>(done) * static_cast<double>(total - done);
+    std::snprintf(buf, sizeof buf, "[%zu/%zu] %.0fs elapsed, ~%.0fs left ", done, total, elapsed, left);
+  }
   std::cerr << buf << current << '\n';
 }
 

@@ -78,12 +78,11 @@ struct Slot {
 
 enum class TurnEnd { released, unit_ended, exited, timed_out, stopped };
 
-// Gives slot `s` the turn and waits until it gives it back, exits, runs out of time, or a stop
-// is asked.
-TurnEnd turn(Slot& s, const volatile std::sig_atomic_t* stop) {
+// Gives slot `s` the turn and waits until it gives it back, exits, runs past `limit` (its
+// seconds), or a stop is asked.
+TurnEnd turn(Slot& s, double limit, const volatile std::sig_atomic_t* stop) {
   const char t = 't';
   if (::write(s.token.get(), &t, 1) != 1) return TurnEnd::exited;  // EPIPE: it has gone
-  const double limit = s.limit();
   for (;;) {
     if (stop && *stop) return TurnEnd::stopped;
     if (s.child->seconds() > limit) return TurnEnd::timed_out;
@@ -172,7 +171,7 @@ std::vector<ChildOutcome> runTakingTurns(const std::vector<TurnChild>& children,
       if (s.done || s.waiting) continue;
       any = true;
       const double limit = s.limit();
-      switch (turn(s, stop)) {
+      switch (turn(s, limit, stop)) {
         case TurnEnd::released: break;
         case TurnEnd::unit_ended:
           s.waiting = true;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <numeric>
 #include <set>
 
 #include "core/child_process.hpp"
@@ -106,7 +107,6 @@ Reported collect(const Launch& l, const ChildOutcome& outcome, const std::vector
     const std::string last = lastLine(l.log);
     if (outcome.kind == ChildOutcome::Kind::exited && !last.empty()) rep.error += ": " + last;
   }
-  if (rep.whole) rep.by_name.clear();
   if (!rep.error.empty()) {
     // Keep what the child said for the user; its name says which side and repetition.
     fs::create_directories(side.log_dir);
@@ -217,18 +217,14 @@ void emit(UnitLaunches& u, const std::vector<ConfigSpec>& configs, const LaunchP
 std::vector<ChildOutcome> startLaunches(std::vector<Launch>& launches, const std::vector<std::vector<double>>& unit_limits,
                                         std::size_t first, const RunHooks& hooks, const UnitEnded& unit_ended,
                                         bool turns) {
-  if (!turns) {
-    double timeout = 0;
-    for (double t : unit_limits.front()) timeout += t;
-    return {runChild(launches.front().argv, launches.front().log, timeout, hooks.stop)};
-  }
+  // A launch may take its units' limits together.
+  const auto total = [](const std::vector<double>& limits) { return std::accumulate(limits.begin(), limits.end(), 0.0); };
+  if (!turns) return {runChild(launches.front().argv, launches.front().log, total(unit_limits.front()), hooks.stop)};
   std::vector<TurnChild> children;
   for (std::size_t k = 0; k < launches.size(); ++k) {
     Launch& l = launches[k];
     l.argv.insert(l.argv.end(), {"--worker-turns", std::to_string(kTurnReadFd) + "," + std::to_string(kTurnWriteFd)});
-    double timeout = 0;
-    for (double t : unit_limits[k]) timeout += t;
-    children.push_back({l.argv, l.log, timeout, unit_limits[k]});
+    children.push_back({l.argv, l.log, total(unit_limits[k]), unit_limits[k]});
   }
   return runTakingTurns(children, first, hooks.stop, 10, unit_ended);
 }

@@ -135,7 +135,8 @@ void frame(Member& m, int round = -1) {
   if (round >= 0) m.rounds.push_back(round);
 }
 
-// Frames until the last ten are stable (split halves within 5%), at least 3, at most 60 or 2 s.
+// Frames until the last warmup_window are stable (split halves within 5%), at least 3, at most
+// 60 or warmup_max_s; then the member's block length (block_ms) from its last warm frames.
 void warmUp(Member& m, const RunSettings& s, const RunHooks& hooks) {
   const auto start = Clock::now();
   while (!hooks.stopRequested()) {
