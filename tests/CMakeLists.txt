@@ -126,6 +126,12 @@ add_test(NAME plots.scripts_plot
 set_tests_properties(plots.scripts_plot PROPERTIES LABELS plots
                      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;TEXBENCH=$<TARGET_FILE:texbench>")
 
+# browser: the report pages in Debian's chromium, headless, driven by puppeteer-core
+# (scripts/setup --tests installs both).
+add_test(NAME browser.report_pages
+         COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/browser/test_pages.py" "$<TARGET_FILE:texbench>")
+set_tests_properties(browser.report_pages PROPERTIES LABELS browser TIMEOUT 600)
+
 # scripts: the user-facing scripts end to end on the build under test.
 add_test(NAME scripts.matrix
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_matrix.sh" "$<TARGET_FILE:texbench>")

@@ -282,6 +282,7 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, c
   meta["context_notes"] = m.context->info().notes;  // versions refused, devices fallen back from
   meta["timing_source"] = timingSourceName(m.trust.source);
   meta["timer_trust"] = m.trust.reason;
+  meta["timer_trusted"] = m.trust.trusted;  // in a word: whether the GPU queries were judged to agree with wall time
   meta["gpu_queries"] = m.gpu_queries;
   meta["suite"] = o.suite;
   meta["filter"] = o.filter;

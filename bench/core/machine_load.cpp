@@ -76,7 +76,8 @@ std::string BusyTally::warning(int configs) const {
   return "warning: the machine was busy: other processes took up to " + std::string(worst_text) +
          " cores while " + std::to_string(busy) + " of " + std::to_string(configs) +
          " configs were measured (other_cpu in results.csv); their times are less trustworthy: "
-         "measure on a quiet machine (texbench ab's paired turns share what load there is)";
+         "measure on a quiet machine, or keep clear of the other load with --cpus and --lp-threads "
+         "(docs/timing.md, Busy machines); texbench ab's paired turns share what load there is";
 }
 
 LoadMeter::Reading LoadMeter::read() {

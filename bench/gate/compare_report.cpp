@@ -160,6 +160,7 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
     e["current_ms"] = r.current_ms;
     if (r.image_psnr_db) e["image_psnr_db"] = std::isinf(*r.image_psnr_db) ? nlohmann::ordered_json("inf") : nlohmann::ordered_json(*r.image_psnr_db);
     e["note"] = r.note;
+    e["why"] = r.why;
     j["configs"].push_back(e);
   }
   return j;

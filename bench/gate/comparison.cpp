@@ -161,12 +161,14 @@ void judgeAll(std::vector<ConfigComparison>& rows, const std::vector<std::size_t
   for (std::size_t k = 0; k < estimated.size(); ++k) {
     ConfigComparison& row = rows[estimated[k]];
     row.verdict = judge(*row.estimate, slower[k], faster[k], o.gate.threshold);
+    row.why = verdictReason(*row.estimate, row.verdict, slower[k], faster[k], o.gate.threshold);
     if (row.image_psnr_db && *row.image_psnr_db < o.image_tolerance_db) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "frame differs from the base: PSNR %.1f dB (tolerance %.0f dB)",
                     *row.image_psnr_db, o.image_tolerance_db);
       row.note = buf;
       row.verdict = Verdict::image_changed;
+      row.why = row.note + "; its timing: " + row.why;
     }
   }
 }

@@ -28,6 +28,7 @@ struct ConfigComparison {
   std::optional<RatioEstimate> estimate;
   std::optional<double> image_psnr_db;  // when both runs saved the frame
   std::string note;                     // why a config is failed, missing, changed
+  std::string why;                      // why the rule gave its verdict (verdictReason), when estimated
 };
 
 struct Comparison {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 
@@ -208,6 +209,33 @@ Verdict judge(const RatioEstimate& e, bool slower_rejected, bool faster_rejected
   if (e.high < 1 - threshold && faster_rejected) return Verdict::improved;
   if (e.low >= 1 - threshold / 2 && e.high <= 1 + threshold / 2) return Verdict::unchanged;
   return Verdict::inconclusive;
+}
+
+std::string verdictReason(const RatioEstimate& e, Verdict v, bool slower_rejected, bool faster_rejected,
+                          double threshold) {
+  char ci[64], up[16], down[16], half_up[16], half_down[16];
+  std::snprintf(ci, sizeof ci, "the interval [%.3f, %.3f]", e.low, e.high);
+  std::snprintf(up, sizeof up, "%.3f", 1 + threshold);
+  std::snprintf(down, sizeof down, "%.3f", 1 - threshold);
+  std::snprintf(half_up, sizeof half_up, "%.3f", 1 + threshold / 2);
+  std::snprintf(half_down, sizeof half_down, "%.3f", 1 - threshold / 2);
+  const std::string in = ci;
+  switch (v) {
+    case Verdict::regressed: return in + " lies above " + up + " and \"slower\" survives Holm's correction";
+    case Verdict::improved: return in + " lies below " + down + " and \"faster\" survives Holm's correction";
+    case Verdict::unchanged: return in + " lies within " + half_down + " to " + half_up;
+    case Verdict::inconclusive: break;
+    default: return "";
+  }
+  if (e.low > 1 + threshold && !slower_rejected)
+    return in + " lies above " + up + ", but \"slower\" does not survive Holm's correction over the configs compared";
+  if (e.high < 1 - threshold && !faster_rejected)
+    return in + " lies below " + down + ", but \"faster\" does not survive Holm's correction over the configs compared";
+  if (e.low > 1) return "a small slowdown: " + in + " lies above 1 but not above " + up + ", and reaches past " + half_up;
+  if (e.high < 1) return "a small speed-up: " + in + " lies below 1 but not below " + down + ", and reaches past " + half_down;
+  const bool past_up = e.high > 1 + threshold / 2, past_down = e.low < 1 - threshold / 2;
+  return "too noisy to tell: " + in + " holds 1 and reaches past " +
+         (past_up && past_down ? std::string(half_down) + " and " + half_up : past_up ? half_up : half_down);
 }
 
 }  // namespace texbench

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -115,5 +116,12 @@ std::string_view verdictName(Verdict v);  // "regressed", ..., "new", "image-cha
 //   the truth by half the threshold, not merely if it misses it: about 2.5% of the time);
 // inconclusive: anything else (too noisy to tell at this threshold).
 Verdict judge(const RatioEstimate& e, bool slower_rejected, bool faster_rejected, double threshold);
+
+// Why judge() said what it did, in a sentence a reader of the report can check against the
+// interval: above all, which of the two kinds of "inconclusive" it is (an interval that holds
+// no change and a change alike, or a change that is real but smaller than the threshold, or one
+// beyond it that Holm's correction does not let through).
+std::string verdictReason(const RatioEstimate& e, Verdict v, bool slower_rejected, bool faster_rejected,
+                          double threshold);
 
 }  // namespace texbench

@@ -1,5 +1,6 @@
-"""The comparisons, one function a chart. Each takes a Run (or two), draws with matplotlib and
-returns the figure, or None when the run holds nothing that chart can show (the page says so).
+"""The comparisons, one function a chart. Each takes a Run, draws with matplotlib and returns
+(figure, names of the configs it drew), or None when the run holds nothing that chart can show
+(the page says so); the page links each chart to its rows by those names.
 """
 from collections import defaultdict
 
@@ -7,6 +8,8 @@ import matplotlib
 import numpy as np
 
 matplotlib.use("Agg")  # files only: no display is needed or wanted
+import matplotlib.colors  # noqa: E402
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
 from . import run_data  # noqa: E402
@@ -67,13 +70,21 @@ def technique_times(run):
     names = [r["technique"] for r in chosen]
     ax.barh(names, [r["median_ms"] for r in chosen], xerr=error_bars(chosen), color="#4878a8",
             ecolor="black", capsize=3)
+    # The label starts past the whisker's end, so the interval never runs through it, and says
+    # which config the bar is (its fields beyond the technique).
     for i, r in enumerate(chosen):
-        ax.text(r["median_ms"], i, f"  {r['median_ms']:.2f} ms", va="center", fontsize=8)
+        end = max(r["ci_high_ms"] or r["median_ms"], r["median_ms"])
+        ax.text(end, i, f"  {r['median_ms']:.2f} ms  {config_fields(r['name'])}", va="center", fontsize=7)
     ax.set_xlabel("median frame time (ms), 95% CI")
     ax.set_ylabel("technique")
-    ax.set_xlim(0, max(r["ci_high_ms"] or r["median_ms"] for r in chosen) * 1.25)
+    ax.set_xlim(0, max(r["ci_high_ms"] or r["median_ms"] for r in chosen) * 1.6)
     ax.invert_yaxis()
-    return finish(fig)
+    return finish(fig), [r["name"] for r in chosen]
+
+
+def config_fields(name):
+    """A config's fields without its technique: "mesh=plane tess=32 view=45"."""
+    return " ".join(name.split(":")[1:])
 
 
 def triangles(run):
@@ -112,7 +123,7 @@ def triangles(run):
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="center right", fontsize=8)
     fig.tight_layout(rect=(0, 0.04, 0.85, 0.95))
-    return fig
+    return fig, [p["name"] for pts in series.values() for p in pts]
 
 
 def loop_rows(run):
@@ -169,7 +180,11 @@ def steps(run):
         ax.legend(fontsize=8)
     for ax in flat[len(keys):]:
         ax.set_visible(False)
-    return finish(fig)
+    return finish(fig), loop_names(series)
+
+
+def loop_names(series):
+    return [p["name"] for forms in series.values() for pts in forms.values() for p in pts]
 
 
 def ratios(run):
@@ -177,6 +192,7 @@ def ratios(run):
     if not rows:
         return None
     rows.sort(key=lambda r: (r["technique"], r["form"], r["name"]))
+    base_form = {r["group"]: r["form"] for r in run.ok_rows() if r.get("group") is not None and r["ratio"] == 1}
     height = max(HEIGHT, 0.22 * len(rows) + 1.5)
     # Name the bases the run has (unrolled for the loops, one-pass for emboss), not one for all.
     firsts = sorted({r["form"] for r in run.ok_rows() if r.get("group") is not None and r["ratio"] == 1})
@@ -191,14 +207,15 @@ def ratios(run):
         ax.errorbar([r["ratio"]], [i], xerr=[[max(low, 0)], [max(high, 0)]], fmt="o", capsize=3,
                     color=colours.get(r["form"], "black"))
     ax.axvline(1.0, color="black", linewidth=0.8)
-    ax.set_yticks(y, [short(r["name"]) for r in rows], fontsize=7)
+    ax.set_yticks(y, [short(r["name"], 52) + " / " + base_form.get(r.get("group"), "first") for r in rows],
+                  fontsize=7)
     ax.invert_yaxis()
-    ax.set_xlabel("ratio of frame times (paired by round), 95% CI; 1 = as fast as the first form")
+    ax.set_xlabel("ratio of frame times (paired by round), 95% CI; 1 = as fast as the base named after '/'")
     handles = [plt.Line2D([], [], marker="o", linestyle="", color=c, label=f) for f, c in colours.items()
                if any(r["form"] == f for r in rows)]
     ax.legend(handles=handles, fontsize=8, loc="lower right")
     ax.grid(True, axis="x", alpha=0.3)
-    return finish(fig)
+    return finish(fig), [r["name"] for r in rows]
 
 
 def short(name, limit=60):
@@ -210,13 +227,17 @@ def unrolling(run):
     if not series:
         return None
     fig, axes = figure("What unrolling costs: compile time and program size against steps", run.describe(), 1, 2)
+    # Colour says the technique, marker and line the form: no two series look alike.
+    colour = colours({key[0] for key in series})
     for key in sorted(series):
         for form, pts in sorted(series[key].items()):
             label = f"{key[0]} {form}"
             style = FORM_STYLE.get(form, "o-")
             xs = [p["linear_steps"] for p in pts]
-            axes[0][0].plot(xs, [p["compile_ms"] or 0 for p in pts], style, markersize=4, label=label)
-            axes[0][1].plot(xs, [(p["program_bytes"] or 0) / 1024 for p in pts], style, markersize=4, label=label)
+            axes[0][0].plot(xs, [p["compile_ms"] or 0 for p in pts], style, markersize=4, label=label,
+                            color=colour[key[0]])
+            axes[0][1].plot(xs, [(p["program_bytes"] or 0) / 1024 for p in pts], style, markersize=4, label=label,
+                            color=colour[key[0]])
     axes[0][0].set_ylabel("compile and link (ms)")
     axes[0][1].set_ylabel("program binary (KiB)")
     for ax in axes[0]:
@@ -226,10 +247,12 @@ def unrolling(run):
     handles, labels = axes[0][0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="center right", fontsize=7)
     fig.tight_layout(rect=(0, 0.04, 0.8, 0.95))
-    return fig
+    return fig, loop_names(series)
 
 
-def views(run):
+def view_series(run):
+    """Per technique, its series over views: the first members (or lone configs) that differ
+    only in view, the one with the most views."""
     series = defaultdict(list)
     for r in run.ok_rows():
         if r["ratio"] in (None, 1):
@@ -238,9 +261,13 @@ def views(run):
     by_technique = {}
     for key, pts in series.items():
         if len({p["view"] for p in pts}) >= 2:
-            # One series a technique: the one with the most views.
             if key[0] not in by_technique or len(pts) > len(by_technique[key[0]]):
                 by_technique[key[0]] = sorted(pts, key=lambda p: p["view"])
+    return by_technique
+
+
+def views(run):
+    by_technique = view_series(run)
     if not by_technique:
         return None
     fig, ax = figure("The same technique across views", run.describe())
@@ -261,7 +288,43 @@ def views(run):
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
     fig.tight_layout(rect=(0, 0.04, 1, 0.95))
-    return fig
+    return fig, [p["name"] for pts in by_technique.values() for p in pts]
+
+
+def view_grid(run):
+    """Technique by view: each cell the technique's median at that view (its series of the views
+    chart), coloured by its cost relative to the technique's first view, so a grazing view's
+    price reads across the row and the techniques' costs down a column."""
+    by_technique = view_series(run)
+    if len(by_technique) < 2:
+        return None
+    techniques = sorted(by_technique, key=lambda t: by_technique[t][0]["median_ms"])
+    view_list = sorted({p["view"] for pts in by_technique.values() for p in pts})
+    rel = np.full((len(techniques), len(view_list)), np.nan)
+    fig, ax = figure("Technique by view: median frame time (ms), shaded by cost against the technique's first view",
+                     run.describe(), height=max(HEIGHT, 0.38 * len(techniques) + 2))
+    ax = ax[0][0]
+    for i, t in enumerate(techniques):
+        first = by_technique[t][0]["median_ms"]
+        for p in by_technique[t]:
+            rel[i, view_list.index(p["view"])] = p["median_ms"] / first
+    # A log scale centred on 1, as wide as the largest change (at least 5% each way).
+    spread = max(1.05, float(np.exp(np.nanmax(np.abs(np.log(rel))))))
+    image = ax.imshow(rel, cmap="RdBu_r", aspect="auto", norm=matplotlib.colors.LogNorm(1 / spread, spread))
+    for i, t in enumerate(techniques):
+        for p in by_technique[t]:
+            j = view_list.index(p["view"])
+            dark = abs(np.log(rel[i, j])) > 0.6 * np.log(spread)  # white on the deep shades
+            ax.text(j, i, f"{p['median_ms']:.3g} ms\n{rel[i, j]:.2f}x", ha="center", va="center", fontsize=8,
+                    color="white" if dark else "black")
+    ax.set_xticks(range(len(view_list)), [f"{v:g} deg" for v in view_list])
+    ax.set_yticks(range(len(techniques)), [f"{t} ({by_technique[t][0]['mesh']})" for t in techniques])
+    ax.set_xlabel("view angle from the surface normal")
+    bar = fig.colorbar(image, ax=ax, label="median / the technique's first view")
+    ticks = [1 / spread, spread ** -0.5, 1, spread ** 0.5, spread]
+    bar.set_ticks(ticks, labels=[f"{t:.2f}" for t in ticks])
+    bar.minorticks_off()
+    return finish(fig), [p["name"] for pts in by_technique.values() for p in pts]
 
 
 def pareto(points):
@@ -317,36 +380,42 @@ def fidelity(run):
     handles, labels = flat[0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="center right", fontsize=7)
     fig.tight_layout(rect=(0, 0.04, 0.84, 0.95))
-    return fig
+    return fig, [r["name"] for rows in cells.values() for r in rows]
+
+
+VERDICT_COLOURS = {"regressed": "#c44e52", "improved": "#55a868", "unchanged": "#4878a8",
+                   "inconclusive": "#b8a030", "image-changed": "#8172b2", "failed": "#333333"}
 
 
 def compare(base, current, decided, threshold):
-    """Per config current/base as `texbench compare` judged it (`decided`: its JSON), sorted by
-    ratio; returns (figure, table rows). No rule of its own: verdicts, ratios and intervals are
-    the gate's."""
+    """Per config current/base as `texbench compare` judged it (`decided`: its JSON), in its
+    order (the slowest first, top to bottom, as the page's table); returns (figure, table rows).
+    No rule of its own: verdicts, ratios, intervals and reasons are the gate's."""
     table = [{"name": c["name"], "verdict": c["verdict"], "ratio": c["ratio"], "low": c["ci_low"],
-              "high": c["ci_high"], "base_ms": c.get("base_ms"), "current_ms": c.get("current_ms")}
+              "high": c["ci_high"], "base_ms": c.get("base_ms"), "current_ms": c.get("current_ms"),
+              "pairs": c.get("pairs"), "why": c.get("why") or c.get("note") or ""}
              for c in decided["configs"] if c.get("ratio") is not None and c.get("ci_low") is not None]
     if not table:
         raise run_data.InputError(f"'{base.dir}' and '{current.dir}' have no successful config in common")
-    table.sort(key=lambda t: t["ratio"])
-    height = max(HEIGHT, 0.22 * len(table) + 1.5)
-    fig, ax = figure(f"Current over base, per config, as texbench compare judged it (threshold {threshold:g})",
+    height = max(HEIGHT, 0.22 * len(table) + 1.8)
+    fig, ax = figure(f"Current over base, per config, as texbench compare judged it (threshold {threshold * 100:g}%)",
                      f"base: {base.describe()}\ncurrent: {current.describe()}", height=height)
     ax = ax[0][0]
-    colours = {"regressed": "#c44e52", "improved": "#55a868", "unchanged": "#4878a8", "inconclusive": "#999999",
-               "image-changed": "#8172b2", "failed": "#333333"}
     for i, t in enumerate(table):
         ax.errorbar([t["ratio"]], [i], xerr=[[max(t["ratio"] - t["low"], 0)], [max(t["high"] - t["ratio"], 0)]],
-                    fmt="o", capsize=3, color=colours.get(t["verdict"], "#999999"))
+                    fmt="o", capsize=3, color=VERDICT_COLOURS.get(t["verdict"], "#999999"))
     ax.axvline(1.0, color="black", linewidth=0.8)
     ax.axvspan(1 - threshold / 2, 1 + threshold / 2, color="#dddddd", alpha=0.5, zorder=0)
     for edge in (1 - threshold, 1 + threshold):
         ax.axvline(edge, color="#888888", linewidth=0.8, linestyle="--")
     ax.set_yticks(range(len(table)), [short(t["name"]) for t in table], fontsize=7)
+    ax.set_ylim(len(table) - 0.5, -0.5)  # the first (slowest) at the top, as in the table
     ax.set_xlabel(f"ratio current / base, {decided.get('level', 0.95) * 100:g}% interval ({decided.get('unit', '')})")
-    handles = [plt.Line2D([], [], marker="o", linestyle="", color=c, label=v) for v, c in colours.items()
+    handles = [plt.Line2D([], [], marker="o", linestyle="", color=c, label=v) for v, c in VERDICT_COLOURS.items()
                if any(t["verdict"] == v for t in table)]
+    handles.append(matplotlib.patches.Patch(color="#dddddd", label=f"unchanged band: 1 +- {threshold * 50:g}%"))
+    handles.append(plt.Line2D([], [], color="#888888", linestyle="--", linewidth=0.8,
+                              label=f"threshold: 1 +- {threshold * 100:g}%"))
     ax.legend(handles=handles, fontsize=8, loc="lower right")
     ax.grid(True, axis="x", alpha=0.3)
     fig.tight_layout(rect=(0, 0.06, 1, 0.95))
@@ -360,5 +429,6 @@ SINGLE_RUN = [
     ("ratios", "Paired ratios per technique", ratios),
     ("unrolling", "Compile time and program size against steps", unrolling),
     ("views", "The same technique across views", views),
+    ("view_grid", "Technique by view", view_grid),
     ("fidelity", "Fidelity against cost (runs with --fidelity)", fidelity),
 ]

@@ -53,6 +53,7 @@ TEST_F(QueryClock, EveryOutputSaysGpuQueryAndGpuTimeNeverExceedsWallTime) {
   const nlohmann::json meta = readJson(path("run/meta.json"));
   EXPECT_EQ(meta["timing_source"], "gpu-query");
   EXPECT_EQ(meta["gpu_queries"], true);
+  EXPECT_EQ(meta["timer_trusted"], true) << "the page's clock line reads it";
   EXPECT_EQ(meta["renderer"], "softpipe");
   EXPECT_EQ(meta["stack"]["driver"], "softpipe");
   EXPECT_EQ(meta["stack"]["label"], "softpipe (osmesa)");

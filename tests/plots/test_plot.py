@@ -7,6 +7,7 @@ Run: /usr/bin/python3 -m unittest tests/plots/test_plot.py (ctest does, label `p
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -20,7 +21,7 @@ PLOT = os.path.join(ROOT, "scripts", "plot")
 FIXTURE = os.path.join(ROOT, "tests", "data", "runs", "fixture")
 MATRIX_FIXTURE = os.path.join(ROOT, "tests", "data", "matrix", "fixture")
 MATRIX_PLOTS = ["ranks", "relative", "form_ratios"]
-PLOTS = ["techniques", "triangles", "steps", "ratios", "unrolling", "views", "fidelity"]
+PLOTS = ["techniques", "triangles", "steps", "ratios", "unrolling", "views", "view_grid", "fidelity"]
 
 
 def plot(*args):
@@ -64,8 +65,13 @@ class Plot(unittest.TestCase):
         with open(os.path.join(FIXTURE, "results.csv"), newline="") as f:
             names = [row["name"] for row in csv.DictReader(f)]
         for name in names:
-            self.assertIn(f"<td>{name}</td>", page.replace("&quot;", '"'), name)
+            self.assertIn(f'<td class="name">{name}</td>', page.replace("&quot;", '"'), name)
         self.assertIn("llvmpipe", page)
+        # The first screen's facts, and the clock's verdict in words: this run's queries were untrusted.
+        for label in ("Renderer", "Clock", "Size", "Suite", "Date", "texbench", "Load", "Time", "Command"):
+            self.assertIn(f"<b>{label}</b>", page, label)
+        self.assertIn("judged <span class=\"warn\"", page)
+        self.assertIn("How to read this", page)
         self.assertNotIn("http", page.replace("http-equiv", ""), "no network references")
 
     def test_matrix_page(self):
@@ -87,7 +93,7 @@ class Plot(unittest.TestCase):
             self.assertIn(finding["statement"], page)
         for renderer in doc["renderers"]:
             self.assertIn(renderer["label"], page)
-        self.assertIn("<th>kendall_tau</th>", page)
+        self.assertIn('<th data-type="num">kendall_tau</th>', page)
         self.assertNotIn("http", page.replace("http-equiv", ""), "no network references")
 
     def test_matrix_without_its_keys_is_refused(self):
@@ -124,17 +130,24 @@ class Plot(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(os.path.join(self.tmp, "cmp", "index.html")) as f:
             page = f.read()
-        self.assertIn('<tr class="regressed"><td>' + slow + "</td><td>regressed</td>", page)
-        self.assertEqual(page.count('<tr class="regressed">'), 1, "only the slowed config")
+        rows = re.findall(r'<tr id="cmp-[^"]*" class="([a-z-]+)"[^>]*><td class="name">([^<]*)</td><td>([a-z-]+)</td>',
+                          page)
+        self.assertIn(("regressed", slow, "regressed"), rows)
+        self.assertEqual([r[1] for r in rows if r[0] == "regressed"], [slow], "only the slowed config")
+        self.assertIn("The gate fails", page)
+        self.assertLess(page.index("The gate fails"), page.index("<h2"), "the answer comes first")
         # No rule of its own: every config's class on the page is texbench compare's verdict.
         decided = json.loads(subprocess.run(
             [os.environ["TEXBENCH"], "compare", base, current, "--format", "json", "--allow-mismatch"],
             capture_output=True, text=True, timeout=300).stdout)
         self.assertIn("texbench compare: " + decided["summary"], page.replace("&#x27;", "'"))
+        self.assertEqual([(r[1], r[0]) for r in rows], [(c["name"], c["verdict"]) for c in decided["configs"]],
+                         "every config in compare's order (the chart's), with compare's verdict as its class")
+        plain = page.replace("&quot;", '"').replace("&#x27;", "'")
         for c in decided["configs"]:
             if c.get("ratio") is not None:
-                self.assertIn(f'<tr class="{c["verdict"]}"><td>{c["name"]}</td>', page.replace("&quot;", '"'),
-                              c["name"])
+                self.assertTrue(c["why"], c["name"])
+                self.assertIn(c["why"], plain, "compare's own reason, on the page")
         self.assertGreater(os.path.getsize(os.path.join(self.tmp, "cmp", "compare.png")), 10000)
 
     @unittest.skipUnless(shutil.which("node"), "node is not installed")
@@ -143,16 +156,21 @@ class Plot(unittest.TestCase):
         # numbers as numbers, empty cells last.
         sys.path.insert(0, os.path.join(ROOT, "scripts"))
         from plotlib import page
-        functions = page.SCRIPT[:page.SCRIPT.index("document.querySelectorAll")]
-        check = functions + """
+        check = page.FUNCTIONS + """
 const assert = require("assert");
-assert(compareCells("1ad0ff", "1f85aa") < 0, "hashes as text");
-assert(compareCells("1f85aa", "1ad0ff") > 0, "hashes as text");
-assert(compareCells("9", "10") < 0, "numbers as numbers");
-assert(compareCells("2.5e-3", "0.01") < 0, "exponents are numbers");
-assert(compareCells("-1", "0.5") < 0, "signs are numbers");
-assert(compareCells("", "3") > 0 && compareCells("3", "") < 0, "empty last");
+assert(compareCells("1ad0ff", "1f85aa", false) < 0, "hashes as text");
+assert(compareCells("1f85aa", "1ad0ff", false) > 0, "hashes as text");
+assert(compareCells("10", "9", false) < 0, "a text column compares digits as text");
+assert(compareCells("9", "10", true) < 0, "numbers as numbers");
+assert(compareCells("2.5e-3", "0.01", true) < 0, "exponents are numbers");
+assert(compareCells("-1", "0.5", true) < 0, "signs are numbers");
+assert(compareCells("", "3", true) > 0 && compareCells("3", "", true) < 0, "empty last");
 assert(!isNumber("1f85") && !isNumber("12 ms") && isNumber(" 42 ") && isNumber(".5"));
+const row = {search: "pom:steps=8:form=const", technique: "pom", form: "const", chart: "steps ratios"};
+assert(rowMatches(row, ["pom"]) && rowMatches(row, ["technique:pom", "form:const"]), "terms and keys");
+assert(rowMatches(row, ["chart:ratios"]) && !rowMatches(row, ["chart:views"]), "lists match a member");
+assert(!rowMatches(row, ["technique:po"]) && !rowMatches(row, ["relief"]), "keys match whole values");
+assert(rowMatches(row, ["steps=8"]) && rowMatches(row, []), "text terms are substrings; no term keeps all");
 """
         r = subprocess.run(["node", "-e", check], capture_output=True, text=True, timeout=60)
         self.assertEqual(r.returncode, 0, r.stderr)
@@ -162,9 +180,32 @@ assert(!isNumber("1f85") && !isNumber("12 ms") && isNumber(" 42 ") && isNumber("
         self.assertEqual(plot(run).returncode, 0)
         with open(os.path.join(run, "plots", "index.html")) as f:
             page = f.read()
-        first_table = page[page.index("<table"):page.index(">", page.index("<table")) + 1]
-        self.assertEqual(first_table, "<table>", "the Run table is a record: no sorting")
-        self.assertIn('<table class="sortable">', page, "the results table still sorts")
+        record = page[page.index("<details>"):]
+        first_table = record[record.index("<table"):record.index(">", record.index("<table")) + 1]
+        self.assertEqual(first_table, "<table>", "meta.json's record: no sorting")
+        self.assertIn('<table class="sortable" id="results">', page, "the results table still sorts")
+
+    def test_a_column_is_numeric_only_when_every_cell_is_a_number(self):
+        sys.path.insert(0, os.path.join(ROOT, "scripts"))
+        from plotlib import page
+        self.assertTrue(page.numeric_column([1, 2.5, None, "3e-2"]))
+        self.assertFalse(page.numeric_column(["1234567890123456", "1f85aa00bb11cc22"]), "hashes are text")
+        self.assertFalse(page.numeric_column([None, ""]), "an empty column is not numeric")
+
+    def test_flags_and_constant_columns(self):
+        sys.path.insert(0, os.path.join(ROOT, "scripts"))
+        from plotlib import run_page
+        row = {"status": "ok", "frames": 12, "median_ms": 1.0, "ci_low_ms": 0.9, "ci_high_ms": 1.2, "ratio": None,
+               "ratio_ci_low": None, "ratio_ci_high": None, "other_cpu": "0.9"}
+        # Half-width (1.2 - 0.9) / 2 = 15% > 5%; 12 < 20 frames; 0.9 cores >= 0.25.
+        self.assertEqual(run_page.flags(row), ["few-frames", "wide-interval", "busy"])
+        quiet = dict(row, frames=500, ci_low_ms=0.99, ci_high_ms=1.01, other_cpu="0.02")
+        self.assertEqual(run_page.flags(quiet), [])
+        self.assertEqual(run_page.flags(dict(row, status="failed")), ["failed"])
+        rows = [{"name": "a", "width": 64, "error": None, "view": 30}, {"name": "b", "width": 64, "error": "", "view": 45}]
+        constant, empty = run_page.constant_columns(["name", "width", "error", "view"], rows)
+        self.assertEqual(constant, {"width": "64"})
+        self.assertEqual(empty, ["error"])
 
     def test_pareto_frontier(self):
         sys.path.insert(0, os.path.join(ROOT, "scripts"))
@@ -194,7 +235,8 @@ assert(!isNumber("1f85") && !isNumber("12 ms") && isNumber(" 42 ") && isNumber("
         fit = loaded.fit_for(names.split(";"), "steps")
         self.assertAlmostEqual(fit["slope_ms"], 0.125)
         self.assertIsNone(loaded.fit_for(names.split(";"), "triangles"))
-        fig = charts.steps(loaded)
+        fig, names = charts.steps(loaded)
+        self.assertIn("pom:steps=8:form=unrolled:view=45", names, "the chart names the configs it drew")
         labels = [t.get_text() for ax in fig.axes if ax.get_legend() for t in ax.get_legend().get_texts()]
         self.assertTrue(any("0.125 ms/step [0.12, 0.13]" in l for l in labels), labels)
 

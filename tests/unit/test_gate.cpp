@@ -70,6 +70,34 @@ TEST(Holm, StepsDownAndStops) {
   EXPECT_TRUE(holmRejections(std::vector<double>{}, 0.05).empty());
 }
 
+// Each verdict's sentence, and the three kinds of "inconclusive" told apart (threshold 5%: the
+// band is 0.95 to 1.05, half of it 0.975 to 1.025).
+TEST(GateRule, TheReasonSaysWhichKindOfInconclusive) {
+  const auto reason = [](double low, double high, bool slower, bool faster) {
+    RatioEstimate e;
+    e.low = low;
+    e.high = high;
+    e.ratio = std::sqrt(low * high);
+    return verdictReason(e, judge(e, slower, faster, 0.05), slower, faster, 0.05);
+  };
+  EXPECT_EQ(reason(1.08, 1.12, true, false),
+            "the interval [1.080, 1.120] lies above 1.050 and \"slower\" survives Holm's correction");
+  EXPECT_EQ(reason(0.80, 0.90, false, true),
+            "the interval [0.800, 0.900] lies below 0.950 and \"faster\" survives Holm's correction");
+  EXPECT_EQ(reason(0.99, 1.02, false, false), "the interval [0.990, 1.020] lies within 0.975 to 1.025");
+  EXPECT_EQ(reason(0.97, 1.04, false, false), "too noisy to tell: the interval [0.970, 1.040] holds 1 and reaches past "
+                                              "0.975 and 1.025");
+  EXPECT_EQ(reason(0.99, 1.04, false, false),
+            "too noisy to tell: the interval [0.990, 1.040] holds 1 and reaches past 1.025");
+  EXPECT_EQ(reason(1.01, 1.04, true, false),
+            "a small slowdown: the interval [1.010, 1.040] lies above 1 but not above 1.050, and reaches past 1.025");
+  EXPECT_EQ(reason(0.96, 0.99, false, true),
+            "a small speed-up: the interval [0.960, 0.990] lies below 1 but not below 0.950, and reaches past 0.975");
+  EXPECT_EQ(reason(1.06, 1.09, false, false),
+            "the interval [1.060, 1.090] lies above 1.050, but \"slower\" does not survive Holm's correction over "
+            "the configs compared");
+}
+
 TEST(GateRule, NoFalseAlarmsWithoutAChange) {
   // Twenty gate decisions over 40 unchanged configs each: Holm holds the chance that a decision
   // flags anything at 5%; the 1 + threshold requirement makes it far smaller still.
