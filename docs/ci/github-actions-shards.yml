@@ -26,7 +26,7 @@ jobs:
       - name: One shard of the default suite
         run: |
           git config --global --add safe.directory "$GITHUB_WORKSPACE"
-          scripts/gate --shard ${{ matrix.shard }}/4 --out shard --ab-args '--lp-threads 2' \
+          scripts/gate --shard ${{ matrix.shard }}/4 --out shard --ab-args '--cpus 0 --lp-threads 0' \
             "${{ github.event.pull_request.base.sha }}" default
           cp build/release/bench/texbench shard/texbench   # the join job's merge and compare
       - uses: actions/upload-artifact@v4

@@ -26,9 +26,9 @@ jobs:
         run: |
           git config --global --add safe.directory "$GITHUB_WORKSPACE"
           status=0
-          # A shared runner: llvmpipe's two rasteriser threads on the two cores the job has
-          # (docs/gate.md, "On a shared runner"); both sides take turns, so load is shared.
-          scripts/gate --out gate --ab-args '--lp-threads 2' "${{ github.event.pull_request.base.sha }}" quick || status=$?
+          # A shared runner: both sides on CPU 0, llvmpipe drawing in the calling thread, so a
+          # neighbour's load moves to the other core (docs/gate.md, "On a shared runner").
+          scripts/gate --out gate --ab-args '--cpus 0 --lp-threads 0' "${{ github.event.pull_request.base.sha }}" quick || status=$?
           if [ -f gate/summary.md ]; then cat gate/summary.md >>"$GITHUB_STEP_SUMMARY"; fi
           exit "$status"
       - name: The measurements, for a closer look

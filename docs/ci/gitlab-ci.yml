@@ -18,7 +18,7 @@ texbench-gate:
     - scripts/setup
   script:
     - status=0
-    - scripts/gate --out gate --ab-args '--lp-threads 2' "$CI_MERGE_REQUEST_DIFF_BASE_SHA" quick || status=$?
+    - scripts/gate --out gate --ab-args '--cpus 0 --lp-threads 0' "$CI_MERGE_REQUEST_DIFF_BASE_SHA" quick || status=$?
     - |
       if [ -f gate/summary.md ] && [ -n "${TEXBENCH_GATE_TOKEN:-}" ]; then
         curl --silent --show-error --fail --request POST --header "PRIVATE-TOKEN: $TEXBENCH_GATE_TOKEN" \
