@@ -389,11 +389,10 @@ VERDICT_COLOURS = {"regressed": "#c44e52", "improved": "#55a868", "unchanged": "
 
 def compare(base, current, decided, threshold):
     """Per config current/base as `texbench compare` judged it (`decided`: its JSON), in its
-    order (the slowest first, top to bottom, as the page's table); returns (figure, table rows).
-    No rule of its own: verdicts, ratios, intervals and reasons are the gate's."""
+    order (the slowest first, top to bottom, as the page's table); returns the figure. No rule
+    of its own: verdicts, ratios and intervals are the gate's."""
     table = [{"name": c["name"], "verdict": c["verdict"], "ratio": c["ratio"], "low": c["ci_low"],
-              "high": c["ci_high"], "base_ms": c.get("base_ms"), "current_ms": c.get("current_ms"),
-              "pairs": c.get("pairs"), "why": c.get("why") or c.get("note") or ""}
+              "high": c["ci_high"]}
              for c in decided["configs"] if c.get("ratio") is not None and c.get("ci_low") is not None]
     if not table:
         raise run_data.InputError(f"'{base.dir}' and '{current.dir}' have no successful config in common")
@@ -419,7 +418,7 @@ def compare(base, current, decided, threshold):
     ax.legend(handles=handles, fontsize=8, loc="lower right")
     ax.grid(True, axis="x", alpha=0.3)
     fig.tight_layout(rect=(0, 0.06, 1, 0.95))
-    return fig, table
+    return fig
 
 
 SINGLE_RUN = [

@@ -55,23 +55,18 @@ def worst_first(decided):
 
 
 def interval(c):
-    if c.get("ratio") is None:
-        return ""
-    text = f'{c["ratio"]:.4f}'
-    if c.get("ci_low") is not None:
-        text += f' <span class="ci">[{c["ci_low"]:.4f}, {c["ci_high"]:.4f}]</span>'
-    return text
+    return page.interval(c.get("ratio"), c.get("ci_low"), c.get("ci_high"), ".4f")
 
 
 def row_id(c):
-    return "cmp-" + "".join(ch if ch.isalnum() else "_" for ch in c["name"])
+    return page.anchor("cmp-", c["name"])
 
 
 def sides(base, current):
     """What was compared with what: the two runs side by side."""
     def facts(run):
         m = run.meta
-        clock_html, _ = run_page.clock(m)
+        clock_html = run_page.clock(m)
         size = f"{m.get('width')}x{m.get('height')}" if "width" in m else m.get("size", "?")
         return {"directory": esc(run.dir), "renderer": f"{esc(m.get('renderer', '?'))} ({esc(m.get('backend', '?'))})",
                 "clock": clock_html, "size": esc(size), "suite": esc(m.get("suite", "?")),

@@ -226,6 +226,21 @@ def fmt(value):
     return f"{value:.6g}" if isinstance(value, float) else str(value)
 
 
+def anchor(prefix, name):
+    """An id for a row named `name` that any fragment and selector can hold."""
+    return prefix + "".join(c if c.isalnum() else "_" for c in name)
+
+
+def interval(value, low, high, spec):
+    """A value with its interval beside it, both formatted by `spec` (".4g", ".4f")."""
+    if value is None:
+        return ""
+    text = format(value, spec)
+    if low is not None and high is not None:
+        text += f' <span class="ci">[{format(low, spec)}, {format(high, spec)}]</span>'
+    return text
+
+
 def numeric_column(values):
     """A column sorts as numbers only when every non-empty cell is one."""
     texts = [fmt(v) for v in values if fmt(v) != ""]

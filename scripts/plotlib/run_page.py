@@ -56,13 +56,24 @@ FLAG_TEXT = {
 }
 
 
-def clock(meta):
-    """(one-line HTML, trusted-or-None) for the timing source and whether the run trusted it."""
-    source = meta.get("timing_source", "?")
-    reason = meta.get("timer_trust", "")
+def warn_mark(flag):
+    """The warning sign beside a number, its reason on hover."""
+    return f' <span class="warn" title="{esc(FLAG_TEXT[flag])}">&#9888;</span>'
+
+
+def queries_trusted(meta):
+    """Whether the run judged its GPU timer queries trustworthy; None where it had none."""
     trusted = meta.get("timer_trusted")
     if trusted is None and meta.get("gpu_queries"):  # runs written before meta said it in a word
-        trusted = source == "gpu-query"
+        trusted = meta.get("timing_source") == "gpu-query"
+    return trusted
+
+
+def clock(meta):
+    """One line of HTML: the timing source and whether the run trusted the GPU queries."""
+    source = meta.get("timing_source", "?")
+    reason = meta.get("timer_trust", "")
+    trusted = queries_trusted(meta)
     if source == "gpu-query":
         text = "GPU timer queries (GL_TIME_ELAPSED), judged trustworthy"
     else:
@@ -70,7 +81,7 @@ def clock(meta):
         if trusted is False:
             text += '; the GPU timer queries were judged <span class="warn" title="{}">untrusted &#9888;</span>'.format(
                 esc(reason))
-    return text + (f' <span class="ci">({esc(reason)})</span>' if reason else ""), trusted
+    return text + (f' <span class="ci">({esc(reason)})</span>' if reason else "")
 
 
 def load_text(meta, rows, link=True):
@@ -106,7 +117,7 @@ def time_text(meta):
 
 def measured_on(run):
     m = run.meta
-    clock_html, _ = clock(m)
+    clock_html = clock(m)
     size = f"{m.get('width')}x{m.get('height')}" if "width" in m else m.get("size", "?")
     suite = esc(m.get("suite", "?"))
     if m.get("filter"):
@@ -143,8 +154,7 @@ def measured_on(run):
 
 
 def row_id(row):
-    return f"cfg-{row['index']}" if row.get("index") is not None else "cfg-" + "".join(
-        c if c.isalnum() else "_" for c in row["name"])
+    return f"cfg-{row['index']}" if row.get("index") is not None else page.anchor("cfg-", row["name"])
 
 
 def link(row, text=None):
@@ -152,12 +162,8 @@ def link(row, text=None):
 
 
 def interval(value, low, high, digits=3):
-    if value is None:
-        return ""
-    text = f"{value:.{digits}g}" if value < 1000 else f"{value:.0f}"
-    if low is not None and high is not None:
-        text += f' <span class="ci">[{low:.{digits}g}, {high:.{digits}g}]</span>'
-    return text
+    """A time or ratio to `digits` significant digits (whole milliseconds from 1000 up)."""
+    return page.interval(value, low, high, f".{digits}g" if value is None or value < 1000 else ".0f")
 
 
 def technique_costs(run):
@@ -173,8 +179,7 @@ def technique_costs(run):
     out = ['<table><thead><tr><th>technique</th><th>median ms [95% CI]</th>'
            f'<th>x {esc(reference["technique"])}</th><th>its config</th></tr></thead><tbody>']
     for r in chosen:
-        warn = "".join(f' <span class="warn" title="{esc(FLAG_TEXT[f])}">&#9888;</span>'
-                       for f in flags(r) if f in FLAG_TEXT)
+        warn = "".join(warn_mark(f) for f in flags(r) if f in FLAG_TEXT)
         out.append(f'<tr><td>{esc(r["technique"])}</td>'
                    f'<td class="num">{interval(r["median_ms"], r["ci_low_ms"], r["ci_high_ms"])}{warn}</td>'
                    f'<td class="num">{r["median_ms"] / cheapest:.2f}</td><td>{link(r, charts.short(r["name"], 48))}</td>'
@@ -229,7 +234,7 @@ def attention(run):
 
 
 def how_to_read(run):
-    _, trusted = clock(run.meta)
+    trusted = queries_trusted(run.meta)
     source = run.meta.get("timing_source", "cpu-wall")
     gpu = ("<dt>gpu_median_ms</dt><dd>the median of GL_TIME_ELAPSED, recorded where the driver has queries; "
            + ("this run judged them <b>untrusted</b> (see Clock above): do not read these figures as frame "
@@ -274,7 +279,7 @@ def results_table(run, chart_rows):
     stated above instead), sticky header, filter, grouping; each row linkable."""
     rows = run.rows
     constant, empty = constant_columns(run.columns, rows)
-    _, trusted = clock(run.meta)
+    trusted = queries_trusted(run.meta)
     rest = [c for c in run.columns if c not in FIRST and c not in constant and c not in empty
             and c not in ("ci_low_ms", "ci_high_ms", "ratio_ci_low", "ratio_ci_high")]
     numeric = {c: page.numeric_column(r.get(c) for r in rows) for c in rest}
@@ -301,16 +306,14 @@ def results_table(run, chart_rows):
         cls = r["status"] if r["status"] != "ok" else ""
         attr_text = " ".join(f'{k}="{esc(v)}"' for k, v in attrs.items())
         cells = [f'<td class="name">{esc(r["name"])}</td>', f'<td>{esc(r["technique"])}</td>']
-        warn = "".join(f' <span class="warn" title="{esc(FLAG_TEXT[f])}">&#9888;</span>'
-                       for f in fl if f in ("wide-interval", "busy"))
+        warn = "".join(warn_mark(f) for f in fl if f in ("wide-interval", "busy"))
         med = r["median_ms"]
         cells.append(f'<td class="num" data-sort="{page.fmt(med)}">'
                      f'{interval(med, r["ci_low_ms"], r["ci_high_ms"], 4)}{warn}</td>')
         ratio = r["ratio"]
         cells.append(f'<td class="num" data-sort="{page.fmt(ratio)}">'
                      f'{interval(ratio, r["ratio_ci_low"], r["ratio_ci_high"], 4) if ratio not in (None, 1) else esc(page.fmt(ratio))}</td>')
-        few = (f' <span class="warn" title="{esc(FLAG_TEXT["few-frames"])}">&#9888;</span>'
-               if "few-frames" in fl else "")
+        few = warn_mark("few-frames") if "few-frames" in fl else ""
         cells.append(f'<td class="num" data-sort="{page.fmt(r["frames"])}">{esc(page.fmt(r["frames"]))}{few}</td>')
         status = esc(r["status"]) + (f' <span class="ci">{esc(r.get("error") or "")}</span>' if r.get("error") else "")
         cells.append(f"<td>{status}</td>")

@@ -11,7 +11,6 @@ test_pages.py TEXBENCH [--screenshots DIR] [--run RUN_DIR] [--base DIR --current
 """
 import argparse
 import csv
-import json
 import os
 import shutil
 import subprocess
@@ -21,6 +20,10 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 FIXTURE = os.path.join(ROOT, "tests", "data", "runs", "fixture")
+sys.path.insert(0, os.path.join(ROOT, "tests", "plots"))
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import run_edits  # noqa: E402
+from plotlib import gate_verdicts  # noqa: E402
 SLOW = "phong:mesh=torus:tess=32:view=45"
 
 
@@ -37,25 +40,6 @@ def plot(env, *args):
     return r.stdout.strip()
 
 
-def slowed_copy(src, dest, name, factor):
-    """A copy of a run with one config's frames and summary `factor` times slower."""
-    shutil.copytree(src, dest)
-    for file, key in (("samples.csv", "config"), ("results.csv", "name")):
-        path = os.path.join(dest, file)
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-            fields = list(rows[0].keys())
-        for row in rows:
-            if row[key] == name:
-                for c in ("cpu_ms", "median_ms", "ci_low_ms", "ci_high_ms", "cpu_median_ms"):
-                    if row.get(c):
-                        row[c] = repr(float(row[c]) * factor)
-        with open(path, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=fields)
-            w.writeheader()
-            w.writerows(rows)
-
-
 def main(argv):
     p = argparse.ArgumentParser()
     p.add_argument("texbench")
@@ -69,7 +53,8 @@ def main(argv):
         fail(f"puppeteer-core is not installed in {HERE}: run scripts/setup")
     if not shutil.which("chromium"):
         fail("chromium is not installed: run scripts/setup (Debian's chromium)")
-    env = dict(os.environ, TEXBENCH=args.texbench, PYTHONDONTWRITEBYTECODE="1")
+    os.environ["TEXBENCH"] = args.texbench  # the binary gate_verdicts asks, as scripts/plot does
+    env = dict(os.environ, PYTHONDONTWRITEBYTECODE="1")
     tmp = tempfile.mkdtemp(prefix="texbench-browser-")
     try:
         run = os.path.join(tmp, "run")
@@ -84,11 +69,11 @@ def main(argv):
         else:
             base, current = os.path.join(tmp, "base"), os.path.join(tmp, "current")
             shutil.copytree(FIXTURE, base, ignore=shutil.ignore_patterns("plots*"))
-            slowed_copy(FIXTURE, current, SLOW, 1.3)
+            shutil.copytree(FIXTURE, current, ignore=shutil.ignore_patterns("plots*"))
+            if not all(run_edits.slow_config(current, SLOW, 1.3).values()):
+                fail(f"{SLOW} is not in the fixture")
             compare_page = plot(env, base, current, "--out", os.path.join(tmp, "cmp"))
-        decided = json.loads(subprocess.run(
-            [args.texbench, "compare", base, current, "--format", "json", "--allow-mismatch"],
-            capture_output=True, text=True, timeout=300).stdout)
+        decided = gate_verdicts.compare(base, current, 5)  # what the page drew, asked the same way
         order = os.path.join(tmp, "order.txt")
         with open(order, "w") as f:
             f.write("\n".join(c["name"] for c in decided["configs"]))

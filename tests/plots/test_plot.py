@@ -16,6 +16,8 @@ import unittest
 
 import matplotlib.image
 
+import run_edits
+
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 PLOT = os.path.join(ROOT, "scripts", "plot")
 FIXTURE = os.path.join(ROOT, "tests", "data", "runs", "fixture")
@@ -108,24 +110,8 @@ class Plot(unittest.TestCase):
         current = self.copy_fixture("current")
         # Make one config 30% slower in the current run, samples and summary alike.
         slow = "phong:mesh=torus:tess=32:view=45"
-        for name, column in (("samples.csv", None), ("results.csv", None)):
-            path = os.path.join(current, name)
-            with open(path, newline="") as f:
-                rows = list(csv.DictReader(f))
-                fields = list(rows[0].keys())
-            key = "config" if name == "samples.csv" else "name"
-            hit = 0
-            for row in rows:
-                if row[key] == slow:
-                    hit += 1
-                    for c in ("cpu_ms", "median_ms", "ci_low_ms", "ci_high_ms", "cpu_median_ms"):
-                        if c in row and row[c]:
-                            row[c] = repr(float(row[c]) * 1.3)
+        for name, hit in run_edits.slow_config(current, slow, 1.3).items():
             self.assertGreater(hit, 0, f"{slow} is in the fixture's {name}")
-            with open(path, "w", newline="") as f:
-                w = csv.DictWriter(f, fieldnames=fields)
-                w.writeheader()
-                w.writerows(rows)
         r = plot(base, current, "--out", os.path.join(self.tmp, "cmp"))
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(os.path.join(self.tmp, "cmp", "index.html")) as f:
