@@ -107,6 +107,7 @@ add_library(texbench_core STATIC
   suite/suites.cpp
   ${TEXBENCH_TECHNIQUE_SOURCES}
   textures/cone_map.cpp
+  textures/cone_map_cache.cpp
   textures/derived_maps.cpp
   textures/image_diff.cpp
   textures/image_io.cpp

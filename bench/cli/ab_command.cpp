@@ -32,6 +32,7 @@ struct AbOptions {
   int max_repetitions = 12;
   double target_ratio_ci = 0.025;
   bool launch_per_unit = false;  // a pair of launches per unit and repetition (before: the only way)
+  bool no_input_cache = false;   // every launch derives its cone maps (before: the only way)
 };
 
 struct Side {
@@ -62,9 +63,12 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
 
 // The executable must be a texbench that has `ab` (and so the turn-taking its children need):
 // anything else, an older texbench included, would fail every launch with a less clear reason.
-// Returns whether its children can measure several units a launch (its `ab` lists
-// --launch-per-unit, the flag that came with them): one that cannot is launched a unit at a time.
-bool checkExecutable(const std::string& flag, const std::string& path) {
+// Says what its children can do, each known by the `ab` flag that came with it.
+struct Capabilities {
+  bool batches = false;       // measure several units a launch (--launch-per-unit): else one a launch
+  bool shares_inputs = false;  // take --worker-input-cache (--no-input-cache): else derive their own
+};
+Capabilities checkExecutable(const std::string& flag, const std::string& path) {
   if (path.empty() || access(path.c_str(), X_OK) != 0 || fs::is_directory(path))
     throw UsageError(flag + " '" + path + "' is not an executable file; give the path of a texbench build");
   const std::string log =
@@ -72,10 +76,11 @@ bool checkExecutable(const std::string& flag, const std::string& path) {
   const ChildOutcome o = runChild({path, "ab", "--help"}, log, 30, nullptr);
   std::ifstream in(log);
   bool names_the_flag = false;  // the help lists --base-exe: the flag is part of ab's contract
-  bool batches = false;
+  Capabilities can;
   for (std::string line; std::getline(in, line);) {
     names_the_flag = names_the_flag || line.find("--base-exe") != std::string::npos;
-    batches = batches || line.find("--launch-per-unit") != std::string::npos;
+    can.batches = can.batches || line.find("--launch-per-unit") != std::string::npos;
+    can.shares_inputs = can.shares_inputs || line.find("--no-input-cache") != std::string::npos;
   }
   std::error_code ec;
   fs::remove(log, ec);
@@ -83,7 +88,7 @@ bool checkExecutable(const std::string& flag, const std::string& path) {
     throw UsageError(flag + " '" + path + "' is not a texbench that has `ab` ('ab --help' " +
                      (o.ok() ? std::string("does not list --base-exe") : o.describe()) +
                      "); build the baseline from this version or later");
-  return batches;
+  return can;
 }
 
 std::string pairId() {
@@ -116,9 +121,12 @@ int abCommand(AbOptions& a) {
       throw UsageError("--" + s.name + "-args: " + e.what());
     }
   }
-  const bool base_batches = checkExecutable("--base-exe", sides[0].executable);
-  const bool current_batches = checkExecutable("--current-exe", sides[1].executable);
-  const bool batched = !a.launch_per_unit && base_batches && current_batches;
+  const Capabilities base_can = checkExecutable("--base-exe", sides[0].executable);
+  const Capabilities current_can = checkExecutable("--current-exe", sides[1].executable);
+  const bool base_batches = base_can.batches;
+  const bool batched = !a.launch_per_unit && base_batches && current_can.batches;
+  const std::vector<bool> shares_inputs{!a.no_input_cache && base_can.shares_inputs,
+                                        !a.no_input_cache && current_can.shares_inputs};
   if (batched) {
     // Its children measure at the brief pace (runSettings, --worker-brief): what each side's
     // meta.json says it was measured with says so too.
@@ -159,6 +167,7 @@ int abCommand(AbOptions& a) {
                                     : "each pair's two launches at once, taking turns a block of frames each "
                                       "(ABBA); the side that goes first alternates by repetition"},
                   {"launches", batched ? "per-repetition" : "per-unit"},
+                  {"input_cache", bool(shares_inputs[k])},
                   {"min_pairs", o.repetitions},
                   {"max_pairs", a.max_repetitions},
                   {"target_ratio_ci", a.target_ratio_ci},
@@ -168,7 +177,7 @@ int abCommand(AbOptions& a) {
                   {"current_args", a.current_args}};
     writers.push_back(std::make_unique<RunWriter>(s.dir, std::move(meta)));
     plan.sides.push_back({s.name, s.executable, childArgs(s.options, m.trust.source, settings.gpu_queries),
-                          s.dir + "/logs", s.dir + "/images"});
+                          s.dir + "/logs", s.dir + "/images", shares_inputs[k]});
   }
   m.context.reset();  // the children make their own
   plan.repetitions = o.repetitions;
@@ -250,6 +259,8 @@ std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) 
   cmd->add_flag("--launch-per-unit", a->launch_per_unit,
                 "A fresh pair of launches for every unit and repetition, not one a repetition for all units "
                 "(slower; a crash then costs only the unit's launch)");
+  cmd->add_flag("--no-input-cache", a->no_input_cache,
+                "Derive the cone maps in every launch, not once a side (slower; the maps are the same)");
   return [cmd, a]() -> int {
     if (!cmd->parsed()) return -1;
     return abCommand(*a);

@@ -126,6 +126,7 @@ std::function<int()> addRunCommand(CLI::App& app, std::vector<std::string> argv)
   cmd->add_option("--worker-repetition", o->worker_repetition)->group("");
   cmd->add_option("--worker-turns", o->worker_turns)->group("");
   cmd->add_flag("--worker-brief", o->worker_brief)->group("");
+  cmd->add_option("--worker-input-cache", o->worker_input_cache)->group("");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     return runSuiteCommand(*o);

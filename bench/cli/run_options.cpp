@@ -179,12 +179,13 @@ RunSettings runSettings(const RunOptions& o) {
   s.max_time_s = o.max_time;
   s.target_ci = o.target_ci;
   if (o.worker_brief) {
-    // One of many short pairs of batched `texbench ab` (launched_run.hpp): a warm-up of a few
-    // stable frames, at least 8 rounds of blocks of about 20 ms (4 frames where frames take
+    // One of many short pairs of batched `texbench ab` (launched_run.hpp): a warm-up that ends
+    // once two frames agree (the first frame carries the shader's compilation, the second is
+    // already warm: a longer window cost a fifth of ab's time in expensive configs' frames), at least 8 rounds of blocks of about 20 ms (4 frames where frames take
     // under 5 ms, as run's blocks, so cheap frames still follow warm ones; one frame where they
     // take over 13 ms, so expensive configs get rounds to pair), and the work counts, which
     // every launch would repeat, from repetition 0 only.
-    s.warmup_window = 4;
+    s.warmup_window = 2;
     s.warmup_max_s = 0.5;
     s.block_ms = 20;
     s.min_rounds = 8;
@@ -193,6 +194,7 @@ RunSettings runSettings(const RunOptions& o) {
   // Each repetition interleaves in its own order; repetition 0 keeps the run's seed.
   s.seed = o.seed + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(o.worker_repetition);
   s.save_images = o.save_images;
+  s.input_cache_dir = o.worker_input_cache;
   s.fidelity = o.fidelity;
   s.count_steps = o.count_steps;
   if (!o.lp_threads.empty()) {

@@ -48,6 +48,7 @@ struct RunOptions {
   std::string timing_source;
   std::string worker_turns;  // "READ_FD,WRITE_FD": the child of texbench ab works in turns
   bool worker_brief = false;  // a launch of batched ab: the brief pace (runSettings)
+  std::string worker_input_cache;  // a launched child: its side's cone maps (RunSettings::input_cache_dir)
   std::vector<std::string> argv;
 };
 

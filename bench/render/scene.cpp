@@ -3,17 +3,19 @@
 #include "gl/texture_upload.hpp"
 #include "techniques/technique.hpp"
 #include "textures/cone_map.hpp"
+#include "textures/cone_map_cache.hpp"
 #include "textures/derived_maps.hpp"
 
 namespace texbench {
 
-SceneMaps deriveMaps(const HeightTexture& texture, unsigned maps, float scale) {
+SceneMaps deriveMaps(const HeightTexture& texture, unsigned maps, float scale, const std::string& cone_cache_dir) {
   SceneMaps m;
   if (maps & kAlbedoMap) m.albedo = texture.albedo;
   if (maps & kHeightMap) m.height = texture.height;
   if (maps & kNormalMap) m.normal = encodeNormalMap(normalsFromHeight(texture.height, scale), texture.height);
   if (maps & kEmbossMap) m.emboss = embossPair(texture.height);
-  if (maps & kConeMap) m.cone = relaxedConeMap(texture.height);
+  if (maps & kConeMap)
+    m.cone = cone_cache_dir.empty() ? relaxedConeMap(texture.height) : cachedConeMap(texture.height, cone_cache_dir);
   return m;
 }
 

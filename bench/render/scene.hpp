@@ -1,6 +1,8 @@
 #pragma once
 // What a frame draws: the mesh and the maps its technique samples, on the GPU. Built once per
 // configuration; frames only bind and draw it.
+#include <string>
+
 #include "geometry/mesh.hpp"
 #include "gl/gpu_mesh.hpp"
 #include "gl/handles.hpp"
@@ -18,7 +20,9 @@ struct SceneMaps {
   FloatImage emboss;
   FloatImage cone;
 };
-SceneMaps deriveMaps(const HeightTexture& texture, unsigned maps, float scale);
+// `cone_cache_dir`: where cone maps are kept between processes (textures/cone_map_cache.hpp);
+// "" computes them here.
+SceneMaps deriveMaps(const HeightTexture& texture, unsigned maps, float scale, const std::string& cone_cache_dir = "");
 
 // Texture units, fixed: the programs' samplers are set to these once.
 enum TextureUnit : int { kUnitAlbedo = 0, kUnitHeight = 1, kUnitNormal = 2, kUnitEmboss = 3, kUnitCone = 4 };

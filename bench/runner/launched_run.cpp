@@ -63,6 +63,10 @@ Launch planLaunch(std::vector<std::size_t> indices, const std::string& tag, int 
   l.images = p.save_images && repetition == 0;
   if (l.images) l.argv.push_back("--save-images");
   if (p.batched) l.argv.push_back("--worker-brief");
+  // The side's launches share its cone maps: the first derives them, the rest read them.
+  if (side.shares_inputs)
+    l.argv.insert(l.argv.end(),
+                  {"--worker-input-cache", p.work_dir + "/inputs" + (side.name.empty() ? "" : "-" + side.name)});
   return l;
 }
 

@@ -28,6 +28,9 @@ struct LaunchSide {
   std::vector<std::string> child_args;
   std::string log_dir;    // where the output of a launch that failed is kept
   std::string image_dir;  // with save_images: repetition 1's final frames end up here
+  // Its launches keep their cone maps in one folder of the work directory (the first derives
+  // them, the rest read them: --worker-input-cache); false for an executable that predates it.
+  bool shares_inputs = true;
 };
 
 struct LaunchPlan {

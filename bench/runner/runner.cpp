@@ -61,11 +61,13 @@ struct InputCache {
     }
     return t->second;
   }
+  std::string cone_cache_dir;  // RunSettings::input_cache_dir
+
   const SceneMaps& sceneMaps(const ConfigSpec& c, unsigned bits, float scale) {
     const HeightTexture& tex = texture(c);
     const std::string key = textureKey(c) + "|" + std::to_string(bits) + "|" + std::to_string(scale);
     auto it = maps.find(key);
-    if (it == maps.end()) it = maps.emplace(key, deriveMaps(tex, bits, scale)).first;
+    if (it == maps.end()) it = maps.emplace(key, deriveMaps(tex, bits, scale, cone_cache_dir)).first;
     return it->second;
   }
   // The height field as real geometry, rendered once per texture, scale, view and size.
@@ -135,14 +137,14 @@ void frame(Member& m, int round = -1) {
   if (round >= 0) m.rounds.push_back(round);
 }
 
-// Frames until the last warmup_window are stable (split halves within 5%), at least 3, at most
-// 60 or warmup_max_s; then the member's block length (block_ms) from its last warm frames.
+// Frames until the last warmup_window are stable (split halves within 5%), at least 3 (2 with
+// a window of 2), at most 60 or warmup_max_s; then the member's block length (block_ms) from its last warm frames.
 void warmUp(Member& m, const RunSettings& s, const RunHooks& hooks) {
   const auto start = Clock::now();
   while (!hooks.stopRequested()) {
     frame(m);
     const std::size_t n = m.cpu_all.size();
-    if (n >= 3 && (splitHalfStable(m.cpu_all, s.warmup_window, 0.05) || n >= 60 || secondsSince(start) > s.warmup_max_s))
+    if (n >= static_cast<std::size_t>(std::min(3, s.warmup_window)) && (splitHalfStable(m.cpu_all, s.warmup_window, 0.05) || n >= 60 || secondsSince(start) > s.warmup_max_s))
       break;
   }
   m.result.warmup_frames = static_cast<int>(m.cpu_all.size());
@@ -349,6 +351,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
                      const RunSettings& s, const RunHooks& hooks) {
   RunTotals totals;
   InputCache cache;
+  cache.cone_cache_dir = s.input_cache_dir;
   const OffscreenTarget target({s.width, s.height, 0}, caps);
   const auto groups = measurementUnits(configs);
   std::size_t done = 0;

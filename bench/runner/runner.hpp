@@ -47,6 +47,9 @@ struct RunSettings {
   bool count_steps = false;  // after the timed frames, one counting frame per ray-march config
   int lp_threads = -1;       // LP_NUM_THREADS set for the driver (-1: the environment's)
   std::vector<int> cpus;     // the CPUs the process is pinned to (empty: not pinned)
+  // Where inputs that cost seconds to derive (cone maps) are kept for the next process of the
+  // same executable: a launched run's children share one per side; "" derives them here.
+  std::string input_cache_dir;
 };
 
 class TurnClient;

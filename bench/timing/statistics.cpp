@@ -296,7 +296,7 @@ Interval medianCiOrderStatistics(std::span<const double> samples, double z) {
 }
 
 bool splitHalfStable(std::span<const double> samples, int window, double tolerance) {
-  if (window < 4 || samples.size() < static_cast<std::size_t>(window)) return false;
+  if (window < 2 || samples.size() < static_cast<std::size_t>(window)) return false;
   const auto last = samples.subspan(samples.size() - static_cast<std::size_t>(window));
   const std::size_t half = last.size() / 2;
   const double first = median(last.first(half)), second = median(last.subspan(half));

@@ -99,7 +99,8 @@ std::vector<double> pairedBlockRatios(std::span<const double> a, std::span<const
 Interval medianCiOrderStatistics(std::span<const double> samples, double z = 1.96);
 
 // pyperf's warm-up test, split-half form: the medians of the first and second halves of the
-// last `window` samples differ by less than `tolerance` (relative). False with fewer samples.
+// last `window` samples differ by less than `tolerance` (relative). False with fewer samples,
+// or a window under 2 (a window of 2 compares the last two samples).
 bool splitHalfStable(std::span<const double> samples, int window, double tolerance);
 
 }  // namespace texbench

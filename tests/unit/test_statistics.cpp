@@ -131,6 +131,11 @@ TEST(SplitHalf, StableOnlyWhenBothHalvesAgree) {
   std::vector<double> settled = {9, 8, 5, 5.01, 4.99, 5, 5.02, 5, 4.98, 5};
   EXPECT_TRUE(splitHalfStable(settled, 8, 0.02));
   EXPECT_FALSE(splitHalfStable(settled, 20, 0.02));  // not enough samples yet
+  // A window of 2 compares the last two samples: 5.02 against 5 is stable at 2%, 9 against 8
+  // is not; below 2 there are no halves to compare.
+  EXPECT_TRUE(splitHalfStable(std::vector<double>{9, 5.02, 5}, 2, 0.02));
+  EXPECT_FALSE(splitHalfStable(std::vector<double>{9, 8}, 2, 0.02));
+  EXPECT_FALSE(splitHalfStable(settled, 1, 0.5));
 }
 
 }  // namespace texbench

@@ -3,14 +3,17 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include <glm/glm.hpp>
 
 #include "core/errors.hpp"
 #include "support/scratch_dir.hpp"
 #include "textures/cone_map.hpp"
+#include "textures/cone_map_cache.hpp"
 #include "textures/derived_maps.hpp"
 #include "textures/image_io.hpp"
 #include "textures/noise.hpp"
@@ -192,6 +195,60 @@ TEST(ConeMap, RelaxedConesContainTheConservativeOnes) {
       wider += relaxed.at(px, py, 1) > conservative + 1e-3f ? 1 : 0;
     }
   EXPECT_GT(wider, 32 * 32 / 10) << "relaxation should widen a good share of the cones";
+}
+
+TEST_F(TempDir, ConeMapsAreStoredOnceAndReadBack) {
+  const HeightTexture t = generateProcedural(Procedural::four_shapes, 32);
+  const std::string dir = path("inputs");  // made by the first store
+  const FloatImage first = cachedConeMap(t.height, dir);
+  EXPECT_EQ(first.data, relaxedConeMap(t.height).data);
+  const std::string file = coneMapCachePath(t.height, dir);
+  ASSERT_TRUE(std::filesystem::exists(file));
+  // The header line and 32 x 32 texels of two floats.
+  const auto header_bytes = std::filesystem::file_size(file) - 32 * 32 * 2 * sizeof(float);
+  EXPECT_EQ(header_bytes, std::string("texbench-cone-map 1 32 32 2\n").size());
+
+  // A later process reads the file instead of deriving the map: a stored value it could not have
+  // computed comes back.
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const float marker = 0.125f;
+  std::memcpy(bytes.data() + header_bytes + sizeof(float), &marker, sizeof marker);  // texel 0's cone
+  std::ofstream(file, std::ios::binary) << bytes;
+  EXPECT_EQ(cachedConeMap(t.height, dir).at(0, 0, 1), 0.125f);
+
+  // Another height field has a file of its own.
+  const HeightTexture other = generateProcedural(Procedural::bricks, 32);
+  EXPECT_NE(coneMapCachePath(other.height, dir), file);
+  EXPECT_EQ(cachedConeMap(other.height, dir).data, relaxedConeMap(other.height).data);
+}
+
+TEST_F(TempDir, ABrokenConeMapFileIsDerivedAgainAndReplaced) {
+  const HeightTexture t = generateProcedural(Procedural::four_shapes, 32);
+  const std::string dir = path("inputs");
+  const FloatImage map = cachedConeMap(t.height, dir);
+  const std::string file = coneMapCachePath(t.height, dir);
+  const auto size = std::filesystem::file_size(file);
+  for (const std::string& broken : {std::string("texbench-cone-map 1 32 32 2\n0123"),  // cut short
+                                    std::string(size, 'x')}) {                         // another format
+    std::ofstream(file, std::ios::binary) << broken;
+    EXPECT_EQ(cachedConeMap(t.height, dir).data, map.data);
+    EXPECT_EQ(std::filesystem::file_size(file), size);  // replaced whole
+  }
+}
+
+TEST_F(TempDir, AConeMapThatCannotBeStoredIsAnErrorNamingTheFile) {
+  const HeightTexture t = generateProcedural(Procedural::four_shapes, 16);
+  const std::string not_a_dir = write("file", "x");  // a folder cannot be made under a file
+  try {
+    cachedConeMap(t.height, not_a_dir + "/inputs");
+    FAIL() << "expected a WriteError";
+  } catch (const WriteError& e) {
+    EXPECT_NE(std::string(e.what()).find(not_a_dir + "/inputs/cone-"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(TempDir, ImagesRoundTripThroughEveryFormat) {
