@@ -181,10 +181,11 @@ RunSettings runSettings(const RunOptions& o) {
   if (o.worker_brief) {
     // One of many short pairs of batched `texbench ab` (launched_run.hpp): a warm-up that ends
     // once two frames agree (the first frame carries the shader's compilation, the second is
-    // already warm: a longer window cost a fifth of ab's time in expensive configs' frames), at least 8 rounds of blocks of about 20 ms (4 frames where frames take
-    // under 5 ms, as run's blocks, so cheap frames still follow warm ones; one frame where they
-    // take over 13 ms, so expensive configs get rounds to pair), and the work counts, which
-    // every launch would repeat, from repetition 0 only.
+    // already warm: a longer window cost a fifth of ab's time in expensive configs' frames), at
+    // least 8 rounds of blocks of about 20 ms (4 frames where frames take under 5 ms, as run's
+    // blocks, so cheap frames still follow warm ones; one frame where they take over 13 ms, so
+    // expensive configs get rounds to pair), and the work counts, which every launch would
+    // repeat, from repetition 0 only.
     s.warmup_window = 2;
     s.warmup_max_s = 0.5;
     s.block_ms = 20;

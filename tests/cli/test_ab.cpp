@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "run_command.hpp"
@@ -165,6 +166,58 @@ TEST_F(Ab, ABaselineThatPredatesBatchedLaunchesIsLaunchedAUnitAtATime) {
   const auto base = readCsv(path("ab/base/results.csv"));
   ASSERT_EQ(base.size(), 3u);
   for (std::size_t i = 1; i < base.size(); ++i) EXPECT_EQ(base[i][col(base[0], "status")], "ok");
+}
+
+TEST_F(Ab, ASidesLaunchesShareOneFolderOfConeMapsUnlessItsExecutablePredatesIt) {
+  // Wrappers that log every child's arguments: the base stands in for a build whose `ab --help`
+  // lacks --no-input-cache (it would refuse --worker-input-cache), the current for this one.
+  const auto wrapper = [this](const std::string& name, const std::string& hide) {
+    const std::string log = path(name + ".args");
+    const std::string w = write(name, std::string("#!/bin/sh\nif [ \"$1 $2\" = \"ab --help\" ]; then ") +
+                                          TEXBENCH_BINARY + " ab --help | grep -v -- '" + hide + "'; exit 0; fi\n" +
+                                          "echo \"$@\" >> " + log + "\nexec " + TEXBENCH_BINARY + " \"$@\"\n");
+    chmod(w.c_str(), 0755);
+    return std::make_pair(w, log);
+  };
+  const auto [old_exe, old_log] = wrapper("old-texbench", "--no-input-cache");
+  const auto [new_exe, new_log] = wrapper("new-texbench", "--nothing-hidden");
+  const std::string suite = write("s.suite", "cone:view=45:texture-size=64\n");
+  const CommandResult r = runTexbench({"ab", "--base-exe", old_exe, "--current-exe", new_exe, "--suite", suite,
+                                       "--out", path("ab"), "--repetitions", "2", "--max-repetitions", "2",
+                                       "--size", "48x48", "--min-time", "0.05", "--max-time", "0.1", "--quiet"},
+                                      {}, 180);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(readJson(path("ab/base/meta.json"))["ab"]["input_cache"], false);
+  EXPECT_EQ(readJson(path("ab/current/meta.json"))["ab"]["input_cache"], true);
+  const auto launches = [](const std::string& log) {
+    std::vector<std::string> runs;
+    std::istringstream in(slurp(log));
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("run ", 0) == 0) runs.push_back(line);
+    return runs;
+  };
+  const std::vector<std::string> old_runs = launches(old_log), new_runs = launches(new_log);
+  ASSERT_EQ(old_runs.size(), 2u);
+  ASSERT_EQ(new_runs.size(), 2u);
+  for (const std::string& a : old_runs) EXPECT_EQ(a.find("--worker-input-cache"), std::string::npos) << a;
+  const std::string folder = "--worker-input-cache " + path("ab") + "/.launches/inputs-current ";
+  for (const std::string& a : new_runs) EXPECT_NE(a.find(folder), std::string::npos) << a;
+  for (const char* side : {"base", "current"})
+    EXPECT_EQ(readCsv(path("ab/") + side + "/results.csv")[1][col(readCsv(path("ab/") + side + "/results.csv")[0], "status")],
+              "ok");
+  EXPECT_FALSE(fs::exists(path("ab/.launches"))) << "the shared maps go with the scratch";
+
+  // --no-input-cache: every launch derives its own.
+  fs::remove_all(path("ab"));
+  fs::remove(new_log);
+  const CommandResult fresh = runTexbench({"ab", "--base-exe", new_exe, "--current-exe", new_exe, "--suite", suite,
+                                           "--out", path("ab"), "--repetitions", "2", "--max-repetitions", "2",
+                                           "--size", "48x48", "--min-time", "0.05", "--max-time", "0.1",
+                                           "--no-input-cache", "--quiet"},
+                                          {}, 180);
+  ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
+  EXPECT_EQ(readJson(path("ab/current/meta.json"))["ab"]["input_cache"], false);
+  for (const std::string& a : launches(new_log)) EXPECT_EQ(a.find("--worker-input-cache"), std::string::npos) << a;
 }
 
 TEST_F(Ab, ALaunchThatCrashesCostsTheUnitItWasMeasuringAndTheRestAreMeasuredAgain) {

@@ -75,6 +75,27 @@ TEST_F(Processes, RepetitionsRunInFreshProcessesAndStayApart) {
 // reach the children would revert to its default there (the children's meta.json says what
 // they used; the parent keeps the first child's as child_settings). Every setting is given a
 // value other than its default.
+TEST_F(Processes, ALaunchedChildStoresItsConeMapsForTheNextOne) {
+  // What a launched run's children are given (--worker-input-cache): the first stores the
+  // map, a second finds it by the same name and draws the same frame from it.
+  const std::string suite = write("s.suite", "cone:view=45:texture-size=64\nrelief:view=45:texture-size=64\n");
+  const std::string inputs = path("inputs");
+  std::vector<std::string> hashes;
+  for (const char* out : {"one", "two"}) {
+    const CommandResult r = runTexbench(
+        with({"run", "--suite", suite, "--out", path(out), "--worker-input-cache", inputs}, kProcessFast), {}, 120);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(inputs)) files.push_back(e.path().filename().string());
+    ASSERT_EQ(files.size(), 1u) << "one cone map, and nothing for relief, which needs none";
+    EXPECT_EQ(files[0].rfind("cone-", 0), 0u) << files[0];
+    const auto rows = readCsv(path(std::string(out) + "/results.csv"));
+    EXPECT_EQ(rows[1][col(rows[0], "status")], "ok") << rows[1][col(rows[0], "error")];
+    hashes.push_back(rows[1][col(rows[0], "image_hash")]);
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+}
+
 TEST_F(Processes, AChildMeasuresWithItsParentsSettings) {
   const std::string suite = write("s.suite", "phong:view=45\nsteep:steps=8:form=uniform|unrolled:view=30\n");
   const CommandResult r = runTexbench({"run", "--suite", suite, "--out", path("out"), "--isolate", "--quiet",
