@@ -138,13 +138,15 @@ void frame(Member& m, int round = -1) {
 }
 
 // Frames until the last warmup_window are stable (split halves within 5%), at least 3 (2 with
-// a window of 2), at most 60 or warmup_max_s; then the member's block length (block_ms) from its last warm frames.
+// a window of 2), at most 60 or warmup_max_s; then the member's block length (block_ms) from
+// its last warm frames.
 void warmUp(Member& m, const RunSettings& s, const RunHooks& hooks) {
   const auto start = Clock::now();
   while (!hooks.stopRequested()) {
     frame(m);
     const std::size_t n = m.cpu_all.size();
-    if (n >= static_cast<std::size_t>(std::min(3, s.warmup_window)) && (splitHalfStable(m.cpu_all, s.warmup_window, 0.05) || n >= 60 || secondsSince(start) > s.warmup_max_s))
+    const auto least = static_cast<std::size_t>(std::min(3, s.warmup_window));
+    if (n >= least && (splitHalfStable(m.cpu_all, s.warmup_window, 0.05) || n >= 60 || secondsSince(start) > s.warmup_max_s))
       break;
   }
   m.result.warmup_frames = static_cast<int>(m.cpu_all.size());

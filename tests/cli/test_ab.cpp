@@ -42,6 +42,19 @@ class Ab : public ScratchDir {
     if (quiet) args.push_back("--quiet");
     return runTexbench(args, {}, 180);
   }
+  // A wrapper around this texbench standing in for another build: its `ab --help` lacks
+  // `hidden` (the flag a feature came with, as in a build older than it; "" hides nothing), and
+  // with `args_log` it appends every invocation's arguments there, a line each.
+  std::string wrappedTexbench(const std::string& name, const std::string& hidden, const std::string& args_log = "") {
+    std::string script = "#!/bin/sh\n";
+    if (!hidden.empty())
+      script += std::string("if [ \"$1 $2\" = \"ab --help\" ]; then ") + TEXBENCH_BINARY + " ab --help | grep -v -- '" +
+                hidden + "'; exit 0; fi\n";
+    if (!args_log.empty()) script += "echo \"$@\" >> " + args_log + "\n";
+    const std::string w = write(name, script + "exec " + TEXBENCH_BINARY + " \"$@\"\n");
+    chmod(w.c_str(), 0755);
+    return w;
+  }
 };
 
 }  // namespace
@@ -152,10 +165,7 @@ TEST_F(Ab, OneLaunchAPairMeasuresEveryUnitAndTheSidesStartEachUnitTogether) {
 
 TEST_F(Ab, ABaselineThatPredatesBatchedLaunchesIsLaunchedAUnitAtATime) {
   // An older texbench's `ab --help` lacks --launch-per-unit: a wrapper that hides it stands in.
-  const std::string wrapper = write("old-texbench", "#!/bin/sh\nif [ \"$1 $2\" = \"ab --help\" ]; then " TEXBENCH_BINARY
-                                                    " ab --help | grep -v -- --launch-per-unit; exit 0; fi\n"
-                                                    "exec " TEXBENCH_BINARY " \"$@\"\n");
-  chmod(wrapper.c_str(), 0755);
+  const std::string wrapper = wrappedTexbench("old-texbench", "--launch-per-unit");
   const std::string suite = write("s.suite", "phong:view=45\nnormal:view=45\n");
   const CommandResult r = abWithBase(wrapper, suite, "0.05", "0.1", false);
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -171,21 +181,18 @@ TEST_F(Ab, ABaselineThatPredatesBatchedLaunchesIsLaunchedAUnitAtATime) {
 TEST_F(Ab, ASidesLaunchesShareOneFolderOfConeMapsUnlessItsExecutablePredatesIt) {
   // Wrappers that log every child's arguments: the base stands in for a build whose `ab --help`
   // lacks --no-input-cache (it would refuse --worker-input-cache), the current for this one.
-  const auto wrapper = [this](const std::string& name, const std::string& hide) {
-    const std::string log = path(name + ".args");
-    const std::string w = write(name, std::string("#!/bin/sh\nif [ \"$1 $2\" = \"ab --help\" ]; then ") +
-                                          TEXBENCH_BINARY + " ab --help | grep -v -- '" + hide + "'; exit 0; fi\n" +
-                                          "echo \"$@\" >> " + log + "\nexec " + TEXBENCH_BINARY + " \"$@\"\n");
-    chmod(w.c_str(), 0755);
-    return std::make_pair(w, log);
-  };
-  const auto [old_exe, old_log] = wrapper("old-texbench", "--no-input-cache");
-  const auto [new_exe, new_log] = wrapper("new-texbench", "--nothing-hidden");
+  const std::string old_log = path("old.args"), new_log = path("new.args");
+  const std::string old_exe = wrappedTexbench("old-texbench", "--no-input-cache", old_log);
+  const std::string new_exe = wrappedTexbench("new-texbench", "", new_log);
   const std::string suite = write("s.suite", "cone:view=45:texture-size=64\n");
-  const CommandResult r = runTexbench({"ab", "--base-exe", old_exe, "--current-exe", new_exe, "--suite", suite,
-                                       "--out", path("ab"), "--repetitions", "2", "--max-repetitions", "2",
-                                       "--size", "48x48", "--min-time", "0.05", "--max-time", "0.1", "--quiet"},
-                                      {}, 180);
+  const auto abOfCone = [&](const std::string& base_exe, const std::vector<std::string>& extra) {
+    std::vector<std::string> args{"ab", "--base-exe", base_exe, "--current-exe", new_exe, "--suite", suite,
+                                  "--out", path("ab"), "--repetitions", "2", "--max-repetitions", "2",
+                                  "--size", "48x48", "--min-time", "0.05", "--max-time", "0.1", "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return runTexbench(args, {}, 180);
+  };
+  const CommandResult r = abOfCone(old_exe, {});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(readJson(path("ab/base/meta.json"))["ab"]["input_cache"], false);
   EXPECT_EQ(readJson(path("ab/current/meta.json"))["ab"]["input_cache"], true);
@@ -202,19 +209,16 @@ TEST_F(Ab, ASidesLaunchesShareOneFolderOfConeMapsUnlessItsExecutablePredatesIt) 
   for (const std::string& a : old_runs) EXPECT_EQ(a.find("--worker-input-cache"), std::string::npos) << a;
   const std::string folder = "--worker-input-cache " + path("ab") + "/.launches/inputs-current ";
   for (const std::string& a : new_runs) EXPECT_NE(a.find(folder), std::string::npos) << a;
-  for (const char* side : {"base", "current"})
-    EXPECT_EQ(readCsv(path("ab/") + side + "/results.csv")[1][col(readCsv(path("ab/") + side + "/results.csv")[0], "status")],
-              "ok");
+  for (const char* side : {"base", "current"}) {
+    const auto rows = readCsv(path("ab/") + side + "/results.csv");
+    EXPECT_EQ(rows[1][col(rows[0], "status")], "ok") << side;
+  }
   EXPECT_FALSE(fs::exists(path("ab/.launches"))) << "the shared maps go with the scratch";
 
   // --no-input-cache: every launch derives its own.
   fs::remove_all(path("ab"));
   fs::remove(new_log);
-  const CommandResult fresh = runTexbench({"ab", "--base-exe", new_exe, "--current-exe", new_exe, "--suite", suite,
-                                           "--out", path("ab"), "--repetitions", "2", "--max-repetitions", "2",
-                                           "--size", "48x48", "--min-time", "0.05", "--max-time", "0.1",
-                                           "--no-input-cache", "--quiet"},
-                                          {}, 180);
+  const CommandResult fresh = abOfCone(new_exe, {"--no-input-cache"});
   ASSERT_EQ(fresh.exit_code, 0) << fresh.err;
   EXPECT_EQ(readJson(path("ab/current/meta.json"))["ab"]["input_cache"], false);
   for (const std::string& a : launches(new_log)) EXPECT_EQ(a.find("--worker-input-cache"), std::string::npos) << a;
