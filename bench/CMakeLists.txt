@@ -46,6 +46,14 @@ ${calls}  };
 
 add_library(texbench_core STATIC
   analysis/claims.cpp
+  compile/compile_files.cpp
+  compile/compile_launch.cpp
+  compile/compile_rows.cpp
+  compile/compile_worker.cpp
+  compile/compiler_notes.cpp
+  compile/step_costs.cpp
+  compile/target_context.cpp
+  compile/targets.cpp
   suite/fits.cpp
   core/child_process.cpp
   core/cpu_placement.cpp
@@ -75,6 +83,7 @@ add_library(texbench_core STATIC
   gl/offscreen_target.cpp
   gl/osmesa_context.cpp
   gl/program.cpp
+  gl/query_wait.cpp
   gl/shader_assembly.cpp
   gl/shader_log.cpp
   gl/texture_upload.cpp
@@ -101,6 +110,7 @@ add_library(texbench_core STATIC
   render/work_counts.cpp
   render/technique_program.cpp
   suite/config_spec.cpp
+  runner/input_cache.cpp
   runner/launched_run.cpp
   runner/runner.cpp
   suite/summary.cpp
@@ -164,6 +174,7 @@ add_executable(texbench
   cli/ab_command.cpp
   cli/claims_command.cpp
   cli/compare_command.cpp
+  cli/compile_command.cpp
   cli/context_options.cpp
   cli/info_command.cpp
   cli/inspect_command.cpp

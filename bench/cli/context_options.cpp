@@ -1,5 +1,6 @@
 #include "cli/context_options.hpp"
 
+#include "compile/targets.hpp"
 #include "core/errors.hpp"
 
 namespace texbench {
@@ -12,9 +13,18 @@ void addContextOptions(CLI::App& command, ContextOptions& options) {
   command.add_option("--driver", options.driver,
                      "With --backend osmesa: Mesa's Gallium driver, llvmpipe or softpipe "
                      "(default: Mesa's choice); `texbench info --all` lists the stacks");
+  command.add_option("--target", options.target,
+                     "A compile-only stack: Intel's compiler for ivb, hsw, bdw, skl, icl, tgl or dg2 on Mesa's "
+                     "drm-shim (`texbench info --target tgl`; measure its programs with `texbench compile`)");
 }
 
 ContextRequest toContextRequest(const ContextOptions& options) {
+  if (!options.target.empty()) {
+    const CompileTarget& t = findTarget(options.target);  // an unknown name says the known ones
+    throw UsageError("--target " + std::string(t.name) +
+                     " is a compile-only stack: its device executes nothing, so there is no frame to time "
+                     "or image to read; use `texbench compile --targets " + std::string(t.name) + "`");
+  }
   ContextRequest request;
   request.backend = parseBackend(options.backend);
   if (options.device < -1) {

@@ -14,11 +14,13 @@ struct ContextOptions {
   std::string backend = "egl";
   int device = -1;     // -1: not given, prefer hardware
   std::optional<std::string> driver;  // not given: Mesa's default (or the user's GALLIUM_DRIVER)
+  std::string target;  // a compile-only stack (`info` describes it; everything that draws refuses it)
 };
 
 void addContextOptions(CLI::App& command, ContextOptions& options);
 
-// Throws UsageError for an unknown backend or driver, a driver on EGL, or a negative device.
+// Throws UsageError for an unknown backend or driver, a driver on EGL, a negative device, or a
+// compile target (--target: nothing is drawn on one, so nothing can be timed or rendered).
 ContextRequest toContextRequest(const ContextOptions& options);
 
 // The same options as command-line arguments, for a child process that must make the same

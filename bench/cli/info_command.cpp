@@ -8,6 +8,7 @@
 
 #include "cli/context_options.hpp"
 #include "cli/stacks.hpp"
+#include "compile/target_context.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
 #include "gl/capabilities.hpp"
@@ -125,10 +126,13 @@ nlohmann::ordered_json stackJson(const StackProbe& p) {
                               {"backend", backendName(p.stack.backend)},
                               {"device_index", p.stack.device.value_or(0)},
                               {"driver", p.stack.driver ? std::string(driverName(*p.stack.driver)) : std::string()},
+                              {"compile_only", !p.stack.target.empty()},
                               {"available", p.available},
                               {"reason", p.reason}};
+  if (!p.stack.target.empty()) e["target"] = p.stack.target;
   if (!p.available) return e;
   e["label"] = p.label;
+  if (!p.stack.target.empty()) e["driver"] = p.info.value("driver", "");
   for (const auto& [key, value] : p.info.items())
     if (!e.contains(key)) e[key] = value;
   return e;
@@ -153,6 +157,13 @@ void printStacks(const std::vector<StackProbe>& stacks, const std::vector<std::s
       continue;
     }
     const auto& j = p.info;
+    if (j.contains("target")) {
+      out << "  compile only    " << j.value("renderer", "") << ", PCI id " << j.value("pci_id", "") << ", "
+          << j.value("driver", "") << " (" << j.value("generation", "") << ")\n";
+      out << "  OpenGL          " << j.value("version", "") << " (context " << j.value("context_version", "")
+          << " core); nothing executes: `texbench compile --targets " << j.value("target", "") << "`\n";
+      continue;
+    }
     out << "  renderer        " << j.value("renderer", "") << " (" << j["device"].value("name", "") << ")\n";
     out << "  OpenGL          " << j.value("version", "") << " (context " << j.value("context_version", "")
         << " core)\n";
@@ -184,9 +195,26 @@ int infoAll(bool json) {
   return 0;
 }
 
+// `info --target NAME`: the compile-only stack, described by a process under the drm-shim.
+int infoTarget(const std::string& name, const std::vector<std::string>& argv, bool json) {
+  const CompileTarget& target = findTarget(name);
+  enterTarget(target, argv);
+  const TargetContext tc = openTargetContext(target);
+  nlohmann::ordered_json doc = targetInfoJson(tc);
+  doc["schema_version"] = kInfoSchemaVersion;
+  doc["texbench_version"] = TEXBENCH_VERSION;
+  if (json) {
+    std::cout << doc.dump(2) << '\n';
+    return 0;
+  }
+  for (const auto& [key, value] : doc.items())
+    if (!value.is_object()) std::printf("%-22s%s\n", key.c_str(), value.is_string() ? value.get<std::string>().c_str() : value.dump().c_str());
+  return 0;
+}
+
 }  // namespace
 
-std::function<int()> addInfoCommand(CLI::App& app) {
+std::function<int()> addInfoCommand(CLI::App& app, std::vector<std::string> argv) {
   CLI::App* cmd = app.add_subcommand("info",
                                      "Describe the GL backend, device and driver, and "
                                      "whether GPU timer queries can be trusted here");
@@ -198,8 +226,13 @@ std::function<int()> addInfoCommand(CLI::App& app) {
   cmd->add_flag("--all", *all,
                 "List every stack texbench can make here (each EGL device, OSMesa with each Gallium "
                 "driver), each probed in its own process, with the reason where one fails");
-  return [cmd, options, json, all]() -> int {
+  return [cmd, options, json, all, argv = std::move(argv)]() -> int {
     if (!cmd->parsed()) return -1;
+    if (!options->target.empty()) {
+      for (const char* flag : {"--backend", "--device", "--driver", "--all"})
+        if (cmd->count(flag) > 0) throw UsageError(std::string("--target picks the stack; drop ") + flag);
+      return infoTarget(options->target, argv, *json);
+    }
     if (*all) {
       for (const char* flag : {"--backend", "--device", "--driver"})
         if (cmd->count(flag) > 0)

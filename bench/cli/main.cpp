@@ -12,6 +12,7 @@
 #include "cli/ab_command.hpp"
 #include "cli/claims_command.hpp"
 #include "cli/compare_command.hpp"
+#include "cli/compile_command.hpp"
 #include "cli/info_command.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/list_command.hpp"
@@ -43,7 +44,7 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   // Each entry runs its command when it was the one parsed, else returns -1.
   const std::vector<std::function<int()>> commands{
-      addInfoCommand(app),
+      addInfoCommand(app, std::vector<std::string>(argv, argv + argc)),
       addListCommand(app),
       addInspectCommand(app),
       addRenderCommand(app),
@@ -53,6 +54,7 @@ int run(int argc, char** argv) {
       addCompareCommand(app),
       addAbCommand(app, std::vector<std::string>(argv, argv + argc)),
       addMatrixCommand(app),
+      addCompileCommand(app, std::vector<std::string>(argv, argv + argc)),
       addClaimsCommand(app)};
 
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "compile/targets.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
 #include "gl/context.hpp"
@@ -36,11 +37,18 @@ std::string childReason(const std::string& err_path, const ChildOutcome& o) {
 std::vector<StackRequest> candidateStacks(std::vector<std::string>& notes) {
   std::vector<StackRequest> out;
   try {
-    for (const DeviceInfo& d : listDevices(Backend::egl)) out.push_back({Backend::egl, d.index, std::nullopt});
+    for (const DeviceInfo& d : listDevices(Backend::egl)) out.push_back({Backend::egl, d.index, std::nullopt, ""});
   } catch (const std::exception& e) {
     notes.push_back(std::string("EGL devices could not be listed: ") + e.what());
   }
-  for (GalliumDriver driver : galliumDrivers()) out.push_back({Backend::osmesa, std::nullopt, driver});
+  for (GalliumDriver driver : galliumDrivers()) out.push_back({Backend::osmesa, std::nullopt, driver, ""});
+  // The GPU compilers the drm-shim reaches, as compile-only stacks (each probed under the shim).
+  try {
+    findDrmShim();
+    for (const CompileTarget& t : compileTargets()) out.push_back({Backend::egl, std::nullopt, std::nullopt, std::string(t.name)});
+  } catch (const EnvironmentError& e) {
+    notes.push_back(std::string("compile targets: ") + e.what());
+  }
   return out;
 }
 
@@ -62,7 +70,8 @@ StackProbe probeStack(const std::string& exe, const StackRequest& stack, double 
     try {
       p.info = nlohmann::ordered_json::parse(readAll(out_path));
       p.available = true;
-      p.label = stackLabel(p.info.value("renderer", ""), backendName(stack.backend));
+      p.label = stack.target.empty() ? stackLabel(p.info.value("renderer", ""), backendName(stack.backend))
+                                     : stack.target + " (compile only)";
     } catch (const nlohmann::json::exception& e) {
       p.reason = std::string("`texbench info` printed no JSON (") + e.what() + ")";
     }

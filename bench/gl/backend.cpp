@@ -50,6 +50,7 @@ GalliumDriver parseDriver(std::string_view text, Backend backend) {
 }
 
 std::vector<std::string> stackArgs(const StackRequest& stack) {
+  if (!stack.target.empty()) return {"--target", stack.target};
   std::vector<std::string> a{"--backend", std::string(backendName(stack.backend))};
   if (stack.device) a.insert(a.end(), {"--device", std::to_string(*stack.device)});
   if (stack.driver) a.insert(a.end(), {"--driver", std::string(driverName(*stack.driver))});

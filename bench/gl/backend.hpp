@@ -32,6 +32,9 @@ struct StackRequest {
   Backend backend = Backend::egl;
   std::optional<int> device;
   std::optional<GalliumDriver> driver;
+  // A compile-only stack: a GPU compiler started on Mesa's drm-shim ("tgl"; compile/targets.hpp).
+  // Its flags are `--target NAME`; backend and device are then the shim's own.
+  std::string target;
 };
 // The flags that pick the stack, as arguments (for a child process) and as one line (for people).
 std::vector<std::string> stackArgs(const StackRequest& stack);

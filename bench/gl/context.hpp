@@ -66,6 +66,9 @@ class Context {
 
   const ContextInfo& info() const { return info_; }
   bool debugEnabled() const { return debug_ != nullptr; }
+  // The KHR_debug sink (null without KHR_debug or a debug context): `texbench compile` reads
+  // the compiler's notes from it.
+  DebugLog* debugLog() const { return debug_.get(); }
 
   // Throws GlError when GL recorded an error or KHR_debug a message of high severity since the
   // last check; `where` names the step, for the message.

@@ -8,11 +8,19 @@ namespace {
 
 void GLAD_API_PTR onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei /*length*/,
                                  const GLchar* message, const void* user) {
+  // const_cast: GL hands the user pointer back as const; the log is ours and mutable.
+  auto* log = static_cast<DebugLog*>(const_cast<void*>(user));
+  // Notifications are what a back-end compiler says of its programs (statistics from the
+  // shader compiler, SIMD widths dropped as performance notes): no error, kept when asked.
+  if (severity == GL_DEBUG_SEVERITY_NOTIFICATION &&
+      (source == GL_DEBUG_SOURCE_SHADER_COMPILER || type == GL_DEBUG_TYPE_PERFORMANCE)) {
+    log->recordNote(message);
+    return;
+  }
   // Compiler diagnostics arrive here too (Mesa sends them as high-severity errors), but
   // buildProgram reports them already, with file names put back: not twice.
   if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
-  // const_cast: GL hands the user pointer back as const; the log is ours and mutable.
-  static_cast<DebugLog*>(const_cast<void*>(user))->record(type, id, severity, message);
+  log->record(type, id, severity, message);
 }
 
 std::string typeName(GLenum type) {
@@ -50,6 +58,16 @@ void DebugLog::record(GLenum type, GLuint id, GLenum severity, const char* messa
   }
   errors_.push_back("KHR_debug " + typeName(type) + " " + std::to_string(id) + ": " +
                     (message ? message : ""));
+}
+
+void DebugLog::recordNote(const char* message) {
+  if (keep_notes_ && message && notes_.size() < kMaxNotes) notes_.emplace_back(message);
+}
+
+std::vector<std::string> DebugLog::takeCompilerNotes() {
+  std::vector<std::string> out;
+  out.swap(notes_);
+  return out;
 }
 
 std::vector<std::string> DebugLog::takeErrors() {

@@ -38,7 +38,7 @@ std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t,
   return out;
 }
 
-BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c) {
+BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c, const PassHook& built_pass) {
   const auto start = Clock::now();
   BuiltTechnique built;
   std::vector<ShaderSource> all;
@@ -47,6 +47,7 @@ BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c) 
     built.passes.push_back({buildProgram(sources), plan.blend, plan.patches});
     // Querying the program makes a driver that links lazily link now, inside the timed span.
     built.program_bytes += programBinaryBytes(built.passes.back().program);
+    if (built_pass) built_pass(built.passes.size() - 1);
     all.insert(all.end(), std::make_move_iterator(sources.begin()), std::make_move_iterator(sources.end()));
   }
   glFinish();
@@ -87,9 +88,9 @@ void setUniforms(const BuiltTechnique& built, const TechniqueInfo& t, const Tech
 
 PreparedFrame prepareFrame(Context& context, const GlCapabilities& caps, const TechniqueInfo& t,
                            const TechniqueConfig& c, const MeshData& mesh, const SceneMaps& maps,
-                           double view_degrees, int width, int height) {
+                           double view_degrees, int width, int height, const PassHook& built_pass) {
   if (const std::string why = unsupportedReason(t, caps); !why.empty()) throw EnvironmentError(why);
-  PreparedFrame p{uploadScene(mesh, maps), buildTechnique(t, c)};
+  PreparedFrame p{uploadScene(mesh, maps), buildTechnique(t, c, built_pass)};
   setUniforms(p.built, t, c, makeView(view_degrees, width, height), p.scene);
   context.check("preparing " + std::string(t.name));
   return p;
@@ -112,12 +113,13 @@ void applyBlend(Blend blend, bool first) {
 }
 }  // namespace
 
-void drawFrame(const BuiltTechnique& built, const Scene& scene, const glm::vec4& clear) {
+void drawFrame(const BuiltTechnique& built, const Scene& scene, const glm::vec4& clear, const PassHook* drawn_pass) {
   glEnable(GL_DEPTH_TEST);
   glClearColor(clear.r, clear.g, clear.b, clear.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   scene.bindTextures();
   bool first = true;
+  std::size_t index = 0;
   for (const BuiltPass& pass : built.passes) {
     applyBlend(pass.blend, first);
     glUseProgram(pass.program.id());
@@ -129,6 +131,8 @@ void drawFrame(const BuiltTechnique& built, const Scene& scene, const glm::vec4&
     } else {
       scene.mesh.draw();
     }
+    if (drawn_pass) (*drawn_pass)(index);
+    ++index;
     first = false;
   }
   glDisable(GL_BLEND);

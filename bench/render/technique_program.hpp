@@ -1,6 +1,8 @@
 #pragma once
 // A technique's configuration as GL programs: assembled (defines, includes, #line), compiled,
 // linked, its uniforms set once; then drawn, pass by pass, as often as a frame loop wants.
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -30,8 +32,13 @@ struct BuiltTechnique {
   std::string source_hash;  // of the final sources (sourceHash)
 };
 
+// Called with a pass's index once its program is built, or once it is drawn: where `texbench
+// compile` takes what the driver's compiler said, pass by pass (a multi-pass technique's programs
+// are compiled one after another, and nothing else tells their reports apart).
+using PassHook = std::function<void(std::size_t pass)>;
+
 // Throws ShaderError with the file and line of any diagnostic.
-BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c);
+BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c, const PassHook& built_pass = {});
 
 // Sets every uniform once: view, light, parameters, loop counts of the uniform form, samplers.
 void setUniforms(const BuiltTechnique& built, const TechniqueInfo& t, const TechniqueConfig& c,
@@ -48,12 +55,14 @@ struct PreparedFrame {
 // ShaderError or GlError when the programs or GL fail.
 PreparedFrame prepareFrame(Context& context, const GlCapabilities& caps, const TechniqueInfo& t,
                            const TechniqueConfig& c, const MeshData& mesh, const SceneMaps& maps,
-                           double view_degrees, int width, int height);
+                           double view_degrees, int width, int height, const PassHook& built_pass = {});
 
 // The colour every frame clears to.
 inline constexpr glm::vec4 kClearColor{0.08f, 0.09f, 0.11f, 1.0f};  // textures/image_diff.hpp: kBackground
 
 // Clears and draws every pass. Leaves GL state as it found it (no blending, depth test on).
-void drawFrame(const BuiltTechnique& built, const Scene& scene, const glm::vec4& clear = kClearColor);
+// `drawn_pass`, when given, is called after each pass's draw call.
+void drawFrame(const BuiltTechnique& built, const Scene& scene, const glm::vec4& clear = kClearColor,
+               const PassHook* drawn_pass = nullptr);
 
 }  // namespace texbench

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "gl/handles.hpp"
+#include "gl/query_wait.hpp"
 #include "render/scene.hpp"
 #include "render/technique_program.hpp"
 
@@ -13,18 +14,16 @@ namespace {
 // can be active at once.
 class ActiveQuery {
  public:
-  explicit ActiveQuery(GLenum target) : target_(target), query_(createQuery()) {
+  ActiveQuery(GLenum target, const char* name) : target_(target), name_(name), query_(createQuery()) {
     glBeginQuery(target_, query_.id());
   }
   void end() const { glEndQuery(target_); }
-  std::int64_t result() const {
-    GLuint64 v = 0;
-    glGetQueryObjectui64v(query_.id(), GL_QUERY_RESULT, &v);  // waits for the frame
-    return static_cast<std::int64_t>(v);
-  }
+  // After the frame's glFinish; a device that never writes the result is an error, not a hang.
+  std::int64_t result() const { return static_cast<std::int64_t>(waitQueryResult(query_.id(), name_)); }
 
  private:
   GLenum target_;
+  const char* name_;
   Query query_;
 };
 
@@ -42,14 +41,15 @@ WorkCounts countWork(const GlCapabilities& caps, const BuiltTechnique& built, co
   const bool tess = stats && tessellated(built);
   std::vector<ActiveQuery> q;
   q.reserve(4);
-  q.emplace_back(GL_SAMPLES_PASSED);
+  q.emplace_back(GL_SAMPLES_PASSED, "GL_SAMPLES_PASSED");
   if (stats) {
-    q.emplace_back(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
-    q.emplace_back(GL_VERTEX_SHADER_INVOCATIONS_ARB);
+    q.emplace_back(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, "GL_FRAGMENT_SHADER_INVOCATIONS");
+    q.emplace_back(GL_VERTEX_SHADER_INVOCATIONS_ARB, "GL_VERTEX_SHADER_INVOCATIONS");
   }
-  if (tess) q.emplace_back(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB);
+  if (tess) q.emplace_back(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB, "GL_TESS_EVALUATION_SHADER_INVOCATIONS");
   drawFrame(built, scene);
   for (const ActiveQuery& a : q) a.end();
+  glFinish();
   w.samples_passed = q[0].result();
   w.source = stats ? "pipeline-statistics" : "occlusion";
   w.fragments = stats ? q[1].result() : w.samples_passed;

@@ -16,6 +16,7 @@
 #include "render/camera.hpp"
 #include "render/fidelity.hpp"
 #include "report/run_files.hpp"
+#include "runner/input_cache.hpp"
 #include "render/scene.hpp"
 #include "render/step_count.hpp"
 #include "render/technique_program.hpp"
@@ -31,56 +32,6 @@
 
 namespace texbench {
 namespace {
-
-// CPU-side inputs shared between configs: meshes, textures and derived maps are built once.
-struct InputCache {
-  std::map<std::string, LoadedMesh> meshes;
-  std::map<std::string, HeightTexture> textures;
-  std::map<std::string, SceneMaps> maps;
-  std::map<std::string, Image> references;
-
-  static std::string textureKey(const ConfigSpec& c) { return c.texture + "|" + std::to_string(c.texture_size); }
-
-  const LoadedMesh& mesh(const ConfigSpec& c) {
-    const std::string key = c.mesh + "|" + std::to_string(c.tess.value_or(-1)) + "|" + c.mapping;
-    auto it = meshes.find(key);
-    if (it == meshes.end()) {
-      MeshSpec spec = parseMeshSpec(c.mesh);
-      spec.tess = c.tess;
-      if (!c.mapping.empty()) spec.mapping = parseMapping(c.mapping);
-      it = meshes.emplace(key, loadMesh(spec)).first;
-    }
-    return it->second;
-  }
-  const HeightTexture& texture(const ConfigSpec& c) {
-    auto t = textures.find(textureKey(c));
-    if (t == textures.end()) {
-      TextureSpec spec = parseTextureSpec(c.texture);
-      spec.size = c.texture_size;
-      t = textures.emplace(textureKey(c), loadTexture(spec)).first;
-    }
-    return t->second;
-  }
-  std::string cone_cache_dir;  // RunSettings::input_cache_dir
-
-  const SceneMaps& sceneMaps(const ConfigSpec& c, unsigned bits, float scale) {
-    const HeightTexture& tex = texture(c);
-    const std::string key = textureKey(c) + "|" + std::to_string(bits) + "|" + std::to_string(scale);
-    auto it = maps.find(key);
-    if (it == maps.end()) it = maps.emplace(key, deriveMaps(tex, bits, scale, cone_cache_dir)).first;
-    return it->second;
-  }
-  // The height field as real geometry, rendered once per texture, scale, view and size.
-  const Image& reference(Context& context, const GlCapabilities& caps, const ConfigSpec& c, double scale,
-                         const RunSettings& s) {
-    const std::string key = textureKey(c) + "|" + std::to_string(scale) + "|" + std::to_string(c.view);
-    auto it = references.find(key);
-    if (it == references.end())
-      it = references.emplace(key, renderReference(context, caps, texture(c), scale, c.view,
-                                                   {s.width, s.height, 0})).first;
-    return it->second;
-  }
-};
 
 struct Member {
   ConfigResult result;

@@ -1,0 +1,215 @@
+#include "cli/compile_command.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/run_options.hpp"
+#include "compile/compile_files.hpp"
+#include "compile/compile_launch.hpp"
+#include "compile/compile_worker.hpp"
+#include "compile/step_costs.hpp"
+#include "compile/target_context.hpp"
+#include "compile/targets.hpp"
+#include "core/atomic_file.hpp"
+#include "core/child_process.hpp"
+#include "core/clock.hpp"
+#include "core/errors.hpp"
+#include "core/parse.hpp"
+#include "core/stop_signal.hpp"
+#include "report/machine.hpp"
+#include "suite/suites.hpp"
+
+namespace texbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompileOptions {
+  std::string suite = "quick";
+  std::string targets = "all";
+  std::string out;
+  std::string filter;
+  std::string size = "512x512";
+  int jobs = 0;  // 0: one a core
+  bool list = false;
+  bool quiet = false;
+  std::string worker_target;  // hidden: this process is one target's child
+  std::vector<std::string> argv;
+};
+
+std::vector<ConfigSpec> selection(const CompileOptions& o) {
+  std::vector<ConfigSpec> configs = loadSuite(o.suite);
+  if (!o.filter.empty()) configs = filterConfigs(std::move(configs), o.filter);
+  if (configs.empty()) throw UsageError("no configs left to compile after --filter");
+  return configs;
+}
+
+CompileSettings settingsOf(const CompileOptions& o, const std::string& inputs) {
+  const auto [w, h] = parseSize(o.size);
+  return {w, h, inputs};
+}
+
+std::string defaultCompileDir() {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
+  return std::string("reports/compile/") + stamp;
+}
+
+// One target's child: under the shim, every config compiled, its own compile directory written.
+int compileWorker(const CompileOptions& o) {
+  const CompileTarget& target = findTarget(o.worker_target);
+  enterTarget(target, o.argv);
+  const auto start = Clock::now();
+  const std::vector<ConfigSpec> configs = selection(o);
+  const CompileSettings s = settingsOf(o, fs::path(o.out).parent_path() / "inputs");
+  TargetContext tc = openTargetContext(target);
+  const StopOnSignal stop;
+  const std::vector<CompileRow> rows =
+      compileConfigs(*tc.context, tc.caps, configs, std::string(target.name), s, {}, stop.flag());
+  makeRunDir(o.out, false, false);
+  writeFileAtomically(o.out + "/" + kCompileCsv, compileCsv(rows));
+  nlohmann::ordered_json meta = targetInfoJson(tc);
+  meta["configs"] = configs.size();
+  meta["seconds"] = secondsSince(start);
+  writeFileAtomically(o.out + "/meta.json", meta.dump(2) + "\n");
+  return 0;
+}
+
+std::string childSelectionArgs(const CompileOptions& o, std::vector<std::string>& args) {
+  args = {"compile", "--suite", o.suite, "--size", o.size, "--quiet"};
+  if (!o.filter.empty()) args.insert(args.end(), {"--filter", o.filter});
+  return "";
+}
+
+void printSummary(const std::vector<TargetOutcome>& outcomes, const std::vector<CompileRow>& rows, std::ostream& out) {
+  for (const TargetOutcome& t : outcomes) {
+    if (!t.ok) {
+      out << t.target << "  failed: " << t.reason << '\n';
+      continue;
+    }
+    std::map<std::string, int> configs_by_status;  // a config's worst row
+    std::map<std::string, std::string> worst;
+    for (const CompileRow& r : rows) {
+      if (r.target != t.target) continue;
+      std::string& w = worst[r.name];
+      if (r.status == CompileStatus::failed || r.status == CompileStatus::skipped) w = std::string(compileStatusName(r.status));
+      else if (w.empty()) w = "compiled";
+    }
+    for (const auto& [name, w] : worst) ++configs_by_status[w];
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1f s", t.seconds);
+    out << t.target << "  " << t.meta.value("renderer", "") << ", PCI " << t.meta.value("pci_id", "") << ", GL "
+        << t.meta.value("context_version", "") << ": " << configs_by_status["compiled"] << " compiled, "
+        << configs_by_status["failed"] << " failed, " << configs_by_status["skipped"] << " skipped (" << buf << ")\n";
+  }
+}
+
+nlohmann::ordered_json targetsMeta(const std::vector<TargetOutcome>& outcomes) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const TargetOutcome& t : outcomes) {
+    nlohmann::ordered_json e = {{"target", t.target}, {"ok", t.ok}, {"reason", t.reason}, {"seconds", t.seconds}};
+    for (const auto& [k, v] : t.meta.items())
+      if (!e.contains(k)) e[k] = v;
+    list.push_back(std::move(e));
+  }
+  return list;
+}
+
+int compileCommand(const CompileOptions& o) {
+  const std::vector<ConfigSpec> configs = selection(o);
+  const std::vector<const CompileTarget*> targets = parseTargets(o.targets);
+  settingsOf(o, "");  // a bad --size is refused before anything starts
+  if (o.jobs < 0 || o.jobs > 64) throw UsageError("--jobs " + std::to_string(o.jobs) + " is not in 0..64 (0: one a core)");
+  if (o.list) {
+    for (const ConfigSpec& c : configs) std::cout << c.name << '\n';
+    return 0;
+  }
+  const DrmShim shim = findDrmShim();
+  const std::string dir = o.out.empty() ? defaultCompileDir() : o.out;
+  makeRunDir(dir, false, true);
+  const auto start = Clock::now();
+  const StopOnSignal stop;
+  CompileLaunch launch;
+  launch.exe = selfExecutable();
+  childSelectionArgs(o, launch.child_args);
+  launch.targets = targets;
+  launch.scratch = dir + "/.work";
+  fs::create_directories(launch.scratch + "/inputs");
+  launch.jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+  launch.timeout_s = 120 + 5.0 * static_cast<double>(configs.size());
+  launch.stop = stop.flag();
+  if (!o.quiet)
+    std::cerr << "compile: " << configs.size() << " configs for " << targets.size() << " targets, " << launch.jobs
+              << " at a time\n";
+  const std::vector<TargetOutcome> outcomes = launchTargets(launch);
+  std::vector<std::string> order;
+  for (const ConfigSpec& c : configs) order.push_back(c.name);
+  const std::vector<CompileRow> rows = joinTargets(outcomes, order);
+
+  nlohmann::ordered_json meta = {{"schema_version", kCompileSchemaVersion},
+                                 {"kind", "compile"},
+                                 {"texbench_version", TEXBENCH_VERSION},
+                                 {"command", o.argv},
+                                 {"suite", o.suite},
+                                 {"filter", o.filter},
+                                 {"size", o.size},
+                                 {"configs", configs.size()},
+                                 {"mesa_version", shim.mesa_version},
+                                 {"drm_shim",
+                                  {{"library", shim.library},
+                                   {"mesa_version", shim.mesa_version},
+                                   {"debian_version", shim.debian_version}}},
+                                 {"targets", targetsMeta(outcomes)},
+                                 {"machine", machineInfo()},
+                                 {"wall_s", secondsSince(start)}};
+  writeFileAtomically(dir + "/" + kCompileCsv, compileCsv(rows));
+  writeFileAtomically(dir + "/" + kCompileJson, compileJson(rows, meta).dump(1) + "\n");
+  const StepCostReport steps = stepCosts(rows);
+  if (!steps.rows.empty()) writeFileAtomically(dir + "/" + kStepCostsCsv, stepCostsCsv(steps));
+  writeFileAtomically(dir + "/meta.json", meta.dump(2) + "\n");
+  std::error_code ec;
+  fs::remove_all(launch.scratch, ec);
+  fs::remove(dir + "/.texbench-run", ec);
+  printSummary(outcomes, rows, std::cout);
+  if (!o.quiet) std::cerr << "compile: " << dir << " (" << rows.size() << " rows, " << static_cast<int>(secondsSince(start)) << " s)\n";
+  for (const TargetOutcome& t : outcomes)
+    if (!t.ok) return static_cast<int>(ExitCode::failure);
+  return 0;
+}
+
+}  // namespace
+
+std::function<int()> addCompileCommand(CLI::App& app, std::vector<std::string> argv) {
+  CLI::App* cmd = app.add_subcommand(
+      "compile",
+      "Compile every config of a suite with GPU compilers reached without their GPU (Intel's, on "
+      "Mesa's drm-shim) and report each program's instructions, loops, cycle estimate, spills and SIMD widths");
+  auto o = std::make_shared<CompileOptions>();
+  o->argv = std::move(argv);
+  cmd->add_option("--suite", o->suite, "A built-in suite (quick, default, steps, ...) or a suite file (default quick)");
+  cmd->add_option("--targets", o->targets,
+                  "Comma list of ivb, hsw, bdw, skl, icl, tgl, dg2, or all (default all)");
+  cmd->add_option("--out", o->out, "The compile directory (default reports/compile/<UTC timestamp>; new or empty)");
+  cmd->add_option("--filter", o->filter, "Only the configs whose name matches this regex (groups kept whole)");
+  cmd->add_option("--size", o->size, "The frame drawn to compile the variant the driver uses (default 512x512)");
+  cmd->add_option("--jobs", o->jobs, "Targets compiled at once (default: one a core)");
+  cmd->add_flag("--list", o->list, "Print the selected config names and exit");
+  cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
+  cmd->add_option("--worker-target", o->worker_target)->group("");  // a target's child (compile_launch.cpp)
+  return [cmd, o]() -> int {
+    if (!cmd->parsed()) return -1;
+    if (!o->worker_target.empty()) return compileWorker(*o);
+    return compileCommand(*o);
+  };
+}
+
+}  // namespace texbench

@@ -1,0 +1,33 @@
+#pragma once
+// A compile run directory: compile.csv (one row per config, target, pass, stage and SIMD width),
+// compile.json (the same rows with the run's meta, for programs), meta.json (what compiled them:
+// Mesa, each target's device and PCI id, the command). compile.csv holds no time, so the same
+// tree and arguments give the same bytes.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "compile/compile_result.hpp"
+
+namespace texbench {
+
+inline constexpr const char* kCompileCsv = "compile.csv";
+inline constexpr const char* kCompileJson = "compile.json";
+inline constexpr int kCompileSchemaVersion = 1;
+
+const std::vector<std::string>& compileColumns();
+std::vector<std::string> compileFields(const CompileRow& row);
+
+// compile.csv's text: the header, then the rows in the order given.
+std::string compileCsv(const std::vector<CompileRow>& rows);
+// compile.json: {schema_version, kind: "compile", meta, rows: [...]} with numbers as numbers.
+nlohmann::ordered_json compileJson(const std::vector<CompileRow>& rows, const nlohmann::ordered_json& meta);
+
+// Throws UsageError naming the file and line for a file that is not texbench's compile.csv.
+std::vector<CompileRow> readCompileCsv(const std::string& path);
+
+// Whether a directory holds a compile run (its compile.csv), as `compare` and `plot` ask.
+bool isCompileRun(const std::string& dir);
+
+}  // namespace texbench

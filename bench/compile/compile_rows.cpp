@@ -1,0 +1,151 @@
+#include "compile/compile_result.hpp"
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <optional>
+
+#include "core/errors.hpp"
+
+namespace texbench {
+namespace {
+
+constexpr std::array<std::pair<CompileStatus, std::string_view>, 5> kStatusNames{{
+    {CompileStatus::ok, "ok"},
+    {CompileStatus::dropped, "dropped"},
+    {CompileStatus::failed, "failed"},
+    {CompileStatus::skipped, "skipped"},
+    {CompileStatus::unreported, "unreported"},
+}};
+
+// The fragment stage's widths Intel's compiler tries, narrowest first (brw_compile_fs).
+constexpr std::array<int, 3> kFragmentWidths{8, 16, 32};
+
+struct Phase {
+  std::map<std::pair<ShaderStage, int>, ShaderStats> stats;  // the last report of each wins
+  std::vector<CompilerNote> widths;                          // failed, dropped, limited
+};
+
+Phase readPhase(const std::vector<std::string>& messages) {
+  Phase p;
+  for (const std::string& m : messages) {
+    const std::optional<CompilerNote> n = parseCompilerNote(m);
+    if (!n) continue;
+    if (n->kind == CompilerNote::Kind::stats)
+      p.stats[{n->stats.stage, n->stats.simd}] = n->stats;
+    else if (n->kind == CompilerNote::Kind::width_failed || n->kind == CompilerNote::Kind::width_dropped ||
+             n->kind == CompilerNote::Kind::width_limited)
+      p.widths.push_back(*n);
+  }
+  return p;
+}
+
+bool hasStage(const Phase& p, ShaderStage s) {
+  return std::any_of(p.stats.begin(), p.stats.end(), [s](const auto& e) { return e.first.first == s; });
+}
+
+CompileRow baseRow(const CompiledConfig& c, const std::string& target, int pass, ShaderStage stage) {
+  CompileRow r;
+  r.name = c.name;
+  r.technique = c.technique;
+  r.form = c.form;
+  r.linear_steps = c.linear_steps;
+  r.binary_steps = c.binary_steps;
+  r.target = target;
+  r.pass = pass;
+  r.stage = std::string(stageName(stage));
+  return r;
+}
+
+// Why the fragment program has no `width`: the compiler's own note where it gave one, else the
+// rule of brw_compile_fs that skips a width (a narrower program spilled, or SIMD16 failed).
+std::string droppedReason(const Phase& p, int width) {
+  for (const CompilerNote& n : p.widths)
+    if ((n.kind == CompilerNote::Kind::width_failed || n.kind == CompilerNote::Kind::width_dropped) && n.simd == width)
+      return (n.kind == CompilerNote::Kind::width_failed ? "failed to compile: " : "") + n.reason;
+  for (const CompilerNote& n : p.widths)
+    if (n.kind == CompilerNote::Kind::width_limited && n.simd < width)
+      return "limited to SIMD" + std::to_string(n.simd) + ": " + n.reason;
+  for (int narrower : kFragmentWidths) {
+    if (narrower >= width) break;
+    const auto it = p.stats.find({ShaderStage::fragment, narrower});
+    if (it != p.stats.end() && it->second.spills > 0)
+      return "not tried: the SIMD" + std::to_string(narrower) + " program spills";
+    if (it == p.stats.end() && narrower > 8) return "not tried: SIMD" + std::to_string(narrower) + " was dropped";
+  }
+  return "not compiled (the compiler gave no reason)";
+}
+
+}  // namespace
+
+std::string_view compileStatusName(CompileStatus s) {
+  for (const auto& [v, name] : kStatusNames)
+    if (v == s) return name;
+  return "unknown";
+}
+
+CompileStatus parseCompileStatus(std::string_view word) {
+  for (const auto& [v, name] : kStatusNames)
+    if (name == word) return v;
+  throw UsageError("unknown compile status " + quoteValue(word) + "; one of ok, dropped, failed, skipped, unreported");
+}
+
+std::vector<CompileRow> compileRows(const CompiledConfig& c, const std::string& target,
+                                    const std::vector<PassNotes>& notes) {
+  std::vector<CompileRow> rows;
+  for (std::size_t pass = 0; pass < c.pass_stages.size(); ++pass) {
+    const Phase built = pass < notes.size() ? readPhase(notes[pass].built) : Phase{};
+    const Phase drawn = pass < notes.size() ? readPhase(notes[pass].drawn) : Phase{};
+    for (ShaderStage stage : c.pass_stages[pass]) {
+      const Phase& p = hasStage(drawn, stage) ? drawn : built;
+      const auto first = static_cast<std::ptrdiff_t>(rows.size());
+      bool any = false;
+      for (const auto& [key, st] : p.stats) {
+        if (key.first != stage) continue;
+        CompileRow r = baseRow(c, target, static_cast<int>(pass), stage);
+        r.simd = simdName(key.second);
+        r.has_stats = true;
+        r.stats = st;
+        rows.push_back(std::move(r));
+        any = true;
+      }
+      if (!any) {
+        CompileRow r = baseRow(c, target, static_cast<int>(pass), stage);
+        r.status = CompileStatus::unreported;
+        r.note = "the compiler reported no program for this stage";
+        rows.push_back(std::move(r));
+        continue;
+      }
+      if (stage != ShaderStage::fragment) continue;
+      for (int width : kFragmentWidths) {
+        if (p.stats.count({stage, width}) > 0) continue;
+        CompileRow r = baseRow(c, target, static_cast<int>(pass), stage);
+        r.simd = simdName(width);
+        r.status = CompileStatus::dropped;
+        r.note = droppedReason(p, width);
+        rows.push_back(std::move(r));
+      }
+      // The widths in one order whatever order the compiler reported them in.
+      std::stable_sort(rows.begin() + first, rows.end(), [](const CompileRow& a, const CompileRow& b) {
+        return std::stoi(a.simd) < std::stoi(b.simd);
+      });
+    }
+  }
+  return rows;
+}
+
+CompileRow configFailureRow(const CompiledConfig& c, const std::string& target, CompileStatus status,
+                            const std::string& reason) {
+  CompileRow r;
+  r.name = c.name;
+  r.technique = c.technique;
+  r.form = c.form;
+  r.linear_steps = c.linear_steps;
+  r.binary_steps = c.binary_steps;
+  r.target = target;
+  r.status = status;
+  r.note = reason;
+  return r;
+}
+
+}  // namespace texbench

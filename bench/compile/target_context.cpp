@@ -1,0 +1,51 @@
+#include "compile/target_context.hpp"
+
+#include "core/errors.hpp"
+
+namespace texbench {
+
+TargetContext openTargetContext(const CompileTarget& target) {
+  TargetContext t;
+  t.target = &target;
+  t.shim = findDrmShim();
+  if (!t.shim.debian_version.empty() && !t.shim.installed_version.empty() &&
+      t.shim.debian_version != t.shim.installed_version)
+    throw EnvironmentError("the drm-shim at " + t.shim.library + " was built for libgl1-mesa-dri " + t.shim.debian_version +
+                           ", but " + t.shim.installed_version + " is installed; rebuild it with scripts/drm-shim");
+  ContextRequest request;
+  request.backend = Backend::egl;
+  request.debug = true;  // the compiler's statistics come as KHR_debug notifications
+  t.context = createContext(request);
+  t.caps = queryCapabilities(*t.context);
+  if (t.caps.renderer.find("Intel") == std::string::npos)
+    throw EnvironmentError("the drm-shim did not start Intel's driver for " + std::string(target.name) +
+                           " (the context is " + t.caps.renderer + "); check " + t.shim.library +
+                           " with scripts/drm-shim");
+  t.mesa_version = mesaVersionOf(t.caps.version);
+  if (!t.shim.mesa_version.empty() && t.shim.mesa_version != t.mesa_version)
+    throw EnvironmentError("the drm-shim at " + t.shim.library + " was built from Mesa " + t.shim.mesa_version +
+                           ", but the driver is Mesa " + t.mesa_version + "; rebuild it with scripts/drm-shim");
+  t.pci_id = shimPciId();
+  return t;
+}
+
+nlohmann::ordered_json targetInfoJson(const TargetContext& t) {
+  return {{"target", t.target->name},
+          {"compile_only", true},
+          {"backend", "egl"},
+          {"driver", t.target->driver},
+          {"generation", t.target->generation},
+          {"vendor", t.caps.vendor},
+          {"renderer", t.caps.renderer},
+          {"pci_id", t.pci_id},
+          {"version", t.caps.version},
+          {"glsl_version", t.caps.glsl_version},
+          {"context_version", toString(t.caps.context_version)},
+          {"tessellation_shaders", t.caps.tessellation_shaders},
+          {"mesa_version", t.mesa_version},
+          {"drm_shim", t.shim.library},
+          {"timing_source", "none"},
+          {"reason", "compile-only: the drm-shim's device executes nothing, so no frame is timed"}};
+}
+
+}  // namespace texbench
