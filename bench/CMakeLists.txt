@@ -46,11 +46,15 @@ ${calls}  };
 
 add_library(texbench_core STATIC
   analysis/claims.cpp
+  compile/compile_claims.cpp
   compile/compile_files.cpp
+  compile/compile_gate.cpp
+  compile/compile_gate_report.cpp
   compile/compile_launch.cpp
   compile/compile_rows.cpp
   compile/compile_worker.cpp
   compile/compiler_notes.cpp
+  compile/pixel_estimate.cpp
   compile/step_costs.cpp
   compile/target_context.cpp
   compile/targets.cpp

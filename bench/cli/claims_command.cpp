@@ -5,6 +5,8 @@
 #include <memory>
 
 #include "analysis/claims.hpp"
+#include "compile/compile_claims.hpp"
+#include "compile/compile_files.hpp"
 #include "core/errors.hpp"
 #include "analysis/claims_report.hpp"
 #include "report/run_reader.hpp"
@@ -22,6 +24,24 @@ int claims(const ClaimsOptions& o) {
     throw UsageError("--format '" + o.format + "': use text, markdown or json");
   if (o.runs.empty())
     throw UsageError("claims needs one or more run directories (texbench run --suite claims)");
+  // Compile runs ask the loop-form questions of each GPU compiler instead (compile_claims.hpp).
+  std::vector<CompileRow> compiled;
+  std::size_t compile_runs = 0;
+  for (const std::string& dir : o.runs) {
+    if (!isCompileRun(dir)) continue;
+    ++compile_runs;
+    for (CompileRow& r : readCompileCsv(dir + "/" + kCompileCsv)) compiled.push_back(std::move(r));
+  }
+  if (compile_runs > 0 && compile_runs < o.runs.size())
+    throw UsageError("claims takes timing runs or compile runs, not both at once");
+  if (compile_runs > 0) {
+    const std::vector<CompileClaim> judged = judgeCompileClaims(compiled);
+    if (o.format == "json")
+      std::cout << compileClaimsJson(judged).dump(2) << '\n';
+    else
+      std::cout << compileClaimsText(judged, o.format == "markdown");
+    return 0;
+  }
   std::vector<RunData> runs;
   for (const std::string& dir : o.runs) {
     runs.push_back(readRun(dir, Samples::skipped));  // the claims read results.csv's medians and intervals

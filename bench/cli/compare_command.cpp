@@ -1,11 +1,15 @@
 #include "cli/compare_command.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <iostream>
 #include <memory>
 
+#include "compile/compile_files.hpp"
+#include "compile/compile_gate.hpp"
+#include "compile/compile_gate_report.hpp"
 #include "core/errors.hpp"
 #include "gate/comparison.hpp"
 #include "gate/compare_report.hpp"
@@ -29,6 +33,7 @@ struct CompareOptions {
   std::string format = "text";
   std::uint64_t seed = 1;
   double drift_pct = kDriftCv * 100;
+  bool threshold_given = false;  // compile runs default to 1%, timing runs to 5%
 };
 
 // A run directory, or its results.json (or any file in it).
@@ -60,6 +65,53 @@ std::map<std::string, double> imageDifferences(const RunData& base, const RunDat
   return out;
 }
 
+nlohmann::json compileMeta(const std::string& dir) {
+  std::ifstream in(dir + "/meta.json");
+  if (!in) throw UsageError(dir + " has compile.csv but no meta.json: not a whole compile run");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError(dir + "/meta.json is not JSON: not a whole compile run");
+  }
+}
+
+std::string targetList(const nlohmann::json& meta) {
+  std::string s;
+  if (meta.contains("targets") && meta["targets"].is_array())
+    for (const auto& t : meta["targets"])
+      if (t.is_object()) s += (s.empty() ? "" : " ") + t.value("target", std::string());
+  return s;
+}
+
+// Two compile runs (compile.csv): the compile gate. Refused where the runs differ in what
+// compiled them (Mesa, targets) unless --allow-mismatch, and where only one is a compile run.
+int compareCompile(const CompareOptions& o, const std::string& base_dir, const std::string& current_dir) {
+  const bool b = isCompileRun(base_dir), c = isCompileRun(current_dir);
+  if (b != c)
+    throw UsageError((b ? base_dir : current_dir) + " is a compile run (compile.csv) and " + (b ? current_dir : base_dir) +
+                     " a timing run (results.csv): compare two compile runs or two timing runs");
+  const nlohmann::json bm = compileMeta(base_dir), cm = compileMeta(current_dir);
+  const std::string bmesa = bm.value("mesa_version", std::string()), cmesa = cm.value("mesa_version", std::string());
+  const std::string bt = targetList(bm), ct = targetList(cm);
+  if (!o.allow_mismatch && bmesa != cmesa)
+    throw UsageError("the runs were compiled by different Mesa versions (" + bmesa + " and " + cmesa +
+                     "): the change would be the compiler's; --allow-mismatch to compare anyway");
+  if (!o.allow_mismatch && bt != ct)
+    throw UsageError("the runs have different targets ('" + bt + "' and '" + ct + "'); compile both with the same "
+                     "--targets, or --allow-mismatch");
+  CompileGateOptions go;
+  go.threshold = (o.threshold_given ? o.threshold_pct : 1.0) / 100;
+  const CompileComparison cmp =
+      compareCompileRuns(readCompileCsv(base_dir + "/" + kCompileCsv), readCompileCsv(current_dir + "/" + kCompileCsv), go);
+  const CompileGateContext ctx{base_dir, current_dir, cmesa, ct, go.threshold};
+  if (o.format == "json")
+    std::cout << compileGateJson(cmp, ctx).dump(2) << '\n';
+  else
+    std::cout << compileGateText(cmp, ctx, o.format == "markdown");
+  if (cmp.failed()) std::cerr << "texbench: compare: compile gate: " << compileGateSummary(cmp) << '\n';
+  return cmp.failed() ? static_cast<int>(ExitCode::failure) : 0;
+}
+
 int compare(const CompareOptions& o) {
   if (!(o.threshold_pct >= 0 && o.threshold_pct < 100))
     throw UsageError("--threshold is a percentage in [0, 100), e.g. 5");
@@ -69,6 +121,8 @@ int compare(const CompareOptions& o) {
     throw UsageError("--drift-allowance is a percentage in [0, 100), e.g. 6.8 (0: none)");
   if (o.format != "text" && o.format != "markdown" && o.format != "json")
     throw UsageError("--format '" + o.format + "': use text, markdown or json");
+  if (isCompileRun(runDir(o.base)) || isCompileRun(runDir(o.current)))
+    return compareCompile(o, runDir(o.base), runDir(o.current));
   const RunData base = readRun(runDir(o.base));
   const RunData current = readRun(runDir(o.current));
   requireFinished(base);  // a crashed build's run must not pass the gate as "missing"
@@ -97,7 +151,9 @@ std::function<int()> addCompareCommand(CLI::App& app) {
   auto o = std::make_shared<CompareOptions>();
   cmd->add_option("base", o->base, "The baseline: a run directory or its results.json")->required();
   cmd->add_option("current", o->current, "The run to judge: a run directory or its results.json")->required();
-  cmd->add_option("--threshold", o->threshold_pct, "Percent change below which nothing changed (default 5)");
+  cmd->add_option("--threshold", o->threshold_pct,
+                  "Percent change below which nothing changed (default 5; compile runs: a cycle estimate rising "
+                  "by more than this hurts, default 1)");
   cmd->add_option("--alpha", o->alpha, "Family-wise error rate over the configs, Holm-corrected (0.05)");
   cmd->add_option("--image-tolerance", o->image_tolerance,
                   "PSNR in dB below which a saved frame counts as changed (default 40)");
@@ -112,6 +168,7 @@ std::function<int()> addCompareCommand(CLI::App& app) {
                   "single launches, fewer than 8 configs, no --normalize-to (default 6.8; 0: none)");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
+    o->threshold_given = cmd->count("--threshold") > 0;
     return compare(*o);
   };
 }

@@ -15,6 +15,7 @@
 #include "compile/compile_files.hpp"
 #include "compile/compile_launch.hpp"
 #include "compile/compile_worker.hpp"
+#include "compile/pixel_estimate.hpp"
 #include "compile/step_costs.hpp"
 #include "compile/target_context.hpp"
 #include "compile/targets.hpp"
@@ -25,6 +26,7 @@
 #include "core/parse.hpp"
 #include "core/stop_signal.hpp"
 #include "report/machine.hpp"
+#include "report/run_reader.hpp"
 #include "suite/suites.hpp"
 
 namespace texbench {
@@ -39,6 +41,7 @@ struct CompileOptions {
   std::string filter;
   std::string size = "512x512";
   int jobs = 0;  // 0: one a core
+  std::string steps_from;  // a timing run with --count-steps: estimate.csv
   bool list = false;
   bool quiet = false;
   std::string worker_target;  // hidden: this process is one target's child
@@ -124,8 +127,23 @@ nlohmann::ordered_json targetsMeta(const std::vector<TargetOutcome>& outcomes) {
   return list;
 }
 
+// The steps per pixel a timing run counted (--count-steps), for the per-pixel estimate.
+std::vector<StepsTaken> stepsTaken(const std::string& dir) {
+  const RunData run = readRun(dir, Samples::skipped);
+  requireFinished(run);
+  std::vector<StepsTaken> out;
+  const std::string renderer = run.meta.contains("stack") ? run.meta["stack"].value("label", std::string()) : std::string();
+  for (const ConfigResult& r : run.results)
+    if (r.has_steps && r.status == Status::ok)
+      out.push_back({r.spec.name, r.spec.technique, r.form, r.steps_linear_mean, r.steps_binary_mean, r.nsPerFragment(), renderer});
+  if (out.empty())
+    throw UsageError("--steps-from " + dir + " has no steps counted: measure it with texbench run --count-steps");
+  return out;
+}
+
 int compileCommand(const CompileOptions& o) {
   const std::vector<ConfigSpec> configs = selection(o);
+  const std::vector<StepsTaken> taken = o.steps_from.empty() ? std::vector<StepsTaken>{} : stepsTaken(o.steps_from);
   const std::vector<const CompileTarget*> targets = parseTargets(o.targets);
   settingsOf(o, "");  // a bad --size is refused before anything starts
   if (o.jobs < 0 || o.jobs > 64) throw UsageError("--jobs " + std::to_string(o.jobs) + " is not in 0..64 (0: one a core)");
@@ -175,6 +193,13 @@ int compileCommand(const CompileOptions& o) {
   writeFileAtomically(dir + "/" + kCompileJson, compileJson(rows, meta).dump(1) + "\n");
   const StepCostReport steps = stepCosts(rows);
   if (!steps.rows.empty()) writeFileAtomically(dir + "/" + kStepCostsCsv, stepCostsCsv(steps));
+  if (!taken.empty()) {
+    const std::vector<PixelEstimate> estimates = estimatePixels(steps, taken);
+    if (estimates.empty())
+      std::cerr << "compile: no estimate per pixel: the suite has no ladder of unrolled step budgets to fit "
+                   "(compile the claims or steps suite)\n";
+    writeFileAtomically(dir + "/" + kEstimateCsv, estimateCsv(estimates));
+  }
   writeFileAtomically(dir + "/meta.json", meta.dump(2) + "\n");
   std::error_code ec;
   fs::remove_all(launch.scratch, ec);
@@ -202,6 +227,9 @@ std::function<int()> addCompileCommand(CLI::App& app, std::vector<std::string> a
   cmd->add_option("--filter", o->filter, "Only the configs whose name matches this regex (groups kept whole)");
   cmd->add_option("--size", o->size, "The frame drawn to compile the variant the driver uses (default 512x512)");
   cmd->add_option("--jobs", o->jobs, "Targets compiled at once (default: one a core)");
+  cmd->add_option("--steps-from", o->steps_from,
+                  "A timing run measured with --count-steps: estimate.csv, each target's estimated cycles per "
+                  "pixel at the steps its marches took (a model), beside the run's ns per fragment");
   cmd->add_flag("--list", o->list, "Print the selected config names and exit");
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
   cmd->add_option("--worker-target", o->worker_target)->group("");  // a target's child (compile_launch.cpp)

@@ -83,7 +83,9 @@ StepCostReport stepCosts(const std::vector<CompileRow>& rows) {
   std::vector<SeriesKey> order;
   // A config's identity without its budget: its name with the steps field taken out.
   for (const CompileRow& r : rows) {
-    if (r.status != CompileStatus::ok || !r.has_stats || r.linear_steps <= 0) continue;
+    // The unrolled form only: straight-line code, whose cycles are comparable (a loop form's are
+    // Mesa's 10-iteration weighting, and a const loop is unrolled only up to the compiler's limit).
+    if (r.status != CompileStatus::ok || !r.has_stats || r.linear_steps <= 0 || r.form != "unrolled") continue;
     const SeriesKey key{r.target, r.technique, r.form, r.pass, r.stage, r.simd};
     auto [it, fresh] = series.try_emplace(key);
     if (fresh) order.push_back(key);
@@ -104,7 +106,11 @@ StepCostReport stepCosts(const std::vector<CompileRow>& rows) {
     s.erase(std::unique(s.begin(), s.end(), [](const CompileRow* a, const CompileRow* b) {
               return a->linear_steps == b->linear_steps && a->binary_steps == b->binary_steps;
             }), s.end());
-    if (s.size() < 3) continue;
+    // One point more than the fit has unknowns, at least: three budgets always fit base, linear
+    // and binary exactly, and would say nothing of how straight the line is (the residual).
+    std::set<int> binaries;
+    for (const CompileRow* r : s) binaries.insert(r->binary_steps);
+    if (s.size() < (binaries.size() > 1 ? 5u : 4u)) continue;
     std::vector<int> l, b;
     std::vector<double> inst, cyc;
     StepCostRow out{std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<4>(key), std::get<5>(key)};
@@ -142,7 +148,7 @@ std::string stepCostsCsv(const StepCostReport& report) {
                              "instructions_base", "instructions_per_linear", "instructions_per_binary",
                              "instructions_residual", "cycles_base", "cycles_per_linear", "cycles_per_binary",
                              "cycles_residual", "spills_from", "simd16_dropped_from", "simd32_dropped_from"});
-  const auto n = [](double v) { return formatNumber(v, "%.4g"); };
+  const auto n = [](double v) { return formatNumber(std::abs(v) < 1e-9 ? 0.0 : v, "%.4g"); };
   for (const StepCostRow& r : report.rows)
     text += csvRow({r.target, r.technique, r.form, r.stage, r.simd, std::to_string(r.points), std::to_string(r.min_linear),
                     std::to_string(r.max_linear), n(r.instructions.base), n(r.instructions.per_linear),

@@ -40,7 +40,9 @@ struct StepCostReport {
   std::vector<StepCostRow> rows;
 };
 
-// Every series of ok rows with at least three budgets (configs that differ only in steps).
+// Every series of the unrolled form's ok rows with a budget more than the fit has unknowns (4
+// where only the linear budget varies, 5 where the binary one does too): configs that differ only
+// in steps, their mesh and view aside (a program does not depend on them).
 StepCostReport stepCosts(const std::vector<CompileRow>& rows);
 
 std::string stepCostsCsv(const StepCostReport& report);

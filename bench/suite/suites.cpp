@@ -111,6 +111,24 @@ std::string claimsSuite() {
   return s;
 }
 
+// Every ray march's unrolled and const forms at a ladder of step budgets on one plane: what
+// `texbench compile` fits its cost per linear and per binary step to (compile/step_costs.hpp),
+// and where spilling and dropped SIMD widths begin. Linear budgets 4 to 128 at the default binary
+// count's neighbour 4; binary budgets 1 to 16 at 16 linear steps.
+std::string stepsSuite() {
+  std::string s = "# texbench compile: each march's cost per step, unrolled (and const: does the compiler unroll it?)\n";
+  for (const TechniqueInfo* t : loopTechniques()) {
+    const std::string head = std::string(t->name) + ":mesh=plane:form=unrolled|const:view=45:steps=";
+    if (t->steps.binary) {
+      s += head + "4,4|8,4|16,4|32,4|64,4|128,4\n";
+      s += head + "16,1|16,2|16,8|16,16\n";
+    } else {
+      s += head + "4|8|16|32|64|128\n";
+    }
+  }
+  return s;
+}
+
 std::string readFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
@@ -142,6 +160,10 @@ std::span<const BuiltinSuite> builtinSuites() {
        "views, "
        "loop forms at 3 step counts, relief and cone without binary search (--fidelity --count-steps)",
        claimsSuite()},
+      {"steps",
+       "every ray march unrolled and const-bound at step budgets 4 to 128 (texbench compile: cost per step, "
+       "where spilling begins)",
+       stepsSuite()},
   };
   return suites;
 }

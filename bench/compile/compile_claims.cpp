@@ -1,0 +1,125 @@
+#include "compile/compile_claims.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+namespace texbench {
+namespace {
+
+// One fragment SIMD8 program per target, technique, budget and form.
+using Budget = std::pair<int, int>;
+using Key = std::tuple<std::string, std::string, Budget>;  // target technique budget
+
+struct Forms {
+  std::map<std::string, const CompileRow*> by_form;
+};
+
+std::string budgetName(Budget b) { return b.second > 0 ? std::to_string(b.first) + "+" + std::to_string(b.second) : std::to_string(b.first); }
+
+std::string ratio(double v) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  return buf;
+}
+
+// "holds" when every case says yes, "does not hold" when none does, "mixed" between.
+std::string verdictOf(int yes, int cases) {
+  if (cases == 0) return "cannot tell";
+  return yes == cases ? "holds" : yes == 0 ? "does not hold" : "mixed";
+}
+
+}  // namespace
+
+std::vector<CompileClaim> judgeCompileClaims(const std::vector<CompileRow>& rows) {
+  std::map<Key, Forms> programs;
+  std::vector<std::string> targets;
+  for (const CompileRow& r : rows) {
+    if (std::find(targets.begin(), targets.end(), r.target) == targets.end()) targets.push_back(r.target);
+    if (r.status != CompileStatus::ok || r.stage != "fragment" || r.simd != "8" || r.pass != 0 || r.linear_steps <= 0) continue;
+    programs[{r.target, r.technique, {r.linear_steps, r.binary_steps}}].by_form.try_emplace(r.form, &r);
+  }
+  std::vector<CompileClaim> out;
+  for (const std::string& target : targets) {
+    int inst_yes = 0, inst_n = 0, cyc_yes = 0, cyc_n = 0, const_yes = 0, const_n = 0;
+    std::string inst_fig, cyc_fig, const_fig;
+    std::map<std::string, std::pair<Budget, bool>> spill_from;  // technique -> least spilling budget
+    std::map<std::string, Budget> most;                          // technique -> largest budget compiled
+    std::map<std::string, std::pair<Budget, bool>> simd16_from;
+    for (const auto& [key, f] : programs) {
+      if (std::get<0>(key) != target) continue;
+      const std::string& tech = std::get<1>(key);
+      const Budget b = std::get<2>(key);
+      const std::string label = tech + " " + budgetName(b);
+      const auto u = f.by_form.find("uniform"), un = f.by_form.find("unrolled"), c = f.by_form.find("const");
+      if (un != f.by_form.end()) {
+        const ShaderStats& s = un->second->stats;
+        most[tech] = std::max(most[tech], b);
+        if (s.spills > 0 && !spill_from[tech].second) spill_from[tech] = {b, true};
+      }
+      if (u != f.by_form.end() && un != f.by_form.end()) {
+        const ShaderStats &a = u->second->stats, &z = un->second->stats;
+        ++inst_n;
+        inst_yes += a.instructions > z.instructions;
+        inst_fig += (inst_fig.empty() ? "" : ", ") + label + " " + ratio(double(a.instructions) / double(z.instructions));
+        ++cyc_n;
+        cyc_yes += a.cycles > z.cycles;
+        cyc_fig += (cyc_fig.empty() ? "" : ", ") + label + " " + ratio(double(a.cycles) / double(z.cycles));
+      }
+      if (c != f.by_form.end() && un != f.by_form.end()) {
+        const ShaderStats &a = c->second->stats, &z = un->second->stats;
+        const bool same = a.instructions == z.instructions && a.cycles == z.cycles && a.loops == 0;
+        ++const_n;
+        const_yes += same;
+        const_fig += (const_fig.empty() ? "" : ", ") + label +
+                     (same ? " equal"
+                           : " differs (" + std::to_string(a.loops) + " loops, " + std::to_string(a.instructions) + "/" +
+                                 std::to_string(z.instructions) + " instructions, " + std::to_string(a.cycles) + "/" +
+                                 std::to_string(z.cycles) + " cycles)");
+      }
+    }
+    out.push_back({target, "a uniform-bound loop costs more instructions than the unrolled form",
+                   verdictOf(inst_yes, inst_n), inst_fig.empty() ? "no uniform and unrolled pair compiled" : "uniform/unrolled: " + inst_fig});
+    out.push_back({target,
+                   "a uniform-bound loop costs more cycles than the unrolled form (Mesa's estimate counts each "
+                   "loop as 10 iterations: compare at 10-step budgets; the unrolled figure is the straight-line one)",
+                   verdictOf(cyc_yes, cyc_n), cyc_fig.empty() ? "no uniform and unrolled pair compiled" : "uniform/unrolled: " + cyc_fig});
+    out.push_back({target, "a const-bound loop compiles to the unrolled program", verdictOf(const_yes, const_n),
+                   const_fig.empty() ? "no const and unrolled pair compiled" : const_fig});
+    std::string spill_fig;
+    int spilled = 0;
+    for (const auto& [tech, b] : most) {
+      const auto s = spill_from[tech];
+      spill_fig += (spill_fig.empty() ? "" : ", ") + tech + (s.second ? " from " + budgetName(s.first) : " none up to " + budgetName(b));
+      spilled += s.second;
+    }
+    out.push_back({target, "unrolling spills registers within the budgets compiled",
+                   most.empty() ? "cannot tell" : spilled > 0 ? "holds" : "does not hold",
+                   spill_fig.empty() ? "no unrolled program compiled" : spill_fig});
+  }
+  return out;
+}
+
+std::string compileClaimsText(const std::vector<CompileClaim>& claims, bool markdown) {
+  std::ostringstream out;
+  if (markdown) out << "| target | question | verdict | figures |\n|---|---|---|---|\n";
+  for (const CompileClaim& c : claims) {
+    if (markdown)
+      out << "| " << c.target << " | " << c.question << " | **" << c.verdict << "** | " << c.figures << " |\n";
+    else
+      out << c.target << "  " << c.question << ": " << c.verdict << "\n    " << c.figures << '\n';
+  }
+  return out.str();
+}
+
+nlohmann::ordered_json compileClaimsJson(const std::vector<CompileClaim>& claims) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const CompileClaim& c : claims)
+    list.push_back({{"target", c.target}, {"question", c.question}, {"verdict", c.verdict}, {"figures", c.figures}});
+  return {{"kind", "compile"}, {"claims", list}};
+}
+
+}  // namespace texbench

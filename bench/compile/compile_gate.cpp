@@ -1,0 +1,139 @@
+#include "compile/compile_gate.hpp"
+
+#include <cstdio>
+#include <map>
+#include <set>
+#include <tuple>
+
+namespace texbench {
+namespace {
+
+using ProgramKey = std::tuple<std::string, std::string, int, std::string, std::string>;  // name target pass stage simd
+using ConfigKey = std::pair<std::string, std::string>;                                  // name target
+
+ProgramKey keyOf(const CompileRow& r) { return {r.name, r.target, r.pass, r.stage, r.simd}; }
+
+std::string where(const ProgramDelta& d) {
+  return d.stage + (d.simd.empty() ? "" : " SIMD" + d.simd) + (d.pass > 0 ? " (pass " + std::to_string(d.pass) + ")" : "");
+}
+
+std::string change(const char* what, long long a, long long b) {
+  char buf[96];
+  if (a > 0)
+    std::snprintf(buf, sizeof buf, "%s %lld -> %lld (%+.2f%%)", what, a, b, 100.0 * static_cast<double>(b - a) / static_cast<double>(a));
+  else
+    std::snprintf(buf, sizeof buf, "%s %lld -> %lld", what, a, b);
+  return buf;
+}
+
+bool failedConfig(const CompileRow& r) { return r.status == CompileStatus::failed || r.status == CompileStatus::skipped; }
+
+// Judges one program: what hurts (the gate's rule) and what helps, as reasons.
+void judge(const ProgramDelta& d, const CompileGateOptions& o, std::vector<std::string>& hurt, std::vector<std::string>& helped) {
+  const CompileRow& b = d.base;
+  const CompileRow& c = d.current;
+  if (failedConfig(c) && !failedConfig(b)) {
+    hurt.push_back("no longer builds: " + c.note);
+    return;
+  }
+  if (failedConfig(b) && !failedConfig(c)) {
+    helped.push_back("builds now");
+    return;
+  }
+  if (b.status == CompileStatus::ok && c.status == CompileStatus::dropped) {
+    hurt.push_back(where(d) + " dropped (" + c.note + ")");
+    return;
+  }
+  if (b.status == CompileStatus::dropped && c.status == CompileStatus::ok) {
+    helped.push_back(where(d) + " compiled now");
+    return;
+  }
+  if (!b.has_stats || !c.has_stats) return;
+  const double bc = static_cast<double>(b.stats.cycles), cc = static_cast<double>(c.stats.cycles);
+  if (cc > bc * (1 + o.threshold)) hurt.push_back(where(d) + " " + change("cycles", b.stats.cycles, c.stats.cycles));
+  else if (cc < bc * (1 - o.threshold)) helped.push_back(where(d) + " " + change("cycles", b.stats.cycles, c.stats.cycles));
+  if (c.stats.spills > b.stats.spills) hurt.push_back(where(d) + " " + change("spills", b.stats.spills, c.stats.spills));
+  else if (c.stats.spills < b.stats.spills) helped.push_back(where(d) + " " + change("spills", b.stats.spills, c.stats.spills));
+}
+
+std::vector<StatTotals> totalsOf(const std::vector<ProgramDelta>& programs) {
+  using Get = std::int64_t ShaderStats::*;
+  const std::vector<std::pair<const char*, Get>> stats{
+      {"instructions", &ShaderStats::instructions}, {"cycles", &ShaderStats::cycles}, {"loops", &ShaderStats::loops},
+      {"spills", &ShaderStats::spills},             {"fills", &ShaderStats::fills},   {"sends", &ShaderStats::sends}};
+  std::vector<StatTotals> out;
+  for (const auto& [name, get] : stats) {
+    StatTotals t{name};
+    for (const ProgramDelta& d : programs) {
+      if (!d.in_base || !d.in_current || !d.base.has_stats || !d.current.has_stats) continue;
+      const long long a = d.base.stats.*get, b = d.current.stats.*get;
+      t.shared_base += a;
+      t.shared_current += b;
+      if (a == b) continue;
+      t.affected_base += a;
+      t.affected_current += b;
+      (b < a ? t.helped : t.hurt) += 1;
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace
+
+CompileComparison compareCompileRuns(const std::vector<CompileRow>& base, const std::vector<CompileRow>& current,
+                                     const CompileGateOptions& o) {
+  CompileComparison out;
+  std::map<ProgramKey, std::size_t> index;
+  std::vector<ConfigKey> config_order;
+  std::set<ConfigKey> in_base, in_current;
+  const auto add = [&](const CompileRow& r, bool is_base) {
+    const ProgramKey k = keyOf(r);
+    auto [it, fresh] = index.try_emplace(k, out.programs.size());
+    if (fresh) out.programs.push_back({r.name, r.target, r.stage, r.simd, r.pass, {}, {}, false, false});
+    ProgramDelta& d = out.programs[it->second];
+    (is_base ? d.base : d.current) = r;
+    (is_base ? d.in_base : d.in_current) = true;
+    const ConfigKey ck{r.name, r.target};
+    if (!in_base.count(ck) && !in_current.count(ck)) config_order.push_back(ck);
+    (is_base ? in_base : in_current).insert(ck);
+  };
+  for (const CompileRow& r : base) add(r, true);
+  for (const CompileRow& r : current) add(r, false);
+
+  std::map<ConfigKey, CompileVerdict> verdicts;
+  for (const ConfigKey& ck : config_order) {
+    CompileVerdict v{ck.first, ck.second, "unchanged", {}, 1};
+    if (!in_current.count(ck)) v.verdict = "gone";
+    if (!in_base.count(ck)) v.verdict = "new";
+    verdicts[ck] = v;
+  }
+  std::map<ConfigKey, std::vector<std::string>> hurt, helped;
+  for (const ProgramDelta& d : out.programs) {
+    const ConfigKey ck{d.name, d.target};
+    if (!d.in_base || !d.in_current) continue;
+    judge(d, o, hurt[ck], helped[ck]);
+    if (d.stage == "fragment" && d.simd == "8" && d.pass == 0 && d.base.has_stats && d.current.has_stats &&
+        d.base.stats.cycles > 0)
+      verdicts[ck].cycles_ratio = static_cast<double>(d.current.stats.cycles) / static_cast<double>(d.base.stats.cycles);
+  }
+  for (const ConfigKey& ck : config_order) {
+    CompileVerdict& v = verdicts[ck];
+    if (v.verdict == "unchanged" && !hurt[ck].empty()) {
+      v.verdict = "hurt";
+      v.reasons = hurt[ck];
+    } else if (v.verdict == "unchanged" && !helped[ck].empty()) {
+      v.verdict = "helped";
+      v.reasons = helped[ck];
+    }
+    if (v.verdict == "hurt") ++out.hurt;
+    else if (v.verdict == "helped") ++out.helped;
+    else if (v.verdict == "unchanged") ++out.unchanged;
+    else out.notes.push_back(v.name + " on " + v.target + (v.verdict == "new" ? ": only in the current run" : ": only in the baseline"));
+    out.configs.push_back(v);
+  }
+  out.totals = totalsOf(out.programs);
+  return out;
+}
+
+}  // namespace texbench
