@@ -25,6 +25,7 @@ add_executable(texbench_unit_tests
   unit/test_backend.cpp
   unit/test_capabilities.cpp
   unit/test_child_process.cpp
+  unit/test_compile.cpp
   unit/test_distributions.cpp
   unit/test_embedded_files.cpp
   unit/test_errors.cpp
@@ -82,6 +83,7 @@ add_executable(texbench_cli_tests
   cli/test_claims.cpp
   cli/test_cli_errors.cpp
   cli/test_compare.cpp
+  cli/test_compile.cpp
   cli/test_disk_full.cpp
   cli/test_info.cpp
   cli/test_render.cpp

@@ -44,7 +44,9 @@ nlohmann::ordered_json targetInfoJson(const TargetContext& t) {
           {"tessellation_shaders", t.caps.tessellation_shaders},
           {"mesa_version", t.mesa_version},
           {"drm_shim", t.shim.library},
+          {"timer_query", {{"trusted", false}, {"reason", "compile-only: the drm-shim's device executes nothing, so no frame is timed"}}},
           {"timing_source", "none"},
+          {"limitations", nlohmann::ordered_json::array()},
           {"reason", "compile-only: the drm-shim's device executes nothing, so no frame is timed"}};
 }
 

@@ -1,0 +1,224 @@
+// `texbench compile` end to end on Intel's real compilers (iris, crocus) started by Mesa's
+// drm-shim: relief compiled for tgl and what the compiler reported checked (the uniform form keeps
+// its loops, the unrolled form has none, a const bound gives the unrolled program), the same
+// compile.csv byte for byte twice, the compile gate, the compile-only stacks in `info`, and every
+// refusal. Where scripts/drm-shim could not build the shim, each test is skipped with its reason.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "run_command.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace texbench::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The shim's path as `info --target` reports it; "" with the reason in `why` where it cannot run.
+std::string shimLibrary(std::string& why) {
+  static std::string library, reason;
+  static bool probed = false;
+  if (!probed) {
+    probed = true;
+    const CommandResult r = runTexbench({"info", "--target", "tgl", "--json"});
+    if (r.exit_code == 0)
+      library = nlohmann::json::parse(r.out).value("drm_shim", "");
+    else
+      reason = r.err.empty() ? "texbench info --target tgl failed" : lines(r.err).back();
+  }
+  why = reason;
+  return library;
+}
+
+class Compile : public ScratchDir {
+ protected:
+  void SetUp() override {
+    ScratchDir::SetUp();
+    std::string why;
+    if (shimLibrary(why).empty()) GTEST_SKIP() << "no drm-shim: " << why;
+  }
+  // Relief's three forms for one target into DIR.
+  CommandResult compileRelief(const std::string& dir, const std::string& targets = "tgl") {
+    return runTexbench({"compile", "--suite", "quick", "--filter", "^relief", "--targets", targets, "--out", dir, "--quiet"},
+                       {}, 120);
+  }
+  // compile.csv's rows as maps from column to value.
+  std::vector<std::map<std::string, std::string>> rows(const std::string& dir) {
+    const auto csv = readCsv(dir + "/compile.csv");
+    std::vector<std::map<std::string, std::string>> out;
+    for (std::size_t i = 1; i < csv.size(); ++i) {
+      std::map<std::string, std::string> row;
+      for (std::size_t c = 0; c < csv[0].size() && c < csv[i].size(); ++c) row[csv[0][c]] = csv[i][c];
+      out.push_back(row);
+    }
+    return out;
+  }
+};
+
+const std::map<std::string, std::string>* fragment8(const std::vector<std::map<std::string, std::string>>& rows,
+                                                     const std::string& form) {
+  for (const auto& r : rows)
+    if (r.at("form") == form && r.at("stage") == "fragment" && r.at("simd") == "8") return &r;
+  return nullptr;
+}
+
+TEST_F(Compile, ReliefForTglAsTheCompilerReportedIt) {
+  const CommandResult r = compileRelief(path("a"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto all = rows(path("a"));
+  ASSERT_FALSE(all.empty());
+  for (const auto& row : all) {
+    EXPECT_EQ(row.at("target"), "tgl");
+    EXPECT_EQ(row.at("technique"), "relief");
+    EXPECT_NE(row.at("status"), "failed") << row.at("note");
+  }
+  const auto* uniform = fragment8(all, "uniform");
+  const auto* unrolled = fragment8(all, "unrolled");
+  const auto* constant = fragment8(all, "const");
+  ASSERT_TRUE(uniform && unrolled && constant);
+  EXPECT_GE(std::stoi(uniform->at("loops")), 1) << "the uniform-bound march keeps its loops";
+  EXPECT_EQ(unrolled->at("loops"), "0");
+  EXPECT_GT(std::stoi(unrolled->at("instructions")), std::stoi(uniform->at("instructions")));
+  // A const bound of 10+5 steps is unrolled by the compiler: the same program.
+  for (const char* stat : {"instructions", "loops", "cycles", "spills", "sends"}) EXPECT_EQ(constant->at(stat), unrolled->at(stat)) << stat;
+  // The vertex stage and every fragment width are there, compiled or dropped with a reason.
+  int widths = 0;
+  for (const auto& row : all)
+    if (row.at("form") == "uniform" && row.at("stage") == "fragment") {
+      ++widths;
+      if (row.at("status") == "dropped") EXPECT_FALSE(row.at("note").empty());
+    }
+  EXPECT_EQ(widths, 3);
+  const nlohmann::json meta = readJson(path("a") + "/meta.json");
+  EXPECT_EQ(meta["kind"], "compile");
+  ASSERT_EQ(meta["targets"].size(), 1u);
+  EXPECT_EQ(meta["targets"][0]["target"], "tgl");
+  EXPECT_EQ(meta["targets"][0]["pci_id"], "0x9a49");
+  EXPECT_NE(meta["targets"][0]["renderer"].get<std::string>().find("TGL"), std::string::npos);
+  EXPECT_FALSE(meta["mesa_version"].get<std::string>().empty());
+  EXPECT_TRUE(fs::exists(path("a") + "/compile.json"));
+}
+
+TEST_F(Compile, TheSameTreeAndArgumentsGiveTheSameBytes) {
+  ASSERT_EQ(compileRelief(path("a"), "tgl,hsw").exit_code, 0);
+  ASSERT_EQ(compileRelief(path("b"), "tgl,hsw").exit_code, 0);
+  const std::string a = slurp(path("a") + "/compile.csv");
+  EXPECT_FALSE(a.empty());
+  EXPECT_EQ(a, slurp(path("b") + "/compile.csv"));
+}
+
+TEST_F(Compile, TheGatePassesIdenticalRunsAndFailsARiseInCycles) {
+  ASSERT_EQ(compileRelief(path("a")).exit_code, 0);
+  const CommandResult same = runTexbench({"compare", path("a"), path("a")});
+  EXPECT_EQ(same.exit_code, 0) << same.err;
+  EXPECT_NE(same.out.find("total cycles in shared programs"), std::string::npos) << same.out;
+  // The current run's uniform SIMD8 program made 2% slower by hand, as a shader change would.
+  fs::copy(path("a"), path("b"), fs::copy_options::recursive);
+  const auto csv = readCsv(path("b") + "/compile.csv");
+  std::ostringstream edited;
+  std::string text = slurp(path("b") + "/compile.csv");
+  const auto* uniform = fragment8(rows(path("a")), "uniform");
+  ASSERT_TRUE(uniform);
+  const std::string cycles = uniform->at("cycles");
+  const std::string slower = std::to_string(std::stoll(cycles) * 102 / 100);
+  const std::string needle = ",fragment,8," + uniform->at("instructions") + "," + uniform->at("loops") + "," + cycles + ",";
+  const std::size_t at = text.find(needle);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, needle.size(), ",fragment,8," + uniform->at("instructions") + "," + uniform->at("loops") + "," + slower + ",");
+  write("b/compile.csv", text);
+  const CommandResult hurt = runTexbench({"compare", path("a"), path("b"), "--format", "json"});
+  EXPECT_EQ(hurt.exit_code, 1) << hurt.err;
+  const nlohmann::json j = nlohmann::json::parse(hurt.out);
+  EXPECT_EQ(j["hurt"], 1);
+  EXPECT_EQ(j["failed"], true);
+  // Within a 3% threshold it is no longer a failure.
+  EXPECT_EQ(runTexbench({"compare", path("a"), path("b"), "--threshold", "3"}).exit_code, 0);
+  const CommandResult md = runTexbench({"compare", path("a"), path("b"), "--format", "markdown"});
+  EXPECT_NE(md.out.find("### Compile gate: **failed**"), std::string::npos) << md.out;
+}
+
+TEST_F(Compile, RefusesToCompareACompileRunWithATimingRunOrOtherTargets) {
+  ASSERT_EQ(compileRelief(path("a")).exit_code, 0);
+  expectUsageError(runTexbench({"compare", path("a"), TEXBENCH_RUN_FIXTURE}), "a compile run (compile.csv)");
+  ASSERT_EQ(compileRelief(path("b"), "hsw").exit_code, 0);
+  expectUsageError(runTexbench({"compare", path("a"), path("b")}), "different targets");
+}
+
+TEST_F(Compile, ClaimsOnACompileRun) {
+  ASSERT_EQ(compileRelief(path("a")).exit_code, 0);
+  const CommandResult r = runTexbench({"claims", path("a"), "--format", "json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["claims"].size(), 4u);
+  EXPECT_EQ(j["claims"][0]["verdict"], "does not hold");  // the uniform loop is the smaller program
+  EXPECT_EQ(j["claims"][2]["verdict"], "holds");          // const at 10+5 is unrolled
+}
+
+TEST_F(Compile, InfoDescribesACompileOnlyStack) {
+  const CommandResult r = runTexbench({"info", "--target", "dg2", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["target"], "dg2");
+  EXPECT_EQ(j["compile_only"], true);
+  EXPECT_EQ(j["driver"], "iris");
+  EXPECT_NE(j["renderer"].get<std::string>().find("DG2"), std::string::npos);
+  EXPECT_EQ(j["pci_id"], "0x5690");
+  EXPECT_EQ(j["context_version"], "4.6");
+  const CommandResult ivb = runTexbench({"info", "--target", "ivb", "--json"});
+  ASSERT_EQ(ivb.exit_code, 0) << ivb.err;
+  EXPECT_EQ(nlohmann::json::parse(ivb.out)["context_version"], "4.2");
+}
+
+TEST_F(Compile, InfoAllListsEveryTargetAsACompileOnlyStack) {
+  const CommandResult r = runTexbench({"info", "--all", "--json"}, {}, 180);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::vector<std::string> targets;
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  for (const auto& s : doc["stacks"])
+    if (s.value("compile_only", false)) {
+      EXPECT_TRUE(s.value("available", false)) << s.dump();
+      EXPECT_EQ(s["flags"], "--target " + s["target"].get<std::string>());
+      targets.push_back(s["target"]);
+    }
+  EXPECT_EQ(targets, (std::vector<std::string>{"ivb", "hsw", "bdw", "skl", "icl", "tgl", "dg2"}));
+}
+
+TEST_F(Compile, RunAbAndRenderRefuseACompileOnlyStack) {
+  expectUsageError(runTexbench({"run", "--target", "tgl", "--out", path("r")}), "compile-only");
+  expectUsageError(runTexbench({"render", "--technique", "relief", "--target", "tgl", "--out", path("x.png")}), "compile-only");
+  expectUsageError(runTexbench({"ab", "--base-exe", TEXBENCH_BINARY, "--target", "tgl", "--out", path("ab")}), "compile-only");
+  EXPECT_FALSE(fs::exists(path("r")));
+}
+
+TEST_F(Compile, BadTargetsAndAMissingShimAreRefused) {
+  expectUsageError(runTexbench({"compile", "--targets", "tgl,xe9", "--out", path("a")}), "ivb hsw bdw skl icl tgl dg2");
+  expectUsageError(runTexbench({"info", "--target", "r600", "--json"}), "unknown compile target");
+  expectUsageError(runTexbench({"compile", "--targets", "tgl", "--out", path("b")}, {{"TEXBENCH_DRM_SHIM", path("none.so")}}),
+                   "scripts/drm-shim");
+  EXPECT_FALSE(fs::exists(path("b")));
+}
+
+TEST_F(Compile, ADeviceThatExecutesNothingIsAnErrorNotAHang) {
+  // render with the shim preloaded by hand: its work-count query never gets a result.
+  std::string why;
+  std::string asan = std::getenv("ASAN_OPTIONS") ? std::getenv("ASAN_OPTIONS") : "";
+  const CommandResult r = runTexbench({"render", "--technique", "relief", "--size", "64x64", "--out", path("x.png")},
+                                      {{"LD_PRELOAD", shimLibrary(why)},
+                                       {"INTEL_STUB_GPU_PLATFORM", "tgl"},
+                                       {"MESA_SHADER_CACHE_DISABLE", "true"},
+                                       {"ASAN_OPTIONS", asan + (asan.empty() ? "" : ":") + "verify_asan_link_order=0"}},
+                                      60);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("GL_SAMPLES_PASSED query had no result"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("TGL"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace texbench::testing
