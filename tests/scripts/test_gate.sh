@@ -25,6 +25,14 @@ status=0
 grep -q "is cached" "$tmp/stderr" || fail "the cached base was not used: $(cat "$tmp/stderr")"
 cmp -s "$tmp/stdout" "$tmp/g/summary.md" || fail "stdout is not DIR/summary.md"
 head -n 1 "$tmp/g/summary.md" | grep -q '^\*\*texbench compare\*\*' || fail "no markdown summary: $(head -n 3 "$tmp/g/summary.md")"
+# The compile gate beside ab: one build against itself compiles the same programs, so it passes
+# (where the drm-shim is missing, the summary says it did not run, and why).
+if grep -q '^### Compile gate: passed' "$tmp/g/summary.md"; then
+  cmp -s "$tmp/g/compile/base/compile.csv" "$tmp/g/compile/current/compile.csv" ||
+    fail "one build compiled two different compile.csv"
+elif ! grep -q '^### Compile gate: not run' "$tmp/g/summary.md"; then
+  fail "no compile gate in the summary: $(cat "$tmp/g/summary.md")"
+fi
 again=0
 "$exe" compare "$tmp/g/ab/base" "$tmp/g/ab/current" >/dev/null 2>&1 || again=$?
 [ "$status" -eq "$again" ] || fail "scripts/gate exited $status, compare on its directories $again"
@@ -45,6 +53,7 @@ done
 status=0
 "$root/scripts/gate" --join --out "$tmp/joined" "$tmp/shard1" "$tmp/shard2" >"$tmp/join.out" 2>"$tmp/join.err" || status=$?
 [ "$status" -le 1 ] || fail "--join exited $status: $(tail -n 3 "$tmp/join.err")"
+grep -q '^### Compile gate' "$tmp/joined/summary.md" || fail "the joined summary has no compile gate"
 "$exe" compare "$tmp/joined/ab/base" "$tmp/joined/ab/current" --format json >"$tmp/j.json" 2>/dev/null || true
 /usr/bin/python3 - "$tmp/j.json" <<'PY' || fail "the joined comparison"
 import json, sys
