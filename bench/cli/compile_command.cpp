@@ -190,7 +190,7 @@ int compileCommand(const CompileOptions& o) {
                                  {"machine", machineInfo()},
                                  {"wall_s", secondsSince(start)}};
   writeFileAtomically(dir + "/" + kCompileCsv, compileCsv(rows));
-  writeFileAtomically(dir + "/" + kCompileJson, compileJson(rows, meta).dump(1) + "\n");
+  writeFileAtomically(dir + "/" + kCompileJson, compileJson(rows, meta).dump() + "\n");
   const StepCostReport steps = stepCosts(rows);
   if (!steps.rows.empty()) writeFileAtomically(dir + "/" + kStepCostsCsv, stepCostsCsv(steps));
   if (!taken.empty()) {

@@ -1,6 +1,7 @@
 #include "compile/compile_claims.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -13,6 +14,15 @@ namespace {
 // One fragment SIMD8 program per target, technique, budget and form.
 using Budget = std::pair<int, int>;
 using Key = std::tuple<std::string, std::string, Budget>;  // target technique budget
+
+// What a technique's const form became over the budgets compiled.
+struct ConstFacts {
+  int budgets = 0, unrolled = 0, identical = 0;
+  Budget unrolled_to{0, 0};
+  bool looped = false;
+  Budget loop_from{0, 0};
+  double worst_cycles = 0;  // the largest |const / unrolled - 1| of the cycles where unrolled
+};
 
 struct Forms {
   std::map<std::string, const CompileRow*> by_form;
@@ -44,8 +54,9 @@ std::vector<CompileClaim> judgeCompileClaims(const std::vector<CompileRow>& rows
   }
   std::vector<CompileClaim> out;
   for (const std::string& target : targets) {
-    int inst_yes = 0, inst_n = 0, cyc_yes = 0, cyc_n = 0, const_yes = 0, const_n = 0;
-    std::string inst_fig, cyc_fig, const_fig;
+    int inst_yes = 0, inst_n = 0, cyc_yes = 0, cyc_n = 0;
+    std::string inst_fig, cyc_fig;
+    std::map<std::string, ConstFacts> consts;
     std::map<std::string, std::pair<Budget, bool>> spill_from;  // technique -> least spilling budget
     std::map<std::string, Budget> most;                          // technique -> largest budget compiled
     std::map<std::string, std::pair<Budget, bool>> simd16_from;
@@ -71,14 +82,17 @@ std::vector<CompileClaim> judgeCompileClaims(const std::vector<CompileRow>& rows
       }
       if (c != f.by_form.end() && un != f.by_form.end()) {
         const ShaderStats &a = c->second->stats, &z = un->second->stats;
-        const bool same = a.instructions == z.instructions && a.cycles == z.cycles && a.loops == 0;
-        ++const_n;
-        const_yes += same;
-        const_fig += (const_fig.empty() ? "" : ", ") + label +
-                     (same ? " equal"
-                           : " differs (" + std::to_string(a.loops) + " loops, " + std::to_string(a.instructions) + "/" +
-                                 std::to_string(z.instructions) + " instructions, " + std::to_string(a.cycles) + "/" +
-                                 std::to_string(z.cycles) + " cycles)");
+        ConstFacts& cf = consts[tech];
+        if (a.loops == 0) {
+          cf.unrolled_to = std::max(cf.unrolled_to, b);
+          ++cf.unrolled;
+          cf.identical += a.instructions == z.instructions && a.cycles == z.cycles;
+          cf.worst_cycles = std::max(cf.worst_cycles, std::abs(double(a.cycles) / double(z.cycles) - 1));
+        } else if (!cf.looped || b < cf.loop_from) {
+          cf.loop_from = b;
+          cf.looped = true;
+        }
+        ++cf.budgets;
       }
     }
     out.push_back({target, "a uniform-bound loop costs more instructions than the unrolled form",
@@ -87,8 +101,23 @@ std::vector<CompileClaim> judgeCompileClaims(const std::vector<CompileRow>& rows
                    "a uniform-bound loop costs more cycles than the unrolled form (Mesa's estimate counts each "
                    "loop as 10 iterations: compare at 10-step budgets; the unrolled figure is the straight-line one)",
                    verdictOf(cyc_yes, cyc_n), cyc_fig.empty() ? "no uniform and unrolled pair compiled" : "uniform/unrolled: " + cyc_fig});
-    out.push_back({target, "a const-bound loop compiles to the unrolled program", verdictOf(const_yes, const_n),
-                   const_fig.empty() ? "no const and unrolled pair compiled" : const_fig});
+    int const_yes = 0, const_n = 0;
+    std::string const_fig;
+    for (const auto& [tech, cf] : consts) {
+      const_n += cf.budgets;
+      const_yes += cf.unrolled;
+      std::string fig = tech;
+      if (cf.unrolled > 0) {
+        char worst[32];
+        std::snprintf(worst, sizeof worst, "%.2f%%", cf.worst_cycles * 100);
+        fig += " unrolled up to " + budgetName(cf.unrolled_to) + " (the same program at " + std::to_string(cf.identical) +
+               " of " + std::to_string(cf.unrolled) + " budgets, cycles within " + worst + ")";
+      }
+      if (cf.looped) fig += std::string(cf.unrolled > 0 ? "," : "") + " a loop from " + budgetName(cf.loop_from);
+      const_fig += (const_fig.empty() ? "" : "; ") + fig;
+    }
+    out.push_back({target, "the compiler unrolls a const-bound loop into the unrolled form's program",
+                   verdictOf(const_yes, const_n), const_fig.empty() ? "no const and unrolled pair compiled" : const_fig});
     std::string spill_fig;
     int spilled = 0;
     for (const auto& [tech, b] : most) {

@@ -23,6 +23,10 @@ PLOT = os.path.join(ROOT, "scripts", "plot")
 FIXTURE = os.path.join(ROOT, "tests", "data", "runs", "fixture")
 MATRIX_FIXTURE = os.path.join(ROOT, "tests", "data", "matrix", "fixture")
 MATRIX_PLOTS = ["ranks", "relative", "form_ratios"]
+# Committed compile runs (reports/baselines/compile/*/HOW.md): no drm-shim is needed to draw them.
+COMPILE_QUICK = os.path.join(ROOT, "reports", "baselines", "compile", "quick")
+COMPILE_STEPS = os.path.join(ROOT, "reports", "baselines", "compile", "steps")
+COMPILE_PLOTS = ["compile_instructions", "compile_cycles", "compile_estimate"]
 PLOTS = ["techniques", "triangles", "steps", "ratios", "unrolling", "views", "view_grid", "fidelity"]
 
 
@@ -104,6 +108,51 @@ class Plot(unittest.TestCase):
         with open(os.path.join(matrix, "matrix.json"), "w") as f:
             json.dump({"schema_version": 1, "renderers": []}, f)
         self.assert_bad(plot(matrix), "lacks")
+
+    def test_compile_page(self):
+        out = os.path.join(self.tmp, "compile")
+        r = plot(COMPILE_STEPS, "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(out, "index.html")) as f:
+            page = f.read()
+        for stem in COMPILE_PLOTS:
+            self.assertGreater(os.path.getsize(os.path.join(out, stem + ".png")), 10000, stem)
+            self.assertIn(f'src="{stem}.png"', page)
+        for section in ("targets", "claims", "programs", "steps", "estimate", "plots"):
+            self.assertIn(f'<h2 id="{section}">', page)
+        self.assertIn("A model, not a measurement", page)
+        self.assertIn("not frame times", page)
+        self.assertIn("10 iterations", page)
+        with open(os.path.join(COMPILE_STEPS, "meta.json")) as f:
+            for t in json.load(f)["targets"]:
+                self.assertIn(f"<td>{t['pci_id']}</td>", page)
+        # The claims are texbench's (texbench claims), one row per target and question.
+        self.assertEqual(page.count("the compiler unrolls a const-bound loop"), 7)
+
+    def test_compile_gate_page(self):
+        current = os.path.join(self.tmp, "current")
+        shutil.copytree(COMPILE_QUICK, current)
+        path = os.path.join(current, "compile.csv")
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        hit = next(r for r in rows if r["technique"] == "relief" and r["form"] == "uniform" and r["target"] == "tgl"
+                   and r["stage"] == "fragment" and r["simd"] == "8")
+        hit["cycles"] = str(int(hit["cycles"]) * 105 // 100)
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
+            w.writeheader()
+            w.writerows(rows)
+        out = os.path.join(self.tmp, "gate")
+        r = plot(COMPILE_QUICK, current, "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(out, "index.html")) as f:
+            page = f.read()
+        self.assertIn("failed: 1 hurt", page)
+        self.assertIn(f'<tr class="regressed"><td>hurt</td><td>{hit["name"]}</td><td>tgl</td>', page)
+        self.assertIn("shader-db", page)
+
+    def test_compile_and_timing_runs_are_not_mixed(self):
+        self.assert_bad(plot(COMPILE_QUICK, FIXTURE), "two compile runs or two timing runs")
 
     def test_two_runs_mark_a_known_regression(self):
         base = self.copy_fixture("base")

@@ -174,6 +174,19 @@ TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
       EXPECT_TRUE(unique.count("relief:mesh=plane:tess=64:steps=16,0:view=45"));
       continue;
     }
+    if (b.name == "steps") {
+      // texbench compile's ladder: every ray march, unrolled and const, budgets 4 to 128 linear
+      // steps, and 1 to 16 binary ones where the march has a binary search.
+      std::set<std::string> marches;
+      for (const TechniqueInfo& t : techniques())
+        if (t.hasLoopForms()) marches.insert(std::string(t.name));
+      EXPECT_EQ(techs, marches);
+      EXPECT_EQ(forms, (std::set<std::string>{"unrolled", "const"}));
+      EXPECT_TRUE(unique.count("relief:mesh=plane:steps=128,4:form=unrolled:view=45"));
+      EXPECT_TRUE(unique.count("cone:mesh=plane:steps=16,16:form=const:view=45"));
+      EXPECT_TRUE(unique.count("steep:mesh=plane:steps=4:form=unrolled:view=45"));
+      continue;
+    }
     EXPECT_EQ(techs.size(), techniques().size()) << b.name;
     EXPECT_EQ(forms,
               (std::set<std::string>{"unrolled", "const", "uniform", "dynamic", "one-pass", "multi-pass"}))
