@@ -11,8 +11,8 @@
 namespace texbench {
 namespace {
 
-constexpr float kTwoPi = 6.28318530717958647692f;
-constexpr float kPi = 3.14159265358979323846f;
+constexpr float kTwoPiF = 6.28318530717958647692f;
+constexpr float kPiF = 3.14159265358979323846f;
 
 constexpr MappingInfo kMappings[] = {
     {Mapping::param, "param", "the mesh's own parametric UVs (built-in meshes, OBJ files with vt)"},
@@ -53,7 +53,7 @@ glm::vec2 project(const Frame& f, const glm::vec3& d, float scale) {
 }
 
 float longitude(const glm::vec3& d) {
-  const float u = std::atan2(d.x, d.z) / kTwoPi;
+  const float u = std::atan2(d.x, d.z) / kTwoPiF;
   return u < 0 ? u + 1.0f : u;
 }
 
@@ -95,7 +95,7 @@ std::array<glm::vec2, 3> triangleUvs(const MappingFrame& c, const std::array<glm
     uv[i].y =
         c.mapping == Mapping::cylindrical
             ? (c.y_extent > 0 ? (p[i].y - c.y_min) / c.y_extent : 0.5f)
-            : 0.5f + std::asin(std::clamp(d[i].y / std::max(glm::length(d[i]), 1e-30f), -1.0f, 1.0f)) / kPi;
+            : 0.5f + std::asin(std::clamp(d[i].y / std::max(glm::length(d[i]), 1e-30f), -1.0f, 1.0f)) / kPiF;
   }
   float lo = 2.0f, hi = -1.0f;
   for (int i = 0; i < 3; ++i) {
