@@ -98,6 +98,15 @@ target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_
   TEXBENCH_RUN_FIXTURE="${CMAKE_CURRENT_SOURCE_DIR}/data/runs/fixture"
   TEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(texbench_cli_tests texbench)
+# The compile tests run Intel's drivers on Mesa's drm-shim, which does not read its platform
+# under AddressSanitizer (every target then answers as Skylake: docs/compile.md): the sanitizer
+# build's compile tests drive the release build's texbench, which scripts/test builds first.
+if(TEXBENCH_SANITIZE)
+  target_compile_definitions(texbench_cli_tests PRIVATE
+    TEXBENCH_COMPILE_BINARY="${PROJECT_SOURCE_DIR}/build/release/bench/texbench")
+else()
+  target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_COMPILE_BINARY="$<TARGET_FILE:texbench>")
+endif()
 gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli
                      DISCOVERY_TIMEOUT 120)  # a sanitizer build lists its tests slowly
 

@@ -21,6 +21,13 @@ TargetContext openTargetContext(const CompileTarget& target) {
     throw EnvironmentError("the drm-shim did not start Intel's driver for " + std::string(target.name) +
                            " (the context is " + t.caps.renderer + "); check " + t.shim.library +
                            " with scripts/drm-shim");
+  // The shim falls back to Skylake when it does not see INTEL_STUB_GPU_PLATFORM (as under
+  // AddressSanitizer, measured: every platform then answers "SKL GT2"): a mislabelled target
+  // would be worse than none.
+  if (t.caps.renderer.find(target.renderer_tag) == std::string::npos)
+    throw EnvironmentError("the drm-shim impersonated " + t.caps.renderer + " instead of " + std::string(target.name) +
+                           ": it did not read INTEL_STUB_GPU_PLATFORM (it does not under AddressSanitizer); run a "
+                           "build without sanitizers");
   t.mesa_version = mesaVersionOf(t.caps.version);
   if (!t.shim.mesa_version.empty() && t.shim.mesa_version != t.mesa_version)
     throw EnvironmentError("the drm-shim at " + t.shim.library + " was built from Mesa " + t.shim.mesa_version +

@@ -27,13 +27,13 @@ namespace fs = std::filesystem;
 // The platforms Mesa 22.3's drm-shim and drivers answered on this machine kind (platform notes);
 // Gen4 to Gen6 (crocus too) are left out: texbench's techniques need GL 3.3 core, which they lack.
 constexpr std::array<CompileTarget, 7> kTargets{{
-    {"ivb", "ivb", "crocus", "Gen7 Ivy Bridge (GL 4.2)"},
-    {"hsw", "hsw", "crocus", "Gen7.5 Haswell"},
-    {"bdw", "bdw", "iris", "Gen8 Broadwell"},
-    {"skl", "skl", "iris", "Gen9 Skylake"},
-    {"icl", "icl", "iris", "Gen11 Ice Lake"},
-    {"tgl", "tgl", "iris", "Gen12 Tiger Lake (Xe-LP)"},
-    {"dg2", "dg2", "iris", "Xe-HPG DG2 (Arc)"},
+    {"ivb", "ivb", "crocus", "Gen7 Ivy Bridge (GL 4.2)", "(IVB"},
+    {"hsw", "hsw", "crocus", "Gen7.5 Haswell", "(HSW"},
+    {"bdw", "bdw", "iris", "Gen8 Broadwell", "(BDW"},
+    {"skl", "skl", "iris", "Gen9 Skylake", "(SKL"},
+    {"icl", "icl", "iris", "Gen11 Ice Lake", "(ICL"},
+    {"tgl", "tgl", "iris", "Gen12 Tiger Lake (Xe-LP)", "(TGL"},
+    {"dg2", "dg2", "iris", "Xe-HPG DG2 (Arc)", "(DG2"},
 }};
 
 constexpr const char* kMarker = "TEXBENCH_COMPILE_TARGET";  // set in a target's process
@@ -85,6 +85,19 @@ DrmShim readShim(const fs::path& library) {
   }
   return shim;
 }
+
+#ifdef __SANITIZE_ADDRESS__
+// The AddressSanitizer runtime this process runs with, from its own mappings ("" if none found).
+std::string sanitizerRuntime() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    const std::size_t at = line.find('/');
+    if (at != std::string::npos && line.find("/libasan.so", at) != std::string::npos) return line.substr(at);
+  }
+  return "";
+}
+#endif
 
 bool preloads(const char* ld_preload, const std::string& library) {
   if (!ld_preload) return false;
@@ -152,6 +165,11 @@ std::vector<std::pair<std::string, std::string>> targetEnvironment(const Compile
   std::string preload = shim.library;
   if (const char* old = std::getenv("LD_PRELOAD"); old && *old && !preloads(old, shim.library))
     preload += std::string(":") + old;
+#ifdef __SANITIZE_ADDRESS__
+  // The sanitizer build: ASan's runtime must come before the shim, whose constructor allocates
+  // (a shim loaded first hands ASan memory it never saw, and it reports a use after free).
+  if (const std::string asan = sanitizerRuntime(); !asan.empty()) preload = asan + ":" + preload;
+#endif
   std::vector<std::pair<std::string, std::string>> env{
       {"LD_PRELOAD", preload},
       {"INTEL_STUB_GPU_PLATFORM", std::string(target.platform)},
@@ -164,12 +182,6 @@ std::vector<std::pair<std::string, std::string>> targetEnvironment(const Compile
   constexpr const char* kMesaVendor = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
   std::error_code ec;
   if (fs::is_regular_file(kMesaVendor, ec)) env.emplace_back("__EGL_VENDOR_LIBRARY_FILENAMES", kMesaVendor);
-#ifdef __SANITIZE_ADDRESS__
-  // ASan wants its runtime first in the library list; the shim goes first here, which is safe
-  // (it intercepts file calls, not allocation), so the order check is turned off for this process.
-  const char* asan = std::getenv("ASAN_OPTIONS");
-  env.emplace_back("ASAN_OPTIONS", std::string(asan ? asan : "") + (asan && *asan ? ":" : "") + "verify_asan_link_order=0");
-#endif
   return env;
 }
 
@@ -177,6 +189,7 @@ void enterTarget(const CompileTarget& target, const std::vector<std::string>& ar
   const DrmShim shim = findDrmShim();
   const char* marker = std::getenv(kMarker);
   if (marker && target.name == marker && preloads(std::getenv("LD_PRELOAD"), shim.library)) return;
+  std::fflush(nullptr);
   const auto env = targetEnvironment(target, shim);
   std::vector<std::string> vars;
   for (char** e = environ; e && *e; ++e) {

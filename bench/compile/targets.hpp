@@ -17,6 +17,7 @@ struct CompileTarget {
   std::string_view platform;    // INTEL_STUB_GPU_PLATFORM: Mesa's own codename for it
   std::string_view driver;      // the Gallium driver that serves it
   std::string_view generation;  // for people
+  std::string_view renderer_tag;  // what the driver's renderer string says of it: "(TGL"
 };
 
 // ivb hsw bdw skl icl tgl dg2, oldest first.

@@ -25,15 +25,15 @@ std::string slurp(const std::string& path) {
 
 namespace {
 
-// Starts TEXBENCH_BINARY with stdout and stderr on the given descriptors.
+// Starts `exe` (TEXBENCH_BINARY unless given) with stdout and stderr on the given descriptors.
 pid_t start(const std::vector<std::string>& args, int out_fd, int err_fd,
-            const std::map<std::string, std::string>& env) {
+            const std::map<std::string, std::string>& env, const char* exe = TEXBENCH_BINARY) {
   const pid_t pid = fork();
   if (pid == 0) {
     dup2(out_fd, 1);
     dup2(err_fd, 2);
     for (const auto& [k, v] : env) setenv(k.c_str(), v.c_str(), 1);
-    std::vector<char*> argv{const_cast<char*>(TEXBENCH_BINARY)};
+    std::vector<char*> argv{const_cast<char*>(exe)};
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     execv(argv[0], argv.data());
@@ -61,11 +61,16 @@ int waitStatus(pid_t pid, int timeout_s) {
 
 CommandResult runTexbench(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
                           int timeout_s) {
+  return runBinary(TEXBENCH_BINARY, args, env, timeout_s);
+}
+
+CommandResult runBinary(const std::string& exe, const std::vector<std::string>& args,
+                        const std::map<std::string, std::string>& env, int timeout_s) {
   char out_path[] = "/tmp/texbench-cli-out-XXXXXX";
   char err_path[] = "/tmp/texbench-cli-err-XXXXXX";
   const int out_fd = mkstemp(out_path);
   const int err_fd = mkstemp(err_path);
-  const int status = waitStatus(start(args, out_fd, err_fd, env), timeout_s);
+  const int status = waitStatus(start(args, out_fd, err_fd, env, exe.c_str()), timeout_s);
   CommandResult result;
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);

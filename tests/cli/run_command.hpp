@@ -19,6 +19,9 @@ struct CommandResult {
 // A timeout kills the process, so a hang fails the test instead of stalling the suite.
 CommandResult runTexbench(const std::vector<std::string>& args,
                           const std::map<std::string, std::string>& env = {}, int timeout_s = 60);
+// The same with another texbench executable (the compile tests' release build).
+CommandResult runBinary(const std::string& exe, const std::vector<std::string>& args,
+                        const std::map<std::string, std::string>& env = {}, int timeout_s = 60);
 
 // Starts TEXBENCH_BINARY with `args` in the background, stdout and stderr to /dev/null, for tests
 // that signal it mid-run; waitTexbench returns its exit status, or -signal when a signal ended

@@ -21,13 +21,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The texbench these tests drive: this build's, or in the sanitizer build the release build's
+// (tests/CMakeLists.txt says why).
+CommandResult compileExe(const std::vector<std::string>& args, const std::map<std::string, std::string>& env = {},
+                         int timeout_s = 60) {
+  return runBinary(TEXBENCH_COMPILE_BINARY, args, env, timeout_s);
+}
+
 // The shim's path as `info --target` reports it; "" with the reason in `why` where it cannot run.
 std::string shimLibrary(std::string& why) {
   static std::string library, reason;
   static bool probed = false;
   if (!probed) {
     probed = true;
-    const CommandResult r = runTexbench({"info", "--target", "tgl", "--json"});
+    if (!fs::exists(TEXBENCH_COMPILE_BINARY)) {
+      reason = std::string("no texbench at ") + TEXBENCH_COMPILE_BINARY + " (scripts/test builds the release build first)";
+      return "";
+    }
+    const CommandResult r = compileExe({"info", "--target", "tgl", "--json"});
     if (r.exit_code == 0)
       library = nlohmann::json::parse(r.out).value("drm_shim", "");
     else
@@ -46,7 +57,7 @@ class Compile : public ScratchDir {
   }
   // Relief's three forms for one target into DIR.
   CommandResult compileRelief(const std::string& dir, const std::string& targets = "tgl") {
-    return runTexbench({"compile", "--suite", "quick", "--filter", "^relief", "--targets", targets, "--out", dir, "--quiet"},
+    return compileExe({"compile", "--suite", "quick", "--filter", "^relief", "--targets", targets, "--out", dir, "--quiet"},
                        {}, 120);
   }
   // compile.csv's rows as maps from column to value.
@@ -116,7 +127,7 @@ TEST_F(Compile, TheSameTreeAndArgumentsGiveTheSameBytes) {
 
 TEST_F(Compile, TheGatePassesIdenticalRunsAndFailsARiseInCycles) {
   ASSERT_EQ(compileRelief(path("a")).exit_code, 0);
-  const CommandResult same = runTexbench({"compare", path("a"), path("a")});
+  const CommandResult same = compileExe({"compare", path("a"), path("a")});
   EXPECT_EQ(same.exit_code, 0) << same.err;
   EXPECT_NE(same.out.find("total cycles in shared programs"), std::string::npos) << same.out;
   // The current run's uniform SIMD8 program made 2% slower by hand, as a shader change would.
@@ -133,27 +144,27 @@ TEST_F(Compile, TheGatePassesIdenticalRunsAndFailsARiseInCycles) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, needle.size(), ",fragment,8," + uniform->at("instructions") + "," + uniform->at("loops") + "," + slower + ",");
   write("b/compile.csv", text);
-  const CommandResult hurt = runTexbench({"compare", path("a"), path("b"), "--format", "json"});
+  const CommandResult hurt = compileExe({"compare", path("a"), path("b"), "--format", "json"});
   EXPECT_EQ(hurt.exit_code, 1) << hurt.err;
   const nlohmann::json j = nlohmann::json::parse(hurt.out);
   EXPECT_EQ(j["hurt"], 1);
   EXPECT_EQ(j["failed"], true);
   // Within a 3% threshold it is no longer a failure.
-  EXPECT_EQ(runTexbench({"compare", path("a"), path("b"), "--threshold", "3"}).exit_code, 0);
-  const CommandResult md = runTexbench({"compare", path("a"), path("b"), "--format", "markdown"});
+  EXPECT_EQ(compileExe({"compare", path("a"), path("b"), "--threshold", "3"}).exit_code, 0);
+  const CommandResult md = compileExe({"compare", path("a"), path("b"), "--format", "markdown"});
   EXPECT_NE(md.out.find("### Compile gate: **failed**"), std::string::npos) << md.out;
 }
 
 TEST_F(Compile, RefusesToCompareACompileRunWithATimingRunOrOtherTargets) {
   ASSERT_EQ(compileRelief(path("a")).exit_code, 0);
-  expectUsageError(runTexbench({"compare", path("a"), TEXBENCH_RUN_FIXTURE}), "a compile run (compile.csv)");
+  expectUsageError(compileExe({"compare", path("a"), TEXBENCH_RUN_FIXTURE}), "a compile run (compile.csv)");
   ASSERT_EQ(compileRelief(path("b"), "hsw").exit_code, 0);
-  expectUsageError(runTexbench({"compare", path("a"), path("b")}), "different targets");
+  expectUsageError(compileExe({"compare", path("a"), path("b")}), "different targets");
 }
 
 TEST_F(Compile, ClaimsOnACompileRun) {
   ASSERT_EQ(compileRelief(path("a")).exit_code, 0);
-  const CommandResult r = runTexbench({"claims", path("a"), "--format", "json"});
+  const CommandResult r = compileExe({"claims", path("a"), "--format", "json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["claims"].size(), 4u);
@@ -162,7 +173,7 @@ TEST_F(Compile, ClaimsOnACompileRun) {
 }
 
 TEST_F(Compile, InfoDescribesACompileOnlyStack) {
-  const CommandResult r = runTexbench({"info", "--target", "dg2", "--json"});
+  const CommandResult r = compileExe({"info", "--target", "dg2", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["target"], "dg2");
@@ -171,13 +182,13 @@ TEST_F(Compile, InfoDescribesACompileOnlyStack) {
   EXPECT_NE(j["renderer"].get<std::string>().find("DG2"), std::string::npos);
   EXPECT_EQ(j["pci_id"], "0x5690");
   EXPECT_EQ(j["context_version"], "4.6");
-  const CommandResult ivb = runTexbench({"info", "--target", "ivb", "--json"});
+  const CommandResult ivb = compileExe({"info", "--target", "ivb", "--json"});
   ASSERT_EQ(ivb.exit_code, 0) << ivb.err;
   EXPECT_EQ(nlohmann::json::parse(ivb.out)["context_version"], "4.2");
 }
 
 TEST_F(Compile, InfoAllListsEveryTargetAsACompileOnlyStack) {
-  const CommandResult r = runTexbench({"info", "--all", "--json"}, {}, 180);
+  const CommandResult r = compileExe({"info", "--all", "--json"}, {}, 180);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<std::string> targets;
   const nlohmann::json doc = nlohmann::json::parse(r.out);
@@ -191,16 +202,16 @@ TEST_F(Compile, InfoAllListsEveryTargetAsACompileOnlyStack) {
 }
 
 TEST_F(Compile, RunAbAndRenderRefuseACompileOnlyStack) {
-  expectUsageError(runTexbench({"run", "--target", "tgl", "--out", path("r")}), "compile-only");
-  expectUsageError(runTexbench({"render", "--technique", "relief", "--target", "tgl", "--out", path("x.png")}), "compile-only");
-  expectUsageError(runTexbench({"ab", "--base-exe", TEXBENCH_BINARY, "--target", "tgl", "--out", path("ab")}), "compile-only");
+  expectUsageError(compileExe({"run", "--target", "tgl", "--out", path("r")}), "compile-only");
+  expectUsageError(compileExe({"render", "--technique", "relief", "--target", "tgl", "--out", path("x.png")}), "compile-only");
+  expectUsageError(compileExe({"ab", "--base-exe", TEXBENCH_COMPILE_BINARY, "--target", "tgl", "--out", path("ab")}), "compile-only");
   EXPECT_FALSE(fs::exists(path("r")));
 }
 
 TEST_F(Compile, BadTargetsAndAMissingShimAreRefused) {
-  expectUsageError(runTexbench({"compile", "--targets", "tgl,xe9", "--out", path("a")}), "ivb hsw bdw skl icl tgl dg2");
-  expectUsageError(runTexbench({"info", "--target", "r600", "--json"}), "unknown compile target");
-  expectUsageError(runTexbench({"compile", "--targets", "tgl", "--out", path("b")}, {{"TEXBENCH_DRM_SHIM", path("none.so")}}),
+  expectUsageError(compileExe({"compile", "--targets", "tgl,xe9", "--out", path("a")}), "ivb hsw bdw skl icl tgl dg2");
+  expectUsageError(compileExe({"info", "--target", "r600", "--json"}), "unknown compile target");
+  expectUsageError(compileExe({"compile", "--targets", "tgl", "--out", path("b")}, {{"TEXBENCH_DRM_SHIM", path("none.so")}}),
                    "scripts/drm-shim");
   EXPECT_FALSE(fs::exists(path("b")));
 }
@@ -208,12 +219,10 @@ TEST_F(Compile, BadTargetsAndAMissingShimAreRefused) {
 TEST_F(Compile, ADeviceThatExecutesNothingIsAnErrorNotAHang) {
   // render with the shim preloaded by hand: its work-count query never gets a result.
   std::string why;
-  std::string asan = std::getenv("ASAN_OPTIONS") ? std::getenv("ASAN_OPTIONS") : "";
-  const CommandResult r = runTexbench({"render", "--technique", "relief", "--size", "64x64", "--out", path("x.png")},
+  const CommandResult r = compileExe({"render", "--technique", "relief", "--size", "64x64", "--out", path("x.png")},
                                       {{"LD_PRELOAD", shimLibrary(why)},
                                        {"INTEL_STUB_GPU_PLATFORM", "tgl"},
-                                       {"MESA_SHADER_CACHE_DISABLE", "true"},
-                                       {"ASAN_OPTIONS", asan + (asan.empty() ? "" : ":") + "verify_asan_link_order=0"}},
+                                       {"MESA_SHADER_CACHE_DISABLE", "true"}},
                                       60);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("GL_SAMPLES_PASSED query had no result"), std::string::npos) << r.err;
