@@ -38,7 +38,7 @@ ContextRequest toContextRequest(const ContextOptions& options) {
 
 std::vector<std::string> contextArgs(const ContextOptions& options) {
   const ContextRequest r = toContextRequest(options);
-  return stackArgs({r.backend, r.device, r.driver});
+  return stackArgs({r.backend, r.device, r.driver, ""});
 }
 
 }  // namespace texbench

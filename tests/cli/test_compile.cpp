@@ -135,7 +135,8 @@ TEST_F(Compile, TheGatePassesIdenticalRunsAndFailsARiseInCycles) {
   const auto csv = readCsv(path("b") + "/compile.csv");
   std::ostringstream edited;
   std::string text = slurp(path("b") + "/compile.csv");
-  const auto* uniform = fragment8(rows(path("a")), "uniform");
+  const auto base_rows = rows(path("a"));
+  const auto* uniform = fragment8(base_rows, "uniform");
   ASSERT_TRUE(uniform);
   const std::string cycles = uniform->at("cycles");
   const std::string slower = std::to_string(std::stoll(cycles) * 102 / 100);

@@ -78,7 +78,10 @@ TEST(InfoAll, ListsEveryStackWithItsTimerVerdict) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j["stacks"].is_array());
   std::map<std::string, nlohmann::json> by_flags;
-  for (const auto& s : j["stacks"]) by_flags[s["flags"].get<std::string>()] = s;
+  // The drawing stacks; the compile-only ones (Intel's compilers on the drm-shim, where it is
+  // built) have their own test (test_compile.cpp).
+  for (const auto& s : j["stacks"])
+    if (!s.value("compile_only", false)) by_flags[s["flags"].get<std::string>()] = s;
   ASSERT_TRUE(by_flags.count("--backend egl --device 0")) << r.out;
   ASSERT_TRUE(by_flags.count("--backend osmesa --driver llvmpipe")) << r.out;
   ASSERT_TRUE(by_flags.count("--backend osmesa --driver softpipe")) << r.out;
@@ -108,6 +111,7 @@ TEST(InfoAll, AStackThatCannotMakeAContextIsListedWithItsReason) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_GE(j["stacks"].size(), 3u);
   for (const auto& s : j["stacks"]) {
+    if (s.value("compile_only", false)) continue;  // test_compile.cpp
     EXPECT_EQ(s["available"], false) << s.dump();
     EXPECT_NE(s["reason"].get<std::string>().find("3.3 core"), std::string::npos) << s.dump();
   }

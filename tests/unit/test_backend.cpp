@@ -62,10 +62,11 @@ TEST(GalliumDriver, EglTakesNoDriver) {
 }
 
 TEST(StackFlags, NameOnlyWhatPicksTheStack) {
-  EXPECT_EQ(stackFlags({Backend::egl, 1, std::nullopt}), "--backend egl --device 1");
-  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, GalliumDriver::softpipe}),
+  EXPECT_EQ(stackFlags({Backend::egl, 1, std::nullopt, ""}), "--backend egl --device 1");
+  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, GalliumDriver::softpipe, ""}),
             "--backend osmesa --driver softpipe");
-  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, std::nullopt}), "--backend osmesa");
+  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, std::nullopt, ""}), "--backend osmesa");
+  EXPECT_EQ(stackFlags({Backend::egl, std::nullopt, std::nullopt, "tgl"}), "--target tgl");  // a compile-only stack
 }
 
 }  // namespace texbench
