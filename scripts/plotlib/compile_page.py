@@ -84,9 +84,9 @@ def claims_section(data):
     except InputError as e:
         return f'<p class="note">texbench claims did not answer: {page.esc(e)}</p>'
 
-    def cls(c):
-        return "improved" if c["verdict"] == "holds" else "regressed" if c["verdict"] == "does not hold" else ""
-    return page.table(["target", "question", "verdict", "figures"], doc.get("claims", []), cls)
+    # No colours: a question's answer is neither good nor bad ("unrolling spills: does not hold"
+    # is good news), unlike a timing run's claims of the thesis.
+    return page.table(["target", "question", "verdict", "figures"], doc.get("claims", []))
 
 
 def document(data, chart_entries):
