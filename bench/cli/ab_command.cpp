@@ -142,7 +142,7 @@ int abCommand(AbOptions& a) {
   MeasuringContext m = openMeasuringContext(o, side_settings[0]);
   for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
   // Only now, with every input checked, does anything reach the disk.
-  const std::string dir = o.out.empty() ? "reports/ab/" + fs::path(defaultOutDir()).filename().string() : o.out;
+  const std::string dir = o.out.empty() ? defaultOutDir("reports/ab") : o.out;
   makeRunDir(dir, false, true);
   const std::string id = pairId();
   std::vector<std::unique_ptr<RunWriter>> writers;

@@ -60,13 +60,6 @@ CompileSettings settingsOf(const CompileOptions& o, const std::string& inputs) {
   return {w, h, inputs};
 }
 
-std::string defaultCompileDir() {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
-  return std::string("reports/compile/") + stamp;
-}
-
 // One target's child: under the shim, every config compiled, its own compile directory written.
 int compileWorker(const CompileOptions& o) {
   const CompileTarget& target = findTarget(o.worker_target);
@@ -87,10 +80,11 @@ int compileWorker(const CompileOptions& o) {
   return 0;
 }
 
-std::string childSelectionArgs(const CompileOptions& o, std::vector<std::string>& args) {
-  args = {"compile", "--suite", o.suite, "--size", o.size, "--quiet"};
+// What every target's child is given: the same selection and frame size.
+std::vector<std::string> childSelectionArgs(const CompileOptions& o) {
+  std::vector<std::string> args{"compile", "--suite", o.suite, "--size", o.size, "--quiet"};
   if (!o.filter.empty()) args.insert(args.end(), {"--filter", o.filter});
-  return "";
+  return args;
 }
 
 void printSummary(const std::vector<TargetOutcome>& outcomes, const std::vector<CompileRow>& rows, std::ostream& out) {
@@ -152,13 +146,13 @@ int compileCommand(const CompileOptions& o) {
     return 0;
   }
   const DrmShim shim = findDrmShim();
-  const std::string dir = o.out.empty() ? defaultCompileDir() : o.out;
+  const std::string dir = o.out.empty() ? defaultOutDir("reports/compile") : o.out;
   makeRunDir(dir, false, true);
   const auto start = Clock::now();
   const StopOnSignal stop;
   CompileLaunch launch;
   launch.exe = selfExecutable();
-  childSelectionArgs(o, launch.child_args);
+  launch.child_args = childSelectionArgs(o);
   launch.targets = targets;
   launch.scratch = dir + "/.work";
   fs::create_directories(launch.scratch + "/inputs");

@@ -132,11 +132,11 @@ void addRunOnlyOptions(CLI::App& cmd, RunOptions& o) {
   runFlags(o, r);
 }
 
-std::string defaultOutDir() {
+std::string defaultOutDir(const std::string& under) {
   char stamp[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
-  return std::string("reports/runs/") + stamp;
+  return under + "/" + stamp;
 }
 
 void noteUncountedTechniques(const std::vector<ConfigSpec>& configs) {

@@ -68,7 +68,7 @@ void addSideOptions(CLI::App& cmd, RunOptions& o);
 // hidden --timing-source a parent passes down).
 void addRunOnlyOptions(CLI::App& cmd, RunOptions& o);
 
-std::string defaultOutDir();  // reports/runs/<UTC timestamp>
+std::string defaultOutDir(const std::string& under = "reports/runs");  // UNDER/<UTC timestamp>
 
 // The suite, filtered and sharded, or a worker's part of it; throws UsageError when empty.
 std::vector<ConfigSpec> selectConfigs(const RunOptions& o);

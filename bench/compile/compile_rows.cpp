@@ -44,7 +44,8 @@ bool hasStage(const Phase& p, ShaderStage s) {
   return std::any_of(p.stats.begin(), p.stats.end(), [s](const auto& e) { return e.first.first == s; });
 }
 
-CompileRow baseRow(const CompiledConfig& c, const std::string& target, int pass, ShaderStage stage) {
+// A row of this config on this target, before it says which program or what became of it.
+CompileRow configRow(const CompiledConfig& c, const std::string& target) {
   CompileRow r;
   r.name = c.name;
   r.technique = c.technique;
@@ -52,6 +53,11 @@ CompileRow baseRow(const CompiledConfig& c, const std::string& target, int pass,
   r.linear_steps = c.linear_steps;
   r.binary_steps = c.binary_steps;
   r.target = target;
+  return r;
+}
+
+CompileRow baseRow(const CompiledConfig& c, const std::string& target, int pass, ShaderStage stage) {
+  CompileRow r = configRow(c, target);
   r.pass = pass;
   r.stage = std::string(stageName(stage));
   return r;
@@ -136,13 +142,7 @@ std::vector<CompileRow> compileRows(const CompiledConfig& c, const std::string& 
 
 CompileRow configFailureRow(const CompiledConfig& c, const std::string& target, CompileStatus status,
                             const std::string& reason) {
-  CompileRow r;
-  r.name = c.name;
-  r.technique = c.technique;
-  r.form = c.form;
-  r.linear_steps = c.linear_steps;
-  r.binary_steps = c.binary_steps;
-  r.target = target;
+  CompileRow r = configRow(c, target);
   r.status = status;
   r.note = reason;
   return r;
