@@ -56,6 +56,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4 even without OpenCV installed,
 # which CMake rejects; its pkg-config file is correct, so OpenImageIO comes through pkg-config.
 pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# Users' patterns (--filter) match through RE2: linear time, no recursion (bench/core/pattern.hpp).
+pkg_check_modules(RE2 REQUIRED IMPORTED_TARGET re2)
 find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

@@ -63,9 +63,11 @@ add_library(texbench_core STATIC
   core/cpu_placement.cpp
   core/embedded_files.cpp
   core/errors.cpp
+  core/input_file.cpp
   core/machine_load.cpp
   core/memory_budget.cpp
   core/parse.cpp
+  core/pattern.cpp
   core/stop_signal.cpp
   core/turns.cpp
   gate/comparison.cpp
@@ -98,6 +100,7 @@ add_library(texbench_core STATIC
   report/fits_report.cpp
   report/json_report.cpp
   report/machine.cpp
+  report/meta_check.cpp
   report/run_merge.cpp
   report/run_reader.cpp
   report/run_writer.cpp
@@ -166,7 +169,7 @@ set_source_files_properties(cli/plot_step.cpp PROPERTIES COMPILE_DEFINITIONS
   "TEXBENCH_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(texbench_core
   PUBLIC glad_gl glm::glm
-  PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO tinyobjloader::tinyobjloader Threads::Threads
+  PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO PkgConfig::RE2 tinyobjloader::tinyobjloader Threads::Threads
           nlohmann_json::nlohmann_json)
 # -Wno-missing-field-initializers: techniques are designated initialisers that leave the fields
 # they do not use at their defaults on purpose, which GCC 12 warns of anyway.

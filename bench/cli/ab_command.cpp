@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -51,10 +52,14 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
   if (args.empty()) return side;
   CLI::App parser{"side"};
   addSideOptions(parser, side);
+  // Split by our rules (CLI11's own splitting let an unclosed quote pass: "--size '64x64"
+  // measured 64x64); CLI11 takes the words last first.
+  std::vector<std::string> words = splitArguments(flag, args);
+  std::reverse(words.begin(), words.end());
   try {
-    parser.parse(args, false);
+    parser.parse(words);
   } catch (const CLI::ParseError& e) {
-    throw UsageError(flag + " '" + args + "': " + oneLine(e.what()) +
+    throw UsageError(flag + " " + quoteValue(args, 120) + ": " + oneLine(e.what()) +
                      "; a side may set only --backend, --device, --driver, --size, --min-time, --max-time, --target-ci, "
                      "--gpu-queries, --count-steps");
   }

@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "analysis/claims_report.hpp"
 #include "report/run_reader.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 namespace {
@@ -37,7 +38,7 @@ int claims(const ClaimsOptions& o) {
   if (compile_runs > 0) {
     const std::vector<CompileClaim> judged = judgeCompileClaims(compiled);
     if (o.format == "json")
-      std::cout << compileClaimsJson(judged).dump(2) << '\n';
+      std::cout << jsonText(compileClaimsJson(judged)) << '\n';
     else
       std::cout << compileClaimsText(judged, o.format == "markdown");
     return 0;
@@ -51,9 +52,7 @@ int claims(const ClaimsOptions& o) {
   for (const MatrixRenderer& r : renderersOf(runs)) labels.push_back(r.label), dirs.push_back(r.dir);
   const std::vector<Claim> judged = judgeClaims(runs);
   if (o.format == "json") {
-    std::cout << claimsJson(judged, labels, dirs)
-                     .dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace)
-              << '\n';
+    std::cout << jsonText(claimsJson(judged, labels, dirs)) << '\n';
   } else {
     std::cout << (o.format == "markdown" ? claimsMarkdown(judged, labels) : claimsText(judged, labels));
   }

@@ -11,12 +11,15 @@
 #include "compile/compile_gate.hpp"
 #include "compile/compile_gate_report.hpp"
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "gate/comparison.hpp"
 #include "gate/compare_report.hpp"
 #include "report/run_files.hpp"
 #include "report/run_reader.hpp"
 #include "textures/image_diff.hpp"
 #include "textures/image_io.hpp"
+#include "cli/option_checks.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 namespace {
@@ -65,24 +68,6 @@ std::map<std::string, double> imageDifferences(const RunData& base, const RunDat
   return out;
 }
 
-nlohmann::json compileMeta(const std::string& dir) {
-  std::ifstream in(dir + "/meta.json");
-  if (!in) throw UsageError(dir + " has compile.csv but no meta.json: not a whole compile run");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    throw UsageError(dir + "/meta.json is not JSON: not a whole compile run");
-  }
-}
-
-std::string targetList(const nlohmann::json& meta) {
-  std::string s;
-  if (meta.contains("targets") && meta["targets"].is_array())
-    for (const auto& t : meta["targets"])
-      if (t.is_object()) s += (s.empty() ? "" : " ") + t.value("target", std::string());
-  return s;
-}
-
 // Two compile runs (compile.csv): the compile gate. Refused where the runs differ in what
 // compiled them (Mesa, targets) unless --allow-mismatch, and where only one is a compile run.
 int compareCompile(const CompareOptions& o, const std::string& base_dir, const std::string& current_dir) {
@@ -90,9 +75,9 @@ int compareCompile(const CompareOptions& o, const std::string& base_dir, const s
   if (b != c)
     throw UsageError((b ? base_dir : current_dir) + " is a compile run (compile.csv) and " + (b ? current_dir : base_dir) +
                      " a timing run (results.csv): compare two compile runs or two timing runs");
-  const nlohmann::json bm = compileMeta(base_dir), cm = compileMeta(current_dir);
+  const nlohmann::json bm = readCompileMeta(base_dir), cm = readCompileMeta(current_dir);
   const std::string bmesa = bm.value("mesa_version", std::string()), cmesa = cm.value("mesa_version", std::string());
-  const std::string bt = targetList(bm), ct = targetList(cm);
+  const std::string bt = compileTargetList(bm), ct = compileTargetList(cm);
   if (!o.allow_mismatch && bmesa != cmesa)
     throw UsageError("the runs were compiled by different Mesa versions (" + bmesa + " and " + cmesa +
                      "): the change would be the compiler's; --allow-mismatch to compare anyway");
@@ -105,7 +90,7 @@ int compareCompile(const CompareOptions& o, const std::string& base_dir, const s
       compareCompileRuns(readCompileCsv(base_dir + "/" + kCompileCsv), readCompileCsv(current_dir + "/" + kCompileCsv), go);
   const CompileGateContext ctx{base_dir, current_dir, cmesa, ct, go.threshold};
   if (o.format == "json")
-    std::cout << compileGateJson(cmp, ctx).dump(2) << '\n';
+    std::cout << jsonText(compileGateJson(cmp, ctx)) << '\n';
   else
     std::cout << compileGateText(cmp, ctx, o.format == "markdown");
   if (cmp.failed()) std::cerr << "texbench: compare: compile gate: " << compileGateSummary(cmp) << '\n';
@@ -137,7 +122,7 @@ int compare(const CompareOptions& o) {
   co.drift_cv = o.drift_pct / 100;
   const Comparison c = compareRuns(base, current, co, imageDifferences(base, current));
   if (o.format == "json")
-    std::cout << compareJson(c, co).dump(2) << '\n';
+    std::cout << jsonText(compareJson(c, co)) << '\n';
   else
     std::cout << compareText(c, co, o.format == "markdown");
   if (c.failed()) std::cerr << "texbench: compare: " << compareSummary(c) << '\n';
@@ -162,7 +147,7 @@ std::function<int()> addCompareCommand(CLI::App& app) {
   cmd->add_option("--normalize-to", o->normalize_to,
                   "Divide every ratio by this config's ratio (a reference measured in both runs)");
   cmd->add_option("--format", o->format, "text (default), markdown or json");
-  cmd->add_option("--seed", o->seed, "Seed of the bootstrap (default 1)");
+  seedOption(cmd->add_option("--seed", o->seed, "Seed of the bootstrap (default 1)"));
   cmd->add_option("--drift-allowance", o->drift_pct,
                   "Percent a config's median moves between runs, added where the runs cannot show it: "
                   "single launches, fewer than 8 configs, no --normalize-to (default 6.8; 0: none)");

@@ -28,6 +28,7 @@
 #include "report/machine.hpp"
 #include "report/run_reader.hpp"
 #include "suite/suites.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 namespace {
@@ -50,7 +51,7 @@ struct CompileOptions {
 
 std::vector<ConfigSpec> selection(const CompileOptions& o) {
   std::vector<ConfigSpec> configs = loadSuite(o.suite);
-  if (!o.filter.empty()) configs = filterConfigs(std::move(configs), o.filter);
+  if (!o.filter.empty()) configs = filterConfigs(std::move(configs), Pattern("--filter", o.filter));
   if (configs.empty()) throw UsageError("no configs left to compile after --filter");
   return configs;
 }
@@ -76,7 +77,7 @@ int compileWorker(const CompileOptions& o) {
   nlohmann::ordered_json meta = targetInfoJson(tc);
   meta["configs"] = configs.size();
   meta["seconds"] = secondsSince(start);
-  writeFileAtomically(o.out + "/meta.json", meta.dump(2) + "\n");
+  writeFileAtomically(o.out + "/meta.json", jsonText(meta) + "\n");
   return 0;
 }
 
@@ -184,7 +185,7 @@ int compileCommand(const CompileOptions& o) {
                                  {"machine", machineInfo()},
                                  {"wall_s", secondsSince(start)}};
   writeFileAtomically(dir + "/" + kCompileCsv, compileCsv(rows));
-  writeFileAtomically(dir + "/" + kCompileJson, compileJson(rows, meta).dump() + "\n");
+  writeFileAtomically(dir + "/" + kCompileJson, jsonText(compileJson(rows, meta), -1) + "\n");
   const StepCostReport steps = stepCosts(rows);
   if (!steps.rows.empty()) writeFileAtomically(dir + "/" + kStepCostsCsv, stepCostsCsv(steps));
   if (!taken.empty()) {
@@ -194,7 +195,7 @@ int compileCommand(const CompileOptions& o) {
                    "(compile the claims or steps suite)\n";
     writeFileAtomically(dir + "/" + kEstimateCsv, estimateCsv(estimates));
   }
-  writeFileAtomically(dir + "/meta.json", meta.dump(2) + "\n");
+  writeFileAtomically(dir + "/meta.json", jsonText(meta) + "\n");
   std::error_code ec;
   fs::remove_all(launch.scratch, ec);
   fs::remove(dir + "/.texbench-run", ec);

@@ -27,11 +27,11 @@ ContextRequest toContextRequest(const ContextOptions& options) {
   }
   ContextRequest request;
   request.backend = parseBackend(options.backend);
-  if (options.device < -1) {
-    throw UsageError("--device " + std::to_string(options.device) +
+  if (options.device && *options.device < 0) {
+    throw UsageError("--device " + std::to_string(*options.device) +
                      " is negative; use an index from `texbench info`");
   }
-  if (options.device >= 0) request.device = options.device;
+  if (options.device) request.device = *options.device;
   if (options.driver) request.driver = parseDriver(*options.driver, request.backend);
   return request;
 }

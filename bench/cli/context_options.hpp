@@ -12,7 +12,7 @@ namespace texbench {
 
 struct ContextOptions {
   std::string backend = "egl";
-  int device = -1;     // -1: not given, prefer hardware
+  std::optional<int> device;  // not given: prefer hardware
   std::optional<std::string> driver;  // not given: Mesa's default (or the user's GALLIUM_DRIVER)
   std::string target;  // a compile-only stack (`info` describes it; everything that draws refuses it)
 };

@@ -15,6 +15,7 @@
 #include "gl/context.hpp"
 #include "timing/timer_calibration.hpp"
 #include "timing/timer_trust.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 namespace {
@@ -188,7 +189,7 @@ int infoAll(bool json) {
                                         {"texbench_version", TEXBENCH_VERSION},
                                         {"stacks", list},
                                         {"notes", notes}};
-    std::cout << doc.dump(2) << '\n';
+    std::cout << jsonText(doc) << '\n';
   } else {
     printStacks(stacks, notes, std::cout);
   }
@@ -204,7 +205,7 @@ int infoTarget(const std::string& name, const std::vector<std::string>& argv, bo
   doc["schema_version"] = kInfoSchemaVersion;
   doc["texbench_version"] = TEXBENCH_VERSION;
   if (json) {
-    std::cout << doc.dump(2) << '\n';
+    std::cout << jsonText(doc) << '\n';
     return 0;
   }
   for (const auto& [key, value] : doc.items())
@@ -241,7 +242,7 @@ std::function<int()> addInfoCommand(CLI::App& app, std::vector<std::string> argv
     }
     const InfoReport report = gatherInfo(toContextRequest(*options));
     if (*json)
-      std::cout << toJson(report).dump(2) << '\n';
+      std::cout << jsonText(toJson(report)) << '\n';
     else
       printText(report, std::cout);
     return 0;

@@ -21,6 +21,7 @@
 #include "textures/image_io.hpp"
 #include "textures/texture_source.hpp"
 #include "core/clock.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 namespace {
@@ -57,7 +58,11 @@ struct Parsed {
 Parsed parse(const InspectOptions& o) {
   const SceneSpec scene = toSceneSpec(o.scene);
   Parsed p{toContextRequest(o.context), scene.mesh, scene.texture, {}};
-  if (o.memory_limit_mib < 1) throw UsageError("--memory-limit must be at least 1 (MiB)");
+  // In range before the shift: 2^44 MiB and more wrapped to a limit of 0 B (issue 28).
+  constexpr std::int64_t kMaxMemoryLimitMib = std::int64_t{1} << 20;  // 1 TiB
+  if (o.memory_limit_mib < 1 || o.memory_limit_mib > kMaxMemoryLimitMib)
+    throw UsageError("--memory-limit " + std::to_string(o.memory_limit_mib) + " is not in 1.." +
+                     std::to_string(kMaxMemoryLimitMib) + " (MiB: 1 MiB to 1 TiB)");
   p.budget.bytes = static_cast<std::uint64_t>(o.memory_limit_mib) << 20;
   if (!(o.normal_scale > 0 && o.normal_scale <= 1)) {
     char value[32];
@@ -141,7 +146,7 @@ int runInspect(const InspectOptions& o) {
   r["renderer"] = caps.renderer;
   r["backend"] = backendName(context->info().backend);
   if (o.json) {
-    std::cout << r.dump(2) << '\n';
+    std::cout << jsonText(r) << '\n';
     return 0;
   }
   char buf[512];

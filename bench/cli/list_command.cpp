@@ -15,6 +15,7 @@
 #include "techniques/registry.hpp"
 #include "textures/procedural.hpp"
 #include "textures/texture_source.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 namespace {
@@ -200,7 +201,7 @@ int runList(ListOptions o) {
       for (const MappingInfo& m : mappings())
         j["mappings"].push_back({{"name", m.name}, {"description", m.description}});
     }
-    std::cout << j.dump(2) << '\n';
+    std::cout << jsonText(j) << '\n';
     return 0;
   }
   bool first = true;

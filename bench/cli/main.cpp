@@ -28,7 +28,8 @@ namespace {
 
 // Every error ends here: one printable line (a shader's log keeps its lines: one diagnostic each).
 int fail(ExitCode code, const std::string& message, bool lines = false) {
-  std::cerr << "texbench: " << (lines ? message : printableMessage(message)) << '\n';
+  constexpr std::string_view prefix = "texbench: ";
+  std::cerr << prefix << (lines ? message : printableMessage(message, kMaxMessage - prefix.size())) << '\n';
   return static_cast<int>(code);
 }
 
@@ -57,6 +58,16 @@ int run(int argc, char** argv) {
       addCompileCommand(app, std::vector<std::string>(argv, argv + argc)),
       addClaimsCommand(app)};
 
+  // Every argument may end up in a report (meta.json's command line, a config's name, a path),
+  // and JSON holds UTF-8 only: refused here, before anything is written, not by the JSON writer
+  // half-way through a run (issue 28: a non-UTF-8 --out left a claimed, empty directory).
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg(argv[i]);
+    if (const std::size_t at = firstNonUtf8(arg); at != std::string_view::npos)
+      return fail(ExitCode::bad_input, "argument " + std::to_string(i) + " " + quoteValue(arg, 200) +
+                                           " is not UTF-8 text (byte " + std::to_string(at + 1) +
+                                           "); texbench's reports are JSON: give names and paths in UTF-8");
+  }
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !isCommand(app, argv[1])) {
     return fail(ExitCode::bad_input, std::string("unknown command '") + argv[1] + "'; see 'texbench --help'");
@@ -94,8 +105,15 @@ int main(int argc, char** argv) {
     return fail(ExitCode::bad_input, oneLine(e.what()));
   } catch (const texbench::ShaderError& e) {
     return fail(ExitCode::failure, e.what(), true);  // multi-line on purpose: one diagnostic a line
-  } catch (const std::exception& e) {
+  } catch (const texbench::WriteError& e) {
     return fail(ExitCode::failure, oneLine(e.what()));
+  } catch (const texbench::GlError& e) {
+    return fail(ExitCode::failure, oneLine(e.what()));
+  } catch (const std::exception& e) {
+    // Not one of texbench's errors: a library's own text would read as if it were the answer
+    // (issue 28: "[json.exception.type_error.316] ..."). Say that it is a fault of texbench's.
+    return fail(ExitCode::failure, std::string("internal error, please report it with the command line: ") +
+                                       oneLine(e.what()));
   } catch (...) {
     return fail(ExitCode::failure, "unexpected error");
   }

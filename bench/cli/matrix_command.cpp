@@ -9,6 +9,8 @@
 #include "matrix/matrix.hpp"
 #include "matrix/matrix_report.hpp"
 #include "report/run_reader.hpp"
+#include "cli/option_checks.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 namespace {
@@ -25,12 +27,12 @@ struct MatrixCommandOptions {
 
 // Labels and paths come from the runs' own files: bytes that are not UTF-8 are replaced, not
 // an exception half-way through the output.
-std::string jsonText(const Matrix& m) {
-  return matrixJson(m).dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+std::string matrixJsonText(const Matrix& m) {
+  return jsonText(matrixJson(m)) + "\n";
 }
 
 std::string render(const Matrix& m, const std::string& format) {
-  if (format == "json") return jsonText(m);
+  if (format == "json") return matrixJsonText(m);
   if (format == "csv") return matrixCsv(m);
   if (format == "markdown") return matrixMarkdown(m);
   return matrixText(m);
@@ -53,7 +55,7 @@ int matrix(const MatrixCommandOptions& o) {
   // Every text is made before anything is written, so a failure leaves no partial directory.
   const std::string printed = render(m, o.format);
   if (!o.out.empty()) {
-    const std::string json = jsonText(m), csv = matrixCsv(m), markdown = matrixMarkdown(m);
+    const std::string json = matrixJsonText(m), csv = matrixCsv(m), markdown = matrixMarkdown(m);
     std::error_code ec;
     fs::create_directories(o.out, ec);
     if (ec) throw UsageError("cannot create --out directory '" + o.out + "': " + ec.message());
@@ -78,8 +80,7 @@ std::function<int()> addMatrixCommand(CLI::App& app) {
   cmd->add_option("--reference", o->reference,
                   "Config every cost is relative to (default: the texture config, else phong's, else the first)");
   cmd->add_option("--format", o->format, "What to print: text (default), markdown, json or csv");
-  cmd->add_option("--seed", o->seed, "Seed of the rank-agreement bootstrap (default 1)")
-      ->check(CLI::NonNegativeNumber);
+  seedOption(cmd->add_option("--seed", o->seed, "Seed of the rank-agreement bootstrap (default 1)"));
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     return matrix(*o);

@@ -7,6 +7,8 @@
 #include <memory>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
+#include "report/run_reader.hpp"
 #include "report/run_merge.hpp"
 #include "report/run_writer.hpp"
 
@@ -14,6 +16,34 @@ namespace texbench {
 namespace {
 
 namespace fs = std::filesystem;
+
+// A file of a shard's images/ or logs/ and where the merged run keeps it.
+struct CopyItem {
+  fs::path from, to;
+};
+
+// The files of a shard's images/ and logs/ (texbench writes files there and nothing else, one
+// level deep), found before anything is written: a symbolic link, a FIFO, a device or a loop
+// of links is a damaged shard, refused naming it, where fs::copy used to fail half-way with the
+// library's raw message (issue 28).
+void collectFiles(const fs::path& from, const fs::path& to, std::vector<CopyItem>& out) {
+  std::error_code ec;
+  const fs::file_status dir_status = fs::symlink_status(from, ec);
+  if (ec || !fs::exists(dir_status)) return;  // a run without images or logs
+  if (!fs::is_directory(dir_status))
+    throw UsageError("shard path '" + from.string() + "' is a " + std::string(fileKind(dir_status.type())) +
+                     ", not a directory; remove it, or run the shard again");
+  for (fs::directory_iterator it(from, ec), end; !ec && it != end; it.increment(ec)) {
+    const fs::file_status st = it->symlink_status(ec);
+    if (ec) break;
+    if (!fs::is_regular_file(st)) {
+      throw UsageError("shard file '" + it->path().string() + "' is a " + std::string(fileKind(st.type())) +
+                       ", not a file texbench writes there; remove it, or run the shard again");
+    }
+    out.push_back({it->path(), to / it->path().filename()});
+  }
+  if (ec) throw UsageError("cannot list '" + from.string() + "': " + ec.message());
+}
 
 struct MergeOptions {
   std::vector<std::string> runs;
@@ -33,6 +63,9 @@ int merge(const MergeOptions& o) {
     requireFinished(runs.back());  // a shard killed mid-run would merge as a whole one
   }
   const RunData merged = mergeRuns(runs, o.allow_partial);
+  std::vector<CopyItem> files;
+  for (const RunData& run : runs)
+    for (const char* sub : {"images", "logs"}) collectFiles(fs::path(run.dir) / sub, fs::path(sub), files);
 
   // Written beside the destination and renamed into place: a merge that fails half-way leaves
   // no half-merged directory.
@@ -46,13 +79,17 @@ int merge(const MergeOptions& o) {
       for (const ConfigResult& r : merged.results) writer.add(r);
       writer.finish(merged.meta["status"].get<std::string>(), {});
     }
-    for (const RunData& run : runs) {
-      for (const char* sub : {"images", "logs"}) {
-        const fs::path from = fs::path(run.dir) / sub;
-        if (!fs::is_directory(from, ec)) continue;
-        fs::create_directories(temp / sub);
-        fs::copy(from, temp / sub, fs::copy_options::overwrite_existing | fs::copy_options::recursive);
-      }
+    for (const CopyItem& f : files) {
+      fs::create_directories(temp / f.to.parent_path(), ec);
+      if (!ec) fs::copy_file(f.from, temp / f.to, fs::copy_options::overwrite_existing, ec);
+      if (ec) throw WriteError("cannot copy '" + f.from.string() + "' into the merged run: " + ec.message());
+    }
+    // What merge wrote, read back as every later command will read it: a merge never leaves a
+    // run that compare would refuse (issue 28: a shard's 1e-320 ms written as 0.000000).
+    try {
+      readRun(temp.string());
+    } catch (const UsageError& e) {
+      throw UsageError(std::string("the merged run would not read back, so none is written: ") + e.what());
     }
     if (fs::exists(dest, ec)) fs::remove(dest);  // the empty directory checked above
     fs::rename(temp, dest);

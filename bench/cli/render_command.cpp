@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "textures/image_io.hpp"
 #include "textures/texture_source.hpp"
 #include "timing/statistics.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 namespace {
@@ -96,6 +98,10 @@ Parsed parse(const RenderOptions& o) {
   const auto [w, h] = parseSize(o.size);
   p.target = {w, h, 0};
   p.out = o.out.empty() ? std::string(p.technique->name) + ".png" : o.out;
+  // Before the frame is drawn: a directory can never take the image's name.
+  if (std::error_code ec; std::filesystem::is_directory(p.out, ec))
+    throw UsageError("--out " + quoteValue(p.out, 200) + " is a directory; give the image file's name, e.g. " +
+                     (std::filesystem::path(p.out) / (std::string(p.technique->name) + ".png")).string());
   if (o.frames < 1 || o.frames > 10000)
     throw UsageError("--frames " + std::to_string(o.frames) + " is outside 1..10000");
   p.frames = o.frames;
@@ -179,7 +185,7 @@ int runRender(const RenderOptions& o) {
       j["steps_budget"] = budget;
       j["steps_pixels"] = taken->pixels;
     }
-    std::cout << j.dump(2) << '\n';
+    std::cout << jsonText(j) << '\n';
     return 0;
   }
   char buf[512];

@@ -20,6 +20,7 @@
 #include "suite/suites.hpp"
 #include "techniques/registry.hpp"
 #include "timing/timer_calibration.hpp"
+#include "cli/option_checks.hpp"
 
 namespace texbench {
 namespace {
@@ -88,6 +89,9 @@ struct Registrar {
   void option(const char* name, T& value, const char* help) {
     cmd.add_option(name, value, help);
   }
+  void option(const char* name, std::uint64_t& value, const char* help) {  // the seed
+    seedOption(cmd.add_option(name, value, help));
+  }
   void flag(const char* name, bool& value, const char* help) { cmd.add_flag(name, value, help); }
   void hidden(const char* name, std::string& value) { cmd.add_option(name, value)->group(""); }
 };
@@ -153,7 +157,7 @@ void noteUncountedTechniques(const std::vector<ConfigSpec>& configs) {
 
 std::vector<ConfigSpec> selectConfigs(const RunOptions& o) {
   std::vector<ConfigSpec> configs = loadSuite(o.suite);
-  if (!o.filter.empty()) configs = filterConfigs(std::move(configs), o.filter);
+  if (!o.filter.empty()) configs = filterConfigs(std::move(configs), Pattern("--filter", o.filter));
   if (!o.shard.empty()) configs = shardConfigs(configs, parseShard(o.shard));
   if (configs.empty()) throw UsageError("no configs left to run after --filter/--shard");
   if (isWorker(o)) configs = workerConfigs(configs, o.worker_configs);
@@ -168,6 +172,18 @@ RunSettings runSettings(const RunOptions& o) {
   if (!(o.min_time >= 0 && o.max_time > 0 && o.min_time <= o.max_time)) {
     throw UsageError("--min-time and --max-time need 0 <= min <= max, max > 0 (seconds)");
   }
+  // Bounded, so that no flag can ask for a run that never ends (1e300 s was accepted).
+  const auto shown = [](double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return std::string(buf);
+  };
+  if (o.max_time > kMaxSampleSeconds)
+    throw UsageError("--max-time " + shown(o.max_time) + " is above " + shown(kMaxSampleSeconds) +
+                     " seconds, the longest texbench samples one config");
+  if (!(o.config_timeout <= kMaxConfigTimeout))
+    throw UsageError("--config-timeout " + shown(o.config_timeout) + " is above " + shown(kMaxConfigTimeout) +
+                     " seconds (a day)");
   if (!(o.target_ci > 0 && o.target_ci < 1))
     throw UsageError("--target-ci is a fraction in (0, 1), e.g. 0.01");
   if (o.repetitions < 1 || o.repetitions > 1000)

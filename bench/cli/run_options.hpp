@@ -19,6 +19,11 @@
 
 namespace texbench {
 
+// The bounds of the time flags (docs/commands/run.md): an hour of sampling per config, a day
+// before a config's process is killed.
+inline constexpr double kMaxSampleSeconds = 3600;
+inline constexpr double kMaxConfigTimeout = 86400;
+
 struct RunOptions {
   ContextOptions context;
   std::string suite = "quick";

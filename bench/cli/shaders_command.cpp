@@ -1,10 +1,10 @@
 #include "cli/shaders_command.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "render/technique_program.hpp"
 #include "techniques/registry.hpp"
@@ -48,9 +48,9 @@ int dump(const TechniqueInfo& t, const std::string& dir) {
           const std::string name = dir + "/" + std::string(t.name) + "." + std::string(formName(c.form)) +
                                    (c.shadow ? ".shadow" : "") + (counting ? ".count" : "") + ".pass" +
                                    std::to_string(p) + "." + extension(s.stage);
-          std::ofstream out(name, std::ios::binary);
-          out << s.text;
-          if (!out) throw UsageError("cannot write '" + name + "'");
+          // Whole or absent: a full disk used to leave the files before the failing one empty
+          // (the stream's error shows at its close, which nothing checked).
+          writeFileAtomically(name, s.text);
           ++files;
         }
       }

@@ -9,6 +9,7 @@
 #include "compile/targets.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "gl/context.hpp"
 #include "report/stack.hpp"
 
@@ -16,13 +17,6 @@ namespace texbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // The child's last stderr line, without the "texbench: " every error of ours starts with.
 std::string childReason(const std::string& err_path, const ChildOutcome& o) {
@@ -68,12 +62,12 @@ StackProbe probeStack(const std::string& exe, const StackRequest& stack, double 
   }
   if (o.ok()) {
     try {
-      p.info = nlohmann::ordered_json::parse(readAll(out_path));
+      p.info = nlohmann::ordered_json::parse(readInputFile(out_path, kMaxJsonBytes));
       p.available = true;
       p.label = stack.target.empty() ? stackLabel(p.info.value("renderer", ""), backendName(stack.backend))
                                      : stack.target + " (compile only)";
-    } catch (const nlohmann::json::exception& e) {
-      p.reason = std::string("`texbench info` printed no JSON (") + e.what() + ")";
+    } catch (const std::exception& e) {
+      p.reason = std::string("`texbench info` printed no JSON (") + oneLine(e.what()) + ")";
     }
   } else {
     p.reason = childReason(err_path, o);

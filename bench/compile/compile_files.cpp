@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
 
@@ -135,6 +136,39 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
     rows.push_back(std::move(r));
   }
   return rows;
+}
+
+nlohmann::json readCompileMeta(const std::string& dir) {
+  const std::string path = dir + "/meta.json";
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec)))
+    throw UsageError(dir + " has compile.csv but no meta.json: not a whole compile run");
+  const std::string text = readInputFile(path, kMaxJsonBytes);
+  nlohmann::json meta;
+  try {
+    meta = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError(path + " is not JSON: not a whole compile run");
+  }
+  if (!meta.is_object()) throw UsageError(path + " is not a JSON object: not a whole compile run");
+  // The fields the gate compares two runs by, of the type `texbench compile` writes.
+  const auto it = meta.find("mesa_version");
+  if (it != meta.end() && !it->is_string())
+    throw UsageError(path + ": \"mesa_version\" holds " + quoteValue(it->dump()) + ", not a string");
+  const auto targets = meta.find("targets");
+  if (targets != meta.end() && !targets->is_array())
+    throw UsageError(path + ": \"targets\" holds " + quoteValue(targets->dump()) + ", not a list");
+  return meta;
+}
+
+std::string compileTargetList(const nlohmann::json& meta) {
+  std::string s;
+  const auto it = meta.find("targets");
+  if (it == meta.end() || !it->is_array()) return s;
+  for (const auto& t : *it)
+    if (t.is_object() && t.contains("target") && t["target"].is_string())
+      s += (s.empty() ? "" : " ") + t["target"].get<std::string>();
+  return s;
 }
 
 bool isCompileRun(const std::string& dir) {

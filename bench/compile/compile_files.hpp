@@ -27,6 +27,12 @@ nlohmann::ordered_json compileJson(const std::vector<CompileRow>& rows, const nl
 // Throws UsageError naming the file and line for a file that is not texbench's compile.csv.
 std::vector<CompileRow> readCompileCsv(const std::string& path);
 
+// DIR/meta.json of a compile run. Throws UsageError naming it when it is absent, not a regular
+// file (core/input_file.hpp), or not a JSON object.
+nlohmann::json readCompileMeta(const std::string& dir);
+// The targets meta.json names, space-separated in its order ("" when it names none).
+std::string compileTargetList(const nlohmann::json& meta);
+
 // Whether a directory holds a compile run (its compile.csv), as `compare` and `plot` ask.
 bool isCompileRun(const std::string& dir);
 

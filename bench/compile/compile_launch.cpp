@@ -9,6 +9,7 @@
 #include "compile/compile_files.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 
 namespace texbench {
 namespace {
@@ -20,13 +21,6 @@ struct Running {
   std::unique_ptr<Child> child;
   std::string dir, log;
 };
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // What a finished child left: its rows and meta, or why there are none.
 void collect(TargetOutcome& out, const Running& r, const ChildOutcome& how) {
@@ -40,7 +34,7 @@ void collect(TargetOutcome& out, const Running& r, const ChildOutcome& how) {
   }
   try {
     out.rows = readCompileCsv(r.dir + "/" + kCompileCsv);
-    out.meta = nlohmann::ordered_json::parse(readAll(r.dir + "/meta.json"));
+    out.meta = nlohmann::ordered_json::parse(readInputFile(r.dir + "/meta.json", kMaxJsonBytes));
     out.ok = true;
   } catch (const std::exception& e) {
     out.reason = std::string("its output could not be read: ") + e.what();

@@ -16,6 +16,7 @@
 
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 
 extern char** environ;  // NOLINT: POSIX's process environment, copied for the exec
 
@@ -45,11 +46,10 @@ std::string knownTargets() {
   return s;
 }
 
+// A small file of the shim's cache ("" when there is none: the callers say what is missing).
 std::string readText(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  std::error_code ec;
+  return fs::is_regular_file(p, ec) ? readInputFile(p.string(), kMaxJsonBytes) : std::string();
 }
 
 fs::path cacheRoot() {

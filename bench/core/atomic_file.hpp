@@ -5,7 +5,8 @@
 
 namespace texbench {
 
-// Throws UsageError naming the path when any step fails; the temporary is removed then.
+// Throws WriteError (exit 1: the command failed, its input was fine) naming the path when any
+// step fails; the temporary is removed then.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace texbench

@@ -20,37 +20,88 @@ std::string oneLine(const std::string& text) {
   return out;
 }
 
+std::size_t utf8Length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = byte(i);
+  if (c < 0x80) return 1;
+  // The lead byte says how many continuation bytes follow; overlong forms, surrogates and
+  // code points past U+10FFFF are not UTF-8 (RFC 3629), as nlohmann's writer also holds.
+  std::size_t n = 0;
+  unsigned lo = 0x80, hi = 0xBF;
+  if (c >= 0xC2 && c <= 0xDF) n = 2;
+  else if (c == 0xE0) n = 3, lo = 0xA0;
+  else if (c == 0xED) n = 3, hi = 0x9F;
+  else if (c >= 0xE1 && c <= 0xEF) n = 3;
+  else if (c == 0xF0) n = 4, lo = 0x90;
+  else if (c >= 0xF1 && c <= 0xF3) n = 4;
+  else if (c == 0xF4) n = 4, hi = 0x8F;
+  else return 0;
+  if (i + n > text.size()) return 0;
+  if (byte(i + 1) < lo || byte(i + 1) > hi) return 0;
+  for (std::size_t k = 2; k < n; ++k)
+    if (byte(i + k) < 0x80 || byte(i + k) > 0xBF) return 0;
+  return n;
+}
+
+std::size_t firstNonUtf8(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t n = utf8Length(text, i);
+    if (n == 0) return i;
+    i += n;
+  }
+  return std::string_view::npos;
+}
+
 namespace {
 
-void appendPrintable(std::string& out, char c) {
-  const auto u = static_cast<unsigned char>(c);
+void appendHex(std::string& out, unsigned char u) {
+  static const char* const hex = "0123456789abcdef";
+  out += "\\x";
+  out += hex[u >> 4];
+  out += hex[u & 15];
+}
+
+// The character at text[i] as a terminal may show it, returning how many bytes it took:
+// control characters and bytes that are not UTF-8 as \xNN, everything else as it is.
+std::size_t appendPrintable(std::string& out, std::string_view text, std::size_t i) {
+  const auto u = static_cast<unsigned char>(text[i]);
   if (u < 0x20 || u == 0x7f) {
-    static const char* const hex = "0123456789abcdef";
-    out += "\\x";
-    out += hex[u >> 4];
-    out += hex[u & 15];
-  } else {
-    out += c;
+    appendHex(out, u);
+    return 1;
   }
+  const std::size_t n = utf8Length(text, i);
+  if (n == 0) {
+    appendHex(out, u);
+    return 1;
+  }
+  out.append(text.substr(i, n));
+  return n;
 }
 
 }  // namespace
 
 std::string quoteValue(std::string_view value, std::size_t cap) {
   std::string out = "'";
-  for (std::size_t i = 0; i < value.size() && i < cap; ++i) appendPrintable(out, value[i]);
+  std::size_t i = 0;
+  while (i < value.size() && i < cap) i += appendPrintable(out, value, i);
   out += "'";
-  if (value.size() > cap) out += "... (" + std::to_string(value.size()) + " characters)";
+  if (i < value.size()) out += "... (" + std::to_string(value.size()) + " characters)";
   return out;
 }
 
-std::string printableMessage(const std::string& message) {
+std::string printableMessage(const std::string& message, std::size_t cap) {
   const std::string line = oneLine(message);
   std::string out;
-  for (std::size_t i = 0; i < line.size() && out.size() < kMaxMessage; ++i) appendPrintable(out, line[i]);
-  if (out.size() >= kMaxMessage && line.size() > kMaxMessage)
-    out += "... (message cut at " + std::to_string(kMaxMessage) + " of " + std::to_string(line.size()) + " characters)";
-  return out;
+  std::size_t i = 0;
+  while (i < line.size() && out.size() <= cap) i += appendPrintable(out, line, i);
+  if (out.size() <= cap && i >= line.size()) return out;
+  // Cut so that the note fits inside the cap too: the cap is the length a reader sees.
+  const std::string note = "... (message cut: " + std::to_string(line.size()) + " characters)";
+  out.resize(cap > note.size() ? cap - note.size() : 0);
+  // Not inside a UTF-8 character: its continuation bytes, then its lead byte.
+  while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xC0) == 0x80) out.pop_back();
+  if (!out.empty() && static_cast<unsigned char>(out.back()) >= 0xC0) out.pop_back();
+  return out + note;
 }
 
 }  // namespace texbench

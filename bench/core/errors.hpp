@@ -46,14 +46,22 @@ struct ShaderError : GlError {
 // Joins the lines of a multi-line text with "; " so that it fits the one-line error rule.
 std::string oneLine(const std::string& text);
 
+// Where the first byte that does not begin a UTF-8 character is (npos: the text is UTF-8), and
+// the length of the character at text[i] (0: none starts there). Reports are JSON, which holds
+// UTF-8 only: arguments and suite files are checked with these where they come in.
+std::size_t firstNonUtf8(std::string_view text);
+std::size_t utf8Length(std::string_view text, std::size_t i);
+
 // A value as an error message quotes it: in single quotes, control characters (a NUL, which
 // would end the line a terminal shows) written as \xNN, and at most `cap` characters of it
-// followed by "... (N characters)", so that a 5 MB token makes a message one can read.
+// followed by "... (N characters)", so that a 5 MB token makes a message one can read. Bytes that
+// are not UTF-8 are written as \xNN as well.
 std::string quoteValue(std::string_view value, std::size_t cap = 40);
 
-// The whole message as printed: one line (oneLine), control characters escaped, at most
-// kMaxMessage characters (a backstop for a message that quotes something long unquoted).
+// The whole message as printed: one line (oneLine), control characters escaped, at most `cap`
+// characters, the note that says it was cut included (a backstop for a message that quotes
+// something long unquoted). kMaxMessage is the whole line on stderr, "texbench: " included.
 inline constexpr std::size_t kMaxMessage = 600;
-std::string printableMessage(const std::string& message);
+std::string printableMessage(const std::string& message, std::size_t cap = kMaxMessage);
 
 }  // namespace texbench

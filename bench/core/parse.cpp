@@ -37,13 +37,12 @@ StepCounts parseSteps(std::string_view text) {
 std::pair<int, int> parseSize(std::string_view text) {
   const std::size_t x = text.find('x');
   if (x == std::string_view::npos)
-    throw UsageError("--size '" + std::string(text) + "' is not WIDTHxHEIGHT (e.g. 512x512)");
+    throw UsageError("--size " + quoteValue(text) + " is not WIDTHxHEIGHT (e.g. 512x512)");
   // The whole value in the message: "--size '9x'" says more than "'' is not a whole number".
   try {
     return {positiveInt("--size", text.substr(0, x)), positiveInt("--size", text.substr(x + 1))};
   } catch (const UsageError&) {
-    throw UsageError("--size '" + std::string(text) +
-                     "' is not WIDTHxHEIGHT in positive whole pixels (e.g. 512x512)");
+    throw UsageError("--size " + quoteValue(text) + " is not WIDTHxHEIGHT in positive whole pixels (e.g. 512x512)");
   }
 }
 
@@ -66,10 +65,54 @@ double parseNumber(std::string_view flag, std::string_view text) {
 std::pair<std::string, double> parseParam(std::string_view text) {
   const std::size_t eq = text.find('=');
   if (eq == std::string_view::npos || eq == 0) {
-    throw UsageError("--param '" + std::string(text) + "' is not name=value");
+    throw UsageError("--param " + quoteValue(text) + " is not name=value");
   }
   return {std::string(text.substr(0, eq)),
           parseNumber("--param " + std::string(text.substr(0, eq)), text.substr(eq + 1))};
+}
+
+std::uint64_t parseSeed(std::string_view flag, std::string_view text) {
+  std::uint64_t v = 0;
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string_view::npos;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (!digits || ec != std::errc() || ptr != text.data() + text.size())
+    throw UsageError(std::string(flag) + " " + quoteValue(text) + " is not a seed (a whole number in 0..18446744073709551615)");
+  return v;
+}
+
+std::vector<std::string> splitArguments(std::string_view flag, std::string_view text) {
+  std::vector<std::string> words;
+  std::string word;
+  bool in_word = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == ' ' || c == '\t' || c == '\n') {
+      if (in_word) words.push_back(std::move(word));
+      word.clear();
+      in_word = false;
+      continue;
+    }
+    in_word = true;
+    if (c == '\'' || c == '"') {
+      const std::size_t open = i;
+      for (++i; i < text.size() && text[i] != c; ++i) {
+        if (c == '"' && text[i] == '\\' && i + 1 < text.size() && (text[i + 1] == '"' || text[i + 1] == '\\')) ++i;
+        word += text[i];
+      }
+      if (i >= text.size()) {
+        throw UsageError(std::string(flag) + " " + quoteValue(text) + ": the " + (c == '"' ? "\"" : "'") +
+                         " at character " + std::to_string(open + 1) + " is never closed");
+      }
+    } else if (c == '\\') {
+      if (++i >= text.size())
+        throw UsageError(std::string(flag) + " " + quoteValue(text) + " ends in a backslash that escapes nothing");
+      word += text[i];
+    } else {
+      word += c;
+    }
+  }
+  if (in_word) words.push_back(std::move(word));
+  return words;
 }
 
 }  // namespace texbench

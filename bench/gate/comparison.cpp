@@ -10,12 +10,6 @@
 namespace texbench {
 namespace {
 
-std::string metaText(const nlohmann::ordered_json& meta, const char* key) {
-  if (!meta.contains(key)) return "";
-  const auto& v = meta[key];
-  return v.is_string() ? v.get<std::string>() : v.dump();
-}
-
 
 // The result of `name` in a run's index, or null.
 const ConfigResult* find(const std::map<std::string, const ConfigResult*>& index, const std::string& name) {
@@ -98,7 +92,14 @@ ConfigComparison estimateConfig(const ConfigResult& c, const ConfigResult* b, bo
     row.note = "not in the base run";
     return row;
   }
-  if (b->status != Status::ok || b->cpu_ms.empty()) {
+  const bool base_failed = b->status != Status::ok || b->cpu_ms.empty();
+  if (base_failed && (c.status != Status::ok || c.cpu_ms.empty())) {
+    // Broken before and still broken: the gate's business, not a new config's.
+    row.verdict = Verdict::failed;
+    row.note = "in both runs: " + std::string(statusName(c.status)) + (c.error.empty() ? "" : ": " + c.error);
+    return row;
+  }
+  if (base_failed) {
     row.verdict = Verdict::added;
     row.note = "the base run has no timing (" + std::string(statusName(b->status)) + ")";
     return row;
@@ -229,6 +230,12 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
     row.base_ms = b.median_ms;
     row.note = "not in the current run";
     rows.push_back(std::move(row));
+  }
+  // Two runs stopped before any config finished have nothing to compare: an empty table is
+  // no evidence, and exit 0 would pass a gate that measured nothing.
+  if (rows.empty()) {
+    throw UsageError("neither run holds a config (" + base.dir + ": " + metaText(base.meta, "status") + ", " +
+                     current.dir + ": " + metaText(current.meta, "status") + "): nothing to compare");
   }
   widenBySpread(out, rows, estimated, o);
   judgeAll(rows, estimated, o);

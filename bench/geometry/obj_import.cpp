@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "geometry/obj_validate.hpp"
 #include "geometry/tangents.hpp"
 
@@ -25,11 +26,7 @@ std::string readText(const std::string& path, const MemoryBudget& budget) {
   const auto size = std::filesystem::file_size(path, ec);
   // The text is a lower bound on what the parsed mesh takes: a file over budget is refused unread.
   requireWithinBudget(ec ? 0 : size, budget, "mesh file '" + path + "'", "use a smaller model");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError("cannot read mesh file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return readInputFile(path);
 }
 
 struct ObjCornerKey {

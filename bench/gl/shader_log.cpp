@@ -1,15 +1,22 @@
 #include "gl/shader_log.hpp"
 
-#include <regex>
+#include <re2/re2.h>
+
+#include <charconv>
 
 namespace texbench {
 namespace {
 
 // "file:line" for a reported source number and line; the line's own file index (see
-// kFileLineStride) wins over the source number.
+// kFileLineStride) wins over the source number. Empty for numbers no driver writes (a digit
+// string past 2^64), so that the line is kept as the driver wrote it.
 std::string location(const std::string& source, const std::string& line, std::span<const std::string> files) {
-  unsigned long index = std::stoul(source);
-  unsigned long number = std::stoul(line);
+  unsigned long index = 0, number = 0;
+  const auto whole = [](const std::string& digits, unsigned long& out) {
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), out);
+    return ec == std::errc() && end == digits.data() + digits.size();
+  };
+  if (!whole(source, index) || !whole(line, number)) return "";
   if (number > static_cast<unsigned long>(kFileLineStride)) {
     index = number / kFileLineStride;
     number %= kFileLineStride;
@@ -18,21 +25,25 @@ std::string location(const std::string& source, const std::string& line, std::sp
   return name + ":" + std::to_string(number);
 }
 
+// RE2 (core/pattern.hpp says why): a driver's line may be as long as the source line it quotes,
+// and std::regex matched `(.*)` by recursing per character.
 std::string annotateLine(const std::string& line, std::span<const std::string> files) {
-  // Built once per process: the log path is cold, but regex construction is not free.
-  static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\): (.*)$)");
-  static const std::regex nvidia(R"(^(\d+)\((\d+)\) ?: (.*)$)");
-  static const std::regex amd(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
-  std::smatch m;
-  if (std::regex_match(line, m, mesa)) {
-    return location(m[1], m[2], files) + ":" + m[3].str() + ": " + m[4].str();
+  // Built once per process: the log path is cold, but compiling a pattern is not free.
+  static const re2::RE2 mesa(R"((\d+):(\d+)\((\d+)\): (.*))");
+  static const re2::RE2 nvidia(R"((\d+)\((\d+)\) ?: (.*))");
+  static const re2::RE2 amd(R"((ERROR|WARNING): (\d+):(\d+): (.*))");
+  std::string a, b, c, d;
+  if (re2::RE2::FullMatch(line, mesa, &a, &b, &c, &d)) {
+    const std::string where = location(a, b, files);
+    return where.empty() ? line : where + ":" + c + ": " + d;
   }
-  if (std::regex_match(line, m, nvidia)) {
-    return location(m[1], m[2], files) + ": " + m[3].str();
+  if (re2::RE2::FullMatch(line, nvidia, &a, &b, &c)) {
+    const std::string where = location(a, b, files);
+    return where.empty() ? line : where + ": " + c;
   }
-  if (std::regex_match(line, m, amd)) {
-    std::string kind = m[1] == "ERROR" ? "error" : "warning";
-    return location(m[2], m[3], files) + ": " + kind + ": " + m[4].str();
+  if (re2::RE2::FullMatch(line, amd, &a, &b, &c, &d)) {
+    const std::string where = location(b, c, files);
+    return where.empty() ? line : where + ": " + (a == "ERROR" ? "error" : "warning") + ": " + d;
   }
   return line;
 }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 
 namespace texbench {
 
@@ -67,7 +68,10 @@ CsvTable parseCsv(const std::string& text, const std::string& path) {
     }
   }
   if (quoted) throw UsageError(path + ":" + std::to_string(start) + ": a quoted field never ends (truncated file?)");
-  if (in_record) endRecord();  // a last line without its newline
+  // texbench ends every row with a newline: a file that stops inside a row was cut short (a
+  // copy or a disk that failed), and its last field may have lost digits and still parse.
+  if (in_record)
+    throw UsageError(path + ":" + std::to_string(start) + ": the last row has no line end: the file was cut short");
   if (records.empty()) throw UsageError(path + " is empty: no header line");
   t.header = std::move(records.front());
   for (std::size_t r = 1; r < records.size(); ++r) {
@@ -82,12 +86,7 @@ CsvTable parseCsv(const std::string& text, const std::string& path) {
 }
 
 CsvTable readCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError("cannot read '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw UsageError("cannot read '" + path + "'");
-  return parseCsv(ss.str(), path);
+  return parseCsv(readInputFile(path), path);
 }
 
 }  // namespace texbench

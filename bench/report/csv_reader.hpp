@@ -18,8 +18,9 @@ struct CsvTable {
   bool has(const std::string& name) const;
 };
 
-// Throws UsageError for a missing or unreadable file, an empty one (no header), an unterminated
-// quote, or a row whose field count differs from the header's.
+// Throws UsageError for a missing or unreadable file (core/input_file.hpp: regular files only,
+// bounded), an empty one (no header), an unterminated quote, a last row without its line end
+// (a file cut short), or a row whose field count differs from the header's.
 CsvTable readCsv(const std::string& path);
 CsvTable parseCsv(const std::string& text, const std::string& path);
 

@@ -10,8 +10,10 @@
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "report/csv.hpp"
 #include "suite/summary.hpp"
 #include "timing/statistics.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 
@@ -253,24 +255,41 @@ nlohmann::ordered_json totalsJson(const RunTotals& t) {
 }
 
 RunTotals totalsFromJson(const nlohmann::ordered_json& j) {
-  const auto number = [&](const char* key) {
-    return j.is_object() && j.contains(key) && j[key].is_number() ? j[key].get<double>() : 0.0;
-  };
   RunTotals t;
-  t.setup_s = number("setup_s");
-  t.warmup_s = number("warmup_s");
-  t.measure_s = number("measure_s");
-  t.final_s = number("final_s");
-  t.frame_s = number("frame_s");
-  t.statistics_s = number("statistics_s");
-  t.frames = static_cast<std::size_t>(number("frames"));
-  t.launches = static_cast<int>(number("launches"));
-  t.launch_s = number("launch_s");
+  if (j.is_null()) return t;  // a run from before the totals
+  if (!j.is_object()) throw UsageError("meta.json's 'totals' holds " + quoteValue(j.dump()) + ", not an object");
+  // Each as totalsJson writes it: seconds and counts, never negative, never past what a double
+  // holds exactly (2^53), or the cast below would be undefined and the merge's sums nonsense.
+  const auto number = [&](const char* key, double hi) {
+    if (!j.contains(key)) return 0.0;
+    const auto& v = j[key];
+    if (!v.is_number() || !(v.get<double>() >= 0) || v.get<double>() > hi)
+      throw UsageError("totals." + std::string(key) + " holds " + quoteValue(v.dump()) +
+                       ", not a figure in 0.." + formatNumber(hi, "%.6g"));
+    return v.get<double>();
+  };
+  const auto count = [&](const char* key, double hi) {
+    const double v = number(key, hi);
+    if (v != std::floor(v))
+      throw UsageError("totals." + std::string(key) + " holds " + quoteValue(j[key].dump()) +
+                       ", not a whole number");
+    return v;
+  };
+  constexpr double kSeconds = 1e9;  // 30 years: far beyond any run, far inside a double
+  t.setup_s = number("setup_s", kSeconds);
+  t.warmup_s = number("warmup_s", kSeconds);
+  t.measure_s = number("measure_s", kSeconds);
+  t.final_s = number("final_s", kSeconds);
+  t.frame_s = number("frame_s", kSeconds);
+  t.statistics_s = number("statistics_s", kSeconds);
+  t.frames = static_cast<std::size_t>(count("frames", 9007199254740992.0));
+  t.launches = static_cast<int>(count("launches", 2147483647.0));
+  t.launch_s = number("launch_s", kSeconds);
   return t;
 }
 
 void writeJsonAtomically(const std::string& path, const nlohmann::ordered_json& doc) {
-  writeFileAtomically(path, doc.dump(2) + "\n");
+  writeFileAtomically(path, jsonText(doc) + "\n");
 }
 
 }  // namespace texbench

@@ -25,7 +25,9 @@ nlohmann::ordered_json benchmarkContext(const nlohmann::ordered_json& meta);
 nlohmann::ordered_json benchmarkEntries(const ConfigResult& r);
 
 // meta.json's `totals` and back (absent fields read as 0), so that a parent reading its
-// children and a merge reading its shards sum the same numbers the runs wrote.
+// children and a merge reading its shards sum the same numbers the runs wrote. totalsFromJson
+// throws UsageError naming the field for one that is not a figure totalsJson would write
+// (negative, fractional where a count, beyond 2^53, a string).
 nlohmann::ordered_json totalsJson(const RunTotals& t);
 RunTotals totalsFromJson(const nlohmann::ordered_json& totals);
 

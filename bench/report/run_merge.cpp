@@ -15,17 +15,11 @@ namespace {
 constexpr const char* kSameKeys[] = {"renderer", "version", "backend", "device", "width", "height",
                                      "timing_source", "suite", "filter", "seed", "repetitions"};
 
-std::string text(const nlohmann::ordered_json& meta, const char* key) {
-  if (!meta.contains(key)) return "";
-  const auto& v = meta[key];
-  return v.is_string() ? v.get<std::string>() : v.dump();
-}
-
 void checkShards(const std::vector<RunData>& runs, bool allow_partial) {
   std::map<int, std::string> seen;  // shard index -> directory
   int count = -1;
   for (const RunData& run : runs) {
-    const std::string shard = text(run.meta, "shard");
+    const std::string shard = metaText(run.meta, "shard");
     if (shard.empty()) {
       if (runs.size() > 1)
         throw UsageError(run.dir + " is not a shard (run without --shard); merge joins the shards of one suite");
@@ -56,9 +50,9 @@ RunData mergeRuns(const std::vector<RunData>& runs, bool allow_partial) {
   const RunData& first = runs.front();
   for (const RunData& run : runs) {
     for (const char* key : kSameKeys) {
-      if (text(run.meta, key) != text(first.meta, key)) {
-        throw UsageError(run.dir + " and " + first.dir + " differ in " + key + " ('" + text(run.meta, key) +
-                         "' against '" + text(first.meta, key) + "'): they are not shards of one run");
+      if (metaText(run.meta, key) != metaText(first.meta, key)) {
+        throw UsageError(run.dir + " and " + first.dir + " differ in " + key + " ('" + metaText(run.meta, key) +
+                         "' against '" + metaText(first.meta, key) + "'): they are not shards of one run");
       }
     }
   }
@@ -74,7 +68,7 @@ RunData mergeRuns(const std::vector<RunData>& runs, bool allow_partial) {
   RunTotals totals;
   for (const RunData& run : runs) {
     out.meta["merged_from"].push_back(run.dir);
-    complete = complete && text(run.meta, "status") == "complete";
+    complete = complete && metaText(run.meta, "status") == "complete";
     if (run.meta.contains("wall_s") && run.meta["wall_s"].is_number()) wall += run.meta["wall_s"].get<double>();
     totals += totalsFromJson(run.meta.value("totals", nlohmann::ordered_json()));
     for (const ConfigResult& r : run.results) {

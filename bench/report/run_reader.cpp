@@ -9,8 +9,10 @@
 #include <map>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
+#include "report/meta_check.hpp"
 #include "suite/summary.hpp"
 #include "timing/statistics.hpp"
 
@@ -26,11 +28,13 @@ class Row {
   double number(const std::string& col, double if_empty = 0) const { return parse(col, text(col), if_empty); }
   // A frame time: positive and under an hour (a config is killed long before), or the gate
   // would take -1, 0 or 1e308 ms for a measurement. `optional` allows an empty cell (if_empty).
+  // A measured time is at least 1e-6 ms, the resolution samples.csv is written at (%.6f): one
+  // below it would be written back as 0 by merge, which every reader then refuses.
   double frameTime(const std::string& col, bool optional) const {
     if (optional && text(col).empty()) return -1;
     const double v = number(col);
-    if (text(col).empty() || !(v >= 0) || v > 3.6e6 || (!optional && v == 0))
-      fail(col, text(col), optional ? "not a frame time (0 to 3.6e6 ms)" : "not a frame time (above 0, below 3.6e6 ms)");
+    if (text(col).empty() || !(v >= 0) || v > 3.6e6 || (!optional && v < 1e-6))
+      fail(col, text(col), optional ? "not a frame time (0 to 3.6e6 ms)" : "not a frame time (1e-6 to 3.6e6 ms)");
     return v;
   }
   // A whole number in lo..hi: a count or size texbench writes is never negative (-1 only
@@ -43,6 +47,7 @@ class Row {
       fail(col, text(col), ("not an integer in " + std::to_string(lo) + ".." + std::to_string(hi)).c_str());
     return static_cast<long>(v);
   }
+  [[noreturn]] void refuse(const std::string& col, const char* what) const { fail(col, text(col), what); }
   static constexpr long kIntMax = 2147483647;
   static constexpr long kCountMax = 9007199254740992;  // 2^53: exact in a double
 
@@ -93,6 +98,10 @@ ConfigResult resultOf(const Row& row) {
   r.image_hash = row.text("image_hash");
   r.warmup_frames = static_cast<int>(row.integer("warmup_frames"));
   r.timing_source = row.text("timing_source");
+  // The clock a timed config's figures come from; one without frames (failed, skipped) has none.
+  if (!(r.timing_source == "cpu-wall" || r.timing_source == "gpu-query" ||
+        (r.timing_source.empty() && row.text("frames") == "0")))
+    row.refuse("timing_source", "not a clock (cpu-wall or gpu-query; empty only with 0 frames)");
   r.median_ms = row.number("median_ms");
   r.mean_ms = row.number("mean_ms");
   r.min_ms = row.number("min_ms");
@@ -155,10 +164,12 @@ int nestingDepth(const nlohmann::ordered_json& root) {
 }
 
 nlohmann::ordered_json readMeta(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError("cannot read '" + path + "'; is the directory one that `texbench run` wrote?");
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec)))
+    throw UsageError("cannot read '" + path + "'; is the directory one that `texbench run` wrote?");
+  const std::string text = readInputFile(path, kMaxJsonBytes);
   try {
-    auto meta = nlohmann::ordered_json::parse(in);
+    auto meta = nlohmann::ordered_json::parse(text);
     if (!meta.is_object()) throw UsageError(path + " is not a JSON object");
     if (nestingDepth(meta) > kMaxMetaDepth)
       throw UsageError(path + " nests values more than " + std::to_string(kMaxMetaDepth) +
@@ -207,6 +218,12 @@ void requireFinished(const RunData& run) {
   }
 }
 
+std::string metaText(const nlohmann::ordered_json& meta, const char* key) {
+  const auto it = meta.find(key);
+  if (it == meta.end()) return "";
+  return it->is_string() ? it->get<std::string>() : it->dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 std::map<std::string, const ConfigResult*> resultsByName(const RunData& run) {
   std::map<std::string, const ConfigResult*> out;
   for (const ConfigResult& r : run.results) out.emplace(r.spec.name, &r);
@@ -220,6 +237,7 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
   run.dir = dir;
   run.meta = readMeta(dir + "/meta.json");
   requireSchema(run);
+  checkRunMeta(run.meta, dir + "/meta.json");
   const CsvTable results = readCsv(dir + "/results.csv");
   // The columns every run has, or say which is not there; later ones are read when present.
   for (std::size_t i = 0; i < requiredResultColumns(); ++i) results.column(resultColumns()[i]);

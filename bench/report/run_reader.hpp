@@ -29,6 +29,10 @@ void requireSchema(const RunData& run);
 
 void requireFinished(const RunData& run);
 
+// A meta.json value as text, for comparing two runs' keys and naming them: a string as it is,
+// anything else as JSON, "" when absent.
+std::string metaText(const nlohmann::ordered_json& meta, const char* key);
+
 // The run's results by config name (pointers into run.results), for matching two runs.
 std::map<std::string, const ConfigResult*> resultsByName(const RunData& run);
 

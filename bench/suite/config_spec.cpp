@@ -178,6 +178,9 @@ std::vector<ConfigSpec> expandSuite(std::string_view text, std::string_view sour
     line = trim(line);
     if (line.empty()) continue;
     try {
+      // Config names go into JSON reports, which hold UTF-8 only.
+      if (const std::size_t at = firstNonUtf8(line); at != std::string_view::npos)
+        throw UsageError("byte " + std::to_string(at + 1) + " of the line is not UTF-8 text; save the suite as UTF-8");
       auto configs = expandConfigLine(line, next_group);
       out.insert(out.end(), configs.begin(), configs.end());
       if (out.size() > kMaxSuiteConfigs)

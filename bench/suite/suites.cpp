@@ -5,11 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
+#include "core/pattern.hpp"
 
 namespace texbench {
 namespace {
@@ -136,10 +137,7 @@ std::string readFile(const std::string& path) {
     for (const BuiltinSuite& b : builtinSuites()) names.append(names.empty() ? "" : ", ").append(b.name);
     throw UsageError("no suite '" + path + "': use one of " + names + " or a suite file's path");
   }
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return readInputFile(path);
 }
 
 }  // namespace
@@ -175,18 +173,12 @@ std::vector<ConfigSpec> loadSuite(std::string_view name_or_path) {
   return expandSuite(readFile(path), path);
 }
 
-std::vector<ConfigSpec> filterConfigs(std::vector<ConfigSpec> configs, const std::string& pattern) {
-  std::regex re;
-  try {
-    re = std::regex(pattern, std::regex::ECMAScript);
-  } catch (const std::regex_error& e) {
-    throw UsageError("--filter '" + pattern + "' is not a regular expression: " + e.what());
-  }
+std::vector<ConfigSpec> filterConfigs(std::vector<ConfigSpec> configs, const Pattern& pattern) {
   std::set<int> groups;
   for (const ConfigSpec& c : configs)
-    if (c.group >= 0 && std::regex_search(c.name, re)) groups.insert(c.group);
+    if (c.group >= 0 && pattern.search(c.name)) groups.insert(c.group);
   std::erase_if(configs, [&](const ConfigSpec& c) {
-    return !(std::regex_search(c.name, re) || (c.group >= 0 && groups.count(c.group)));
+    return !(pattern.search(c.name) || (c.group >= 0 && groups.count(c.group)));
   });
   return configs;
 }

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/pattern.hpp"
 #include "suite/config_spec.hpp"
 
 namespace texbench {
@@ -20,10 +21,9 @@ std::span<const BuiltinSuite> builtinSuites();
 // or any bad line (named with its line number).
 std::vector<ConfigSpec> loadSuite(std::string_view name_or_path);
 
-// Keeps the configs whose name matches the ECMAScript regex anywhere (std::regex_search). A
-// paired group is kept whole if any member matches, so its ratios survive. Throws UsageError for
-// a bad regex.
-std::vector<ConfigSpec> filterConfigs(std::vector<ConfigSpec> configs, const std::string& regex);
+// Keeps the configs whose name the pattern matches anywhere (core/pattern.hpp). A paired group
+// is kept whole if any member matches, so its ratios survive.
+std::vector<ConfigSpec> filterConfigs(std::vector<ConfigSpec> configs, const Pattern& pattern);
 
 // The units a run measures, in suite order: each paired group's members together (indices into
 // `configs`), each lone config alone. Shards, worker processes and repetitions deal in units.

@@ -85,6 +85,10 @@ std::string unreadableReason(const std::string& path, int width, int height) {
 void writeAtomically(const std::string& path, int width, int height, int channels, OIIO::TypeDesc file_type,
                      OIIO::TypeDesc memory_type, const void* pixels) {
   const std::filesystem::path target(path);
+  // Renaming over a directory fails only after the work: a bad path, said before (exit 2).
+  std::error_code ec;
+  if (std::filesystem::is_directory(target, ec))
+    throw UsageError("cannot write image " + quoteValue(path, 200) + ": it is a directory; give a file name");
   // The extension stays last so that OpenImageIO picks the format from the temporary's name too.
   std::filesystem::path temp = target;
   // (Built with append: GCC 12 misreports "literal" + string here as an overlapping memcpy.)
@@ -109,7 +113,6 @@ void writeAtomically(const std::string& path, int width, int height, int channel
   // PNG, measured on a full tmpfs): the file is read back whole before it takes the name.
   if (const std::string why = unreadableReason(temp.string(), width, height); !why.empty())
     fail(why + " (disk full?)");
-  std::error_code ec;
   std::filesystem::rename(temp, target, ec);
   if (ec) fail(ec.message());
 }

@@ -23,8 +23,14 @@ TEST(PrintableMessage, IsOneLineOfReadableLength) {
   EXPECT_EQ(printableMessage("a\nb"), "a; b");
   const std::string huge = "x " + std::string(5000000, '7');
   const std::string shown = printableMessage(huge);
-  EXPECT_LT(shown.size(), kMaxMessage + 80);
-  EXPECT_NE(shown.find("(message cut at 600 of 5000002 characters)"), std::string::npos) << shown.substr(600);
+  // The cap is what a reader sees: the note that says so fits inside it (issue 28: 653 shown).
+  EXPECT_EQ(shown.size(), kMaxMessage);
+  EXPECT_NE(shown.find("... (message cut: 5000002 characters)"), std::string::npos) << shown.substr(500);
+  EXPECT_EQ(printableMessage(huge, 100).size(), 100u);
+  // Never half a UTF-8 character at the cut: "é" is two bytes, the cut falls between them.
+  // (The note is 33 characters, so 67 of the text are kept: byte 67 is the first of the é.)
+  const std::string accents = std::string(66, 'a') + "\xc3\xa9\xc3\xa9" + std::string(200, 'b');
+  EXPECT_EQ(printableMessage(accents, 100), std::string(66, 'a') + "... (message cut: 270 characters)");
   EXPECT_EQ(printableMessage(std::string("cut\0here", 8)), "cut\\x00here");
 }
 

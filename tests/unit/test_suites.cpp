@@ -196,12 +196,30 @@ TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
 }
 
 TEST(Suites, FilterKeepsMatchesAndTheirWholeGroups) {
-  const auto c = filterConfigs(loadSuite("quick"), "relief.*form=const");
+  const auto c = filterConfigs(loadSuite("quick"), Pattern("--filter", "relief.*form=const"));
   // Unrolled first: the group's ratios are uniform/unrolled and const/unrolled.
   EXPECT_EQ(names(c), (std::vector<std::string>{"relief:form=unrolled:view=45", "relief:form=uniform:view=45",
                                                 "relief:form=const:view=45"}));
-  EXPECT_TRUE(filterConfigs(loadSuite("quick"), "^nothing$").empty());
-  EXPECT_THROW(filterConfigs(loadSuite("quick"), "(unclosed"), UsageError);
+  EXPECT_TRUE(filterConfigs(loadSuite("quick"), Pattern("--filter", "^nothing$")).empty());
+  EXPECT_THROW(Pattern("--filter", "(unclosed"), UsageError);
+}
+
+// Issue 28, findings 1 and 2: std::regex recursed in its compiler (30,000 nested groups) and in
+// its matcher (a per-character alternation over a 100,000-character name); RE2 does neither.
+TEST(Pattern, NeitherDeepNestingNorLongTextsRecurse) {
+  const Pattern deep("--filter", std::string(30000, '(') + "relief" + std::string(30000, ')'));
+  EXPECT_TRUE(deep.search("relief:form=const:view=45"));
+  EXPECT_FALSE(deep.search("pom:view=45"));
+  const Pattern star("--filter", "(a|b)*z");
+  const std::string name = "phong:mesh=" + std::string(100000, 'a') + ".obj";
+  EXPECT_FALSE(star.search(name));
+  EXPECT_TRUE(star.search(name + "z"));
+  // The syntax users write: anchors, classes, alternation, case-insensitivity, \d.
+  EXPECT_TRUE(Pattern("--filter", "^(pom|relief):.*steps=\\d+,5").search("pom:steps=16,5:view=45"));
+  EXPECT_TRUE(Pattern("--filter", "(?i)RELIEF").search("relief:view=45"));
+  // A pattern past RE2's memory budget, and back-references (ECMAScript's, not RE2's), are refused.
+  EXPECT_THROW(Pattern("--filter", "((a{100}){100}){100}"), UsageError);
+  EXPECT_THROW(Pattern("--filter", "(a)\\1"), UsageError);
 }
 
 TEST(Suites, ShardsPartitionTheSuiteExactlyWithoutSplittingGroups) {

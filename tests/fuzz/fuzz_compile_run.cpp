@@ -1,0 +1,39 @@
+// A compile run as compare, claims and `compile --steps-from`'s readers take it: meta.json and
+// compile.csv from one input, split at the first line that is exactly "@@" (an input without
+// one is all compile.csv), read with readCompileMeta and readCompileCsv; then what every
+// consumer of the rows does with them (the compile gate against itself and its report, the
+// claims, the cost per step), since a row the reader lets through must not break any of them.
+#include "compile/compile_claims.hpp"
+#include "compile/compile_files.hpp"
+#include "compile/compile_gate.hpp"
+#include "compile/compile_gate_report.hpp"
+#include "compile/step_costs.hpp"
+#include "fuzz_input.hpp"
+#include "report/json_text.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace texbench;
+  const std::string text = fuzz::text(data, size);
+  const std::size_t sep = text.find("\n@@\n");
+  const std::string meta = sep == std::string::npos ? "{}" : text.substr(0, sep);
+  const std::string csv = sep == std::string::npos ? text : text.substr(sep + 4);
+  const std::string dir = std::filesystem::path(fuzz::scratchFile("compile/meta.json", meta)).parent_path();
+  fuzz::scratchFile("compile/compile.csv", csv);
+  fuzz::refusedOrAccepted([&] {
+    const nlohmann::json m = readCompileMeta(dir);
+    compileTargetList(m);
+  });
+  fuzz::refusedOrAccepted([&] {
+    const std::vector<CompileRow> rows = readCompileCsv(dir + "/compile.csv");
+    const CompileComparison c = compareCompileRuns(rows, rows, CompileGateOptions{});
+    const CompileGateContext ctx{dir, dir, "", "", 0.01};
+    compileGateText(c, ctx, true);
+    jsonText(compileGateJson(c, ctx));
+    compileGateSummary(c);
+    const std::vector<CompileClaim> claims = judgeCompileClaims(rows);
+    compileClaimsText(claims, false);
+    jsonText(compileClaimsJson(claims));
+    stepCostsCsv(stepCosts(rows));
+  });
+  return 0;
+}
