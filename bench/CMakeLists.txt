@@ -98,6 +98,7 @@ add_library(texbench_core STATIC
   report/csv.cpp
   report/csv_reader.cpp
   report/fits_report.cpp
+  report/json_input.cpp
   report/json_report.cpp
   report/machine.cpp
   report/meta_check.cpp

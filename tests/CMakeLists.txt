@@ -32,6 +32,7 @@ add_executable(texbench_unit_tests
   unit/test_gate.cpp
   unit/test_handles.cpp
   unit/test_image_diff.cpp
+  unit/test_inputs.cpp
   unit/test_machine_load.cpp
   unit/test_mapping.cpp
   unit/test_claims.cpp

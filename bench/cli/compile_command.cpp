@@ -127,7 +127,10 @@ std::vector<StepsTaken> stepsTaken(const std::string& dir) {
   const RunData run = readRun(dir, Samples::skipped);
   requireFinished(run);
   std::vector<StepsTaken> out;
-  const std::string renderer = run.meta.contains("stack") ? run.meta["stack"].value("label", std::string()) : std::string();
+  // Read checked (checkRunMeta): a "stack" is an object, its label a string.
+  const auto stack = run.meta.find("stack");
+  const std::string renderer =
+      stack != run.meta.end() && stack->contains("label") ? (*stack)["label"].get<std::string>() : std::string();
   for (const ConfigResult& r : run.results)
     if (r.has_steps && r.status == Status::ok)
       out.push_back({r.spec.name, r.spec.technique, r.form, r.steps_linear_mean, r.steps_binary_mean, r.nsPerFragment(), renderer});

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <exception>
 #include <functional>
+#include <new>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -109,6 +110,8 @@ int main(int argc, char** argv) {
     return fail(ExitCode::failure, oneLine(e.what()));
   } catch (const texbench::GlError& e) {
     return fail(ExitCode::failure, oneLine(e.what()));
+  } catch (const std::bad_alloc&) {
+    return fail(ExitCode::failure, "out of memory; a smaller input, or a machine with more memory");
   } catch (const std::exception& e) {
     // Not one of texbench's errors: a library's own text would read as if it were the answer
     // (issue 28: "[json.exception.type_error.316] ..."). Say that it is a fault of texbench's.

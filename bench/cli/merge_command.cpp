@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <set>
 
 #include "core/errors.hpp"
 #include "core/input_file.hpp"
 #include "report/run_reader.hpp"
 #include "report/run_merge.hpp"
 #include "report/run_writer.hpp"
+#include "suite/suites.hpp"
 
 namespace texbench {
 namespace {
@@ -26,7 +28,7 @@ struct CopyItem {
 // level deep), found before anything is written: a symbolic link, a FIFO, a device or a loop
 // of links is a damaged shard, refused naming it, where fs::copy used to fail half-way with the
 // library's raw message (issue 28).
-void collectFiles(const fs::path& from, const fs::path& to, std::vector<CopyItem>& out) {
+void collectFiles(const fs::path& from, const fs::path& to, const std::string& prefix, std::vector<CopyItem>& out) {
   std::error_code ec;
   const fs::file_status dir_status = fs::symlink_status(from, ec);
   if (ec || !fs::exists(dir_status)) return;  // a run without images or logs
@@ -40,7 +42,7 @@ void collectFiles(const fs::path& from, const fs::path& to, std::vector<CopyItem
       throw UsageError("shard file '" + it->path().string() + "' is a " + std::string(fileKind(st.type())) +
                        ", not a file texbench writes there; remove it, or run the shard again");
     }
-    out.push_back({it->path(), to / it->path().filename()});
+    out.push_back({it->path(), to / (prefix + it->path().filename().string())});
   }
   if (ec) throw UsageError("cannot list '" + from.string() + "': " + ec.message());
 }
@@ -63,9 +65,20 @@ int merge(const MergeOptions& o) {
     requireFinished(runs.back());  // a shard killed mid-run would merge as a whole one
   }
   const RunData merged = mergeRuns(runs, o.allow_partial);
+  // Images are named by config, unique across shards; each shard's launches number their logs
+  // from 0 (u0-r0.log), so with several shards a log keeps its shard in its name.
   std::vector<CopyItem> files;
-  for (const RunData& run : runs)
-    for (const char* sub : {"images", "logs"}) collectFiles(fs::path(run.dir) / sub, fs::path(sub), files);
+  for (const RunData& run : runs) {
+    const std::string shard = metaText(run.meta, "shard");
+    const std::string prefix =
+        runs.size() > 1 && !shard.empty() ? "shard" + std::to_string(parseShard(shard).index + 1) + "-" : "";
+    collectFiles(fs::path(run.dir) / "images", "images", "", files);
+    collectFiles(fs::path(run.dir) / "logs", "logs", prefix, files);
+  }
+  std::set<fs::path> names;
+  for (const CopyItem& f : files)
+    if (!names.insert(f.to).second)
+      throw UsageError("two shards hold '" + f.to.string() + "' (" + f.from.string() + "): not shards of one run");
 
   // Written beside the destination and renamed into place: a merge that fails half-way leaves
   // no half-merged directory.

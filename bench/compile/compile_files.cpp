@@ -5,6 +5,7 @@
 
 #include "core/errors.hpp"
 #include "core/input_file.hpp"
+#include "report/json_input.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
 
@@ -143,14 +144,7 @@ nlohmann::json readCompileMeta(const std::string& dir) {
   std::error_code ec;
   if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec)))
     throw UsageError(dir + " has compile.csv but no meta.json: not a whole compile run");
-  const std::string text = readInputFile(path, kMaxJsonBytes);
-  nlohmann::json meta;
-  try {
-    meta = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {
-    throw UsageError(path + " is not JSON: not a whole compile run");
-  }
-  if (!meta.is_object()) throw UsageError(path + " is not a JSON object: not a whole compile run");
+  const nlohmann::json meta = readJsonObject(path, "not a whole compile run");
   // The fields the gate compares two runs by, of the type `texbench compile` writes.
   const auto it = meta.find("mesa_version");
   if (it != meta.end() && !it->is_string())

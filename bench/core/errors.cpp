@@ -91,17 +91,25 @@ std::string quoteValue(std::string_view value, std::size_t cap) {
 
 std::string printableMessage(const std::string& message, std::size_t cap) {
   const std::string line = oneLine(message);
-  std::string out;
-  std::size_t i = 0;
-  while (i < line.size() && out.size() <= cap) i += appendPrintable(out, line, i);
-  if (out.size() <= cap && i >= line.size()) return out;
+  // Whole characters (and whole \xNN escapes) only, up to `limit` bytes of output.
+  const auto upTo = [&](std::size_t limit, std::size_t& used) {
+    std::string out;
+    used = 0;
+    while (used < line.size()) {
+      std::string piece;
+      const std::size_t n = appendPrintable(piece, line, used);
+      if (out.size() + piece.size() > limit) break;
+      out += piece;
+      used += n;
+    }
+    return out;
+  };
+  std::size_t used = 0;
+  std::string out = upTo(cap, used);
+  if (used == line.size()) return out;
   // Cut so that the note fits inside the cap too: the cap is the length a reader sees.
   const std::string note = "... (message cut: " + std::to_string(line.size()) + " characters)";
-  out.resize(cap > note.size() ? cap - note.size() : 0);
-  // Not inside a UTF-8 character: its continuation bytes, then its lead byte.
-  while (!out.empty() && (static_cast<unsigned char>(out.back()) & 0xC0) == 0x80) out.pop_back();
-  if (!out.empty() && static_cast<unsigned char>(out.back()) >= 0xC0) out.pop_back();
-  return out + note;
+  return upTo(cap > note.size() ? cap - note.size() : 0, used) + note;
 }
 
 }  // namespace texbench

@@ -12,8 +12,10 @@
 namespace texbench {
 
 // What texbench reads of one file at most: far above anything it writes (a default run's
-// samples.csv is 3 MB, the Stanford bunny's OBJ 5 MB), far below the machine's memory.
-inline constexpr std::size_t kMaxInputBytes = std::size_t{1} << 30;  // 1 GiB
+// samples.csv is 3 MB, the full suite's about 30 MB), and small enough that what a parser builds
+// from it (a CSV row of empty fields takes some 30 times its bytes) fits the machine's memory.
+// A mesh is bounded by inspect's and run's memory budget instead (obj_import.cpp).
+inline constexpr std::size_t kMaxInputBytes = std::size_t{256} << 20;  // 256 MiB
 // A JSON document texbench writes is a few KB (meta.json, compile.json's per-target summary).
 inline constexpr std::size_t kMaxJsonBytes = std::size_t{64} << 20;  // 64 MiB
 

@@ -71,7 +71,7 @@ const std::vector<std::string> kHeader = {"config", "verdict", "ratio", "95% CI"
 std::string compareSummary(const Comparison& c) {
   std::string s;
   for (Verdict v : {Verdict::regressed, Verdict::image_changed, Verdict::failed, Verdict::improved,
-                    Verdict::unchanged, Verdict::inconclusive, Verdict::missing, Verdict::added}) {
+                    Verdict::unchanged, Verdict::inconclusive, Verdict::missing, Verdict::added, Verdict::skipped}) {
     const auto it = c.counts.find(v);
     if (it == c.counts.end()) continue;
     if (!s.empty()) s.append(", ");

@@ -92,14 +92,18 @@ ConfigComparison estimateConfig(const ConfigResult& c, const ConfigResult* b, bo
     row.note = "not in the base run";
     return row;
   }
-  const bool base_failed = b->status != Status::ok || b->cpu_ms.empty();
-  if (base_failed && (c.status != Status::ok || c.cpu_ms.empty())) {
-    // Broken before and still broken: the gate's business, not a new config's.
-    row.verdict = Verdict::failed;
-    row.note = "in both runs: " + std::string(statusName(c.status)) + (c.error.empty() ? "" : ": " + c.error);
+  const bool base_untimed = b->status != Status::ok || b->cpu_ms.empty();
+  if (base_untimed && (c.status != Status::ok || c.cpu_ms.empty())) {
+    // Untimed on both sides is no new config. Failing now is broken, whatever the base did: the
+    // gate's business. Skipped now (the stack lacks what it needs: softpipe and tessellation)
+    // is no failure of the change: said as such, and it does not fail the gate.
+    const std::string why = std::string(statusName(c.status)) + (c.error.empty() ? "" : ": " + c.error);
+    row.verdict = c.status == Status::failed ? Verdict::failed : Verdict::skipped;
+    row.note = b->status == c.status ? "in both runs: " + why
+                                     : why + " (in the base run: " + std::string(statusName(b->status)) + ")";
     return row;
   }
-  if (base_failed) {
+  if (base_untimed) {
     row.verdict = Verdict::added;
     row.note = "the base run has no timing (" + std::string(statusName(b->status)) + ")";
     return row;

@@ -200,6 +200,7 @@ std::string_view verdictName(Verdict v) {
     case Verdict::added: return "new";
     case Verdict::image_changed: return "image-changed";
     case Verdict::failed: return "failed";
+    case Verdict::skipped: return "skipped";
   }
   return "";
 }

@@ -106,8 +106,8 @@ RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current,
 // family-wise level alpha.
 std::vector<bool> holmRejections(std::span<const double> p_values, double alpha);
 
-enum class Verdict { regressed, improved, unchanged, inconclusive, missing, added, image_changed, failed };
-std::string_view verdictName(Verdict v);  // "regressed", ..., "new", "image-changed", "failed"
+enum class Verdict { regressed, improved, unchanged, inconclusive, missing, added, image_changed, failed, skipped };
+std::string_view verdictName(Verdict v);  // "regressed", ..., "new", "image-changed", "failed", "skipped"
 
 // regressed: the whole interval above 1 + threshold and "slower" rejected after Holm;
 // improved: the whole interval below 1 - threshold and "faster" rejected after Holm;

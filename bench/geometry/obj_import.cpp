@@ -26,7 +26,7 @@ std::string readText(const std::string& path, const MemoryBudget& budget) {
   const auto size = std::filesystem::file_size(path, ec);
   // The text is a lower bound on what the parsed mesh takes: a file over budget is refused unread.
   requireWithinBudget(ec ? 0 : size, budget, "mesh file '" + path + "'", "use a smaller model");
-  return readInputFile(path);
+  return readInputFile(path, static_cast<std::size_t>(budget.bytes));
 }
 
 struct ObjCornerKey {

@@ -31,6 +31,14 @@ CsvTable parseCsv(const std::string& text, const std::string& path) {
   const auto endRecord = [&] {
     fields.push_back(std::move(field));
     field.clear();
+    // Judged as each row ends, so that a damaged file stops here rather than after all of it
+    // is held in memory: texbench writes no empty line and no row of another width.
+    if (fields.size() == 1 && fields[0].empty())
+      throw UsageError(path + ":" + std::to_string(start) + ": an empty line; texbench writes none (an edited file?)");
+    if (!records.empty() && fields.size() != records.front().size()) {
+      throw UsageError(path + ":" + std::to_string(start) + ": " + std::to_string(fields.size()) +
+                       " fields where the header has " + std::to_string(records.front().size()));
+    }
     records.push_back(std::move(fields));
     fields.clear();
     starts.push_back(start);
@@ -75,10 +83,6 @@ CsvTable parseCsv(const std::string& text, const std::string& path) {
   if (records.empty()) throw UsageError(path + " is empty: no header line");
   t.header = std::move(records.front());
   for (std::size_t r = 1; r < records.size(); ++r) {
-    if (records[r].size() != t.header.size()) {
-      throw UsageError(path + ":" + std::to_string(starts[r]) + ": " + std::to_string(records[r].size()) +
-                       " fields where the header has " + std::to_string(t.header.size()));
-    }
     t.rows.push_back(std::move(records[r]));
     t.lines.push_back(starts[r]);
   }

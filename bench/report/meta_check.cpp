@@ -54,6 +54,14 @@ constexpr Field kFields[] = {
     {"stack", Kind::object},       {"ab", Kind::object},
 };
 
+// meta.json's "stack" (report/stack.cpp, stackMeta): the matrix and `compile --steps-from`
+// take its label and driver.
+constexpr Field kStackFields[] = {
+    {"label", Kind::text},  {"backend", Kind::text},  {"device", Kind::text},
+    {"driver", Kind::text}, {"renderer", Kind::text}, {"flags", Kind::text},
+    {"device_index", Kind::whole, 0, 1 << 20},
+};
+
 std::string describe(const Field& f) {
   switch (f.kind) {
     case Kind::text: return "a string";
@@ -97,12 +105,19 @@ bool fits(const Field& f, const nlohmann::ordered_json& v) {
 
 }  // namespace
 
-void checkRunMeta(const nlohmann::ordered_json& meta, const std::string& path) {
-  for (const Field& f : kFields) {
-    const auto it = meta.find(f.key);
-    if (it == meta.end()) continue;  // absent from an older run: the readers have defaults
-    if (!fits(f, *it)) refuse(path, f.key, *it, describe(f));
+template <std::size_t N>
+void checkFields(const nlohmann::ordered_json& object, const Field (&fields)[N], const std::string& path,
+                 const std::string& prefix) {
+  for (const Field& f : fields) {
+    const auto it = object.find(f.key);
+    if (it == object.end()) continue;  // absent from an older run: the readers have defaults
+    if (!fits(f, *it)) refuse(path, prefix + f.key, *it, describe(f));
   }
+}
+
+void checkRunMeta(const nlohmann::ordered_json& meta, const std::string& path) {
+  checkFields(meta, kFields, path, "");
+  if (const auto it = meta.find("stack"); it != meta.end()) checkFields(*it, kStackFields, path, "stack.");
   // The values that name one of a few things, as their readers compare them.
   const auto oneOf = [&](const char* key, std::initializer_list<std::string_view> allowed) {
     const auto it = meta.find(key);

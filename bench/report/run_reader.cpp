@@ -12,6 +12,7 @@
 #include "core/input_file.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
+#include "report/json_input.hpp"
 #include "report/meta_check.hpp"
 #include "suite/summary.hpp"
 #include "timing/statistics.hpp"
@@ -98,10 +99,11 @@ ConfigResult resultOf(const Row& row) {
   r.image_hash = row.text("image_hash");
   r.warmup_frames = static_cast<int>(row.integer("warmup_frames"));
   r.timing_source = row.text("timing_source");
-  // The clock a timed config's figures come from; one without frames (failed, skipped) has none.
-  if (!(r.timing_source == "cpu-wall" || r.timing_source == "gpu-query" ||
-        (r.timing_source.empty() && row.text("frames") == "0")))
-    row.refuse("timing_source", "not a clock (cpu-wall or gpu-query; empty only with 0 frames)");
+  // The clock a timed config's figures come from (resultFields: status ok with frames); one not
+  // timed (failed or skipped, frames or none) has none written.
+  const bool timed = r.status == Status::ok && row.text("frames") != "0";
+  if (!(r.timing_source == "cpu-wall" || r.timing_source == "gpu-query" || (r.timing_source.empty() && !timed)))
+    row.refuse("timing_source", timed ? "not a clock (cpu-wall or gpu-query)" : "not a clock (cpu-wall, gpu-query or empty)");
   r.median_ms = row.number("median_ms");
   r.mean_ms = row.number("mean_ms");
   r.min_ms = row.number("min_ms");
@@ -143,41 +145,11 @@ ConfigResult resultOf(const Row& row) {
   return r;
 }
 
-// How deep a value of meta.json may nest: texbench writes 3 levels; the writers and readers that
-// walk a value recurse, so a hostile file nested 100000 deep would overflow their stack.
-constexpr int kMaxMetaDepth = 64;
-
-// The depth of the deepest value, walked without recursion (the check must not be what
-// overflows).
-int nestingDepth(const nlohmann::ordered_json& root) {
-  std::vector<std::pair<const nlohmann::ordered_json*, int>> todo{{&root, 1}};
-  int deepest = 0;
-  while (!todo.empty()) {
-    const auto [v, depth] = todo.back();
-    todo.pop_back();
-    deepest = std::max(deepest, depth);
-    if (depth > kMaxMetaDepth) break;
-    if (v->is_structured())
-      for (const auto& child : *v) todo.emplace_back(&child, depth + 1);
-  }
-  return deepest;
-}
-
 nlohmann::ordered_json readMeta(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec)))
     throw UsageError("cannot read '" + path + "'; is the directory one that `texbench run` wrote?");
-  const std::string text = readInputFile(path, kMaxJsonBytes);
-  try {
-    auto meta = nlohmann::ordered_json::parse(text);
-    if (!meta.is_object()) throw UsageError(path + " is not a JSON object");
-    if (nestingDepth(meta) > kMaxMetaDepth)
-      throw UsageError(path + " nests values more than " + std::to_string(kMaxMetaDepth) +
-                       " levels deep; texbench writes 3: it is not a meta.json texbench wrote");
-    return meta;
-  } catch (const nlohmann::json::exception& e) {
-    throw UsageError(path + " is not valid JSON: " + oneLine(e.what()));
-  }
+  return readJsonObject(path, "is it a meta.json texbench wrote?");
 }
 
 // A measured config's median_ms is the median of its samples of the reported clock: the two

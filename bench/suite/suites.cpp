@@ -132,7 +132,7 @@ std::string stepsSuite() {
 
 std::string readFile(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
+  if (!std::filesystem::exists(path, ec)) {
     std::string names;
     for (const BuiltinSuite& b : builtinSuites()) names.append(names.empty() ? "" : ", ").append(b.name);
     throw UsageError("no suite '" + path + "': use one of " + names + " or a suite file's path");

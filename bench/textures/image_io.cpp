@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 
 namespace texbench {
 namespace {
@@ -47,8 +48,8 @@ class QuietStderr {
 std::unique_ptr<OIIO::ImageInput> openInput(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw UsageError("image '" + path + "' does not exist");
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw UsageError("image '" + path + "' is not a regular file");
+  // What it is, said (a FIFO would block OpenImageIO's open for ever), and bounded by its size.
+  requireRegularInput(path);
   std::unique_ptr<OIIO::ImageInput> in;
   {
     const QuietStderr quiet;

@@ -7,7 +7,8 @@ Pure over the two Runs, compare's JSON and the chart drawn: `document(...)` retu
 from . import page, run_page
 from .page import esc
 
-VERDICTS = ["regressed", "image-changed", "failed", "improved", "inconclusive", "unchanged", "missing", "new"]
+VERDICTS = ["regressed", "image-changed", "failed", "improved", "inconclusive", "unchanged", "missing", "new",
+            "skipped"]
 
 MEANING = {
     "regressed": "the whole interval lies above 1 + threshold, and \"slower\" survives Holm's correction",
@@ -16,8 +17,9 @@ MEANING = {
     "inconclusive": "anything else: either too noisy to tell (the interval holds 1 and reaches past the band) "
                     "or a small real change (the interval clears 1 but not the threshold); each row says which",
     "image-changed": "the current frame differs from the base's (PSNR below the tolerance): no speed-up counts",
-    "failed": "timed in the base, failed or skipped now",
-    "missing": "in the base only", "new": "in the current run only",
+    "failed": "timed in the base, failed or skipped now; or failed in both runs",
+    "missing": "in the base only", "new": "in the current run only (or untimed in the base, timed now)",
+    "skipped": "skipped now and untimed in the base too (the stack lacks what it needs): not a failure",
 }
 
 

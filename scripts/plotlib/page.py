@@ -55,7 +55,7 @@ table.show-extra .extra { display: table-cell; }
 .verdict-regressed { background: #f6d5d5; } .verdict-improved { background: #d8efd8; }
 .verdict-unchanged { background: #e6eef7; } .verdict-inconclusive { background: #f3f0e0; }
 .verdict-image-changed { background: #e8def3; }
-.verdict-failed, .verdict-missing, .verdict-new { background: #eeeeee; }
+.verdict-failed, .verdict-missing, .verdict-new, .verdict-skipped { background: #eeeeee; }
 .alert { border-left: 4px solid #c44e52; padding: 0.2em 0.7em; margin: 0.4em 0; background: #fbeeee; }
 .ok { border-left: 4px solid #55a868; padding: 0.2em 0.7em; margin: 0.4em 0; background: #eef7ee; }
 .note { color: #666; font-style: italic; }

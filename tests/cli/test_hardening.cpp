@@ -39,8 +39,8 @@ class Hardening : public ScratchDir {
     text.replace(at, from.size(), to);
     spit(file, text);
   }
-  // The config made failed, as a run writes a config that failed: no frames, no figures.
-  static void failConfig(const std::string& dir, const std::string& config) {
+  // The config made failed (or skipped), as a run writes one: no frames, no figures.
+  static void failConfig(const std::string& dir, const std::string& config, const std::string& status = "failed") {
     std::stringstream in(slurp(dir + "/results.csv"));
     std::string header, line, out;
     std::getline(in, header);
@@ -56,8 +56,8 @@ class Hardening : public ScratchDir {
         f.resize(columns.size());
         for (std::size_t i = 0; i < columns.size(); ++i) {
           const std::string& c = columns[i];
-          if (c == "status") f[i] = "failed";
-          if (c == "error") f[i] = "shader did not link";
+          if (c == "status") f[i] = status;
+          if (c == "error") f[i] = status == "failed" ? "shader did not link" : "needs tessellation shaders";
           if (c == "frames") f[i] = "0";
           if (c.ends_with("_ms") && c != "compile_ms") f[i] = "";
           if (c == "cv" || c == "timing_source" || c == "image_hash") f[i] = "";
@@ -155,8 +155,13 @@ TEST_F(Hardening, F06ADeviceBehindALinkIsRefusedUnread) {
   fs::remove(dir + "/samples.csv");
   fs::create_symlink("/dev/zero", dir + "/samples.csv");
   expectUsageError(runTexbench({"compare", TEXBENCH_RUN_FIXTURE, dir}, {}, 20), "samples.csv' is a character device");
-  // And a suite file or mesh given as a device.
-  expectUsageError(runTexbench({"run", "--list", "--suite", "/dev/zero"}), "no suite '/dev/zero'");
+  // And a suite file, an image or a mesh given as one.
+  expectUsageError(runTexbench({"run", "--list", "--suite", "/dev/zero"}), "'/dev/zero' is a character device");
+  fs::create_symlink("/dev/zero", path("zero.png"));
+  expectUsageError(runTexbench({"render", "--technique", "texture", "--texture", path("zero.png")}),
+                   "zero.png' is a character device");
+  fs::create_symlink("/dev/zero", path("zero.obj"));
+  expectUsageError(runTexbench({"render", "--technique", "phong", "--mesh", path("zero.obj")}), "zero.obj");
 }
 
 // 7: a symbolic-link loop, a FIFO or a dangling link in a shard's images/ or logs/ failed the
@@ -312,6 +317,15 @@ TEST_F(Hardening, F15NothingToCompareIsExitTwoAndFailedTwiceIsFailed) {
     EXPECT_NE(c.dump().find("in both runs"), std::string::npos) << c.dump();
   }
   EXPECT_TRUE(seen) << r.out.substr(0, 400);
+  // Skipped on both sides (softpipe has no tessellation) is said as such and fails nothing.
+  const std::string base2 = copy("base2"), current2 = copy("current2");
+  failConfig(base2, kFirst, "skipped");
+  failConfig(current2, kFirst, "skipped");
+  const CommandResult s = runTexbench({"compare", base2, current2, "--format", "json"}, {}, 120);
+  EXPECT_EQ(s.exit_code, 0) << s.err;
+  const nlohmann::json k = nlohmann::json::parse(s.out);
+  for (const auto& c : k["configs"])
+    if (c["name"] == kFirst) EXPECT_EQ(c["verdict"], "skipped") << c.dump();
 }
 
 }  // namespace

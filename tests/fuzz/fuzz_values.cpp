@@ -20,9 +20,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   switch (data[0] % 12) {
     case 0:
       fuzz::refusedOrAccepted([&] {
-        // The pattern against its own text and a config name: matching may not recurse either.
-        const Pattern p("--filter", text);
-        p.search(text);
+        // PATTERN NUL NAME (no NUL: the text is both): matching may not recurse either.
+        const std::size_t nul = text.find('\0');
+        const Pattern p("--filter", text.substr(0, nul));
+        p.search(nul == std::string::npos ? text : text.substr(nul + 1));
         p.search("pom:mesh=plane:tess=16:steps=16,5:view=45");
       });
       break;

@@ -28,9 +28,16 @@ TEST(PrintableMessage, IsOneLineOfReadableLength) {
   EXPECT_NE(shown.find("... (message cut: 5000002 characters)"), std::string::npos) << shown.substr(500);
   EXPECT_EQ(printableMessage(huge, 100).size(), 100u);
   // Never half a UTF-8 character at the cut: "é" is two bytes, the cut falls between them.
-  // (The note is 33 characters, so 67 of the text are kept: byte 67 is the first of the é.)
+  // (The note is 33 characters, so 67 bytes of the text fit: the é at bytes 67 and 68 does not,
+  // the one that ends at byte 66 does, and an escape is never cut either.)
   const std::string accents = std::string(66, 'a') + "\xc3\xa9\xc3\xa9" + std::string(200, 'b');
   EXPECT_EQ(printableMessage(accents, 100), std::string(66, 'a') + "... (message cut: 270 characters)");
+  const std::string whole = std::string(65, 'a') + "\xc3\xa9\xc3\xa9" + std::string(200, 'b');
+  EXPECT_EQ(printableMessage(whole, 100), std::string(65, 'a') + "\xc3\xa9... (message cut: 269 characters)");
+  // 65 + 4 for the first \x01 is past the 68 the 32-character note leaves: no half escape.
+  const std::string escapes = std::string(65, 'a') + std::string(10, '\x01');
+  EXPECT_EQ(printableMessage(escapes, 100), std::string(65, 'a') + "... (message cut: 75 characters)");
+
   EXPECT_EQ(printableMessage(std::string("cut\0here", 8)), "cut\\x00here");
 }
 

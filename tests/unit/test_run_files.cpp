@@ -76,21 +76,27 @@ ConfigResult skipped(const std::string& name) {
 using RunFiles = testing::ScratchDir;
 
 TEST_F(RunFiles, WhatTheWriterWritesTheReaderReadsBack) {
+  // A config that failed after its frames were measured (a GL error in its final frame, a
+  // repetition whose image differed) keeps its frames and has no clock written: it reads back.
+  ConfigResult failed_late = timed("pom:form=const", 3.0, -1, 20);
+  failed_late.status = Status::failed;
+  failed_late.error = "GL_INVALID_OPERATION in the final frame";
   std::vector<ConfigResult> in{timed("relief:steps=16,5:form=uniform", 4.0, 2, 60),
-                               timed("relief:steps=16,5:form=unrolled", 5.0, 2, 61, 3), skipped("tess")};
+                               timed("relief:steps=16,5:form=unrolled", 5.0, 2, 61, 3), skipped("tess"), failed_late};
   pairRatios(in, 1);
   {
     RunWriter w(dir_.string(), {{"renderer", "llvmpipe"}, {"date", "2026-12-14T00:00:00Z"}});
     for (const ConfigResult& r : in) w.add(r);
     w.finish("complete", {{"wall_s", 1.5}});
-    EXPECT_EQ(w.done(), 3u);
+    EXPECT_EQ(w.done(), 4u);
     EXPECT_EQ(w.skipped(), 1);
   }
   const RunData run = readRun(dir_.string());
   EXPECT_EQ(run.meta["status"], "complete");
-  EXPECT_EQ(run.meta["configs_done"], 3);
+  EXPECT_EQ(run.meta["configs_done"], 4);
   EXPECT_EQ(run.meta["wall_s"], 1.5);
-  ASSERT_EQ(run.results.size(), 3u);
+  ASSERT_EQ(run.results.size(), 4u);
+  EXPECT_EQ(run.results[3].timing_source, "");
   for (std::size_t i = 0; i < in.size(); ++i) {
     const ConfigResult &a = in[i], &b = run.results[i];
     EXPECT_EQ(b.spec.name, a.spec.name);
@@ -345,7 +351,7 @@ TEST_F(RunFiles, ABaselineWithoutSamplesReadsAsResultsWhereThatIsAsked) {
 }
 
 TEST(CsvReader, QuotedFieldsAndErrors) {
-  const CsvTable t = parseCsv("a,b,c\r\n\"x,1\",\"say \"\"hi\"\"\",\"two\nlines\"\nlast,,\"\"", "t.csv");
+  const CsvTable t = parseCsv("a,b,c\r\n\"x,1\",\"say \"\"hi\"\"\",\"two\nlines\"\nlast,,\"\"\n", "t.csv");
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.rows[0], (std::vector<std::string>{"x,1", "say \"hi\"", "two\nlines"}));
   EXPECT_EQ(t.rows[1], (std::vector<std::string>{"last", "", ""}));
@@ -362,6 +368,14 @@ TEST(CsvReader, QuotedFieldsAndErrors) {
   }
   EXPECT_THROW(parseCsv("", "t.csv"), UsageError);
   EXPECT_THROW(readCsv("/nonexistent/x.csv"), UsageError);
+  // Issue 28: a file that stops inside its last row was cut short, even where the row parses
+  // (its last field lost digits): refused, naming the row's line.
+  try {
+    parseCsv("a,b\n1,2\n3,4", "t.csv");
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.csv:3: the last row has no line end"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CombineRepetitions, PoolsTagsAndJudges) {

@@ -1,0 +1,28 @@
+#include "report/json_input.hpp"
+
+#include "core/errors.hpp"
+#include "core/input_file.hpp"
+
+namespace texbench {
+
+nlohmann::ordered_json readJsonObject(const std::string& path, const std::string& what) {
+  const std::string text = readInputFile(path, kMaxJsonBytes);
+  // The callback sees each value's depth as the parser reaches it, so the refusal comes at the
+  // 65th '[' and not after the whole document is built.
+  const nlohmann::ordered_json::parser_callback_t bounded = [&](int depth, nlohmann::ordered_json::parse_event_t,
+                                                                nlohmann::ordered_json&) {
+    if (depth > kMaxJsonDepth)
+      throw UsageError(path + " nests values more than " + std::to_string(kMaxJsonDepth) + " levels deep; " + what);
+    return true;
+  };
+  nlohmann::ordered_json doc;
+  try {
+    doc = nlohmann::ordered_json::parse(text, bounded);
+  } catch (const nlohmann::json::exception& e) {
+    throw UsageError(path + " is not valid JSON: " + oneLine(e.what()) + "; " + what);
+  }
+  if (!doc.is_object()) throw UsageError(path + " is not a JSON object; " + what);
+  return doc;
+}
+
+}  // namespace texbench
