@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -39,11 +40,18 @@ class ScratchDirectory {
   std::filesystem::path path_;
 };
 
-// DIR/name written with `bytes`; DIR is this process's.
+// DIR/name written with `bytes`, its folders made; DIR is this process's. A file that cannot be
+// written aborts: a target whose input never reaches its parser fuzzes nothing (until issue 28
+// the run_dir target wrote into a folder that did not exist, so readRun only ever saw "no run
+// directory").
 inline std::string scratchFile(const std::string& name, const std::string& bytes) {
   static const ScratchDirectory dir;
   const std::filesystem::path p = dir.path() / name;
-  std::ofstream(p, std::ios::binary) << bytes;
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream out(p, std::ios::binary);
+  out << bytes;
+  out.close();
+  if (!out) std::abort();
   return p.string();
 }
 
