@@ -16,18 +16,10 @@
 #include "report/json_report.hpp"
 #include "report/meta_check.hpp"
 #include "support/scratch_dir.hpp"
+#include "support/usage_error.hpp"
 
 namespace texbench::testing {
 namespace {
-
-std::string refusal(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
 
 class InputFile : public ScratchDir {};
 
@@ -36,18 +28,18 @@ TEST_F(InputFile, ReadsRegularFilesWholeAndRefusesEverythingElseUnread) {
   EXPECT_EQ(readInputFile(write("empty", "")), "");
   // A FIFO: opened without blocking (no writer exists) and refused by what it is.
   ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0644), 0);
-  EXPECT_NE(refusal([&] { readInputFile(path("fifo")); }).find("is a FIFO, not a regular file"), std::string::npos);
+  EXPECT_NE(usageError([&] { readInputFile(path("fifo")); }).find("is a FIFO, not a regular file"), std::string::npos);
   // A device behind a link: what is opened is judged, not the link.
   std::filesystem::create_symlink("/dev/zero", path("zero"));
-  EXPECT_NE(refusal([&] { readInputFile(path("zero")); }).find("is a character device"), std::string::npos);
-  EXPECT_NE(refusal([&] { readInputFile(dir_.string()); }).find("is a directory"), std::string::npos);
-  EXPECT_NE(refusal([&] { readInputFile(path("none")); }).find("No such file or directory"), std::string::npos);
+  EXPECT_NE(usageError([&] { readInputFile(path("zero")); }).find("is a character device"), std::string::npos);
+  EXPECT_NE(usageError([&] { readInputFile(dir_.string()); }).find("is a directory"), std::string::npos);
+  EXPECT_NE(usageError([&] { readInputFile(path("none")); }).find("No such file or directory"), std::string::npos);
   std::filesystem::create_symlink(path("loop"), path("loop"));
-  EXPECT_NE(refusal([&] { readInputFile(path("loop")); }).find("Too many levels of symbolic links"), std::string::npos);
+  EXPECT_NE(usageError([&] { readInputFile(path("loop")); }).find("Too many levels of symbolic links"), std::string::npos);
   // Bounded by the size before reading: 100 bytes against a limit of 99.
   const std::string big = write("big", std::string(100, 'b'));
   EXPECT_EQ(readInputFile(big, 100).size(), 100u);
-  EXPECT_NE(refusal([&] { readInputFile(big, 99); }).find("is 100 bytes, above the 99 bytes texbench reads"),
+  EXPECT_NE(usageError([&] { readInputFile(big, 99); }).find("is 100 bytes, above the 99 bytes texbench reads"),
             std::string::npos);
   EXPECT_NO_THROW(requireRegularInput(big));
   EXPECT_THROW(requireRegularInput(path("fifo")), UsageError);
@@ -69,7 +61,7 @@ TEST(Seed, DecimalDigitsInRangeOnly) {
   EXPECT_EQ(parseSeed("--seed", "0"), 0u);
   EXPECT_EQ(parseSeed("--seed", "18446744073709551615"), 18446744073709551615ull);
   for (const char* bad : {"-1", "18446744073709551616", "+1", "1.0", "1e3", " 1", "", "0x10"})
-    EXPECT_NE(refusal([&] { parseSeed("--seed", bad); }).find("is not a seed"), std::string::npos) << bad;
+    EXPECT_NE(usageError([&] { parseSeed("--seed", bad); }).find("is not a seed"), std::string::npos) << bad;
 }
 
 TEST(SplitArguments, AsAPosixShellSplitsWords) {
@@ -79,10 +71,10 @@ TEST(SplitArguments, AsAPosixShellSplitsWords) {
   EXPECT_EQ(splitArguments("--a", "a' 'b \"c \\\"d\\\\\" e\\ f ''"), (V{"a b", "c \"d\\", "e f", ""}));
   EXPECT_EQ(splitArguments("--a", "'it''s'"), (V{"its"}));
   EXPECT_EQ(splitArguments("--a", ""), V{});
-  EXPECT_NE(refusal([] { splitArguments("--base-args", "--size '64x64"); }).find("the ' at character 8 is never closed"),
+  EXPECT_NE(usageError([] { splitArguments("--base-args", "--size '64x64"); }).find("the ' at character 8 is never closed"),
             std::string::npos);
-  EXPECT_NE(refusal([] { splitArguments("--a", "x \"y"); }).find("the \" at character 3 is never closed"), std::string::npos);
-  EXPECT_NE(refusal([] { splitArguments("--a", "x\\"); }).find("ends in a backslash"), std::string::npos);
+  EXPECT_NE(usageError([] { splitArguments("--a", "x \"y"); }).find("the \" at character 3 is never closed"), std::string::npos);
+  EXPECT_NE(usageError([] { splitArguments("--a", "x\\"); }).find("ends in a backslash"), std::string::npos);
 }
 
 TEST(RunMeta, FieldsOfTheWrongTypeOrRangeAreRefusedNamingTheKey) {
@@ -96,7 +88,7 @@ TEST(RunMeta, FieldsOfTheWrongTypeOrRangeAreRefusedNamingTheKey) {
   const auto refused = [&](const char* key, nlohmann::ordered_json value) {
     nlohmann::ordered_json m = good;
     m[key] = std::move(value);
-    return refusal([&] { checkRunMeta(m, "m.json"); });
+    return usageError([&] { checkRunMeta(m, "m.json"); });
   };
   EXPECT_NE(refused("width", "64").find("m.json: \"width\" holds '\"64\"', not a whole number in 1..65536"),
             std::string::npos);

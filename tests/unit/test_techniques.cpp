@@ -13,23 +13,17 @@
 #include "techniques/loop_defines.hpp"
 #include "render/step_count.hpp"
 #include "techniques/registry.hpp"
+#include "support/usage_error.hpp"
 
 namespace texbench {
 namespace {
+
+using testing::usageError;
 
 std::string define(const std::vector<ShaderDefine>& d, const std::string& name) {
   for (const ShaderDefine& x : d)
     if (x.name == name) return x.value;
   return "<absent>";
-}
-
-std::string usageError(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const UsageError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 }  // namespace
