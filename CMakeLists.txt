@@ -16,6 +16,10 @@ option(TEXBENCH_BUILD_TESTS "Build the test suite" ON)
 # scripts/build asan; scripts/test runs every test this way (tests/sanitizers/ holds the
 # suppressions of the system libraries' own leaks).
 option(TEXBENCH_SANITIZE "Build with ASan and UBSan" OFF)
+# Warnings as errors for texbench's own code: scripts/test builds the release build so (the build
+# users run is the build CI checks), scripts/build never does (a newer compiler's new warning
+# must not stop a user's build).
+option(TEXBENCH_WERROR "Treat warnings in texbench's code as errors" OFF)
 # libFuzzer builds of the fuzz targets (clang only; scripts/fuzz): the core instrumented for
 # coverage, ASan and UBSan; tests/CMakeLists.txt then builds the fuzzers alone.
 option(TEXBENCH_FUZZ "Build the libFuzzer targets (clang)" OFF)

@@ -198,3 +198,14 @@ add_executable(texbench
   cli/stacks.cpp)
 target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(texbench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
+# GCC 12 misreads `"literal" + std::string` (operator+ inserting at 0) as an overlapping memcpy
+# of 2^63 bytes once inlined at -O2 (GCC bugs 105329 and 105651): a false positive at a
+# dozen sites that would be the release build's only warnings, so it is off for GCC 12 alone.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(texbench_core PRIVATE -Wno-restrict)
+  target_compile_options(texbench PRIVATE -Wno-restrict)
+endif()
+if(TEXBENCH_WERROR)
+  target_compile_options(texbench_core PRIVATE -Werror)
+  target_compile_options(texbench PRIVATE -Werror)
+endif()

@@ -130,9 +130,10 @@ int runRender(const RenderOptions& o) {
   const double frame_median = median(r.frame_ms);
   const double frame_min = *std::min_element(r.frame_ms.begin(), r.frame_ms.end());
   // Counts over no covered pixel (the mesh off screen) say nothing: left out.
-  const std::optional<StepsTaken> taken = p.count_steps && r.work.samples_passed > 0
-                                              ? std::optional(summariseStepCounts(r.step_frame))
-                                              : std::nullopt;
+  // (A flag and a plain value, not std::optional: GCC 12 warns that the optional's payload may
+  // be read uninitialised where nlohmann's to_json takes it, a false positive.)
+  const bool counted = p.count_steps && r.work.samples_passed > 0;
+  const StepsTaken taken = counted ? summariseStepCounts(r.step_frame) : StepsTaken{};
   const std::string budget = stepsBudget(p.config, p.technique->steps.binary);
   const double ns_per_fragment = nsPerFragment(frame_median, r.work.fragments);
   writeImage(r.image, p.out);
@@ -177,13 +178,13 @@ int runRender(const RenderOptions& o) {
     if (r.work.tess_evaluations >= 0) j["tess_evaluations"] = r.work.tess_evaluations;
     j["samples_passed"] = r.work.samples_passed;
     if (ns_per_fragment > 0) j["ns_per_fragment"] = ns_per_fragment;
-    if (taken) {
-      j["steps_linear_mean"] = taken->linear_mean;
-      j["steps_linear_p95"] = taken->linear_p95;
-      j["steps_binary_mean"] = taken->binary_mean;
-      j["steps_shadow_mean"] = taken->shadow_mean;
+    if (counted) {
+      j["steps_linear_mean"] = taken.linear_mean;
+      j["steps_linear_p95"] = taken.linear_p95;
+      j["steps_binary_mean"] = taken.binary_mean;
+      j["steps_shadow_mean"] = taken.shadow_mean;
       j["steps_budget"] = budget;
-      j["steps_pixels"] = taken->pixels;
+      j["steps_pixels"] = taken.pixels;
     }
     std::cout << jsonText(j) << '\n';
     return 0;
@@ -214,12 +215,12 @@ int runRender(const RenderOptions& o) {
   if (r.work.tess_evaluations >= 0) std::cout << ", " << r.work.tess_evaluations << " tessellation evaluations";
   std::snprintf(buf, sizeof buf, "; %.2f ns per fragment\n", ns_per_fragment);
   std::cout << buf;
-  if (taken) {
+  if (counted) {
     std::snprintf(buf, sizeof buf,
                   "steps taken over %zu covered pixels (budget %s linear/binary/shadow): linear %.2f mean, "
                   "%.0f p95; binary %.2f; shadow %.2f\n",
-                  taken->pixels, budget.c_str(), taken->linear_mean, taken->linear_p95, taken->binary_mean,
-                  taken->shadow_mean);
+                  taken.pixels, budget.c_str(), taken.linear_mean, taken.linear_p95, taken.binary_mean,
+                  taken.shadow_mean);
     std::cout << buf;
   }
   return 0;

@@ -161,7 +161,7 @@ std::string compileTargetList(const nlohmann::json& meta) {
   if (it == meta.end() || !it->is_array()) return s;
   for (const auto& t : *it)
     if (t.is_object() && t.contains("target") && t["target"].is_string())
-      s += (s.empty() ? "" : " ") + t["target"].get<std::string>();
+      s.append(s.empty() ? "" : " ").append(t["target"].get<std::string>());
   return s;
 }
 

@@ -98,9 +98,9 @@ std::string compareText(const Comparison& c, const ComparisonOptions& o, bool ma
     out += line(kHeader);
     out += "|---|---|---:|---|---:|---:|---|---|\n";
     for (const auto& r : rows) out += line(r);
-    out += "\n" + method(c, o) + ".\n";
-    if (c.drift_widened > 0) out += "\n" + driftNote(c, o) + "\n";
-    if (c.busy.busy > 0) out += "\n" + c.busy.warning(c.measured) + "\n";
+    out.append("\n").append(method(c, o)).append(".\n");
+    if (c.drift_widened > 0) out.append("\n").append(driftNote(c, o)).append("\n");
+    if (c.busy.busy > 0) out.append("\n").append(c.busy.warning(c.measured)).append("\n");
     return out;
   }
   std::vector<std::size_t> width(kHeader.size());
@@ -118,9 +118,9 @@ std::string compareText(const Comparison& c, const ComparisonOptions& o, bool ma
   };
   out += line(kHeader);
   for (const auto& r : rows) out += line(r);
-  out += "\n" + compareSummary(c) + "\n" + method(c, o) + "\n";
-  if (c.drift_widened > 0) out += driftNote(c, o) + "\n";
-  if (c.busy.busy > 0) out += c.busy.warning(c.measured) + "\n";
+  out.append("\n").append(compareSummary(c)).append("\n").append(method(c, o)).append("\n");
+  if (c.drift_widened > 0) out.append(driftNote(c, o)).append("\n");
+  if (c.busy.busy > 0) out.append(c.busy.warning(c.measured)).append("\n");
   return out;
 }
 
