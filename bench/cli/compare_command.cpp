@@ -11,7 +11,6 @@
 #include "compile/compile_gate.hpp"
 #include "compile/compile_gate_report.hpp"
 #include "core/errors.hpp"
-#include "core/input_file.hpp"
 #include "gate/comparison.hpp"
 #include "gate/compare_report.hpp"
 #include "report/run_files.hpp"

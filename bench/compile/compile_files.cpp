@@ -4,7 +4,6 @@
 #include <filesystem>
 
 #include "core/errors.hpp"
-#include "core/input_file.hpp"
 #include "report/json_input.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"

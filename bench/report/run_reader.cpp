@@ -9,7 +9,6 @@
 #include <map>
 
 #include "core/errors.hpp"
-#include "core/input_file.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
 #include "report/json_input.hpp"
