@@ -36,6 +36,7 @@ struct CompareOptions {
   std::uint64_t seed = 1;
   double drift_pct = kDriftCv * 100;
   bool threshold_given = false;  // compile runs default to 1%, timing runs to 5%
+  std::string fail_on;           // "" (regressed only) or a comma list of timing verdicts
 };
 
 // A run directory, or its results.json (or any file in it).
@@ -105,8 +106,12 @@ int compare(const CompareOptions& o) {
     throw UsageError("--drift-allowance is a percentage in [0, 100), e.g. 6.8 (0: none)");
   if (o.format != "text" && o.format != "markdown" && o.format != "json")
     throw UsageError("--format '" + o.format + "': use text, markdown or json");
-  if (isCompileRun(runDir(o.base)) || isCompileRun(runDir(o.current)))
+  const std::vector<Verdict> fail_on = o.fail_on.empty() ? std::vector<Verdict>{} : parseFailOn(o.fail_on);
+  if (isCompileRun(runDir(o.base)) || isCompileRun(runDir(o.current))) {
+    if (!o.fail_on.empty())
+      throw UsageError("--fail-on names timing verdicts; the compile gate fails on its own rule (docs/compile.md)");
     return compareCompile(o, runDir(o.base), runDir(o.current));
+  }
   const RunData base = readRun(runDir(o.base));
   const RunData current = readRun(runDir(o.current));
   requireFinished(base);  // a crashed build's run must not pass the gate as "missing"
@@ -119,6 +124,7 @@ int compare(const CompareOptions& o) {
   co.normalize_to = o.normalize_to;
   co.image_tolerance_db = o.image_tolerance;
   co.drift_cv = o.drift_pct / 100;
+  co.fail_on = fail_on;
   const Comparison c = compareRuns(base, current, co, imageDifferences(base, current));
   if (o.format == "json")
     std::cout << jsonText(compareJson(c, co)) << '\n';
@@ -138,7 +144,7 @@ std::function<int()> addCompareCommand(CLI::App& app) {
   cmd->add_option("--threshold", o->threshold_pct,
                   "Percent change below which nothing changed (default 5; compile runs: a cycle estimate rising "
                   "by more than this hurts, default 1)");
-  cmd->add_option("--alpha", o->alpha, "Family-wise error rate over the configs, Holm-corrected (0.05)");
+  cmd->add_option("--alpha", o->alpha, "False discovery rate over the configs compared, Benjamini-Hochberg (0.05; with nothing changed, the chance anything is flagged)");
   cmd->add_option("--image-tolerance", o->image_tolerance,
                   "PSNR in dB below which a saved frame counts as changed (default 40)");
   cmd->add_flag("--allow-mismatch", o->allow_mismatch,
@@ -150,6 +156,8 @@ std::function<int()> addCompareCommand(CLI::App& app) {
   cmd->add_option("--drift-allowance", o->drift_pct,
                   "Percent a config's median moves between runs, added where the runs cannot show it: "
                   "single launches, fewer than 8 configs, no --normalize-to (default 6.8; 0: none)");
+  cmd->add_option("--fail-on", o->fail_on,
+                  "Timing verdicts that fail besides regressed: slower, inconclusive, or both as a comma list");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
     o->threshold_given = cmd->count("--threshold") > 0;

@@ -22,12 +22,18 @@ std::string method(const Comparison& c, const ComparisonOptions& o) {
                             " Yuen's t interval over pairs of launches (texbench ab)"
                       : "ratio current/base of medians, " + level + " bootstrap CI over " +
                             std::string(unitName(c.unit.value_or(SamplingUnit::frames)));
-  m += "; threshold " + fmt("%g%%", o.gate.threshold * 100) + ", Holm-corrected alpha " + fmt("%g", o.gate.alpha);
+  m += "; threshold " + fmt("%g%%", o.gate.threshold * 100) + ", false discovery rate " + fmt("%g", o.gate.alpha) +
+       " over the configs (Benjamini-Hochberg)";
   if (c.drift_widened > 0)
     m += "; drift allowance added (" + fmt("%.1f%%", o.drift_cv * 100) + " between-run CV)";
   else if (!pairs)
     m += "; between-run spread " + fmt("%.2f%%", (std::exp(c.between_run_spread) - 1) * 100) + " added";
   if (!c.normalized_to.empty()) m += "; normalized to " + c.normalized_to;
+  if (!c.fail_on.empty()) {
+    m += "; fails on regressed";
+    for (Verdict v : c.fail_on)
+      if (v != Verdict::regressed) m.append(", ").append(verdictName(v));
+  }
   for (const std::string& x : c.mismatches) m += "; mismatch allowed: " + x;
   return m;
 }
@@ -70,8 +76,10 @@ const std::vector<std::string> kHeader = {"config", "verdict", "ratio", "95% CI"
 
 std::string compareSummary(const Comparison& c) {
   std::string s;
-  for (Verdict v : {Verdict::regressed, Verdict::image_changed, Verdict::failed, Verdict::improved,
-                    Verdict::unchanged, Verdict::inconclusive, Verdict::missing, Verdict::added, Verdict::skipped}) {
+  // Led by what a reader must act on: the regressions, then the slowdowns of uncertain size.
+  for (Verdict v : {Verdict::regressed, Verdict::slower, Verdict::image_changed, Verdict::failed, Verdict::improved,
+                    Verdict::faster, Verdict::unchanged, Verdict::inconclusive, Verdict::missing, Verdict::added,
+                    Verdict::skipped}) {
     const auto it = c.counts.find(v);
     if (it == c.counts.end()) continue;
     if (!s.empty()) s.append(", ");
@@ -128,6 +136,9 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
   nlohmann::ordered_json j;
   j["summary"] = compareSummary(c);
   j["failed"] = c.failed();
+  j["fail_on"] = nlohmann::ordered_json::array({"regressed"});
+  for (Verdict v : c.fail_on)
+    if (v != Verdict::regressed) j["fail_on"].push_back(verdictName(v));
   j["geomean_ratio"] = c.geomean_ratio;
   j["unit"] = c.unit ? std::string(unitName(*c.unit)) : std::string();
   j["threshold"] = o.gate.threshold;

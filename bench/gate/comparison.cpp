@@ -37,7 +37,26 @@ bool Comparison::failed() const {
     const auto it = counts.find(v);
     return it == counts.end() ? 0 : it->second;
   };
+  for (Verdict v : fail_on)
+    if (count(v) > 0) return true;
   return count(Verdict::regressed) > 0 || count(Verdict::image_changed) > 0 || count(Verdict::failed) > 0;
+}
+
+std::vector<Verdict> parseFailOn(const std::string& list) {
+  std::vector<Verdict> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', start);
+    const std::string word = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    const std::optional<Verdict> v = verdictNamed(word);
+    if (!v || (*v != Verdict::regressed && *v != Verdict::slower && *v != Verdict::inconclusive))
+      throw UsageError("--fail-on " + quoteValue(word, 60) +
+                       " is not a verdict it takes; use regressed, slower or inconclusive (a comma list)");
+    if (std::find(out.begin(), out.end(), *v) == out.end()) out.push_back(*v);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
 }
 
 namespace {
@@ -152,21 +171,17 @@ void widenBySpread(Comparison& out, std::vector<ConfigComparison>& rows, const s
   }
 }
 
-// Stage 5: the verdicts, Holm-corrected over every estimated config (so all p-values first);
-// a frame that draws something else is no improvement, however fast.
-void judgeAll(std::vector<ConfigComparison>& rows, const std::vector<std::size_t>& estimated,
+// Stage 5: the verdicts, corrected over every estimated config at once (rule.hpp's judgeAll).
+// A frame that draws something else is no improvement, however fast.
+void judgeRows(std::vector<ConfigComparison>& rows, const std::vector<std::size_t>& estimated,
               const ComparisonOptions& o) {
-  std::vector<double> p_slower, p_faster;
-  for (std::size_t i : estimated) {
-    p_slower.push_back(rows[i].estimate->p_slower);
-    p_faster.push_back(rows[i].estimate->p_faster);
-  }
-  const std::vector<bool> slower = holmRejections(p_slower, o.gate.alpha);
-  const std::vector<bool> faster = holmRejections(p_faster, o.gate.alpha);
+  std::vector<RatioEstimate> estimates;
+  for (std::size_t i : estimated) estimates.push_back(*rows[i].estimate);
+  const std::vector<Judged> judged = judgeAll(estimates, o.gate.alpha, o.gate.threshold);
   for (std::size_t k = 0; k < estimated.size(); ++k) {
     ConfigComparison& row = rows[estimated[k]];
-    row.verdict = judge(*row.estimate, slower[k], faster[k], o.gate.threshold);
-    row.why = verdictReason(*row.estimate, row.verdict, slower[k], faster[k], o.gate.threshold);
+    row.verdict = judged[k].verdict;
+    row.why = verdictReason(*row.estimate, row.verdict, judged[k].slower, judged[k].faster, o.gate.threshold);
     if (row.image_psnr_db && *row.image_psnr_db < o.image_tolerance_db) {
       char buf[96];
       std::snprintf(buf, sizeof buf, "frame differs from the base: PSNR %.1f dB (tolerance %.0f dB)",
@@ -204,6 +219,7 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   requireSchema(base);
   requireSchema(current);
   Comparison out;
+  out.fail_on = o.fail_on;
   out.mismatches = checkLikeWithLike(base, current, o.allow_mismatch);
   const ResultIndex base_index = resultsByName(base), current_index = resultsByName(current);
   const Reference ref = reference(base_index, current_index, o.normalize_to);
@@ -242,7 +258,7 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
                      current.dir + ": " + metaText(current.meta, "status") + "): nothing to compare");
   }
   widenBySpread(out, rows, estimated, o);
-  judgeAll(rows, estimated, o);
+  judgeRows(rows, estimated, o);
   summariseComparison(out, std::move(rows), estimated);
   return out;
 }

@@ -19,7 +19,14 @@ struct ComparisonOptions {
   std::string normalize_to;            // a config name measured in both runs, or ""
   double image_tolerance_db = 40;      // a frame below this PSNR against the base drew something else
   double drift_cv = kDriftCv;          // the drift allowance's between-run CV (0: none; rule.hpp)
+  // The timing verdicts that fail the gate besides regressed (compare --fail-on): slower, or
+  // inconclusive too for a gate that wants every config proven. image-changed and failed always fail.
+  std::vector<Verdict> fail_on;
 };
+
+// --fail-on's list ("slower", "regressed,slower,inconclusive"), parsed once: regressed always
+// fails; a verdict other than regressed, slower or inconclusive is a UsageError naming those.
+std::vector<Verdict> parseFailOn(const std::string& list);
 
 struct ConfigComparison {
   std::string name;
@@ -47,8 +54,9 @@ struct Comparison {
   // kBusyOtherCpu, out of `measured`; a verdict from a crowded machine says so.
   BusyTally busy;
   int measured = 0;
-  // Something regressed, drew something else, or no longer runs (failed or skipped where the
-  // base ran it): the gate's exit 1.
+  std::vector<Verdict> fail_on;  // as asked (ComparisonOptions::fail_on)
+  // Something regressed (or had a verdict of fail_on), drew something else, or no longer runs
+  // (failed or skipped where the base ran it): the gate's exit 1.
   bool failed() const;
 };
 

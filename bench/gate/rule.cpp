@@ -177,23 +177,27 @@ RatioEstimate withSpread(const RatioEstimate& e, double tau, double level) {
   return out;
 }
 
-std::vector<bool> holmRejections(std::span<const double> p, double alpha) {
+std::vector<bool> falseDiscoveryRejections(std::span<const double> p, double q) {
   std::vector<std::size_t> order(p.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
-  std::vector<bool> rejected(p.size(), false);
   const double m = static_cast<double>(p.size());
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    if (p[order[k]] > alpha / (m - static_cast<double>(k))) break;  // and every larger p stays
-    rejected[order[k]] = true;
-  }
+  std::size_t last = 0;  // how many smallest are rejected: the largest rank k that meets k q / m
+  for (std::size_t k = 1; k <= order.size(); ++k)
+    if (p[order[k - 1]] <= static_cast<double>(k) * q / m) last = k;
+  std::vector<bool> rejected(p.size(), false);
+  for (std::size_t k = 0; k < last; ++k) rejected[order[k]] = true;
   return rejected;
 }
+
+double twoSidedP(const RatioEstimate& e) { return std::min(1.0, 2 * std::min(e.p_slower, e.p_faster)); }
 
 std::string_view verdictName(Verdict v) {
   switch (v) {
     case Verdict::regressed: return "regressed";
+    case Verdict::slower: return "slower";
     case Verdict::improved: return "improved";
+    case Verdict::faster: return "faster";
     case Verdict::unchanged: return "unchanged";
     case Verdict::inconclusive: return "inconclusive";
     case Verdict::missing: return "missing";
@@ -205,11 +209,38 @@ std::string_view verdictName(Verdict v) {
   return "";
 }
 
+std::optional<Verdict> verdictNamed(std::string_view name) {
+  for (Verdict v : {Verdict::regressed, Verdict::slower, Verdict::improved, Verdict::faster, Verdict::unchanged,
+                    Verdict::inconclusive, Verdict::missing, Verdict::added, Verdict::image_changed, Verdict::failed,
+                    Verdict::skipped})
+    if (verdictName(v) == name) return v;
+  return std::nullopt;
+}
+
 Verdict judge(const RatioEstimate& e, bool slower_rejected, bool faster_rejected, double threshold) {
   if (e.low > 1 + threshold && slower_rejected) return Verdict::regressed;
   if (e.high < 1 - threshold && faster_rejected) return Verdict::improved;
+  // Inside half the band before "slower": a change too small to matter is no change, however
+  // sure the interval is of it.
   if (e.low >= 1 - threshold / 2 && e.high <= 1 + threshold / 2) return Verdict::unchanged;
+  if (e.low > 1 && slower_rejected) return Verdict::slower;
+  if (e.high < 1 && faster_rejected) return Verdict::faster;
   return Verdict::inconclusive;
+}
+
+std::vector<Judged> judgeAll(std::span<const RatioEstimate> estimates, double alpha, double threshold) {
+  std::vector<double> p;
+  for (const RatioEstimate& e : estimates) p.push_back(twoSidedP(e));
+  const std::vector<bool> changed = falseDiscoveryRejections(p, alpha);
+  std::vector<Judged> out;
+  for (std::size_t k = 0; k < estimates.size(); ++k) {
+    Judged j;
+    j.slower = changed[k] && estimates[k].ratio > 1;
+    j.faster = changed[k] && estimates[k].ratio < 1;
+    j.verdict = judge(estimates[k], j.slower, j.faster, threshold);
+    out.push_back(j);
+  }
+  return out;
 }
 
 std::string verdictReason(const RatioEstimate& e, Verdict v, bool slower_rejected, bool faster_rejected,
@@ -222,18 +253,26 @@ std::string verdictReason(const RatioEstimate& e, Verdict v, bool slower_rejecte
   std::snprintf(half_down, sizeof half_down, "%.3f", 1 - threshold / 2);
   const std::string in = ci;
   switch (v) {
-    case Verdict::regressed: return in + " lies above " + up + " and \"slower\" survives Holm's correction";
-    case Verdict::improved: return in + " lies below " + down + " and \"faster\" survives Holm's correction";
+    case Verdict::regressed: return in + " lies above " + up + " and \"slower\" survives the correction";
+    case Verdict::improved: return in + " lies below " + down + " and \"faster\" survives the correction";
     case Verdict::unchanged: return in + " lies within " + half_down + " to " + half_up;
+    case Verdict::slower:
+      return "a real slowdown of uncertain size: " + in + " lies above 1 (\"slower\" survives the correction) but "
+             "reaches below " + up;
+    case Verdict::faster:
+      return "a real speed-up of uncertain size: " + in + " lies below 1 (\"faster\" survives the correction) but "
+             "reaches above " + down;
     case Verdict::inconclusive: break;
     default: return "";
   }
   if (e.low > 1 + threshold && !slower_rejected)
-    return in + " lies above " + up + ", but \"slower\" does not survive Holm's correction over the configs compared";
+    return in + " lies above " + up + ", but \"slower\" does not survive the correction over the configs compared";
   if (e.high < 1 - threshold && !faster_rejected)
-    return in + " lies below " + down + ", but \"faster\" does not survive Holm's correction over the configs compared";
-  if (e.low > 1) return "a small slowdown: " + in + " lies above 1 but not above " + up + ", and reaches past " + half_up;
-  if (e.high < 1) return "a small speed-up: " + in + " lies below 1 but not below " + down + ", and reaches past " + half_down;
+    return in + " lies below " + down + ", but \"faster\" does not survive the correction over the configs compared";
+  if (e.low > 1)
+    return in + " lies above 1, but \"slower\" does not survive the correction over the configs compared";
+  if (e.high < 1)
+    return in + " lies below 1, but \"faster\" does not survive the correction over the configs compared";
   const bool past_up = e.high > 1 + threshold / 2, past_down = e.low < 1 - threshold / 2;
   return "too noisy to tell: " + in + " holds 1 and reaches past " +
          (past_up && past_down ? std::string(half_down) + " and " + half_up : past_up ? half_up : half_down);

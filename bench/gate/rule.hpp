@@ -14,7 +14,7 @@ namespace texbench {
 
 struct GateSettings {
   double threshold = 0.05;  // a change smaller than this fraction is no change
-  double alpha = 0.05;      // family-wise error rate over the configs compared (Holm)
+  double alpha = 0.05;      // false discovery rate over the configs compared (Benjamini-Hochberg)
   double level = 0.95;      // the reported interval
   int resamples = 2000;
   std::uint64_t seed = 1;
@@ -65,7 +65,7 @@ RatioEstimate withSpread(const RatioEstimate& e, double tau, double level);
 // (`--normalize-to`), each replicate is divided by the reference's replicate ratio, so drift of
 // the machine between the runs, which moves the reference too, cancels. The p-values come from
 // the bootstrap standard error of the log ratio (a z-test), so they stay meaningful below
-// 1/resamples, which Holm's correction over hundreds of configs needs.
+// 1/resamples, which the correction over hundreds of configs needs.
 RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const Clusters* ref_base,
                             const Clusters* ref_current, const GateSettings& settings, std::uint64_t seed);
 
@@ -102,25 +102,49 @@ double pairLogRatio(const LaunchFrames& base, const LaunchFrames& current);
 RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current, const Launches* ref_base,
                                   const Launches* ref_current, double level);
 
-// Holm's step-down procedure: which of the hypotheses with these p-values are rejected at
-// family-wise level alpha.
-std::vector<bool> holmRejections(std::span<const double> p_values, double alpha);
+// Benjamini and Hochberg's step-up procedure: which of the hypotheses with these p-values are
+// rejected with the false discovery rate held at q (the largest k with p_(k) <= k q / m, and
+// every smaller p). Where nothing changed at all the false discovery rate is the family-wise
+// rate, so a gate on unchanged code flags anything with probability at most q, as with Holm's
+// procedure; where some configs did change, it stops demanding of each the p a single
+// change would need among m (Holm's q / m), which the few pairs of a quick `ab` (t with 3 to 7
+// degrees of freedom) seldom give a change of 5% (docs/gate.md, "The verdicts").
+std::vector<bool> falseDiscoveryRejections(std::span<const double> p_values, double q);
 
-enum class Verdict { regressed, improved, unchanged, inconclusive, missing, added, image_changed, failed, skipped };
-std::string_view verdictName(Verdict v);  // "regressed", ..., "new", "image-changed", "failed", "skipped"
+// A change in either direction, one p-value a config: twice the smaller one-sided p, at most 1.
+double twoSidedP(const RatioEstimate& e);
 
-// regressed: the whole interval above 1 + threshold and "slower" rejected after Holm;
-// improved: the whole interval below 1 - threshold and "faster" rejected after Holm;
+enum class Verdict { regressed, slower, improved, faster, unchanged, inconclusive, missing, added, image_changed, failed, skipped };
+std::string_view verdictName(Verdict v);  // "regressed", "slower", ..., "new", "image-changed", "failed", "skipped"
+// The verdict a name stands for (verdictName's inverse), or none.
+std::optional<Verdict> verdictNamed(std::string_view name);
+
+// `slower_rejected` / `faster_rejected`: the config's change is significant after the correction
+// over the configs compared (falseDiscoveryRejections of twoSidedP), in that direction.
+// regressed: the whole interval above 1 + threshold and "slower" rejected;
+// improved: the whole interval below 1 - threshold and "faster" rejected;
 // unchanged: the whole interval inside [1 - threshold/2, 1 + threshold/2] (half the band, so
 //   that a change as large as the threshold is called unchanged only if its interval misses
 //   the truth by half the threshold, not merely if it misses it: about 2.5% of the time);
-// inconclusive: anything else (too noisy to tell at this threshold).
+// slower: the interval above 1, "slower" rejected, but reaching below 1 + threshold
+//   (a real slowdown whose size the interval cannot put past the threshold); faster likewise;
+// inconclusive: anything else: the interval holds 1 and reaches past half the band (not enough
+//   evidence either way), or it excludes 1 but the correction over the configs compared does
+//   not let the change through (one unchanged config in twenty does that by chance).
 Verdict judge(const RatioEstimate& e, bool slower_rejected, bool faster_rejected, double threshold);
 
+// One gate decision: every config's verdict with the correction over them all (a change in
+// either direction one hypothesis a config, twoSidedP, falseDiscoveryRejections at alpha, the
+// direction the ratio's), and which direction was let through (for verdictReason).
+struct Judged {
+  Verdict verdict = Verdict::inconclusive;
+  bool slower = false, faster = false;
+};
+std::vector<Judged> judgeAll(std::span<const RatioEstimate> estimates, double alpha, double threshold);
+
 // Why judge() said what it did, in a sentence a reader of the report can check against the
-// interval: above all, which of the two kinds of "inconclusive" it is (an interval that holds
-// no change and a change alike, or a change that is real but smaller than the threshold, or one
-// beyond it that Holm's correction does not let through).
+// interval: above all, for "inconclusive", whether the interval holds no change and a change
+// alike or holds a change that the correction over the configs does not let through.
 std::string verdictReason(const RatioEstimate& e, Verdict v, bool slower_rejected, bool faster_rejected,
                           double threshold);
 

@@ -383,7 +383,8 @@ def fidelity(run):
     return fig, [r["name"] for rows in cells.values() for r in rows]
 
 
-VERDICT_COLOURS = {"regressed": "#c44e52", "improved": "#55a868", "unchanged": "#4878a8",
+VERDICT_COLOURS = {"regressed": "#c44e52", "slower": "#dd8452", "improved": "#55a868", "faster": "#8cc084",
+                   "unchanged": "#4878a8",
                    "inconclusive": "#b8a030", "image-changed": "#8172b2", "failed": "#333333"}
 
 

@@ -7,15 +7,19 @@ Pure over the two Runs, compare's JSON and the chart drawn: `document(...)` retu
 from . import page, run_page
 from .page import esc
 
-VERDICTS = ["regressed", "image-changed", "failed", "improved", "inconclusive", "unchanged", "missing", "new",
-            "skipped"]
+VERDICTS = ["regressed", "slower", "image-changed", "failed", "improved", "faster", "inconclusive", "unchanged",
+            "missing", "new", "skipped"]
 
 MEANING = {
     "regressed": "the whole interval lies above 1 + threshold, and \"slower\" survives Holm's correction",
+    "slower": "a real slowdown of uncertain size: the interval lies above 1 (and \"slower\" survives Holm's "
+              "correction) but reaches below 1 + threshold; fails the gate only with --fail-on slower",
     "improved": "the whole interval lies below 1 - threshold, and \"faster\" survives Holm's correction",
+    "faster": "a real speed-up of uncertain size: the interval lies below 1 (and \"faster\" survives Holm's "
+              "correction) but reaches above 1 - threshold",
     "unchanged": "the whole interval lies within 1 +- threshold/2 (the shaded band)",
-    "inconclusive": "anything else: either too noisy to tell (the interval holds 1 and reaches past the band) "
-                    "or a small real change (the interval clears 1 but not the threshold); each row says which",
+    "inconclusive": "not enough evidence: the interval holds 1 and reaches past the band, or it clears 1 but the "
+                    "change does not survive Holm's correction over the configs compared; each row says which",
     "image-changed": "the current frame differs from the base's (PSNR below the tolerance): no speed-up counts",
     "failed": "timed in the base, failed or skipped now; or failed in both runs",
     "missing": "in the base only", "new": "in the current run only (or untimed in the base, timed now)",
@@ -31,8 +35,10 @@ def counts_badges(decided):
 
 def answer(decided, threshold):
     failed = decided.get("failed")
-    box = ('<div class="alert"><b>The gate fails</b> (texbench compare exits 1): something regressed, drew '
-           'something else or no longer runs.</div>' if failed else
+    also = [v for v in decided.get("fail_on", []) if v != "regressed"]
+    strict = f" (or was {' or '.join(also)}: --fail-on)" if also else ""
+    box = (f'<div class="alert"><b>The gate fails</b> (texbench compare exits 1): something regressed{esc(strict)}, '
+           'drew something else or no longer runs.</div>' if failed else
            '<div class="ok"><b>The gate passes</b> (texbench compare exits 0): nothing regressed, changed its '
            'image or stopped running.</div>')
     notes = "".join(f'<p class="note">{esc(decided[k])}</p>' for k in ("drift_note", "busy_note") if decided.get(k))
@@ -44,16 +50,22 @@ def answer(decided, threshold):
 
 
 def worst_first(decided):
-    """The configs that fail the gate, as compare ordered them (the slowest first)."""
-    bad = [c for c in decided["configs"] if c["verdict"] in ("regressed", "image-changed", "failed")]
-    if not bad:
-        return ""
-    rows = "".join(
-        f'<tr class="{esc(c["verdict"])}"><td class="name"><a href="#{esc(row_id(c))}">{esc(c["name"])}</a></td>'
-        f'<td>{esc(c["verdict"])}</td><td class="num">{interval(c)}</td>'
-        f'<td>{esc(c.get("why") or c.get("note") or "")}</td></tr>' for c in bad)
-    return ('<h2 id="worst">What fails the gate</h2><table><thead><tr><th>config</th><th>verdict</th>'
-            '<th>ratio [95% CI]</th><th>why</th></tr></thead><tbody>' + rows + "</tbody></table>")
+    """The configs that fail the gate, as compare ordered them (the slowest first), then the
+    slowdowns of uncertain size that do not fail it (`slower` without --fail-on slower)."""
+    failing = {"regressed", "image-changed", "failed", *decided.get("fail_on", [])}
+    bad = [c for c in decided["configs"] if c["verdict"] in failing]
+    slower = [c for c in decided["configs"] if c["verdict"] == "slower" and "slower" not in failing]
+
+    def table(rows, heading, anchor):
+        body = "".join(
+            f'<tr class="{esc(c["verdict"])}"><td class="name"><a href="#{esc(row_id(c))}">{esc(c["name"])}</a></td>'
+            f'<td>{esc(c["verdict"])}</td><td class="num">{interval(c)}</td>'
+            f'<td>{esc(c.get("why") or c.get("note") or "")}</td></tr>' for c in rows)
+        return (f'<h2 id="{anchor}">{heading}</h2><table><thead><tr><th>config</th><th>verdict</th>'
+                '<th>ratio [95% CI]</th><th>why</th></tr></thead><tbody>' + body + "</tbody></table>")
+    return ((table(bad, "What fails the gate", "worst") if bad else "") +
+            (table(slower, "Slower, by an amount the interval cannot put past the threshold (passes the gate; "
+                   "--fail-on slower fails it)", "slower") if slower else ""))
 
 
 def interval(c):

@@ -27,6 +27,8 @@ td.name { white-space: nowrap; }
 .muted { color: #999; }
 tr.regressed td { background: #f6d5d5; }
 tr.improved td { background: #d8efd8; }
+tr.slower td { background: #f8e3cf; }
+tr.faster td { background: #e6f3dc; }
 tr.unchanged td { background: #e6eef7; }
 tr.inconclusive td { background: #f3f0e0; }
 tr.image-changed td { background: #e8def3; }
@@ -39,6 +41,8 @@ tr.group-head th { background: #dde4ec; text-align: left; font-size: 12px; posit
 .table-wrap tbody td:first-child { position: sticky; left: 0; z-index: 1; background: #fff; }
 .table-wrap tr.regressed td:first-child { background: #f6d5d5; }
 .table-wrap tr.improved td:first-child { background: #d8efd8; }
+.table-wrap tr.slower td:first-child { background: #f8e3cf; }
+.table-wrap tr.faster td:first-child { background: #e6f3dc; }
 .table-wrap tr.unchanged td:first-child { background: #e6eef7; }
 .table-wrap tr.inconclusive td:first-child { background: #f3f0e0; }
 .extra { display: none; }
@@ -53,6 +57,7 @@ table.show-extra .extra { display: table-cell; }
 .cols { display: grid; grid-template-columns: repeat(auto-fit, minmax(420px, 1fr)); gap: 0.5em 2em; align-items: start; }
 .badges span { display: inline-block; padding: 2px 8px; margin: 0 4px 4px 0; border-radius: 3px; font-size: 13px; }
 .verdict-regressed { background: #f6d5d5; } .verdict-improved { background: #d8efd8; }
+.verdict-slower { background: #f8e3cf; } .verdict-faster { background: #e6f3dc; }
 .verdict-unchanged { background: #e6eef7; } .verdict-inconclusive { background: #f3f0e0; }
 .verdict-image-changed { background: #e8def3; }
 .verdict-failed, .verdict-missing, .verdict-new, .verdict-skipped { background: #eeeeee; }

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -122,6 +123,73 @@ TEST_F(Compare, ASlowedConfigRegressesAndExitsOne) {
   const auto nj = nlohmann::json::parse(n.out);
   EXPECT_EQ(nj["normalized_to"], kSlowed);
   EXPECT_EQ(nj["counts"].value("regressed", 0), 0);
+}
+
+// The five cases of an interval (docs/gate.md, "The verdicts") from one recorded run against an
+// edited copy, the fixture's frames giving each config its interval: 30% slower (regressed),
+// 3% slower where the frames are tight (+-0.6%: slower), 3% faster (+-1.3%: faster), 20% faster
+// (improved), the untouched configs unchanged or inconclusive as their frames allow. Each
+// verdict is in the text, the markdown and the JSON; slower fails only with --fail-on slower.
+TEST_F(Compare, FiveVerdictsInEveryFormatAndFailOnSlower) {
+  const std::string tight = "phong:mesh=plane:tess=8:view=45", quick = "phong:mesh=torus:tess=8:view=45";
+  const std::string current = copy("current"), small = copy("small");
+  for (const std::string& dir : {current, small}) {
+    scale(dir, tight, 1.03);
+    scale(dir, quick, 0.97);
+    scale(dir, "texture:view=0", 0.8);
+  }
+  scale(current, kSlowed, 1.3);
+  const CommandResult j = compare({TEXBENCH_RUN_FIXTURE, current, "--format", "json"});
+  EXPECT_EQ(j.exit_code, 1) << j.err;
+  const auto doc = nlohmann::json::parse(j.out);
+  std::map<std::string, std::string> verdict;
+  for (const auto& c : doc["configs"]) verdict[c["name"].get<std::string>()] = c["verdict"].get<std::string>();
+  EXPECT_EQ(verdict[kSlowed], "regressed");
+  EXPECT_EQ(verdict[tight], "slower");
+  EXPECT_EQ(verdict[quick], "faster");
+  EXPECT_EQ(verdict["texture:view=0"], "improved");
+  EXPECT_EQ(verdict["null"], "unchanged");
+  EXPECT_EQ(verdict["parallax:view=0"], "inconclusive") << "its frames scatter by +-7%";
+  for (const char* v : {"regressed", "slower", "faster", "improved"}) EXPECT_EQ(doc["counts"][v], 1) << v;
+  EXPECT_GT(doc["counts"]["unchanged"].get<int>(), 0);
+  EXPECT_GT(doc["counts"]["inconclusive"].get<int>(), 0);
+  EXPECT_EQ(doc["fail_on"], nlohmann::json::array({"regressed"}));
+  for (const auto& c : doc["configs"])
+    if (c["name"] == tight) EXPECT_NE(c["why"].get<std::string>().find("a real slowdown of uncertain size"), std::string::npos);
+  // The text and the markdown: each row's verdict, and the summary led by regressed and slower.
+  const CommandResult t = compare({TEXBENCH_RUN_FIXTURE, current});
+  EXPECT_NE(t.out.find("\nregressed 1, slower 1, improved 1, faster 1, unchanged "), std::string::npos) << t.out;
+  const CommandResult md = compare({TEXBENCH_RUN_FIXTURE, current, "--format", "markdown"});
+  EXPECT_NE(md.out.find("**texbench compare**: regressed 1, slower 1, "), std::string::npos) << md.out;
+  for (const auto& [name, v] : std::map<std::string, std::string>{
+           {kSlowed, "regressed"}, {tight, "slower"}, {quick, "faster"}, {"texture:view=0", "improved"},
+           {"null", "unchanged"}, {"parallax:view=0", "inconclusive"}}) {
+    EXPECT_NE(md.out.find("| " + name + " | " + v + " |"), std::string::npos) << name << " " << v;
+    bool in_text = false;
+    for (const std::string& line : lines(t.out)) in_text = in_text || (line.rfind(name + " ", 0) == 0 && line.find(" " + v + " ") != std::string::npos);
+    EXPECT_TRUE(in_text) << name << " " << v << " in " << t.out;
+  }
+  // Without the regression: slower passes by default, fails with --fail-on slower.
+  EXPECT_EQ(compare({TEXBENCH_RUN_FIXTURE, small}).exit_code, 0);
+  const CommandResult strict = compare({TEXBENCH_RUN_FIXTURE, small, "--fail-on", "slower", "--format", "json"});
+  EXPECT_EQ(strict.exit_code, 1) << strict.err;
+  EXPECT_EQ(nlohmann::json::parse(strict.out)["fail_on"], nlohmann::json::array({"regressed", "slower"}));
+  EXPECT_NE(strict.err.find("slower 1"), std::string::npos) << strict.err;
+  EXPECT_EQ(compare({TEXBENCH_RUN_FIXTURE, small, "--fail-on", "regressed"}).exit_code, 0);
+  EXPECT_EQ(compare({TEXBENCH_RUN_FIXTURE, small, "--fail-on", "regressed,inconclusive"}).exit_code, 1);
+  EXPECT_EQ(compare({TEXBENCH_RUN_FIXTURE, TEXBENCH_RUN_FIXTURE, "--fail-on", "slower"}).exit_code, 0)
+      << "a run against itself has nothing slower";
+  // An unknown verdict: exit 2, one line naming those it takes.
+  const CommandResult bad = compare({TEXBENCH_RUN_FIXTURE, small, "--fail-on", "slowr"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(bad.out, "");
+  EXPECT_EQ(bad.err, "texbench: --fail-on 'slowr' is not a verdict it takes; use regressed, slower or inconclusive (a "
+                     "comma list)\n");
+  // The compile gate has a rule of its own: --fail-on there is refused, not ignored.
+  const std::string compile_quick = std::string(TEXBENCH_RUN_FIXTURE) + "/../../../../reports/baselines/compile/quick";
+  const CommandResult compile = compare({compile_quick, compile_quick, "--fail-on", "slower"});
+  EXPECT_EQ(compile.exit_code, 2) << compile.out;
+  EXPECT_NE(compile.err.find("--fail-on names timing verdicts"), std::string::npos) << compile.err;
 }
 
 TEST_F(Compare, AChangedImageFailsTheGate) {

@@ -185,6 +185,37 @@ class Plot(unittest.TestCase):
                 self.assertIn(c["why"], plain, "compare's own reason, on the page")
         self.assertGreater(os.path.getsize(os.path.join(self.tmp, "cmp", "compare.png")), 10000)
 
+    def test_two_runs_colour_each_of_the_five_verdicts(self):
+        base = self.copy_fixture("base")
+        current = self.copy_fixture("current")
+        # As tests/cli/test_compare.cpp's five cases: regressed, slower (3% where the frames are
+        # tight), faster, improved, and the untouched configs unchanged or inconclusive.
+        edits = {"phong:mesh=torus:tess=32:view=45": 1.3, "phong:mesh=plane:tess=8:view=45": 1.03,
+                 "phong:mesh=torus:tess=8:view=45": 0.97, "texture:view=0": 0.8}
+        for name, factor in edits.items():
+            run_edits.slow_config(current, name, factor)
+        out = os.path.join(self.tmp, "five")
+        r = plot(base, current, "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(out, "index.html")) as f:
+            page = f.read()
+        rows = dict((name, cls) for cls, name, _ in re.findall(
+            r'<tr id="cmp-[^"]*" class="([a-z-]+)"[^>]*><td class="name">([^<]*)</td><td>([a-z-]+)</td>', page))
+        self.assertEqual(rows["phong:mesh=plane:tess=8:view=45"], "slower")
+        self.assertEqual(rows["phong:mesh=torus:tess=8:view=45"], "faster")
+        self.assertEqual({"regressed", "slower", "improved", "faster", "unchanged", "inconclusive"},
+                         set(rows.values()) & {"regressed", "slower", "improved", "faster", "unchanged", "inconclusive"})
+        # Each coloured (a badge and a row style of its own) and explained; the slowdown of
+        # uncertain size listed on the first screen, apart from what fails the gate.
+        for v in ("slower", "faster"):
+            self.assertIn(f".verdict-{v} {{", page)
+            self.assertIn(f"tr.{v} td {{", page)
+            self.assertIn(f'<span class="verdict-{v}">{v} 1</span>', page)
+        self.assertIn('<h2 id="worst">What fails the gate</h2>', page)
+        self.assertIn('<h2 id="slower">Slower, by an amount', page)
+        self.assertLess(page.index('id="slower"'), page.index('<h2 id="read"'), "on the first screen")
+        self.assertIn("a real slowdown of uncertain size", page)
+
     @unittest.skipUnless(shutil.which("node"), "node is not installed")
     def test_table_sorting_compares_whole_numbers_only(self):
         # The page's own comparator, run by node: hashes that start with digits sort as text,

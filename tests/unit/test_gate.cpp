@@ -1,5 +1,5 @@
 // The gate's decision rule on seeded synthetic samples with known shifts: false alarms and power
-// measured by simulation; Holm's procedure; the comparison of two runs' data.
+// measured by simulation; the false-discovery correction; the comparison of two runs' data.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,6 +9,7 @@
 #include "gate/rule.hpp"
 #include "suite/summary.hpp"
 #include "timing/statistics.hpp"
+#include "support/usage_error.hpp"
 
 namespace texbench {
 namespace {
@@ -26,10 +27,21 @@ std::vector<double> frames(double median, double cv, int n, SplitMix64& rng) {
 }
 
 struct Simulated {
-  int regressed = 0, improved = 0, unchanged = 0, inconclusive = 0;
+  int regressed = 0, slower = 0, improved = 0, faster = 0, unchanged = 0, inconclusive = 0;
+  void add(Verdict v) {
+    switch (v) {
+      case Verdict::regressed: ++regressed; break;
+      case Verdict::slower: ++slower; break;
+      case Verdict::improved: ++improved; break;
+      case Verdict::faster: ++faster; break;
+      case Verdict::unchanged: ++unchanged; break;
+      default: ++inconclusive; break;
+    }
+  }
+  int flagged() const { return regressed + slower + improved + faster; }
 };
 
-// `configs` configs compared at once (one gate decision, Holm over all), each with `n` frames a
+// `configs` configs compared at once (one gate decision, the correction over all), each with `n` frames a
 // run, CV 10% (what llvmpipe frames show here), the current run slower by `shift`.
 Simulated simulate(int configs, int n, double shift, std::uint64_t seed, int resamples = 300,
                    double threshold = 0.05) {
@@ -46,28 +58,31 @@ Simulated simulate(int configs, int n, double shift, std::uint64_t seed, int res
     const Clusters b{std::span<const double>(base.back())}, cur{std::span<const double>(current.back())};
     est.push_back(estimateRatio(b, cur, nullptr, nullptr, s, seed + static_cast<std::uint64_t>(c)));
   }
-  std::vector<double> ps, pf;
-  for (const auto& e : est) ps.push_back(e.p_slower), pf.push_back(e.p_faster);
-  const auto slower = holmRejections(ps, s.alpha), faster = holmRejections(pf, s.alpha);
   Simulated out;
-  for (std::size_t i = 0; i < est.size(); ++i) {
-    switch (judge(est[i], slower[i], faster[i], s.threshold)) {
-      case Verdict::regressed: ++out.regressed; break;
-      case Verdict::improved: ++out.improved; break;
-      case Verdict::unchanged: ++out.unchanged; break;
-      default: ++out.inconclusive; break;
-    }
-  }
+  for (const Judged& j : judgeAll(est, s.alpha, s.threshold)) out.add(j.verdict);
   return out;
 }
 
 }  // namespace
 
-TEST(Holm, StepsDownAndStops) {
+TEST(FalseDiscoveries, StepUpFromTheLargestRankThatMeetsItsBound) {
+  // m = 4, q = 0.05: the bounds k q / m are 0.0125, 0.025, 0.0375, 0.05, and the sorted p-values
+  // 0.005, 0.01, 0.03, 0.04 meet every one: all four rejected (Holm's 0.0125, 0.0167, 0.025,
+  // 0.05 would stop at 0.03 and keep two).
   const std::vector<double> p{0.01, 0.04, 0.03, 0.005};
-  EXPECT_EQ(holmRejections(p, 0.05), (std::vector<bool>{true, false, false, true}));
-  EXPECT_EQ(holmRejections(std::vector<double>{0.001, 0.001}, 0.05), (std::vector<bool>{true, true}));
-  EXPECT_TRUE(holmRejections(std::vector<double>{}, 0.05).empty());
+  EXPECT_EQ(falseDiscoveryRejections(p, 0.05), (std::vector<bool>{true, true, true, true}));
+  // Step-up: 0.02 misses its own bound (0.0167 of m = 3) but 0.03 meets 0.0333, so both go.
+  EXPECT_EQ(falseDiscoveryRejections(std::vector<double>{0.5, 0.03, 0.02}, 0.05),
+            (std::vector<bool>{false, true, true}));
+  EXPECT_EQ(falseDiscoveryRejections(std::vector<double>{0.03, 0.5}, 0.05), (std::vector<bool>{false, false}));
+  EXPECT_TRUE(falseDiscoveryRejections(std::vector<double>{}, 0.05).empty());
+  // The two-sided p of a config: twice the smaller one-sided one.
+  RatioEstimate e;
+  e.p_slower = 0.004;
+  e.p_faster = 0.996;
+  EXPECT_DOUBLE_EQ(twoSidedP(e), 0.008);
+  e.p_slower = e.p_faster = 0.6;
+  EXPECT_EQ(twoSidedP(e), 1.0);
 }
 
 // Each verdict's sentence, and the three kinds of "inconclusive" told apart (threshold 5%: the
@@ -81,34 +96,85 @@ TEST(GateRule, TheReasonSaysWhichKindOfInconclusive) {
     return verdictReason(e, judge(e, slower, faster, 0.05), slower, faster, 0.05);
   };
   EXPECT_EQ(reason(1.08, 1.12, true, false),
-            "the interval [1.080, 1.120] lies above 1.050 and \"slower\" survives Holm's correction");
+            "the interval [1.080, 1.120] lies above 1.050 and \"slower\" survives the correction");
   EXPECT_EQ(reason(0.80, 0.90, false, true),
-            "the interval [0.800, 0.900] lies below 0.950 and \"faster\" survives Holm's correction");
+            "the interval [0.800, 0.900] lies below 0.950 and \"faster\" survives the correction");
   EXPECT_EQ(reason(0.99, 1.02, false, false), "the interval [0.990, 1.020] lies within 0.975 to 1.025");
   EXPECT_EQ(reason(0.97, 1.04, false, false), "too noisy to tell: the interval [0.970, 1.040] holds 1 and reaches past "
                                               "0.975 and 1.025");
   EXPECT_EQ(reason(0.99, 1.04, false, false),
             "too noisy to tell: the interval [0.990, 1.040] holds 1 and reaches past 1.025");
   EXPECT_EQ(reason(1.01, 1.04, true, false),
-            "a small slowdown: the interval [1.010, 1.040] lies above 1 but not above 1.050, and reaches past 1.025");
+            "a real slowdown of uncertain size: the interval [1.010, 1.040] lies above 1 (\"slower\" survives the "
+            "correction) but reaches below 1.050");
   EXPECT_EQ(reason(0.96, 0.99, false, true),
-            "a small speed-up: the interval [0.960, 0.990] lies below 1 but not below 0.950, and reaches past 0.975");
+            "a real speed-up of uncertain size: the interval [0.960, 0.990] lies below 1 (\"faster\" survives the "
+            "correction) but reaches above 0.950");
+  EXPECT_EQ(reason(1.01, 1.04, false, false),
+            "the interval [1.010, 1.040] lies above 1, but \"slower\" does not survive the correction over the "
+            "configs compared");
   EXPECT_EQ(reason(1.06, 1.09, false, false),
-            "the interval [1.060, 1.090] lies above 1.050, but \"slower\" does not survive Holm's correction over "
+            "the interval [1.060, 1.090] lies above 1.050, but \"slower\" does not survive the correction over "
             "the configs compared");
 }
 
+// The five cases of docs/gate.md's picture, threshold 5% (band 0.95 to 1.05, half of it 0.975 to
+// 1.025), each at its edges: where the interval lies decides, the correction permitting.
+TEST(GateRule, FiveCasesOfTheInterval) {
+  const auto verdict = [](double low, double high, bool slower = true, bool faster = true) {
+    RatioEstimate e;
+    e.low = low;
+    e.high = high;
+    e.ratio = std::sqrt(low * high);
+    return judge(e, slower && low > 1, faster && high < 1, 0.05);
+  };
+  // 1. beyond the threshold: regressed / improved.
+  EXPECT_EQ(verdict(1.051, 1.09), Verdict::regressed);
+  EXPECT_EQ(verdict(0.90, 0.949), Verdict::improved);
+  // 2. clear of 1 but reaching inside the threshold: slower / faster (issue 29's relief,
+  //    [1.045, 1.070], and a change that clears 1 by a hair).
+  EXPECT_EQ(verdict(1.045, 1.070), Verdict::slower);
+  EXPECT_EQ(verdict(1.001, 1.09), Verdict::slower);
+  EXPECT_EQ(verdict(1.05, 1.09), Verdict::slower) << "the edge 1.05 itself is not beyond it";
+  EXPECT_EQ(verdict(0.93, 0.999), Verdict::faster);
+  // 3. inside half the band: unchanged, even where it excludes 1 (a real change too small to matter).
+  EXPECT_EQ(verdict(0.975, 1.025), Verdict::unchanged);
+  EXPECT_EQ(verdict(1.005, 1.02), Verdict::unchanged);
+  // 4. holding 1 and reaching past half the band: inconclusive ([0.95, 1.14] of issue 29's null).
+  EXPECT_EQ(verdict(0.95, 1.14), Verdict::inconclusive);
+  EXPECT_EQ(verdict(0.99, 1.026), Verdict::inconclusive);
+  EXPECT_EQ(verdict(1.0, 1.03), Verdict::inconclusive) << "a bound on 1 does not exclude it";
+  // 5. clear of 1 but not through the correction: inconclusive, beyond the threshold or not.
+  EXPECT_EQ(verdict(1.045, 1.070, false), Verdict::inconclusive);
+  EXPECT_EQ(verdict(1.06, 1.09, false), Verdict::inconclusive);
+  EXPECT_EQ(verdict(0.90, 0.94, true, false), Verdict::inconclusive);
+  // The names round-trip, and --fail-on takes only the timing verdicts that can fail a gate.
+  for (Verdict v : {Verdict::regressed, Verdict::slower, Verdict::improved, Verdict::faster, Verdict::unchanged,
+                    Verdict::inconclusive, Verdict::missing, Verdict::added, Verdict::image_changed, Verdict::failed,
+                    Verdict::skipped})
+    EXPECT_EQ(verdictNamed(verdictName(v)), v) << verdictName(v);
+  EXPECT_FALSE(verdictNamed("slow").has_value());
+  EXPECT_EQ(parseFailOn("slower"), std::vector<Verdict>{Verdict::slower});
+  EXPECT_EQ(parseFailOn("slower,inconclusive,slower"), (std::vector<Verdict>{Verdict::slower, Verdict::inconclusive}));
+  EXPECT_EQ(testing::usageError([] { parseFailOn("slower,faster"); }),
+            "--fail-on 'faster' is not a verdict it takes; use regressed, slower or inconclusive (a comma list)");
+  EXPECT_THROW(parseFailOn(""), UsageError);
+  EXPECT_THROW(parseFailOn("slower,"), UsageError);
+}
+
 TEST(GateRule, NoFalseAlarmsWithoutAChange) {
-  // Twenty gate decisions over 40 unchanged configs each: Holm holds the chance that a decision
-  // flags anything at 5%; the 1 + threshold requirement makes it far smaller still.
-  int decisions_flagged = 0, flagged = 0;
-  for (int d = 0; d < 20; ++d) {
+  // Forty gate decisions over 40 unchanged configs each: with nothing changed the correction
+  // holds the chance that a decision flags anything (slower or faster included) at 5%, so about
+  // 2 of 40 (at most 4 here: twice the rate, for the bootstrap's approximate p-values and the
+  // draw); regressed and improved, which need the interval past the threshold too, about never.
+  int decisions_flagged = 0, beyond = 0;
+  for (int d = 0; d < 40; ++d) {
     const Simulated s = simulate(40, 100, 0.0, 1000 + static_cast<std::uint64_t>(d), 200);
-    decisions_flagged += s.regressed + s.improved > 0 ? 1 : 0;
-    flagged += s.regressed + s.improved;
+    decisions_flagged += s.flagged() > 0 ? 1 : 0;
+    beyond += s.regressed + s.improved;
   }
-  EXPECT_LE(decisions_flagged, 1);
-  EXPECT_LE(flagged, 1);
+  EXPECT_LE(decisions_flagged, 4);
+  EXPECT_LE(beyond, 1);
   // With frames enough for intervals tighter than half the band, no change reads as unchanged.
   const Simulated tight = simulate(40, 2000, 0.0, 77, 200);
   EXPECT_GE(tight.unchanged, 38);
@@ -123,7 +189,7 @@ TEST(GateRule, PowerAgainstTenAndFivePercent) {
   // inconclusive otherwise, never unchanged or improved.
   const Simulated five = simulate(100, 200, 0.05, 8);
   EXPECT_EQ(five.unchanged + five.improved, 0);
-  EXPECT_EQ(five.regressed + five.inconclusive, 100);
+  EXPECT_EQ(five.regressed + five.slower + five.inconclusive, 100);
   const Simulated five_long = simulate(100, 2000, 0.05, 9, 200);
   EXPECT_EQ(five_long.unchanged + five_long.improved, 0);
   // Where the noise allows it (enough frames) and the threshold is set below the change, 5% is
@@ -174,16 +240,10 @@ TEST(GateRule, BetweenRunSpreadStopsFalseAlarmsButNotAUniformChange) {
                                   nullptr, nullptr, s, static_cast<std::uint64_t>(i)));
     }
     const double tau = floor ? betweenRunSpread(est) : 0;
-    std::vector<double> ps, pf;
-    for (auto& e : est) {
-      e = withSpread(e, tau, s.level);
-      ps.push_back(e.p_slower), pf.push_back(e.p_faster);
-    }
-    const auto slower = holmRejections(ps, s.alpha), faster = holmRejections(pf, s.alpha);
+    for (auto& e : est) e = withSpread(e, tau, s.level);
     int regressed = 0, improved = 0;
-    for (std::size_t i = 0; i < est.size(); ++i) {
-      const Verdict v = judge(est[i], slower[i], faster[i], s.threshold);
-      regressed += v == Verdict::regressed, improved += v == Verdict::improved;
+    for (const Judged& j : judgeAll(est, s.alpha, s.threshold)) {
+      regressed += j.verdict == Verdict::regressed, improved += j.verdict == Verdict::improved;
     }
     return std::pair{regressed, improved};
   };
@@ -241,18 +301,8 @@ Simulated simulatePaired(int configs, int pairs, double shift, double launch_sd,
     }
     est.push_back(estimatePairedRatio(b.view(), cur.view(), nullptr, nullptr, 0.95));
   }
-  std::vector<double> ps, pf;
-  for (const auto& e : est) ps.push_back(e.p_slower), pf.push_back(e.p_faster);
-  const auto slower = holmRejections(ps, 0.05), faster = holmRejections(pf, 0.05);
   Simulated out;
-  for (std::size_t i = 0; i < est.size(); ++i) {
-    switch (judge(est[i], slower[i], faster[i], 0.05)) {
-      case Verdict::regressed: ++out.regressed; break;
-      case Verdict::improved: ++out.improved; break;
-      case Verdict::unchanged: ++out.unchanged; break;
-      default: ++out.inconclusive; break;
-    }
-  }
+  for (const Judged& j : judgeAll(est, 0.05, 0.05)) out.add(j.verdict);
   return out;
 }
 
@@ -319,8 +369,8 @@ TEST(GateRule, PairsHoldFalseAlarmsAndCatchTenPercentThroughDrift) {
   int flagged = 0, decisions_flagged = 0;
   for (int d = 0; d < 20; ++d) {
     const Simulated s = simulatePaired(26, 10, 0.0, 0.015, 500 + static_cast<std::uint64_t>(d));
-    flagged += s.regressed + s.improved;
-    decisions_flagged += s.regressed + s.improved > 0 ? 1 : 0;
+    flagged += s.flagged();
+    decisions_flagged += s.flagged() > 0 ? 1 : 0;
   }
   EXPECT_LE(decisions_flagged, 1);
   EXPECT_LE(flagged, 1);
@@ -328,7 +378,10 @@ TEST(GateRule, PairsHoldFalseAlarmsAndCatchTenPercentThroughDrift) {
   EXPECT_GE(ten.regressed, 95) << "95% or more of a real 10% slowdown flagged";
   EXPECT_EQ(ten.unchanged + ten.improved, 0);
   const Simulated five = simulatePaired(100, 10, 0.05, 0.015, 32);
-  EXPECT_EQ(five.unchanged + five.improved, 0) << "5%: flagged or inconclusive, never unchanged";
+  EXPECT_EQ(five.unchanged + five.improved + five.faster, 0) << "5%: flagged or inconclusive, never unchanged";
+  // A change on the threshold clears it about half the time; "slower" says the rest is real too.
+  EXPECT_GE(five.regressed + five.slower, 95) << "regressed " << five.regressed << ", slower " << five.slower;
+  EXPECT_GE(five.slower, 20);
 }
 
 TEST(GateRule, AddingPairsToATargetKeepsItsCoverage) {
@@ -342,7 +395,7 @@ TEST(GateRule, AddingPairsToATargetKeepsItsCoverage) {
   int flagged = 0;
   for (int d = 0; d < 20; ++d) {
     const Simulated s = simulatePaired(26, 4, 0.0, 0.02, 600 + static_cast<std::uint64_t>(d), std::log1p(0.025), 16);
-    flagged += s.regressed + s.improved;
+    flagged += s.flagged();
   }
   EXPECT_LE(flagged, 1);
 }
