@@ -18,7 +18,7 @@ std::string method(const Comparison& c, const ComparisonOptions& o) {
   const bool pairs = c.unit == SamplingUnit::pairs;
   std::string m = pairs
                       ? "ratio current/base: exp of the 20% trimmed mean of the pairs' log ratios (each the "
-                        "median over their common rounds; untrimmed below 5 pairs), " + level +
+                        "median over their common rounds; untrimmed below " + std::to_string(kMinPairsToTrim) + " pairs), " + level +
                             " Yuen's t interval over pairs of launches (texbench ab)"
                       : "ratio current/base of medians, " + level + " bootstrap CI over " +
                             std::string(unitName(c.unit.value_or(SamplingUnit::frames)));

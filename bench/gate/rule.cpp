@@ -103,7 +103,7 @@ PairedInterval pairedInterval(std::span<const double> log_ratios, double level) 
   std::vector<double> d(log_ratios.begin(), log_ratios.end());
   std::sort(d.begin(), d.end());
   const std::size_t n = d.size();
-  const std::size_t g = n >= 5 ? static_cast<std::size_t>(std::floor(0.2 * static_cast<double>(n))) : 0;
+  const std::size_t g = n >= kMinPairsToTrim ? static_cast<std::size_t>(std::floor(0.2 * static_cast<double>(n))) : 0;
   const std::size_t h = n - 2 * g;
   double trimmed = 0;
   for (std::size_t i = g; i < n - g; ++i) trimmed += d[i];

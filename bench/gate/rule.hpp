@@ -78,8 +78,12 @@ RatioEstimate estimateRatio(const Clusters& base, const Clusters& current, const
 // independent samples of what frames cannot show: launch-to-launch variation. A shared machine
 // still catches a few pairs unevenly, so the centre is a 20% trimmed mean of the d_r and the
 // interval Yuen's: t with h - 1 degrees of freedom (h pairs left after trimming) times the
-// winsorised standard error. Below 5 pairs nothing is trimmed (Student's paired t). The ratio
-// is exp(centre); the p-values are the same test's.
+// winsorised standard error. Below kMinPairsToTrim pairs nothing is trimmed (Student's paired t
+// with n - 1 degrees of freedom): trimming one of five pairs each side left Yuen's t 2 degrees
+// of freedom, whose 95% quantile (4.30 against 2.78 untrimmed) kept a 4.4% slowdown of pom,
+// [1.025, 1.064] over 5 pairs, from passing the correction over 14 configs (docs/gate.md, "The
+// verdicts"). The ratio is exp(centre); the p-values are the same test's.
+inline constexpr std::size_t kMinPairsToTrim = 8;
 struct PairedInterval {
   double centre = 0;  // trimmed mean of the log ratios
   double half = 0;    // half-width at the level asked, log scale

@@ -336,8 +336,8 @@ TEST(GateRule, PairedRatioCancelsDriftAndFollowsTheT) {
   const double half = 3.182446 * 0.0115470 / 2;  // t(0.975, 3) * sd / sqrt(4)
   EXPECT_NEAR(std::log(t.high) - std::log(1.05), half, 1e-5);
   EXPECT_NEAR(pairedInterval(d, 0.95).half, half, 1e-5);
-  // From five pairs on, the outer 20% are trimmed: one launch caught by a 25% slowdown of the
-  // machine moves neither the centre nor, much, the interval.
+  // From kMinPairsToTrim (8) pairs on, the outer 20% are trimmed: one launch caught by a 25%
+  // slowdown of the machine moves neither the centre nor, much, the interval.
   const std::vector<double> clean{0.010, -0.010, 0.005, -0.005, 0.0, 0.002, -0.002, 0.008, -0.008, 0.001};
   std::vector<double> spoilt = clean;
   spoilt[3] = std::log(1.25);
@@ -346,6 +346,14 @@ TEST(GateRule, PairedRatioCancelsDriftAndFollowsTheT) {
   EXPECT_LT(std::abs(ps.centre), 0.005);
   EXPECT_LT(ps.half, 2 * pc.half);
   EXPECT_LT(ps.half, 0.02);
+  // Below it, Student's paired t over all of them: five pairs keep 4 degrees of freedom, where
+  // trimming one each side left Yuen's t 2 (t(0.975, 2) = 4.303 against t(0.975, 4) = 2.776).
+  const std::vector<double> five{0.040, 0.050, 0.045, 0.035, 0.055};
+  const PairedInterval p5 = pairedInterval(five, 0.95);
+  EXPECT_EQ(p5.df, 4);
+  EXPECT_NEAR(p5.centre, 0.045, 1e-12);
+  EXPECT_NEAR(p5.half, 2.776445 * 0.0079057 / std::sqrt(5.0), 1e-5);  // sd 0.0079057
+  EXPECT_EQ(pairedInterval(std::vector<double>(clean.begin(), clean.begin() + 8), 0.95).df, 5) << "8 pairs: 1 trimmed each end";
   // The reference's pairs are divided out pair by pair.
   const RatioEstimate n = estimatePairedRatio(cc, cc, &cb, &cc, 0.95);
   EXPECT_NEAR(n.ratio, 1 / 1.1, 1e-12);
