@@ -114,7 +114,7 @@ int abCommand(AbOptions& a) {
   if (!(a.target_ratio_ci >= 0 && a.target_ratio_ci < 1))
     throw UsageError("--target-ratio-ci is a fraction in [0, 1), e.g. 0.025 (0: always --repetitions pairs)");
   const std::vector<ConfigSpec> configs = selectConfigs(o);
-  runSettings(o);
+  RunSettings shared = runSettings(o);
   std::vector<Side> sides{{"base", a.base_exe, "", applySideArgs(o, "--base-args", a.base_args)},
                           {"current", a.current_exe.empty() ? selfExecutable() : a.current_exe, "",
                            applySideArgs(o, "--current-args", a.current_args)}};
@@ -144,6 +144,17 @@ int abCommand(AbOptions& a) {
     std::cerr << "texbench: ab: " << (base_batches ? "--current-exe" : "--base-exe")
               << " predates launches of several units (no --launch-per-unit in its `ab --help`): every unit gets "
                  "a pair of launches of its own, which is slower\n";
+  // --cpus auto: one look for both sides before either starts, since a pair shares its
+  // placement; a side that names its own --cpus keeps it.
+  if (const std::string placed = placeAutomatically(shared, "ab"); !placed.empty()) std::cerr << "texbench: " << placed << '\n';
+  for (std::size_t k = 0; k < sides.size(); ++k) {
+    RunSettings& s = side_settings[k];
+    if (!s.cpus_auto) continue;
+    s.auto_other_cpu = shared.auto_other_cpu;
+    s.cpus = shared.cpus;
+    if (s.lp_threads < 0) s.lp_threads = shared.lp_threads;
+    placementFlags(sides[k].options, s);
+  }
   MeasuringContext m = openMeasuringContext(o, side_settings[0]);
   for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
   // Only now, with every input checked, does anything reach the disk.

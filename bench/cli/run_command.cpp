@@ -37,6 +37,8 @@ int runSuiteCommand(const RunOptions& o) {
     turns->take();
   }
   if (o.count_steps && !isWorker(o)) noteUncountedTechniques(configs);
+  // Said whether --quiet or not: it changes what the frame times mean.
+  if (const std::string placed = placeAutomatically(s, "run"); !placed.empty()) std::cerr << "texbench: " << placed << '\n';
   MeasuringContext m = openMeasuringContext(o, s);
   if (turns) turns->give();
   const std::string dir = o.out.empty() ? defaultOutDir() : o.out;
@@ -69,7 +71,9 @@ int runSuiteCommand(const RunOptions& o) {
   if (launched) {
     m.context.reset();  // the children make their own; this one is not needed while they run
     LaunchPlan plan;
-    plan.sides.push_back({"", selfExecutable(), childArgs(o, m.trust.source, m.gpu_queries), dir + "/logs", s.image_dir});
+    RunOptions child = o;
+    placementFlags(child, s);  // the children keep to where this run was placed, without a look of their own
+    plan.sides.push_back({"", selfExecutable(), childArgs(child, m.trust.source, m.gpu_queries), dir + "/logs", s.image_dir});
     plan.repetitions = o.repetitions;
     plan.config_timeout_s = o.config_timeout;
     plan.seed = o.seed;

@@ -13,6 +13,7 @@
 
 #include "core/cpu_placement.hpp"
 #include "core/errors.hpp"
+#include "core/machine_load.hpp"
 #include "core/parse.hpp"
 #include "gl/offscreen_target.hpp"
 #include "report/machine.hpp"
@@ -65,7 +66,9 @@ void sideFlags(RunOptions& o, Visit& v) {
          "After the timed frames, count each ray march's steps per pixel (steps_* columns)");
   v.option("--lp-threads", o.lp_threads,
            "llvmpipe's rasteriser threads (sets LP_NUM_THREADS; 0: none, the calling thread draws)");
-  v.option("--cpus", o.cpus, "Pin the run (and its children) to these CPUs, e.g. 0 or 0-1,3 (sched_setaffinity)");
+  v.option("--cpus", o.cpus,
+           "Pin the run (and its children) to these CPUs, e.g. 0 or 0-1,3; auto (default): only where other "
+           "processes are busy before the first config, to the CPUs they leave; all: never");
 }
 // What is measured, the same on both sides of `ab`.
 template <class Visit>
@@ -220,8 +223,38 @@ RunSettings runSettings(const RunOptions& o) {
       throw UsageError("--lp-threads " + quoteValue(o.lp_threads) + " is not a thread count in 0..256");
     s.lp_threads = static_cast<int>(t);
   }
-  if (!o.cpus.empty()) s.cpus = parseCpuList("--cpus", o.cpus);
+  // A worker never looks for itself: its parent decided and says so with a list or "all".
+  if (o.cpus == "auto")
+    s.cpus_auto = !isWorker(o);
+  else if (!o.cpus.empty() && o.cpus != "all")
+    s.cpus = parseCpuList("--cpus", o.cpus);
   return s;
+}
+
+std::string placeAutomatically(RunSettings& s, const std::string& what) {
+  if (!s.cpus_auto) return "";
+  const LoadLook look = lookAtLoad(0.25);
+  s.auto_other_cpu = look.other_cpu;
+  const std::optional<Placement> p = choosePlacement(allowedCpus(), look.busy, look.other_cpu);
+  if (!p) return "";
+  s.cpus = p->cpus;
+  const bool threads_given = s.lp_threads >= 0;
+  if (!threads_given) s.lp_threads = p->lp_threads;
+  char seen[32];
+  std::snprintf(seen, sizeof seen, "%.2f", look.other_cpu);
+  const std::string drawing = threads_given ? "with --lp-threads " + std::to_string(s.lp_threads)
+                              : s.lp_threads == 0 ? "llvmpipe drawing in the calling thread"
+                                                  : "llvmpipe drawing with " + std::to_string(s.lp_threads) + " threads";
+  return what + ": other processes took " + seen + " cores before the first config: keeping to CPU" +
+         (p->cpus.size() > 1 ? "s " : " ") + cpuListText(p->cpus) + ", " + drawing +
+         " (--cpus auto; --cpus all never pins; frame times are not comparable with an unpinned run's)";
+}
+
+void placementFlags(RunOptions& o, const RunSettings& s) {
+  // Not pinned: no flag at all (a worker never looks for itself), which a baseline executable
+  // that predates "auto" and "all" takes too.
+  o.cpus = s.cpus.empty() ? "" : cpuListText(s.cpus);
+  o.lp_threads = s.lp_threads >= 0 ? std::to_string(s.lp_threads) : "";
 }
 
 std::vector<std::string> childArgs(const RunOptions& o, TimingSource source, bool gpu_queries) {
@@ -257,7 +290,9 @@ nlohmann::ordered_json settingsJson(const RunSettings& s) {
           {"fidelity", s.fidelity},
           {"count_steps", s.count_steps},
           {"lp_threads", s.lp_threads >= 0 ? nlohmann::ordered_json(s.lp_threads) : nlohmann::ordered_json()},
-          {"cpus", s.cpus}};
+          {"cpus", s.cpus},
+          {"cpus_auto", s.cpus_auto},
+          {"auto_other_cpu", s.auto_other_cpu}};
 }
 
 bool resolveGpuQueries(GpuQueryMode mode, const GlCapabilities& caps) {

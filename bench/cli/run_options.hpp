@@ -42,7 +42,7 @@ struct RunOptions {
   bool fidelity = false;
   bool count_steps = false;
   std::string lp_threads;  // "" leaves LP_NUM_THREADS as the environment has it
-  std::string cpus;        // "" leaves the affinity as it is
+  std::string cpus = "auto";  // "auto" (placeAutomatically), "all" or "" (the affinity as it is), or a list
   bool quiet = false;
   bool list = false;
   std::string filter;
@@ -84,6 +84,16 @@ void noteUncountedTechniques(const std::vector<ConfigSpec>& configs);
 
 // Every flag checked; throws UsageError naming the bad one.
 RunSettings runSettings(const RunOptions& o);
+
+// --cpus auto, before the first config and before the driver loads: looks at the machine for a
+// quarter of a second and, where other processes are busy, keeps the run to the CPUs they leave
+// (core/cpu_placement.hpp's choosePlacement), an --lp-threads given by hand kept. Returns the
+// line to say on stderr ("" where nothing is pinned). `what`: the command ("run", "ab").
+std::string placeAutomatically(RunSettings& s, const std::string& what);
+
+// The --cpus and --lp-threads a launched run's children get: the parent's decision, so that
+// no child looks for itself (no --cpus where the parent did not pin: a worker never looks).
+void placementFlags(RunOptions& o, const RunSettings& s);
 
 // The `texbench run` arguments every child of a launched run shares: the same selection and
 // settings, the parent's timing source (so no child repeats the calibration) and its resolved

@@ -2,10 +2,13 @@
 
 #include <sched.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
 #include "core/errors.hpp"
+#include "core/machine_load.hpp"
 #include "core/parse.hpp"
 
 namespace texbench {
@@ -37,6 +40,46 @@ std::vector<int> parseCpuList(std::string_view flag, std::string_view text) {
     pos = comma + 1;
   }
   return cpus;
+}
+
+std::optional<Placement> choosePlacement(const std::vector<int>& allowed, const std::map<int, double>& busy,
+                                         double other_cpu) {
+  if (other_cpu < kBusyOtherCpu || allowed.size() < 2) return std::nullopt;
+  const int taken = static_cast<int>(std::ceil(other_cpu - kBusyOtherCpu));
+  const int keep = std::max(1, static_cast<int>(allowed.size()) - std::max(taken, 1));
+  std::vector<int> order = allowed;
+  const auto share = [&](int cpu) {
+    const auto it = busy.find(cpu);
+    return it == busy.end() ? 0.0 : it->second;
+  };
+  // The least busy first; among equals the lower number (stable over the ascending list).
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return share(a) < share(b); });
+  Placement p;
+  p.cpus.assign(order.begin(), order.begin() + keep);
+  std::sort(p.cpus.begin(), p.cpus.end());
+  p.lp_threads = keep == 1 ? 0 : keep;
+  return p;
+}
+
+std::vector<int> allowedCpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  std::vector<int> cpus;
+  if (sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+  for (int c = 0; c < CPU_SETSIZE; ++c)
+    if (CPU_ISSET(c, &set)) cpus.push_back(c);
+  return cpus;
+}
+
+std::string cpuListText(const std::vector<int>& cpus) {
+  std::string out;
+  for (std::size_t i = 0; i < cpus.size();) {
+    std::size_t j = i;
+    while (j + 1 < cpus.size() && cpus[j + 1] == cpus[j] + 1) ++j;
+    out += (out.empty() ? "" : ",") + std::to_string(cpus[i]) + (j > i ? "-" + std::to_string(cpus[j]) : "");
+    i = j + 1;
+  }
+  return out;
 }
 
 void pinToCpus(const std::vector<int>& cpus) {

@@ -3,6 +3,9 @@
 // after it) and how many rasteriser threads llvmpipe starts (LP_NUM_THREADS, read when the
 // driver loads). On a shared machine pinning both keeps a config's frames from moving with
 // whatever else takes a core (docs/timing.md, "Busy machines").
+#include <map>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -11,6 +14,27 @@ namespace texbench {
 // "0", "0,2", "0-3", "0-1,3": ascending CPU numbers without repeats; throws UsageError naming
 // `flag` on anything else.
 std::vector<int> parseCpuList(std::string_view flag, std::string_view text);
+
+// --cpus auto (run's and ab's default): where the look before the first config (lookAtLoad)
+// saw other processes take kBusyOtherCpu cores or more, the run keeps to the CPUs they leave:
+// as many as the machine has less the cores they took (rounded up from a quarter past a whole
+// one: 0.3 and 1.2 take one, 1.3 two), at least one, the least busy of the look; llvmpipe then
+// draws with as many threads as CPUs kept, in the calling thread where one is kept. Beside one
+// spinning core on two, that is texbench on one core and the spinner moved to the other, which
+// held a paired ratio within 2.1% where unpinned runs spread by up to 16.9% (docs/timing.md).
+// None where the machine is quiet, the look failed, or there is one CPU to use.
+struct Placement {
+  std::vector<int> cpus;
+  int lp_threads = 0;
+};
+std::optional<Placement> choosePlacement(const std::vector<int>& allowed, const std::map<int, double>& busy,
+                                         double other_cpu);
+
+// The CPUs this process may run on now (sched_getaffinity), ascending.
+std::vector<int> allowedCpus();
+
+// "0", "0-1,3": a CPU list as --cpus takes it.
+std::string cpuListText(const std::vector<int>& cpus);
 
 // Restricts this process (and what it starts later) to `cpus`; throws EnvironmentError when
 // the kernel refuses (a CPU this machine does not have or may not use).

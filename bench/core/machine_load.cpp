@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace texbench {
@@ -49,6 +50,42 @@ std::optional<CpuTicks> parseProcStat(std::string_view text) {
   t.busy = v[0] + v[1] + v[2] + v[5] + v[6] + v[7];
   t.total = t.busy + v[3] + v[4];
   return t;
+}
+
+std::map<int, CpuTicks> parseProcStatCpus(std::string_view text) {
+  std::map<int, CpuTicks> out;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    const std::size_t end = std::min(text.find('\n', pos), text.size());
+    const std::string_view line = text.substr(pos, end - pos);
+    pos = end + 1;
+    if (line.size() < 5 || !line.starts_with("cpu") || line[3] < '0' || line[3] > '9') continue;
+    int n = 0;
+    const auto [after, ec] = std::from_chars(line.data() + 3, line.data() + line.size(), n);
+    if (ec != std::errc() || after == line.data() + line.size() || *after != ' ') continue;
+    // The same fields as the aggregate line: parse it as one.
+    const std::string as_total = "cpu " + std::string(line.substr(static_cast<std::size_t>(after - line.data())));
+    if (const std::optional<CpuTicks> t = parseProcStat(as_total)) out[n] = *t;
+  }
+  return out;
+}
+
+LoadLook lookAtLoad(double seconds) {
+  LoadLook look;
+  const std::string before = slurp("/proc/stat");
+  LoadMeter meter;
+  meter.begin();
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  meter.end();
+  const std::string after = slurp("/proc/stat");
+  look.other_cpu = meter.result().other_cpu;
+  const std::map<int, CpuTicks> a = parseProcStatCpus(before), b = parseProcStatCpus(after);
+  for (const auto& [cpu, t] : b) {
+    const auto it = a.find(cpu);
+    if (it == a.end() || t.total <= it->second.total) continue;
+    look.busy[cpu] = static_cast<double>(t.busy - it->second.busy) / static_cast<double>(t.total - it->second.total);
+  }
+  return look;
 }
 
 std::optional<double> parseLoadAvg(std::string_view text) {

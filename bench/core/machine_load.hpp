@@ -4,6 +4,7 @@
 // it; recording it per config lets a reader (and the run's own warning) tell a slow config
 // from a crowded one. Linux's /proc; unknown (-1) where it cannot be read.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -24,6 +25,8 @@ struct CpuTicks {
   std::uint64_t busy = 0, total = 0;
 };
 std::optional<CpuTicks> parseProcStat(std::string_view text);
+// Each "cpuN" line of /proc/stat, by N (lines that do not parse are left out).
+std::map<int, CpuTicks> parseProcStatCpus(std::string_view text);
 // The first field of /proc/loadavg.
 std::optional<double> parseLoadAvg(std::string_view text);
 
@@ -31,6 +34,15 @@ std::optional<double> parseLoadAvg(std::string_view text);
 // process's own (every thread's), per second of wall time; never below 0 (the kernel's tick
 // accounting and rusage disagree by a tick or two).
 double otherCpu(double machine_busy_s, double own_cpu_s, double wall_s);
+
+// A look at the machine before anything is measured (this process asleep for `seconds`): the
+// cores other processes took, and each CPU's busy share (0..1) of the look. other_cpu is -1
+// where /proc/stat cannot be read.
+struct LoadLook {
+  double other_cpu = -1;
+  std::map<int, double> busy;
+};
+LoadLook lookAtLoad(double seconds);
 
 // Configs measured while other processes took kBusyOtherCpu cores or more, and the worst.
 struct BusyTally {

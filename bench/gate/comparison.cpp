@@ -63,9 +63,32 @@ namespace {
 
 using ResultIndex = std::map<std::string, const ConfigResult*>;
 
+// Where a run's threads ran: llvmpipe's rasteriser threads and how many CPUs it kept to
+// (meta.json settings lp_threads and cpus; --cpus auto pins a run on a busy machine, and one
+// core's frames take about twice as long as two's).
+std::string placementText(const nlohmann::ordered_json& meta) {
+  const auto settings = meta.find("settings");
+  if (settings == meta.end() || !settings->is_object()) return "as the environment had it";
+  const auto threads = settings->find("lp_threads");
+  const auto cpus = settings->find("cpus");
+  const std::size_t n = cpus != settings->end() && cpus->is_array() ? cpus->size() : 0;
+  const std::string t = threads != settings->end() && threads->is_number_integer()
+                            ? std::to_string(threads->get<int>()) + " llvmpipe threads"
+                            : "llvmpipe's own thread count";
+  return t + (n == 0 ? " on every CPU" : " on " + std::to_string(n) + (n == 1 ? " CPU" : " CPUs"));
+}
+
 // Stage 1: the keys that must agree. Throws unless mismatches are allowed; returns those allowed.
 std::vector<std::string> checkLikeWithLike(const RunData& base, const RunData& current, bool allow_mismatch) {
   std::vector<std::string> mismatches;
+  if (const std::string a = placementText(base.meta), b = placementText(current.meta); a != b) {
+    const std::string what = "placement (" + b + " against the base's " + a + ")";
+    if (!allow_mismatch)
+      throw UsageError("the runs differ in " + what + "; frame times of a pinned run and an unpinned one differ "
+                       "(--cpus auto pins on a busy machine): measure both alike, e.g. with --cpus all, or pass "
+                       "--allow-mismatch");
+    mismatches.push_back(what);
+  }
   for (const char* key : {"renderer", "version", "backend", "width", "height"}) {
     const std::string a = metaText(base.meta, key), b = metaText(current.meta, key);
     if (a == b) continue;

@@ -47,6 +47,11 @@ struct RunSettings {
   bool count_steps = false;  // after the timed frames, one counting frame per ray-march config
   int lp_threads = -1;       // LP_NUM_THREADS set for the driver (-1: the environment's)
   std::vector<int> cpus;     // the CPUs the process is pinned to (empty: not pinned)
+  // --cpus auto (the default): cpus and lp_threads are decided before the first config from a
+  // look at the machine (cli/run_options.hpp's placeAutomatically); what the look saw (cores
+  // other processes took, -1 before it or where it could not look) is recorded beside them.
+  bool cpus_auto = false;
+  double auto_other_cpu = -1;
   // Where inputs that cost seconds to derive (cone maps) are kept for the next process of the
   // same executable: a launched run's children share one per side; "" derives them here.
   std::string input_cache_dir;

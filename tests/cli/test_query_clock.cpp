@@ -97,8 +97,9 @@ TEST_F(QueryClock, EveryOutputSaysGpuQueryAndGpuTimeNeverExceedsWallTime) {
 }
 
 TEST_F(QueryClock, CompareJudgesQueryTimedRunsOnTheQueryClock) {
-  ASSERT_EQ(run(path("a")).exit_code, 0);
-  ASSERT_EQ(run(path("b"), {"--seed", "2"}).exit_code, 0);
+  // Never pinned: a busy moment before one of them (tests run two at a time) would pin it alone.
+  ASSERT_EQ(run(path("a"), {"--cpus", "all"}).exit_code, 0);
+  ASSERT_EQ(run(path("b"), {"--seed", "2", "--cpus", "all"}).exit_code, 0);
   const CommandResult c = runTexbench({"compare", path("a"), path("b"), "--format", "json"}, {}, 60);
   ASSERT_TRUE(c.exit_code == 0 || c.exit_code == 1) << c.err;
   const nlohmann::json j = nlohmann::json::parse(c.out);

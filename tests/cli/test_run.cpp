@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sched.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -176,6 +177,60 @@ TEST_F(Run, EachConfigRecordsTheMachinesLoadAndABusyMachineIsWarnedOf) {
   EXPECT_NE(r.err.find("1 of 1 configs"), std::string::npos) << r.err;
   const auto j = readJson(path("busy/results.json"));
   EXPECT_NEAR(j["benchmarks"][0]["other_cpu"].get<double>(), other, 1e-4) << "a numeric counter as well";
+}
+
+// The CPUs this test may use (texbench sees the same affinity).
+std::size_t usableCpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  return sched_getaffinity(0, sizeof set, &set) == 0 ? static_cast<std::size_t>(CPU_COUNT(&set)) : 1;
+}
+
+TEST_F(Run, AutoPlacementPinsBesideASpinnerAndTheChildrenFollow) {
+  if (usableCpus() < 2) GTEST_SKIP() << "one CPU: nothing to keep clear of";
+  const std::string suite = write("one.suite", "phong:mesh=sphere:tess=8:view=45\n");
+  const pid_t spinner = fork();
+  ASSERT_GE(spinner, 0);
+  if (spinner == 0) {
+    volatile unsigned spins = 0;
+    while (true) spins = spins + 1;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const std::vector<std::string> quick{"--suite", suite, "--size", "32x32", "--min-time", "0.05", "--max-time", "0.1",
+                                       "--quiet"};
+  std::vector<std::string> pinned_args{"run", "--out", path("auto"), "--repetitions", "2"};
+  pinned_args.insert(pinned_args.end(), quick.begin(), quick.end());
+  const CommandResult pinned = runTexbench(pinned_args, {}, 120);
+  std::vector<std::string> all_args{"run", "--out", path("all"), "--cpus", "all"};
+  all_args.insert(all_args.end(), quick.begin(), quick.end());
+  const CommandResult all = runTexbench(all_args, {}, 120);
+  kill(spinner, SIGKILL);
+  waitpid(spinner, nullptr, 0);
+  ASSERT_EQ(pinned.exit_code, 0) << pinned.err;
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  // The default looked, saw the spinner, kept to the CPUs it leaves, and said so (--quiet or not).
+  const auto meta = readJson(path("auto/meta.json"));
+  const auto& s = meta["settings"];
+  EXPECT_TRUE(s["cpus_auto"].get<bool>());
+  EXPECT_GE(s["auto_other_cpu"].get<double>(), 0.25);
+  ASSERT_EQ(s["cpus"].size(), usableCpus() - 1) << s.dump();
+  EXPECT_EQ(s["lp_threads"], s["cpus"].size() == 1 ? 0 : static_cast<int>(s["cpus"].size()));
+  EXPECT_NE(pinned.err.find("texbench: run: other processes took "), std::string::npos) << pinned.err;
+  EXPECT_NE(pinned.err.find("(--cpus auto; --cpus all never pins"), std::string::npos) << pinned.err;
+  // Its launches measured where it was placed, without a look of their own.
+  EXPECT_EQ(meta["child_settings"]["cpus"], s["cpus"]) << meta["child_settings"].dump();
+  EXPECT_EQ(meta["child_settings"]["lp_threads"], s["lp_threads"]);
+  EXPECT_FALSE(meta["child_settings"]["cpus_auto"].get<bool>());
+  // --cpus all: never pinned, no look.
+  const auto all_meta = readJson(path("all/meta.json"));
+  const auto& a = all_meta["settings"];
+  EXPECT_TRUE(a["cpus"].empty());
+  EXPECT_FALSE(a["cpus_auto"].get<bool>());
+  EXPECT_EQ(all.err.find("keeping to"), std::string::npos) << all.err;
+  // A pinned run and an unpinned one are not compared as like with like.
+  const CommandResult c = runTexbench({"compare", path("all"), path("auto")}, {}, 60);
+  EXPECT_EQ(c.exit_code, 2) << c.out;
+  EXPECT_NE(c.err.find("the runs differ in placement"), std::string::npos) << c.err;
 }
 
 TEST_F(Run, BadPlacementIsRefusedBeforeAnythingIsWritten) {

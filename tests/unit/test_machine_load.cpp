@@ -109,6 +109,51 @@ TEST(CpuPlacement, CpuListsParseAndBadOnesAreRefusedByName) {
   }
 }
 
+TEST(CpuPlacement, AutoKeepsToTheCpusOtherProcessesLeave) {
+  // Quiet (below a quarter of a core), unknown (-1) or one CPU to use: nothing pinned.
+  EXPECT_FALSE(choosePlacement({0, 1}, {}, 0.24));
+  EXPECT_FALSE(choosePlacement({0, 1}, {}, -1));
+  EXPECT_FALSE(choosePlacement({3}, {{3, 1.0}}, 1.0));
+  // One spinning core of two: the other one, llvmpipe in the calling thread.
+  const auto one = choosePlacement({0, 1}, {{0, 1.0}, {1, 0.02}}, 0.98);
+  ASSERT_TRUE(one);
+  EXPECT_EQ(one->cpus, std::vector<int>({1}));
+  EXPECT_EQ(one->lp_threads, 0);
+  // Equally busy: the lower number.
+  EXPECT_EQ(choosePlacement({0, 1}, {{0, 0.5}, {1, 0.5}}, 1.0)->cpus, std::vector<int>({0}));
+  // Eight CPUs: 0.3 and 1.2 cores take one (seven kept, seven threads), 1.3 two, 9 all but one.
+  const std::vector<int> eight{0, 1, 2, 3, 4, 5, 6, 7};
+  const std::map<int, double> busy{{2, 0.9}, {5, 0.4}, {6, 0.1}};
+  EXPECT_EQ(choosePlacement(eight, busy, 0.3)->cpus, std::vector<int>({0, 1, 3, 4, 5, 6, 7}));
+  EXPECT_EQ(choosePlacement(eight, busy, 0.3)->lp_threads, 7);
+  EXPECT_EQ(choosePlacement(eight, busy, 1.2)->cpus.size(), 7u);
+  EXPECT_EQ(choosePlacement(eight, busy, 1.3)->cpus, std::vector<int>({0, 1, 3, 4, 6, 7}));
+  EXPECT_EQ(choosePlacement(eight, busy, 9)->cpus, std::vector<int>({0}));
+  // The list as --cpus takes it back.
+  EXPECT_EQ(cpuListText({0, 1, 3, 4, 5, 7}), "0-1,3-5,7");
+  EXPECT_EQ(parseCpuList("--cpus", cpuListText({0, 1, 3, 4, 5, 7})), std::vector<int>({0, 1, 3, 4, 5, 7}));
+  EXPECT_EQ(cpuListText({2}), "2");
+}
+
+TEST(MachineLoad, EachCpuLineOfProcStat) {
+  const auto cpus = parseProcStatCpus(
+      "cpu  10 0 5 100 0 0 0 0 0 0\ncpu0 4 0 2 50 0 0 0 0 0 0\ncpu1 6 0 3 50 1 0 0 0 0 0\ncpux 1 2 3 4\n"
+      "intr 12345\ncpu12 1 1 1 1\n");
+  ASSERT_EQ(cpus.size(), 3u);
+  EXPECT_EQ(cpus.at(0).busy, 6u);
+  EXPECT_EQ(cpus.at(0).total, 56u);
+  EXPECT_EQ(cpus.at(1).total, 60u) << "iowait counts as not busy";
+  EXPECT_EQ(cpus.at(12).busy, 3u);
+  EXPECT_TRUE(parseProcStatCpus("garbage").empty());
+  // The look itself: this process asleep, every CPU's share between 0 and 1.
+  const LoadLook look = lookAtLoad(0.05);
+  EXPECT_GE(look.other_cpu, 0);
+  for (const auto& [cpu, share] : look.busy) {
+    EXPECT_GE(share, 0) << cpu;
+    EXPECT_LE(share, 1) << cpu;
+  }
+}
+
 TEST(CpuPlacement, PinningToTheFirstCpuHoldsForTheProcess) {
   cpu_set_t before;
   ASSERT_EQ(sched_getaffinity(0, sizeof before, &before), 0);
