@@ -149,10 +149,13 @@ int abCommand(AbOptions& a) {
   if (const std::string placed = placeAutomatically(shared, "ab"); !placed.empty()) std::cerr << "texbench: " << placed << '\n';
   for (std::size_t k = 0; k < sides.size(); ++k) {
     RunSettings& s = side_settings[k];
-    if (!s.cpus_auto) continue;
-    s.auto_other_cpu = shared.auto_other_cpu;
-    s.cpus = shared.cpus;
-    if (s.lp_threads < 0) s.lp_threads = shared.lp_threads;
+    if (s.cpus_auto) {
+      s.auto_other_cpu = shared.auto_other_cpu;
+      s.cpus = shared.cpus;
+      if (s.lp_threads < 0) s.lp_threads = shared.lp_threads;
+    }
+    // The children get the placement as decided ("all" as no flag, which a baseline that
+    // predates it takes too).
     placementFlags(sides[k].options, s);
   }
   MeasuringContext m = openMeasuringContext(o, side_settings[0]);

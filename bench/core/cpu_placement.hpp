@@ -20,9 +20,10 @@ std::vector<int> parseCpuList(std::string_view flag, std::string_view text);
 // as many as the machine has less the cores they took (rounded up from a quarter past a whole
 // one: 0.3 and 1.2 take one, 1.3 two), at least one, the least busy of the look; llvmpipe then
 // draws with as many threads as CPUs kept, in the calling thread where one is kept. Beside one
-// spinning core on two, that is texbench on one core and the spinner moved to the other, which
-// held a paired ratio within 2.1% where unpinned runs spread by up to 16.9% (docs/timing.md).
-// None where the machine is quiet, the look failed, or there is one CPU to use.
+// spinning core on two, that is texbench on one core and the spinner left the other: issue 29
+// saw unpinned runs of a paired ratio spread by up to 16.9% and pinned ones by 2.1% at most
+// (docs/timing.md, "Busy machines", has both and this default's figures). None where the
+// machine is quiet, the look failed, or there is one CPU to use.
 struct Placement {
   std::vector<int> cpus;
   int lp_threads = 0;
