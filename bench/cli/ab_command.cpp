@@ -146,7 +146,7 @@ int abCommand(AbOptions& a) {
                  "a pair of launches of its own, which is slower\n";
   // --cpus auto: one look for both sides before either starts, since a pair shares its
   // placement; a side that names its own --cpus keeps it.
-  if (const std::string placed = placeAutomatically(shared, "ab"); !placed.empty()) std::cerr << "texbench: " << placed << '\n';
+  const std::string placed = placeAutomatically(shared, "ab");
   for (std::size_t k = 0; k < sides.size(); ++k) {
     RunSettings& s = side_settings[k];
     if (s.cpus_auto) {
@@ -163,6 +163,8 @@ int abCommand(AbOptions& a) {
   // Only now, with every input checked, does anything reach the disk.
   const std::string dir = o.out.empty() ? defaultOutDir("reports/ab") : o.out;
   makeRunDir(dir, false, true);
+  // Said once every input has passed (as run says it).
+  if (!placed.empty() && !o.quiet) std::cerr << "texbench: " << placed << '\n';
   const std::string id = pairId();
   std::vector<std::unique_ptr<RunWriter>> writers;
   LaunchPlan plan;
@@ -249,6 +251,7 @@ int abCommand(AbOptions& a) {
   }
   // Never silent, --quiet or not (counted over both directories' configs).
   if (busy.busy > 0) std::cerr << "texbench: ab: " << busy.warning(static_cast<int>(2 * configs.size())) << '\n';
+  if (!placed.empty() && o.quiet) std::cerr << "texbench: " << placed << '\n';
   return stop.stopped() ? 130 : 0;
 }
 

@@ -37,8 +37,7 @@ int runSuiteCommand(const RunOptions& o) {
     turns->take();
   }
   if (o.count_steps && !isWorker(o)) noteUncountedTechniques(configs);
-  // Said whether --quiet or not: it changes what the frame times mean.
-  if (const std::string placed = placeAutomatically(s, "run"); !placed.empty()) std::cerr << "texbench: " << placed << '\n';
+  const std::string placed = placeAutomatically(s, "run");
   MeasuringContext m = openMeasuringContext(o, s);
   if (turns) turns->give();
   const std::string dir = o.out.empty() ? defaultOutDir() : o.out;
@@ -48,6 +47,9 @@ int runSuiteCommand(const RunOptions& o) {
   s.gpu_queries = m.gpu_queries;
   const bool launched = !isWorker(o) && (o.isolate || o.repetitions > 1);
   RunWriter writer(dir, runMeta(o, m, s, configs.size(), launched));
+  // Said once every input has passed (a refusal stays one line): here, or with --quiet after the
+  // run, beside the busy warning, since it changes what the frame times mean.
+  if (!placed.empty() && !o.quiet) std::cerr << "texbench: " << placed << '\n';
 
   const StopOnSignal stop;
   const auto start = Clock::now();
@@ -102,6 +104,7 @@ int runSuiteCommand(const RunOptions& o) {
   }
   // Never silent, --quiet or not: a busy machine moves every number the run wrote.
   if (!isWorker(o) && busy.busy > 0) std::cerr << "texbench: " << busy.warning(static_cast<int>(configs.size())) << '\n';
+  if (!placed.empty() && o.quiet) std::cerr << "texbench: " << placed << '\n';
   if (stop.stopped()) return 130;
   if (o.plots && !isWorker(o)) {
     const PlotOutcome plots = drawPlots(dir);

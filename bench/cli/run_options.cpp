@@ -290,9 +290,7 @@ nlohmann::ordered_json settingsJson(const RunSettings& s) {
           {"fidelity", s.fidelity},
           {"count_steps", s.count_steps},
           {"lp_threads", s.lp_threads >= 0 ? nlohmann::ordered_json(s.lp_threads) : nlohmann::ordered_json()},
-          {"cpus", s.cpus},
-          {"cpus_auto", s.cpus_auto},
-          {"auto_other_cpu", s.auto_other_cpu}};
+          {"cpus", s.cpus}};
 }
 
 bool resolveGpuQueries(GpuQueryMode mode, const GlCapabilities& caps) {
@@ -352,6 +350,11 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, c
   meta["count_steps"] = o.count_steps;
   if (launched) meta["config_timeout_s"] = o.config_timeout;
   meta["settings"] = settingsJson(s);
+  // How settings.cpus and lp_threads came about (a launched run's children are told them, so
+  // their settings are the parent's and this is the parent's alone).
+  meta["placement"] = {{"mode", s.cpus_auto ? "auto" : s.cpus.empty() ? "all" : "list"},
+                       {"pinned", !s.cpus.empty()},
+                       {"other_cpu", s.auto_other_cpu}};
   meta["command_line"] = o.argv;
   meta["executable"] = o.argv.empty() ? "" : o.argv.front();
   return meta;

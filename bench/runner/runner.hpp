@@ -49,7 +49,8 @@ struct RunSettings {
   std::vector<int> cpus;     // the CPUs the process is pinned to (empty: not pinned)
   // --cpus auto (the default): cpus and lp_threads are decided before the first config from a
   // look at the machine (cli/run_options.hpp's placeAutomatically); what the look saw (cores
-  // other processes took, -1 before it or where it could not look) is recorded beside them.
+  // other processes took, -1 before it or where it could not look) goes to meta.json's
+  // "placement", not "settings", which a launched run's children share with it.
   bool cpus_auto = false;
   double auto_other_cpu = -1;
   // Where inputs that cost seconds to derive (cone maps) are kept for the next process of the

@@ -211,21 +211,21 @@ TEST_F(Run, AutoPlacementPinsBesideASpinnerAndTheChildrenFollow) {
   // The default looked, saw the spinner, kept to the CPUs it leaves, and said so (--quiet or not).
   const auto meta = readJson(path("auto/meta.json"));
   const auto& s = meta["settings"];
-  EXPECT_TRUE(s["cpus_auto"].get<bool>());
-  EXPECT_GE(s["auto_other_cpu"].get<double>(), 0.25);
+  EXPECT_EQ(meta["placement"]["mode"], "auto");
+  EXPECT_TRUE(meta["placement"]["pinned"].get<bool>());
+  EXPECT_GE(meta["placement"]["other_cpu"].get<double>(), 0.25);
   ASSERT_EQ(s["cpus"].size(), usableCpus() - 1) << s.dump();
   EXPECT_EQ(s["lp_threads"], s["cpus"].size() == 1 ? 0 : static_cast<int>(s["cpus"].size()));
   EXPECT_NE(pinned.err.find("texbench: run: other processes took "), std::string::npos) << pinned.err;
   EXPECT_NE(pinned.err.find("(--cpus auto; --cpus all never pins"), std::string::npos) << pinned.err;
-  // Its launches measured where it was placed, without a look of their own.
-  EXPECT_EQ(meta["child_settings"]["cpus"], s["cpus"]) << meta["child_settings"].dump();
-  EXPECT_EQ(meta["child_settings"]["lp_threads"], s["lp_threads"]);
-  EXPECT_FALSE(meta["child_settings"]["cpus_auto"].get<bool>());
+  // Its launches measured where it was placed, without a look of their own: their settings are
+  // its settings.
+  EXPECT_EQ(meta["child_settings"], s) << meta["child_settings"].dump();
   // --cpus all: never pinned, no look.
   const auto all_meta = readJson(path("all/meta.json"));
-  const auto& a = all_meta["settings"];
-  EXPECT_TRUE(a["cpus"].empty());
-  EXPECT_FALSE(a["cpus_auto"].get<bool>());
+  EXPECT_TRUE(all_meta["settings"]["cpus"].empty());
+  EXPECT_EQ(all_meta["placement"]["mode"], "all");
+  EXPECT_EQ(all_meta["placement"]["other_cpu"], -1) << "no look";
   EXPECT_EQ(all.err.find("keeping to"), std::string::npos) << all.err;
   // A pinned run and an unpinned one are not compared as like with like.
   const CommandResult c = runTexbench({"compare", path("all"), path("auto")}, {}, 60);
