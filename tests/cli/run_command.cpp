@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fcntl.h>
+#include <sched.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -154,6 +155,28 @@ std::size_t col(const std::vector<std::string>& header, const std::string& name)
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());
   return args;
+}
+
+SpinningCore::SpinningCore() : pid_(fork()) {
+  if (pid_ == 0) {
+    volatile unsigned spins = 0;
+    while (true) spins = spins + 1;
+  }
+}
+
+SpinningCore::~SpinningCore() { stop(); }
+
+void SpinningCore::stop() {
+  if (pid_ <= 0) return;
+  kill(pid_, SIGKILL);
+  waitpid(pid_, nullptr, 0);
+  pid_ = -1;
+}
+
+std::size_t usableCpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  return sched_getaffinity(0, sizeof set, &set) == 0 ? static_cast<std::size_t>(CPU_COUNT(&set)) : 1;
 }
 
 }  // namespace texbench::testing

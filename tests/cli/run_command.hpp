@@ -48,6 +48,25 @@ std::size_t col(const std::vector<std::string>& header, const std::string& name)
 // `args` followed by `more`: a command line from shared pieces.
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more);
 
+// A child process that spins on one core for as long as it lives: the busy neighbour of the
+// load and placement tests. Killed and reaped when it goes out of scope; `started()` is false
+// where fork failed.
+class SpinningCore {
+ public:
+  SpinningCore();
+  ~SpinningCore();
+  SpinningCore(const SpinningCore&) = delete;
+  SpinningCore& operator=(const SpinningCore&) = delete;
+  bool started() const { return pid_ > 0; }
+  void stop();  // kill and reap it now (the destructor's work, earlier)
+
+ private:
+  int pid_ = -1;
+};
+
+// The CPUs this test process may use (texbench started from it sees the same affinity).
+std::size_t usableCpus();
+
 // The bad-input contract: not killed, exit 2, nothing on stdout, exactly one line on stderr
 // starting "texbench: " and containing `needle`.
 void expectUsageError(const CommandResult& r, const std::string& needle);

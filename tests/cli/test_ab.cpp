@@ -5,11 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sched.h>
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -307,27 +304,19 @@ TEST_F(Ab, SigintStopsBothSidesAndLeavesTheirFilesWhole) {
 // every launch told them (never "auto", never a look of its own; a baseline that predates
 // "auto" takes a list).
 TEST_F(Ab, BusyAtTheStartBothSidesKeepToTheSameCpus) {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  ASSERT_EQ(sched_getaffinity(0, sizeof set, &set), 0);
-  if (CPU_COUNT(&set) < 2) GTEST_SKIP() << "one CPU: nothing to keep clear of";
+  if (usableCpus() < 2) GTEST_SKIP() << "one CPU: nothing to keep clear of";
   const std::string suite = write("one.suite", "phong:mesh=sphere:tess=8:view=45\n");
   const std::string log = path("args.log");
   const std::string base = wrappedTexbench("base", "", log);
-  const pid_t spinner = fork();
-  ASSERT_GE(spinner, 0);
-  if (spinner == 0) {
-    volatile unsigned spins = 0;
-    while (true) spins = spins + 1;
-  }
+  SpinningCore spinner;
+  ASSERT_TRUE(spinner.started());
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const CommandResult r = abWithBase(base, suite, "0.05", "0.1");
-  kill(spinner, SIGKILL);
-  waitpid(spinner, nullptr, 0);
+  spinner.stop();
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("texbench: ab: other processes took "), std::string::npos) << r.err;
   const nlohmann::json b = readJson(path("ab/base/meta.json")), c = readJson(path("ab/current/meta.json"));
-  EXPECT_EQ(b["settings"]["cpus"].size(), static_cast<std::size_t>(CPU_COUNT(&set) - 1)) << b["settings"].dump();
+  EXPECT_EQ(b["settings"]["cpus"].size(), usableCpus() - 1) << b["settings"].dump();
   EXPECT_EQ(b["settings"]["cpus"], c["settings"]["cpus"]) << "a pair shares its placement";
   EXPECT_EQ(b["settings"]["lp_threads"], c["settings"]["lp_threads"]);
   EXPECT_EQ(b["child_settings"]["cpus"], b["settings"]["cpus"]) << "the launches kept to it";

@@ -3,9 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include <sched.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -156,16 +154,11 @@ TEST_F(Run, EachConfigRecordsTheMachinesLoadAndABusyMachineIsWarnedOf) {
   const std::string suite = write("one.suite", "phong:mesh=sphere:tess=16:view=45\n");
   // A child spinning beside the run takes most of a core from it: other_cpu shows it, and the
   // run says so on stderr although --quiet.
-  const pid_t spinner = fork();
-  ASSERT_GE(spinner, 0);
-  if (spinner == 0) {
-    volatile unsigned spins = 0;
-    while (true) spins = spins + 1;
-  }
+  SpinningCore spinner;
+  ASSERT_TRUE(spinner.started());
   const CommandResult r = runTexbench({"run", "--suite", suite, "--out", path("busy"), "--size", "48x48", "--min-time",
                                        "0.6", "--max-time", "1", "--quiet"}, {}, 120);
-  kill(spinner, SIGKILL);
-  waitpid(spinner, nullptr, 0);
+  spinner.stop();
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = readCsv(path("busy/results.csv"));
   ASSERT_EQ(rows.size(), 2u);
@@ -179,22 +172,11 @@ TEST_F(Run, EachConfigRecordsTheMachinesLoadAndABusyMachineIsWarnedOf) {
   EXPECT_NEAR(j["benchmarks"][0]["other_cpu"].get<double>(), other, 1e-4) << "a numeric counter as well";
 }
 
-// The CPUs this test may use (texbench sees the same affinity).
-std::size_t usableCpus() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  return sched_getaffinity(0, sizeof set, &set) == 0 ? static_cast<std::size_t>(CPU_COUNT(&set)) : 1;
-}
-
 TEST_F(Run, AutoPlacementPinsBesideASpinnerAndTheChildrenFollow) {
   if (usableCpus() < 2) GTEST_SKIP() << "one CPU: nothing to keep clear of";
   const std::string suite = write("one.suite", "phong:mesh=sphere:tess=8:view=45\n");
-  const pid_t spinner = fork();
-  ASSERT_GE(spinner, 0);
-  if (spinner == 0) {
-    volatile unsigned spins = 0;
-    while (true) spins = spins + 1;
-  }
+  SpinningCore spinner;
+  ASSERT_TRUE(spinner.started());
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   const std::vector<std::string> quick{"--suite", suite, "--size", "32x32", "--min-time", "0.05", "--max-time", "0.1",
                                        "--quiet"};
@@ -204,8 +186,7 @@ TEST_F(Run, AutoPlacementPinsBesideASpinnerAndTheChildrenFollow) {
   std::vector<std::string> all_args{"run", "--out", path("all"), "--cpus", "all"};
   all_args.insert(all_args.end(), quick.begin(), quick.end());
   const CommandResult all = runTexbench(all_args, {}, 120);
-  kill(spinner, SIGKILL);
-  waitpid(spinner, nullptr, 0);
+  spinner.stop();
   ASSERT_EQ(pinned.exit_code, 0) << pinned.err;
   ASSERT_EQ(all.exit_code, 0) << all.err;
   // The default looked, saw the spinner, kept to the CPUs it leaves, and said so (--quiet or not).
