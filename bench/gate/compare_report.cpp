@@ -13,6 +13,14 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
+// The timing verdicts that fail this gate, regressed first (--fail-on adds to it).
+std::vector<std::string_view> failsOn(const Comparison& c) {
+  std::vector<std::string_view> out{verdictName(Verdict::regressed)};
+  for (Verdict v : c.fail_on)
+    if (v != Verdict::regressed) out.push_back(verdictName(v));
+  return out;
+}
+
 std::string method(const Comparison& c, const ComparisonOptions& o) {
   const std::string level = fmt("%.0f%%", o.gate.level * 100);
   const bool pairs = c.unit == SamplingUnit::pairs;
@@ -30,9 +38,8 @@ std::string method(const Comparison& c, const ComparisonOptions& o) {
     m += "; between-run spread " + fmt("%.2f%%", (std::exp(c.between_run_spread) - 1) * 100) + " added";
   if (!c.normalized_to.empty()) m += "; normalized to " + c.normalized_to;
   if (!c.fail_on.empty()) {
-    m += "; fails on regressed";
-    for (Verdict v : c.fail_on)
-      if (v != Verdict::regressed) m.append(", ").append(verdictName(v));
+    m += "; fails on ";
+    for (const std::string_view v : failsOn(c)) m.append(v == "regressed" ? "" : ", ").append(v);
   }
   for (const std::string& x : c.mismatches) m += "; mismatch allowed: " + x;
   return m;
@@ -136,9 +143,7 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
   nlohmann::ordered_json j;
   j["summary"] = compareSummary(c);
   j["failed"] = c.failed();
-  j["fail_on"] = nlohmann::ordered_json::array({"regressed"});
-  for (Verdict v : c.fail_on)
-    if (v != Verdict::regressed) j["fail_on"].push_back(verdictName(v));
+  j["fail_on"] = failsOn(c);
   j["geomean_ratio"] = c.geomean_ratio;
   j["unit"] = c.unit ? std::string(unitName(*c.unit)) : std::string();
   j["threshold"] = o.gate.threshold;
