@@ -66,6 +66,7 @@ find_package(glm CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
+find_package(tomlplusplus CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 include(GenerateGlad)

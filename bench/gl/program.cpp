@@ -7,17 +7,23 @@
 #include "gl/shader_log.hpp"
 
 namespace texbench {
-namespace {
 
-GLenum stageFromPath(std::string_view path) {
-  const std::size_t dot = path.rfind('.');
-  const std::string_view ext = dot == std::string_view::npos ? "" : path.substr(dot + 1);
+GLenum stageOfName(std::string_view name) {
+  const std::size_t dot = name.rfind('.');
+  const std::string_view ext = dot == std::string_view::npos ? "" : name.substr(dot + 1);
   if (ext == "vert") return GL_VERTEX_SHADER;
   if (ext == "tesc") return GL_TESS_CONTROL_SHADER;
   if (ext == "tese") return GL_TESS_EVALUATION_SHADER;
   if (ext == "geom") return GL_GEOMETRY_SHADER;
   if (ext == "frag") return GL_FRAGMENT_SHADER;
   if (ext == "comp") return GL_COMPUTE_SHADER;
+  return 0;
+}
+
+namespace {
+
+GLenum stageFromPath(std::string_view path) {
+  if (const GLenum stage = stageOfName(path)) return stage;
   throw UsageError("shader '" + std::string(path) +
                    "' has no stage extension (.vert .tesc .tese .geom .frag .comp)");
 }

@@ -17,6 +17,9 @@ struct ShaderSource {
   std::vector<std::string> files;
 };
 
+// The stage a file is, from its extension (.vert .tesc .tese .geom .frag .comp); 0 for another.
+GLenum stageOfName(std::string_view name);
+
 // A shader built into the binary (shaders/<path>), its stage taken from the extension
 // (.vert .tesc .tese .geom .frag .comp). Throws UsageError for an unknown path or extension.
 ShaderSource embeddedShaderSource(std::string_view path);

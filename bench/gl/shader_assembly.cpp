@@ -12,8 +12,9 @@ namespace texbench {
 namespace {
 
 struct Assembly {
-  std::vector<std::string> files;   // source-string numbers, as ShaderSource::files
-  std::vector<std::string> active;  // the include chain, for cycle detection
+  const ShaderFiles* own = nullptr;  // null: every name is shaders/<name>, embedded
+  std::vector<std::string> files;    // source-string numbers, as ShaderSource::files
+  std::vector<std::string> active;   // the include chain, for cycle detection
   std::string text;
 };
 
@@ -30,46 +31,67 @@ int fileIndex(Assembly& a, const std::string& name) {
   return static_cast<int>(a.files.size()) - 1;
 }
 
-void append(Assembly& a, std::string_view path, const std::vector<ShaderDefine>* defines);
+struct Resolved {
+  std::string name;  // as diagnostics and #line file names show it
+  std::string_view text;
+};
+
+// `common/` is texbench's in every technique; any other name is the technique's own file.
+// `where` says who asked ("shaders/x.frag:3: "), for the message when nothing answers.
+Resolved resolve(const Assembly& a, std::string_view path, const std::string& where) {
+  if (!a.own || path.starts_with("common/")) {
+    for (const EmbeddedFile& f : embeddedShaderFiles())
+      if (f.path == path) return {"shaders/" + std::string(path), f.text};
+    throw UsageError(where + "no shader 'shaders/" + std::string(path) + "' is built into texbench");
+  }
+  if (const std::string why = badFileName(path); !why.empty()) throw UsageError(where + why);
+  const auto it = a.own->files.find(path);
+  if (it == a.own->files.end()) {
+    throw UsageError(where + "no file '" + std::string(path) + "' in " + a.own->label +
+                     " (and only common/... names texbench's shared pieces)");
+  }
+  return {a.own->label + std::string(path), it->second};
+}
+
+void append(Assembly& a, std::string_view path, const std::string& where, const std::vector<ShaderDefine>* defines);
 
 // Handles one line; returns false when it was not an #include.
-bool include(Assembly& a, std::string_view line, std::string_view from, int from_index, int line_number) {
+bool include(Assembly& a, std::string_view line, const std::string& from, int from_index, int line_number) {
   const std::string_view t = trimmed(line);
   if (!t.starts_with("#include")) return false;
+  const std::string where = from + ":" + std::to_string(line_number) + ": ";
   const std::size_t open = t.find('"');
   const std::size_t close = open == std::string_view::npos ? open : t.find('"', open + 1);
   if (close == std::string_view::npos) {
-    throw UsageError("shaders/" + std::string(from) + ":" + std::to_string(line_number) +
-                     ": #include needs a \"path\" relative to shaders/");
+    throw UsageError(where + "#include needs a \"path\": common/... or a file of the technique's own");
   }
   const std::string target(t.substr(open + 1, close - open - 1));
-  const std::string name = "shaders/" + target;
-  if (std::find(a.active.begin(), a.active.end(), name) != a.active.end()) {
-    throw UsageError("shaders/" + std::string(from) + ":" + std::to_string(line_number) +
-                     ": #include cycle through " + name);
+  const Resolved r = resolve(a, target, where);
+  if (std::find(a.active.begin(), a.active.end(), r.name) != a.active.end()) {
+    throw UsageError(where + "#include cycle through " + r.name);
   }
-  if (std::find(a.files.begin(), a.files.end(), name) == a.files.end()) {  // once per stage
-    append(a, target, nullptr);
+  if (std::find(a.files.begin(), a.files.end(), r.name) == a.files.end()) {  // once per stage
+    append(a, target, where, nullptr);
   }
   a.text += lineDirective(from_index, line_number + 1) + "\n";
   return true;
 }
 
-void append(Assembly& a, std::string_view path, const std::vector<ShaderDefine>* defines) {
-  const std::string name = "shaders/" + std::string(path);
-  const std::string_view text = embeddedShader(path);
-  const int index = fileIndex(a, name);
-  a.active.push_back(name);
+void append(Assembly& a, std::string_view path, const std::string& where, const std::vector<ShaderDefine>* defines) {
+  const Resolved r = resolve(a, path, where);
+  const int index = fileIndex(a, r.name);
+  a.active.push_back(r.name);
   if (index != 0) a.text += lineDirective(index, 1) + "\n";
   int line_number = 0;
   std::size_t pos = 0;
+  const std::string_view text = r.text;
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();
     const std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_number;
-    if (include(a, line, path, index, line_number)) continue;
+    if (include(a, line, r.name, index, line_number)) continue;
     a.text.append(line).append("\n");
     if (defines && line_number == 1 && trimmed(line).starts_with("#version")) {
       for (const ShaderDefine& d : *defines) a.text += "#define " + d.name + " " + d.value + "\n";
@@ -79,16 +101,33 @@ void append(Assembly& a, std::string_view path, const std::vector<ShaderDefine>*
   a.active.pop_back();
 }
 
-GLenum stageOf(std::string_view path) {
-  return embeddedShaderSource(path).stage;
-}
-
 }  // namespace
 
-ShaderSource assembleShader(std::string_view path, const std::vector<ShaderDefine>& defines) {
+std::string badFileName(std::string_view name) {
+  const std::string quoted = "'" + std::string(name) + "'";
+  if (name.empty()) return "an empty file name";
+  if (name.front() == '/') return quoted + " is an absolute path; name a file inside the technique's folder";
+  if (name.find('\\') != std::string_view::npos) return quoted + " has a backslash; use forward slashes";
+  std::size_t pos = 0;
+  while (pos <= name.size()) {
+    std::size_t end = name.find('/', pos);
+    if (end == std::string_view::npos) end = name.size();
+    const std::string_view part = name.substr(pos, end - pos);
+    if (part.empty() || part == "." || part == "..")
+      return quoted + " leaves or loops in the folder ('.', '..' or '//'); name a file inside the technique's folder";
+    pos = end + 1;
+  }
+  return {};
+}
+
+ShaderSource assembleShader(const ShaderFiles* own, std::string_view path, const std::vector<ShaderDefine>& defines) {
   Assembly a;
-  append(a, path, &defines);
-  return ShaderSource{stageOf(path), std::move(a.text), std::move(a.files)};
+  a.own = own;
+  append(a, path, "", &defines);
+  const GLenum stage = stageOfName(path);
+  if (stage == 0)
+    throw UsageError("shader '" + std::string(path) + "' has no stage extension (.vert .tesc .tese .geom .frag .comp)");
+  return ShaderSource{stage, std::move(a.text), std::move(a.files)};
 }
 
 std::string sourceHash(const std::vector<ShaderSource>& stages) {

@@ -1,8 +1,9 @@
 #pragma once
-// Final shader text from the files under shaders/: `#include "path"` lines are replaced by the
-// file they name (each file once per stage, relative to shaders/), the harness's defines are
+// Final shader text from a technique's files and texbench's shared pieces: `#include "path"`
+// lines are replaced by the file they name (each file once per stage), the harness's defines are
 // injected after `#version`, and `#line` directives (shader_log.hpp's lineDirective) keep every
 // line attributable to its file, so a compile error names the real file and line.
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,8 +18,26 @@ struct ShaderDefine {
   std::string value;
 };
 
-// Throws UsageError for a missing file, a malformed #include or an include cycle.
-ShaderSource assembleShader(std::string_view path, const std::vector<ShaderDefine>& defines);
+// A technique's own files, read once when it was loaded (a folder's, or a built-in's embedded
+// one): what its stage and include names resolve to, besides `common/...`, which always names
+// texbench's shared pieces (shaders/common). Held in memory, so assembling a shader never opens
+// a file, and no name can reach outside the folder.
+struct ShaderFiles {
+  std::string label;  // put before a name in diagnostics: "shaders/techniques/pom/", "examples/pom-steps/"
+  std::map<std::string, std::string, std::less<>> files;  // relative name (forward slashes) -> text
+};
+
+// Why `name` cannot be a stage or include name ("" when it can): empty, absolute, with a
+// backslash, or with a `.` or `..` component.
+std::string badFileName(std::string_view name);
+
+// `path` and its includes resolved in `own` (common/ in texbench's pieces), or with `own` null,
+// every name in shaders/ as embedded. Throws UsageError for a missing file, a malformed
+// #include, a name that leaves the folder or an include cycle, naming the including file and line.
+ShaderSource assembleShader(const ShaderFiles* own, std::string_view path, const std::vector<ShaderDefine>& defines);
+inline ShaderSource assembleShader(std::string_view path, const std::vector<ShaderDefine>& defines) {
+  return assembleShader(nullptr, path, defines);
+}
 
 // FNV-1a 64 of the final text of every stage, as 16 hex digits: what a program was built from.
 std::string sourceHash(const std::vector<ShaderSource>& stages);

@@ -13,9 +13,9 @@
 namespace texbench {
 
 namespace {
-std::vector<ShaderSource> assemblePass(const PassPlan& pass) {
+std::vector<ShaderSource> assemblePass(const TechniqueInfo& t, const PassPlan& pass) {
   std::vector<ShaderSource> stages;
-  for (const std::string& path : pass.stages) stages.push_back(assembleShader(path, pass.defines));
+  for (const std::string& path : pass.stages) stages.push_back(assembleShader(t.files.get(), path, pass.defines));
   return stages;
 }
 
@@ -23,7 +23,7 @@ std::vector<ShaderSource> assemblePass(const PassPlan& pass) {
 // bench/CMakeLists.txt) that technique's shaders also get TEXBENCH_EXTRA_ALU N: more work of a
 // known kind and the same image, the code change the gate is measured against.
 std::vector<PassPlan> plansOf(const TechniqueInfo& t, const TechniqueConfig& c) {
-  std::vector<PassPlan> plans = t.plan(c);
+  std::vector<PassPlan> plans = planPasses(t, c);
 #ifdef TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE
   if (t.name == TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE)
     for (PassPlan& p : plans) p.defines.push_back({"TEXBENCH_EXTRA_ALU", std::to_string(TEXBENCH_TEST_EXTRA_ALU_STEPS)});
@@ -34,7 +34,7 @@ std::vector<PassPlan> plansOf(const TechniqueInfo& t, const TechniqueConfig& c) 
 
 std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t, const TechniqueConfig& c) {
   std::vector<std::vector<ShaderSource>> out;
-  for (const PassPlan& pass : plansOf(t, c)) out.push_back(assemblePass(pass));
+  for (const PassPlan& pass : plansOf(t, c)) out.push_back(assemblePass(t, pass));
   return out;
 }
 
@@ -43,7 +43,7 @@ BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c, 
   BuiltTechnique built;
   std::vector<ShaderSource> all;
   for (const PassPlan& plan : plansOf(t, c)) {
-    std::vector<ShaderSource> sources = assemblePass(plan);
+    std::vector<ShaderSource> sources = assemblePass(t, plan);
     built.passes.push_back({buildProgram(sources), plan.blend, plan.patches});
     // Querying the program makes a driver that links lazily link now, inside the timed span.
     built.program_bytes += programBinaryBytes(built.passes.back().program);

@@ -2,19 +2,48 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
+#include <memory>
+#include <stdexcept>
 #include <vector>
 
+#include "core/embedded_files.hpp"
 #include "core/errors.hpp"
-#include "techniques/technique_list.hpp"
+#include "techniques/manifest.hpp"
 
 namespace texbench {
 namespace {
 
-// Every technique the build found (techniques/technique_list.hpp, generated), in their order.
-std::vector<TechniqueInfo> build() {
-  std::vector<TechniqueInfo> all = definedTechniques();
-  std::sort(all.begin(), all.end(), [](const TechniqueInfo& x, const TechniqueInfo& y) { return x.order < y.order; });
-  return all;
+// Every folder under shaders/techniques/ is a built-in: its files as embedded, read through the
+// same techniqueFromFiles a user's folder goes through.
+std::vector<TechniqueInfo> builtins() {
+  constexpr std::string_view root = "techniques/";
+  std::map<std::string, std::shared_ptr<ShaderFiles>, std::less<>> folders;
+  for (const EmbeddedFile& f : embeddedShaderFiles()) {
+    if (!f.path.starts_with(root)) continue;
+    const std::string_view rest = f.path.substr(root.size());
+    const std::size_t slash = rest.find('/');
+    if (slash == std::string_view::npos) continue;
+    auto& files = folders[std::string(rest.substr(0, slash))];
+    if (!files) {
+      files = std::make_shared<ShaderFiles>();
+      files->label = "shaders/techniques/" + std::string(rest.substr(0, slash)) + "/";
+    }
+    files->files.emplace(std::string(rest.substr(slash + 1)), std::string(f.text));
+  }
+  std::vector<TechniqueInfo> out;
+  for (auto& [name, files] : folders) {
+    out.push_back(techniqueFromFiles(files));
+    if (out.back().name != name)
+      throw std::logic_error("shaders/techniques/" + name + "/ names its technique '" + out.back().name + "'");
+  }
+  return out;
+}
+
+void sortByOrder(std::vector<TechniqueInfo>& all) {
+  std::stable_sort(all.begin(), all.end(), [](const TechniqueInfo& x, const TechniqueInfo& y) {
+    return x.order != y.order ? x.order < y.order : x.name < y.name;
+  });
 }
 
 std::string number(double v) {
@@ -46,18 +75,40 @@ void resolveSteps(const TechniqueInfo& t, const TechniqueRequest& r, TechniqueCo
 
 }  // namespace
 
-std::span<const TechniqueInfo> techniques() {
-  static const std::vector<TechniqueInfo> all = build();  // immutable after first use
-  return all;
+const TechniqueCatalog& builtinCatalog() {
+  static const TechniqueCatalog catalog;  // immutable after first use, like the embedded files
+  return catalog;
 }
 
-const TechniqueInfo& findTechnique(std::string_view name) {
-  std::string names;
-  for (const TechniqueInfo& t : techniques()) {
-    if (t.name == name) return t;
-    names += (names.empty() ? "" : ", ") + std::string(t.name);
+TechniqueCatalog::TechniqueCatalog(const std::vector<std::string>& folders) : folders_(folders) {
+  if (folders.empty()) {
+    all_ = builtins();
+  } else {
+    const std::span<const TechniqueInfo> known = builtinCatalog().all();
+    all_.assign(known.begin(), known.end());
   }
-  throw UsageError("unknown technique '" + std::string(name) + "'; use one of " + names);
+  for (const std::string& folder : folders) {
+    TechniqueInfo t = loadTechniqueFolder(folder);
+    for (const TechniqueInfo& other : all_) {
+      if (other.name != t.name) continue;
+      throw UsageError(other.builtIn()
+                           ? folder + "/technique.toml: name '" + t.name + "' is a built-in technique's; rename yours"
+                           : "technique '" + t.name + "' is in two folders, " + other.folder + " and " + folder +
+                                 "; give one of them");
+    }
+    all_.push_back(std::move(t));
+  }
+  sortByOrder(all_);
+}
+
+const TechniqueInfo& TechniqueCatalog::find(std::string_view name) const {
+  std::string names;
+  for (const TechniqueInfo& t : all_) {
+    if (t.name == name) return t;
+    names += (names.empty() ? "" : ", ") + t.name;
+  }
+  throw UsageError("unknown technique '" + std::string(name) + "'; use one of " + names +
+                   (folders_.empty() ? " (or a folder of your own with --techniques DIR)" : ""));
 }
 
 std::string unsupportedReason(const TechniqueInfo& t, const GlCapabilities& caps) {

@@ -1,5 +1,6 @@
 #pragma once
-// Every technique texbench measures, in one list, and the checks a request goes through.
+// The techniques a command knows (the built-ins and the folders it was given, in one list), and
+// the checks a request goes through.
 #include <optional>
 #include <span>
 #include <string>
@@ -12,10 +13,29 @@
 
 namespace texbench {
 
-std::span<const TechniqueInfo> techniques();
+class TechniqueCatalog {
+ public:
+  // The built-in techniques and each folder's (techniques/manifest.hpp's loadTechniqueFolder), in
+  // their `order` (then name). Throws UsageError: a folder's own error, one technique name in two
+  // folders, a name that shadows a built-in.
+  explicit TechniqueCatalog(const std::vector<std::string>& folders = {});
 
-// Throws UsageError naming the unknown name and listing the known ones.
-const TechniqueInfo& findTechnique(std::string_view name);
+  std::span<const TechniqueInfo> all() const { return all_; }
+  // Throws UsageError naming the unknown name and listing the known ones.
+  const TechniqueInfo& find(std::string_view name) const;
+  // The folders as given, for a child process that must know the same techniques.
+  const std::vector<std::string>& folders() const { return folders_; }
+
+ private:
+  std::vector<TechniqueInfo> all_;
+  std::vector<std::string> folders_;
+};
+
+// The built-ins alone, read once from the embedded folders (immutable after): for code that
+// names a built-in (fidelity's displacement) and for tests.
+const TechniqueCatalog& builtinCatalog();
+inline std::span<const TechniqueInfo> techniques() { return builtinCatalog().all(); }
+inline const TechniqueInfo& findTechnique(std::string_view name) { return builtinCatalog().find(name); }
 
 // Why this driver cannot run the technique, or empty when it can.
 std::string unsupportedReason(const TechniqueInfo& t, const GlCapabilities& caps);

@@ -1,8 +1,9 @@
 #pragma once
 // What a technique is, as data: its name and description, what it needs from the driver and the
-// scene, its parameters with defaults and ranges, its loop forms (variants), and how a resolved
-// configuration becomes GL passes. One file per technique fills one of these (with designated
-// initialisers); the build finds and registers it (bench/CMakeLists.txt, registry.cpp).
+// scene, its parameters with defaults and ranges, its loop forms (variants), and its passes.
+// Every technique, built-in or a user's, is read into one of these from its folder's
+// technique.toml (techniques/manifest.hpp), so the two cannot differ in what they may declare.
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -35,12 +36,15 @@ enum MapBits : unsigned {
 // its value is set to in every pass (empty for a parameter that selects shader code instead,
 // read by the technique's plan).
 struct ParamSpec {
-  std::string_view name;
+  std::string name;
   double default_value = 0;
   double min = 0;
   double max = 1;
-  std::string_view description;
-  std::string_view uniform;
+  std::string description;
+  std::string uniform;
+  // Or a switch: at 0.5 or more, `#define <switch_define> 1` in every stage (displacement's
+  // normal-map); never both a uniform and a switch.
+  std::string switch_define;
 };
 
 struct StepsSpec {
@@ -54,7 +58,7 @@ struct StepsSpec {
 };
 
 struct ParamValue {
-  std::string_view name;  // a ParamSpec's (static storage)
+  std::string name;  // a ParamSpec's
   double value = 0;
 };
 
@@ -78,19 +82,29 @@ struct TechniqueConfig {
 
 enum class Blend { none, add, modulate2x };  // modulate2x: dst = 2 * src * dst
 
-// One draw of the mesh: which shaders, with which defines, blended how.
-struct PassPlan {
-  std::vector<std::string> stages;  // embedded shader paths, e.g. "common/surface.vert"
+// One draw of the mesh as a manifest declares it: which stages (names in the technique's files,
+// or common/...), with which fixed defines, blended how, in which forms.
+struct PassSpec {
+  std::vector<std::string> stages;  // e.g. "common/surface.vert", "steep.frag"
   std::vector<ShaderDefine> defines;
   Blend blend = Blend::none;
-  bool patches = false;  // draw GL_PATCHES (tessellation)
+  bool patches = false;     // draw GL_PATCHES (tessellation)
+  std::vector<Form> forms;  // drawn only in these forms; empty: in every form
+};
+
+// One draw of a resolved configuration: the pass's stages with every define it gets.
+struct PassPlan {
+  std::vector<std::string> stages;
+  std::vector<ShaderDefine> defines;
+  Blend blend = Blend::none;
+  bool patches = false;
 };
 
 // Every property is a field with one meaning, read wherever it matters: nothing about a technique
 // is inferred from its name or listed elsewhere.
 struct TechniqueInfo {
-  std::string_view name;
-  std::string_view description;
+  std::string name;
+  std::string description;
   // Its place in lists and the built-in suites: the thesis's order (per-pixel lighting, texture,
   // bump, emboss, normal, displacement, parallax, steep, relief), the techniques after it in the
   // order they were published, utilities (null, procedural) at the ends. Unique.
@@ -106,13 +120,22 @@ struct TechniqueInfo {
   std::vector<ParamSpec> params;
   StepsSpec steps;  // steps.linear: a ray march, whose steps --count-steps counts
   std::vector<Form> forms = {Form::none};  // first is the default
-  std::vector<PassPlan> (*plan)(const TechniqueConfig&) = nullptr;
+  std::vector<PassSpec> passes;            // in drawing order; none: clear only (null)
+  // Where its stage and include names resolve (besides common/): the folder's files, read once.
+  std::shared_ptr<const ShaderFiles> files;
+  std::string folder;        // the folder it was read from, as given; "" for a built-in
+  std::string content_hash;  // FNV-1a 64 of the folder's manifest and GLSL (techniques/manifest.hpp)
 
   const ParamSpec* param(std::string_view name) const;
   std::string formList(std::string_view separator) const;  // "uniform|const|unrolled"
   bool marches() const { return steps.linear; }             // a ray march with a step count
   // Has the loop forms (unrolled, const, uniform): the unrolled-against-uniform comparisons.
   bool hasLoopForms() const;
+  bool builtIn() const { return folder.empty(); }
 };
+
+// The passes a configuration draws, each with its defines: the pass's own, the loop defines of
+// a march (techniques/loop_defines.hpp), the switches of its parameters.
+std::vector<PassPlan> planPasses(const TechniqueInfo& t, const TechniqueConfig& c);
 
 }  // namespace texbench

@@ -60,7 +60,7 @@ TEST_P(WorkCountTest, EveryPassOfMultiPassEmbossShadesThePixelsAgain) {
   r.form = Form::multi_pass;
   const RenderResult multi = render("emboss", plane, r);
   const TechniqueConfig c = resolveTechnique(findTechnique("emboss"), r);
-  const auto passes = static_cast<std::int64_t>(findTechnique("emboss").plan(c).size());
+  const auto passes = static_cast<std::int64_t>(planPasses(findTechnique("emboss"), c).size());
   ASSERT_GT(passes, 1);
   EXPECT_EQ(multi.work.samples_passed, passes * one.work.samples_passed);
 }

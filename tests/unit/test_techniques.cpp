@@ -39,10 +39,12 @@ TEST(Registry, ListsEveryTechniqueOnceInItsOrder) {
     last = t.order;
     EXPECT_FALSE(t.description.empty()) << t.name;
     ASSERT_FALSE(t.forms.empty()) << t.name;
-    ASSERT_NE(t.plan, nullptr) << t.name;
+    EXPECT_EQ(t.passes.empty(), t.name == "null") << t.name << ": only null draws nothing";
+    EXPECT_TRUE(t.builtIn()) << t.name;
+    EXPECT_EQ(t.content_hash.size(), 16u) << t.name;
   }
-  // The thesis's techniques and those after it are all there (the build registers whatever
-  // bench/techniques/ defines, so a lost file would show here).
+  // The thesis's techniques and those after it are all there (every folder under
+  // shaders/techniques/ is one, so a lost folder would show here).
   for (const char* n :
        {"null", "gouraud", "phong", "texture", "bump", "emboss", "normal", "displacement", "tess-displacement",
         "parallax", "parallax-limited", "steep", "pom", "relief", "cone", "procedural"}) {
@@ -172,8 +174,8 @@ TEST(LoopDefines, EveryFormRunsTheBodyTheSameNumberOfTimes) {
 }
 
 TEST(ShaderAssembly, IncludesDefinesAndLinesNameTheRealFiles) {
-  const ShaderSource s = assembleShader("techniques/relief.frag", {{"STEPS_LINEAR", "4"}});
-  EXPECT_EQ(s.files.front(), "shaders/techniques/relief.frag");
+  const ShaderSource s = assembleShader("techniques/relief/relief.frag", {{"STEPS_LINEAR", "4"}});
+  EXPECT_EQ(s.files.front(), "shaders/techniques/relief/relief.frag");
   EXPECT_NE(std::find(s.files.begin(), s.files.end(), "shaders/common/lighting.glsl"), s.files.end());
   EXPECT_EQ(s.text.rfind("#version 330 core\n#define STEPS_LINEAR 4\n#line 2 0\n", 0), 0u)
       << s.text.substr(0, 80);
