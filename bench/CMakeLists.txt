@@ -156,13 +156,15 @@ add_executable(texbench
   cli/list_command.cpp
   cli/matrix_command.cpp
   cli/merge_command.cpp
+  cli/new_technique_command.cpp
   cli/plot_step.cpp
   cli/render_command.cpp
   cli/run_command.cpp
   cli/run_options.cpp
   cli/scene_options.cpp
   cli/shaders_command.cpp
-  cli/stacks.cpp)
+  cli/stacks.cpp
+  cli/technique_options.cpp)
 target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(texbench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 # GCC 12 misreads `"literal" + std::string` (operator+ inserting at 0) as an overlapping memcpy

@@ -1,4 +1,5 @@
 #include "cli/ab_command.hpp"
+#include "cli/technique_options.hpp"
 
 #include <unistd.h>
 
@@ -30,6 +31,9 @@ namespace fs = std::filesystem;
 struct AbOptions {
   RunOptions run;  // the shared measurement flags; repetitions = the least pairs of launches
   std::string base_exe, current_exe, base_args, current_args;
+  // --base-techniques/--current-techniques: one side's own technique folders, beside the shared
+  // --techniques (two versions of one folder, measured by one executable).
+  std::vector<std::string> base_techniques, current_techniques;
   int max_repetitions = 12;
   double target_ratio_ci = 0.025;
   bool launch_per_unit = false;  // a pair of launches per unit and repetition (before: the only way)
@@ -113,11 +117,36 @@ int abCommand(AbOptions& a) {
                      std::to_string(o.repetitions) + ") .. 1000");
   if (!(a.target_ratio_ci >= 0 && a.target_ratio_ci < 1))
     throw UsageError("--target-ratio-ci is a fraction in [0, 1), e.g. 0.025 (0: always --repetitions pairs)");
-  const std::vector<ConfigSpec> configs = selectConfigs(o);
-  RunSettings shared = runSettings(o);
-  std::vector<Side> sides{{"base", a.base_exe, "", applySideArgs(o, "--base-args", a.base_args)},
+  const bool folders_differ = !a.base_techniques.empty() || !a.current_techniques.empty();
+  if (a.base_exe.empty() && !folders_differ)
+    throw UsageError("--base-exe is required: the baseline texbench build (or --base-techniques and "
+                     "--current-techniques: two versions of a technique folder, measured by this one)");
+  o.techniques = techniqueFolders(o.techniques);  // the environment's too, told to both sides' children
+  std::vector<Side> sides{{"base", a.base_exe.empty() ? selfExecutable() : a.base_exe, "",
+                           applySideArgs(o, "--base-args", a.base_args)},
                           {"current", a.current_exe.empty() ? selfExecutable() : a.current_exe, "",
                            applySideArgs(o, "--current-args", a.current_args)}};
+  const std::vector<std::string>* own[] = {&a.base_techniques, &a.current_techniques};
+  std::vector<TechniqueCatalog> catalogs;
+  for (std::size_t k = 0; k < sides.size(); ++k) {
+    std::vector<std::string>& folders = sides[k].options.techniques;
+    folders.insert(folders.end(), own[k]->begin(), own[k]->end());
+    catalogs.emplace_back(folders);
+  }
+  const std::vector<ConfigSpec> configs = selectConfigs(o, catalogs[0]);
+  if (folders_differ) {
+    // The two versions must make the same suite: the pairs are matched by config name.
+    const std::vector<ConfigSpec> other = selectConfigs(o, catalogs[1]);
+    for (std::size_t i = 0; i < std::max(configs.size(), other.size()); ++i) {
+      const std::string b = i < configs.size() ? configs[i].name : "(none)";
+      const std::string c = i < other.size() ? other[i].name : "(none)";
+      if (b != c)
+        throw UsageError("the base and current technique folders make different suites (config " +
+                         std::to_string(i + 1) + ": " + b + " against " + c +
+                         "); keep the technique's name, forms and steps alike in both");
+    }
+  }
+  RunSettings shared = runSettings(o);
   std::vector<RunSettings> side_settings;
   for (const Side& s : sides) {
     try {
@@ -160,6 +189,7 @@ int abCommand(AbOptions& a) {
   }
   MeasuringContext m = openMeasuringContext(o, side_settings[0]);
   for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
+  for (const TechniqueCatalog& c : catalogs) checkFolderPrograms(c, configs);
   // Only now, with every input checked, does anything reach the disk.
   const std::string dir = o.out.empty() ? defaultOutDir("reports/ab") : o.out;
   makeRunDir(dir, false, true);
@@ -177,6 +207,7 @@ int abCommand(AbOptions& a) {
     s.dir = dir + "/" + s.name;
     makeRunDir(s.dir, o.save_images, false);  // inside the directory just claimed
     nlohmann::ordered_json meta = runMeta(s.options, m, settings, configs.size(), true);
+    meta["techniques"] = techniquesMeta(catalogs[k], configs);
     meta["gpu_queries"] = settings.gpu_queries;
     meta["executable"] = s.executable;
     meta["ab"] = {{"pair_id", id},
@@ -195,7 +226,9 @@ int abCommand(AbOptions& a) {
                   {"base_executable", sides[0].executable},
                   {"current_executable", sides[1].executable},
                   {"base_args", a.base_args},
-                  {"current_args", a.current_args}};
+                  {"current_args", a.current_args},
+                  {"base_techniques", a.base_techniques},
+                  {"current_techniques", a.current_techniques}};
     writers.push_back(std::make_unique<RunWriter>(s.dir, std::move(meta)));
     plan.sides.push_back({s.name, s.executable, childArgs(s.options, m.trust.source, settings.gpu_queries),
                           s.dir + "/logs", s.dir + "/images", shares_inputs[k]});
@@ -268,10 +301,16 @@ std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) 
   a->run.min_time = 0.1;
   a->run.max_time = 0.2;
   addMeasurementOptions(*cmd, a->run);
-  cmd->add_option("--base-exe", a->base_exe, "The baseline texbench executable")->required();
+  cmd->add_option("--base-exe", a->base_exe,
+                  "The baseline texbench executable (default with --base-techniques/--current-techniques: this one)");
   cmd->add_option("--current-exe", a->current_exe, "The texbench to judge (default: this one)");
   cmd->add_option("--base-args", a->base_args, "Flags for the base side only, e.g. '--backend osmesa'");
   cmd->add_option("--current-args", a->current_args, "Flags for the current side only, e.g. '--size 512x563'");
+  cmd->add_option("--base-techniques", a->base_techniques,
+                  "A technique folder for the base side only (repeatable): with --current-techniques, two versions "
+                  "of one technique measured as a pair");
+  cmd->add_option("--current-techniques", a->current_techniques,
+                  "A technique folder for the current side only (repeatable)");
   cmd->add_option("--out", a->run.out, "Directory for DIR/base and DIR/current (default reports/ab/<UTC timestamp>)");
   cmd->add_option("--repetitions", a->run.repetitions,
                   "Pairs of launches per config at least (default 4, at least 2): the gate's sampling unit");

@@ -1,4 +1,5 @@
 #include "cli/compile_command.hpp"
+#include "cli/technique_options.hpp"
 
 #include <unistd.h>
 
@@ -46,11 +47,12 @@ struct CompileOptions {
   bool list = false;
   bool quiet = false;
   std::string worker_target;  // hidden: this process is one target's child
+  std::vector<std::string> folders;  // --techniques
   std::vector<std::string> argv;
 };
 
-std::vector<ConfigSpec> selection(const CompileOptions& o) {
-  std::vector<ConfigSpec> configs = loadSuite(o.suite);
+std::vector<ConfigSpec> selection(const CompileOptions& o, const TechniqueCatalog& catalog) {
+  std::vector<ConfigSpec> configs = loadSuite(catalog, o.suite);
   if (!o.filter.empty()) configs = filterConfigs(std::move(configs), Pattern("--filter", o.filter));
   if (configs.empty()) throw UsageError("no configs left to compile after --filter");
   return configs;
@@ -66,12 +68,13 @@ int compileWorker(const CompileOptions& o) {
   const CompileTarget& target = findTarget(o.worker_target);
   enterTarget(target, o.argv);
   const auto start = Clock::now();
-  const std::vector<ConfigSpec> configs = selection(o);
+  const TechniqueCatalog catalog = loadCatalog(o.folders);
+  const std::vector<ConfigSpec> configs = selection(o, catalog);
   const CompileSettings s = settingsOf(o, fs::path(o.out).parent_path() / "inputs");
   TargetContext tc = openTargetContext(target);
   const StopOnSignal stop;
   const std::vector<CompileRow> rows =
-      compileConfigs(*tc.context, tc.caps, configs, std::string(target.name), s, {}, stop.flag());
+      compileConfigs(*tc.context, tc.caps, catalog, configs, std::string(target.name), s, {}, stop.flag());
   makeRunDir(o.out, false, false);
   writeFileAtomically(o.out + "/" + kCompileCsv, compileCsv(rows));
   nlohmann::ordered_json meta = targetInfoJson(tc);
@@ -82,9 +85,10 @@ int compileWorker(const CompileOptions& o) {
 }
 
 // What every target's child is given: the same selection and frame size.
-std::vector<std::string> childSelectionArgs(const CompileOptions& o) {
+std::vector<std::string> childSelectionArgs(const CompileOptions& o, const TechniqueCatalog& catalog) {
   std::vector<std::string> args{"compile", "--suite", o.suite, "--size", o.size, "--quiet"};
   if (!o.filter.empty()) args.insert(args.end(), {"--filter", o.filter});
+  for (const std::string& f : catalog.folders()) args.insert(args.end(), {"--techniques", f});
   return args;
 }
 
@@ -140,7 +144,8 @@ std::vector<StepsTaken> stepsTaken(const std::string& dir) {
 }
 
 int compileCommand(const CompileOptions& o) {
-  const std::vector<ConfigSpec> configs = selection(o);
+  const TechniqueCatalog catalog = loadCatalog(o.folders);
+  const std::vector<ConfigSpec> configs = selection(o, catalog);
   const std::vector<StepsTaken> taken = o.steps_from.empty() ? std::vector<StepsTaken>{} : stepsTaken(o.steps_from);
   const std::vector<const CompileTarget*> targets = parseTargets(o.targets);
   settingsOf(o, "");  // a bad --size is refused before anything starts
@@ -156,7 +161,7 @@ int compileCommand(const CompileOptions& o) {
   const StopOnSignal stop;
   CompileLaunch launch;
   launch.exe = selfExecutable();
-  launch.child_args = childSelectionArgs(o);
+  launch.child_args = childSelectionArgs(o, catalog);
   launch.targets = targets;
   launch.scratch = dir + "/.work";
   fs::create_directories(launch.scratch + "/inputs");
@@ -179,6 +184,7 @@ int compileCommand(const CompileOptions& o) {
                                  {"filter", o.filter},
                                  {"size", o.size},
                                  {"configs", configs.size()},
+                                 {"techniques", techniquesMeta(catalog, configs)},
                                  {"mesa_version", shim.mesa_version},
                                  {"drm_shim",
                                   {{"library", shim.library},
@@ -219,6 +225,7 @@ std::function<int()> addCompileCommand(CLI::App& app, std::vector<std::string> a
   auto o = std::make_shared<CompileOptions>();
   o->argv = std::move(argv);
   cmd->add_option("--suite", o->suite, "A built-in suite (quick, default, steps, ...) or a suite file (default quick)");
+  addTechniquesOption(*cmd, o->folders);
   cmd->add_option("--targets", o->targets,
                   "Comma list of ivb, hsw, bdw, skl, icl, tgl, dg2, or all (default all)");
   cmd->add_option("--out", o->out, "The compile directory (default reports/compile/<UTC timestamp>; new or empty)");

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "geometry/mapping.hpp"
 #include "geometry/mesh_source.hpp"
 #include "geometry/shapes.hpp"
+#include "cli/technique_options.hpp"
 #include "techniques/registry.hpp"
 #include "textures/procedural.hpp"
 #include "textures/texture_source.hpp"
@@ -25,6 +27,7 @@ constexpr int kListedTess[] = {8, 64, 256, 1024};
 
 struct ListOptions {
   bool techniques = false;
+  std::vector<std::string> folders;  // --techniques DIR: a technique folder, listed with the built-ins
   bool meshes = false;
   bool textures = false;
   bool mappings = false;
@@ -109,9 +112,9 @@ std::string paramsOf(const TechniqueInfo& t) {
   return out;
 }
 
-nlohmann::ordered_json techniquesJson() {
+nlohmann::ordered_json techniquesJson(const TechniqueCatalog& catalog) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  for (const TechniqueInfo& t : techniques()) {
+  for (const TechniqueInfo& t : catalog.all()) {
     nlohmann::ordered_json forms = nlohmann::ordered_json::array();
     for (Form f : t.forms) forms.push_back(formName(f));
     nlohmann::ordered_json params = nlohmann::ordered_json::array();
@@ -133,15 +136,17 @@ nlohmann::ordered_json techniquesJson() {
                                                    : nlohmann::ordered_json()},
                    {"binary_steps", t.steps.binary ? nlohmann::ordered_json(t.steps.default_binary)
                                                    : nlohmann::ordered_json()},
-                   {"params", params}});
+                   {"params", params},
+                   {"folder", t.builtIn() ? "built-in" : t.folder},
+                   {"hash", t.content_hash}});
   }
   return out;
 }
 
-void printTechniques(std::ostream& out) {
+void printTechniques(std::ostream& out, const TechniqueCatalog& catalog) {
   out << "techniques (--technique NAME; --form, --steps, --shadow, --scale, --param name=value)\n";
   char buf[512];
-  for (const TechniqueInfo& t : techniques()) {
+  for (const TechniqueInfo& t : catalog.all()) {
     std::snprintf(buf, sizeof buf, "  %-17s %s\n", std::string(t.name).c_str(),
                   std::string(t.description).c_str());
     out << buf;
@@ -156,6 +161,7 @@ void printTechniques(std::ostream& out) {
     if (!t.params.empty()) detail += (detail.empty() ? "" : "; ") + paramsOf(t);
     if (t.min_version > GlVersion{3, 3})
       detail += (detail.empty() ? "" : "; ") + std::string("needs GL ") + toString(t.min_version);
+    if (!t.builtIn()) detail += std::string(detail.empty() ? "" : "; ") + "from " + t.folder + " (" + t.content_hash + ")";
     if (!detail.empty()) out << "                    " << detail << '\n';
   }
 }
@@ -183,11 +189,13 @@ void printMappings(std::ostream& out) {
 }
 
 int runList(ListOptions o) {
+  std::erase(o.folders, std::string());  // a bare --techniques asks for the section alone
+  const TechniqueCatalog catalog = loadCatalog(o.folders);
   if (!o.techniques && !o.meshes && !o.textures && !o.mappings)
     o.techniques = o.meshes = o.textures = o.mappings = true;
   if (o.json) {
     nlohmann::ordered_json j;
-    if (o.techniques) j["techniques"] = techniquesJson();
+    if (o.techniques) j["techniques"] = techniquesJson(catalog);
     if (o.meshes) j["meshes"] = meshesJson();
     if (o.textures) {
       j["textures"] = nlohmann::ordered_json::array();
@@ -205,13 +213,13 @@ int runList(ListOptions o) {
     return 0;
   }
   bool first = true;
-  const auto section = [&](bool on, void (*print)(std::ostream&)) {
+  const auto section = [&](bool on, const std::function<void(std::ostream&)>& print) {
     if (!on) return;
     if (!first) std::cout << '\n';
     print(std::cout);
     first = false;
   };
-  section(o.techniques, printTechniques);
+  section(o.techniques, [&](std::ostream& out) { printTechniques(out, catalog); });
   section(o.meshes, printMeshes);
   section(o.textures, printTextures);
   section(o.mappings, printMappings);
@@ -223,12 +231,21 @@ int runList(ListOptions o) {
 std::function<int()> addListCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("list", "List the techniques, meshes, textures and mappings");
   auto o = std::make_shared<ListOptions>();
-  cmd->add_flag("--techniques", o->techniques, "Techniques with their forms, step counts and parameters");
+  // A flag before technique folders existed, so a folder is its optional value: `--techniques`
+  // lists the techniques, `--techniques DIR` lists them with DIR's (TEXBENCH_TECHNIQUES too).
+  CLI::Option* techniques = cmd->add_option("--techniques", o->folders,
+                  "Techniques with their forms, step counts and parameters; with DIR, a technique folder's too "
+                  "(repeatable; default TEXBENCH_TECHNIQUES)")
+      ->expected(0, 1);
   cmd->add_flag("--meshes", o->meshes, "Built-in meshes with their tessellation ranges and triangle counts");
   cmd->add_flag("--textures", o->textures, "Built-in procedural textures");
   cmd->add_flag("--mappings", o->mappings, "Texture-coordinate mappings");
   cmd->add_flag("--json", o->json, "Print one JSON object instead of text");
-  return [cmd, o]() -> int { return cmd->parsed() ? runList(*o) : -1; };
+  return [cmd, o, techniques]() -> int {
+    if (!cmd->parsed()) return -1;
+    o->techniques = techniques->count() > 0;
+    return runList(*o);
+  };
 }
 
 }  // namespace texbench

@@ -19,6 +19,7 @@
 #include "cli/list_command.hpp"
 #include "cli/matrix_command.hpp"
 #include "cli/merge_command.hpp"
+#include "cli/new_technique_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/shaders_command.hpp"
@@ -57,7 +58,8 @@ int run(int argc, char** argv) {
       addAbCommand(app, std::vector<std::string>(argv, argv + argc)),
       addMatrixCommand(app),
       addCompileCommand(app, std::vector<std::string>(argv, argv + argc)),
-      addClaimsCommand(app)};
+      addClaimsCommand(app),
+      addNewTechniqueCommand(app)};
 
   // Every argument may end up in a report (meta.json's command line, a config's name, a path),
   // and JSON holds UTF-8 only: refused here, before anything is written, not by the JSON writer

@@ -19,6 +19,7 @@
 #include "render/camera.hpp"
 #include "render/fidelity.hpp"
 #include "render/render_once.hpp"
+#include "cli/technique_options.hpp"
 #include "techniques/registry.hpp"
 #include "textures/image_io.hpp"
 #include "textures/texture_source.hpp"
@@ -44,6 +45,7 @@ struct RenderOptions {
   bool fidelity = false;
   bool count_steps = false;
   bool json = false;
+  std::vector<std::string> folders;  // --techniques
 };
 
 struct Parsed {
@@ -80,10 +82,10 @@ TechniqueRequest techniqueRequest(const RenderOptions& o) {
   return r;
 }
 
-Parsed parse(const RenderOptions& o) {
+Parsed parse(const RenderOptions& o, const TechniqueCatalog& catalog) {
   if (o.technique.empty()) throw UsageError("--technique is required; see texbench list --techniques");
   Parsed p;
-  p.technique = &findTechnique(o.technique);
+  p.technique = &catalog.find(o.technique);
   p.config = resolveTechnique(*p.technique, techniqueRequest(o));
   p.context = toContextRequest(o.context);
   const SceneSpec scene = toSceneSpec(o.scene);
@@ -119,11 +121,13 @@ Parsed parse(const RenderOptions& o) {
 }
 
 int runRender(const RenderOptions& o) {
-  const Parsed p = parse(o);
+  const TechniqueCatalog catalog = loadCatalog(o.folders);
+  const Parsed p = parse(o, catalog);
   const LoadedMesh mesh = loadMesh(p.mesh);
   const HeightTexture texture = loadTexture(p.texture);
   const auto context = createContext(p.context);
   const GlCapabilities caps = queryCapabilities(*context);
+  checkFolderProgram(*p.technique, p.config, "form " + std::string(formName(p.config.form)));
   const RenderResult r =
       renderOnce(*context, caps, *p.technique, p.config, mesh.mesh, texture, p.view, p.target, p.frames,
                  p.count_steps);
@@ -233,6 +237,7 @@ std::function<int()> addRenderCommand(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   addContextOptions(*cmd, o->context);
   cmd->add_option("--technique", o->technique, "Technique name (texbench list --techniques)");
+  addTechniquesOption(*cmd, o->folders);
   addSceneOptions(*cmd, o->scene);
   cmd->add_option("--steps", o->steps, "LINEAR[,BINARY] step counts of a ray-marching technique");
   cmd->add_option("--form", o->form,

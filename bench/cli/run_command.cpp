@@ -7,6 +7,7 @@
 #include "runner/launched_run.hpp"
 #include "cli/plot_step.hpp"
 #include "cli/run_options.hpp"
+#include "cli/technique_options.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
 #include "core/machine_load.hpp"
@@ -20,8 +21,10 @@
 namespace texbench {
 namespace {
 
-int runSuiteCommand(const RunOptions& o) {
-  const std::vector<ConfigSpec> configs = selectConfigs(o);
+int runSuiteCommand(RunOptions o) {
+  const TechniqueCatalog catalog = loadCatalog(o.techniques);
+  o.techniques = catalog.folders();  // the environment's too: a launched run's children are told them
+  const std::vector<ConfigSpec> configs = selectConfigs(o, catalog);
   RunSettings s = runSettings(o);  // bad flags are refused even with --list
   if (o.list) {
     for (const ConfigSpec& c : configs) std::cout << c.name << '\n';
@@ -36,9 +39,10 @@ int runSuiteCommand(const RunOptions& o) {
                   static_cast<int>(parseNumber("--worker-turns", o.worker_turns.substr(comma + 1))));
     turns->take();
   }
-  if (o.count_steps && !isWorker(o)) noteUncountedTechniques(configs);
+  if (o.count_steps && !isWorker(o)) noteUncountedTechniques(catalog, configs);
   const std::string placed = placeAutomatically(s, "run");
   MeasuringContext m = openMeasuringContext(o, s);
+  if (!isWorker(o)) checkFolderPrograms(catalog, configs);
   if (turns) turns->give();
   const std::string dir = o.out.empty() ? defaultOutDir() : o.out;
   makeRunDir(dir, s.save_images, !isWorker(o));
@@ -46,7 +50,9 @@ int runSuiteCommand(const RunOptions& o) {
   s.source = m.trust.source;
   s.gpu_queries = m.gpu_queries;
   const bool launched = !isWorker(o) && (o.isolate || o.repetitions > 1);
-  RunWriter writer(dir, runMeta(o, m, s, configs.size(), launched));
+  nlohmann::ordered_json meta = runMeta(o, m, s, configs.size(), launched);
+  meta["techniques"] = techniquesMeta(catalog, configs);
+  RunWriter writer(dir, std::move(meta));
   // Said once every input has passed (a refusal stays one line): here, or with --quiet after the
   // run, beside the busy warning, since it changes what the frame times mean.
   if (!placed.empty() && !o.quiet) std::cerr << "texbench: " << placed << '\n';
@@ -86,7 +92,7 @@ int runSuiteCommand(const RunOptions& o) {
     if (outcome.child_meta.is_object() && outcome.child_meta.contains("settings"))
       extra["child_settings"] = outcome.child_meta["settings"];
   } else {
-    extra["totals"] = totalsJson(runConfigs(*m.context, m.caps, configs, s, hooks));
+    extra["totals"] = totalsJson(runConfigs(*m.context, m.caps, catalog, configs, s, hooks));
     // A child taking turns writes its files in a turn, never kept: it exits, which hands it back
     // and leaves the other side's last frames undisturbed.
     try {

@@ -74,6 +74,9 @@ void sideFlags(RunOptions& o, Visit& v) {
 template <class Visit>
 void selectionFlags(RunOptions& o, Visit& v) {
   v.option("--suite", o.suite, "quick (default), default, full, or a suite file");
+  v.option("--techniques", o.techniques,
+           "A folder holding a technique of your own (technique.toml and its GLSL); repeatable. "
+           "Default: TEXBENCH_TECHNIQUES, folders separated by ':'");
   v.option("--seed", o.seed, "Seed of the interleaving order and the bootstrap (default 1)");
   v.option("--filter", o.filter, "Only configs whose name matches this regex (groups kept whole)");
   v.option("--shard", o.shard, "I/N: only the I-th of N deterministic parts of the suite");
@@ -109,6 +112,9 @@ struct ArgWriter {
   void option(const char* name, double value, const char*) { out.insert(out.end(), {name, exact(value)}); }
   void option(const char* name, std::uint64_t value, const char*) {
     out.insert(out.end(), {name, std::to_string(value)});
+  }
+  void option(const char* name, const std::vector<std::string>& values, const char*) {
+    for (const std::string& v : values) out.insert(out.end(), {name, v});
   }
   void flag(const char* name, bool value, const char*) {
     if (value) out.emplace_back(name);
@@ -146,10 +152,10 @@ std::string defaultOutDir(const std::string& under) {
   return under + "/" + stamp;
 }
 
-void noteUncountedTechniques(const std::vector<ConfigSpec>& configs) {
+void noteUncountedTechniques(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs) {
   std::vector<std::string> names;
   for (const ConfigSpec& c : configs) {
-    if (!findTechnique(c.technique).steps.linear && std::find(names.begin(), names.end(), c.technique) == names.end())
+    if (!catalog.find(c.technique).steps.linear && std::find(names.begin(), names.end(), c.technique) == names.end())
       names.push_back(c.technique);
   }
   if (names.empty()) return;
@@ -158,8 +164,8 @@ void noteUncountedTechniques(const std::vector<ConfigSpec>& configs) {
   std::cerr << "texbench: note: --count-steps: " << list << " march no ray; their steps_* columns stay empty\n";
 }
 
-std::vector<ConfigSpec> selectConfigs(const RunOptions& o) {
-  std::vector<ConfigSpec> configs = loadSuite(o.suite);
+std::vector<ConfigSpec> selectConfigs(const RunOptions& o, const TechniqueCatalog& catalog) {
+  std::vector<ConfigSpec> configs = loadSuite(catalog, o.suite);
   if (!o.filter.empty()) configs = filterConfigs(std::move(configs), Pattern("--filter", o.filter));
   if (!o.shard.empty()) configs = shardConfigs(configs, parseShard(o.shard));
   if (configs.empty()) throw UsageError("no configs left to run after --filter/--shard");

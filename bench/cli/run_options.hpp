@@ -27,6 +27,9 @@ inline constexpr double kMaxConfigTimeout = 86400;
 struct RunOptions {
   ContextOptions context;
   std::string suite = "quick";
+  // --techniques: a user's technique folders; after loadCatalog, the folders it read (the
+  // environment's included), so that children are told them.
+  std::vector<std::string> techniques;
   std::string size = "512x512";
   std::string out;
   double min_time = 0.5;
@@ -76,11 +79,11 @@ void addRunOnlyOptions(CLI::App& cmd, RunOptions& o);
 std::string defaultOutDir(const std::string& under = "reports/runs");  // UNDER/<UTC timestamp>
 
 // The suite, filtered and sharded, or a worker's part of it; throws UsageError when empty.
-std::vector<ConfigSpec> selectConfigs(const RunOptions& o);
+std::vector<ConfigSpec> selectConfigs(const RunOptions& o, const TechniqueCatalog& catalog);
 
 // With --count-steps: one note on stderr naming the selected techniques that march no ray (a
 // note, not a failure: their steps columns stay empty).
-void noteUncountedTechniques(const std::vector<ConfigSpec>& configs);
+void noteUncountedTechniques(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs);
 
 // Every flag checked; throws UsageError naming the bad one.
 RunSettings runSettings(const RunOptions& o);

@@ -7,6 +7,7 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "render/technique_program.hpp"
+#include "cli/technique_options.hpp"
 #include "techniques/registry.hpp"
 
 namespace texbench {
@@ -15,6 +16,7 @@ namespace {
 struct ShadersOptions {
   std::string out;
   std::string technique;
+  std::vector<std::string> folders;  // --techniques
 };
 
 std::string extension(GLenum stage) {
@@ -61,14 +63,15 @@ int dump(const TechniqueInfo& t, const std::string& dir) {
 
 int runShaders(const ShadersOptions& o) {
   if (o.out.empty()) throw UsageError("--out DIR is required");
+  const TechniqueCatalog catalog = loadCatalog(o.folders);
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw UsageError("cannot create '" + o.out + "': " + ec.message());
   int files = 0;
   if (!o.technique.empty()) {
-    files = dump(findTechnique(o.technique), o.out);
+    files = dump(catalog.find(o.technique), o.out);
   } else {
-    for (const TechniqueInfo& t : techniques()) files += dump(t, o.out);
+    for (const TechniqueInfo& t : catalog.all()) files += dump(t, o.out);
   }
   std::cout << "wrote " << files << " shader files to " << o.out << "/\n";
   return 0;
@@ -82,6 +85,7 @@ std::function<int()> addShadersCommand(CLI::App& app) {
   auto o = std::make_shared<ShadersOptions>();
   cmd->add_option("--out", o->out, "Directory to write into");
   cmd->add_option("--technique", o->technique, "Only this technique");
+  addTechniquesOption(*cmd, o->folders);
   return [cmd, o]() -> int { return cmd->parsed() ? runShaders(*o) : -1; };
 }
 

@@ -67,7 +67,7 @@ std::vector<CompileRow> compileOne(Context& context, const GlCapabilities& caps,
 
 }  // namespace
 
-std::vector<CompileRow> compileConfigs(Context& context, const GlCapabilities& caps,
+std::vector<CompileRow> compileConfigs(Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
                                        const std::vector<ConfigSpec>& configs, const std::string& target,
                                        const CompileSettings& settings, const CompileProgress& progress,
                                        const volatile std::sig_atomic_t* stop) {
@@ -82,7 +82,7 @@ std::vector<CompileRow> compileConfigs(Context& context, const GlCapabilities& c
     if (progress) progress(i, configs.size(), spec.name);
     CompiledConfig described{spec.name, spec.technique, "", 0, 0, {}};
     try {
-      const TechniqueInfo& t = findTechnique(spec.technique);
+      const TechniqueInfo& t = catalog.find(spec.technique);
       const TechniqueConfig c = resolveTechnique(t, spec.request);
       described = describe(spec, t, c);
       if (const std::string why = unsupportedReason(t, caps); !why.empty()) throw EnvironmentError(why);

@@ -12,6 +12,7 @@
 #include "gl/capabilities.hpp"
 #include "gl/context.hpp"
 #include "suite/config_spec.hpp"
+#include "techniques/registry.hpp"
 
 namespace texbench {
 
@@ -26,7 +27,7 @@ using CompileProgress = std::function<void(std::size_t done, std::size_t total, 
 // The rows of every config, in the configs' order; a config that cannot be built for this
 // target is a failed (or skipped) row with the reason, and the rest go on. `context` must have
 // been made with KHR_debug (its debugLog): the compiler's reports arrive there.
-std::vector<CompileRow> compileConfigs(Context& context, const GlCapabilities& caps,
+std::vector<CompileRow> compileConfigs(Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
                                        const std::vector<ConfigSpec>& configs, const std::string& target,
                                        const CompileSettings& settings, const CompileProgress& progress = {},
                                        const volatile std::sig_atomic_t* stop = nullptr);

@@ -45,13 +45,13 @@ struct Member {
   int block = 4;                          // frames per block, from the settings and its warm-up
 };
 
-void prepare(Member& m, Context& context, const GlCapabilities& caps, InputCache& cache,
-             const RunSettings& s) {
+void prepare(Member& m, Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
+             InputCache& cache, const RunSettings& s) {
   ConfigResult& r = m.result;
   r.width = s.width;
   r.height = s.height;
   try {
-    m.technique = &findTechnique(r.spec.technique);
+    m.technique = &catalog.find(r.spec.technique);
     m.config = resolveTechnique(*m.technique, r.spec.request);
     r.form = std::string(formName(m.config.form));
     r.linear_steps = m.config.linear_steps;
@@ -300,8 +300,8 @@ GpuQueryMode parseGpuQueryMode(std::string_view text) {
   throw UsageError("--gpu-queries '" + std::string(text) + "': use auto, on or off");
 }
 
-RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
-                     const RunSettings& s, const RunHooks& hooks) {
+RunTotals runConfigs(Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
+                     const std::vector<ConfigSpec>& configs, const RunSettings& s, const RunHooks& hooks) {
   RunTotals totals;
   InputCache cache;
   cache.cone_cache_dir = s.input_cache_dir;
@@ -318,7 +318,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::ve
     for (std::size_t k = 0; k < g.size(); ++k) {
       members[k].result.spec = configs[g[k]];
       members[k].result.timing_source = std::string(timingSourceName(s.source));
-      prepare(members[k], context, caps, cache, s);
+      prepare(members[k], context, caps, catalog, cache, s);
       if (members[k].result.status == Status::ok) runnable.push_back(&members[k]);
     }
     totals.setup_s += secondsSince(setup_start);

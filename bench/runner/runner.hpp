@@ -12,6 +12,7 @@
 #include "gl/context.hpp"
 #include "suite/config_spec.hpp"
 #include "suite/result.hpp"
+#include "techniques/registry.hpp"
 #include "timing/timer_trust.hpp"
 
 namespace texbench {
@@ -74,7 +75,8 @@ struct RunHooks {
 };
 
 // Runs every config; a config that cannot run is recorded (skipped/failed) and the run goes on.
-RunTotals runConfigs(Context& context, const GlCapabilities& caps, const std::vector<ConfigSpec>& configs,
-                     const RunSettings& settings, const RunHooks& hooks);
+// `catalog` knows every technique the configs name.
+RunTotals runConfigs(Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
+                     const std::vector<ConfigSpec>& configs, const RunSettings& settings, const RunHooks& hooks);
 
 }  // namespace texbench

@@ -105,9 +105,9 @@ int rank(const std::string& key) {
 
 }  // namespace
 
-std::vector<ConfigSpec> expandConfigLine(std::string_view line, int& next_group) {
+std::vector<ConfigSpec> expandConfigLine(const TechniqueCatalog& catalog, std::string_view line, int& next_group) {
   const std::vector<std::string> parts = split(trim(line), ':');
-  const TechniqueInfo& t = findTechnique(trim(parts.front()));
+  const TechniqueInfo& t = catalog.find(trim(parts.front()));
   std::vector<Field> fields;
   for (std::size_t i = 1; i < parts.size(); ++i) {
     const std::size_t eq = parts[i].find('=');
@@ -167,7 +167,7 @@ std::vector<ConfigSpec> expandConfigLine(std::string_view line, int& next_group)
   return out;
 }
 
-std::vector<ConfigSpec> expandSuite(std::string_view text, std::string_view source_name) {
+std::vector<ConfigSpec> expandSuite(const TechniqueCatalog& catalog, std::string_view text, std::string_view source_name) {
   std::vector<ConfigSpec> out;
   int next_group = 0;
   int line_number = 0;
@@ -181,7 +181,7 @@ std::vector<ConfigSpec> expandSuite(std::string_view text, std::string_view sour
       // Config names go into JSON reports, which hold UTF-8 only.
       if (const std::size_t at = firstNonUtf8(line); at != std::string_view::npos)
         throw UsageError("byte " + std::to_string(at + 1) + " of the line is not UTF-8 text; save the suite as UTF-8");
-      auto configs = expandConfigLine(line, next_group);
+      auto configs = expandConfigLine(catalog, line, next_group);
       out.insert(out.end(), configs.begin(), configs.end());
       if (out.size() > kMaxSuiteConfigs)
         throw UsageError("the suite expands to more than " + std::to_string(kMaxSuiteConfigs) +

@@ -36,9 +36,9 @@ inline constexpr std::size_t kMaxSuiteConfigs = 100000;
 // Parses and expands one line (no comments). Throws UsageError naming the field or value:
 // unknown technique or field, a value that does not parse, a technique that rejects it.
 // `next_group` numbers paired groups across a suite.
-std::vector<ConfigSpec> expandConfigLine(std::string_view line, int& next_group);
+std::vector<ConfigSpec> expandConfigLine(const TechniqueCatalog& catalog, std::string_view line, int& next_group);
 
 // A suite: one config string a line; blank lines and `#` comments ignored. Errors name the line.
-std::vector<ConfigSpec> expandSuite(std::string_view text, std::string_view source_name);
+std::vector<ConfigSpec> expandSuite(const TechniqueCatalog& catalog, std::string_view text, std::string_view source_name);
 
 }  // namespace texbench

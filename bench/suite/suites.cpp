@@ -16,9 +16,9 @@ namespace texbench {
 namespace {
 
 // The techniques with loop forms (the ray marches), in their order: derived, never listed.
-std::vector<const TechniqueInfo*> loopTechniques() {
+std::vector<const TechniqueInfo*> loopTechniques(std::span<const TechniqueInfo> all) {
   std::vector<const TechniqueInfo*> out;
-  for (const TechniqueInfo& t : techniques())
+  for (const TechniqueInfo& t : all)
     if (t.hasLoopForms()) out.push_back(&t);
   return out;
 }
@@ -35,9 +35,9 @@ std::string pairedForms(const TechniqueInfo& t) {
   return first.empty() ? rest : rest.empty() ? first : first + "|" + rest;
 }
 
-std::string allTechniquesOnce() {
+std::string allTechniquesOnce(std::span<const TechniqueInfo> all) {
   std::string s;
-  for (const TechniqueInfo& t : techniques()) {
+  for (const TechniqueInfo& t : all) {
     std::string line(t.name);
     line += ":view=45";
     if (t.forms.size() > 1) line += ":form=" + pairedForms(t);
@@ -46,14 +46,14 @@ std::string allTechniquesOnce() {
   return s;
 }
 
-std::string defaultSuite() {
+std::string defaultSuite(std::span<const TechniqueInfo> all) {
   std::string s = "# every technique on three meshes at three tessellations\n";
-  for (const TechniqueInfo& t : techniques()) {
+  for (const TechniqueInfo& t : all) {
     for (const char* mesh : {"plane", "sphere", "torus"})
       s += std::string(t.name) + ":mesh=" + mesh + ":tess=8|64|256:view=45\n";
   }
   s += "# every loop form at three step counts on the plane, at the default count on the torus\n";
-  for (const TechniqueInfo* t : loopTechniques()) {
+  for (const TechniqueInfo* t : loopTechniques(all)) {
     const std::string name(t->name), forms = pairedForms(*t);
     const std::string steps = t->steps.binary ? "8,4|16,6|32,8" : "8|16|32";
     s += name + ":mesh=plane:steps=" + steps + ":form=" + forms + ":view=45\n";
@@ -63,13 +63,13 @@ std::string defaultSuite() {
   return s;
 }
 
-std::string fullSuite() {
-  std::string s = defaultSuite();
+std::string fullSuite(std::span<const TechniqueInfo> all) {
+  std::string s = defaultSuite(all);
   s += "# views and textures\n";
-  for (const TechniqueInfo& t : techniques()) {
+  for (const TechniqueInfo& t : all) {
     s += std::string(t.name) + ":texture=bricks|four-shapes|rock:view=0|45|75|85\n";
   }
-  for (const TechniqueInfo& t : techniques())
+  for (const TechniqueInfo& t : all)
     if (t.has_shadow) s += std::string(t.name) + ":shadow=on:form=" + pairedForms(t) + ":view=45|75\n";
   s += "bump:mesh=bunny:view=45\nnormal:mesh=bunny:view=45\nprocedural:mesh=bunny:view=45\n";
   return s;
@@ -78,10 +78,10 @@ std::string fullSuite() {
 // Every height-field technique on the plane with the three textures at four views, the loop
 // techniques at four step counts in their default form, and each loop form once (paired): what
 // `run --fidelity` measures quality against cost on.
-std::string fidelitySuite() {
+std::string fidelitySuite(std::span<const TechniqueInfo> all) {
   std::string s = "# run with --fidelity: every height-field technique, plane, 3 textures, 4 views\n";
   const std::string where = ":texture=four-shapes|bricks|rock:view=0|45|75|85";
-  for (const TechniqueInfo& t : techniques()) {
+  for (const TechniqueInfo& t : all) {
     if (!t.height_field) continue;
     if (!t.steps.linear) {
       s += std::string(t.name) + where + "\n";
@@ -97,14 +97,15 @@ std::string fidelitySuite() {
 // What `texbench claims` tests, and no more (run with --fidelity and --count-steps): the
 // per-pixel techniques side by side on one plane, displacement over tessellation, parallax over
 // views, every loop form of the marches at three step counts, relief without its binary search.
-std::string claimsSuite() {
+std::string claimsSuite() {  // the built-ins's claims, whatever else is known
   std::string s = "# texbench claims: run with --fidelity --count-steps\n";
   for (const char* name : {"texture", "normal", "bump", "relief"})
     s += std::string(name) + ":mesh=plane:tess=64:view=45\n";
   s += "emboss:mesh=plane:tess=64:form=" + pairedForms(findTechnique("emboss")) + ":view=45\n";
+  const std::span<const TechniqueInfo> all = techniques();
   s += "parallax:mesh=plane:tess=64:view=0|45|75|85\n";
   s += "displacement:mesh=plane:tess=8|64|256:view=45\n";
-  for (const TechniqueInfo* t : loopTechniques()) {
+  for (const TechniqueInfo* t : loopTechniques(all)) {
     const std::string steps = t->steps.binary ? "8,4|16,6|32,8" : "8|16|32";
     s += std::string(t->name) + ":mesh=plane:steps=" + steps + ":form=" + pairedForms(*t) + ":view=45\n";
   }
@@ -116,9 +117,9 @@ std::string claimsSuite() {
 // `texbench compile` fits its cost per linear and per binary step to (compile/step_costs.hpp),
 // and where spilling and dropped SIMD widths begin. Linear budgets 4 to 128 at the default binary
 // count's neighbour 4; binary budgets 1 to 16 at 16 linear steps.
-std::string stepsSuite() {
+std::string stepsSuite(std::span<const TechniqueInfo> all) {
   std::string s = "# texbench compile: each march's cost per step, unrolled (and const: does the compiler unroll it?)\n";
-  for (const TechniqueInfo* t : loopTechniques()) {
+  for (const TechniqueInfo* t : loopTechniques(all)) {
     const std::string head = std::string(t->name) + ":mesh=plane:form=unrolled|const:view=45:steps=";
     if (t->steps.binary) {
       s += head + "4,4|8,4|16,4|32,4|64,4|128,4\n";
@@ -134,7 +135,7 @@ std::string readFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     std::string names;
-    for (const BuiltinSuite& b : builtinSuites()) names.append(names.empty() ? "" : ", ").append(b.name);
+    for (const BuiltinSuite& b : builtinSuites(builtinCatalog())) names.append(names.empty() ? "" : ", ").append(b.name);
     throw UsageError("no suite '" + path + "': use one of " + names + " or a suite file's path");
   }
   return readInputFile(path);
@@ -142,17 +143,18 @@ std::string readFile(const std::string& path) {
 
 }  // namespace
 
-std::span<const BuiltinSuite> builtinSuites() {
-  static const std::vector<BuiltinSuite> suites = {
-      {"quick", "every technique once, loop and emboss forms paired (about a minute)", allTechniquesOnce()},
+std::vector<BuiltinSuite> builtinSuites(const TechniqueCatalog& catalog) {
+  const std::span<const TechniqueInfo> all = catalog.all();
+  return {
+      {"quick", "every technique once, loop and emboss forms paired (about a minute)", allTechniquesOnce(all)},
       {"default",
        "every technique on plane, sphere and torus at 3 tessellations; every loop form at 3 step counts",
-       defaultSuite()},
-      {"full", "default, plus every technique at 4 views on 3 textures, shadows, and bunny", fullSuite()},
+       defaultSuite(all)},
+      {"full", "default, plus every technique at 4 views on 3 textures, shadows, and bunny", fullSuite(all)},
       {"fidelity",
        "every height-field technique on the plane, 3 textures, 4 views, 4 step counts, each loop form "
        "(--fidelity)",
-       fidelitySuite()},
+       fidelitySuite(all)},
       {"claims",
        "what texbench claims tests: per-pixel techniques side by side, displacement's meshes, parallax's "
        "views, "
@@ -161,16 +163,15 @@ std::span<const BuiltinSuite> builtinSuites() {
       {"steps",
        "every ray march unrolled and const-bound at step budgets 4 to 128 (texbench compile: cost per step, "
        "where spilling begins)",
-       stepsSuite()},
+       stepsSuite(all)},
   };
-  return suites;
 }
 
-std::vector<ConfigSpec> loadSuite(std::string_view name_or_path) {
-  for (const BuiltinSuite& b : builtinSuites())
-    if (b.name == name_or_path) return expandSuite(b.text, b.name);
+std::vector<ConfigSpec> loadSuite(const TechniqueCatalog& catalog, std::string_view name_or_path) {
+  for (const BuiltinSuite& b : builtinSuites(catalog))
+    if (b.name == name_or_path) return expandSuite(catalog, b.text, b.name);
   const std::string path(name_or_path);
-  return expandSuite(readFile(path), path);
+  return expandSuite(catalog, readFile(path), path);
 }
 
 std::vector<ConfigSpec> filterConfigs(std::vector<ConfigSpec> configs, const Pattern& pattern) {

@@ -15,11 +15,13 @@ struct BuiltinSuite {
   std::string_view description;
   std::string text;  // suite-file syntax
 };
-std::span<const BuiltinSuite> builtinSuites();
+// Derived from the techniques known (a folder's technique is in quick, default, full and, as its
+// declarations have it, fidelity and steps; claims is the built-ins' alone).
+std::vector<BuiltinSuite> builtinSuites(const TechniqueCatalog& catalog);
 
 // A built-in name or a suite file's path. Throws UsageError for an unknown name, a missing file
 // or any bad line (named with its line number).
-std::vector<ConfigSpec> loadSuite(std::string_view name_or_path);
+std::vector<ConfigSpec> loadSuite(const TechniqueCatalog& catalog, std::string_view name_or_path);
 
 // Keeps the configs whose name the pattern matches anywhere (core/pattern.hpp). A paired group
 // is kept whole if any member matches, so its ratios survive.

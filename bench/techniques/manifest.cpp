@@ -311,6 +311,10 @@ TechniqueInfo parseManifest(std::string_view text, const std::string& where) {
   return t;
 }
 
+bool validTechniqueName(std::string_view name) {
+  return lowerName(name);
+}
+
 std::string contentHash(const ShaderFiles& files) {
   Fnv1a h;
   for (const auto& [name, text] : files.files) {  // a std::map: in name order

@@ -32,6 +32,10 @@ TechniqueInfo techniqueFromFiles(std::shared_ptr<const ShaderFiles> files);
 // as given is kept for messages and reports. Throws UsageError naming the folder or the file.
 TechniqueInfo loadTechniqueFolder(const std::string& folder);
 
+// Whether `name` may name a technique: 1 to 40 lower case letters, digits and '-' (it goes into
+// config strings and file names).
+bool validTechniqueName(std::string_view name);
+
 // FNV-1a 64 over every file's name and text, in name order, as 16 hex digits: a technique's
 // version, recorded with its results.
 std::string contentHash(const ShaderFiles& files);

@@ -6,6 +6,6 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace texbench;
   const std::string text = fuzz::text(data, size);
-  fuzz::refusedOrAccepted([&] { expandSuite(text, "fuzz.suite"); });
+  fuzz::refusedOrAccepted([&] { expandSuite(builtinCatalog(), text, "fuzz.suite"); });
   return 0;
 }

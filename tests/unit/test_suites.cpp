@@ -18,7 +18,7 @@ std::vector<std::string> names(const std::vector<ConfigSpec>& c) {
 
 TEST(ConfigSpec, ParsesEveryFieldIntoTypedValues) {
   int group = 0;
-  const auto c = expandConfigLine(
+  const auto c = expandConfigLine(builtinCatalog(), 
       "relief:mesh=sphere:tess=16:steps=16,5:view=45:form=uniform:shadow=on:scale=0.1", group);
   ASSERT_EQ(c.size(), 1u);
   EXPECT_EQ(c[0].technique, "relief");
@@ -32,12 +32,12 @@ TEST(ConfigSpec, ParsesEveryFieldIntoTypedValues) {
   EXPECT_EQ(c[0].group, -1);
   // Canonical: fixed field order whatever the order written.
   EXPECT_EQ(c[0].name, "relief:mesh=sphere:tess=16:steps=16,5:form=uniform:view=45:shadow=on:scale=0.1");
-  EXPECT_EQ(expandConfigLine("relief:view=45:mesh=sphere", group)[0].name, "relief:mesh=sphere:view=45");
+  EXPECT_EQ(expandConfigLine(builtinCatalog(), "relief:view=45:mesh=sphere", group)[0].name, "relief:mesh=sphere:view=45");
 }
 
 TEST(ConfigSpec, SweepsExpandToTheProductAndFormSweepsPair) {
   int group = 0;
-  const auto c = expandConfigLine("steep:tess=8|64|256:form=unrolled|uniform", group);
+  const auto c = expandConfigLine(builtinCatalog(), "steep:tess=8|64|256:form=unrolled|uniform", group);
   ASSERT_EQ(c.size(), 6u);
   EXPECT_EQ(group, 3) << "one paired group per tessellation";
   std::set<int> groups;
@@ -47,14 +47,14 @@ TEST(ConfigSpec, SweepsExpandToTheProductAndFormSweepsPair) {
   EXPECT_EQ(c[1].name, "steep:tess=8:form=uniform");
   EXPECT_EQ(c[0].group, c[1].group);
   EXPECT_NE(c[0].group, c[2].group);
-  EXPECT_EQ(expandConfigLine("steep:tess=8|64", group)[0].group, -1) << "no form sweep, no group";
+  EXPECT_EQ(expandConfigLine(builtinCatalog(), "steep:tess=8|64", group)[0].group, -1) << "no form sweep, no group";
 }
 
 TEST(ConfigSpec, BadFieldsNameThemselves) {
   int g = 0;
   const auto error = [&](const char* line) {
     try {
-      expandConfigLine(line, g);
+      expandConfigLine(builtinCatalog(), line, g);
     } catch (const UsageError& e) {
       return std::string(e.what());
     }
@@ -113,7 +113,7 @@ TEST(Suites, ASweepTooLargeToHoldIsRefusedBeforeItIsExpanded) {
   int next = 0;
   const std::string line = "relief:view=" + views + ":scale=" + scales + ":steps=" + steps;
   try {
-    expandConfigLine(line, next);
+    expandConfigLine(builtinCatalog(), line, next);
     FAIL() << "a 10^6-config line was expanded";
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("more than 100000 configs"), std::string::npos) << e.what();
@@ -122,7 +122,7 @@ TEST(Suites, ASweepTooLargeToHoldIsRefusedBeforeItIsExpanded) {
   std::string suite;
   for (int i = 0; i < 11; ++i) suite += "phong:view=" + views + ":tess=" + tess + "\n";
   try {
-    expandSuite(suite, "big.suite");
+    expandSuite(builtinCatalog(), suite, "big.suite");
     FAIL() << "a suite of 110000 configs was expanded";
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("big.suite:11: the suite expands to more than 100000"), std::string::npos)
@@ -132,22 +132,22 @@ TEST(Suites, ASweepTooLargeToHoldIsRefusedBeforeItIsExpanded) {
 
 TEST(Suites, FilesSkipCommentsAndNameBadLines) {
   const auto c =
-      expandSuite("# a comment\n\nphong:view=45  # trailing\nrelief:form=uniform|const\n", "mine.suite");
+      expandSuite(builtinCatalog(), "# a comment\n\nphong:view=45  # trailing\nrelief:form=uniform|const\n", "mine.suite");
   EXPECT_EQ(names(c),
             (std::vector<std::string>{"phong:view=45", "relief:form=uniform", "relief:form=const"}));
   try {
-    expandSuite("phong\n\nnope:view=1\n", "mine.suite");
+    expandSuite(builtinCatalog(), "phong\n\nnope:view=1\n", "mine.suite");
     FAIL();
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("mine.suite:3: unknown technique 'nope'"), std::string::npos)
         << e.what();
   }
-  EXPECT_THROW(expandSuite("# nothing\n", "empty.suite"), UsageError);
+  EXPECT_THROW(expandSuite(builtinCatalog(), "# nothing\n", "empty.suite"), UsageError);
 }
 
 TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
-  for (const BuiltinSuite& b : builtinSuites()) {
-    const auto c = loadSuite(b.name);
+  for (const BuiltinSuite& b : builtinSuites(builtinCatalog())) {
+    const auto c = loadSuite(builtinCatalog(), b.name);
     std::set<std::string> techs, forms;
     std::set<std::string> unique;
     for (const ConfigSpec& s : c) {
@@ -192,15 +192,15 @@ TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
               (std::set<std::string>{"unrolled", "const", "uniform", "dynamic", "one-pass", "multi-pass"}))
         << b.name;
   }
-  EXPECT_THROW(loadSuite("nightly"), UsageError);
+  EXPECT_THROW(loadSuite(builtinCatalog(), "nightly"), UsageError);
 }
 
 TEST(Suites, FilterKeepsMatchesAndTheirWholeGroups) {
-  const auto c = filterConfigs(loadSuite("quick"), Pattern("--filter", "relief.*form=const"));
+  const auto c = filterConfigs(loadSuite(builtinCatalog(), "quick"), Pattern("--filter", "relief.*form=const"));
   // Unrolled first: the group's ratios are uniform/unrolled and const/unrolled.
   EXPECT_EQ(names(c), (std::vector<std::string>{"relief:form=unrolled:view=45", "relief:form=uniform:view=45",
                                                 "relief:form=const:view=45"}));
-  EXPECT_TRUE(filterConfigs(loadSuite("quick"), Pattern("--filter", "^nothing$")).empty());
+  EXPECT_TRUE(filterConfigs(loadSuite(builtinCatalog(), "quick"), Pattern("--filter", "^nothing$")).empty());
   EXPECT_THROW(Pattern("--filter", "(unclosed"), UsageError);
 }
 
@@ -223,7 +223,7 @@ TEST(Pattern, NeitherDeepNestingNorLongTextsRecurse) {
 }
 
 TEST(Suites, ShardsPartitionTheSuiteExactlyWithoutSplittingGroups) {
-  const auto all = loadSuite("default");
+  const auto all = loadSuite(builtinCatalog(), "default");
   for (int n : {1, 2, 3, 7}) {
     std::multiset<std::string> seen;
     for (int i = 0; i < n; ++i) {

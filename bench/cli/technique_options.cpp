@@ -1,0 +1,78 @@
+#include "cli/technique_options.hpp"
+
+#include <cstdlib>
+#include <set>
+
+#include "core/errors.hpp"
+#include "gl/program.hpp"
+#include "render/technique_program.hpp"
+
+namespace texbench {
+
+void addTechniquesOption(CLI::App& cmd, std::vector<std::string>& folders) {
+  cmd.add_option("--techniques", folders,
+                 "A folder holding a technique of your own (technique.toml and its GLSL); repeatable. "
+                 "Default: TEXBENCH_TECHNIQUES, folders separated by ':'");
+}
+
+std::vector<std::string> techniqueFolders(const std::vector<std::string>& given) {
+  if (!given.empty()) return given;
+  std::vector<std::string> out;
+  const char* env = std::getenv("TEXBENCH_TECHNIQUES");
+  if (!env) return out;
+  const std::string text(env);
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find(':', pos);
+    if (end == std::string::npos) end = text.size();
+    if (end > pos) out.push_back(text.substr(pos, end - pos));  // "a::b" and a trailing ':' name nothing
+    pos = end + 1;
+  }
+  return out;
+}
+
+TechniqueCatalog loadCatalog(const std::vector<std::string>& given) {
+  return TechniqueCatalog(techniqueFolders(given));
+}
+
+nlohmann::ordered_json techniquesMeta(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs) {
+  std::set<std::string> used;
+  for (const ConfigSpec& c : configs) used.insert(c.technique);
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const TechniqueInfo& t : catalog.all()) {
+    if (!used.count(t.name)) continue;
+    out[t.name] = {{"folder", t.builtIn() ? "built-in" : t.folder}, {"hash", t.content_hash}};
+  }
+  return out;
+}
+
+}  // namespace texbench
+
+namespace texbench {
+
+void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const std::string& what) {
+  if (t.builtIn()) return;
+  try {
+    for (const auto& pass : assembleTechnique(t, c)) (void)buildProgram(pass);
+  } catch (const ShaderError& e) {
+    // "<file> failed to compile:" then one diagnostic a line, each already "file:line: ...".
+    const std::string text = e.what();
+    const std::size_t nl = text.find('\n');
+    const std::string first = nl == std::string::npos ? text : text.substr(nl + 1, text.find('\n', nl + 1) - nl - 1);
+    throw UsageError(first + " (technique " + t.name + " from " + t.folder + ", " + what + ")");
+  }
+}
+
+void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs) {
+  std::set<std::string> built;  // by the final sources' hash: a sweep of views builds once
+  for (const ConfigSpec& spec : configs) {
+    const TechniqueInfo& t = catalog.find(spec.technique);
+    if (t.builtIn()) continue;
+    const TechniqueConfig c = resolveTechnique(t, spec.request);
+    std::vector<ShaderSource> all;
+    for (const auto& pass : assembleTechnique(t, c)) all.insert(all.end(), pass.begin(), pass.end());
+    if (built.insert(sourceHash(all)).second) checkFolderProgram(t, c, "config " + spec.name);
+  }
+}
+
+}  // namespace texbench

@@ -1,0 +1,41 @@
+#pragma once
+// --techniques DIR (repeatable) and TEXBENCH_TECHNIQUES: the folders of a user's own techniques,
+// read at a command's start into the catalog every later stage looks names up in.
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "suite/config_spec.hpp"
+#include "techniques/registry.hpp"
+
+namespace texbench {
+
+// Adds --techniques DIR to a command.
+void addTechniquesOption(CLI::App& cmd, std::vector<std::string>& folders);
+
+// The folders given, or, where none was, TEXBENCH_TECHNIQUES's (folders separated by ':').
+std::vector<std::string> techniqueFolders(const std::vector<std::string>& given);
+
+// The built-ins and those folders (techniqueFolders applied). Throws UsageError, one line.
+TechniqueCatalog loadCatalog(const std::vector<std::string>& given);
+
+// meta.json's "techniques": for each technique the configs use, where it came from ("built-in"
+// or its folder) and its content hash, so that two versions of one technique are never
+// compared as one without saying so (compare's changed techniques).
+nlohmann::ordered_json techniquesMeta(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs);
+
+}  // namespace texbench
+
+namespace texbench {
+
+// Builds, on the current context, every distinct program the configs ask of a folder's
+// technique, before anything is measured: a compile error is the user's (exit 2), one line, the
+// driver's first diagnostic with the file and line in their folder. Built-ins are not rebuilt.
+void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs);
+// One configuration's programs (nothing for a built-in); `what` says which, in the message.
+void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const std::string& what);
+
+}  // namespace texbench
