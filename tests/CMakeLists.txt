@@ -93,7 +93,8 @@ add_executable(texbench_cli_tests
   cli/test_matrix.cpp
   cli/test_query_clock.cpp
   cli/test_run_processes.cpp
-  cli/test_scene_inputs.cpp)
+  cli/test_scene_inputs.cpp
+  cli/test_technique_folders.cpp)
 target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(texbench_cli_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_FILE:texbench>"

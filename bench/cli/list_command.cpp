@@ -236,7 +236,8 @@ std::function<int()> addListCommand(CLI::App& app) {
   CLI::Option* techniques = cmd->add_option("--techniques", o->folders,
                   "Techniques with their forms, step counts and parameters; with DIR, a technique folder's too "
                   "(repeatable; default TEXBENCH_TECHNIQUES)")
-      ->expected(0, 1);
+      ->expected(0, 1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   cmd->add_flag("--meshes", o->meshes, "Built-in meshes with their tessellation ranges and triangle counts");
   cmd->add_flag("--textures", o->textures, "Built-in procedural textures");
   cmd->add_flag("--mappings", o->mappings, "Texture-coordinate mappings");

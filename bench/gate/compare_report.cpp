@@ -42,6 +42,7 @@ std::string method(const Comparison& c, const ComparisonOptions& o) {
     for (const std::string_view v : failsOn(c)) m.append(v == "regressed" ? "" : ", ").append(v);
   }
   for (const std::string& x : c.mismatches) m += "; mismatch allowed: " + x;
+  for (const std::string& x : c.changed_techniques) m += "; technique changed: " + x;
   return m;
 }
 
@@ -155,6 +156,7 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
   j["drift_widened"] = c.drift_widened;
   j["drift_note"] = driftNote(c, o);
   j["mismatches"] = c.mismatches;
+  j["changed_techniques"] = c.changed_techniques;
   j["busy_configs"] = c.busy.busy;
   j["busy_worst_other_cpu"] = c.busy.worst;
   j["busy_note"] = c.busy.warning(c.measured);

@@ -78,6 +78,25 @@ std::string placementText(const nlohmann::ordered_json& meta) {
   return t + (n == 0 ? " on every CPU" : " on " + std::to_string(n) + (n == 1 ? " CPU" : " CPUs"));
 }
 
+// The techniques both runs measured whose content hash differs (meta.json "techniques"): two
+// versions of one technique, compared on purpose by `ab --base-techniques/--current-techniques`
+// or not, but never as if they were one.
+std::vector<std::string> changedTechniques(const nlohmann::ordered_json& base, const nlohmann::ordered_json& current) {
+  std::vector<std::string> out;
+  const auto b = base.find("techniques"), c = current.find("techniques");
+  if (b == base.end() || c == current.end() || !b->is_object() || !c->is_object()) return out;
+  for (const auto& [name, was] : b->items()) {
+    const auto now = c->find(name);
+    if (now == c->end() || !was.is_object() || !now->is_object()) continue;
+    const std::string h0 = was.value("hash", ""), h1 = now->value("hash", "");
+    if (h0 == h1) continue;
+    const std::string f0 = was.value("folder", ""), f1 = now->value("folder", "");
+    out.push_back(name + " (" + (f0 == f1 ? f0 + " " : "") + h0.substr(0, 8) + (f0 == f1 ? "" : " in " + f0) + " -> " +
+                  h1.substr(0, 8) + (f0 == f1 ? "" : " in " + f1) + ")");
+  }
+  return out;
+}
+
 // Stage 1: the keys that must agree. Throws unless mismatches are allowed; returns those allowed.
 std::vector<std::string> checkLikeWithLike(const RunData& base, const RunData& current, bool allow_mismatch) {
   std::vector<std::string> mismatches;
@@ -244,6 +263,7 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   Comparison out;
   out.fail_on = o.fail_on;
   out.mismatches = checkLikeWithLike(base, current, o.allow_mismatch);
+  out.changed_techniques = changedTechniques(base.meta, current.meta);
   const ResultIndex base_index = resultsByName(base), current_index = resultsByName(current);
   const Reference ref = reference(base_index, current_index, o.normalize_to);
   out.normalized_to = o.normalize_to;

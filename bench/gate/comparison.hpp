@@ -50,6 +50,9 @@ struct Comparison {
   double drift_allowance = 0;
   int drift_widened = 0;
   std::vector<std::string> mismatches;  // allowed differences of the two runs ("size 512x512 against 256x256")
+  // Techniques measured in two versions (their folder's content hash differs): "pom-layers
+  // (examples/pom-layers 9902b402 -> 1c2d3e4f)".
+  std::vector<std::string> changed_techniques;
   // How busy the machine was: configs whose other_cpu (the larger of the two runs') reached
   // kBusyOtherCpu, out of `measured`; a verdict from a crowded machine says so.
   BusyTally busy;
