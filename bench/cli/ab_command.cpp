@@ -65,7 +65,7 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
   } catch (const CLI::ParseError& e) {
     throw UsageError(flag + " " + quoteValue(args, 120) + ": " + oneLine(e.what()) +
                      "; a side may set only --backend, --device, --driver, --size, --min-time, --max-time, --target-ci, "
-                     "--gpu-queries, --count-steps");
+                     "--gpu-queries, --count-steps, --shaders");
   }
   return side;
 }
@@ -117,21 +117,24 @@ int abCommand(AbOptions& a) {
                      std::to_string(o.repetitions) + ") .. 1000");
   if (!(a.target_ratio_ci >= 0 && a.target_ratio_ci < 1))
     throw UsageError("--target-ratio-ci is a fraction in [0, 1), e.g. 0.025 (0: always --repetitions pairs)");
-  const bool folders_differ = !a.base_techniques.empty() || !a.current_techniques.empty();
+  o.techniques = techniqueFolders(o.techniques);  // the environment's too, told to both sides' children
+  std::vector<Side> sides{{"base", a.base_exe, "", applySideArgs(o, "--base-args", a.base_args)},
+                          {"current", a.current_exe.empty() ? selfExecutable() : a.current_exe, "",
+                           applySideArgs(o, "--current-args", a.current_args)}};
+  // Two versions of the GLSL (technique folders, or a side's --shaders tree): one executable may
+  // measure both.
+  const bool folders_differ = !a.base_techniques.empty() || !a.current_techniques.empty() ||
+                              sides[0].options.shaders != sides[1].options.shaders;
   if (a.base_exe.empty() && !folders_differ)
     throw UsageError("--base-exe is required: the baseline texbench build (or --base-techniques and "
                      "--current-techniques: two versions of a technique folder, measured by this one)");
-  o.techniques = techniqueFolders(o.techniques);  // the environment's too, told to both sides' children
-  std::vector<Side> sides{{"base", a.base_exe.empty() ? selfExecutable() : a.base_exe, "",
-                           applySideArgs(o, "--base-args", a.base_args)},
-                          {"current", a.current_exe.empty() ? selfExecutable() : a.current_exe, "",
-                           applySideArgs(o, "--current-args", a.current_args)}};
+  if (sides[0].executable.empty()) sides[0].executable = selfExecutable();
   const std::vector<std::string>* own[] = {&a.base_techniques, &a.current_techniques};
   std::vector<TechniqueCatalog> catalogs;
   for (std::size_t k = 0; k < sides.size(); ++k) {
     std::vector<std::string>& folders = sides[k].options.techniques;
     folders.insert(folders.end(), own[k]->begin(), own[k]->end());
-    catalogs.emplace_back(folders);
+    catalogs.emplace_back(folders, sides[k].options.shaders);
   }
   const std::vector<ConfigSpec> configs = selectConfigs(o, catalogs[0]);
   if (folders_differ) {

@@ -22,7 +22,7 @@ namespace texbench {
 namespace {
 
 int runSuiteCommand(RunOptions o) {
-  const TechniqueCatalog catalog = loadCatalog(o.techniques);
+  const TechniqueCatalog catalog = loadCatalog(o.techniques, o.shaders);
   o.techniques = catalog.folders();  // the environment's too: a launched run's children are told them
   const std::vector<ConfigSpec> configs = selectConfigs(o, catalog);
   RunSettings s = runSettings(o);  // bad flags are refused even with --list

@@ -66,6 +66,9 @@ void sideFlags(RunOptions& o, Visit& v) {
          "After the timed frames, count each ray march's steps per pixel (steps_* columns)");
   v.option("--lp-threads", o.lp_threads,
            "llvmpipe's rasteriser threads (sets LP_NUM_THREADS; 0: none, the calling thread draws)");
+  v.option("--shaders", o.shaders,
+           "Read the built-in techniques' GLSL and common/ from this shaders/ tree, not the built-in copy "
+           "(another version's shaders, measured without building it)");
   v.option("--cpus", o.cpus,
            "Pin the run (and its children) to these CPUs, e.g. 0 or 0-1,3; auto (default): only where other "
            "processes are busy before the first config, to the CPUs they leave; all: never");
@@ -361,6 +364,7 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, c
   meta["placement"] = {{"mode", s.cpus_auto ? "auto" : s.cpus.empty() ? "all" : "list"},
                        {"pinned", !s.cpus.empty()},
                        {"other_cpu", s.auto_other_cpu}};
+  meta["shaders"] = o.shaders.empty() ? "built-in" : o.shaders;
   meta["command_line"] = o.argv;
   meta["executable"] = o.argv.empty() ? "" : o.argv.front();
   return meta;

@@ -30,6 +30,7 @@ struct RunOptions {
   // --techniques: a user's technique folders; after loadCatalog, the folders it read (the
   // environment's included), so that children are told them.
   std::vector<std::string> techniques;
+  std::string shaders;  // --shaders: a shaders/ tree in place of the embedded one ("": embedded)
   std::string size = "512x512";
   std::string out;
   double min_time = 0.5;

@@ -31,8 +31,8 @@ std::vector<std::string> techniqueFolders(const std::vector<std::string>& given)
   return out;
 }
 
-TechniqueCatalog loadCatalog(const std::vector<std::string>& given) {
-  return TechniqueCatalog(techniqueFolders(given));
+TechniqueCatalog loadCatalog(const std::vector<std::string>& given, const std::string& shaders_dir) {
+  return TechniqueCatalog(techniqueFolders(given), shaders_dir);
 }
 
 nlohmann::ordered_json techniquesMeta(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs) {

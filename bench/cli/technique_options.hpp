@@ -20,7 +20,8 @@ void addTechniquesOption(CLI::App& cmd, std::vector<std::string>& folders);
 std::vector<std::string> techniqueFolders(const std::vector<std::string>& given);
 
 // The built-ins and those folders (techniqueFolders applied). Throws UsageError, one line.
-TechniqueCatalog loadCatalog(const std::vector<std::string>& given);
+// `shaders_dir`: --shaders, the built-ins' GLSL from there.
+TechniqueCatalog loadCatalog(const std::vector<std::string>& given, const std::string& shaders_dir = "");
 
 // meta.json's "techniques": for each technique the configs use, where it came from ("built-in"
 // or its folder) and its content hash, so that two versions of one technique are never

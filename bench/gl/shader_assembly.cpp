@@ -39,6 +39,9 @@ struct Resolved {
 // `common/` is texbench's in every technique; any other name is the technique's own file.
 // `where` says who asked ("shaders/x.frag:3: "), for the message when nothing answers.
 Resolved resolve(const Assembly& a, std::string_view path, const std::string& where) {
+  // A technique read with another shaders/ tree (--shaders) carries that tree's common/ too.
+  if (a.own && path.starts_with("common/"))
+    if (const auto it = a.own->files.find(path); it != a.own->files.end()) return {"shaders/" + std::string(path), it->second};
   if (!a.own || path.starts_with("common/")) {
     for (const EmbeddedFile& f : embeddedShaderFiles())
       if (f.path == path) return {"shaders/" + std::string(path), f.text};

@@ -5,11 +5,13 @@
 #include <cmath>
 #include <filesystem>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <system_error>
 
 #include <toml++/toml.h>
 
+#include "core/embedded_files.hpp"
 #include "core/errors.hpp"
 #include "core/fnv_hash.hpp"
 #include "core/input_file.hpp"
@@ -316,8 +318,17 @@ bool validTechniqueName(std::string_view name) {
 }
 
 std::string contentHash(const ShaderFiles& files) {
+  // The folder's files and the common/ pieces it may include (the embedded ones, or those a
+  // --shaders tree brought), all in name order: the same GLSL hashes alike however it was read.
+  std::map<std::string_view, std::string_view> all;
+  for (const auto& [name, text] : files.files) all.emplace(name, text);
+  const bool own_common = std::any_of(files.files.begin(), files.files.end(),
+                                      [](const auto& f) { return f.first.starts_with("common/"); });
+  if (!own_common)
+    for (const EmbeddedFile& f : embeddedShaderFiles())
+      if (f.path.starts_with("common/")) all.emplace(f.path, f.text);
   Fnv1a h;
-  for (const auto& [name, text] : files.files) {  // a std::map: in name order
+  for (const auto& [name, text] : all) {
     h.add(name);
     h.addByte(0);
     h.add(text);
@@ -401,7 +412,7 @@ bool shaderFileName(const std::filesystem::path& p) {
 
 }  // namespace
 
-TechniqueInfo loadTechniqueFolder(const std::string& folder) {
+std::shared_ptr<ShaderFiles> readShaderFolder(const std::string& folder, const std::string& label) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(folder, ec);
@@ -410,7 +421,7 @@ TechniqueInfo loadTechniqueFolder(const std::string& folder) {
     throw UsageError("technique folder '" + folder + "' is a " + std::string(fileKind(st.type())) +
                      ", not a folder holding technique.toml");
   auto files = std::make_shared<ShaderFiles>();
-  files->label = folder.ends_with('/') ? folder : folder + "/";
+  files->label = label;
   fs::recursive_directory_iterator it(folder, fs::directory_options::none, ec);
   if (ec) throw UsageError("technique folder '" + folder + "' cannot be read: " + ec.message());
   for (; it != fs::recursive_directory_iterator(); it.increment(ec)) {
@@ -418,14 +429,25 @@ TechniqueInfo loadTechniqueFolder(const std::string& folder) {
     const fs::path rel = fs::relative(it->path(), folder, ec);
     const std::string name = rel.generic_string();
     if (it->is_symlink(ec))
-      throw UsageError(files->label + name + " is a symbolic link; a technique folder holds plain files (nothing outside it is read)");
-    if (it.depth() > 4) throw UsageError(files->label + name + " is nested too deep (4 folders at most)");
+      throw UsageError(label + name + " is a symbolic link; a technique folder holds plain files (nothing outside it is read)");
+    if (it.depth() > 4) throw UsageError(label + name + " is nested too deep (4 folders at most)");
     if (it->is_directory(ec) || !shaderFileName(it->path())) continue;
     if (files->files.size() == kMaxTechniqueFiles)
       throw UsageError("technique folder '" + folder + "' holds more than " + std::to_string(kMaxTechniqueFiles) +
                        " GLSL files; keep a technique's own files in its folder");
     files->files.emplace(name, readInputFile((fs::path(folder) / rel).string(), kMaxTechniqueFileBytes));
   }
+  return files;
+}
+
+TechniqueInfo loadTechniqueFolder(const std::string& folder, const ShaderFiles* common) {
+  auto files = readShaderFolder(folder, folder.ends_with('/') ? folder : folder + "/");
+  for (const auto& [name, text] : files->files)
+    if (name.starts_with("common/"))
+      throw UsageError(files->label + name + ": common/ names texbench's shared pieces; give the folder's own "
+                       "files other names");
+  if (common)
+    for (const auto& [name, text] : common->files) files->files.emplace("common/" + name, text);
   TechniqueInfo t = techniqueFromFiles(std::move(files));
   t.folder = folder;
   return t;

@@ -30,14 +30,19 @@ TechniqueInfo techniqueFromFiles(std::shared_ptr<const ShaderFiles> files);
 // Reads a folder: its technique.toml and every GLSL file under it (plain files only; a symbolic
 // link is refused, so nothing outside the folder is read), then as techniqueFromFiles. `folder`
 // as given is kept for messages and reports. Throws UsageError naming the folder or the file.
-TechniqueInfo loadTechniqueFolder(const std::string& folder);
+// With `common`, that tree's common/ pieces go with it (--shaders DIR), in place of the embedded.
+TechniqueInfo loadTechniqueFolder(const std::string& folder, const ShaderFiles* common = nullptr);
+
+// Every GLSL file (and technique.toml) under `folder`, by relative name, as loadTechniqueFolder
+// reads them (plain files only, bounded); `label` is put before names in messages.
+std::shared_ptr<ShaderFiles> readShaderFolder(const std::string& folder, const std::string& label);
 
 // Whether `name` may name a technique: 1 to 40 lower case letters, digits and '-' (it goes into
 // config strings and file names).
 bool validTechniqueName(std::string_view name);
 
-// FNV-1a 64 over every file's name and text, in name order, as 16 hex digits: a technique's
-// version, recorded with its results.
+// FNV-1a 64 over every file's name and text and the common/ pieces it may include, in name
+// order, as 16 hex digits: a technique's version, recorded with its results.
 std::string contentHash(const ShaderFiles& files);
 
 }  // namespace texbench

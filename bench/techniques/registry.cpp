@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -36,6 +37,25 @@ std::vector<TechniqueInfo> builtins() {
     out.push_back(techniqueFromFiles(files));
     if (out.back().name != name)
       throw std::logic_error("shaders/techniques/" + name + "/ names its technique '" + out.back().name + "'");
+  }
+  return out;
+}
+
+// The built-ins of a shaders/ tree on disk, each with that tree's common/ pieces.
+std::vector<TechniqueInfo> builtinsFrom(const std::string& dir, const ShaderFiles& common) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir + "/techniques", ec) || !fs::is_directory(dir + "/common", ec))
+    throw UsageError("--shaders " + dir + " has no techniques/ and common/: give a texbench source tree's shaders/");
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir + "/techniques", ec))
+    if (e.is_directory(ec)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  std::vector<TechniqueInfo> out;
+  for (const std::string& name : names) {
+    auto files = readShaderFolder(dir + "/techniques/" + name, "shaders/techniques/" + name + "/");
+    for (const auto& [file, text] : common.files) files->files.emplace("common/" + file, text);
+    out.push_back(techniqueFromFiles(files));
   }
   return out;
 }
@@ -80,15 +100,22 @@ const TechniqueCatalog& builtinCatalog() {
   return catalog;
 }
 
-TechniqueCatalog::TechniqueCatalog(const std::vector<std::string>& folders) : folders_(folders) {
-  if (folders.empty()) {
+TechniqueCatalog::TechniqueCatalog(const std::vector<std::string>& folders, const std::string& shaders_dir)
+    : folders_(folders) {
+  std::shared_ptr<ShaderFiles> common;
+  if (!shaders_dir.empty()) {
+    if (!std::filesystem::is_directory(shaders_dir + "/common"))
+      throw UsageError("--shaders " + shaders_dir + " has no techniques/ and common/: give a texbench source tree's shaders/");
+    common = readShaderFolder(shaders_dir + "/common", "shaders/common/");
+    all_ = builtinsFrom(shaders_dir, *common);
+  } else if (folders.empty()) {
     all_ = builtins();
   } else {
     const std::span<const TechniqueInfo> known = builtinCatalog().all();
     all_.assign(known.begin(), known.end());
   }
   for (const std::string& folder : folders) {
-    TechniqueInfo t = loadTechniqueFolder(folder);
+    TechniqueInfo t = loadTechniqueFolder(folder, common.get());
     for (const TechniqueInfo& other : all_) {
       if (other.name != t.name) continue;
       throw UsageError(other.builtIn()

@@ -18,7 +18,9 @@ class TechniqueCatalog {
   // The built-in techniques and each folder's (techniques/manifest.hpp's loadTechniqueFolder), in
   // their `order` (then name). Throws UsageError: a folder's own error, one technique name in two
   // folders, a name that shadows a built-in.
-  explicit TechniqueCatalog(const std::vector<std::string>& folders = {});
+  // With `shaders_dir`, the built-ins and the common pieces are read from that shaders/ tree
+  // instead of the embedded one (--shaders: another version's GLSL, measured without a build).
+  explicit TechniqueCatalog(const std::vector<std::string>& folders = {}, const std::string& shaders_dir = "");
 
   std::span<const TechniqueInfo> all() const { return all_; }
   // Throws UsageError naming the unknown name and listing the known ones.
