@@ -48,6 +48,7 @@ struct CompileOptions {
   bool quiet = false;
   std::string worker_target;  // hidden: this process is one target's child
   std::vector<std::string> folders;  // --techniques
+  std::string shaders;               // --shaders: the built-ins' GLSL from this shaders/ tree
   std::vector<std::string> argv;
 };
 
@@ -68,7 +69,7 @@ int compileWorker(const CompileOptions& o) {
   const CompileTarget& target = findTarget(o.worker_target);
   enterTarget(target, o.argv);
   const auto start = Clock::now();
-  const TechniqueCatalog catalog = loadCatalog(o.folders);
+  const TechniqueCatalog catalog = loadCatalog(o.folders, o.shaders);
   const std::vector<ConfigSpec> configs = selection(o, catalog);
   const CompileSettings s = settingsOf(o, fs::path(o.out).parent_path() / "inputs");
   TargetContext tc = openTargetContext(target);
@@ -89,6 +90,7 @@ std::vector<std::string> childSelectionArgs(const CompileOptions& o, const Techn
   std::vector<std::string> args{"compile", "--suite", o.suite, "--size", o.size, "--quiet"};
   if (!o.filter.empty()) args.insert(args.end(), {"--filter", o.filter});
   for (const std::string& f : catalog.folders()) args.insert(args.end(), {"--techniques", f});
+  if (!o.shaders.empty()) args.insert(args.end(), {"--shaders", o.shaders});
   return args;
 }
 
@@ -144,7 +146,7 @@ std::vector<StepsTaken> stepsTaken(const std::string& dir) {
 }
 
 int compileCommand(const CompileOptions& o) {
-  const TechniqueCatalog catalog = loadCatalog(o.folders);
+  const TechniqueCatalog catalog = loadCatalog(o.folders, o.shaders);
   const std::vector<ConfigSpec> configs = selection(o, catalog);
   const std::vector<StepsTaken> taken = o.steps_from.empty() ? std::vector<StepsTaken>{} : stepsTaken(o.steps_from);
   const std::vector<const CompileTarget*> targets = parseTargets(o.targets);
@@ -185,6 +187,7 @@ int compileCommand(const CompileOptions& o) {
                                  {"size", o.size},
                                  {"configs", configs.size()},
                                  {"techniques", techniquesMeta(catalog, configs)},
+                                 {"shaders", o.shaders.empty() ? "built-in" : o.shaders},
                                  {"mesa_version", shim.mesa_version},
                                  {"drm_shim",
                                   {{"library", shim.library},
@@ -226,6 +229,8 @@ std::function<int()> addCompileCommand(CLI::App& app, std::vector<std::string> a
   o->argv = std::move(argv);
   cmd->add_option("--suite", o->suite, "A built-in suite (quick, default, steps, ...) or a suite file (default quick)");
   addTechniquesOption(*cmd, o->folders);
+  cmd->add_option("--shaders", o->shaders,
+                  "Read the built-in techniques' GLSL and common/ from this shaders/ tree, not the built-in copy");
   cmd->add_option("--targets", o->targets,
                   "Comma list of ivb, hsw, bdw, skl, icl, tgl, dg2, or all (default all)");
   cmd->add_option("--out", o->out, "The compile directory (default reports/compile/<UTC timestamp>; new or empty)");
