@@ -47,6 +47,7 @@ add_executable(texbench_unit_tests
   unit/test_statistics.cpp
   unit/test_suites.cpp
   unit/test_tangents.cpp
+  unit/test_manifest.cpp
   unit/test_techniques.cpp
   unit/test_textures.cpp
   unit/test_turns.cpp
