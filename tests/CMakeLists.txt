@@ -65,6 +65,7 @@ add_executable(texbench_gl_tests
   gl/test_golden.cpp
   gl/test_relief_shadow.cpp
   gl/test_step_count.cpp
+  gl/test_technique_folders.cpp
   gl/test_techniques.cpp
   gl/test_timer_calibration.cpp
   gl/test_uploads.cpp
@@ -73,7 +74,8 @@ target_link_libraries(texbench_gl_tests PRIVATE texbench_core GTest::gtest_main)
 target_include_directories(texbench_gl_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(texbench_gl_tests PRIVATE
   TEXBENCH_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/failures"
-  TEXBENCH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/golden")
+  TEXBENCH_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/golden"
+  TEXBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The CPU oracles march millions of samples; optimise them even in debug builds.
 set_source_files_properties(gl/test_relief_shadow.cpp gl/test_step_count.cpp PROPERTIES COMPILE_OPTIONS "-O2")
 gtest_discover_tests(texbench_gl_tests TEST_PREFIX "gl." PROPERTIES LABELS gl
