@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "run_command.hpp"
@@ -115,6 +116,32 @@ TEST_F(Compile, ReliefForTglAsTheCompilerReportedIt) {
   EXPECT_NE(meta["targets"][0]["renderer"].get<std::string>().find("TGL"), std::string::npos);
   EXPECT_FALSE(meta["mesa_version"].get<std::string>().empty());
   EXPECT_TRUE(fs::exists(path("a") + "/compile.json"));
+}
+
+// A technique from a folder goes to Intel's compilers like a built-in: the example's four forms for
+// tgl, its uniform form keeping the loop the macros wrote, the unrolled one without, and the
+// folder's version recorded.
+TEST_F(Compile, TheExampleFolderForTgl) {
+  const std::string example = std::string(TEXBENCH_SOURCE_DIR) + "/examples/pom-layers";
+  const CommandResult r = compileExe({"compile", "--techniques", example, "--filter", "^pom-layers:", "--targets", "tgl",
+                                      "--out", path("c"), "--quiet"},
+                                     {}, 240);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto all = rows(path("c"));
+  std::set<std::string> forms;
+  for (const auto& row : all) {
+    EXPECT_EQ(row.at("technique"), "pom-layers");
+    EXPECT_NE(row.at("status"), "failed") << row.at("note");
+    forms.insert(row.at("form"));
+  }
+  EXPECT_EQ(forms, (std::set<std::string>{"dynamic", "uniform", "const", "unrolled"}));
+  const auto* uniform = fragment8(all, "uniform");
+  const auto* unrolled = fragment8(all, "unrolled");
+  ASSERT_TRUE(uniform && unrolled);
+  EXPECT_GE(std::stoi(uniform->at("loops")), 1);
+  EXPECT_EQ(unrolled->at("loops"), "0");
+  const nlohmann::json meta = readJson(path("c") + "/meta.json");
+  EXPECT_EQ(meta["techniques"]["pom-layers"]["folder"], example);
 }
 
 TEST_F(Compile, TheSameTreeAndArgumentsGiveTheSameBytes) {
