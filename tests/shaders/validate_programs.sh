@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # Every program of every technique, form and shadow setting, as texbench hands it to the driver,
-# through Debian's glslangValidator (the reference GLSL front end). Usage: TEXBENCH VALIDATOR DIR
+# through Debian's glslangValidator (the reference GLSL front end), the example technique folders
+# (examples/*/) with them. Usage: TEXBENCH VALIDATOR DIR
 set -euo pipefail
 texbench=$1 validator=$2 dir=$3
+root=$(cd "$(dirname "$0")/../.." && pwd)
+folders=()
+for f in "$root"/examples/*/technique.toml; do [ -f "$f" ] && folders+=(--techniques "$(dirname "$f")"); done
 rm -rf "$dir"
-"$texbench" shaders --out "$dir" >/dev/null
+"$texbench" shaders --out "$dir" "${folders[@]}" >/dev/null
 count=0 failed=0
 for f in "$dir"/*; do
   count=$((count + 1))
