@@ -1,4 +1,5 @@
 #include "cli/claims_command.hpp"
+#include "cli/technique_options.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -17,6 +18,7 @@ namespace {
 
 struct ClaimsOptions {
   std::vector<std::string> runs;
+  std::vector<std::string> folders;  // --techniques: the versions the runs must have measured
   std::string format = "text";
 };
 
@@ -48,6 +50,7 @@ int claims(const ClaimsOptions& o) {
     runs.push_back(readRun(dir, Samples::skipped));  // the claims read results.csv's medians and intervals
     requireFinished(runs.back());
   }
+  requireOneVersion(loadCatalog(o.folders), runs);
   std::vector<std::string> labels, dirs;
   for (const MatrixRenderer& r : renderersOf(runs)) labels.push_back(r.label), dirs.push_back(r.dir);
   const std::vector<Claim> judged = judgeClaims(runs);
@@ -69,6 +72,9 @@ std::function<int()> addClaimsCommand(CLI::App& app) {
   auto o = std::make_shared<ClaimsOptions>();
   cmd->add_option("runs", o->runs,
                   "Run directories, one per renderer (texbench run --suite claims --fidelity)");
+  cmd->add_option("--techniques", o->folders,
+                  "A technique folder (repeatable; default TEXBENCH_TECHNIQUES): the runs must have measured its "
+                  "version of its technique");
   cmd->add_option("--format", o->format, "text (default), markdown or json");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;

@@ -1,4 +1,5 @@
 #include "cli/matrix_command.hpp"
+#include "cli/technique_options.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -19,6 +20,7 @@ namespace fs = std::filesystem;
 
 struct MatrixCommandOptions {
   std::vector<std::string> runs;
+  std::vector<std::string> folders;  // --techniques: the versions the runs must have measured
   std::string out;
   std::string reference;
   std::string format = "text";
@@ -48,6 +50,7 @@ int matrix(const MatrixCommandOptions& o) {
     runs.push_back(readRun(dir, Samples::skipped));
     requireFinished(runs.back());
   }
+  requireOneVersion(loadCatalog(o.folders), runs);
   MatrixOptions options;
   options.reference = o.reference;
   options.seed = o.seed;
@@ -79,6 +82,9 @@ std::function<int()> addMatrixCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Also write matrix.json, matrix.csv and matrix.md into this directory");
   cmd->add_option("--reference", o->reference,
                   "Config every cost is relative to (default: the texture config, else phong's, else the first)");
+  cmd->add_option("--techniques", o->folders,
+                  "A technique folder (repeatable; default TEXBENCH_TECHNIQUES): the runs must have measured its "
+                  "version of its technique");
   cmd->add_option("--format", o->format, "What to print: text (default), markdown, json or csv");
   seedOption(cmd->add_option("--seed", o->seed, "Seed of the rank-agreement bootstrap (default 1)"));
   return [cmd, o]() -> int {

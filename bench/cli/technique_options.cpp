@@ -1,11 +1,13 @@
 #include "cli/technique_options.hpp"
 
 #include <cstdlib>
+#include <map>
 #include <set>
 
 #include "core/errors.hpp"
 #include "gl/program.hpp"
 #include "render/technique_program.hpp"
+#include "report/run_reader.hpp"
 
 namespace texbench {
 
@@ -72,6 +74,32 @@ void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<Conf
     std::vector<ShaderSource> all;
     for (const auto& pass : assembleTechnique(t, c)) all.insert(all.end(), pass.begin(), pass.end());
     if (built.insert(sourceHash(all)).second) checkFolderProgram(t, c, "config " + spec.name);
+  }
+}
+
+}  // namespace texbench
+
+namespace texbench {
+
+void requireOneVersion(const TechniqueCatalog& catalog, const std::vector<RunData>& runs) {
+  std::map<std::string, std::pair<std::string, std::string>> seen;  // name -> (hash, run dir)
+  for (const RunData& run : runs) {
+    const auto techniques = run.meta.find("techniques");
+    if (techniques == run.meta.end() || !techniques->is_object()) continue;  // a run before versions were kept
+    for (const auto& [name, entry] : techniques->items()) {
+      if (!entry.is_object() || !entry.contains("hash") || !entry["hash"].is_string()) continue;
+      const std::string hash = entry["hash"].get<std::string>();
+      for (const TechniqueInfo& t : catalog.all())
+        if (!t.builtIn() && t.name == name && t.content_hash != hash)
+          throw UsageError(run.dir + " measured " + name + " version " + hash.substr(0, 8) + ", but --techniques " +
+                           t.folder + " is version " + t.content_hash.substr(0, 8) +
+                           ": measure it again, or leave --techniques out");
+      const auto [it, fresh] = seen.try_emplace(name, hash, run.dir);
+      if (!fresh && it->second.first != hash)
+        throw UsageError(it->second.second + " and " + run.dir + " measured two versions of " + name + " (" +
+                         it->second.first.substr(0, 8) + " and " + hash.substr(0, 8) +
+                         "): side by side they would read as one; measure every run with one version");
+    }
   }
 }
 

@@ -40,3 +40,15 @@ void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<Conf
 void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const std::string& what);
 
 }  // namespace texbench
+
+namespace texbench {
+
+struct RunData;
+
+// Runs read side by side (matrix, claims) must have measured one version of each technique:
+// two runs whose meta.json techniques give one name two hashes are refused, and so is a run
+// whose version of a technique differs from the folder given with --techniques (`catalog`'s
+// folders). Throws UsageError naming the runs, the technique and both hashes.
+void requireOneVersion(const TechniqueCatalog& catalog, const std::vector<RunData>& runs);
+
+}  // namespace texbench

@@ -131,6 +131,20 @@ TEST_F(TechniqueFolder, AbOfTwoVersionsFlagsASlowerMarchAndNotAnIdenticalCopy) {
   EXPECT_NE(slurp(path("page/index.html")).find("pom-layers:form=uniform"), std::string::npos);
 }
 
+TEST_F(TechniqueFolder, MatrixAndClaimsRefuseTwoVersionsOfOneTechnique) {
+  const std::string edited = copyOfExample("edited", "technique.toml", "default = 2.0", "default = 3.0");
+  for (const auto& [folder, out] : {std::pair{kExample, path("a")}, std::pair{edited, path("b")}}) {
+    const CommandResult r = runTexbench(
+        with({"run", "--techniques", folder, "--filter", "^pom-layers:form=uniform", "--out", out, "--cpus", "all"}, kFast),
+        {}, 120);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  expectUsageError(runTexbench({"matrix", path("a"), path("b")}), "measured two versions of pom-layers");
+  expectUsageError(runTexbench({"claims", path("a"), path("b")}), "measured two versions of pom-layers");
+  expectUsageError(runTexbench({"claims", path("a"), "--techniques", edited}), "but --techniques " + edited + " is version");
+  EXPECT_EQ(runTexbench({"claims", path("a"), "--techniques", kExample}).exit_code, 0);
+}
+
 TEST_F(TechniqueFolder, NewTechniqueWritesAFolderThatRunsAsItIs) {
   const CommandResult n = runTexbench({"new-technique", "my-relief", "--from", "relief", "--out", path("mine")});
   ASSERT_EQ(n.exit_code, 0) << n.err;
