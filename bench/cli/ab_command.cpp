@@ -118,6 +118,15 @@ int abCommand(AbOptions& a) {
   if (!(a.target_ratio_ci >= 0 && a.target_ratio_ci < 1))
     throw UsageError("--target-ratio-ci is a fraction in [0, 1), e.g. 0.025 (0: always --repetitions pairs)");
   o.techniques = techniqueFolders(o.techniques);  // the environment's too, told to both sides' children
+  // A folder given for one side is that side's alone, even where --techniques or
+  // TEXBENCH_TECHNIQUES names it for both.
+  std::erase_if(o.techniques, [&](const std::string& f) {
+    const auto same = [&](const std::string& g) {
+      return std::filesystem::absolute(f).lexically_normal() == std::filesystem::absolute(g).lexically_normal();
+    };
+    return std::any_of(a.base_techniques.begin(), a.base_techniques.end(), same) ||
+           std::any_of(a.current_techniques.begin(), a.current_techniques.end(), same);
+  });
   std::vector<Side> sides{{"base", a.base_exe, "", applySideArgs(o, "--base-args", a.base_args)},
                           {"current", a.current_exe.empty() ? selfExecutable() : a.current_exe, "",
                            applySideArgs(o, "--current-args", a.current_args)}};
@@ -192,7 +201,8 @@ int abCommand(AbOptions& a) {
   }
   MeasuringContext m = openMeasuringContext(o, side_settings[0]);
   for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
-  for (const TechniqueCatalog& c : catalogs) checkFolderPrograms(c, configs);
+  for (std::size_t k = 0; k < catalogs.size(); ++k)
+    checkFolderPrograms(catalogs[k], configs, sides[k].options.count_steps);
   // Only now, with every input checked, does anything reach the disk.
   const std::string dir = o.out.empty() ? defaultOutDir("reports/ab") : o.out;
   makeRunDir(dir, false, true);

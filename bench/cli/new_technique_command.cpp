@@ -95,7 +95,8 @@ std::string renamedManifest(const TechniqueInfo& from, const std::string& name) 
   return out;
 }
 
-int newTechnique(const NewTechniqueOptions& o) {
+int newTechnique(NewTechniqueOptions o) {
+  while (o.out.size() > 1 && o.out.back() == '/') o.out.pop_back();  // "dir/" is dir: its temporary name beside it
   if (o.out.empty()) throw UsageError("--out DIR is required: the new technique's folder");
   if (!validTechniqueName(o.name))
     throw UsageError("technique name '" + o.name + "' must be 1 to 40 lower case letters, digits and '-'");

@@ -42,7 +42,7 @@ int runSuiteCommand(RunOptions o) {
   if (o.count_steps && !isWorker(o)) noteUncountedTechniques(catalog, configs);
   const std::string placed = placeAutomatically(s, "run");
   MeasuringContext m = openMeasuringContext(o, s);
-  if (!isWorker(o)) checkFolderPrograms(catalog, configs);
+  if (!isWorker(o)) checkFolderPrograms(catalog, configs, o.count_steps);
   if (turns) turns->give();
   const std::string dir = o.out.empty() ? defaultOutDir() : o.out;
   makeRunDir(dir, s.save_images, !isWorker(o));

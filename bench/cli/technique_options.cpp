@@ -23,6 +23,9 @@ std::vector<std::string> techniqueFolders(const std::vector<std::string>& given)
   const char* env = std::getenv("TEXBENCH_TECHNIQUES");
   if (!env) return out;
   const std::string text(env);
+  // Arguments are checked in main(); the variable's folders go into meta.json just the same.
+  if (firstNonUtf8(text) != std::string::npos)
+    throw UsageError("TEXBENCH_TECHNIQUES is not UTF-8 text; texbench's reports are JSON: give the folders in UTF-8");
   std::size_t pos = 0;
   while (pos <= text.size()) {
     std::size_t end = text.find(':', pos);
@@ -65,15 +68,21 @@ void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const 
   }
 }
 
-void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs) {
+void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs, bool count_steps) {
   std::set<std::string> built;  // by the final sources' hash: a sweep of views builds once
   for (const ConfigSpec& spec : configs) {
     const TechniqueInfo& t = catalog.find(spec.technique);
     if (t.builtIn()) continue;
-    const TechniqueConfig c = resolveTechnique(t, spec.request);
-    std::vector<ShaderSource> all;
-    for (const auto& pass : assembleTechnique(t, c)) all.insert(all.end(), pass.begin(), pass.end());
-    if (built.insert(sourceHash(all)).second) checkFolderProgram(t, c, "config " + spec.name);
+    TechniqueConfig c = resolveTechnique(t, spec.request);
+    // With --count-steps a march's counting program is built after the timed frames: it too.
+    for (const bool counting : {false, true}) {
+      if (counting && !(count_steps && t.marches())) continue;
+      c.count_steps = counting;
+      std::vector<ShaderSource> all;
+      for (const auto& pass : assembleTechnique(t, c)) all.insert(all.end(), pass.begin(), pass.end());
+      if (built.insert(sourceHash(all)).second)
+        checkFolderProgram(t, c, "config " + spec.name + (counting ? ", its step-counting program" : ""));
+    }
   }
 }
 

@@ -35,7 +35,8 @@ namespace texbench {
 // Builds, on the current context, every distinct program the configs ask of a folder's
 // technique, before anything is measured: a compile error is the user's (exit 2), one line, the
 // driver's first diagnostic with the file and line in their folder. Built-ins are not rebuilt.
-void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs);
+// With `count_steps` (--count-steps), each march's step-counting program as well.
+void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs, bool count_steps);
 // One configuration's programs (nothing for a built-in); `what` says which, in the message.
 void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const std::string& what);
 

@@ -94,9 +94,13 @@ void append(Assembly& a, std::string_view path, const std::string& where, const 
     const std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
     ++line_number;
+    // texbench's defines go after the #version line, which GLSL wants first: a stage that starts
+    // otherwise (a comment, a byte-order mark) would silently lose them.
+    if (defines && line_number == 1 && !trimmed(line).starts_with("#version"))
+      throw UsageError(r.name + ":1: a stage's first line must be its #version (texbench puts its defines after it)");
     if (include(a, line, r.name, index, line_number)) continue;
     a.text.append(line).append("\n");
-    if (defines && line_number == 1 && trimmed(line).starts_with("#version")) {
+    if (defines && line_number == 1) {
       for (const ShaderDefine& d : *defines) a.text += "#define " + d.name + " " + d.value + "\n";
       a.text += lineDirective(index, 2) + "\n";
     }
@@ -109,6 +113,8 @@ void append(Assembly& a, std::string_view path, const std::string& where, const 
 std::string badFileName(std::string_view name) {
   const std::string quoted = "'" + std::string(name) + "'";
   if (name.empty()) return "an empty file name";
+  if (std::any_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+    return "a file name with a control character; use plain names";
   if (name.front() == '/') return quoted + " is an absolute path; name a file inside the technique's folder";
   if (name.find('\\') != std::string_view::npos) return quoted + " has a backslash; use forward slashes";
   std::size_t pos = 0;

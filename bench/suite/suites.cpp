@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <initializer_list>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -35,6 +36,36 @@ std::string pairedForms(const TechniqueInfo& t) {
   return first.empty() ? rest : rest.empty() ? first : first + "|" + rest;
 }
 
+// `list` ("8|16|32", "8,4|16,6") without the counts a technique's range refuses: a folder's
+// technique may take fewer steps than the built-ins. ":steps=..." or "" when none is left (its
+// default count then).
+std::string stepsField(const TechniqueInfo& t, std::string_view list) {
+  std::string kept;
+  std::size_t pos = 0;
+  while (pos <= list.size()) {
+    std::size_t end = list.find('|', pos);
+    if (end == std::string_view::npos) end = list.size();
+    const std::string item(list.substr(pos, end - pos));
+    pos = end + 1;
+    const std::size_t comma = item.find(',');
+    const int linear = std::stoi(item.substr(0, comma));
+    const int binary = comma == std::string::npos ? -1 : std::stoi(item.substr(comma + 1));
+    if (linear < t.steps.min || linear > t.steps.max) continue;
+    if (binary >= 0 && (binary < t.steps.binary_min || binary > t.steps.max)) continue;
+    kept += (kept.empty() ? "" : "|") + item;
+  }
+  return kept.empty() ? "" : ":steps=" + kept;
+}
+
+// The forms of `wanted` ("unrolled|const") the technique has, as a form field.
+std::string formsField(const TechniqueInfo& t, std::initializer_list<Form> wanted) {
+  std::string kept;
+  for (const Form f : wanted)
+    if (std::find(t.forms.begin(), t.forms.end(), f) != t.forms.end())
+      kept += (kept.empty() ? "" : "|") + std::string(formName(f));
+  return kept.empty() ? "" : ":form=" + kept;
+}
+
 std::string allTechniquesOnce(std::span<const TechniqueInfo> all) {
   std::string s;
   for (const TechniqueInfo& t : all) {
@@ -55,8 +86,8 @@ std::string defaultSuite(std::span<const TechniqueInfo> all) {
   s += "# every loop form at three step counts on the plane, at the default count on the torus\n";
   for (const TechniqueInfo* t : loopTechniques(all)) {
     const std::string name(t->name), forms = pairedForms(*t);
-    const std::string steps = t->steps.binary ? "8,4|16,6|32,8" : "8|16|32";
-    s += name + ":mesh=plane:steps=" + steps + ":form=" + forms + ":view=45\n";
+    const std::string steps = stepsField(*t, t->steps.binary ? "8,4|16,6|32,8" : "8|16|32");
+    s += name + ":mesh=plane" + steps + ":form=" + forms + ":view=45\n";
     s += name + ":mesh=torus:form=" + forms + ":view=45\n";
   }
   s += "# emboss's two forms\nemboss:mesh=plane|torus:form=one-pass|multi-pass:view=45\n";
@@ -87,8 +118,8 @@ std::string fidelitySuite(std::span<const TechniqueInfo> all) {
       s += std::string(t.name) + where + "\n";
       continue;
     }
-    const std::string steps = t.steps.binary ? "4,1|10,5|32,8|64,8" : "8|16|32|64";
-    s += std::string(t.name) + where + ":steps=" + steps + "\n";
+    const std::string steps = stepsField(t, t.steps.binary ? "4,1|10,5|32,8|64,8" : "8|16|32|64");
+    s += std::string(t.name) + where + steps + "\n";
     s += std::string(t.name) + ":texture=four-shapes:view=45:form=" + pairedForms(t) + "\n";
   }
   return s;
@@ -120,13 +151,12 @@ std::string claimsSuite() {  // the built-ins's claims, whatever else is known
 std::string stepsSuite(std::span<const TechniqueInfo> all) {
   std::string s = "# texbench compile: each march's cost per step, unrolled (and const: does the compiler unroll it?)\n";
   for (const TechniqueInfo* t : loopTechniques(all)) {
-    const std::string head = std::string(t->name) + ":mesh=plane:form=unrolled|const:view=45:steps=";
-    if (t->steps.binary) {
-      s += head + "4,4|8,4|16,4|32,4|64,4|128,4\n";
-      s += head + "16,1|16,2|16,8|16,16\n";
-    } else {
-      s += head + "4|8|16|32|64|128\n";
-    }
+    const std::string head =
+        std::string(t->name) + ":mesh=plane" + formsField(*t, {Form::unrolled, Form::constant}) + ":view=45";
+    for (const std::string_view ladder : t->steps.binary ? std::vector<std::string_view>{"4,4|8,4|16,4|32,4|64,4|128,4",
+                                                                                         "16,1|16,2|16,8|16,16"}
+                                                         : std::vector<std::string_view>{"4|8|16|32|64|128"})
+      if (const std::string steps = stepsField(*t, ladder); !steps.empty()) s += head + steps + "\n";
   }
   return s;
 }

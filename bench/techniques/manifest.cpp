@@ -115,6 +115,20 @@ bool lowerName(std::string_view s) {
                      [](unsigned char c) { return std::islower(c) || std::isdigit(c) || c == '-'; });
 }
 
+// What texbench defines and sets itself: a manifest that took one of these names would switch
+// texbench's own code (SHADOW under shadow=off) or collide with the uniforms it sets every pass.
+bool reservedDefine(std::string_view n) {
+  for (const std::string_view p : {"REPEAT_", "STEPS_", "LOOP_UNIFORM_", "DYNAMIC_", "TEXBENCH_", "GL_", "gl_", "__"})
+    if (n.starts_with(p)) return true;
+  return n == "SHADOW" || n == "COUNT_STEPS" || n == "COUNT_STEP" || n == "COUNT_STEPS_ADD";
+}
+bool reservedUniform(std::string_view n) {
+  for (const std::string_view u : {"u_model", "u_view_proj", "u_eye", "u_light_dir", "u_material", "u_world_per_uv",
+                                   "u_albedo", "u_height", "u_normal_map", "u_emboss", "u_cone"})
+    if (n == u) return true;
+  return n.starts_with("u_steps_") || n.starts_with("gl_");
+}
+
 // The fields a config string already uses: a parameter of one of these names could not be given.
 constexpr std::string_view kReservedParams[] = {"mesh", "tess", "mapping", "texture", "texture-size", "steps",
                                                 "form", "view", "shadow", "size", "name"};
@@ -196,8 +210,12 @@ ParamSpec parseParam(const Reader& r, const toml::table& p) {
   s.switch_define = r.text(p, "switch", false, "[[param]]");
   if (!s.uniform.empty() && !identifier(s.uniform))
     r.fail(*p.get("uniform"), "uniform '" + s.uniform + "' is not a GLSL name");
+  if (!s.uniform.empty() && reservedUniform(s.uniform))
+    r.fail(*p.get("uniform"), "uniform '" + s.uniform + "' is one texbench sets itself; choose another name");
   if (!s.switch_define.empty() && !identifier(s.switch_define))
     r.fail(*p.get("switch"), "switch '" + s.switch_define + "' is not a GLSL macro name");
+  if (!s.switch_define.empty() && reservedDefine(s.switch_define))
+    r.fail(*p.get("switch"), "switch '" + s.switch_define + "' is a macro texbench defines itself; choose another name");
   if (s.uniform.empty() == s.switch_define.empty())
     r.failAt(p.source(), "parameter '" + s.name +
                              "' needs one of uniform = \"u_name\" (the float it sets) or switch = \"NAME\" (defined at 0.5 or more)");
@@ -213,6 +231,9 @@ PassSpec parsePass(const Reader& r, const toml::table& p, const std::vector<Form
     if (!d->is_table()) r.fail(*d, "defines must be a table, e.g. defines = { OCCLUSION = \"1\" }");
     for (const auto& [key, value] : *d->as_table()) {
       if (!identifier(key.str())) r.failAt(key.source(), "define '" + std::string(key.str()) + "' is not a GLSL macro name");
+      if (reservedDefine(key.str()))
+        r.failAt(key.source(), "define '" + std::string(key.str()) +
+                                   "' is a macro texbench defines itself (loops, steps, SHADOW); choose another name");
       std::string v;
       if (value.is_string()) v = std::string(value.as_string()->get());
       else if (value.is_integer()) v = std::to_string(value.as_integer()->get());
@@ -342,31 +363,40 @@ namespace {
 // Every stage and include resolved, each pass a program's worth of stages, and a march that
 // writes its loops with the macros; assembled as the uniform form would be (pure, no GL).
 void checkAgainstFiles(const TechniqueInfo& t, const std::string& where) {
-  TechniqueConfig c;
-  c.form = t.forms.front();
-  c.linear_steps = t.steps.default_linear;
-  c.binary_steps = t.steps.default_binary;
-  c.shadow = t.has_shadow;
-  for (const ParamSpec& p : t.params) c.params.push_back({p.name, p.default_value});
-  std::string all;
   for (const PassSpec& pass : t.passes) {
     std::vector<GLenum> seen;
     for (const std::string& stage : pass.stages) {
       if (const std::string why = badFileName(stage); !why.empty() && !stage.starts_with("common/"))
         throw UsageError(where + ": stage " + why);
       const GLenum kind = stageOfName(stage);
-      if (kind == 0)
-        throw UsageError(where + ": stage '" + stage + "' has no stage extension (.vert .tesc .tese .geom .frag)");
+      if (kind == 0 || kind == GL_COMPUTE_SHADER)
+        throw UsageError(where + ": stage '" + stage + "' has no draw stage extension (.vert .tesc .tese .geom .frag)");
       if (std::find(seen.begin(), seen.end(), kind) != seen.end())
         throw UsageError(where + ": a pass names two stages of the kind of '" + stage + "'");
       seen.push_back(kind);
     }
-    if (std::find(seen.begin(), seen.end(), GLenum(GL_VERTEX_SHADER)) == seen.end() ||
-        std::find(seen.begin(), seen.end(), GLenum(GL_FRAGMENT_SHADER)) == seen.end())
+    const auto has = [&](GLenum k) { return std::find(seen.begin(), seen.end(), k) != seen.end(); };
+    if (!has(GL_VERTEX_SHADER) || !has(GL_FRAGMENT_SHADER))
       throw UsageError(where + ": a pass needs a .vert and a .frag stage (common/surface.vert is texbench's)");
+    if (has(GL_TESS_EVALUATION_SHADER) != pass.patches)
+      throw UsageError(where + (pass.patches ? ": a pass that draws patches needs a .tese stage"
+                                             : ": a pass with a .tese stage draws patches: add patches = true"));
+    if (pass.patches && t.min_version < GlVersion{4, 0})
+      throw UsageError(where + ": tessellation needs GL 4.0: add min_gl = \"4.0\"");
   }
-  for (const PassPlan& plan : planPasses(t, c))
-    for (const std::string& stage : plan.stages) all += assembleShader(t.files.get(), stage, plan.defines).text;
+  // Every form's passes assembled, shadow on where it has one (pure, no GL): each include
+  // resolved, and below, the march's macros found.
+  std::string all;
+  for (const Form form : t.forms) {
+    TechniqueConfig c;
+    c.form = form;
+    c.linear_steps = t.steps.default_linear;
+    c.binary_steps = t.steps.default_binary;
+    c.shadow = t.has_shadow;
+    for (const ParamSpec& p : t.params) c.params.push_back({p.name, p.default_value});
+    for (const PassPlan& plan : planPasses(t, c))
+      for (const std::string& stage : plan.stages) all += assembleShader(t.files.get(), stage, plan.defines).text;
+  }
   if (!t.marches()) return;
   // The macros' own #define lines do not count: a use is REPEAT_X( anywhere else.
   const auto uses = [&](std::string_view loop) {
@@ -425,18 +455,24 @@ std::shared_ptr<ShaderFiles> readShaderFolder(const std::string& folder, const s
   fs::recursive_directory_iterator it(folder, fs::directory_options::none, ec);
   if (ec) throw UsageError("technique folder '" + folder + "' cannot be read: " + ec.message());
   for (; it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    if (ec) throw UsageError("technique folder '" + folder + "' cannot be read: " + ec.message());
     const fs::path rel = fs::relative(it->path(), folder, ec);
     const std::string name = rel.generic_string();
+    const bool hidden = it->path().filename().string().starts_with(".");
+    if (it->is_directory(ec) && !it->is_symlink(ec)) {
+      // A hidden folder (.git) or one nested deeper than a technique needs is not read at all.
+      if (hidden || it.depth() >= 4) it.disable_recursion_pending();
+      continue;
+    }
+    if (hidden || !shaderFileName(it->path())) continue;  // an editor's lock file, a README: not read
     if (it->is_symlink(ec))
       throw UsageError(label + name + " is a symbolic link; a technique folder holds plain files (nothing outside it is read)");
-    if (it.depth() > 4) throw UsageError(label + name + " is nested too deep (4 folders at most)");
-    if (it->is_directory(ec) || !shaderFileName(it->path())) continue;
     if (files->files.size() == kMaxTechniqueFiles)
       throw UsageError("technique folder '" + folder + "' holds more than " + std::to_string(kMaxTechniqueFiles) +
                        " GLSL files; keep a technique's own files in its folder");
     files->files.emplace(name, readInputFile((fs::path(folder) / rel).string(), kMaxTechniqueFileBytes));
   }
+  // The iterator ends itself on an error: a folder it could not read is said, not skipped.
+  if (ec) throw UsageError("technique folder '" + folder + "' cannot be read: " + ec.message());
   return files;
 }
 

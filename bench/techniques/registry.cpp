@@ -45,17 +45,19 @@ std::vector<TechniqueInfo> builtins() {
 std::vector<TechniqueInfo> builtinsFrom(const std::string& dir, const ShaderFiles& common) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::is_directory(dir + "/techniques", ec) || !fs::is_directory(dir + "/common", ec))
-    throw UsageError("--shaders " + dir + " has no techniques/ and common/: give a texbench source tree's shaders/");
   std::vector<std::string> names;
-  for (const fs::directory_entry& e : fs::directory_iterator(dir + "/techniques", ec))
-    if (e.is_directory(ec)) names.push_back(e.path().filename().string());
+  fs::directory_iterator it(dir + "/techniques", ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (it->is_directory(ec) && !it->path().filename().string().starts_with(".")) names.push_back(it->path().filename().string());
+  if (ec) throw UsageError("--shaders " + dir + "/techniques cannot be read: " + ec.message());
   std::sort(names.begin(), names.end());
   std::vector<TechniqueInfo> out;
   for (const std::string& name : names) {
     auto files = readShaderFolder(dir + "/techniques/" + name, "shaders/techniques/" + name + "/");
-    for (const auto& [file, text] : common.files) files->files.emplace("common/" + file, text);
+    for (const auto& [file, text] : common.files) files->files.insert_or_assign("common/" + file, text);
     out.push_back(techniqueFromFiles(files));
+    if (out.back().name != name)
+      throw UsageError("--shaders " + dir + ": techniques/" + name + "/ names its technique '" + out.back().name + "'");
   }
   return out;
 }
@@ -104,7 +106,8 @@ TechniqueCatalog::TechniqueCatalog(const std::vector<std::string>& folders, cons
     : folders_(folders) {
   std::shared_ptr<ShaderFiles> common;
   if (!shaders_dir.empty()) {
-    if (!std::filesystem::is_directory(shaders_dir + "/common"))
+    std::error_code ec;
+    if (!std::filesystem::is_directory(shaders_dir + "/common", ec) || !std::filesystem::is_directory(shaders_dir + "/techniques", ec))
       throw UsageError("--shaders " + shaders_dir + " has no techniques/ and common/: give a texbench source tree's shaders/");
     common = readShaderFolder(shaders_dir + "/common", "shaders/common/");
     all_ = builtinsFrom(shaders_dir, *common);

@@ -165,6 +165,15 @@ TEST_F(TechniqueFolder, NewTechniqueWritesAFolderThatRunsAsItIs) {
   expectUsageError(runTexbench({"new-technique", "Bad Name", "--out", path("x")}), "lower case");
   expectUsageError(runTexbench({"new-technique", "x", "--from", "nope", "--out", path("x")}), "unknown technique 'nope'");
   EXPECT_FALSE(fs::exists(path("x")));
+  // "DIR/" is DIR, its temporary name beside it.
+  ASSERT_EQ(runTexbench({"new-technique", "slashed", "--out", path("slashed") + "/"}).exit_code, 0);
+  EXPECT_TRUE(fs::exists(path("slashed/technique.toml")));
+  // What is not GLSL is not read: an editor's lock link, a hidden folder, a README.
+  fs::create_symlink("/nowhere", path("slashed/.#relief.frag"));
+  fs::create_directories(path("slashed/.git/a/b/c/d/e"));
+  std::ofstream(path("slashed/README.md")) << "notes\n";
+  const CommandResult l = runTexbench({"list", "--techniques", path("slashed")});
+  EXPECT_EQ(l.exit_code, 0) << l.err;
 }
 
 TEST_F(TechniqueFolder, EveryBadFolderIsOneLineAndExit2BeforeAnythingIsMeasured) {

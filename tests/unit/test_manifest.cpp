@@ -99,6 +99,56 @@ TEST(Manifest, EachRefusalNamesTheFileAndLine) {
   EXPECT_NE(refusal("name = \"x\"\ndescription = \"y\"\nname = \"z\"\n").find("dir/technique.toml:3:"), std::string::npos)
       << "a TOML error keeps its line";
   EXPECT_NE(refusal("description = \"y\"\n").find("needs name"), std::string::npos);
+  // Names texbench defines and sets itself: a define SHADOW would switch its code under shadow=off.
+  EXPECT_NE(refusal(replaced("OCCLUSION = \"1\"", "SHADOW = \"1\"")).find("texbench defines itself"), std::string::npos);
+  EXPECT_NE(refusal(replaced("OCCLUSION = \"1\"", "REPEAT_LINEAR = \"1\"")).find("texbench defines itself"),
+            std::string::npos);
+  EXPECT_NE(refusal(replaced("uniform = \"u_scale\"", "uniform = \"u_eye\"")).find("texbench sets itself"),
+            std::string::npos);
+}
+
+// What only the folder's files can say: the stages' kinds, tessellation declared with its stages,
+// the first line of a stage, the march's macros in every form.
+TEST(Manifest, ChecksAgainstTheFolderFiles) {
+  const auto check = [](const std::string& manifest, const std::string& frag) {
+    auto files = std::make_shared<ShaderFiles>();
+    files->label = "dir/";
+    files->files.emplace("technique.toml", manifest);
+    files->files.emplace("mine.frag", frag);
+    files->files.emplace("mine.tese", "#version 400 core\nlayout(triangles) in;\nvoid main() {}\n");
+    try {
+      techniqueFromFiles(files);
+    } catch (const UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  const std::string head = "name = \"x\"\ndescription = \"y\"\n";
+  const std::string frag = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n";
+  EXPECT_EQ(check(head + "[[pass]]\nstages = [\"common/surface.vert\", \"mine.frag\"]\n", frag), "(accepted)");
+  EXPECT_NE(check(head + "[[pass]]\nstages = [\"common/surface.vert\", \"mine.frag\"]\n", "// first\n" + frag)
+                .find("dir/mine.frag:1: a stage's first line must be its #version"),
+            std::string::npos);
+  EXPECT_NE(check(head + "[[pass]]\nstages = [\"common/surface.vert\", \"mine.tese\", \"mine.frag\"]\n", frag)
+                .find("add patches = true"),
+            std::string::npos);
+  EXPECT_NE(check(head + "needs = [\"tessellation\"]\n[[pass]]\nstages = [\"common/surface.vert\", \"mine.tese\", "
+                         "\"mine.frag\"]\npatches = true\n",
+                  frag)
+                .find("min_gl = \"4.0\""),
+            std::string::npos);
+  EXPECT_NE(check(head + "[[pass]]\nstages = [\"common/surface.vert\", \"nope.frag\"]\n", frag).find("no file 'nope.frag' in dir/"),
+            std::string::npos);
+  EXPECT_NE(check(head + "[march]\nsteps = 4\nforms = [\"uniform\"]\n[[pass]]\nstages = [\"common/surface.vert\", "
+                         "\"mine.frag\"]\n",
+                  frag)
+                .find("unknown key 'forms' in [march]"),
+            std::string::npos);
+  EXPECT_NE(check("forms = [\"uniform\"]\n" + head + "[march]\nsteps = 4\n[[pass]]\nstages = [\"common/surface.vert\", "
+                  "\"mine.frag\"]\n",
+                  frag)
+                .find("no stage writes its loop as REPEAT_LINEAR(body)"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <set>
 
 #include "core/errors.hpp"
@@ -242,4 +245,37 @@ TEST(Suites, ShardsPartitionTheSuiteExactlyWithoutSplittingGroups) {
   for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0"}) EXPECT_THROW(parseShard(bad), UsageError) << bad;
 }
 
+}  // namespace texbench
+
+namespace texbench {
+namespace {
+
+// A folder's technique with a narrower march than the built-ins (at most 24 steps, no const
+// form) is in every built-in suite that takes it, with only the counts and forms it accepts.
+TEST(Suites, AFoldersTechniqueGetsOnlyTheStepsAndFormsItTakes) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "texbench-suites-narrow";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "technique.toml") << "name = \"narrow\"\ndescription = \"a short march\"\nheight_field = true\n"
+                                           "forms = [\"unrolled\", \"uniform\"]\n[march]\nsteps = 8\nmax_steps = 24\n"
+                                           "[[param]]\nname = \"scale\"\ndefault = 0.05\nmin = 0.0\nmax = 0.5\n"
+                                           "uniform = \"u_scale\"\ndescription = \"depth\"\n[[pass]]\n"
+                                           "stages = [\"common/surface.vert\", \"narrow.frag\"]\n";
+  std::ofstream(dir / "narrow.frag") << "#version 330 core\n#include \"common/surface_inputs.glsl\"\n"
+                                        "#include \"common/loops.glsl\"\nout vec4 c;\n"
+                                        "void main() { float x = 0.0; REPEAT_LINEAR(x += 1.0;) c = vec4(x); }\n";
+  const TechniqueCatalog catalog({dir.string()});
+  for (const BuiltinSuite& b : builtinSuites(catalog)) {
+    std::vector<ConfigSpec> configs;
+    ASSERT_NO_THROW(configs = loadSuite(catalog, b.name)) << b.name;
+    for (const ConfigSpec& c : configs) {
+      if (c.technique != "narrow") continue;
+      EXPECT_LE(c.request.linear_steps.value_or(8), 24) << b.name << " " << c.name;
+      EXPECT_NE(c.request.form, Form::constant) << b.name << " " << c.name;
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
 }  // namespace texbench
