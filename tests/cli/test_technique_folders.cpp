@@ -97,9 +97,11 @@ TEST_F(TechniqueFolder, AbOfTwoVersionsFlagsASlowerMarchAndNotAnIdenticalCopy) {
       "  for (int k = 0; k < 6; ++k) m.surface = min(m.surface, 1.0 - textureGrad(u_height, uvAt(m, m.depth) + "
       "vec2(1e-7 * float(k)), dx, dy).r);");
   const std::string same = copyOfExample("same");
+  // Three pairs of short launches, at a size where the march is most of the frame: the slowed
+  // copy is several times slower there, far past the interval three pairs give.
   const std::vector<std::string> ab = {"ab", "--filter", "^pom-layers:form=uniform", "--repetitions", "3",
-                                       "--max-repetitions", "4", "--size", "96x96", "--min-time", "0.1", "--max-time",
-                                       "0.2", "--quiet", "--cpus", "all"};
+                                       "--max-repetitions", "3", "--size", "96x96", "--min-time", "0.05", "--max-time",
+                                       "0.15", "--quiet", "--cpus", "all"};
   const CommandResult s =
       runTexbench(with(ab, {"--base-techniques", kExample, "--current-techniques", slower, "--out", path("ab-slow")}), {}, 300);
   ASSERT_EQ(s.exit_code, 0) << s.err;
