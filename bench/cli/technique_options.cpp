@@ -51,14 +51,14 @@ nlohmann::ordered_json techniquesMeta(const TechniqueCatalog& catalog, const std
   return out;
 }
 
-}  // namespace texbench
 
-namespace texbench {
+namespace {
 
-void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const std::string& what) {
-  if (t.builtIn()) return;
+// Builds each pass's program (discarded); a compile error becomes the user's one line.
+void buildFolderPasses(const TechniqueInfo& t, const std::vector<std::vector<ShaderSource>>& passes,
+                       const std::string& what) {
   try {
-    for (const auto& pass : assembleTechnique(t, c)) (void)buildProgram(pass);
+    for (const auto& pass : passes) (void)buildProgram(pass);
   } catch (const ShaderError& e) {
     // "<file> failed to compile:" then one diagnostic a line, each already "file:line: ...".
     const std::string text = e.what();
@@ -66,6 +66,12 @@ void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const 
     const std::string first = nl == std::string::npos ? text : text.substr(nl + 1, text.find('\n', nl + 1) - nl - 1);
     throw UsageError(first + " (technique " + t.name + " from " + t.folder + ", " + what + ")");
   }
+}
+
+}  // namespace
+
+void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const std::string& what) {
+  if (!t.builtIn()) buildFolderPasses(t, assembleTechnique(t, c), what);
 }
 
 void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs, bool count_steps) {
@@ -78,17 +84,15 @@ void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<Conf
     for (const bool counting : {false, true}) {
       if (counting && !(count_steps && t.marches())) continue;
       c.count_steps = counting;
+      const std::vector<std::vector<ShaderSource>> passes = assembleTechnique(t, c);
       std::vector<ShaderSource> all;
-      for (const auto& pass : assembleTechnique(t, c)) all.insert(all.end(), pass.begin(), pass.end());
+      for (const auto& pass : passes) all.insert(all.end(), pass.begin(), pass.end());
       if (built.insert(sourceHash(all)).second)
-        checkFolderProgram(t, c, "config " + spec.name + (counting ? ", its step-counting program" : ""));
+        buildFolderPasses(t, passes, "config " + spec.name + (counting ? ", its step-counting program" : ""));
     }
   }
 }
 
-}  // namespace texbench
-
-namespace texbench {
 
 void requireOneVersion(const TechniqueCatalog& catalog, const std::vector<RunData>& runs) {
   std::map<std::string, std::pair<std::string, std::string>> seen;  // name -> (hash, run dir)

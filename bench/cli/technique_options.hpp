@@ -28,9 +28,6 @@ TechniqueCatalog loadCatalog(const std::vector<std::string>& given, const std::s
 // compared as one without saying so (compare's changed techniques).
 nlohmann::ordered_json techniquesMeta(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs);
 
-}  // namespace texbench
-
-namespace texbench {
 
 // Builds, on the current context, every distinct program the configs ask of a folder's
 // technique, before anything is measured: a compile error is the user's (exit 2), one line, the
@@ -40,9 +37,6 @@ void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<Conf
 // One configuration's programs (nothing for a built-in); `what` says which, in the message.
 void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const std::string& what);
 
-}  // namespace texbench
-
-namespace texbench {
 
 struct RunData;
 

@@ -88,13 +88,9 @@ std::vector<std::string> changedTechniques(const nlohmann::ordered_json& base, c
   for (const auto& [name, was] : b->items()) {
     const auto now = c->find(name);
     if (now == c->end() || !was.is_object() || !now->is_object()) continue;
-    const auto text = [](const nlohmann::ordered_json& e, const char* key) {
-      const auto v = e.find(key);
-      return v != e.end() && v->is_string() ? v->get<std::string>() : std::string();
-    };
-    const std::string h0 = text(was, "hash"), h1 = text(*now, "hash");
+    const std::string h0 = metaText(was, "hash"), h1 = metaText(*now, "hash");
     if (h0 == h1) continue;
-    const std::string f0 = text(was, "folder"), f1 = text(*now, "folder");
+    const std::string f0 = metaText(was, "folder"), f1 = metaText(*now, "folder");
     out.push_back(name + " (" + (f0 == f1 ? f0 + " " : "") + h0.substr(0, 8) + (f0 == f1 ? "" : " in " + f0) + " -> " +
                   h1.substr(0, 8) + (f0 == f1 ? "" : " in " + f1) + ")");
   }

@@ -43,9 +43,11 @@ Resolved resolve(const Assembly& a, std::string_view path, const std::string& wh
   if (a.own && path.starts_with("common/"))
     if (const auto it = a.own->files.find(path); it != a.own->files.end()) return {"shaders/" + std::string(path), it->second};
   if (!a.own || path.starts_with("common/")) {
-    for (const EmbeddedFile& f : embeddedShaderFiles())
-      if (f.path == path) return {"shaders/" + std::string(path), f.text};
-    throw UsageError(where + "no shader 'shaders/" + std::string(path) + "' is built into texbench");
+    try {
+      return {"shaders/" + std::string(path), embeddedShader(path)};
+    } catch (const UsageError& e) {
+      throw UsageError(where + e.what());  // who asked, before what is missing
+    }
   }
   if (const std::string why = badFileName(path); !why.empty()) throw UsageError(where + why);
   const auto it = a.own->files.find(path);

@@ -98,8 +98,13 @@ void resolveSteps(const TechniqueInfo& t, const TechniqueRequest& r, TechniqueCo
 }  // namespace
 
 const TechniqueCatalog& builtinCatalog() {
-  static const TechniqueCatalog catalog;  // immutable after first use, like the embedded files
+  // Read once, immutable after, like the embedded files: every other catalog copies from it.
+  static const TechniqueCatalog catalog{TechniqueCatalog::Embedded{}};
   return catalog;
+}
+
+TechniqueCatalog::TechniqueCatalog(Embedded) : all_(builtins()) {
+  sortByOrder(all_);
 }
 
 TechniqueCatalog::TechniqueCatalog(const std::vector<std::string>& folders, const std::string& shaders_dir)
@@ -111,8 +116,6 @@ TechniqueCatalog::TechniqueCatalog(const std::vector<std::string>& folders, cons
       throw UsageError("--shaders " + shaders_dir + " has no techniques/ and common/: give a texbench source tree's shaders/");
     common = readShaderFolder(shaders_dir + "/common", "shaders/common/");
     all_ = builtinsFrom(shaders_dir, *common);
-  } else if (folders.empty()) {
-    all_ = builtins();
   } else {
     const std::span<const TechniqueInfo> known = builtinCatalog().all();
     all_.assign(known.begin(), known.end());

@@ -13,6 +13,9 @@
 
 namespace texbench {
 
+class TechniqueCatalog;
+const TechniqueCatalog& builtinCatalog();
+
 class TechniqueCatalog {
  public:
   // The built-in techniques and each folder's (techniques/manifest.hpp's loadTechniqueFolder), in
@@ -29,12 +32,17 @@ class TechniqueCatalog {
   const std::vector<std::string>& folders() const { return folders_; }
 
  private:
+  friend const TechniqueCatalog& builtinCatalog();
+  struct Embedded {};
+  explicit TechniqueCatalog(Embedded);  // the built-ins parsed from the embedded folders
+
   std::vector<TechniqueInfo> all_;
   std::vector<std::string> folders_;
 };
 
-// The built-ins alone, read once from the embedded folders (immutable after): for code that
-// names a built-in (fidelity's displacement) and for tests.
+// The built-ins alone, read once from the embedded folders (immutable after), which every
+// catalog without --shaders copies: for code that names a built-in (fidelity's displacement)
+// and for tests.
 const TechniqueCatalog& builtinCatalog();
 inline std::span<const TechniqueInfo> techniques() { return builtinCatalog().all(); }
 inline const TechniqueInfo& findTechnique(std::string_view name) { return builtinCatalog().find(name); }

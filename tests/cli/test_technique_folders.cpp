@@ -25,6 +25,12 @@ const std::vector<std::string> kFast = {"--size", "48x48", "--min-time", "0.05",
 
 class TechniqueFolder : public ScratchDir {
  protected:
+  // `run` of a folder's configs that match `filter`, into `out`, at the fast settings.
+  CommandResult runFolder(const std::string& folder, const std::string& filter, const std::string& out,
+                          const std::vector<std::string>& more = {}) {
+    return runTexbench(with(with({"run", "--techniques", folder, "--filter", filter, "--out", out}, more), kFast), {},
+                       180);
+  }
   // A copy of the example, with `from` replaced by `to` in `file` (nothing when `from` is empty).
   std::string copyOfExample(const std::string& name, const std::string& file = "", const std::string& from = "",
                             const std::string& to = "") {
@@ -69,10 +75,7 @@ TEST_F(TechniqueFolder, TheExampleIsListedMeasuredInEveryFormAndItsStepsCounted)
   const CommandResult e = runTexbench({"list", "--techniques"}, {{"TEXBENCH_TECHNIQUES", kExample}});
   EXPECT_NE(e.out.find("pom-layers"), std::string::npos) << e.err;
 
-  const CommandResult r = runTexbench(with({"run", "--techniques", kExample, "--filter", "^pom-layers:", "--count-steps",
-                                            "--out", path("run")},
-                                           kFast),
-                                      {}, 180);
+  const CommandResult r = runFolder(kExample, "^pom-layers:", path("run"), {"--count-steps"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = readCsv(path("run/results.csv"));
   ASSERT_EQ(rows.size(), 5u) << "a header and the four forms";
@@ -136,9 +139,7 @@ TEST_F(TechniqueFolder, AbOfTwoVersionsFlagsASlowerMarchAndNotAnIdenticalCopy) {
 TEST_F(TechniqueFolder, MatrixAndClaimsRefuseTwoVersionsOfOneTechnique) {
   const std::string edited = copyOfExample("edited", "technique.toml", "default = 2.0", "default = 3.0");
   for (const auto& [folder, out] : {std::pair{kExample, path("a")}, std::pair{edited, path("b")}}) {
-    const CommandResult r = runTexbench(
-        with({"run", "--techniques", folder, "--filter", "^pom-layers:form=uniform", "--out", out, "--cpus", "all"}, kFast),
-        {}, 120);
+    const CommandResult r = runFolder(folder, "^pom-layers:form=uniform", out, {"--cpus", "all"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   expectUsageError(runTexbench({"matrix", path("a"), path("b")}), "measured two versions of pom-layers");
@@ -153,10 +154,7 @@ TEST_F(TechniqueFolder, NewTechniqueWritesAFolderThatRunsAsItIs) {
   EXPECT_TRUE(fs::exists(path("mine/technique.toml")));
   EXPECT_TRUE(fs::exists(path("mine/relief.frag")));
   EXPECT_NE(slurp(path("mine/technique.toml")).find("#   [[param]]"), std::string::npos) << "the keys explained";
-  const CommandResult r = runTexbench(with({"run", "--techniques", path("mine"), "--filter", "^my-relief:form=uniform",
-                                            "--out", path("run")},
-                                           kFast),
-                                      {}, 120);
+  const CommandResult r = runFolder(path("mine"), "^my-relief:form=uniform", path("run"));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = readCsv(path("run/results.csv"));
   ASSERT_EQ(rows.size(), 4u) << "a header and relief's three forms, a paired group";
@@ -180,9 +178,7 @@ TEST_F(TechniqueFolder, NewTechniqueWritesAFolderThatRunsAsItIs) {
 
 TEST_F(TechniqueFolder, EveryBadFolderIsOneLineAndExit2BeforeAnythingIsMeasured) {
   const auto refused = [&](const std::string& folder, const std::string& needle) {
-    const CommandResult r =
-        runTexbench(with({"run", "--techniques", folder, "--filter", "^pom-layers:form=uniform", "--out", path("r")}, kFast),
-                    {}, 120);
+    const CommandResult r = runFolder(folder, "^pom-layers:form=uniform", path("r"));
     expectUsageError(r, needle);
     EXPECT_FALSE(fs::exists(path("r"))) << needle << ": nothing written";
   };
