@@ -67,6 +67,8 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(tomlplusplus CONFIG REQUIRED)
+# The history of frame times across commits is one SQLite file (bench/history/history_db.hpp).
+find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 
 include(GenerateGlad)

@@ -3,7 +3,10 @@ file(GLOB_RECURSE TEXBENCH_SHADER_FILES CONFIGURE_DEPENDS
      RELATIVE "${PROJECT_SOURCE_DIR}/shaders" "${PROJECT_SOURCE_DIR}/shaders/*")
 list(FILTER TEXBENCH_SHADER_FILES EXCLUDE REGEX "(^|/)\\.")
 set(TEXBENCH_SHADER_FILES ${TEXBENCH_SHADER_FILES} PARENT_SCOPE)
-texbench_embed_files(texbench_shaders "${PROJECT_SOURCE_DIR}/shaders" ${TEXBENCH_SHADER_FILES})
+texbench_embed_files(texbench_shaders "${PROJECT_SOURCE_DIR}/shaders" embeddedShaderFiles ${TEXBENCH_SHADER_FILES})
+# The history page's style and script (texbench history page writes them inline).
+texbench_embed_files(texbench_history_page "${CMAKE_CURRENT_SOURCE_DIR}/history/page" embeddedHistoryPageFiles
+                     history.css history.js)
 
 # The techniques are data: every folder under shaders/techniques/ (its technique.toml and GLSL,
 # embedded above) is a built-in, read at start through the loader a user's folder goes through
@@ -75,6 +78,13 @@ add_library(texbench_core STATIC
   matrix/matrix.cpp
   matrix/findings.cpp
   core/atomic_file.cpp
+  history/change_points.cpp
+  history/history_changes.cpp
+  history/history_db.cpp
+  history/history_git.cpp
+  history/history_page.cpp
+  history/history_record.cpp
+  history/history_report.cpp
   render/camera.cpp
   render/fidelity.cpp
   render/render_once.cpp
@@ -105,18 +115,23 @@ add_library(texbench_core STATIC
   timing/statistics.cpp
   timing/timer_calibration.cpp
   timing/timer_trust.cpp
-  $<TARGET_OBJECTS:texbench_shaders>)
+  $<TARGET_OBJECTS:texbench_shaders>
+  $<TARGET_OBJECTS:texbench_history_page>)
 target_include_directories(texbench_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-# The commit and build type as configured: recorded in every run's meta.json.
-execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" rev-parse --short=12 HEAD
-                OUTPUT_VARIABLE TEXBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT TEXBENCH_GIT_COMMIT)
-  set(TEXBENCH_GIT_COMMIT "unknown")
-endif()
 target_compile_definitions(texbench_core PUBLIC TEXBENCH_VERSION="${PROJECT_VERSION}")
-# Only machine.cpp sees them, so a new commit rebuilds one file.
+# The build type as configured, recorded in every run's meta.json; only machine.cpp sees it.
 set_source_files_properties(report/machine.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TEXBENCH_GIT_COMMIT=\"${TEXBENCH_GIT_COMMIT}\";TEXBENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+  "TEXBENCH_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\"")
+# The commit, taken at every build rather than at configure time (the script says why): the
+# target always runs and rewrites build_commit.cpp only when the commit or its dirtiness changed.
+set(build_commit_cpp "${CMAKE_CURRENT_BINARY_DIR}/build_commit.cpp")
+add_custom_target(texbench_build_commit
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE=${PROJECT_SOURCE_DIR}" "-DOUT=${build_commit_cpp}"
+          -P "${PROJECT_SOURCE_DIR}/cmake/build_commit_script.cmake"
+  BYPRODUCTS "${build_commit_cpp}"
+  VERBATIM)
+target_sources(texbench_core PRIVATE "${build_commit_cpp}")
+add_dependencies(texbench_core texbench_build_commit)
 # Test only, never set by scripts/build: TECHNIQUE:N gives that technique's fragment shader N
 # more dependent multiply-adds per pixel (the hook is in common/steep.frag, so pom or steep), a code
 # change of known cost to measure the gate against (docs/gate.md, "What it catches"). Such a
@@ -138,7 +153,7 @@ set_source_files_properties(cli/plot_step.cpp PROPERTIES COMPILE_DEFINITIONS
 target_link_libraries(texbench_core
   PUBLIC glad_gl glm::glm
   PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO PkgConfig::RE2 tinyobjloader::tinyobjloader Threads::Threads
-          nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+          nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus SQLite::SQLite3)
 # -Wno-missing-field-initializers: plain data is built with designated initialisers that leave
 # the fields they do not use at their defaults on purpose, which GCC 12 warns of anyway.
 target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -149,6 +164,7 @@ add_executable(texbench
   cli/ab_command.cpp
   cli/claims_command.cpp
   cli/compare_command.cpp
+  cli/history_command.cpp
   cli/compile_command.cpp
   cli/context_options.cpp
   cli/info_command.cpp

@@ -1,6 +1,7 @@
-# Embeds text files (the GLSL under shaders/) into a generated C++ source, so the binary finds
-# its shaders wherever it is run from. Regenerated whenever any embedded file changes.
-function(texbench_embed_files target base_dir)
+# Embeds text files (the GLSL under shaders/, the history page's script) into a generated C++
+# source, so the binary finds them wherever it is run from: `function` (declared in
+# core/embedded_files.hpp) returns the table. Regenerated whenever any embedded file changes.
+function(texbench_embed_files target base_dir function)
   set(files ${ARGN})
   set(out "${CMAKE_CURRENT_BINARY_DIR}/embedded_${target}.cpp")
   set(abs_files)
@@ -9,7 +10,7 @@ function(texbench_embed_files target base_dir)
   endforeach()
   add_custom_command(
     OUTPUT "${out}"
-    COMMAND "${CMAKE_COMMAND}" -DOUT=${out} -DBASE=${base_dir} "-DFILES=${files}"
+    COMMAND "${CMAKE_COMMAND}" -DOUT=${out} -DBASE=${base_dir} "-DFILES=${files}" -DFUNCTION=${function}
             -P "${PROJECT_SOURCE_DIR}/cmake/embed_files_script.cmake"
     DEPENDS ${abs_files} "${PROJECT_SOURCE_DIR}/cmake/embed_files_script.cmake"
     COMMENT "Embedding ${target} files"

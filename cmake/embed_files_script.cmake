@@ -1,4 +1,5 @@
-# Script mode (cmake -P): writes OUT, a C++ table of {relative path, contents} for FILES under BASE.
+# Script mode (cmake -P): writes OUT, a C++ table of {relative path, contents} for FILES under BASE,
+# returned by FUNCTION.
 set(body "")
 foreach(f IN LISTS FILES)
   file(READ "${BASE}/${f}" content)
@@ -13,7 +14,7 @@ file(WRITE "${OUT}.tmp"
 #include \"core/embedded_files.hpp\"
 
 namespace texbench {
-std::span<const EmbeddedFile> embeddedShaderFiles() {
+std::span<const EmbeddedFile> ${FUNCTION}() {
   static const EmbeddedFile files[] = {
 ${body}  };
   return files;

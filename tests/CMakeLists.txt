@@ -24,6 +24,7 @@ endforeach()
 add_executable(texbench_unit_tests
   unit/test_backend.cpp
   unit/test_capabilities.cpp
+  unit/test_change_points.cpp
   unit/test_child_process.cpp
   unit/test_compile.cpp
   unit/test_distributions.cpp
@@ -157,6 +158,13 @@ set_tests_properties(scripts.matrix PROPERTIES LABELS scripts TIMEOUT 300)
 add_test(NAME scripts.gate
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_gate.sh" "$<TARGET_FILE:texbench>")
 set_tests_properties(scripts.gate PROPERTIES LABELS scripts TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The longest tests start first (COST: seconds under ASan here; ctest orders by it where it has no
+# timings of its own, as on a fresh clone): scripts.gate, declared last, used to end alone, a core
+# idle for its last minute and a half.
+set_tests_properties(scripts.gate PROPERTIES COST 100)
+set_tests_properties(scripts.matrix PROPERTIES COST 60)
+set_tests_properties(plots.scripts_plot PROPERTIES COST 35)
+set_tests_properties(browser.report_pages PROPERTIES COST 25)
 
 # No directory of bench/ includes one above it (docs/architecture.md, "Layers").
 add_test(NAME scripts.check_layers COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/scripts/check-layers"

@@ -48,7 +48,7 @@ struct Side {
 // What a side's child said about itself replaces what the parent assumed: the executable may be
 // another texbench build, and its args another backend or size.
 constexpr const char* kChildKeys[] = {"renderer", "vendor", "version", "glsl_version", "backend", "device", "context_notes",
-                                      "stack", "width", "height", "size", "git_commit", "build_type",
+                                      "stack", "width", "height", "size", "git_commit", "git_dirty", "git_commit_time", "build_type",
                                       "texbench_version", "executable"};
 
 RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, const std::string& args) {

@@ -14,6 +14,7 @@
 #include "cli/claims_command.hpp"
 #include "cli/compare_command.hpp"
 #include "cli/compile_command.hpp"
+#include "cli/history_command.hpp"
 #include "cli/info_command.hpp"
 #include "cli/inspect_command.hpp"
 #include "cli/list_command.hpp"
@@ -59,7 +60,8 @@ int run(int argc, char** argv) {
       addMatrixCommand(app),
       addCompileCommand(app, std::vector<std::string>(argv, argv + argc)),
       addClaimsCommand(app),
-      addNewTechniqueCommand(app)};
+      addNewTechniqueCommand(app),
+      addHistoryCommand(app)};
 
   // Every argument may end up in a report (meta.json's command line, a config's name, a path),
   // and JSON holds UTF-8 only: refused here, before anything is written, not by the JSON writer

@@ -333,6 +333,7 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, c
                                std::size_t configs, bool launched) {
   const auto [w, h] = parseSize(o.size);
   nlohmann::ordered_json meta = machineInfo();
+  meta["run_id"] = newRunId();
   meta["renderer"] = m.caps.renderer;
   meta["vendor"] = m.caps.vendor;
   meta["version"] = m.caps.version;

@@ -3,16 +3,17 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <string>
 #include <thread>
 
-#ifndef TEXBENCH_GIT_COMMIT
-#define TEXBENCH_GIT_COMMIT "unknown"
-#endif
+#include "report/build_commit.hpp"
+
 #ifndef TEXBENCH_BUILD_TYPE
 #define TEXBENCH_BUILD_TYPE "unknown"
 #endif
@@ -70,6 +71,7 @@ nlohmann::ordered_json machineInfo() {
   double load[3] = {0, 0, 0};
   getloadavg(load, 3);
   const std::string mhz = cpuField("cpu MHz");
+  const BuildCommit commit = buildCommit();
   nlohmann::ordered_json m = {{"date", date},
           {"host", host},
           {"os", std::string(u.sysname) + " " + u.release},
@@ -79,7 +81,9 @@ nlohmann::ordered_json machineInfo() {
           {"cpu_mhz", mhz.empty() ? 0.0 : std::stod(mhz)},
           {"caches", caches()},
           {"load_avg", {load[0], load[1], load[2]}},
-          {"git_commit", TEXBENCH_GIT_COMMIT},
+          {"git_commit", std::string(commit.id)},
+          {"git_dirty", commit.dirty},
+          {"git_commit_time", std::string(commit.time)},
           {"build_type", TEXBENCH_BUILD_TYPE},
           {"texbench_version", TEXBENCH_VERSION}};
 #ifdef TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE
@@ -87,6 +91,17 @@ nlohmann::ordered_json machineInfo() {
   m["test_extra_alu"] = {{"technique", TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE}, {"steps", TEXBENCH_TEST_EXTRA_ALU_STEPS}};
 #endif
   return m;
+}
+
+std::string newRunId() {
+  std::random_device random;  // /dev/urandom: two runs started at once still differ
+  std::string id;
+  for (int i = 0; i < 4; ++i) {
+    char part[9];
+    std::snprintf(part, sizeof part, "%08x", static_cast<unsigned>(random()));
+    id += part;
+  }
+  return id;
 }
 
 }  // namespace texbench

@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "report/json_report.hpp"
+#include "report/machine.hpp"
 #include "suite/suites.hpp"
 
 namespace texbench {
@@ -62,6 +63,8 @@ RunData mergeRuns(const std::vector<RunData>& runs, bool allow_partial) {
   out.meta = first.meta;
   out.meta["shard"] = "";
   out.meta["merged_from"] = nlohmann::ordered_json::array();
+  // The merged run is a run of its own to a history (its shards' ids are not its id).
+  out.meta["run_id"] = newRunId();
   std::set<std::string> names;
   bool complete = true;
   double wall = 0;

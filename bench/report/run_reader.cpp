@@ -97,6 +97,7 @@ ConfigResult resultOf(const Row& row) {
   r.program_bytes = row.integer("program_bytes", 0, 0, Row::kCountMax);
   r.image_hash = row.text("image_hash");
   r.warmup_frames = static_cast<int>(row.integer("warmup_frames"));
+  r.frames_read = row.integer("frames", 0, 0, Row::kCountMax);
   r.timing_source = row.text("timing_source");
   // The clock a timed config's figures come from (resultFields: status ok with frames); one not
   // timed (failed or skipped, frames or none) has none written.

@@ -33,6 +33,8 @@ struct ConfigResult {
   long program_bytes = 0;
   std::string image_hash;
   int warmup_frames = 0;
+  // results.csv's frame count as readRun read it (-1: not read); the writers count cpu_ms.
+  std::int64_t frames_read = -1;
   // Every timed frame, in order; gpu_ms is -1 where the driver gave none. `repetition` gives each
   // frame's launch (0-based) when the config was measured by separate processes
   // (--repetitions); empty means one launch.

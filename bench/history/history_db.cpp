@@ -1,0 +1,389 @@
+#include "history/history_db.hpp"
+
+#include <sqlite3.h>
+#include <sys/stat.h>
+
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "core/errors.hpp"
+
+namespace texbench {
+namespace {
+
+// PRAGMA application_id of a texbench history ("txbh"): another program's SQLite file is
+// refused by name instead of read as an empty history.
+constexpr int kApplicationId = 0x74786268;
+constexpr int kBusyTimeoutMs = 15000;
+
+// Schema version N is reached by running step N-1 on version N-1; each step runs in the
+// migrating transaction. Never edit a step once released: add one.
+constexpr const char* kMigrations[kHistorySchema] = {
+    // 1: commits in the order first filed, runs filed under them, stacks, series (one config on
+    // one stack) and their points.
+    R"sql(
+      CREATE TABLE commits(id TEXT PRIMARY KEY, time TEXT NOT NULL, seq INTEGER NOT NULL UNIQUE);
+      CREATE TABLE runs(id INTEGER PRIMARY KEY, run_id TEXT NOT NULL UNIQUE,
+                        commit_id TEXT NOT NULL REFERENCES commits(id), commit_given INTEGER NOT NULL,
+                        date TEXT NOT NULL, host TEXT NOT NULL, source TEXT NOT NULL,
+                        texbench_version TEXT NOT NULL, configs INTEGER NOT NULL, added TEXT NOT NULL);
+      CREATE TABLE stacks(id INTEGER PRIMARY KEY, key TEXT NOT NULL UNIQUE, label TEXT NOT NULL);
+      CREATE TABLE series(id INTEGER PRIMARY KEY, stack INTEGER NOT NULL REFERENCES stacks(id),
+                          config TEXT NOT NULL, technique TEXT NOT NULL, UNIQUE(stack, config));
+      CREATE TABLE points(run INTEGER NOT NULL REFERENCES runs(id), series INTEGER NOT NULL REFERENCES series(id),
+                          median_ms REAL NOT NULL, ci_low_ms REAL NOT NULL, ci_high_ms REAL NOT NULL,
+                          frames INTEGER NOT NULL, repetitions INTEGER NOT NULL, load_avg REAL NOT NULL,
+                          other_cpu REAL NOT NULL, busy INTEGER NOT NULL, compile_ms REAL NOT NULL,
+                          program_bytes INTEGER NOT NULL, technique_hash TEXT NOT NULL,
+                          PRIMARY KEY(run, series)) WITHOUT ROWID;
+    )sql",
+    // 2: why a point costs what it costs (fragments shaded, march steps taken), and points found
+    // by series without a scan.
+    R"sql(
+      ALTER TABLE points ADD COLUMN fragments REAL NOT NULL DEFAULT -1;
+      ALTER TABLE points ADD COLUMN steps_linear_mean REAL NOT NULL DEFAULT -1;
+      CREATE INDEX points_by_series ON points(series);
+    )sql",
+};
+
+[[noreturn]] void refuse(const std::string& path, sqlite3* db, const std::string& doing) {
+  const int code = db ? sqlite3_extended_errcode(db) : SQLITE_ERROR;
+  const std::string what = db ? sqlite3_errmsg(db) : "cannot open";
+  const int primary = code & 0xff;
+  if (primary == SQLITE_NOTADB || primary == SQLITE_CORRUPT)
+    throw UsageError(path + " is not a texbench history or is damaged (" + what + ", " + doing +
+                     "); restore it from a copy, or give another --db");
+  if (primary == SQLITE_BUSY || primary == SQLITE_LOCKED)
+    throw UsageError(path + " stayed locked by another writer for " + std::to_string(kBusyTimeoutMs / 1000) +
+                     " s (" + doing + "); try again when it is done");
+  if (primary == SQLITE_READONLY || primary == SQLITE_CANTOPEN || primary == SQLITE_PERM)
+    throw UsageError("cannot " + doing + " " + path + ": " + what + "; give a --db in a directory you can write");
+  if (primary == SQLITE_FULL || primary == SQLITE_IOERR)
+    throw WriteError("cannot " + doing + " " + path + ": " + what + "; the history is as it was before");
+  throw UsageError(path + ": " + what + " (" + doing + ")");
+}
+
+// A prepared statement, finalized when it goes.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& path, const char* sql) : db_(db), path_(path) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) refuse(path, db, "reading its tables");
+  }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  ~Statement() { sqlite3_finalize(stmt_); }
+
+  Statement& bind(int i, const std::string& v) {
+    sqlite3_bind_text(stmt_, i, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& bind(int i, double v) {
+    sqlite3_bind_double(stmt_, i, v);
+    return *this;
+  }
+  Statement& bind(int i, long long v) {
+    sqlite3_bind_int64(stmt_, i, v);
+    return *this;
+  }
+  // true: a row is there to read; false: done.
+  bool step(const char* doing = "reading it") {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    refuse(path_, db_, doing);
+  }
+  void run(const char* doing) {
+    step(doing);
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+  void reset() {
+    sqlite3_reset(stmt_);
+    sqlite3_clear_bindings(stmt_);
+  }
+
+  // Columns, type-checked: SQLite stores whatever it is given, and a hand-edited file may hold
+  // text where a number belongs; such a value is refused, not read as 0.
+  double real(int i) const {
+    const int type = sqlite3_column_type(stmt_, i);
+    const double v = sqlite3_column_double(stmt_, i);
+    if ((type != SQLITE_FLOAT && type != SQLITE_INTEGER) || !std::isfinite(v)) damaged(i, "a number");
+    return v;
+  }
+  long long integer(int i) const {
+    if (sqlite3_column_type(stmt_, i) != SQLITE_INTEGER) damaged(i, "a whole number");
+    return sqlite3_column_int64(stmt_, i);
+  }
+  std::string text(int i) const {
+    if (sqlite3_column_type(stmt_, i) != SQLITE_TEXT) damaged(i, "text");
+    const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, i));
+    return std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, i)));
+  }
+
+ private:
+  [[noreturn]] void damaged(int i, const char* kind) const {
+    throw UsageError(path_ + " is damaged: column " + sqlite3_column_name(stmt_, i) + " holds " +
+                     (sqlite3_column_type(stmt_, i) == SQLITE_NULL ? "NULL" : "a value") + " where " + kind +
+                     " belongs; restore it from a copy");
+  }
+  sqlite3* db_;
+  std::string path_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+void exec(sqlite3* db, const std::string& path, const char* sql, const char* doing) {
+  if (sqlite3_exec(db, sql, nullptr, nullptr, nullptr) != SQLITE_OK) refuse(path, db, doing);
+}
+
+long long pragma(sqlite3* db, const std::string& path, const char* sql) {
+  Statement s(db, path, sql);
+  if (!s.step("reading its header")) return 0;
+  return s.integer(0);
+}
+
+// One transaction, rolled back unless committed: an error (or an exception) half-way leaves the
+// file as it was. A process killed half-way leaves it so too: SQLite's journal undoes it at the
+// next open.
+class Transaction {
+ public:
+  Transaction(sqlite3* db, const std::string& path) : db_(db), path_(path) {
+    // IMMEDIATE takes the write lock at once: two writers queue on the busy timeout instead of
+    // both reading and then one failing to upgrade.
+    exec(db, path, "BEGIN IMMEDIATE", "starting to write");
+  }
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  void commit() {
+    exec(db_, path_, "COMMIT", "writing");
+    done_ = true;
+  }
+  ~Transaction() {
+    if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+
+ private:
+  sqlite3* db_;
+  std::string path_;
+  bool done_ = false;
+};
+
+std::string utcNow() {
+  char buf[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return buf;
+}
+
+}  // namespace
+
+void HistoryDb::Closer::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
+
+HistoryDb::HistoryDb(const std::string& path, Open mode) : path_(path) {
+  struct stat st{};
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  if (!exists && mode != Open::create)
+    throw UsageError("no history at " + path + "; `texbench history add RUN --db " + path + "` makes one");
+  if (exists && S_ISDIR(st.st_mode)) throw UsageError("--db " + path + " is a directory; give a file, e.g. " + path + "/history.sqlite");
+  const int flags = (mode == Open::read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE) |
+                    (mode == Open::create ? SQLITE_OPEN_CREATE : 0);
+  sqlite3* raw = nullptr;
+  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
+  db_.reset(raw);
+  if (rc != SQLITE_OK) refuse(path, raw, "open");
+  sqlite3_extended_result_codes(raw, 1);
+  sqlite3_busy_timeout(raw, kBusyTimeoutMs);
+
+  const long long app = pragma(raw, path, "PRAGMA application_id");
+  long long version = pragma(raw, path, "PRAGMA user_version");
+  const long long tables = pragma(raw, path, "SELECT count(*) FROM sqlite_master");
+  if (app != kApplicationId && !(app == 0 && version == 0 && tables == 0))
+    throw UsageError(path + " is an SQLite database but not a texbench history (application_id " + std::to_string(app) +
+                     "); give another --db");
+  if (version > kHistorySchema)
+    throw UsageError(path + " is a history of schema " + std::to_string(version) + "; this texbench reads schema " +
+                     std::to_string(kHistorySchema) + " and older: use a newer texbench");
+  if (version < kHistorySchema) {
+    if (mode == Open::read_only)
+      throw UsageError(path + " is a history of schema " + std::to_string(version) + ", older than this texbench's " +
+                       std::to_string(kHistorySchema) + ": `texbench history list --db " + path + "` brings it forward");
+    // WAL before the first table: readers then never wait on a writer, and two appends queue.
+    exec(raw, path, "PRAGMA journal_mode=WAL", "set up");
+    Transaction t(raw, path);
+    version = pragma(raw, path, "PRAGMA user_version");  // another process may have migrated it meanwhile
+    for (long long v = version; v < kHistorySchema; ++v) exec(raw, path, kMigrations[v], "migrate");
+    const std::string stamp = "PRAGMA user_version=" + std::to_string(kHistorySchema) +
+                              "; PRAGMA application_id=" + std::to_string(kApplicationId);
+    exec(raw, path, stamp.c_str(), "migrate");
+    t.commit();
+  }
+  exec(raw, path, "PRAGMA foreign_keys=ON", "open");
+}
+
+HistoryDb::HistoryDb(HistoryDb&&) noexcept = default;
+HistoryDb& HistoryDb::operator=(HistoryDb&&) noexcept = default;
+HistoryDb::~HistoryDb() = default;
+
+int HistoryDb::schema() const { return static_cast<int>(pragma(db_.get(), path_, "PRAGMA user_version")); }
+
+AddOutcome HistoryDb::addRuns(const std::vector<HistoryRun>& runs) {
+  sqlite3* db = db_.get();
+  AddOutcome out;
+  Transaction t(db, path_);
+  Statement find_run(db, path_, "SELECT 1 FROM runs WHERE run_id = ?");
+  Statement find_commit(db, path_, "SELECT time FROM commits WHERE id = ?");
+  Statement add_commit(db, path_,
+                       "INSERT INTO commits(id, time, seq) VALUES (?, ?, (SELECT coalesce(max(seq), 0) + 1 FROM commits))");
+  Statement date_commit(db, path_, "UPDATE commits SET time = ? WHERE id = ?");
+  Statement add_stack(db, path_, "INSERT OR IGNORE INTO stacks(key, label) VALUES (?, ?)");
+  Statement find_stack(db, path_, "SELECT id FROM stacks WHERE key = ?");
+  Statement add_run(db, path_,
+                    "INSERT INTO runs(run_id, commit_id, commit_given, date, host, source, texbench_version, configs, added) "
+                    "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  Statement add_series(db, path_, "INSERT OR IGNORE INTO series(stack, config, technique) VALUES (?, ?, ?)");
+  Statement find_series(db, path_, "SELECT id FROM series WHERE stack = ? AND config = ?");
+  Statement add_point(db, path_,
+                      "INSERT INTO points(run, series, median_ms, ci_low_ms, ci_high_ms, frames, repetitions, load_avg, "
+                      "other_cpu, busy, compile_ms, program_bytes, technique_hash, fragments, steps_linear_mean) "
+                      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  const std::string added = utcNow();
+  for (const HistoryRun& run : runs) {
+    find_run.bind(1, run.run_id);
+    const bool known = find_run.step();
+    find_run.reset();
+    if (known) {
+      out.duplicates.push_back(run.run_id);
+      continue;
+    }
+    find_commit.bind(1, run.commit);
+    if (!find_commit.step()) {
+      find_commit.reset();
+      add_commit.bind(1, run.commit).bind(2, run.commit_time).run("writing");
+    } else {
+      const bool undated = find_commit.text(0).empty();
+      find_commit.reset();
+      if (undated && !run.commit_time.empty()) date_commit.bind(1, run.commit_time).bind(2, run.commit).run("writing");
+    }
+    add_stack.bind(1, run.stack.key).bind(2, run.stack.label).run("writing");
+    find_stack.bind(1, run.stack.key);
+    find_stack.step();
+    const long long stack = find_stack.integer(0);
+    find_stack.reset();
+    add_run.bind(1, run.run_id).bind(2, run.commit).bind(3, static_cast<long long>(run.commit_given))
+        .bind(4, run.date).bind(5, run.host).bind(6, run.source).bind(7, run.texbench_version)
+        .bind(8, static_cast<long long>(run.configs)).bind(9, added).run("writing");
+    const long long run_row = sqlite3_last_insert_rowid(db);
+    for (const HistoryPoint& p : run.points) {
+      add_series.bind(1, stack).bind(2, p.config).bind(3, p.technique).run("writing");
+      find_series.bind(1, stack).bind(2, p.config);
+      find_series.step();
+      const long long series = find_series.integer(0);
+      find_series.reset();
+      add_point.bind(1, run_row).bind(2, series).bind(3, p.median_ms).bind(4, p.ci_low_ms).bind(5, p.ci_high_ms)
+          .bind(6, p.frames).bind(7, static_cast<long long>(p.repetitions)).bind(8, p.load_avg).bind(9, p.other_cpu)
+          .bind(10, static_cast<long long>(p.busy)).bind(11, p.compile_ms).bind(12, p.program_bytes)
+          .bind(13, p.technique_hash).bind(14, p.fragments).bind(15, p.steps_linear_mean).run("writing");
+      ++out.points;
+    }
+    ++out.added;
+  }
+  t.commit();
+  return out;
+}
+
+StoredHistory HistoryDb::load() const {
+  sqlite3* db = db_.get();
+  StoredHistory h;
+  // One read transaction: a writer appending meanwhile is seen whole or not at all.
+  exec(db, path_, "BEGIN", "read");
+  try {
+    Statement commits(db, path_, "SELECT id, time, seq FROM commits ORDER BY seq");
+    while (commits.step()) h.commits.push_back({commits.text(0), commits.text(1), commits.integer(2)});
+    Statement stacks(db, path_, "SELECT id, key, label FROM stacks ORDER BY id");
+    while (stacks.step()) h.stacks.push_back({stacks.integer(0), stacks.text(1), stacks.text(2)});
+    Statement series(db, path_, "SELECT id, stack, config, technique FROM series ORDER BY id");
+    while (series.step()) h.series.push_back({series.integer(0), series.integer(1), series.text(2), series.text(3)});
+    Statement runs(db, path_, "SELECT id, run_id, commit_id, date, host, source, commit_given FROM runs ORDER BY id");
+    while (runs.step())
+      h.runs.push_back({runs.integer(0), runs.text(1), runs.text(2), runs.text(3), runs.text(4), runs.text(5),
+                        runs.integer(6) != 0});
+    Statement points(db, path_,
+                     "SELECT p.series, p.run, r.commit_id, p.median_ms, p.ci_low_ms, p.ci_high_ms, p.frames, "
+                     "p.repetitions, p.load_avg, p.other_cpu, p.busy, p.technique_hash "
+                     "FROM points p JOIN runs r ON r.id = p.run ORDER BY p.run, p.series");
+    while (points.step()) {
+      StoredPoint p{points.integer(0), points.integer(1), points.text(2), points.real(3), points.real(4),
+                    points.real(5), points.integer(6), static_cast<int>(points.integer(7)), points.real(8),
+                    points.real(9), points.integer(10) != 0, points.text(11)};
+      if (!(p.median_ms > 0 && p.ci_low_ms > 0 && p.ci_low_ms <= p.median_ms && p.ci_high_ms >= p.median_ms))
+        throw UsageError(path_ + " is damaged: a point of run " + std::to_string(p.run) + " has median " +
+                         std::to_string(p.median_ms) + " ms outside its interval or not above 0; restore it from a copy");
+      h.points.push_back(std::move(p));
+    }
+  } catch (...) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  exec(db, path_, "COMMIT", "read");
+  return h;
+}
+
+std::vector<HistoryRun> HistoryDb::runs() const {
+  sqlite3* db = db_.get();
+  std::vector<HistoryRun> out;
+  std::map<long long, std::size_t> by_row;
+  exec(db, path_, "BEGIN", "read");
+  try {
+    Statement runs(db, path_,
+                   "SELECT r.id, r.run_id, r.commit_id, r.commit_given, c.time, r.date, r.host, r.source, "
+                   "r.texbench_version, r.configs FROM runs r JOIN commits c ON c.id = r.commit_id ORDER BY r.id");
+    while (runs.step()) {
+      HistoryRun r;
+      r.run_id = runs.text(1);
+      r.commit = runs.text(2);
+      r.commit_given = runs.integer(3) != 0;
+      r.commit_time = runs.text(4);
+      r.date = runs.text(5);
+      r.host = runs.text(6);
+      r.source = runs.text(7);
+      r.texbench_version = runs.text(8);
+      r.configs = static_cast<int>(runs.integer(9));
+      by_row[runs.integer(0)] = out.size();
+      out.push_back(std::move(r));
+    }
+    Statement points(db, path_,
+                     "SELECT p.run, st.key, st.label, s.config, s.technique, p.median_ms, p.ci_low_ms, p.ci_high_ms, "
+                     "p.frames, p.repetitions, p.load_avg, p.other_cpu, p.busy, p.compile_ms, p.program_bytes, "
+                     "p.technique_hash, p.fragments, p.steps_linear_mean "
+                     "FROM points p JOIN series s ON s.id = p.series JOIN stacks st ON st.id = s.stack "
+                     "ORDER BY p.run, p.series");
+    while (points.step()) {
+      HistoryRun& r = out.at(by_row.at(points.integer(0)));
+      r.stack = {points.text(1), points.text(2)};
+      HistoryPoint p;
+      p.config = points.text(3);
+      p.technique = points.text(4);
+      p.median_ms = points.real(5);
+      p.ci_low_ms = points.real(6);
+      p.ci_high_ms = points.real(7);
+      p.frames = points.integer(8);
+      p.repetitions = static_cast<int>(points.integer(9));
+      p.load_avg = points.real(10);
+      p.other_cpu = points.real(11);
+      p.busy = points.integer(12) != 0;
+      p.compile_ms = points.real(13);
+      p.program_bytes = points.integer(14);
+      p.technique_hash = points.text(15);
+      p.fragments = points.real(16);
+      p.steps_linear_mean = points.real(17);
+      r.points.push_back(std::move(p));
+    }
+  } catch (...) {
+    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+  exec(db, path_, "COMMIT", "read");
+  return out;
+}
+
+}  // namespace texbench
