@@ -32,6 +32,7 @@ add_executable(texbench_unit_tests
   unit/test_errors.cpp
   unit/test_gate.cpp
   unit/test_handles.cpp
+  unit/test_history_db.cpp
   unit/test_image_diff.cpp
   unit/test_inputs.cpp
   unit/test_machine_load.cpp
@@ -53,7 +54,7 @@ add_executable(texbench_unit_tests
   unit/test_textures.cpp
   unit/test_turns.cpp
   unit/test_timer_trust.cpp)
-target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main)
+target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main SQLite::SQLite3)
 target_include_directories(texbench_unit_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(texbench_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS unit
                      DISCOVERY_TIMEOUT 120)  # a sanitizer build lists its tests slowly
@@ -91,6 +92,7 @@ add_executable(texbench_cli_tests
   cli/test_compile.cpp
   cli/test_disk_full.cpp
   cli/test_hardening.cpp
+  cli/test_history.cpp
   cli/test_info.cpp
   cli/test_render.cpp
   cli/test_run.cpp

@@ -114,8 +114,9 @@ std::unique_ptr<Loaded> loadAnalysed(const HistoryOptions& o) {
   return l;
 }
 
-int list(const HistoryOptions& o) {
+int list(HistoryOptions o) {
   checkFormat(o.format, false);
+  o.query.include_busy = true;  // a listing counts every point, busy ones too
   const auto l = loadAnalysed(o);
   if (o.format == "json")
     std::cout << jsonText(listJson(l->history, l->analysis, o.db)) << '\n';

@@ -51,7 +51,24 @@ for i in 1 2; do
   [ ! -e "$tmp/shard$i/summary.md" ] || fail "a shard judged itself"
 done
 status=0
-"$root/scripts/gate" --join --out "$tmp/joined" "$tmp/shard1" "$tmp/shard2" >"$tmp/join.out" 2>"$tmp/join.err" || status=$?
+"$root/scripts/gate" --join --record "$tmp/h.sqlite" --out "$tmp/joined" "$tmp/shard1" "$tmp/shard2" \
+  >"$tmp/join.out" 2>"$tmp/join.err" || status=$?
+# --record files the joined current side under the commit that built it; a build from a modified
+# tree (a developer's, not CI's clean clone) is refused, after the summary, exit 2.
+if grep -q '"git_dirty": true' "$tmp/joined/ab/current/meta.json"; then
+  [ "$status" -eq 2 ] && grep -q "was not recorded in $tmp/h.sqlite" "$tmp/join.err" ||
+    fail "--record of a modified tree's build: exit $status, $(tail -n 2 "$tmp/join.err")"
+  status=0
+else
+  [ "$status" -le 1 ] || fail "--join exited $status: $(tail -n 3 "$tmp/join.err")"
+  "$exe" history list --db "$tmp/h.sqlite" --format json >"$tmp/h.json" || fail "history list of --record's file"
+  /usr/bin/python3 - "$tmp/h.json" "$tmp/joined/ab/current/meta.json" <<'PY' || fail "--record"
+import json, sys
+h, m = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert [r["run_id"] for r in h["runs"]] == [m["run_id"]], (h["runs"], m["run_id"])
+assert h["commits"][0]["id"] == m["git_commit"] and h["points"] == 4, h
+PY
+fi
 [ "$status" -le 1 ] || fail "--join exited $status: $(tail -n 3 "$tmp/join.err")"
 grep -q '^### Compile gate' "$tmp/joined/summary.md" || fail "the joined summary has no compile gate"
 "$exe" compare "$tmp/joined/ab/base" "$tmp/joined/ab/current" --format json >"$tmp/j.json" 2>/dev/null || true
@@ -79,6 +96,8 @@ expect_refused() {  # WHAT PATTERN COMMAND...
 expect_refused "an unknown ref" "unknown ref 'no-such-ref'" "$root/scripts/gate" --out "$tmp/x" no-such-ref
 expect_refused "an unknown flag" "unknown flag '--frobnicate'" "$root/scripts/gate" --frobnicate HEAD
 expect_refused "a bad shard" "--shard '3/2'" "$root/scripts/gate" --shard 3/2 HEAD
+expect_refused "--record of one shard" "give it to --join" "$root/scripts/gate" --shard 1/2 --record "$tmp/h2.sqlite" HEAD
+expect_refused "--record in no directory" "no directory" "$root/scripts/gate" --record "$tmp/none/h.sqlite" HEAD
 expect_refused "a missing suite" "neither quick" "$root/scripts/gate" --out "$tmp/x" HEAD "$tmp/nope.suite"
 expect_refused "a join of no shard" "has no ab/base" "$root/scripts/gate" --join --out "$tmp/x" "$tmp"
 expect_refused "a full --out" "not empty" "$root/scripts/gate" --out "$tmp/g" HEAD

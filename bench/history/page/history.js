@@ -268,7 +268,7 @@
     add("Series", `${fmtCount(m.series.length)} in ${plural(m.techniques.length, "technique")}`);
     const pct = m.points ? ` (${(100 * m.busyPoints / m.points).toFixed(1)}%)` : "";
     add("Points", `${fmtCount(m.points)}, ${fmtCount(m.busyPoints)} measured busy${pct}` +
-        (isFinite(m.busyLeftOut) ? `; ${fmtCount(m.busyLeftOut)} busy left out of the analysis` : ""));
+        (isFinite(m.busyLeftOut) ? `; the analysis left out ${fmtCount(m.busyLeftOut)} busy` : ""));
     const regs = m.changes.filter((c) => c.direction === "regression").length;
     add("Changes", `${fmtCount(m.changes.length)} in ${plural(m.findings.length, "commit")}: ${fmtCount(regs)} slower, ${fmtCount(m.changes.length - regs)} faster`);
     const mc = isFinite(m.minChange) ? `${Number((m.minChange * 100).toPrecision(3))}%` : "?";

@@ -1,0 +1,264 @@
+// The history of frame times end to end, as a CI user has it: real runs filed under commits,
+// `history changes` finding the commit that slowed pom (and nothing else, and nothing in an
+// A/A history), its exit status judging the window, the page written; and the database's
+// reliability: an add killed at random points leaves it as it was, two adds at once both land,
+// merges know duplicates, and every bad input is one line, exit 2, the file untouched.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "run_command.hpp"
+#include "support/scratch_dir.hpp"
+
+namespace texbench::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kFixture = std::string(TEXBENCH_SOURCE_DIR) + "/tests/data/runs/fixture";
+
+class History : public ScratchDir {
+ protected:
+  std::string db() const { return path("h.sqlite"); }
+
+  // A tiny real run (the given configs at 48x48), into `out`.
+  void measure(const std::string& filter, const std::string& out, const std::vector<std::string>& more = {}) {
+    const CommandResult r =
+        runTexbench(with({"run", "--suite", "quick", "--filter", filter, "--size", "48x48", "--min-time", "0.03",
+                          "--max-time", "0.06", "--cpus", "all", "--quiet", "--out", out},
+                         more),
+                    {}, 180);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  void add(const std::vector<std::string>& runs, const std::string& commit) {
+    const CommandResult r = runTexbench(with(with({"history", "add", "--db", db(), "--commit", commit}, runs), {}));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  nlohmann::json changes(const std::vector<std::string>& more = {}) {
+    const CommandResult r =
+        runTexbench(with({"history", "changes", "--db", db(), "--include-busy", "--format", "json"}, more));
+    EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.err;
+    return nlohmann::json::parse(r.out);
+  }
+  nlohmann::json list(const std::string& file) {
+    const CommandResult r = runTexbench({"history", "list", "--db", file, "--format", "json"});
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json();
+  }
+  // A copy of the recorded fixture run with an id of its own: a run that was not measured here,
+  // for the tests that need many runs and not their numbers.
+  std::string copyFixture(const std::string& name) {
+    const fs::path dst = dir_ / name;
+    fs::copy(kFixture, dst, fs::copy_options::recursive);
+    nlohmann::json meta = readJson((dst / "meta.json").string());
+    meta["run_id"] = name;
+    std::ofstream((dst / "meta.json").string()) << meta.dump(2);
+    return dst.string();
+  }
+};
+
+// A shaders/ tree like texbench's own with pom slowed: the fragment stage pom shares with steep
+// gets the test hook's extra multiply-adds where OCCLUSION (pom's define, no one else's) is set:
+// the GLSL a -DTEXBENCH_TEST_EXTRA_ALU=pom:N build compiles, without a second build. N = 1000:
+// at this test's 48x48 pom:160 moves pom by 3 to 10%, inside the scatter of runs this short;
+// 1000 makes it 2.3 to 2.6 times (measured here).
+std::string slowPomShaders(const fs::path& dir) {
+  fs::copy(std::string(TEXBENCH_SOURCE_DIR) + "/shaders", dir, fs::copy_options::recursive);
+  const std::string file = (dir / "common/steep.frag").string();
+  std::string text = slurp(file);
+  const std::size_t eol = text.find('\n');
+  text.insert(eol + 1, "#ifdef OCCLUSION\n#define TEXBENCH_EXTRA_ALU 1000\n#endif\n");
+  std::ofstream(file) << text;
+  return dir.string();
+}
+
+}  // namespace
+
+TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFlagNothing) {
+  // Twenty real runs filed as commits c01..c20, c11 onwards measured with pom slowed: pom's four
+  // configs have a change at c11; phong's and normal's series, whose GLSL never changed, are
+  // 20-point A/A histories of the same runs and must flag nothing.
+  const std::string slow = slowPomShaders(dir_ / "slow-shaders");
+  const std::string filter = "^(pom|phong|normal):";
+  auto name = [](int i) { return std::string(i < 10 ? "c0" : "c") + std::to_string(i); };
+  // Measured interleaved (c01, c11, c02, c12, ...): a drift of the machine's speed over the
+  // test spreads over both halves instead of standing as a step at c11.
+  for (int i = 1; i <= 10; ++i) {
+    measure(filter, path(name(i)));
+    measure(filter, path(name(i + 10)), {"--shaders", slow});
+  }
+  for (int i = 1; i <= 20; ++i) add({path(name(i))}, name(i));
+
+  const nlohmann::json j = changes({"--since", "c01"});
+  EXPECT_EQ(j["series"], 6);
+  EXPECT_EQ(j["points"], 120);
+  std::set<std::string> moved;
+  for (const auto& c : j["changes"]) {
+    EXPECT_EQ(c["technique"], "pom") << c.dump();
+    EXPECT_EQ(c["after_commit"], "c11") << c.dump();
+    EXPECT_EQ(c["before_commit"], "c10") << c.dump();
+    EXPECT_EQ(c["direction"], "regression") << c.dump();
+    EXPECT_GT(c["ratio_low"].get<double>(), 1.2) << c.dump();
+    EXPECT_LT(c["p_value"].get<double>(), 0.001);
+    EXPECT_EQ(c["series_at_commit"], j["changes"].size());
+    moved.insert(c["config"].get<std::string>());
+  }
+  EXPECT_EQ(moved, (std::set<std::string>{"pom:form=unrolled:view=45", "pom:form=dynamic:view=45",
+                                          "pom:form=uniform:view=45", "pom:form=const:view=45"}))
+      << j.dump(1);
+  // The window: the newest commit alone by default (nothing started there); c11 onwards exit 1.
+  EXPECT_EQ(runTexbench({"history", "changes", "--db", db(), "--include-busy"}).exit_code, 0);
+  const CommandResult since = runTexbench({"history", "changes", "--db", db(), "--include-busy", "--since", "c11"});
+  EXPECT_EQ(since.exit_code, 1) << since.err;
+  EXPECT_NE(since.err.find("4 series regressed"), std::string::npos) << since.err;
+  const CommandResult md =
+      runTexbench({"history", "changes", "--db", db(), "--include-busy", "--since", "c05", "--format", "markdown"});
+  EXPECT_EQ(md.exit_code, 1);
+  EXPECT_NE(md.out.find("| c11 | c10 | `pom:form=const:view=45`"), std::string::npos) << md.out;
+  EXPECT_EQ(runTexbench({"history", "changes", "--db", db(), "--include-busy", "--since", "c11", "--config", "^phong"})
+                .exit_code,
+            0);
+
+  const nlohmann::json l = list(db());
+  EXPECT_EQ(l["runs"].size(), 20u);
+  EXPECT_EQ(l["commits"].size(), 20u);
+  const CommandResult page = runTexbench({"history", "page", "--db", db(), "--include-busy", "--out", path("page")});
+  ASSERT_EQ(page.exit_code, 0) << page.err;
+  const std::string html = slurp(path("page/index.html"));
+  EXPECT_NE(html.find("\"after_commit\":\"c11\""), std::string::npos);
+  EXPECT_NE(html.find("id=\"history-data\""), std::string::npos);
+}
+
+TEST_F(History, ARunFiledAsBuiltKeepsItsOwnCommitAndAgainIsADuplicate) {
+  // The build under test knows its commit (or says unknown, or modified, outside a clean checkout).
+  const std::string run = copyFixture("as-built");
+  nlohmann::json meta = readJson(run + "/meta.json");
+  meta["git_commit"] = "0123456789ab";
+  meta["git_dirty"] = false;
+  meta["git_commit_time"] = "2026-12-01T10:00:00+01:00";
+  std::ofstream(run + "/meta.json") << meta.dump(2);
+  const CommandResult r = runTexbench({"history", "add", run, "--db", db()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("under 0123456789ab"), std::string::npos) << r.out;
+  const CommandResult again = runTexbench({"history", "add", run, "--db", db()});
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("is there already"), std::string::npos) << again.out;
+  const nlohmann::json l = list(db());
+  ASSERT_EQ(l["commits"].size(), 1u);
+  EXPECT_EQ(l["commits"][0]["time"], "2026-12-01T10:00:00+01:00");
+  EXPECT_EQ(l["points"], 32);
+}
+
+TEST_F(History, EveryBadInputIsOneLineExit2AndTheFileUntouched) {
+  add({copyFixture("good")}, "c1");
+  const std::string before = slurp(db());
+  auto edited = [&](const std::string& name, const std::function<void(nlohmann::json&)>& edit) {
+    const std::string run = copyFixture(name);
+    nlohmann::json meta = readJson(run + "/meta.json");
+    edit(meta);
+    std::ofstream(run + "/meta.json") << meta.dump(2);
+    return run;
+  };
+  const std::string interrupted = edited("interrupted", [](nlohmann::json& m) { m["status"] = "interrupted"; });
+  const std::string running = edited("running", [](nlohmann::json& m) { m["status"] = "running"; });
+  const std::string dirty = edited("dirty", [](nlohmann::json& m) {
+    m["git_commit"] = "0123456789ab";
+    m["git_dirty"] = true;
+  });
+  const std::string unknown = edited("unknown", [](nlohmann::json& m) { m["git_commit"] = "unknown"; });
+  const std::string test_build = edited("test-build", [](nlohmann::json& m) { m["test_extra_alu"] = {{"technique", "pom"}}; });
+  const std::string good = copyFixture("good2");
+  // A bad run among good ones: nothing of the call is filed.
+  expectUsageError(runTexbench({"history", "add", good, interrupted, "--db", db(), "--commit", "c2"}), "not complete");
+  expectUsageError(runTexbench({"history", "add", running, "--db", db(), "--commit", "c2"}), "never finished");
+  expectUsageError(runTexbench({"history", "add", dirty, "--db", db()}), "modified tree");
+  expectUsageError(runTexbench({"history", "add", unknown, "--db", db()}), "give --commit COMMIT");
+  expectUsageError(runTexbench({"history", "add", test_build, "--db", db()}), "test-only build");
+  expectUsageError(runTexbench({"history", "add", good, "--db", db(), "--commit", "bad name"}), "is not a commit name");
+  expectUsageError(runTexbench({"history", "add", path("nothing"), "--db", db(), "--commit", "c2"}), "nothing");
+  expectUsageError(runTexbench({"history", "add", good, "--db", path("no/such/dir/h.sqlite"), "--commit", "c2"}), "h.sqlite");
+  expectUsageError(runTexbench({"history", "add", good, "--db", dir_.string(), "--commit", "c2"}), "is a directory");
+  expectUsageError(runTexbench({"history", "changes", "--db", db(), "--since", "nope"}), "neither a commit of the history nor a date");
+  expectUsageError(runTexbench({"history", "changes", "--db", db(), "--config", "("}), "--config");
+  expectUsageError(runTexbench({"history", "changes", "--db", db(), "--min-change", "1.5"}), "--min-change");
+  expectUsageError(runTexbench({"history", "changes", "--db", db(), "--p-value", "0"}), "--p-value");
+  expectUsageError(runTexbench({"history", "changes", "--db", db(), "--format", "xml"}), "--format");
+  expectUsageError(runTexbench({"history", "list", "--db", path("absent.sqlite")}), "no history at");
+  expectUsageError(runTexbench({"history", "merge", db(), "--db", db()}), "is --db itself");
+  EXPECT_EQ(slurp(db()), before);
+
+  // Damage and another schema, by the file's own bytes: a header that is not SQLite's, and
+  // user_version (bytes 60..63, big-endian) of a future texbench.
+  const std::string garbage = path("garbage.sqlite");
+  std::ofstream(garbage) << std::string(8192, 'x');
+  expectUsageError(runTexbench({"history", "add", good, "--db", garbage, "--commit", "c2"}), "not a texbench history or is damaged");
+  const std::string newer = path("newer.sqlite");
+  fs::copy_file(db(), newer);
+  {
+    std::fstream f(newer, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(60);
+    f.write("\0\0\0\x63", 4);
+  }
+  expectUsageError(runTexbench({"history", "changes", "--db", newer}), "schema 99; this texbench reads schema 2");
+  expectUsageError(runTexbench({"history", "add", good, "--db", newer, "--commit", "c2"}), "use a newer texbench");
+}
+
+TEST_F(History, AnAddKilledAtRandomPointsLeavesTheDatabaseAsItWas) {
+  add({copyFixture("first")}, "c0");
+  std::vector<std::string> runs;
+  for (int i = 0; i < 40; ++i) runs.push_back(copyFixture("run" + std::to_string(i)));
+  const std::vector<std::string> cmd = with({"history", "add", "--db", db(), "--commit", "c1"}, runs);
+  // How long a whole add of the 40 runs takes here, on a copy: the kills land across it.
+  fs::copy_file(db(), path("timing.sqlite"));
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(runTexbench(with({"history", "add", "--db", path("timing.sqlite"), "--commit", "c1"}, runs)).exit_code, 0);
+  const double whole_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  std::uint64_t state = 12345;
+  int landed = 0, untouched = 0;
+  for (int trial = 0; trial < 8 && landed == 0; ++trial) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    const double delay_ms = whole_ms * 0.3 + whole_ms * 0.7 * static_cast<double>(state >> 11) / 9007199254740992.0;
+    const int pid = spawnTexbench(cmd);
+    std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(delay_ms));
+    kill(pid, SIGKILL);
+    const int status = waitTexbench(pid, 60);
+    const nlohmann::json l = list(db());
+    ASSERT_TRUE(l.is_object());
+    const std::size_t n = l["runs"].size();
+    EXPECT_TRUE(n == 1 || n == 41) << "after a kill at " << delay_ms << " ms: " << n << " runs";
+    EXPECT_EQ(l["points"].get<std::size_t>(), n * 32);
+    (n == 1 ? untouched : landed) += 1;
+    if (status == 0) ++landed;  // it finished before the kill
+  }
+  EXPECT_GT(untouched, 0) << "every kill came after the add had finished: none tested a half-done add";
+}
+
+TEST_F(History, TwoAddsAtOnceBothLandAndAMergeKnowsDuplicates) {
+  std::vector<std::string> a, b;
+  for (int i = 0; i < 20; ++i) {
+    a.push_back(copyFixture("a" + std::to_string(i)));
+    b.push_back(copyFixture("b" + std::to_string(i)));
+  }
+  const int first = spawnTexbench(with({"history", "add", "--db", db(), "--commit", "c1"}, a));
+  const int second = spawnTexbench(with({"history", "add", "--db", db(), "--commit", "c2"}, b));
+  EXPECT_EQ(waitTexbench(first, 120), 0);
+  EXPECT_EQ(waitTexbench(second, 120), 0);
+  EXPECT_EQ(list(db())["runs"].size(), 40u);
+
+  // A runner's own file with one run of its own and one already in the main one.
+  const std::string runner = path("runner.sqlite");
+  ASSERT_EQ(runTexbench({"history", "add", a[0], copyFixture("own"), "--db", runner, "--commit", "c3"}).exit_code, 0);
+  const CommandResult m = runTexbench({"history", "merge", runner, "--db", db()});
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_NE(m.out.find("merged 1 run"), std::string::npos) << m.out;
+  EXPECT_NE(m.out.find("1 were there already"), std::string::npos) << m.out;
+  EXPECT_EQ(list(db())["runs"].size(), 41u);
+}
+
+}  // namespace texbench::testing
