@@ -47,7 +47,7 @@ auto timed(double& ms, F&& f) {
   return result;
 }
 
-struct Parsed {
+struct InspectInputs {
   ContextRequest context;
   MeshSpec mesh;
   TextureSpec texture;
@@ -55,9 +55,9 @@ struct Parsed {
 };
 
 // Every string becomes a typed value here, before any work starts.
-Parsed parse(const InspectOptions& o) {
+InspectInputs parse(const InspectOptions& o) {
   const SceneSpec scene = toSceneSpec(o.scene);
-  Parsed p{toContextRequest(o.context), scene.mesh, scene.texture, {}};
+  InspectInputs p{toContextRequest(o.context), scene.mesh, scene.texture, {}};
   // In range before the shift: 2^44 MiB and more wrapped to a limit of 0 B (issue 28).
   constexpr std::int64_t kMaxMemoryLimitMib = std::int64_t{1} << 20;  // 1 TiB
   if (o.memory_limit_mib < 1 || o.memory_limit_mib > kMaxMemoryLimitMib)
@@ -85,7 +85,7 @@ void saveMaps(const std::string& dir, const HeightTexture& t, const Image& norma
 }
 
 int runInspect(const InspectOptions& o) {
-  const Parsed p = parse(o);
+  const InspectInputs p = parse(o);
   nlohmann::ordered_json r;
   double mesh_ms = 0;
   const LoadedMesh mesh = timed(mesh_ms, [&] { return loadMesh(p.mesh, p.budget); });

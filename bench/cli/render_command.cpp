@@ -48,7 +48,7 @@ struct RenderOptions {
   std::vector<std::string> folders;  // --techniques
 };
 
-struct Parsed {
+struct RenderInputs {
   const TechniqueInfo* technique = nullptr;
   TechniqueConfig config;
   ContextRequest context;
@@ -82,9 +82,9 @@ TechniqueRequest techniqueRequest(const RenderOptions& o) {
   return r;
 }
 
-Parsed parse(const RenderOptions& o, const TechniqueCatalog& catalog) {
+RenderInputs parse(const RenderOptions& o, const TechniqueCatalog& catalog) {
   if (o.technique.empty()) throw UsageError("--technique is required; see texbench list --techniques");
-  Parsed p;
+  RenderInputs p;
   p.technique = &catalog.find(o.technique);
   p.config = resolveTechnique(*p.technique, techniqueRequest(o));
   p.context = toContextRequest(o.context);
@@ -122,7 +122,7 @@ Parsed parse(const RenderOptions& o, const TechniqueCatalog& catalog) {
 
 int runRender(const RenderOptions& o) {
   const TechniqueCatalog catalog = loadCatalog(o.folders);
-  const Parsed p = parse(o, catalog);
+  const RenderInputs p = parse(o, catalog);
   const LoadedMesh mesh = loadMesh(p.mesh);
   const HeightTexture texture = loadTexture(p.texture);
   const auto context = createContext(p.context);

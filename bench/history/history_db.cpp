@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/errors.hpp"
+#include "report/machine.hpp"
 
 namespace texbench {
 namespace {
@@ -168,13 +169,6 @@ class Transaction {
   bool done_ = false;
 };
 
-std::string utcNow() {
-  char buf[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return buf;
-}
-
 }  // namespace
 
 void HistoryDb::Closer::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
@@ -246,7 +240,7 @@ AddOutcome HistoryDb::addRuns(const std::vector<HistoryRun>& runs) {
                       "INSERT INTO points(run, series, median_ms, ci_low_ms, ci_high_ms, frames, repetitions, load_avg, "
                       "other_cpu, busy, compile_ms, program_bytes, technique_hash, fragments, steps_linear_mean) "
                       "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  const std::string added = utcNow();
+  const std::string added = utcNowIso();
   for (const HistoryRun& run : runs) {
     find_run.bind(1, run.run_id);
     const bool known = find_run.step();

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/fnv_hash.hpp"
+#include "report/machine.hpp"
 
 namespace texbench {
 namespace {
@@ -37,13 +38,6 @@ std::string commitsCovered(const HistoryAnalysis& a) {
   if (a.commits.empty()) return "no commits";
   return std::to_string(a.commits.size()) + " commit" + (a.commits.size() == 1 ? "" : "s") + " (" +
          a.commits.front().id + " .. " + a.commits.back().id + ")";
-}
-
-std::string utcNow() {
-  char buf[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  return buf;
 }
 
 // The changes grouped by the commit they start at, newest first (a.changes is in that order).
@@ -254,7 +248,7 @@ Json pageData(const HistoryAnalysis& a, const std::string& db, const HistoryQuer
     changes[i]["after_index"] = a.changes[i].after_commit;
   }
   return {{"title", db},
-          {"generated", utcNow()},
+          {"generated", utcNowIso()},
           {"min_change", q.settings.min_change},
           {"p_value", q.settings.p_value},
           {"busy_left_out", a.busy_left_out},

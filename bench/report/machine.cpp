@@ -65,14 +65,11 @@ nlohmann::ordered_json machineInfo() {
   uname(&u);
   char host[256] = {};
   gethostname(host, sizeof host - 1);
-  char date[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   double load[3] = {0, 0, 0};
   getloadavg(load, 3);
   const std::string mhz = cpuField("cpu MHz");
   const BuildCommit commit = buildCommit();
-  nlohmann::ordered_json m = {{"date", date},
+  nlohmann::ordered_json m = {{"date", utcNowIso()},
           {"host", host},
           {"os", std::string(u.sysname) + " " + u.release},
           {"os_release", firstLine("/etc/debian_version")},
@@ -91,6 +88,13 @@ nlohmann::ordered_json machineInfo() {
   m["test_extra_alu"] = {{"technique", TEXBENCH_TEST_EXTRA_ALU_TECHNIQUE}, {"steps", TEXBENCH_TEST_EXTRA_ALU_STEPS}};
 #endif
   return m;
+}
+
+std::string utcNowIso() {
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return date;
 }
 
 std::string newRunId() {

@@ -10,6 +10,9 @@ namespace texbench {
 // git_commit_time (as built: report/build_commit.hpp), build_type (as configured), texbench_version.
 nlohmann::ordered_json machineInfo();
 
+// Now, UTC, ISO 8601 to the second ("2026-12-17T18:00:00Z"): meta.json's date, a history's times.
+std::string utcNowIso();
+
 // A run's identity, 32 hex digits from the system's random source: meta.json "run_id", how a
 // history database knows a run it already holds (texbench history add and merge).
 std::string newRunId();

@@ -8,10 +8,17 @@ installs chromium and puppeteer-core.
 
 test_pages.py TEXBENCH [--screenshots DIR] [--run RUN_DIR] [--base DIR --current DIR]
 (the options are how the committed screenshots in docs/ were made: a default run, a real ab).
+Then the history page (texbench history page): twelve copies of the fixture filed as commits
+c01..c12, each config's numbers moved by a seeded 1% and SLOW 30% slower from c07 on, checked by
+check_history_page.js: every series drawn, the change at c07 listed and marked on its chart, the
+filters, the tooltip.
 """
 import argparse
 import csv
+import json
+import math
 import os
+import random
 import shutil
 import subprocess
 import sys
@@ -38,6 +45,52 @@ def plot(env, *args):
     if r.returncode != 0:
         fail(f"scripts/plot {' '.join(args)} failed: {r.stderr.strip()}")
     return r.stdout.strip()
+
+
+def history_page(texbench, tmp, screenshots):
+    """The history page of twelve edited copies of the fixture; check_history_page.js's exit code."""
+    db = os.path.join(tmp, "history.sqlite")
+    rng = random.Random(7)
+    for i in range(1, 13):
+        d = os.path.join(tmp, f"h{i:02d}")
+        shutil.copytree(FIXTURE, d, ignore=shutil.ignore_patterns("plots*", "images", "samples.csv"))
+        with open(os.path.join(d, "meta.json")) as f:
+            meta = json.load(f)
+        meta["run_id"] = f"history-page-{i:02d}"
+        with open(os.path.join(d, "meta.json"), "w") as f:
+            json.dump(meta, f)
+        path = os.path.join(d, "results.csv")
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        for row in rows:
+            k = math.exp(rng.gauss(0, 0.01)) * (1.3 if i >= 7 and row["name"] == SLOW else 1.0)
+            for c in ("median_ms", "ci_low_ms", "ci_high_ms", "cpu_median_ms"):
+                if row.get(c):
+                    row[c] = repr(float(row[c]) * k)
+        with open(path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            w.writeheader()
+            w.writerows(rows)
+        r = subprocess.run([texbench, "history", "add", d, "--db", db, "--commit", f"c{i:02d}"],
+                           capture_output=True, text=True, timeout=120)
+        if r.returncode != 0:
+            fail(f"texbench history add {d}: {r.stderr.strip()}")
+    r = subprocess.run([texbench, "history", "changes", "--db", db, "--since", "c01", "--format", "json"],
+                       capture_output=True, text=True, timeout=120)
+    changes = json.loads(r.stdout)
+    if [(c["config"], c["after_commit"]) for c in changes["changes"]] != [(SLOW, "c07")]:
+        fail(f"history changes found {[(c['config'], c['after_commit']) for c in changes['changes']]}, "
+             f"not {SLOW} at c07")
+    out = os.path.join(tmp, "history-page")
+    r = subprocess.run([texbench, "history", "page", "--db", db, "--out", out], capture_output=True, text=True,
+                       timeout=120)
+    if r.returncode != 0:
+        fail(f"texbench history page: {r.stderr.strip()}")
+    cmd = ["node", os.path.join(HERE, "check_history_page.js"), "--page", os.path.join(out, "index.html"),
+           "--series", str(changes["series"]), "--changes", "1", "--commit", "c07", "--technique", "phong"]
+    if screenshots:
+        cmd += ["--screenshots", os.path.abspath(screenshots)]
+    return subprocess.run(cmd, cwd=HERE, timeout=600).returncode
 
 
 def main(argv):
@@ -83,7 +136,7 @@ def main(argv):
             os.makedirs(args.screenshots, exist_ok=True)
             cmd += ["--screenshots", os.path.abspath(args.screenshots)]
         r = subprocess.run(cmd, cwd=HERE, timeout=600)
-        return r.returncode
+        return max(r.returncode, history_page(args.texbench, tmp, args.screenshots))
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
