@@ -168,7 +168,11 @@ HistoryAnalysis analyseHistory(const StoredHistory& h, const std::map<std::strin
       ++busy_left[p.series];
       continue;
     }
-    by_series[p.series][commit_index.at(p.commit)].push_back(&p);
+    const auto commit = commit_index.find(p.commit);
+    if (commit == commit_index.end())
+      throw UsageError("the history is damaged: a run is filed under commit " + quoteValue(p.commit) +
+                       ", which it does not list; restore it from a copy");
+    by_series[p.series][commit->second].push_back(&p);
   }
   std::vector<const StoredSeries*> order;
   for (const StoredSeries& s : h.series)
@@ -182,7 +186,10 @@ HistoryAnalysis analyseHistory(const StoredHistory& h, const std::map<std::strin
     a.busy_left_out += busy_left[s->id];
     const auto it = by_series.find(s->id);
     if (it == by_series.end()) continue;
-    SeriesView v{s, stacks.at(s->stack), {}, 0};
+    const auto stack = stacks.find(s->stack);
+    if (stack == stacks.end())
+      throw UsageError("the history is damaged: series " + quoteValue(s->config) + " is of a stack it does not list");
+    SeriesView v{s, stack->second, {}, 0};
     std::vector<LevelPoint> levels;
     for (const auto& [commit, points] : it->second) {
       const Pooled p = pool(points, commit);

@@ -352,7 +352,10 @@ std::vector<HistoryRun> HistoryDb::runs() const {
                      "FROM points p JOIN series s ON s.id = p.series JOIN stacks st ON st.id = s.stack "
                      "ORDER BY p.run, p.series");
     while (points.step()) {
-      HistoryRun& r = out.at(by_row.at(points.integer(0)));
+      const auto row = by_row.find(points.integer(0));
+      if (row == by_row.end())
+        throw UsageError(path_ + " is damaged: a point of a run it does not list; restore it from a copy");
+      HistoryRun& r = out[row->second];
       r.stack = {points.text(1), points.text(2)};
       HistoryPoint p;
       p.config = points.text(3);

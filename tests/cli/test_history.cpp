@@ -27,13 +27,18 @@ class History : public ScratchDir {
  protected:
   std::string db() const { return path("h.sqlite"); }
 
-  // A tiny real run (the given configs at 48x48), into `out`.
+  // A tiny real run (the given configs at 48x48), into `out`, by the release build where the
+  // tests run under sanitizers (the history commands are what is tested here, and `run` is
+  // measured apart; a Debug build's own costs per frame were most of each frame, and noisy),
+  // kept to CPU 0 with llvmpipe drawing in its calling thread: the placement docs/ci gives a
+  // shared runner, so a test running beside this one moves its numbers less.
   void measure(const std::string& filter, const std::string& out, const std::vector<std::string>& more = {}) {
-    const CommandResult r =
-        runTexbench(with({"run", "--suite", "quick", "--filter", filter, "--size", "48x48", "--min-time", "0.03",
-                          "--max-time", "0.06", "--cpus", "all", "--quiet", "--out", out},
-                         more),
-                    {}, 180);
+    const CommandResult r = runBinary(TEXBENCH_COMPILE_BINARY,
+                                      with({"run", "--suite", "quick", "--filter", filter, "--size", "48x48",
+                                            "--min-time", "0.03", "--max-time", "0.06", "--cpus", "0",
+                                            "--lp-threads", "0", "--quiet", "--out", out},
+                                           more),
+                                      {}, 180);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   void add(const std::vector<std::string>& runs, const std::string& commit) {
@@ -87,12 +92,11 @@ TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFla
   const std::string slow = slowPomShaders(dir_ / "slow-shaders");
   const std::string filter = "^(pom|phong|normal):";
   auto name = [](int i) { return std::string(i < 10 ? "c0" : "c") + std::to_string(i); };
-  // Measured interleaved (c01, c11, c02, c12, ...): a drift of the machine's speed over the
-  // test spreads over both halves instead of standing as a step at c11.
-  for (int i = 1; i <= 10; ++i) {
-    measure(filter, path(name(i)));
-    measure(filter, path(name(i + 10)), {"--shaders", slow});
-  }
+  // Measured in a shuffled order (fixed, so every run of the test is alike): the machine's speed
+  // changing during the test (a neighbour's load coming and going) lands on commits scattered
+  // over both halves instead of standing as a step in commit order.
+  for (const int i : {7, 14, 3, 19, 11, 1, 16, 9, 20, 5, 12, 2, 18, 8, 15, 4, 13, 10, 17, 6})
+    measure(filter, path(name(i)), i > 10 ? std::vector<std::string>{"--shaders", slow} : std::vector<std::string>{});
   for (int i = 1; i <= 20; ++i) add({path(name(i))}, name(i));
 
   const nlohmann::json j = changes({"--since", "c01"});

@@ -2,7 +2,8 @@
 # scripts/bisect-perf end to end on a throwaway repository of six commits: the first holds a copy
 # of shaders/ and a README, the fourth plants a slowdown in pom alone (TEXBENCH_EXTRA_ALU under
 # OCCLUSION in shaders/common/steep.frag), the others edit the README. The bisection must name the
-# fourth commit, in four runs (GOOD, BAD, two midpoints), each filed in the history; and the
+# fourth commit, measuring four commits (GOOD, BAD, two midpoints), each filed in the history
+# (a run too noisy to judge by is measured again, not filed twice); and the
 # refusals: an unknown ref, GOOD == BAD, reversed refs, each one line, exit 2, nothing written.
 # Usage: test_bisect.sh TEXBENCH_BINARY
 set -euo pipefail
@@ -51,7 +52,8 @@ refused "same commit" "${c[2]}" "${c[2]}"
 refused "give the older commit first" "${c[5]}" "${c[0]}"
 refused "is not WIDTHxHEIGHT" "${c[0]}" "${c[5]}" --size 64
 
-"$root/scripts/bisect-perf" --help | grep -q '^  scripts/bisect-perf GOOD BAD' || fail "--help does not print the usage"
+"$root/scripts/bisect-perf" --help >"$tmp/help.txt" || fail "--help exited $?"
+grep -q '^  scripts/bisect-perf GOOD BAD' "$tmp/help.txt" || fail "--help does not print the usage: $(head -n 3 "$tmp/help.txt")"
 
 # A run that fails, and one interrupted: neither leaves its directory or files it. The stand-in
 # texbench passes everything through but a measuring run, which writes half a run and then fails
@@ -116,7 +118,7 @@ grep -q "4 runs, 4 commits" "$tmp/list.txt" || fail "the history does not hold 4
 for i in 0 2 3 5; do
   grep -q "^  ${c[i]:0:12} " "$tmp/list.txt" || fail "C$((i + 1)) is not filed: $(cat "$tmp/list.txt")"
 done
-/usr/bin/python3 - "$tmp/out/bisect.json" "$planted" <<'PY' || fail "bisect.json: $(cat "$tmp/out/bisect.json")"
+ratio=$(/usr/bin/python3 - "$tmp/out/bisect.json" "$planted" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
 assert j["first_bad"] == sys.argv[2], j["first_bad"]
@@ -124,5 +126,7 @@ assert [m["side"] for m in j["measured"]] == ["good", "good", "bad", "bad"], j["
 assert all(m["binary"].startswith("texbench --shaders") for m in j["measured"]), j["measured"]
 pom = [f for f in j["followed"] if f["config"] == "pom:form=const:view=45"][0]
 assert pom["ratio_good_first_bad"] >= 1.3, pom
+print(f'{pom["ratio_good_first_bad"]:.2f}x, {j["runs"]} runs')
 PY
-echo "scripts/bisect-perf: named C4 (${planted:0:12}) in 4 runs, ${took} s"
+) || fail "bisect.json: $(cat "$tmp/out/bisect.json")"
+echo "scripts/bisect-perf: named C4 (${planted:0:12}), 4 commits measured in ${took} s; pom:form=const ${ratio}"

@@ -1,0 +1,35 @@
+// A history file (texbench history's SQLite database), as every history command reads it: opened
+// (its header, application id and schema checked, an older schema migrated), read whole with
+// every column type-checked, analysed (commit order, points pooled, change points), and written
+// out as the reports and the page's data. SQLite itself judges the file's pages; what is fuzzed
+// is texbench's reading of what SQLite hands back from a file anyone may have written.
+#include <filesystem>
+
+#include "fuzz_input.hpp"
+#include "history/history_changes.hpp"
+#include "history/history_db.hpp"
+#include "history/history_report.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace texbench;
+  const std::string file = fuzz::scratchFile("history.sqlite", fuzz::text(data, size));
+  for (const char* leftover : {"-wal", "-shm", "-journal"}) std::filesystem::remove(file + leftover);
+  fuzz::refusedOrAccepted([&] {
+    const StoredHistory h = HistoryDb(file, HistoryDb::Open::read_only).load();
+    const HistoryAnalysis a = analyseHistory(h, {}, HistoryQuery{});
+    changesJson(a, file, HistoryQuery{});
+    listJson(h, a, file);
+  });
+  fuzz::refusedOrAccepted([&] {
+    HistoryDb db(file, HistoryDb::Open::existing);
+    const StoredHistory h = db.load();
+    HistoryQuery q;
+    q.include_busy = true;
+    q.since = "2026-01-01";
+    const HistoryAnalysis a = analyseHistory(h, {}, q);
+    changesText(a, file, q, true);
+    pageData(a, file, q);
+    db.runs();
+  });
+  return 0;
+}
