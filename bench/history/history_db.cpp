@@ -148,10 +148,13 @@ long long pragma(sqlite3* db, const std::string& path, const char* sql) {
 // next open.
 class Transaction {
  public:
-  Transaction(sqlite3* db, const std::string& path) : db_(db), path_(path) {
-    // IMMEDIATE takes the write lock at once: two writers queue on the busy timeout instead of
-    // both reading and then one failing to upgrade.
-    exec(db, path, "BEGIN IMMEDIATE", "starting to write");
+  // write: IMMEDIATE takes the write lock at once, so two writers queue on the busy timeout
+  // instead of both reading and then one failing to upgrade. read: a snapshot, so a writer
+  // appending meanwhile is seen whole or not at all.
+  enum class Kind { write, read };
+  Transaction(sqlite3* db, const std::string& path, Kind kind = Kind::write) : db_(db), path_(path) {
+    exec(db, path, kind == Kind::write ? "BEGIN IMMEDIATE" : "BEGIN",
+         kind == Kind::write ? "starting to write" : "read");
   }
   Transaction(const Transaction&) = delete;
   Transaction& operator=(const Transaction&) = delete;
@@ -288,9 +291,8 @@ AddOutcome HistoryDb::addRuns(const std::vector<HistoryRun>& runs) {
 StoredHistory HistoryDb::load() const {
   sqlite3* db = db_.get();
   StoredHistory h;
-  // One read transaction: a writer appending meanwhile is seen whole or not at all.
-  exec(db, path_, "BEGIN", "read");
-  try {
+  Transaction t(db, path_, Transaction::Kind::read);
+  {
     Statement commits(db, path_, "SELECT id, time, seq FROM commits ORDER BY seq");
     while (commits.step()) h.commits.push_back({commits.text(0), commits.text(1), commits.integer(2)});
     Statement stacks(db, path_, "SELECT id, key, label FROM stacks ORDER BY id");
@@ -314,11 +316,8 @@ StoredHistory HistoryDb::load() const {
                          std::to_string(p.median_ms) + " ms outside its interval or not above 0; restore it from a copy");
       h.points.push_back(std::move(p));
     }
-  } catch (...) {
-    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
   }
-  exec(db, path_, "COMMIT", "read");
+  t.commit();
   return h;
 }
 
@@ -326,8 +325,8 @@ std::vector<HistoryRun> HistoryDb::runs() const {
   sqlite3* db = db_.get();
   std::vector<HistoryRun> out;
   std::map<long long, std::size_t> by_row;
-  exec(db, path_, "BEGIN", "read");
-  try {
+  Transaction t(db, path_, Transaction::Kind::read);
+  {
     Statement runs(db, path_,
                    "SELECT r.id, r.run_id, r.commit_id, r.commit_given, c.time, r.date, r.host, r.source, "
                    "r.texbench_version, r.configs FROM runs r JOIN commits c ON c.id = r.commit_id ORDER BY r.id");
@@ -375,11 +374,8 @@ std::vector<HistoryRun> HistoryDb::runs() const {
       p.steps_linear_mean = points.real(17);
       r.points.push_back(std::move(p));
     }
-  } catch (...) {
-    sqlite3_exec(db, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
   }
-  exec(db, path_, "COMMIT", "read");
+  t.commit();
   return out;
 }
 

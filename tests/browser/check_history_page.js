@@ -24,6 +24,7 @@
 "use strict";
 const path = require("path");
 const puppeteer = require("puppeteer-core");
+const {openFromDisk} = require("./open_page");
 
 const KEYS = ["page", "series", "changes", "commit", "technique", "screenshots", "chromium"];
 
@@ -59,20 +60,8 @@ function check(ok, what) {
 // disk refused and recorded, every console error and uncaught exception recorded; it returns
 // once the page says it is drawn.
 async function open(browser, file, fragment) {
-  const page = await browser.newPage();
-  await page.setViewport({width: 1400, height: 1000});
-  const seen = {errors: [], network: [], failed: []};
-  page.on("console", (m) => { if (m.type() === "error") seen.errors.push(m.text()); });
-  page.on("pageerror", (e) => seen.errors.push(String(e)));
-  page.on("requestfailed", (r) => { if (r.url().startsWith("file:")) seen.failed.push(r.url()); });
-  await page.setRequestInterception(true);
-  page.on("request", (r) => {
-    if (r.url().startsWith("file:") || r.url().startsWith("data:")) return r.continue();
-    seen.network.push(r.url());
-    return r.abort();
-  });
   const began = Date.now();
-  await page.goto("file://" + path.resolve(file) + (fragment || ""), {waitUntil: "load"});
+  const {page, seen} = await openFromDisk(browser, file, fragment);
   let ready = true;
   try {
     await page.waitForSelector("#app[data-ready]", {timeout: 10000});

@@ -8,6 +8,7 @@
 const fs = require("fs");
 const path = require("path");
 const puppeteer = require("puppeteer-core");
+const {openFromDisk} = require("./open_page");
 
 function parseArgs(argv) {
   const out = {chromium: "/usr/bin/chromium"};
@@ -32,23 +33,9 @@ function check(ok, what) {
   console.log(`${ok ? "ok  " : "FAIL"} ${what}`);
 }
 
-// A page opened from disk, every request that leaves the disk refused and recorded, every
-// console error and uncaught exception recorded.
+// A page opened from disk (open_page.js).
 async function open(browser, file) {
-  const page = await browser.newPage();
-  await page.setViewport({width: 1400, height: 1000});
-  const seen = {errors: [], network: [], failed: []};
-  page.on("console", (m) => { if (m.type() === "error") seen.errors.push(m.text()); });
-  page.on("pageerror", (e) => seen.errors.push(String(e)));
-  page.on("requestfailed", (r) => { if (r.url().startsWith("file:")) seen.failed.push(r.url()); });
-  await page.setRequestInterception(true);
-  page.on("request", (r) => {
-    if (r.url().startsWith("file:") || r.url().startsWith("data:")) return r.continue();
-    seen.network.push(r.url());
-    return r.abort();
-  });
-  await page.goto("file://" + path.resolve(file), {waitUntil: "load"});
-  return {page, seen};
+  return openFromDisk(browser, file);
 }
 
 async function common(name, page, seen) {
