@@ -2,6 +2,8 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -55,11 +57,17 @@ int add(const HistoryOptions& o) {
       throw UsageError("--commit " + quoteValue(o.commit) +
                        " is not a commit name: a hash, a ref git knows in --repo, or letters, digits, . _ / -");
   }
+  // A full hash git does not know here is still a commit's: filed by its 12 digits, as a build
+  // of that commit files itself, so the two are one commit of the history.
+  std::string commit = o.commit;
+  if (!given && commit.size() > 12 &&
+      std::all_of(commit.begin(), commit.end(), [](char c) { return std::isxdigit(static_cast<unsigned char>(c)); }))
+    commit = commit.substr(0, 12);
   for (const std::string& dir : o.inputs) {
     const RunData run = readRun(dir, Samples::skipped);
     requireSchema(run);
     requireFinished(run);
-    HistoryRun r = historyRunOf(run, given ? given->id : o.commit);
+    HistoryRun r = historyRunOf(run, given ? given->id : commit);
     // A name git does not know is dated by the run (when it was measured).
     r.commit_time = given ? given->time : o.commit.empty() ? r.commit_time : r.date;
     runs.push_back(std::move(r));
@@ -108,9 +116,14 @@ struct Loaded {
 // Opened for writing (an older schema is brought forward), read whole in one transaction.
 std::unique_ptr<Loaded> loadAnalysed(const HistoryOptions& o) {
   checkQuery(o.query);
+  HistoryQuery q = o.query;
+  // --since HEAD~5, a tag, a branch: the commit git says it names (a date is left to the analysis).
+  const bool date = q.since.size() >= 5 && std::isdigit(static_cast<unsigned char>(q.since[0])) && q.since[4] == '-';
+  if (!q.since.empty() && !date)
+    if (const std::optional<ResolvedCommit> r = resolveCommit(o.repo, q.since)) q.since = r->id;
   auto l = std::make_unique<Loaded>();
   l->history = HistoryDb(o.db, HistoryDb::Open::existing).load();
-  l->analysis = analyseHistory(l->history, commitPositions(o.repo), o.query);
+  l->analysis = analyseHistory(l->history, commitPositions(o.repo), q);
   return l;
 }
 
@@ -133,6 +146,11 @@ int changes(const HistoryOptions& o) {
   else
     std::cout << changesText(l->analysis, o.db, o.query, o.format == "markdown");
   const int regressions = l->analysis.regressions_in_window();
+  // A window with nothing in it judged nothing: said, so a CI job's pass is not taken for a verdict.
+  if (l->analysis.window_points == 0)
+    std::cerr << "texbench: history changes: warning: no point of " << l->analysis.window << " was taken ("
+              << l->analysis.busy_left_out << " measured busy were left out; --include-busy takes them): "
+              << "nothing was judged there\n";
   if (regressions > 0) {
     std::cerr << "texbench: history changes: " << regressions << " series regressed in the window ("
               << l->analysis.window << ")\n";

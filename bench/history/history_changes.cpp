@@ -85,22 +85,28 @@ Pooled pool(const std::vector<const StoredPoint*>& points, int commit) {
 void openWindow(HistoryAnalysis& a, const std::string& since) {
   const std::size_t n = a.commits.size();
   a.in_window.assign(n, false);
-  if (n == 0) return;
+  if (n == 0) {
+    if (!since.empty() && !parseTime(since))
+      throw UsageError("--since " + quoteValue(since) + ": the history holds no commit yet, and it is no date");
+    return;
+  }
   if (since.empty()) {
     a.in_window.back() = true;
     a.window = "the newest commit, " + a.commits.back().id;
     return;
   }
   std::vector<std::size_t> named;
+  // A full 40-digit hash names the commit its 12 digits name (builds record 12).
+  const std::string key = shortId(since);
   for (std::size_t i = 0; i < n; ++i)
-    if (a.commits[i].id == since || (since.size() >= 4 && a.commits[i].id.rfind(since, 0) == 0)) named.push_back(i);
-  if (named.size() > 1 && std::none_of(named.begin(), named.end(), [&](std::size_t i) { return a.commits[i].id == since; }))
+    if (a.commits[i].id == key || (key.size() >= 4 && a.commits[i].id.rfind(key, 0) == 0)) named.push_back(i);
+  if (named.size() > 1 && std::none_of(named.begin(), named.end(), [&](std::size_t i) { return a.commits[i].id == key; }))
     throw UsageError("--since " + quoteValue(since) + " names " + std::to_string(named.size()) +
                      " commits of the history; give more of the id");
   if (!named.empty()) {
     std::size_t from = named.front();
     for (std::size_t i : named)
-      if (a.commits[i].id == since) from = i;
+      if (a.commits[i].id == key) from = i;
     for (std::size_t i = from; i < n; ++i) a.in_window[i] = true;
     a.window = "commits from " + a.commits[from].id + " on";
     return;
@@ -196,6 +202,7 @@ HistoryAnalysis analyseHistory(const StoredHistory& h, const std::map<std::strin
       v.levels.push_back(p.level);
       levels.push_back(p.point);
       a.points += static_cast<long long>(points.size());
+      if (a.in_window[static_cast<std::size_t>(commit)]) a.window_points += static_cast<long long>(points.size());
     }
     found.push_back(findChangePoints(levels, q.settings));
     double first = 0;

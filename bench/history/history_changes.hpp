@@ -54,7 +54,15 @@ struct SeriesChange {
   bool regression() const { return change.ratio > 1; }
 };
 
+// Its changes point into its own series: moved, never copied (a copy would point into the
+// original).
 struct HistoryAnalysis {
+  HistoryAnalysis() = default;
+  HistoryAnalysis(HistoryAnalysis&&) = default;
+  HistoryAnalysis& operator=(HistoryAnalysis&&) = default;
+  HistoryAnalysis(const HistoryAnalysis&) = delete;
+  HistoryAnalysis& operator=(const HistoryAnalysis&) = delete;
+
   std::vector<OrderedCommit> commits;
   std::vector<SeriesView> series;      // those the query selected, with 1 level or more
   std::vector<SeriesChange> changes;   // reported ones, newest after-commit first
@@ -63,6 +71,7 @@ struct HistoryAnalysis {
   int busy_left_out = 0;               // points measured busy that the analysis did not take
   long long points = 0;                // points taken
   int regressions_in_window() const;
+  long long window_points = 0;          // points taken at the window's commits
 };
 
 // Throws UsageError for a --since that names no commit of the history and is no date

@@ -59,7 +59,7 @@ constexpr const char* kMigrations[kHistorySchema] = {
     throw UsageError(path + " stayed locked by another writer for " + std::to_string(kBusyTimeoutMs / 1000) +
                      " s (" + doing + "); try again when it is done");
   if (primary == SQLITE_READONLY || primary == SQLITE_CANTOPEN || primary == SQLITE_PERM)
-    throw UsageError("cannot " + doing + " " + path + ": " + what + "; give a --db in a directory you can write");
+    throw UsageError("cannot " + doing + " " + path + ": " + what + "; check the path and its permissions");
   if (primary == SQLITE_FULL || primary == SQLITE_IOERR)
     throw WriteError("cannot " + doing + " " + path + ": " + what + "; the history is as it was before");
   throw UsageError(path + ": " + what + " (" + doing + ")");
@@ -133,6 +133,13 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
+// A point's median and interval as texbench writes them: above 0, the median inside.
+void checkPoint(const std::string& path, double median_ms, double low_ms, double high_ms) {
+  if (!(median_ms > 0 && low_ms > 0 && low_ms <= median_ms && high_ms >= median_ms))
+    throw UsageError(path + " is damaged: a point has median " + std::to_string(median_ms) + " ms and interval [" +
+                     std::to_string(low_ms) + ", " + std::to_string(high_ms) + "]; restore it from a copy");
+}
+
 void exec(sqlite3* db, const std::string& path, const char* sql, const char* doing) {
   if (sqlite3_exec(db, sql, nullptr, nullptr, nullptr) != SQLITE_OK) refuse(path, db, doing);
 }
@@ -197,6 +204,8 @@ HistoryDb::HistoryDb(const std::string& path, Open mode) : path_(path) {
   if (app != kApplicationId && !(app == 0 && version == 0 && tables == 0))
     throw UsageError(path + " is an SQLite database but not a texbench history (application_id " + std::to_string(app) +
                      "); give another --db");
+  // user_version is a signed 32-bit field: below 0 no texbench wrote it.
+  if (version < 0) throw UsageError(path + " is damaged: its schema number is " + std::to_string(version) + "; restore it from a copy");
   if (version > kHistorySchema)
     throw UsageError(path + " is a history of schema " + std::to_string(version) + "; this texbench reads schema " +
                      std::to_string(kHistorySchema) + " and older: use a newer texbench");
@@ -208,6 +217,8 @@ HistoryDb::HistoryDb(const std::string& path, Open mode) : path_(path) {
     exec(raw, path, "PRAGMA journal_mode=WAL", "set up");
     Transaction t(raw, path);
     version = pragma(raw, path, "PRAGMA user_version");  // another process may have migrated it meanwhile
+    if (version < 0 || version > kHistorySchema)
+      throw UsageError(path + " changed schema to " + std::to_string(version) + " while it was opened; open it again");
     for (long long v = version; v < kHistorySchema; ++v) exec(raw, path, kMigrations[v], "migrate");
     const std::string stamp = "PRAGMA user_version=" + std::to_string(kHistorySchema) +
                               "; PRAGMA application_id=" + std::to_string(kApplicationId);
@@ -311,9 +322,7 @@ StoredHistory HistoryDb::load() const {
       StoredPoint p{points.integer(0), points.integer(1), points.text(2), points.real(3), points.real(4),
                     points.real(5), points.integer(6), static_cast<int>(points.integer(7)), points.real(8),
                     points.real(9), points.integer(10) != 0, points.text(11)};
-      if (!(p.median_ms > 0 && p.ci_low_ms > 0 && p.ci_low_ms <= p.median_ms && p.ci_high_ms >= p.median_ms))
-        throw UsageError(path_ + " is damaged: a point of run " + std::to_string(p.run) + " has median " +
-                         std::to_string(p.median_ms) + " ms outside its interval or not above 0; restore it from a copy");
+      checkPoint(path_, p.median_ms, p.ci_low_ms, p.ci_high_ms);
       h.points.push_back(std::move(p));
     }
   }
@@ -362,6 +371,7 @@ std::vector<HistoryRun> HistoryDb::runs() const {
       p.median_ms = points.real(5);
       p.ci_low_ms = points.real(6);
       p.ci_high_ms = points.real(7);
+      checkPoint(path_, p.median_ms, p.ci_low_ms, p.ci_high_ms);  // a merge must not carry damage on
       p.frames = points.integer(8);
       p.repetitions = static_cast<int>(points.integer(9));
       p.load_avg = points.real(10);

@@ -31,14 +31,17 @@ std::string escapeHtml(const std::string& text) {
 }  // namespace
 
 std::string historyPageHtml(const nlohmann::ordered_json& data) {
-  // Inside <script>, "</" could close the element early (a config named "</script>"): JSON allows
-  // "\/" for "/", which leaves the data the same.
-  std::string json = jsonText(data, -1);
+  // Inside <script>, "</script" would close the element early and "<!--" can hide the real end
+  // from the parser (a config or a label may hold either): every '<' is written as JSON's
+  // \u003c, which only a string can hold and which reads back as the same data.
+  const std::string json = jsonText(data, -1);
   std::string safe;
   safe.reserve(json.size());
-  for (std::size_t i = 0; i < json.size(); ++i) {
-    safe += json[i];
-    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') safe += '\\';
+  for (const char c : json) {
+    if (c == '<')
+      safe += "\\u003c";
+    else
+      safe += c;
   }
   const std::string title = data.contains("title") && data["title"].is_string() ? data["title"].get<std::string>() : "";
   std::string html = "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>texbench history: " +

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "core/fnv_hash.hpp"
+#include "timing/distributions.hpp"
 #include "report/machine.hpp"
 
 namespace texbench {
@@ -28,10 +29,28 @@ std::string pValue(double p) {
 
 std::string direction(const SeriesChange& c) { return c.regression() ? "regression" : "improvement"; }
 
-std::string levelText(double mean, double se, double df) {
-  (void)df;
-  return fixed(std::exp(mean), 4) + " ms [" + fixed(std::exp(mean - 1.96 * se), 4) + ", " +
-         fixed(std::exp(mean + 1.96 * se), 4) + "]";
+// A side's level in ms with its 95% interval, by Student's t at the test's degrees of freedom
+// (the ratio's interval uses the same), not the normal's 1.96: a side of few points is wide.
+struct LevelMs {
+  double ms, low, high;
+};
+LevelMs levelMs(const SideLevel& side, double df) {
+  const double q = df > 0 ? studentTQuantile(0.975, df) : 0;
+  return {std::exp(side.mean), std::exp(side.mean - q * side.se), std::exp(side.mean + q * side.se)};
+}
+std::string levelText(const SideLevel& side, double df) {
+  const LevelMs l = levelMs(side, df);
+  return fixed(l.ms, 4) + " ms [" + fixed(l.low, 4) + ", " + fixed(l.high, 4) + "]";
+}
+
+// A markdown table cell: its own pipes escaped (stack labels are written with them).
+std::string cell(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|' || c == '`') out += '\\';
+    out += c;
+  }
+  return out;
 }
 
 std::string commitsCovered(const HistoryAnalysis& a) {
@@ -82,14 +101,16 @@ std::string changesText(const HistoryAnalysis& a, const std::string& db, const H
   std::string out;
   const int regressions = a.regressions_in_window();
   const std::string settings = "changes of " + fixed(q.settings.min_change * 100, 1) + "% or more at p < " +
-                               pValue(q.settings.p_value) + " (E-Divisive means, Welch-style t-test on weighted levels)";
+                               pValue(q.settings.p_value) + " (E-Divisive means; a t-test on the sides' levels weighted by each point's interval, bounded for the search)";
   const std::string facts = db + ": " + commitsCovered(a) + ", " + std::to_string(a.series.size()) + " series, " +
                             std::to_string(a.points) + " points" +
                             (a.busy_left_out ? ", " + std::to_string(a.busy_left_out) +
                                                    " points measured busy left out (--include-busy takes them)"
                                              : "");
-  const std::string verdict = regressions ? std::to_string(regressions) + " series regressed in the window (" + a.window + ")"
-                                          : "no regression starts in the window (" + a.window + ")";
+  const std::string verdict =
+      regressions        ? std::to_string(regressions) + " series regressed in the window (" + a.window + ")"
+      : a.window_points  ? "no regression starts in the window (" + a.window + ")"
+                         : "nothing was judged in the window (" + a.window + "): no point there was taken";
   const auto groups = findings(a);
   if (markdown) {
     out += std::string("### texbench history: ") + (regressions ? "regression" : "no regression") + "\n\n";
@@ -98,10 +119,10 @@ std::string changesText(const HistoryAnalysis& a, const std::string& db, const H
     out += "| commit | after | config | stack | before | after | ratio | p | |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& f : groups)
       for (const SeriesChange* c : f)
-        out += "| " + a.commits[static_cast<std::size_t>(c->after_commit)].id + " | " +
-               a.commits[static_cast<std::size_t>(c->before_commit)].id + " | `" + c->view->series->config + "` | " +
-               c->view->stack->label + " | " + levelText(c->change.before.mean, c->change.before.se, 0) + " | " +
-               levelText(c->change.after.mean, c->change.after.se, 0) + " | x" + fixed(c->change.ratio, 3) + " [" +
+        out += "| " + cell(a.commits[static_cast<std::size_t>(c->after_commit)].id) + " | " +
+               cell(a.commits[static_cast<std::size_t>(c->before_commit)].id) + " | " + cell(c->view->series->config) +
+               " | " + cell(c->view->stack->label) + " | " + levelText(c->change.before, c->change.df) + " | " +
+               levelText(c->change.after, c->change.df) + " | x" + fixed(c->change.ratio, 3) + " [" +
                fixed(c->change.ratio_low, 3) + ", " + fixed(c->change.ratio_high, 3) + "] | " +
                pValue(c->change.p_value) + " | " + (c->regression() ? "slower" : "faster") +
                (c->in_window ? " (window)" : "") + " |\n";
@@ -119,8 +140,8 @@ std::string changesText(const HistoryAnalysis& a, const std::string& db, const H
         out += std::string("    ") + (c->regression() ? "slower " : "faster ") + "x" + fixed(c->change.ratio, 3) +
                " [" + fixed(c->change.ratio_low, 3) + ", " + fixed(c->change.ratio_high, 3) + "]  p " +
                pValue(c->change.p_value) + "  " + c->view->series->config + "  " +
-               levelText(c->change.before.mean, c->change.before.se, 0) + " -> " +
-               levelText(c->change.after.mean, c->change.after.se, 0) + "  (" + c->view->stack->label + ")\n";
+               levelText(c->change.before, c->change.df) + " -> " +
+               levelText(c->change.after, c->change.df) + "  (" + c->view->stack->label + ")\n";
     }
   }
   out += verdict + "\n";
@@ -142,12 +163,12 @@ Json changesJson(const HistoryAnalysis& a, const std::string& db, const HistoryQ
                        {"ratio_high", p.ratio_high},
                        {"p_value", p.p_value},
                        {"direction", direction(c)},
-                       {"level_before_ms", std::exp(p.before.mean)},
-                       {"level_before_low_ms", std::exp(p.before.mean - 1.96 * p.before.se)},
-                       {"level_before_high_ms", std::exp(p.before.mean + 1.96 * p.before.se)},
-                       {"level_after_ms", std::exp(p.after.mean)},
-                       {"level_after_low_ms", std::exp(p.after.mean - 1.96 * p.after.se)},
-                       {"level_after_high_ms", std::exp(p.after.mean + 1.96 * p.after.se)},
+                       {"level_before_ms", levelMs(p.before, p.df).ms},
+                       {"level_before_low_ms", levelMs(p.before, p.df).low},
+                       {"level_before_high_ms", levelMs(p.before, p.df).high},
+                       {"level_after_ms", levelMs(p.after, p.df).ms},
+                       {"level_after_low_ms", levelMs(p.after, p.df).low},
+                       {"level_after_high_ms", levelMs(p.after, p.df).high},
                        {"points_before", p.before.n},
                        {"points_after", p.after.n},
                        {"series_at_commit", c.series_at_commit},
@@ -166,15 +187,36 @@ Json changesJson(const HistoryAnalysis& a, const std::string& db, const HistoryQ
           {"points", a.points},
           {"busy_left_out", a.busy_left_out},
           {"regressions_in_window", a.regressions_in_window()},
+          {"window_points", a.window_points},
           {"changes", changes}};
 }
 
+namespace {
+
+// What both listings count: runs per commit, points per series, points measured busy.
+struct Tally {
+  std::map<std::string, int> runs_at;
+  std::map<const SeriesView*, int> points;
+  long long busy = 0;
+};
+Tally tally(const StoredHistory& h, const HistoryAnalysis& a) {
+  Tally t;
+  for (const StoredRun& r : h.runs) ++t.runs_at[r.commit];
+  for (const SeriesView& v : a.series)
+    for (const LevelAt& l : v.levels) t.points[&v] += l.points;
+  for (const StoredPoint& p : h.points) t.busy += p.busy;
+  return t;
+}
+
+}  // namespace
+
 std::string listText(const StoredHistory& h, const HistoryAnalysis& a, const std::string& db) {
+  Tally t = tally(h, a);
+  std::map<std::string, int>& runs_at = t.runs_at;
   std::string out = db + ": " + std::to_string(h.runs.size()) + " runs, " + commitsCovered(a) + ", " +
                     std::to_string(h.series.size()) + " series on " + std::to_string(h.stacks.size()) + " stack" +
-                    (h.stacks.size() == 1 ? "" : "s") + ", " + std::to_string(h.points.size()) + " points\n";
-  std::map<std::string, int> runs_at;
-  for (const StoredRun& r : h.runs) ++runs_at[r.commit];
+                    (h.stacks.size() == 1 ? "" : "s") + ", " + std::to_string(h.points.size()) + " points (" +
+                    std::to_string(t.busy) + " measured busy)\n";
   out += "commits, in history order (" + std::string(a.commits.empty() || !a.commits.front().in_repository
                                                          ? "as added where git does not know them"
                                                          : "git's order where it knows them") + "):\n";
@@ -185,9 +227,7 @@ std::string listText(const StoredHistory& h, const HistoryAnalysis& a, const std
     out += "stack " + s.label + ":\n";
     for (const SeriesView& v : a.series) {
       if (v.stack != &s) continue;
-      int points = 0;
-      for (const LevelAt& l : v.levels) points += l.points;
-      out += "  " + v.series->config + "  " + std::to_string(points) + " points at " +
+      out += "  " + v.series->config + "  " + std::to_string(t.points.at(&v)) + " points at " +
              std::to_string(v.levels.size()) + " commits\n";
     }
   }
@@ -195,15 +235,13 @@ std::string listText(const StoredHistory& h, const HistoryAnalysis& a, const std
 }
 
 Json listJson(const StoredHistory& h, const HistoryAnalysis& a, const std::string& db) {
+  Tally t = tally(h, a);
   Json commits = Json::array();
-  std::map<std::string, int> runs_at;
-  for (const StoredRun& r : h.runs) ++runs_at[r.commit];
   for (const OrderedCommit& c : a.commits)
-    commits.push_back({{"id", c.id}, {"time", c.time}, {"runs", runs_at[c.id]}, {"in_repository", c.in_repository}});
+    commits.push_back({{"id", c.id}, {"time", c.time}, {"runs", t.runs_at[c.id]}, {"in_repository", c.in_repository}});
   Json series = Json::array();
   for (const SeriesView& v : a.series) {
-    int points = 0;
-    for (const LevelAt& l : v.levels) points += l.points;
+    const int points = t.points.at(&v);
     series.push_back({{"series", seriesId(*v.stack, *v.series)},
                       {"config", v.series->config},
                       {"technique", v.series->technique},
@@ -216,7 +254,7 @@ Json listJson(const StoredHistory& h, const HistoryAnalysis& a, const std::strin
     runs.push_back({{"run_id", r.run_id}, {"commit", r.commit}, {"commit_given", r.commit_given}, {"date", r.date},
                     {"host", r.host}, {"source", r.source}});
   return {{"database", db}, {"runs", runs}, {"commits", commits}, {"series", series},
-          {"points", h.points.size()}, {"busy_points", a.busy_left_out}};
+          {"points", h.points.size()}, {"busy_points", t.busy}};
 }
 
 Json pageData(const HistoryAnalysis& a, const std::string& db, const HistoryQuery& q) {

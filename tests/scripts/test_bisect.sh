@@ -3,12 +3,15 @@
 # of shaders/ and a README, the fourth plants a slowdown in pom alone (TEXBENCH_EXTRA_ALU under
 # OCCLUSION in shaders/common/steep.frag), the others edit the README. The bisection must name the
 # fourth commit, measuring four commits (GOOD, BAD, two midpoints), each filed in the history
-# (a run too noisy to judge by is measured again, not filed twice); and the
-# refusals: an unknown ref, GOOD == BAD, reversed refs, each one line, exit 2, nothing written.
+# (a run not fit to judge by is measured again; only the one kept is filed). Before it, the
+# refusals (an unknown ref, GOOD == BAD, reversed refs, a bad --size: each one line, exit 2,
+# nothing written), and a run that fails (exit 1, named) or is interrupted (SIGTERM: 143), each
+# leaving no run directory and no history. About 20 s with a release build.
 # Usage: test_bisect.sh TEXBENCH_BINARY
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
-exe=$1
+[ $# -eq 1 ] || { echo "usage: $0 TEXBENCH_BINARY" >&2; exit 2; }
+exe=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 command -v git >/dev/null 2>&1 || { echo "scripts/bisect-perf: skipped (no git)"; exit 77; }
 [ -x "$exe" ] || { echo "FAIL: no texbench at '$exe'" >&2; exit 1; }
 tmp=$(mktemp -d /tmp/texbench-scripts-bisect-XXXXXX)
@@ -27,7 +30,8 @@ readme() { echo "$1" >>"$tmp/repo/README"; g commit -q -am "$2"; }
 readme "two" "C2 README"
 readme "three" "C3 README"
 # The slowdown, in pom only (the one technique that defines OCCLUSION): 600 dependent
-# multiply-adds a pixel, 1.6x to 2.3x on pom's configs at 64x64 on llvmpipe.
+# multiply-adds a pixel; at 64x64 on llvmpipe pom:form=const measured 1.7x to 2.5x slower in
+# this test's short runs (2.5x measured longer), pom's other forms 1.4x to 2.7x.
 sed -i '1a #ifdef OCCLUSION\n#define TEXBENCH_EXTRA_ALU 600\n#endif' "$tmp/repo/shaders/common/steep.frag"
 g commit -q -am "C4 pom slower"
 readme "five" "C5 README"

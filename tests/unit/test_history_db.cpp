@@ -181,7 +181,10 @@ TEST_F(HistoryDbTest, AValueOfTheWrongTypeIsDamageNotZero) {
   sql(file, "UPDATE points SET median_ms = 'fast' WHERE series = 1");
   expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "column median_ms holds a value where a number belongs");
   sql(file, "UPDATE points SET median_ms = 5.0 WHERE series = 1");
-  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "outside its interval");
+  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "has median 5.000000 ms and interval");
+  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).runs(); }, "has median 5.000000 ms and interval");
+  sql(file, "PRAGMA user_version=-1");
+  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing); }, "its schema number is -1");
 }
 
 TEST(HistoryOrder, GitsOrderWhereItKnowsTheCommitsTheOrderAddedElsewhere) {
