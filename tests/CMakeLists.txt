@@ -160,13 +160,26 @@ set_tests_properties(scripts.matrix PROPERTIES LABELS scripts TIMEOUT 300)
 add_test(NAME scripts.gate
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_gate.sh" "$<TARGET_FILE:texbench>")
 set_tests_properties(scripts.gate PROPERTIES LABELS scripts TIMEOUT 600 SKIP_RETURN_CODE 77)
+# scripts/bisect-perf on a throwaway repository of six commits. Its runs are measurements (the
+# bisection judges their ratios), so under the sanitizers it drives the release build, as the
+# compile tests do (scripts/test builds it first).
+if(TEXBENCH_SANITIZE)
+  set(bisect_texbench "${PROJECT_SOURCE_DIR}/build/release/bench/texbench")
+else()
+  set(bisect_texbench "$<TARGET_FILE:texbench>")
+endif()
+add_test(NAME scripts.bisect_perf
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_bisect.sh" "${bisect_texbench}")
+set_tests_properties(scripts.bisect_perf PROPERTIES LABELS scripts TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # The longest tests start first (COST: seconds under ASan here; ctest orders by it where it has no
 # timings of its own, as on a fresh clone): scripts.gate, declared last, used to end alone, a core
 # idle for its last minute and a half.
 set_tests_properties(scripts.gate PROPERTIES COST 100)
 set_tests_properties(scripts.matrix PROPERTIES COST 60)
 set_tests_properties(plots.scripts_plot PROPERTIES COST 35)
-set_tests_properties(browser.report_pages PROPERTIES COST 25)
+set_tests_properties(browser.report_pages PROPERTIES COST 45)
+set_tests_properties(scripts.bisect_perf PROPERTIES COST 40)
 
 # No directory of bench/ includes one above it (docs/architecture.md, "Layers").
 add_test(NAME scripts.check_layers COMMAND /usr/bin/python3 "${PROJECT_SOURCE_DIR}/scripts/check-layers"
