@@ -39,8 +39,13 @@ double pairTerm(const LevelPoint& a, double wa, const LevelPoint& b, double wb) 
 
 }  // namespace
 
-std::size_t bestSplit(std::span<const LevelPoint> p, std::size_t begin, std::size_t end) {
-  if (end - begin < 2) return end;
+std::size_t splitsTried(std::size_t begin, std::size_t end, bool newest_alone) {
+  const std::size_t n = end - begin;
+  return (n >= 4 ? n - 3 : 0) + (newest_alone && n >= 3 ? 1 : 0);
+}
+
+std::size_t bestSplit(std::span<const LevelPoint> p, std::size_t begin, std::size_t end, bool newest_alone) {
+  if (splitsTried(begin, end, newest_alone) == 0) return end;
   const double extra = extraVariance(p, begin, end);
   std::vector<double> w(end - begin);
   for (std::size_t i = begin; i < end; ++i) w[i - begin] = 1.0 / (variance(p[i]) + extra + kVarianceFloor);
@@ -73,6 +78,11 @@ std::size_t bestSplit(std::span<const LevelPoint> p, std::size_t begin, std::siz
       sum_right -= weight(m);
       sq_right -= weight(m) * weight(m);
     }
+    // Both sides of two points or more: one point is one run, and one run far off (a burst of
+    // another process's load) is no new level. The newest point alone is the exception, so that
+    // a commit just measured can be found slower at once (and an outlier there is one rerun away).
+    const bool allowed = (split - begin >= 2 && end - split >= 2) || (newest_alone && split + 1 == end && split - begin >= 2);
+    if (!allowed) continue;
     const double nl = static_cast<double>(split - begin), nr = static_cast<double>(end - split);
     const double pairs_left = (sum_left * sum_left - sq_left) / 2, pairs_right = (sum_right * sum_right - sq_right) / 2;
     double d_left = nl > 1 && pairs_left > 0 ? within_left / pairs_left : -1;
@@ -138,14 +148,15 @@ ChangePoint testSplit(std::span<const LevelPoint> p, std::size_t begin, std::siz
 
 namespace {
 
-// The split was the best of the segment's end - begin - 1, so its p is that many tests' smallest:
+// The split was the best of the segment's splitsTried, so its p is that many tests' smallest:
 // Bonferroni's bound over them. Without it a history of pure noise flags about one series in 50
 // at 20 points and one in 25 at 500 (p < 0.001 nominal); with it, 1 in 1000 or fewer (measured,
-// docs/history.md).
+// docs/commands/history.md).
 ChangePoint searched(std::span<const LevelPoint> points, std::size_t begin, std::size_t split, std::size_t end) {
   ChangePoint c = testSplit(points, begin, split, end);
   c.p_test = c.p_value;
-  c.p_value = std::min(1.0, c.p_value * static_cast<double>(end - begin - 1));
+  const std::size_t tried = std::max<std::size_t>(1, splitsTried(begin, end, end == points.size()));
+  c.p_value = std::min(1.0, c.p_value * static_cast<double>(tried));
   return c;
 }
 
@@ -160,8 +171,7 @@ std::vector<ChangePoint> findChangePoints(std::span<const LevelPoint> points, co
   while (!todo.empty()) {
     const auto [begin, end] = todo.back();
     todo.pop_back();
-    if (end - begin < 3) continue;
-    const std::size_t split = bestSplit(points, begin, end);
+    const std::size_t split = bestSplit(points, begin, end, end == n);
     if (split >= end || searched(points, begin, split, end).p_value >= settings.p_value) continue;
     cuts.push_back(split);
     todo.push_back({begin, split});

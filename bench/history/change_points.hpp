@@ -45,15 +45,19 @@ struct ChangePoint {
 };
 
 // Every change in the series, in order, those below min_change included with reported = false
-// (they still bound their neighbours' levels). Needs 3 points or more; fewer give none.
+// (they still bound their neighbours' levels). Each side of a change holds two points or more,
+// but the newest point may be a change alone. Needs 3 points or more; fewer give none.
 std::vector<ChangePoint> findChangePoints(std::span<const LevelPoint> points, const ChangeSettings& settings);
 
 // The test at one split of [begin, end): the two sides' weighted means, the t statistic's p and
 // the ratio's interval. Exposed for the tests and for re-judging a change against neighbours.
 ChangePoint testSplit(std::span<const LevelPoint> points, std::size_t begin, std::size_t split, std::size_t end);
 
-// The split of [begin, end) E-Divisive means prefers (largest energy statistic); end when the
-// segment has fewer than 2 points.
-std::size_t bestSplit(std::span<const LevelPoint> points, std::size_t begin, std::size_t end);
+// The split of [begin, end) E-Divisive means prefers (largest energy statistic) among those
+// that leave two points or more on each side, or, with `newest_alone` (the segment ends at the
+// series' newest point), the newest point alone; end when there is none.
+std::size_t bestSplit(std::span<const LevelPoint> points, std::size_t begin, std::size_t end, bool newest_alone);
+// How many splits bestSplit chooses among.
+std::size_t splitsTried(std::size_t begin, std::size_t end, bool newest_alone);
 
 }  // namespace texbench

@@ -41,11 +41,12 @@ TEST(ChangePoints, TheTestOfOneSplitGivesScipysP) {
   const std::vector<LevelPoint> p = {{0, 0}, {0.1, 0}, {-0.1, 0}, {1, 0}, {1.1, 0}, {0.9, 0}};
   const ChangePoint c = testSplit(p, 0, 3, 6);
   EXPECT_NEAR(c.p_value, 2.5521674944e-4, 1e-9);
-  // Found by the search, the same split's p is that times the 5 splits it chose among.
+  // Found by the search, the same split's p is that times the 4 splits it chose among (2|4, 3|3,
+  // 4|2, and 5|1, the newest alone).
   const std::vector<ChangePoint> found = findChangePoints(p, {.p_value = 0.01, .min_change = 0.02});
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0].index, 3u);
-  EXPECT_NEAR(found[0].p_value, 5 * 2.5521674944e-4, 1e-8);
+  EXPECT_NEAR(found[0].p_value, 4 * 2.5521674944e-4, 1e-8);
   EXPECT_NEAR(found[0].p_test, 2.5521674944e-4, 1e-9);
   EXPECT_NEAR(c.before.mean, 0, 1e-12);
   EXPECT_NEAR(c.after.mean, 1, 1e-12);
@@ -110,6 +111,25 @@ TEST(ChangePoints, TheNewestPointAloneCanBeTheChange) {
   EXPECT_EQ(c[0].index, 19u);
   EXPECT_EQ(c[0].after.n, 1);
   EXPECT_NEAR(c[0].ratio, 1.15, 0.02);
+}
+
+TEST(ChangePoints, OneRunFarOffIsNoChangeExceptAtTheNewestCommit) {
+  // One run 35% off (a burst of load while it ran), at the first commit, in the middle, at the
+  // newest: only the newest can be a change, since a commit just measured is what CI asks about.
+  for (const std::size_t at : {std::size_t{0}, std::size_t{9}}) {
+    Noise noise(13);
+    std::vector<LevelPoint> p;
+    append(p, 20, 1.0, 0.01, 0.004, noise);
+    p[at].y += std::log(1.35);
+    EXPECT_TRUE(findChangePoints(p, {}).empty()) << "one run off at " << at;
+  }
+  Noise noise(13);
+  std::vector<LevelPoint> p;
+  append(p, 20, 1.0, 0.01, 0.004, noise);
+  p[19].y += std::log(1.35);
+  const std::vector<ChangePoint> c = findChangePoints(p, {});
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].index, 19u);
 }
 
 TEST(ChangePoints, ASignificantStepBelowMinChangeBoundsButIsNotReported) {
