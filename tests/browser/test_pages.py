@@ -57,6 +57,8 @@ def history_page(texbench, tmp, screenshots):
         with open(os.path.join(d, "meta.json")) as f:
             meta = json.load(f)
         meta["run_id"] = f"history-page-{i:02d}"
+        # Each copy says the commit that built it, so one `history add` files all twelve.
+        meta.update(git_commit=f"c{i:02d}", git_dirty=False, git_commit_time=f"2026-12-{i:02d}T10:00:00Z")
         with open(os.path.join(d, "meta.json"), "w") as f:
             json.dump(meta, f)
         path = os.path.join(d, "results.csv")
@@ -71,10 +73,10 @@ def history_page(texbench, tmp, screenshots):
             w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
             w.writeheader()
             w.writerows(rows)
-        r = subprocess.run([texbench, "history", "add", d, "--db", db, "--commit", f"c{i:02d}"],
-                           capture_output=True, text=True, timeout=120)
-        if r.returncode != 0:
-            fail(f"texbench history add {d}: {r.stderr.strip()}")
+    r = subprocess.run([texbench, "history", "add", "--db", db] + [os.path.join(tmp, f"h{i:02d}") for i in range(1, 13)],
+                       capture_output=True, text=True, timeout=120)
+    if r.returncode != 0:
+        fail(f"texbench history add: {r.stderr.strip()}")
     r = subprocess.run([texbench, "history", "changes", "--db", db, "--since", "c01", "--format", "json"],
                        capture_output=True, text=True, timeout=120)
     changes = json.loads(r.stdout)

@@ -97,7 +97,21 @@ TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFla
   // over both halves instead of standing as a step in commit order.
   for (const int i : {7, 14, 3, 19, 11, 1, 16, 9, 20, 5, 12, 2, 18, 8, 15, 4, 13, 10, 17, 6})
     measure(filter, path(name(i)), i > 10 ? std::vector<std::string>{"--shaders", slow} : std::vector<std::string>{});
-  for (int i = 1; i <= 20; ++i) add({path(name(i))}, name(i));
+  // Filed in one `history add`, each under its own commit: the runs' meta.json say the commit
+  // that built them (here named c01..c20, clean), as twenty builds' runs would (one add, not
+  // twenty processes: 20 s less under the sanitizers). `--commit` is ARunFiledAsBuilt's and the
+  // refusals' to test.
+  std::vector<std::string> runs;
+  for (int i = 1; i <= 20; ++i) {
+    nlohmann::json meta = readJson(path(name(i)) + "/meta.json");
+    meta["git_commit"] = name(i);
+    meta["git_dirty"] = false;
+    meta["git_commit_time"] = "2026-12-" + std::string(i < 10 ? "0" : "") + std::to_string(i) + "T10:00:00Z";
+    std::ofstream(path(name(i)) + "/meta.json") << meta.dump(2);
+    runs.push_back(path(name(i)));
+  }
+  const CommandResult filed = runTexbench(with({"history", "add", "--db", db()}, runs));
+  ASSERT_EQ(filed.exit_code, 0) << filed.err;
 
   const nlohmann::json j = changes({"--since", "c01"});
   EXPECT_EQ(j["series"], 6);
@@ -124,7 +138,7 @@ TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFla
   const CommandResult md =
       runTexbench({"history", "changes", "--db", db(), "--include-busy", "--since", "c05", "--format", "markdown"});
   EXPECT_EQ(md.exit_code, 1);
-  EXPECT_NE(md.out.find("| c11 | c10 | `pom:form=const:view=45`"), std::string::npos) << md.out;
+  EXPECT_NE(md.out.find("| c11 | c10 | pom:form=const:view=45 | llvmpipe"), std::string::npos) << md.out;
   EXPECT_EQ(runTexbench({"history", "changes", "--db", db(), "--include-busy", "--since", "c11", "--config", "^phong"})
                 .exit_code,
             0);

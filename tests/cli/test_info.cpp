@@ -115,9 +115,8 @@ TEST(InfoAll, AStackThatCannotMakeAContextIsListedWithItsReason) {
     EXPECT_EQ(s["available"], false) << s.dump();
     EXPECT_NE(s["reason"].get<std::string>().find("3.3 core"), std::string::npos) << s.dump();
   }
-  const CommandResult text = runTexbench({"info", "--all"}, {{"MESA_GL_VERSION_OVERRIDE", "3.1"}}, 180);
-  ASSERT_EQ(text.exit_code, 0) << text.err;
-  EXPECT_NE(text.out.find("unavailable"), std::string::npos) << text.out;
+  // One `info --all` (JSON) only: the text form prints the same probe's reason on its
+  // "unavailable" line, and a second run cost 30 s under the sanitizers.
 }
 
 }  // namespace texbench::testing

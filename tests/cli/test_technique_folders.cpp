@@ -101,12 +101,17 @@ TEST_F(TechniqueFolder, AbOfTwoVersionsFlagsASlowerMarchAndNotAnIdenticalCopy) {
       "vec2(1e-7 * float(k)), dx, dy).r);");
   const std::string same = copyOfExample("same");
   // Three pairs of short launches, at a size where the march is most of the frame: the slowed
-  // copy is several times slower there, far past the interval three pairs give.
+  // copy is several times slower there, far past the interval three pairs give. Measured by the
+  // release build where the tests run under the sanitizers (as the compile tests are): what is
+  // tested is two versions of one technique paired by one executable, and ab's own code runs
+  // under the sanitizers in test_ab.cpp; a sanitized ab of this took 75 s of the suite.
   const std::vector<std::string> ab = {"ab", "--filter", "^pom-layers:form=uniform", "--repetitions", "3",
                                        "--max-repetitions", "3", "--size", "96x96", "--min-time", "0.05", "--max-time",
                                        "0.15", "--quiet", "--cpus", "all"};
   const CommandResult s =
-      runTexbench(with(ab, {"--base-techniques", kExample, "--current-techniques", slower, "--out", path("ab-slow")}), {}, 300);
+      runBinary(TEXBENCH_COMPILE_BINARY,
+                with(ab, {"--base-techniques", kExample, "--current-techniques", slower, "--out", path("ab-slow")}), {},
+                300);
   ASSERT_EQ(s.exit_code, 0) << s.err;
   const nlohmann::json mb = readJson(path("ab-slow/base/meta.json")), mc = readJson(path("ab-slow/current/meta.json"));
   EXPECT_NE(mb["techniques"]["pom-layers"]["hash"], mc["techniques"]["pom-layers"]["hash"]);
@@ -118,7 +123,9 @@ TEST_F(TechniqueFolder, AbOfTwoVersionsFlagsASlowerMarchAndNotAnIdenticalCopy) {
   EXPECT_NE(text.out.find("technique changed"), std::string::npos) << text.out;
 
   const CommandResult i =
-      runTexbench(with(ab, {"--base-techniques", kExample, "--current-techniques", same, "--out", path("ab-same")}), {}, 300);
+      runBinary(TEXBENCH_COMPILE_BINARY,
+                with(ab, {"--base-techniques", kExample, "--current-techniques", same, "--out", path("ab-same")}), {},
+                300);
   ASSERT_EQ(i.exit_code, 0) << i.err;
   // Not flagged: the gate fails on regressed (and an identical copy is no improvement either).
   const std::string v = verdicts(path("ab-same"))["pom-layers:form=uniform:view=45"];
