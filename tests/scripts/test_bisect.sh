@@ -29,10 +29,11 @@ g add -A && g commit -q -m "C1 shaders and a README"
 readme() { echo "$1" >>"$tmp/repo/README"; g commit -q -am "$2"; }
 readme "two" "C2 README"
 readme "three" "C3 README"
-# The slowdown, in pom only (the one technique that defines OCCLUSION): 600 dependent
-# multiply-adds a pixel; at 64x64 on llvmpipe pom:form=const measured 1.7x to 2.5x slower in
-# this test's short runs (2.5x measured longer), pom's other forms 1.4x to 2.7x.
-sed -i '1a #ifdef OCCLUSION\n#define TEXBENCH_EXTRA_ALU 600\n#endif' "$tmp/repo/shaders/common/steep.frag"
+# The slowdown, in pom only (the one technique that defines OCCLUSION): 3000 dependent
+# multiply-adds a pixel, so that pom:form=const is 7x to 11x slower at 64x64 on CPU 0: at 600
+# (1.7x to 2.5x unpinned) a clean-clone scripts/test, this test beside another, once put C4's
+# position at 0.45 (GOOD and BAD measured under other load than the midpoints) and named C6.
+sed -i '1a #ifdef OCCLUSION\n#define TEXBENCH_EXTRA_ALU 3000\n#endif' "$tmp/repo/shaders/common/steep.frag"
 g commit -q -am "C4 pom slower"
 readme "five" "C5 README"
 readme "six" "C6 README"
@@ -96,11 +97,13 @@ wait "$pid" || status=$?
 
 # The bisection: GOOD C1, BAD C6; midpoints C3 (good) and C4 (bad), adjacent: C4. Runs of 0.1 to
 # 0.25 s a config: at 0.05 to 0.1 s an AddressSanitizer build on a busy machine got 8 frames a
-# config, intervals too wide for compare to call the plant (every config inconclusive).
+# config, intervals too wide for compare to call the plant (every config inconclusive). On CPU 0
+# with llvmpipe drawing in its thread, as docs/ci measures on a shared runner: a test beside
+# this one moves its numbers less.
 start=$(date +%s)
 status=0
 "$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --filter '^(pom:form=const|phong):' \
-  --size 64x64 --db "$tmp/h.sqlite" --out "$tmp/out" --run-args '--min-time 0.1 --max-time 0.25 --cpus all' \
+  --size 64x64 --db "$tmp/h.sqlite" --out "$tmp/out" --run-args '--min-time 0.1 --max-time 0.25 --cpus 0 --lp-threads 0' \
   >"$tmp/b.out" 2>"$tmp/b.err" || status=$?
 took=$(($(date +%s) - start))
 [ "$status" -eq 0 ] || fail "bisect-perf exited $status: $(cat "$tmp/b.out" "$tmp/b.err")"
