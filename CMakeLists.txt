@@ -70,6 +70,15 @@ find_package(tomlplusplus CONFIG REQUIRED)
 # The history of frame times across commits is one SQLite file (bench/history/history_db.hpp).
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
+# The Vulkan compile back end (texbench compile's AMD and ANV targets, and a GPU's own driver):
+# Debian's Vulkan loader, SPIRV-Cross's C API for reflection, and glslang's static libraries for
+# GLSL to SPIR-V (Debian 12's glslang-config.cmake names SPIRV-Tools targets it does not import,
+# so the libraries are linked by name, in their link order).
+find_package(Vulkan REQUIRED)
+pkg_check_modules(SPIRV_CROSS_C REQUIRED IMPORTED_TARGET spirv-cross-c-shared)
+find_library(TEXBENCH_GLSLANG glslang REQUIRED)
+set(TEXBENCH_GLSLANG_LIBRARIES glslang SPIRV MachineIndependent OSDependent GenericCodeGen OGLCompiler
+    glslang-default-resource-limits SPIRV-Tools-opt SPIRV-Tools)
 
 include(GenerateGlad)
 texbench_generate_glad(glad_gl)

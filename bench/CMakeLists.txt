@@ -23,9 +23,18 @@ add_library(texbench_core STATIC
   compile/compile_worker.cpp
   compile/compiler_notes.cpp
   compile/pixel_estimate.cpp
+  compile/stage_of_gl.cpp
   compile/step_costs.cpp
   compile/target_context.cpp
   compile/targets.cpp
+  compile/vulkan/spirv_bindings.cpp
+  compile/vulkan/spirv_build.cpp
+  compile/vulkan/spirv_reflect.cpp
+  compile/vulkan/vk_device.cpp
+  compile/vulkan/vk_pipeline.cpp
+  compile/vulkan/vulkan_rows.cpp
+  compile/vulkan/vulkan_target.cpp
+  compile/vulkan/vulkan_worker.cpp
   suite/fits.cpp
   core/child_process.cpp
   core/cpu_placement.cpp
@@ -152,7 +161,8 @@ set_source_files_properties(cli/plot_step.cpp PROPERTIES COMPILE_DEFINITIONS
   "TEXBENCH_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(texbench_core
   PUBLIC glad_gl glm::glm
-  PRIVATE OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO PkgConfig::RE2 tinyobjloader::tinyobjloader Threads::Threads
+  PRIVATE Vulkan::Vulkan PkgConfig::SPIRV_CROSS_C ${TEXBENCH_GLSLANG_LIBRARIES}
+          OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO PkgConfig::RE2 tinyobjloader::tinyobjloader Threads::Threads
           nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus SQLite::SQLite3)
 # -Wno-missing-field-initializers: plain data is built with designated initialisers that leave
 # the fields they do not use at their defaults on purpose, which GCC 12 warns of anyway.

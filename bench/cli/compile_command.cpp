@@ -20,6 +20,8 @@
 #include "compile/step_costs.hpp"
 #include "compile/target_context.hpp"
 #include "compile/targets.hpp"
+#include "compile/vulkan/vulkan_target.hpp"
+#include "compile/vulkan/vulkan_worker.hpp"
 #include "core/atomic_file.hpp"
 #include "core/child_process.hpp"
 #include "core/clock.hpp"
@@ -72,13 +74,22 @@ int compileWorker(const CompileOptions& o) {
   const TechniqueCatalog catalog = loadCatalog(o.folders, o.shaders);
   const std::vector<ConfigSpec> configs = selection(o, catalog);
   const CompileSettings s = settingsOf(o, fs::path(o.out).parent_path() / "inputs");
-  TargetContext tc = openTargetContext(target);
   const StopOnSignal stop;
-  const std::vector<CompileRow> rows =
-      compileConfigs(*tc.context, tc.caps, catalog, configs, std::string(target.name), s, {}, stop.flag());
+  std::vector<CompileRow> rows;
+  nlohmann::ordered_json meta;
+  if (target.api == CompileApi::gl) {
+    TargetContext tc = openTargetContext(target);
+    rows = compileConfigs(*tc.context, tc.caps, catalog, configs, std::string(target.name), std::string(target.vendor), s,
+                          {}, stop.flag());
+    meta = targetInfoJson(tc);
+  } else {
+    const VulkanTarget vt = openVulkanTarget(target);
+    rows = compileConfigsVulkan(vt, catalog, configs, s, stop.flag());
+    meta = vulkanTargetInfoJson(vt);
+  }
   makeRunDir(o.out, false, false);
   writeFileAtomically(o.out + "/" + kCompileCsv, compileCsv(rows));
-  nlohmann::ordered_json meta = targetInfoJson(tc);
+  writeFileAtomically(o.out + "/" + kCompileJson, jsonText(compileJson(rows, meta), -1) + "\n");
   meta["configs"] = configs.size();
   meta["seconds"] = secondsSince(start);
   writeFileAtomically(o.out + "/meta.json", jsonText(meta) + "\n");
@@ -111,8 +122,10 @@ void printSummary(const std::vector<TargetOutcome>& outcomes, const std::vector<
     for (const auto& [name, w] : worst) ++configs_by_status[w];
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.1f s", t.seconds);
-    out << t.target << "  " << t.meta.value("renderer", "") << ", PCI " << t.meta.value("pci_id", "") << ", GL "
-        << t.meta.value("context_version", "") << ": " << configs_by_status["compiled"] << " compiled, "
+    const bool vulkan = t.meta.value("api", "") == "vulkan";
+    const std::string pci = t.meta.value("pci_id", "");
+    out << t.target << "  " << t.meta.value("renderer", "") << (pci.empty() ? "" : ", PCI " + pci)
+        << (vulkan ? ", Vulkan " : ", GL ") << t.meta.value("context_version", "") << ": " << configs_by_status["compiled"] << " compiled, "
         << configs_by_status["failed"] << " failed, " << configs_by_status["skipped"] << " skipped (" << buf << ")\n";
   }
 }
@@ -145,18 +158,58 @@ std::vector<StepsTaken> stepsTaken(const std::string& dir) {
   return out;
 }
 
+// Whether `name` is in the comma list itself, not only through a group.
+bool namedInList(std::string_view list, std::string_view name) {
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    if (list.substr(start, comma - start) == name) return true;
+    start = comma + 1;
+  }
+  return false;
+}
+
+// The targets that can start here. One named by itself that cannot is refused (exit 2); one a group
+// brought is left out with its reason, which the summary and meta.json say.
+std::vector<const CompileTarget*> availableTargets(const std::vector<const CompileTarget*>& asked, std::string_view list,
+                                                   std::vector<TargetOutcome>& unavailable) {
+  std::vector<const CompileTarget*> out;
+  for (const CompileTarget* t : asked) {
+    try {
+      targetEnvironment(*t);  // its shim and ICD are found, or it says which is missing
+      out.push_back(t);
+    } catch (const EnvironmentError& e) {
+      if (namedInList(list, t->name)) throw;
+      TargetOutcome u;
+      u.target = std::string(t->name);
+      u.reason = std::string("unavailable: ") + e.what();
+      unavailable.push_back(std::move(u));
+    }
+  }
+  if (out.empty() && !unavailable.empty())
+    throw EnvironmentError("none of the targets asked for can start here (" + unavailable.front().target + ": " +
+                           unavailable.front().reason + ")");
+  return out;
+}
+
 int compileCommand(const CompileOptions& o) {
   const TechniqueCatalog catalog = loadCatalog(o.folders, o.shaders);
   const std::vector<ConfigSpec> configs = selection(o, catalog);
   const std::vector<StepsTaken> taken = o.steps_from.empty() ? std::vector<StepsTaken>{} : stepsTaken(o.steps_from);
-  const std::vector<const CompileTarget*> targets = parseTargets(o.targets);
+  const std::vector<const CompileTarget*> asked = parseTargets(o.targets);
   settingsOf(o, "");  // a bad --size is refused before anything starts
   if (o.jobs < 0 || o.jobs > 64) throw UsageError("--jobs " + std::to_string(o.jobs) + " is not in 0..64 (0: one a core)");
   if (o.list) {
     for (const ConfigSpec& c : configs) std::cout << c.name << '\n';
     return 0;
   }
-  const DrmShim shim = findDrmShim();
+  std::vector<TargetOutcome> unavailable;
+  const std::vector<const CompileTarget*> targets = availableTargets(asked, o.targets, unavailable);
+  DrmShim shim;  // the Intel shim's Mesa names the drivers' Mesa (every driver here is one Mesa)
+  try {
+    shim = findDrmShim("intel");
+  } catch (const EnvironmentError&) {
+  }
   const std::string dir = o.out.empty() ? defaultOutDir("reports/compile") : o.out;
   makeRunDir(dir, false, true);
   const auto start = Clock::now();
@@ -173,7 +226,7 @@ int compileCommand(const CompileOptions& o) {
   if (!o.quiet)
     std::cerr << "compile: " << configs.size() << " configs for " << targets.size() << " targets, " << launch.jobs
               << " at a time\n";
-  const std::vector<TargetOutcome> outcomes = launchTargets(launch);
+  std::vector<TargetOutcome> outcomes = launchTargets(launch);
   std::vector<std::string> order;
   for (const ConfigSpec& c : configs) order.push_back(c.name);
   const std::vector<CompileRow> rows = joinTargets(outcomes, order);
@@ -194,6 +247,7 @@ int compileCommand(const CompileOptions& o) {
                                    {"mesa_version", shim.mesa_version},
                                    {"debian_version", shim.debian_version}}},
                                  {"targets", targetsMeta(outcomes)},
+                                 {"unavailable", targetsMeta(unavailable)},
                                  {"machine", machineInfo()},
                                  {"wall_s", secondsSince(start)}};
   writeFileAtomically(dir + "/" + kCompileCsv, compileCsv(rows));
@@ -212,6 +266,7 @@ int compileCommand(const CompileOptions& o) {
   fs::remove_all(launch.scratch, ec);
   fs::remove(dir + "/.texbench-run", ec);
   printSummary(outcomes, rows, std::cout);
+  for (const TargetOutcome& t : unavailable) std::cout << t.target << "  " << t.reason << '\n';
   if (!o.quiet) std::cerr << "compile: " << dir << " (" << rows.size() << " rows, " << static_cast<int>(secondsSince(start)) << " s)\n";
   for (const TargetOutcome& t : outcomes)
     if (!t.ok) return static_cast<int>(ExitCode::failure);
@@ -223,8 +278,9 @@ int compileCommand(const CompileOptions& o) {
 std::function<int()> addCompileCommand(CLI::App& app, std::vector<std::string> argv) {
   CLI::App* cmd = app.add_subcommand(
       "compile",
-      "Compile every config of a suite with GPU compilers reached without their GPU (Intel's, on "
-      "Mesa's drm-shim) and report each program's instructions, loops, cycle estimate, spills and SIMD widths");
+      "Compile every config of a suite with GPU compilers reached without their GPU (Intel's and "
+      "NVIDIA's on Mesa's drm-shims, AMD's on RADV's null device, through GL or Vulkan) and report each "
+      "program's instructions, registers, spills, code size, occupancy, cost estimates and widths");
   auto o = std::make_shared<CompileOptions>();
   o->argv = std::move(argv);
   cmd->add_option("--suite", o->suite, "A built-in suite (quick, default, steps, ...) or a suite file (default quick)");
@@ -232,7 +288,8 @@ std::function<int()> addCompileCommand(CLI::App& app, std::vector<std::string> a
   cmd->add_option("--shaders", o->shaders,
                   "Read the built-in techniques' GLSL and common/ from this shaders/ tree, not the built-in copy");
   cmd->add_option("--targets", o->targets,
-                  "Comma list of ivb, hsw, bdw, skl, icl, tgl, dg2, or all (default all)");
+                  "Comma list of targets (Intel ivb..dg2 and anv-hsw..anv-dg2, NVIDIA g80..tu102, AMD tahiti..gfx1100, "
+                  "device: this machine's GPU) and groups (intel, nvidia, amd, gl, vulkan, all; default all)");
   cmd->add_option("--out", o->out, "The compile directory (default reports/compile/<UTC timestamp>; new or empty)");
   cmd->add_option("--filter", o->filter, "Only the configs whose name matches this regex (groups kept whole)");
   cmd->add_option("--size", o->size, "The frame drawn to compile the variant the driver uses (default 512x512)");

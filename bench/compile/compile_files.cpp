@@ -1,5 +1,6 @@
 #include "compile/compile_files.hpp"
 
+#include <array>
 #include <charconv>
 #include <filesystem>
 
@@ -33,35 +34,46 @@ int readInt(const CsvTable& t, std::size_t row, const std::string& col) {
   return static_cast<int>(v);
 }
 
+// The figures' columns, in compile.csv's order: schema 1's six, then those the other vendors' compilers
+// brought (schema 2).
+constexpr std::array<Stat, kStatCount> kStatColumns{Stat::instructions, Stat::loops,      Stat::cycles,    Stat::spills,
+                                                    Stat::fills,        Stat::sends,      Stat::registers, Stat::code_bytes,
+                                                    Stat::occupancy,    Stat::latency,    Stat::throughput};
+
+// Schema 1's files (Intel alone) have no vendor and none of the later figures: read as Intel's,
+// those figures empty.
+bool schemaOneColumn(const std::string& c) {
+  return c == "vendor" || c == "registers" || c == "code_bytes" || c == "occupancy" || c == "latency" || c == "throughput";
+}
+
 }  // namespace
 
 const std::vector<std::string>& compileColumns() {
-  static const std::vector<std::string> columns{
-      "name",   "technique",    "form",   "linear_steps", "binary_steps", "target", "pass",  "stage",  "simd",
-      "instructions", "loops", "cycles", "spills",       "fills",        "sends",  "status", "note"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c{"name", "technique", "form", "linear_steps", "binary_steps", "target", "vendor", "pass", "stage", "simd"};
+    for (Stat s : kStatColumns) c.emplace_back(statName(s));
+    c.insert(c.end(), {"status", "note"});
+    return c;
+  }();
   return columns;
 }
 
 std::vector<std::string> compileFields(const CompileRow& r) {
   const ShaderStats& s = r.stats;
-  const bool h = r.has_stats;
-  return {r.name,
-          r.technique,
-          r.form,
-          std::to_string(r.linear_steps),
-          std::to_string(r.binary_steps),
-          r.target,
-          std::to_string(r.pass),
-          r.stage,
-          r.simd,
-          count(s.instructions, h),
-          count(s.loops, h),
-          count(s.cycles, h),
-          count(s.spills, h),
-          count(s.fills, h),
-          count(s.sends, h),
-          std::string(compileStatusName(r.status)),
-          r.note};
+  std::vector<std::string> f{r.name,
+                             r.technique,
+                             r.form,
+                             std::to_string(r.linear_steps),
+                             std::to_string(r.binary_steps),
+                             r.target,
+                             r.vendor,
+                             std::to_string(r.pass),
+                             r.stage,
+                             r.simd};
+  for (Stat k : kStatColumns) f.push_back(count(s.get(k), r.has_stats && s.has(k)));
+  f.emplace_back(compileStatusName(r.status));
+  f.push_back(r.note);
+  return f;
 }
 
 std::string compileCsv(const std::vector<CompileRow>& rows) {
@@ -77,13 +89,14 @@ nlohmann::ordered_json compileJson(const std::vector<CompileRow>& rows, const nl
                                 {"linear_steps", r.linear_steps}, {"binary_steps", r.binary_steps}, {"target", r.target},
                                 {"pass", r.pass},         {"stage", r.stage},               {"simd", r.simd},
                                 {"status", compileStatusName(r.status)}, {"note", r.note}};
-    if (r.has_stats) {
-      j["instructions"] = r.stats.instructions;
-      j["loops"] = r.stats.loops;
-      j["cycles"] = r.stats.cycles;
-      j["spills"] = r.stats.spills;
-      j["fills"] = r.stats.fills;
-      j["sends"] = r.stats.sends;
+    j["vendor"] = r.vendor;
+    if (r.has_stats)
+      for (Stat k : kStatColumns)
+        if (r.stats.has(k)) j[std::string(statName(k))] = r.stats.get(k);
+    if (!r.compiler_stats.empty()) {
+      nlohmann::ordered_json own = nlohmann::ordered_json::object();
+      for (const auto& [k, v] : r.compiler_stats) own[k] = v;
+      j["compiler_stats"] = std::move(own);
     }
     list.push_back(std::move(j));
   }
@@ -92,7 +105,10 @@ nlohmann::ordered_json compileJson(const std::vector<CompileRow>& rows, const nl
 
 std::vector<CompileRow> readCompileCsv(const std::string& path) {
   const CsvTable t = readCsv(path);
-  for (const std::string& c : compileColumns()) t.column(c);  // every column present, or the file is named
+  // Every column present, or the file is named; a schema-1 file may lack the later ones.
+  const bool schema_one = !t.has("vendor");
+  for (const std::string& c : compileColumns())
+    if (!(schema_one && schemaOneColumn(c))) t.column(c);
   std::vector<CompileRow> rows;
   rows.reserve(t.rows.size());
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -104,6 +120,7 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
     r.linear_steps = readInt(t, i, "linear_steps");
     r.binary_steps = readInt(t, i, "binary_steps");
     r.target = f[t.column("target")];
+    r.vendor = schema_one ? "intel" : f[t.column("vendor")];
     r.pass = readInt(t, i, "pass");
     r.stage = f[t.column("stage")];
     r.simd = f[t.column("simd")];
@@ -114,21 +131,22 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
       throw UsageError(path + ":" + std::to_string(t.lines[i]) + ": " + e.what());
     }
     r.note = f[t.column("note")];
-    bool has = false;
-    r.stats.instructions = readCount(t, i, "instructions", has);
-    r.has_stats = has;
-    bool other = false;
-    r.stats.loops = readCount(t, i, "loops", other);
-    r.stats.cycles = readCount(t, i, "cycles", other);
-    r.stats.spills = readCount(t, i, "spills", other);
-    r.stats.fills = readCount(t, i, "fills", other);
-    r.stats.sends = readCount(t, i, "sends", other);
+    for (Stat k : kStatColumns) {
+      const std::string col(statName(k));
+      if (schema_one && schemaOneColumn(col)) continue;
+      bool has = false;
+      const std::int64_t v = readCount(t, i, col, has);
+      if (has) r.stats.set(k, v);
+    }
+    r.has_stats = r.stats.has(Stat::instructions);
+    if (!r.has_stats) r.stats.reported = 0;
     if (r.has_stats && r.simd != "vec4") {
       int w = 0;
       const auto [end, ec] = std::from_chars(r.simd.data(), r.simd.data() + r.simd.size(), w);
-      if (ec != std::errc() || end != r.simd.data() + r.simd.size() || (w != 8 && w != 16 && w != 32))
+      // A dispatch width: a power of two up to 128 (Intel's SIMD8..32, AMD's waves, a GPU's own).
+      if (ec != std::errc() || end != r.simd.data() + r.simd.size() || w < 1 || w > 128 || (w & (w - 1)) != 0)
         throw UsageError(path + ":" + std::to_string(t.lines[i]) + ": simd " + quoteValue(r.simd) +
-                         " is not 8, 16, 32 or vec4");
+                         " is not a width (1 to 128, a power of two) or vec4");
       r.stats.simd = w;
     } else if (r.has_stats) {
       r.stats.simd = kVec4;
@@ -162,6 +180,23 @@ std::string compileTargetList(const nlohmann::json& meta) {
     if (t.is_object() && t.contains("target") && t["target"].is_string())
       s.append(s.empty() ? "" : " ").append(t["target"].get<std::string>());
   return s;
+}
+
+void readCompilerStats(const std::string& json_path, std::vector<CompileRow>& rows) {
+  const nlohmann::json doc = readJsonObject(json_path, "not a whole compile run");
+  const auto list = doc.find("rows");
+  if (list == doc.end() || !list->is_array() || list->size() != rows.size())
+    throw UsageError(json_path + " does not hold the rows of compile.csv beside it");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const nlohmann::json& j = (*list)[i];
+    if (!j.is_object() || j.value("name", "") != rows[i].name || j.value("target", "") != rows[i].target)
+      throw UsageError(json_path + ": row " + std::to_string(i + 1) + " is not compile.csv's row " + std::to_string(i + 1));
+    const auto own = j.find("compiler_stats");
+    if (own == j.end()) continue;
+    if (!own->is_object()) throw UsageError(json_path + ": row " + std::to_string(i + 1) + "'s compiler_stats is not an object");
+    for (const auto& [k, v] : own->items())
+      rows[i].compiler_stats.emplace_back(k, v.is_string() ? v.get<std::string>() : v.dump());
+  }
 }
 
 bool isCompileRun(const std::string& dir) {

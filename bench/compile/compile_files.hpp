@@ -14,7 +14,9 @@ namespace texbench {
 
 inline constexpr const char* kCompileCsv = "compile.csv";
 inline constexpr const char* kCompileJson = "compile.json";
-inline constexpr int kCompileSchemaVersion = 1;
+// 2: the vendor column and the figures of NVIDIA's and AMD's compilers (registers, code_bytes,
+// occupancy, latency, throughput); schema 1's files are still read (as Intel's).
+inline constexpr int kCompileSchemaVersion = 2;
 
 const std::vector<std::string>& compileColumns();
 std::vector<std::string> compileFields(const CompileRow& row);
@@ -26,6 +28,10 @@ nlohmann::ordered_json compileJson(const std::vector<CompileRow>& rows, const nl
 
 // Throws UsageError naming the file and line for a file that is not texbench's compile.csv.
 std::vector<CompileRow> readCompileCsv(const std::string& path);
+
+// Each row's compiler_stats from compile.json (as a target's child wrote it beside compile.csv),
+// in the rows' order. Throws UsageError when the file is not the rows' own.
+void readCompilerStats(const std::string& json_path, std::vector<CompileRow>& rows);
 
 // DIR/meta.json of a compile run. Throws UsageError naming it when it is absent, not a regular
 // file (core/input_file.hpp), or not a JSON object.

@@ -34,6 +34,7 @@ void collect(TargetOutcome& out, const Running& r, const ChildOutcome& how) {
   }
   try {
     out.rows = readCompileCsv(r.dir + "/" + kCompileCsv);
+    readCompilerStats(r.dir + "/" + kCompileJson, out.rows);
     out.meta = nlohmann::ordered_json::parse(readInputFile(r.dir + "/meta.json", kMaxJsonBytes));
     out.ok = true;
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 // What `texbench compile` produces: one row per config, target, pass, stage and SIMD width, as
 // compile.csv writes it. Plain data between the stages (collect, write, read, analyse, gate).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compile/compiler_notes.hpp"
@@ -25,6 +26,7 @@ struct CompileRow {
   int linear_steps = 0;
   int binary_steps = 0;
   std::string target;
+  std::string vendor;          // "intel", "nvidia", "amd": whose compiler (targets.hpp)
   int pass = 0;                // 0-based; multi-pass techniques compile one program a pass
   std::string stage;           // "vertex", "tess_control", "tess_evaluation", "fragment"; "" for a failed config
   std::string simd;            // "8", "16", "32", "vec4"; "" where no program exists
@@ -32,6 +34,9 @@ struct CompileRow {
   ShaderStats stats;           // stage and simd repeated as typed values
   CompileStatus status = CompileStatus::ok;
   std::string note;            // why a width was dropped, why a config failed or was skipped
+  // The compiler's own figures as it named them (compile.json's "compiler_stats"): Intel's
+  // statistics line, nouveau's pairs, a Vulkan driver's executable statistics.
+  std::vector<std::pair<std::string, std::string>> compiler_stats;
 };
 
 // What one config's programs are, for the rows: its identity and each pass's stages.
@@ -53,11 +58,23 @@ struct PassNotes {
 // (the drawn notes where the draw compiled one, else the linked ones), every SIMD width compiled,
 // and for the fragment stage every width of 8, 16 and 32 not compiled as a dropped row with the
 // compiler's reason (or the rule that skipped it).
+// `vendor` picks the dialect: "intel" (statistics lines and width notes), "nvidia" (nouveau's
+// SHADER_INFO pairs; one program a stage, no widths to drop).
 std::vector<CompileRow> compileRows(const CompiledConfig& config, const std::string& target,
-                                    const std::vector<PassNotes>& notes);
+                                    const std::vector<PassNotes>& notes, const std::string& vendor = "intel");
 
 // One config that produced no programs: a single row (status failed or skipped) with the reason.
 CompileRow configFailureRow(const CompiledConfig& config, const std::string& target, CompileStatus status,
-                            const std::string& reason);
+                            const std::string& reason, const std::string& vendor = "intel");
+
+// The rows every back end shares: this config on this target, then one stage of one pass of it.
+CompileRow configRow(const CompiledConfig& config, const std::string& target, const std::string& vendor);
+CompileRow stageRow(const CompiledConfig& config, const std::string& target, const std::string& vendor, int pass,
+                    ShaderStage stage);
+
+// The program that stands for a (config, target, pass, stage) where a compiler made several:
+// the narrowest width compiled (Intel's SIMD8, which every Intel target has), so that claims and
+// the gate compare one program per stage on every vendor. Whether `row` is it, given every row.
+bool isPrimaryProgram(const CompileRow& row, const std::vector<CompileRow>& rows);
 
 }  // namespace texbench

@@ -23,16 +23,28 @@ constexpr std::array<int, 3> kFragmentWidths{8, 16, 32};
 
 struct Phase {
   std::map<std::pair<ShaderStage, int>, ShaderStats> stats;  // the last report of each wins
+  std::map<std::pair<ShaderStage, int>, std::vector<std::pair<std::string, std::string>>> raw;
   std::vector<CompilerNote> widths;                          // failed, dropped, limited
 };
 
-Phase readPhase(const std::vector<std::string>& messages) {
+Phase readPhase(const std::vector<std::string>& messages, const std::string& vendor) {
   Phase p;
   for (const std::string& m : messages) {
+    if (vendor == "nvidia") {
+      if (const std::optional<NouveauNote> n = parseNouveauNote(m)) {
+        p.stats[{n->stats.stage, n->stats.simd}] = n->stats;
+        p.raw[{n->stats.stage, n->stats.simd}] = n->pairs;
+      }
+      continue;
+    }
     const std::optional<CompilerNote> n = parseCompilerNote(m);
     if (!n) continue;
-    if (n->kind == CompilerNote::Kind::stats)
+    if (n->kind == CompilerNote::Kind::stats) {
       p.stats[{n->stats.stage, n->stats.simd}] = n->stats;
+      std::string line = m;
+      while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+      p.raw[{n->stats.stage, n->stats.simd}] = {{"line", line}};
+    }
     else if (n->kind == CompilerNote::Kind::width_failed || n->kind == CompilerNote::Kind::width_dropped ||
              n->kind == CompilerNote::Kind::width_limited)
       p.widths.push_back(*n);
@@ -44,24 +56,6 @@ bool hasStage(const Phase& p, ShaderStage s) {
   return std::any_of(p.stats.begin(), p.stats.end(), [s](const auto& e) { return e.first.first == s; });
 }
 
-// A row of this config on this target, before it says which program or what became of it.
-CompileRow configRow(const CompiledConfig& c, const std::string& target) {
-  CompileRow r;
-  r.name = c.name;
-  r.technique = c.technique;
-  r.form = c.form;
-  r.linear_steps = c.linear_steps;
-  r.binary_steps = c.binary_steps;
-  r.target = target;
-  return r;
-}
-
-CompileRow baseRow(const CompiledConfig& c, const std::string& target, int pass, ShaderStage stage) {
-  CompileRow r = configRow(c, target);
-  r.pass = pass;
-  r.stage = std::string(stageName(stage));
-  return r;
-}
 
 // Why the fragment program has no `width`: the compiler's own note where it gave one, else the
 // rule of brw_compile_fs that skips a width (a narrower program spilled, or SIMD16 failed).
@@ -84,6 +78,36 @@ std::string droppedReason(const Phase& p, int width) {
 
 }  // namespace
 
+// A row of this config on this target, before it says which program or what became of it.
+CompileRow configRow(const CompiledConfig& c, const std::string& target, const std::string& vendor) {
+  CompileRow r;
+  r.name = c.name;
+  r.technique = c.technique;
+  r.form = c.form;
+  r.linear_steps = c.linear_steps;
+  r.binary_steps = c.binary_steps;
+  r.target = target;
+  r.vendor = vendor;
+  return r;
+}
+
+CompileRow stageRow(const CompiledConfig& c, const std::string& target, const std::string& vendor, int pass,
+                    ShaderStage stage) {
+  CompileRow r = configRow(c, target, vendor);
+  r.pass = pass;
+  r.stage = std::string(stageName(stage));
+  return r;
+}
+
+bool isPrimaryProgram(const CompileRow& row, const std::vector<CompileRow>& rows) {
+  if (row.status != CompileStatus::ok || !row.has_stats) return false;
+  for (const CompileRow& o : rows)
+    if (&o != &row && o.status == CompileStatus::ok && o.has_stats && o.name == row.name && o.target == row.target &&
+        o.pass == row.pass && o.stage == row.stage && o.stats.simd != kVec4 && o.stats.simd < row.stats.simd)
+      return false;
+  return true;
+}
+
 std::string_view compileStatusName(CompileStatus s) {
   for (const auto& [v, name] : kStatusNames)
     if (v == s) return name;
@@ -97,11 +121,14 @@ CompileStatus parseCompileStatus(std::string_view word) {
 }
 
 std::vector<CompileRow> compileRows(const CompiledConfig& c, const std::string& target,
-                                    const std::vector<PassNotes>& notes) {
+                                    const std::vector<PassNotes>& notes, const std::string& vendor) {
   std::vector<CompileRow> rows;
+  const auto baseRow = [&](const CompiledConfig& cc, const std::string& t, int pass, ShaderStage stage) {
+    return stageRow(cc, t, vendor, pass, stage);
+  };
   for (std::size_t pass = 0; pass < c.pass_stages.size(); ++pass) {
-    const Phase built = pass < notes.size() ? readPhase(notes[pass].built) : Phase{};
-    const Phase drawn = pass < notes.size() ? readPhase(notes[pass].drawn) : Phase{};
+    const Phase built = pass < notes.size() ? readPhase(notes[pass].built, vendor) : Phase{};
+    const Phase drawn = pass < notes.size() ? readPhase(notes[pass].drawn, vendor) : Phase{};
     for (ShaderStage stage : c.pass_stages[pass]) {
       const Phase& p = hasStage(drawn, stage) ? drawn : built;
       const auto first = static_cast<std::ptrdiff_t>(rows.size());
@@ -112,6 +139,7 @@ std::vector<CompileRow> compileRows(const CompiledConfig& c, const std::string& 
         r.simd = simdName(key.second);
         r.has_stats = true;
         r.stats = st;
+        if (const auto raw = p.raw.find(key); raw != p.raw.end()) r.compiler_stats = raw->second;
         rows.push_back(std::move(r));
         any = true;
       }
@@ -122,7 +150,7 @@ std::vector<CompileRow> compileRows(const CompiledConfig& c, const std::string& 
         rows.push_back(std::move(r));
         continue;
       }
-      if (stage != ShaderStage::fragment) continue;
+      if (stage != ShaderStage::fragment || vendor != "intel") continue;
       for (int width : kFragmentWidths) {
         if (p.stats.count({stage, width}) > 0) continue;
         CompileRow r = baseRow(c, target, static_cast<int>(pass), stage);
@@ -141,8 +169,8 @@ std::vector<CompileRow> compileRows(const CompiledConfig& c, const std::string& 
 }
 
 CompileRow configFailureRow(const CompiledConfig& c, const std::string& target, CompileStatus status,
-                            const std::string& reason) {
-  CompileRow r = configRow(c, target);
+                            const std::string& reason, const std::string& vendor) {
+  CompileRow r = configRow(c, target, vendor);
   r.status = status;
   r.note = reason;
   return r;

@@ -1,5 +1,7 @@
 #include "compile/compile_worker.hpp"
 
+#include "compile/stage_of_gl.hpp"
+
 #include "core/errors.hpp"
 #include "gl/debug_log.hpp"
 #include "gl/offscreen_target.hpp"
@@ -10,32 +12,18 @@
 #include "techniques/registry.hpp"
 
 namespace texbench {
-namespace {
 
-ShaderStage stageOf(GLenum stage) {
-  switch (stage) {
-    case GL_TESS_CONTROL_SHADER:
-      return ShaderStage::tess_control;
-    case GL_TESS_EVALUATION_SHADER:
-      return ShaderStage::tess_evaluation;
-    case GL_GEOMETRY_SHADER:
-      return ShaderStage::geometry;
-    case GL_FRAGMENT_SHADER:
-      return ShaderStage::fragment;
-    default:
-      return ShaderStage::vertex;
-  }
-}
-
-CompiledConfig describe(const ConfigSpec& spec, const TechniqueInfo& t, const TechniqueConfig& c) {
+CompiledConfig describeConfig(const ConfigSpec& spec, const TechniqueInfo& t, const TechniqueConfig& c) {
   CompiledConfig out{spec.name, spec.technique, std::string(formName(c.form)), c.linear_steps, c.binary_steps, {}};
   for (const std::vector<ShaderSource>& pass : assembleTechnique(t, c)) {
     std::vector<ShaderStage> stages;
-    for (const ShaderSource& s : pass) stages.push_back(stageOf(s.stage));
+    for (const ShaderSource& s : pass) stages.push_back(stageOfGl(s.stage));
     out.pass_stages.push_back(std::move(stages));
   }
   return out;
 }
+
+namespace {
 
 // One config: the scene uploaded (and what its uploads made the driver compile, blits for
 // mipmaps, set aside), each pass's program built and its notes taken, the target cleared (its
@@ -43,7 +31,7 @@ CompiledConfig describe(const ConfigSpec& spec, const TechniqueInfo& t, const Te
 std::vector<CompileRow> compileOne(Context& context, const GlCapabilities& caps, InputCache& inputs,
                                    const ConfigSpec& spec, const TechniqueInfo& t, const TechniqueConfig& c,
                                    const CompiledConfig& described, const std::string& target,
-                                   const CompileSettings& s) {
+                                   const std::string& vendor, const CompileSettings& s) {
   DebugLog& log = *context.debugLog();
   const LoadedMesh& mesh = inputs.mesh(spec);
   const SceneMaps& maps = inputs.sceneMaps(spec, t.maps, static_cast<float>(c.heightScale()));
@@ -62,15 +50,15 @@ std::vector<CompileRow> compileOne(Context& context, const GlCapabilities& caps,
   drawFrame(built, scene, kClearColor, &drawn);
   glFinish();
   context.check("compiling " + spec.name);
-  return compileRows(described, target, notes);
+  return compileRows(described, target, notes, vendor);
 }
 
 }  // namespace
 
 std::vector<CompileRow> compileConfigs(Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
                                        const std::vector<ConfigSpec>& configs, const std::string& target,
-                                       const CompileSettings& settings, const CompileProgress& progress,
-                                       const volatile std::sig_atomic_t* stop) {
+                                       const std::string& vendor, const CompileSettings& settings,
+                                       const CompileProgress& progress, const volatile std::sig_atomic_t* stop) {
   if (!context.debugLog()) throw EnvironmentError("this context has no KHR_debug: the compiler's reports cannot be read");
   context.debugLog()->keepCompilerNotes();
   InputCache inputs;
@@ -84,18 +72,18 @@ std::vector<CompileRow> compileConfigs(Context& context, const GlCapabilities& c
     try {
       const TechniqueInfo& t = catalog.find(spec.technique);
       const TechniqueConfig c = resolveTechnique(t, spec.request);
-      described = describe(spec, t, c);
+      described = describeConfig(spec, t, c);
       if (const std::string why = unsupportedReason(t, caps); !why.empty()) throw EnvironmentError(why);
       if (described.pass_stages.empty()) throw EnvironmentError(spec.technique + " draws nothing: it has no program to compile");
-      for (CompileRow& r : compileOne(context, caps, inputs, spec, t, c, described, target, settings))
+      for (CompileRow& r : compileOne(context, caps, inputs, spec, t, c, described, target, vendor, settings))
         rows.push_back(std::move(r));
     } catch (const EnvironmentError& e) {
-      rows.push_back(configFailureRow(described, target, CompileStatus::skipped, oneLine(e.what())));
+      rows.push_back(configFailureRow(described, target, CompileStatus::skipped, oneLine(e.what()), vendor));
     } catch (const std::exception& e) {
       // The compiler's first error line: what a reader needs, without the whole log.
       std::string first = e.what();
       first = first.substr(0, first.find('\n'));
-      rows.push_back(configFailureRow(described, target, CompileStatus::failed, oneLine(first)));
+      rows.push_back(configFailureRow(described, target, CompileStatus::failed, oneLine(first), vendor));
     }
     context.debugLog()->takeCompilerNotes();
     context.debugLog()->takeErrors();

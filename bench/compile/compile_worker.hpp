@@ -24,12 +24,16 @@ struct CompileSettings {
 
 using CompileProgress = std::function<void(std::size_t done, std::size_t total, const std::string& current)>;
 
+// CompiledConfig of one config: its identity and the stages of each pass, as assembled.
+CompiledConfig describeConfig(const ConfigSpec& spec, const TechniqueInfo& t, const TechniqueConfig& c);
+
 // The rows of every config, in the configs' order; a config that cannot be built for this
 // target is a failed (or skipped) row with the reason, and the rest go on. `context` must have
 // been made with KHR_debug (its debugLog): the compiler's reports arrive there.
 std::vector<CompileRow> compileConfigs(Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
                                        const std::vector<ConfigSpec>& configs, const std::string& target,
-                                       const CompileSettings& settings, const CompileProgress& progress = {},
+                                       const std::string& vendor, const CompileSettings& settings,
+                                       const CompileProgress& progress = {},
                                        const volatile std::sig_atomic_t* stop = nullptr);
 
 }  // namespace texbench

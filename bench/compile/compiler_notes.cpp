@@ -25,6 +25,29 @@ constexpr std::array<std::pair<ShaderStage, std::string_view>, 5> kStageAbbrevs{
     {ShaderStage::fragment, "FS"},
 }};
 
+constexpr std::array<std::pair<Stat, std::string_view>, kStatCount> kStatNames{{
+    {Stat::instructions, "instructions"}, {Stat::loops, "loops"},       {Stat::cycles, "cycles"},
+    {Stat::spills, "spills"},             {Stat::fills, "fills"},       {Stat::sends, "sends"},
+    {Stat::registers, "registers"},       {Stat::code_bytes, "code_bytes"}, {Stat::occupancy, "occupancy"},
+    {Stat::latency, "latency"},           {Stat::throughput, "throughput"},
+}};
+
+std::int64_t ShaderStats::* member(Stat s) {
+  switch (s) {
+    case Stat::instructions: return &ShaderStats::instructions;
+    case Stat::loops: return &ShaderStats::loops;
+    case Stat::cycles: return &ShaderStats::cycles;
+    case Stat::spills: return &ShaderStats::spills;
+    case Stat::fills: return &ShaderStats::fills;
+    case Stat::sends: return &ShaderStats::sends;
+    case Stat::registers: return &ShaderStats::registers;
+    case Stat::code_bytes: return &ShaderStats::code_bytes;
+    case Stat::occupancy: return &ShaderStats::occupancy;
+    case Stat::latency: return &ShaderStats::latency;
+    default: return &ShaderStats::throughput;
+  }
+}
+
 // A cursor over the message: each step consumes what it matched or fails, so a line that is
 // not the expected shape is no note rather than a wrong one.
 struct Scanner {
@@ -74,6 +97,14 @@ std::optional<CompilerNote> statsLine(Scanner s) {
       !s.number(st.cycles) || !s.literal(" cycles, ") || !s.number(st.spills) || !s.literal(":") ||
       !s.number(st.fills) || !s.literal(" spills:fills, ") || !s.number(st.sends) || !s.literal(" sends"))
     return std::nullopt;
+  for (Stat k : {Stat::instructions, Stat::loops, Stat::cycles, Stat::spills, Stat::fills, Stat::sends}) st.set(k, st.get(k));
+  // "..., compacted 3152 to 2512 bytes.": the program's size once compacted, where the line says.
+  const std::size_t at = s.rest.find("compacted ");
+  if (at != std::string_view::npos) {
+    Scanner c{s.rest.substr(at + 10)};
+    std::int64_t before = 0, after = 0;
+    if (c.number(before) && c.literal(" to ") && c.number(after) && c.literal(" bytes")) st.set(Stat::code_bytes, after);
+  }
   return note;
 }
 
@@ -114,6 +145,19 @@ ShaderStage parseStageName(std::string_view name) {
                    "; use vertex, tess_control, tess_evaluation, geometry or fragment");
 }
 
+std::string_view statName(Stat s) {
+  for (const auto& [k, name] : kStatNames)
+    if (k == s) return name;
+  return "unknown";
+}
+
+std::int64_t ShaderStats::get(Stat s) const { return this->*member(s); }
+
+void ShaderStats::set(Stat s, std::int64_t value) {
+  this->*member(s) = value;
+  reported |= 1u << static_cast<int>(s);
+}
+
 std::string simdName(int simd) { return simd == kVec4 ? "vec4" : std::to_string(simd); }
 
 std::optional<CompilerNote> parseCompilerNote(std::string_view message) {
@@ -125,6 +169,67 @@ std::optional<CompilerNote> parseCompilerNote(std::string_view message) {
   if (s.rest.find(" shader triggered register spilling") != std::string_view::npos)
     return CompilerNote{CompilerNote::Kind::spilled, {}, 0, std::string(s.rest.substr(0, s.rest.find('.')))};
   return std::nullopt;
+}
+
+}  // namespace texbench
+
+namespace texbench {
+namespace {
+
+// Gallium's pipe_shader_type in Mesa 22.3 (the order of gl_shader_stage).
+std::optional<ShaderStage> galliumStage(std::int64_t type) {
+  switch (type) {
+    case 0: return ShaderStage::vertex;
+    case 1: return ShaderStage::tess_control;
+    case 2: return ShaderStage::tess_evaluation;
+    case 3: return ShaderStage::geometry;
+    case 4: return ShaderStage::fragment;
+    default: return std::nullopt;
+  }
+}
+
+}  // namespace
+
+std::optional<NouveauNote> parseNouveauNote(std::string_view message) {
+  NouveauNote note;
+  std::string_view rest = trimmed(message);
+  bool has_type = false, has_gpr = false, has_inst = false;
+  while (!rest.empty()) {
+    const std::size_t colon = rest.find(": ");
+    if (colon == std::string_view::npos || colon == 0) return std::nullopt;
+    const std::string_view key = rest.substr(0, colon);
+    rest.remove_prefix(colon + 2);
+    const std::size_t comma = std::min(rest.find(", "), rest.size());
+    const std::string_view text = rest.substr(0, comma);
+    rest.remove_prefix(std::min(comma + 2, rest.size()));
+    if (key.find_first_of(" ,:") != std::string_view::npos) return std::nullopt;
+    note.pairs.emplace_back(std::string(key), std::string(text));
+    Scanner v{text};
+    std::int64_t n = 0;
+    if (!v.number(n) || !v.rest.empty()) return std::nullopt;  // every value is a count
+    ShaderStats& st = note.stats;
+    if (key == "type") {
+      const auto stage = galliumStage(n);
+      if (!stage) return std::nullopt;
+      st.stage = *stage;
+      has_type = true;
+    } else if (key == "gpr") {
+      st.set(Stat::registers, n);
+      has_gpr = true;
+    } else if (key == "inst") {
+      st.set(Stat::instructions, n);
+      has_inst = true;
+    } else if (key == "local") {
+      st.set(Stat::spills, n);
+    } else if (key == "bytes") {
+      st.set(Stat::code_bytes, n);
+    } else if (key == "loops") {
+      st.set(Stat::loops, n);
+    }
+  }
+  if (!has_type || !has_gpr || !has_inst) return std::nullopt;
+  note.stats.simd = 32;
+  return note;
 }
 
 }  // namespace texbench

@@ -13,6 +13,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace texbench {
 
@@ -26,15 +28,43 @@ ShaderStage parseStageName(std::string_view name);
 inline constexpr int kVec4 = 0;
 std::string simdName(int simd);  // "8", "16", "32", "vec4"
 
+// The figures compile.csv has a column for, common to every compiler; each compiler fills the
+// ones it reports (docs/compile.md says what each means per vendor, and what it is not).
+enum class Stat {
+  instructions,  // instructions in the program
+  loops,         // loops left in it (Intel; nouveau's nv50)
+  cycles,        // Intel's static estimate: every loop counted as 10 iterations
+  spills,        // Intel: spill instructions; AMD: SGPRs + VGPRs spilled; NVIDIA: local memory bytes
+  fills,         // Intel: fill instructions
+  sends,         // Intel: send messages (memory, sampler)
+  registers,     // AMD: VGPRs; NVIDIA: GPRs per thread
+  code_bytes,    // the program's machine code, bytes
+  occupancy,     // AMD: waves per SIMD
+  latency,       // AMD (ACO): estimated cycles one wave takes, stalls included
+  throughput,    // AMD (ACO): estimated inverse throughput, cycles per wave when many run
+};
+inline constexpr int kStatCount = 11;
+std::string_view statName(Stat s);  // the compile.csv column
+
 struct ShaderStats {
   ShaderStage stage = ShaderStage::fragment;
-  int simd = 8;  // dispatch width, kVec4 for the vec4 back end
+  int simd = 8;  // dispatch width: SIMD8/16/32 (Intel), a wave of 32 or 64 (AMD), a warp (32); kVec4
   std::int64_t instructions = 0;
   std::int64_t loops = 0;
-  std::int64_t cycles = 0;  // the compiler's static estimate: every loop counted as 10 iterations
+  std::int64_t cycles = 0;
   std::int64_t spills = 0;
   std::int64_t fills = 0;
   std::int64_t sends = 0;
+  std::int64_t registers = 0;
+  std::int64_t code_bytes = 0;
+  std::int64_t occupancy = 0;
+  std::int64_t latency = 0;
+  std::int64_t throughput = 0;
+  unsigned reported = 0;  // a bit per Stat: the figures this compiler gave (the others are empty)
+
+  bool has(Stat s) const { return (reported >> static_cast<int>(s)) & 1u; }
+  std::int64_t get(Stat s) const;
+  void set(Stat s, std::int64_t value);
   friend bool operator==(const ShaderStats&, const ShaderStats&) = default;
 };
 
@@ -53,7 +83,18 @@ struct CompilerNote {
   std::string reason;
 };
 
-// One KHR_debug message of the compiler; nothing for a message that is none of the above.
+// One KHR_debug message of Intel's compiler; nothing for a message that is none of the above.
 std::optional<CompilerNote> parseCompilerNote(std::string_view message);
+
+// One KHR_debug SHADER_INFO message of nouveau's compiler (nv50_ir, reported by nvc0_program.c
+// and nv50_program.c): "type: 4, local: 0, shared: 0, gpr: 30, inst: 225, bytes: 3600, cached: 0"
+// (nv50 adds "loops: 2"). type is Gallium's stage (0 vertex .. 4 fragment), local the spill memory
+// in bytes; every pair kept as it came, in `pairs`. Nothing for a message that is not one, or whose
+// type, gpr or inst is missing. The warp (32) is the width: the compiler does not name one.
+struct NouveauNote {
+  ShaderStats stats;
+  std::vector<std::pair<std::string, std::string>> pairs;
+};
+std::optional<NouveauNote> parseNouveauNote(std::string_view message);
 
 }  // namespace texbench

@@ -25,24 +25,67 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The platforms Mesa 22.3's drm-shim and drivers answered on this machine kind (platform notes);
-// Gen4 to Gen6 (crocus too) are left out: texbench's techniques need GL 3.3 core, which they lack.
-constexpr std::array<CompileTarget, 7> kTargets{{
-    {"ivb", "ivb", "crocus", "Gen7 Ivy Bridge (GL 4.2)", "(IVB"},
-    {"hsw", "hsw", "crocus", "Gen7.5 Haswell", "(HSW"},
-    {"bdw", "bdw", "iris", "Gen8 Broadwell", "(BDW"},
-    {"skl", "skl", "iris", "Gen9 Skylake", "(SKL"},
-    {"icl", "icl", "iris", "Gen11 Ice Lake", "(ICL"},
-    {"tgl", "tgl", "iris", "Gen12 Tiger Lake (Xe-LP)", "(TGL"},
-    {"dg2", "dg2", "iris", "Xe-HPG DG2 (Arc)", "(DG2"},
+// The GPUs Mesa 22.3.6's drivers answered for on this machine kind (docs/compile.md, "Targets").
+// Intel's Gen4 to Gen6 are left out: texbench's techniques need GL 3.3 core, which they lack.
+// NVIDIA's nv50 family: G80 and GT215, its first and last chips; G84 and GT200 compiled every
+// program of the quick suite to the same figures as G80 (measured), so they add time and no answer.
+// AMD: one family for each GFX level ACO compiles for (the other families of a level share its
+// compiler and differ in unit counts, which RADV's statistics do not depend on).
+constexpr CompileApi kGl = CompileApi::gl;
+constexpr CompileApi kVk = CompileApi::vulkan;
+constexpr std::string_view kIntelPlatform = "INTEL_STUB_GPU_PLATFORM";
+constexpr std::string_view kChipset = "NOUVEAU_CHIPSET";
+constexpr std::string_view kFamily = "RADV_FORCE_FAMILY";
+constexpr std::array<CompileTarget, 28> kTargets{{
+    {"ivb", "intel", kGl, "crocus", "Gen7 Ivy Bridge (GL 4.2)", "intel", kIntelPlatform, "ivb", "(IVB"},
+    {"hsw", "intel", kGl, "crocus", "Gen7.5 Haswell", "intel", kIntelPlatform, "hsw", "(HSW"},
+    {"bdw", "intel", kGl, "iris", "Gen8 Broadwell", "intel", kIntelPlatform, "bdw", "(BDW"},
+    {"skl", "intel", kGl, "iris", "Gen9 Skylake", "intel", kIntelPlatform, "skl", "(SKL"},
+    {"icl", "intel", kGl, "iris", "Gen11 Ice Lake", "intel", kIntelPlatform, "icl", "(ICL"},
+    {"tgl", "intel", kGl, "iris", "Gen12 Tiger Lake (Xe-LP)", "intel", kIntelPlatform, "tgl", "(TGL"},
+    {"dg2", "intel", kGl, "iris", "Xe-HPG DG2 (Arc)", "intel", kIntelPlatform, "dg2", "(DG2"},
+    {"g80", "nvidia", kGl, "nouveau", "Tesla G80 (GeForce 8800, nv50; GL 3.3)", "nouveau", kChipset, "50", "NV50"},
+    {"gt215", "nvidia", kGl, "nouveau", "Tesla GT215 (GeForce GT 240, nv50; GL 3.3)", "nouveau", kChipset, "a3", "NVA3"},
+    {"gf100", "nvidia", kGl, "nouveau", "Fermi GF100 (GeForce GTX 480)", "nouveau", kChipset, "c0", "NVC0"},
+    {"gk104", "nvidia", kGl, "nouveau", "Kepler GK104 (GeForce GTX 680)", "nouveau", kChipset, "e4", "NVE4"},
+    {"gk110", "nvidia", kGl, "nouveau", "Kepler GK110 (GeForce GTX 780)", "nouveau", kChipset, "f0", "NVF0"},
+    {"gm107", "nvidia", kGl, "nouveau", "Maxwell GM107 (GeForce GTX 750)", "nouveau", kChipset, "117", "NV117"},
+    {"gm204", "nvidia", kGl, "nouveau", "Maxwell GM204 (GeForce GTX 980)", "nouveau", kChipset, "124", "NV124"},
+    {"gp104", "nvidia", kGl, "nouveau", "Pascal GP104 (GeForce GTX 1080)", "nouveau", kChipset, "134", "NV134"},
+    {"gv100", "nvidia", kGl, "nouveau", "Volta GV100 (Titan V)", "nouveau", kChipset, "140", "NV140"},
+    {"tu102", "nvidia", kGl, "nouveau", "Turing TU102 (GeForce RTX 2080 Ti)", "nouveau", kChipset, "162", "NV162"},
+    {"tahiti", "amd", kVk, "radv", "GCN 1, GFX6 Tahiti (Radeon HD 7970)", "", kFamily, "tahiti", "RADV TAHITI"},
+    {"bonaire", "amd", kVk, "radv", "GCN 2, GFX7 Bonaire (Radeon R7 260X)", "", kFamily, "bonaire", "RADV BONAIRE"},
+    {"polaris10", "amd", kVk, "radv", "GCN 4, GFX8 Polaris 10 (Radeon RX 480)", "", kFamily, "polaris10", "RADV POLARIS10"},
+    {"vega10", "amd", kVk, "radv", "GCN 5, GFX9 Vega 10 (Radeon RX Vega 64)", "", kFamily, "vega10", "RADV VEGA10"},
+    {"navi10", "amd", kVk, "radv", "RDNA 1, GFX10 Navi 10 (Radeon RX 5700 XT)", "", kFamily, "navi10", "RADV NAVI10"},
+    {"navi21", "amd", kVk, "radv", "RDNA 2, GFX10.3 Navi 21 (Radeon RX 6800)", "", kFamily, "navi21", "RADV NAVI21"},
+    {"gfx1100", "amd", kVk, "radv", "RDNA 3, GFX11 Navi 31 (Radeon RX 7900)", "", kFamily, "gfx1100", "RADV GFX1100"},
+    {"anv-hsw", "intel", kVk, "hasvk", "Gen7.5 Haswell, through Vulkan (hasvk)", "intel", kIntelPlatform, "hsw", "(HSW"},
+    {"anv-skl", "intel", kVk, "anv", "Gen9 Skylake, through Vulkan (ANV)", "intel", kIntelPlatform, "skl", "(SKL"},
+    {"anv-tgl", "intel", kVk, "anv", "Gen12 Tiger Lake, through Vulkan (ANV)", "intel", kIntelPlatform, "tgl", "(TGL"},
+    {"anv-dg2", "intel", kVk, "anv", "Xe-HPG DG2, through Vulkan (ANV)", "intel", kIntelPlatform, "dg2", "(DG2"},
 }};
+// The machine's own GPU through its installed Vulkan driver (NVIDIA's, AMD's, Intel's).
+constexpr CompileTarget kDevice{"device", "", kVk, "vulkan", "this machine's GPU, through its own Vulkan driver", "", "", "", ""};
+
+constexpr std::array<std::string_view, 6> kGroups{"all", "intel", "nvidia", "amd", "gl", "vulkan"};
 
 constexpr const char* kMarker = "TEXBENCH_COMPILE_TARGET";  // set in a target's process
 constexpr const char* kHowToBuild = "build it with scripts/drm-shim (scripts/setup does)";
 
+bool inGroup(const CompileTarget& t, std::string_view group) {
+  if (group == "all") return true;
+  if (group == "gl") return t.api == CompileApi::gl;
+  if (group == "vulkan") return t.api == CompileApi::vulkan;
+  return t.vendor == group;
+}
+
 std::string knownTargets() {
   std::string s;
   for (const CompileTarget& t : kTargets) s.append(s.empty() ? "" : " ").append(t.name);
+  s += " device; or a group:";
+  for (std::string_view g : kGroups) s.append(" ").append(g);
   return s;
 }
 
@@ -112,90 +155,133 @@ bool preloads(const char* ld_preload, const std::string& library) {
 
 std::span<const CompileTarget> compileTargets() { return kTargets; }
 
+const CompileTarget& deviceTarget() { return kDevice; }
+
 const CompileTarget& findTarget(std::string_view name) {
   for (const CompileTarget& t : kTargets)
     if (t.name == name) return t;
-  throw UsageError("unknown compile target " + quoteValue(name) + "; use one of " + knownTargets() + " or all");
+  if (name == kDevice.name) return kDevice;
+  throw UsageError("unknown compile target " + quoteValue(name) + "; use one of " + knownTargets());
 }
 
 std::vector<const CompileTarget*> parseTargets(std::string_view list) {
   std::vector<const CompileTarget*> out;
-  if (list.empty() || list == "all") {
-    for (const CompileTarget& t : kTargets) out.push_back(&t);
-    return out;
-  }
-  std::set<std::string_view> seen;
+  std::set<std::string_view> seen, named;  // a target named twice is a mistake; a group may overlap
+  const auto add = [&](const CompileTarget& t) {
+    if (seen.insert(t.name).second) out.push_back(&t);
+  };
+  if (list.empty()) list = "all";
   std::size_t start = 0;
   while (start <= list.size()) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
     const std::string_view name = list.substr(start, comma - start);
-    const CompileTarget& t = findTarget(name);
-    if (!seen.insert(t.name).second) throw UsageError("--targets names " + std::string(t.name) + " twice");
-    out.push_back(&t);
+    if (std::find(kGroups.begin(), kGroups.end(), name) != kGroups.end()) {
+      for (const CompileTarget& t : kTargets)
+        if (inGroup(t, name)) add(t);
+    } else {
+      const CompileTarget& t = findTarget(name);
+      if (!named.insert(t.name).second) throw UsageError("--targets names " + std::string(t.name) + " twice");
+      add(t);
+    }
     start = comma + 1;
   }
   return out;
 }
 
-DrmShim findDrmShim() {
+DrmShim findDrmShim(std::string_view kind) {
+  const std::string file = "lib" + std::string(kind) + "_noop_drm_shim.so";
+  const std::string how = std::string(kind == "intel" ? "Intel" : "nouveau") + " drivers";
   std::error_code ec;
   if (const char* given = std::getenv("TEXBENCH_DRM_SHIM"); given && *given) {
     if (!fs::is_regular_file(given, ec))
       throw EnvironmentError("TEXBENCH_DRM_SHIM names " + quoteValue(given, 200) + ", which is not a file; " + kHowToBuild);
-    return readShim(fs::absolute(given));
+    const fs::path lib = kind == "intel" ? fs::absolute(given) : fs::absolute(given).parent_path() / file;
+    if (!fs::is_regular_file(lib, ec))
+      throw EnvironmentError("no " + file + " beside TEXBENCH_DRM_SHIM's " + quoteValue(given, 200) + "; " + kHowToBuild);
+    return readShim(lib);
   }
   const fs::path root = cacheRoot();
   const std::string version = installedDriverVersion();
-  const fs::path wanted = root / version / "libintel_noop_drm_shim.so";
+  const fs::path wanted = root / version / file;
   if (!root.empty() && !version.empty() && fs::is_regular_file(wanted, ec)) return readShim(wanted);
   // Another version's build is still worth naming: the check against the driver says what differs.
   if (!root.empty() && fs::is_directory(root, ec)) {
     for (const fs::directory_entry& e : fs::directory_iterator(root, ec)) {
-      const fs::path lib = e.path() / "libintel_noop_drm_shim.so";
+      const fs::path lib = e.path() / file;
       if (fs::is_regular_file(lib, ec)) return readShim(lib);
     }
   }
   std::string why = readText(root / "unavailable.txt");
+  if (why.empty() && kind != "intel") why = readText(root / version / (std::string(kind) + "-unavailable.txt"));
   while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
-  throw EnvironmentError("no drm-shim for Mesa's Intel drivers in " + (root.empty() ? "$HOME/.cache" : root.string()) +
+  throw EnvironmentError("no drm-shim for Mesa's " + how + " in " + (root.empty() ? "$HOME/.cache" : root.string()) +
                          (why.empty() ? "" : " (the last build: " + why + ")") + "; " + kHowToBuild);
 }
 
-std::vector<std::pair<std::string, std::string>> targetEnvironment(const CompileTarget& target, const DrmShim& shim) {
-  std::string preload = shim.library;
-  if (const char* old = std::getenv("LD_PRELOAD"); old && *old && !preloads(old, shim.library))
-    preload += std::string(":") + old;
+std::string mesaIcdFile(std::string_view driver) {
+  // The loader's system folders, as Debian's libvulkan1 searches them.
+  for (const char* dir : {"/usr/share/vulkan/icd.d", "/etc/vulkan/icd.d", "/usr/local/share/vulkan/icd.d"}) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    const std::string prefix = std::string(driver) + "_icd.";
+    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+      const std::string name = e.path().filename().string();
+      if (name.rfind(prefix, 0) == 0 && name.size() > 5 && name.substr(name.size() - 5) == ".json") return e.path().string();
+    }
+  }
+  return "";
+}
+
+std::vector<std::pair<std::string, std::string>> targetEnvironment(const CompileTarget& target) {
+  std::vector<std::pair<std::string, std::string>> env;
+  if (!target.shim.empty()) {
+    const DrmShim shim = findDrmShim(target.shim);
+    std::string preload = shim.library;
+    if (const char* old = std::getenv("LD_PRELOAD"); old && *old && !preloads(old, shim.library))
+      preload += std::string(":") + old;
 #ifdef __SANITIZE_ADDRESS__
-  // The sanitizer build: ASan's runtime must come before the shim, whose constructor allocates
-  // (a shim loaded first hands ASan memory it never saw, and it reports a use after free).
-  if (const std::string asan = sanitizerRuntime(); !asan.empty()) preload = asan + ":" + preload;
+    // The sanitizer build: ASan's runtime must come before the shim, whose constructor allocates
+    // (a shim loaded first hands ASan memory it never saw, and it reports a use after free).
+    if (const std::string asan = sanitizerRuntime(); !asan.empty()) preload = asan + ":" + preload;
 #endif
-  std::vector<std::pair<std::string, std::string>> env{
-      {"LD_PRELOAD", preload},
-      {"INTEL_STUB_GPU_PLATFORM", std::string(target.platform)},
-      {"MESA_SHADER_CACHE_DISABLE", "true"},
-      {"GALLIUM_THREAD", "0"},
-      {kMarker, std::string(target.name)},
-  };
-  // Only Mesa's EGL: on a machine with another vendor's GPU (NVIDIA's EGL through glvnd) its
-  // device would be listed too, and the shim's device must be the one chosen.
-  constexpr const char* kMesaVendor = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
-  std::error_code ec;
-  if (fs::is_regular_file(kMesaVendor, ec)) env.emplace_back("__EGL_VENDOR_LIBRARY_FILENAMES", kMesaVendor);
+    env.emplace_back("LD_PRELOAD", preload);
+  }
+  if (!target.env_key.empty()) env.emplace_back(std::string(target.env_key), std::string(target.env_value));
+  if (target.driver == "nouveau") env.emplace_back("MESA_LOADER_DRIVER_OVERRIDE", "nouveau");
+  env.emplace_back("MESA_SHADER_CACHE_DISABLE", "true");
+  env.emplace_back("GALLIUM_THREAD", "0");
+  env.emplace_back(kMarker, std::string(target.name));
+  if (target.api == CompileApi::gl) {
+    // Only Mesa's EGL: on a machine with another vendor's GPU (NVIDIA's EGL through glvnd) its
+    // device would be listed too, and the shim's device must be the one chosen.
+    constexpr const char* kMesaVendor = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
+    std::error_code ec;
+    if (fs::is_regular_file(kMesaVendor, ec)) env.emplace_back("__EGL_VENDOR_LIBRARY_FILENAMES", kMesaVendor);
+  } else if (target.name != kDevice.name) {
+    // Only the target's driver (the loader then lists its device alone), and no device-select
+    // layer: Mesa's crashed vulkaninfo on RADV's null device (platform notes).
+    const std::string icd = mesaIcdFile(target.driver == "radv" ? "radeon" : target.driver == "hasvk" ? "intel_hasvk" : "intel");
+    if (icd.empty())
+      throw EnvironmentError("no Vulkan ICD for Mesa's " + std::string(target.driver) +
+                             " (mesa-vulkan-drivers is not installed): scripts/setup installs it");
+    env.emplace_back("VK_ICD_FILENAMES", icd);
+    env.emplace_back("NODEVICE_SELECT", "1");
+  }
   return env;
 }
 
 void enterTarget(const CompileTarget& target, const std::vector<std::string>& argv) {
-  const DrmShim shim = findDrmShim();
+  const auto env = targetEnvironment(target);
   const char* marker = std::getenv(kMarker);
-  if (marker && target.name == marker && preloads(std::getenv("LD_PRELOAD"), shim.library)) return;
+  const bool preloaded = target.shim.empty() || preloads(std::getenv("LD_PRELOAD"), findDrmShim(target.shim).library);
+  if (marker && target.name == marker && preloaded) return;
   std::fflush(nullptr);
-  const auto env = targetEnvironment(target, shim);
   std::vector<std::string> vars;
   for (char** e = environ; e && *e; ++e) {
     const std::string_view var(*e);
     const std::string_view key = var.substr(0, var.find('='));
-    bool replaced = key == "MESA_LOADER_DRIVER_OVERRIDE" || key == "LIBGL_ALWAYS_SOFTWARE" || key == "GALLIUM_DRIVER";
+    bool replaced = key == "MESA_LOADER_DRIVER_OVERRIDE" || key == "LIBGL_ALWAYS_SOFTWARE" || key == "GALLIUM_DRIVER" ||
+                    (target.api == CompileApi::vulkan && target.name != kDevice.name && key == "VK_DRIVER_FILES");
     for (const auto& [k, v] : env) replaced = replaced || key == k;
     if (!replaced) vars.emplace_back(var);
   }

@@ -1,9 +1,13 @@
 #pragma once
-// The GPU compilers texbench can reach without their GPU: Intel's production drivers in Debian's
-// libgl1-mesa-dri (crocus for Gen7, iris for Gen8 and later), started on Mesa's drm-shim, a
-// user-space stand-in for the i915 kernel driver (scripts/drm-shim builds it). A target is one
-// GPU generation the shim impersonates; its process compiles with that generation's back end and
-// draws nothing (command submission is a no-op), so a target is a compile-only stack.
+// The GPU compilers texbench reaches without their GPU, one target per GPU generation, each
+// compiled in a process of its own whose environment makes the driver believe it runs on that GPU:
+// - Intel (GL): Debian's crocus and iris on Mesa's i915 drm-shim (INTEL_STUB_GPU_PLATFORM);
+// - NVIDIA (GL): Debian's nouveau on Mesa's nouveau drm-shim (NOUVEAU_CHIPSET), Tesla to Turing;
+// - AMD (Vulkan): Debian's RADV on its own null device (RADV_FORCE_FAMILY), GCN 1 to RDNA 3;
+// - Intel (Vulkan): ANV, and hasvk for Gen7/8, on the i915 drm-shim: the SPIR-V route to the same
+//   back end as iris, a check on the Vulkan path;
+// - `device`: the Vulkan driver of this machine's own GPU, where it has one.
+// The shims' devices execute nothing, so every target is a compile-only stack.
 #include <span>
 #include <string>
 #include <string_view>
@@ -12,22 +16,31 @@
 
 namespace texbench {
 
+enum class CompileApi { gl, vulkan };
+
 struct CompileTarget {
   std::string_view name;        // texbench's short name, as --targets and compile.csv write it
-  std::string_view platform;    // INTEL_STUB_GPU_PLATFORM: Mesa's own codename for it
-  std::string_view driver;      // the Gallium driver that serves it
+  std::string_view vendor;      // "intel", "nvidia", "amd"; "" for `device` (its GPU's own)
+  CompileApi api = CompileApi::gl;
+  std::string_view driver;      // the driver that compiles: crocus iris nouveau radv anv hasvk
   std::string_view generation;  // for people
-  std::string_view renderer_tag;  // what the driver's renderer string says of it: "(TGL"
+  std::string_view shim;        // the drm-shim it needs: "intel", "nouveau", or "" (none)
+  std::string_view env_key;     // what picks the GPU: INTEL_STUB_GPU_PLATFORM, NOUVEAU_CHIPSET, ...
+  std::string_view env_value;   // Mesa's own name for it: "tgl", "162", "navi21"
+  std::string_view renderer_tag;  // what the renderer or device name says of it: "(TGL", "NV162"
 };
 
-// ivb hsw bdw skl icl tgl dg2, oldest first.
+// Every fixed target, Intel's GL ones first (ivb .. dg2), then NVIDIA's, AMD's and ANV's, each
+// vendor oldest first; `device` is apart (deviceTarget), as it exists only on a machine with a GPU.
 std::span<const CompileTarget> compileTargets();
-// Throws UsageError naming the known targets.
+const CompileTarget& deviceTarget();
+// Throws UsageError naming the known targets and groups.
 const CompileTarget& findTarget(std::string_view name);
-// "all" (or "") for every target, else a comma list; duplicates refused. Throws UsageError.
+// A comma list of target names and groups: intel (iris, crocus and ANV), nvidia, amd, gl, vulkan,
+// all (every fixed target; "" too); `device` only by name. Duplicates refused. Throws UsageError.
 std::vector<const CompileTarget*> parseTargets(std::string_view list);
 
-// The shim library and what it was built from (shim.json beside it).
+// A drm-shim library and what it was built from (shim.json beside it).
 struct DrmShim {
   std::string library;
   std::string mesa_version;    // upstream, "22.3.6": must equal the driver's GL_VERSION Mesa
@@ -35,27 +48,33 @@ struct DrmShim {
   std::string installed_version;  // the libgl1-mesa-dri installed now ("" where dpkg is not)
 };
 
-// TEXBENCH_DRM_SHIM (a library path) when set, else scripts/drm-shim's cache
+// The shim `kind` names ("intel" or "nouveau"): TEXBENCH_DRM_SHIM (the Intel library's path;
+// the nouveau one beside it) when set, else scripts/drm-shim's cache
 // (${TEXBENCH_CACHE_DIR:-${XDG_CACHE_HOME:-~/.cache}/texbench}/drm-shim/<version>/), the entry
 // for the installed libgl1-mesa-dri first. Throws EnvironmentError (exit 2) saying how to build
 // it, with the reason the last build failed when scripts/drm-shim recorded one.
-DrmShim findDrmShim();
+DrmShim findDrmShim(std::string_view kind = "intel");
 
-// The environment a target's process starts with: the shim preloaded, the platform named, the
-// disk cache off (every program compiled, none read back), Gallium's threaded context off (it
-// drops synchronous debug callbacks, and the statistics arrive through one).
-std::vector<std::pair<std::string, std::string>> targetEnvironment(const CompileTarget& target, const DrmShim& shim);
+// The environment a target's process starts with: its shim preloaded (if any), its GPU named,
+// the disk cache off (every program compiled, none read back), Gallium's threaded context off (it
+// drops synchronous debug callbacks, and the statistics arrive through one), and for Vulkan the
+// one driver's ICD. Throws EnvironmentError when a piece is missing (the shim, the ICD).
+std::vector<std::pair<std::string, std::string>> targetEnvironment(const CompileTarget& target);
 
 // Makes this process a target's: when it is not one yet, execs this executable again with the
 // same arguments and targetEnvironment (LD_PRELOAD only acts at start); returns when it is.
 // Throws EnvironmentError when the exec fails.
 void enterTarget(const CompileTarget& target, const std::vector<std::string>& argv);
 
-// "Mesa 22.3.6" in a GL_VERSION string -> "22.3.6"; "" when there is none.
+// "Mesa 22.3.6" in a GL_VERSION or driver string -> "22.3.6"; "" when there is none.
 std::string mesaVersionOf(std::string_view gl_version);
 
-// Inside a target's process, once its context exists: the PCI device id the shim reports
-// ("0x9a49"), read from the sysfs file the shim stands in for; "" when it cannot be read.
+// Inside an Intel shim target's process, once its context exists: the PCI device id the shim
+// reports ("0x9a49"), read from the sysfs file the shim stands in for; "" when it cannot be read.
 std::string shimPciId();
+
+// The Vulkan ICD file of a Mesa driver ("radeon", "intel", "intel_hasvk") in the loader's
+// folders; "" when it is not installed.
+std::string mesaIcdFile(std::string_view driver);
 
 }  // namespace texbench

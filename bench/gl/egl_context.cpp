@@ -199,6 +199,12 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
                     ") because " + earlier + "; pass --device to choose";
     info.notes.push_back(info.fallback);
   }
+  // EGL_CONTEXT_OPENGL_DEBUG is EGL 1.5's; a 1.4 display refuses it (EGL_BAD_ATTRIBUTE) even as
+  // EGL_FALSE. nouveau's nv50 display is 1.4 (measured), and EGL_KHR_create_context's flag
+  // gives the same debug context there.
+  const bool egl15 = major > 1 || (major == 1 && minor >= 5);
+  const EGLint debug_key = egl15 ? EGL_CONTEXT_OPENGL_DEBUG : EGL_CONTEXT_FLAGS_KHR;
+  const EGLint debug_value = egl15 ? (debug ? EGL_TRUE : EGL_FALSE) : (debug ? EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR : 0);
   for (const GlVersion& v : contextVersionLadder()) {
     // clang-format off: one attribute pair a line
     const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
@@ -207,8 +213,8 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
                               v.minor,
                               EGL_CONTEXT_OPENGL_PROFILE_MASK,
                               EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                              EGL_CONTEXT_OPENGL_DEBUG,
-                              debug ? EGL_TRUE : EGL_FALSE,
+                              debug_key,
+                              debug_value,
                               EGL_NONE};
     // clang-format on
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);

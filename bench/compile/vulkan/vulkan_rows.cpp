@@ -1,0 +1,136 @@
+#include "compile/vulkan/vulkan_rows.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <optional>
+
+namespace texbench {
+namespace {
+
+struct Named {
+  std::string_view name;
+  Stat stat;
+};
+
+// RADV 22.3 (radv_pipeline.c, and ACO's aco_statistic_info): spills of both register files add up.
+constexpr std::array<Named, 8> kRadv{{
+    {"Instructions", Stat::instructions},
+    {"VGPRs", Stat::registers},
+    {"Spilled SGPRs", Stat::spills},
+    {"Spilled VGPRs", Stat::spills},
+    {"Code size", Stat::code_bytes},
+    {"Subgroups per SIMD", Stat::occupancy},
+    {"Latency", Stat::latency},
+    {"Inverse Throughput", Stat::throughput},
+}};
+// ANV and hasvk 22.3 (anv_pipeline.c): brw's figures under their own names.
+constexpr std::array<Named, 6> kAnv{{
+    {"Instruction Count", Stat::instructions},
+    {"SEND Count", Stat::sends},
+    {"Loop Count", Stat::loops},
+    {"Cycle Count", Stat::cycles},
+    {"Spill Count", Stat::spills},
+    {"Fill Count", Stat::fills},
+}};
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+// Another driver's statistic (the machine's own GPU): by the words in its name.
+std::optional<Stat> byWords(std::string_view name) {
+  const std::string n = lower(name);
+  const auto has = [&n](const char* w) { return n.find(w) != std::string::npos; };
+  if (has("spill")) return Stat::spills;
+  if (has("instruction")) return Stat::instructions;
+  if (has("register")) return Stat::registers;
+  if (has("binary size") || has("code size")) return Stat::code_bytes;
+  if (has("occupancy")) return Stat::occupancy;
+  if (has("cycle")) return Stat::cycles;
+  return std::nullopt;
+}
+
+std::optional<Stat> statOf(std::string_view name, const std::string& vendor) {
+  if (vendor == "amd") {
+    for (const Named& n : kRadv)
+      if (n.name == name) return n.stat;
+    return std::nullopt;
+  }
+  if (vendor == "intel") {
+    for (const Named& n : kAnv)
+      if (n.name == name) return n.stat;
+    return std::nullopt;
+  }
+  return byWords(name);
+}
+
+}  // namespace
+
+std::optional<ShaderStats> executableStats(const Executable& e, const std::string& vendor) {
+  ShaderStats st;
+  st.simd = static_cast<int>(e.subgroup_size);
+  for (const ExecutableStat& s : e.stats) {
+    const std::optional<Stat> k = statOf(s.name, vendor);
+    if (!k || !std::isfinite(s.value) || s.value < 0) continue;
+    const auto v = static_cast<std::int64_t>(std::llround(s.value));
+    // Figures a driver splits (AMD's spilled SGPRs and VGPRs) add up; the first of any other wins.
+    if (st.has(*k) && *k != Stat::spills) continue;
+    st.set(*k, st.has(*k) ? st.get(*k) + v : v);
+  }
+  if (!st.has(Stat::instructions)) return std::nullopt;
+  return st;
+}
+
+std::vector<CompileRow> vulkanPassRows(const CompiledConfig& c, const std::string& target, const std::string& vendor,
+                                       int pass, const std::vector<Executable>& executables) {
+  std::vector<CompileRow> rows;
+  const std::vector<ShaderStage>& stages = c.pass_stages.at(static_cast<std::size_t>(pass));
+  for (ShaderStage stage : stages) {
+    const auto first = static_cast<std::ptrdiff_t>(rows.size());
+    bool any = false;
+    std::string merged_into;
+    for (const Executable& e : executables) {
+      if (e.stages.empty()) continue;
+      if (e.stages.back() != stage) {
+        if (std::find(e.stages.begin(), e.stages.end(), stage) != e.stages.end())
+          merged_into = std::string(stageName(e.stages.back()));
+        continue;
+      }
+      CompileRow r = stageRow(c, target, vendor, pass, stage);
+      for (const ExecutableStat& s : e.stats) r.compiler_stats.emplace_back(s.name, s.text);
+      r.compiler_stats.emplace_back("executable", e.name);
+      // hasvk's Gen7 vertex programs are vec4 (SIMD4x2); its name says so, its subgroup size does not.
+      const bool vec4 = e.name.find("vec4") != std::string::npos;
+      r.simd = vec4 ? simdName(kVec4) : e.subgroup_size > 0 ? std::to_string(e.subgroup_size) : "";
+      if (const std::optional<ShaderStats> st = executableStats(e, vendor); st && !r.simd.empty()) {
+        r.has_stats = true;
+        r.stats = *st;
+        r.stats.stage = stage;
+        if (vec4) r.stats.simd = kVec4;
+      } else {
+        r.status = CompileStatus::unreported;
+        r.note = "the driver's statistics for " + e.name + " give no instruction count (compile.json keeps them)";
+      }
+      rows.push_back(std::move(r));
+      any = true;
+    }
+    if (any) {
+      // The widths in one order whatever order the driver listed them in.
+      std::stable_sort(rows.begin() + first, rows.end(),
+                       [](const CompileRow& a, const CompileRow& b) { return a.stats.simd < b.stats.simd; });
+      continue;
+    }
+    CompileRow r = stageRow(c, target, vendor, pass, stage);
+    r.status = CompileStatus::unreported;
+    r.note = merged_into.empty() ? "the driver reported no program for this stage"
+                                 : "compiled into the " + merged_into + " program (the hardware runs them as one)";
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+}  // namespace texbench
