@@ -27,6 +27,7 @@ add_library(texbench_core STATIC
   compile/step_costs.cpp
   compile/target_context.cpp
   compile/targets.cpp
+  compile/vendor_cost.cpp
   compile/vulkan/spirv_bindings.cpp
   compile/vulkan/spirv_build.cpp
   compile/vulkan/spirv_reflect.cpp

@@ -27,6 +27,7 @@ add_executable(texbench_unit_tests
   unit/test_change_points.cpp
   unit/test_child_process.cpp
   unit/test_compile.cpp
+  unit/test_spirv.cpp
   unit/test_distributions.cpp
   unit/test_embedded_files.cpp
   unit/test_errors.cpp

@@ -1,9 +1,11 @@
 #pragma once
 // The thesis's loop-form questions asked of each GPU compiler, from a compile run: does the
-// uniform-bound loop cost more or less than the unrolled form (in instructions, and in Mesa's
-// cycle estimate, which counts every loop as 10 iterations whatever the bound), does a const
-// bound give the unrolled program, and from which budget does the unrolled program spill or lose
-// a SIMD width. Judged on the fragment stage's SIMD8 program (every target compiles one). Pure.
+// uniform-bound loop cost more or less than the unrolled form (in instructions, and in the
+// vendor's cost figure: Intel's cycle estimate, which counts every loop as 10 iterations whatever
+// the bound; ACO's inverse throughput; nouveau has none), does a const bound give the unrolled
+// program, from which budget does the unrolled program spill, and (AMD, which reports occupancy)
+// does unrolling cost waves. Judged on the fragment stage's primary program: Intel's SIMD8 (every
+// Intel target compiles one), AMD's wave, NVIDIA's one program. Pure.
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@ namespace texbench {
 
 struct CompileClaim {
   std::string target;
+  std::string vendor;
   std::string question;  // "uniform vs unrolled, instructions", ...
   std::string verdict;   // "holds", "does not hold", "mixed", "cannot tell"
   std::string figures;   // the numbers behind it, per technique and budget

@@ -5,6 +5,8 @@
 #include <set>
 #include <tuple>
 
+#include "compile/vendor_cost.hpp"
+
 namespace texbench {
 namespace {
 
@@ -49,32 +51,50 @@ void judge(const ProgramDelta& d, const CompileGateOptions& o, std::vector<std::
     return;
   }
   if (!b.has_stats || !c.has_stats) return;
-  const double bc = static_cast<double>(b.stats.cycles), cc = static_cast<double>(c.stats.cycles);
-  if (cc > bc * (1 + o.threshold)) hurt.push_back(where(d) + " " + change("cycles", b.stats.cycles, c.stats.cycles));
-  else if (cc < bc * (1 - o.threshold)) helped.push_back(where(d) + " " + change("cycles", b.stats.cycles, c.stats.cycles));
+  // Each vendor's own figure (vendor_cost.hpp): Intel's cycles, AMD's throughput, NVIDIA's instructions.
+  const CostFigure figure = costFigure(b.vendor.empty() ? "intel" : b.vendor);
+  const std::string unit(figure.unit);
+  if (b.stats.has(figure.stat) && c.stats.has(figure.stat)) {
+    const std::int64_t bv = b.stats.get(figure.stat), cv = c.stats.get(figure.stat);
+    const double bc = static_cast<double>(bv), cc = static_cast<double>(cv);
+    if (cc > bc * (1 + o.threshold)) hurt.push_back(where(d) + " " + change(unit.c_str(), bv, cv));
+    else if (cc < bc * (1 - o.threshold)) helped.push_back(where(d) + " " + change(unit.c_str(), bv, cv));
+  }
   if (c.stats.spills > b.stats.spills) hurt.push_back(where(d) + " " + change("spills", b.stats.spills, c.stats.spills));
   else if (c.stats.spills < b.stats.spills) helped.push_back(where(d) + " " + change("spills", b.stats.spills, c.stats.spills));
+  // Fewer waves a SIMD hides less latency: a loss of occupancy hurts (AMD reports it).
+  if (b.stats.has(Stat::occupancy) && c.stats.has(Stat::occupancy)) {
+    if (c.stats.occupancy < b.stats.occupancy)
+      hurt.push_back(where(d) + " " + change("waves per SIMD", b.stats.occupancy, c.stats.occupancy));
+    else if (c.stats.occupancy > b.stats.occupancy)
+      helped.push_back(where(d) + " " + change("waves per SIMD", b.stats.occupancy, c.stats.occupancy));
+  }
 }
 
+// Totals over the programs both runs compiled and whose compiler gave the figure: a statistic no
+// program reports (cycles on AMD alone) is left out rather than shown as zeros.
 std::vector<StatTotals> totalsOf(const std::vector<ProgramDelta>& programs) {
-  using Get = std::int64_t ShaderStats::*;
-  const std::vector<std::pair<const char*, Get>> stats{
-      {"instructions", &ShaderStats::instructions}, {"cycles", &ShaderStats::cycles}, {"loops", &ShaderStats::loops},
-      {"spills", &ShaderStats::spills},             {"fills", &ShaderStats::fills},   {"sends", &ShaderStats::sends}};
   std::vector<StatTotals> out;
-  for (const auto& [name, get] : stats) {
-    StatTotals t{name};
+  // shader-db's order for Intel's six, then the figures the other compilers bring.
+  for (Stat stat : {Stat::instructions, Stat::cycles, Stat::loops, Stat::spills, Stat::fills, Stat::sends, Stat::registers,
+                    Stat::code_bytes, Stat::occupancy, Stat::latency, Stat::throughput}) {
+    StatTotals t{std::string(statName(stat))};
+    bool any = false;
     for (const ProgramDelta& d : programs) {
       if (!d.in_base || !d.in_current || !d.base.has_stats || !d.current.has_stats) continue;
-      const long long a = d.base.stats.*get, b = d.current.stats.*get;
+      if (!d.base.stats.has(stat) || !d.current.stats.has(stat)) continue;
+      any = true;
+      const long long a = d.base.stats.get(stat), b = d.current.stats.get(stat);
       t.shared_base += a;
       t.shared_current += b;
       if (a == b) continue;
       t.affected_base += a;
       t.affected_current += b;
-      (b < a ? t.helped : t.hurt) += 1;
+      // More is better for occupancy alone.
+      const bool better = stat == Stat::occupancy ? b > a : b < a;
+      (better ? t.helped : t.hurt) += 1;
     }
-    out.push_back(t);
+    if (any) out.push_back(t);
   }
   return out;
 }
@@ -113,9 +133,10 @@ CompileComparison compareCompileRuns(const std::vector<CompileRow>& base, const 
     const ConfigKey ck{d.name, d.target};
     if (!d.in_base || !d.in_current) continue;
     judge(d, o, hurt[ck], helped[ck]);
-    if (d.stage == "fragment" && d.simd == "8" && d.pass == 0 && d.base.has_stats && d.current.has_stats &&
-        d.base.stats.cycles > 0)
-      verdicts[ck].cycles_ratio = static_cast<double>(d.current.stats.cycles) / static_cast<double>(d.base.stats.cycles);
+    const Stat cost = costFigure(d.base.vendor.empty() ? "intel" : d.base.vendor).stat;
+    if (d.stage == "fragment" && d.pass == 0 && isPrimaryProgram(d.base, base) && d.current.has_stats &&
+        d.base.stats.get(cost) > 0 && d.current.stats.has(cost))
+      verdicts[ck].cycles_ratio = static_cast<double>(d.current.stats.get(cost)) / static_cast<double>(d.base.stats.get(cost));
   }
   for (const ConfigKey& ck : config_order) {
     CompileVerdict& v = verdicts[ck];
@@ -126,10 +147,14 @@ CompileComparison compareCompileRuns(const std::vector<CompileRow>& base, const 
       v.verdict = "helped";
       v.reasons = helped[ck];
     }
-    if (v.verdict == "hurt") ++out.hurt;
+    // A config the baseline compiled and the current run lacks stopped compiling, as far as the gate
+    // can tell: it fails, as a timing compare fails a config that stopped working.
+    if (v.verdict == "gone") v.reasons = {"in the baseline, missing from the current run"};
+    if (v.verdict == "hurt" || v.verdict == "gone") ++out.hurt;
     else if (v.verdict == "helped") ++out.helped;
     else if (v.verdict == "unchanged") ++out.unchanged;
-    else out.notes.push_back(v.name + " on " + v.target + (v.verdict == "new" ? ": only in the current run" : ": only in the baseline"));
+    if (v.verdict == "new" || v.verdict == "gone")
+      out.notes.push_back(v.name + " on " + v.target + (v.verdict == "new" ? ": only in the current run" : ": only in the baseline"));
     out.configs.push_back(v);
   }
   out.totals = totalsOf(out.programs);

@@ -3,8 +3,10 @@
 // SIMD width), with no noise to allow for: the compiler's figures are exact, so any change is real,
 // and the question is only whether it matters. Totals and helped/hurt counts are stated the way
 // Mesa's shader-db report states them (over programs both runs compiled). A config is hurt on a
-// target when one of its programs' cycle estimate rises past the threshold, a program starts to
-// spill or spills more, a SIMD width it had is dropped, or its programs no longer build. Pure.
+// target when one of its programs' cost figure (vendor_cost.hpp: Intel's cycle estimate, AMD's
+// inverse throughput, NVIDIA's instructions) rises past the threshold, a program starts to spill
+// or spills more, loses occupancy (AMD's waves per SIMD), a SIMD width it had is dropped, its
+// programs no longer build, or it is missing from the current run altogether. Pure.
 #include <string>
 #include <vector>
 
@@ -13,7 +15,7 @@
 namespace texbench {
 
 struct CompileGateOptions {
-  double threshold = 0.01;  // a cycle estimate rising by more than this fraction hurts
+  double threshold = 0.01;  // a cost figure rising by more than this fraction hurts
 };
 
 struct ProgramDelta {
@@ -28,7 +30,7 @@ struct CompileVerdict {
   std::string name, target;
   std::string verdict;               // "hurt", "helped", "unchanged", "new", "gone"
   std::vector<std::string> reasons;  // for hurt and helped: what changed, with the numbers
-  double cycles_ratio = 1;           // the fragment SIMD8 program's current/base cycles (1 without one)
+  double cycles_ratio = 1;           // the primary fragment program's current/base cost figure (1 without one)
 };
 
 // shader-db's lines for one statistic: totals over the programs both runs compiled, over the
@@ -43,7 +45,7 @@ struct StatTotals {
 struct CompileComparison {
   std::vector<ProgramDelta> programs;
   std::vector<CompileVerdict> configs;
-  std::vector<StatTotals> totals;    // instructions, cycles, loops, spills, fills, sends
+  std::vector<StatTotals> totals;    // instructions, cycles, loops, spills, fills, sends, and the others reported
   std::vector<std::string> notes;    // configs or targets only one run has
   int hurt = 0, helped = 0, unchanged = 0;
   bool failed() const { return hurt > 0; }

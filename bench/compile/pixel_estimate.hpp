@@ -1,6 +1,7 @@
 #pragma once
 // An estimated cost per pixel on each GPU, and it is a model, not a measurement: the straight-line
-// (unrolled) program's cycles fitted per step (step_costs.hpp), evaluated at the steps the march
+// (unrolled) program's cost figure (Intel's cycles, AMD's inverse throughput, NVIDIA's
+// instructions: vendor_cost.hpp) fitted per step (step_costs.hpp), evaluated at the steps the march
 // really takes per covered pixel (a timing run's counting frames, `--count-steps`, which do not
 // depend on the rasteriser), divided by the SIMD width (a thread shades that many pixels). Beside
 // it, what the CPU renderer that counted the steps measured per fragment. Pure.
@@ -23,7 +24,10 @@ struct StepsTaken {
 struct PixelEstimate {
   std::string name, technique, form, target, simd;
   double steps_linear = 0, steps_binary = 0;
-  double cycles_per_thread = 0, cycles_per_pixel = 0;
+  double cycles_per_thread = 0, cycles_per_pixel = 0;  // Intel's cycles (empty in the file elsewhere)
+  bool has_cycles = false;
+  std::string vendor, cost_unit;                      // the vendor's figure (vendor_cost.hpp)
+  double cost_per_thread = 0, cost_per_pixel = 0;     // per thread, wave or warp; over its width
   double ns_per_fragment = 0;
   std::string renderer;
 };

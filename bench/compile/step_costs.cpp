@@ -1,5 +1,7 @@
 #include "compile/step_costs.hpp"
 
+#include "compile/vendor_cost.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -112,18 +114,28 @@ StepCostReport stepCosts(const std::vector<CompileRow>& rows) {
     for (const CompileRow* r : s) binaries.insert(r->binary_steps);
     if (s.size() < (binaries.size() > 1 ? 5u : 4u)) continue;
     std::vector<int> l, b;
-    std::vector<double> inst, cyc;
-    StepCostRow out{std::get<0>(key), std::get<1>(key), std::get<2>(key), std::get<4>(key), std::get<5>(key)};
+    std::vector<double> inst, cyc, cost;
+    const std::string& vendor = s.front()->vendor;
+    const CostFigure figure = costFigure(vendor);
+    StepCostRow out{std::get<0>(key), vendor, std::get<1>(key), std::get<2>(key), std::get<4>(key), std::get<5>(key)};
+    out.cost_unit = std::string(figure.unit);
+    out.has_cycles = true;
+    bool has_cost = true;
     for (const CompileRow* r : s) {
       l.push_back(r->linear_steps);
       b.push_back(r->binary_steps);
       inst.push_back(static_cast<double>(r->stats.instructions));
       cyc.push_back(static_cast<double>(r->stats.cycles));
+      cost.push_back(static_cast<double>(r->stats.get(figure.stat)));
+      out.has_cycles = out.has_cycles && r->stats.has(Stat::cycles);
+      has_cost = has_cost && r->stats.has(figure.stat);
       if (r->stats.spills > 0 && out.spills_from.empty()) out.spills_from = budget(r->linear_steps, r->binary_steps);
     }
+    if (!has_cost) continue;  // a series whose compiler did not give its figure at every budget
     try {
       out.instructions = fitSteps(l, b, inst);
-      out.cycles = fitSteps(l, b, cyc);
+      if (out.has_cycles) out.cycles = fitSteps(l, b, cyc);
+      out.cost = fitSteps(l, b, cost);
     } catch (const std::invalid_argument&) {
       continue;  // every point one budget in disguise: nothing to fit
     }
@@ -147,14 +159,18 @@ std::string stepCostsCsv(const StepCostReport& report) {
   std::string text = csvRow({"target", "technique", "form", "stage", "simd", "points", "min_linear", "max_linear",
                              "instructions_base", "instructions_per_linear", "instructions_per_binary",
                              "instructions_residual", "cycles_base", "cycles_per_linear", "cycles_per_binary",
-                             "cycles_residual", "spills_from", "simd16_dropped_from", "simd32_dropped_from"});
+                             "cycles_residual", "spills_from", "simd16_dropped_from", "simd32_dropped_from", "vendor",
+                             "cost_unit", "cost_base", "cost_per_linear", "cost_per_binary", "cost_residual"});
   const auto n = [](double v) { return formatNumber(std::abs(v) < 1e-9 ? 0.0 : v, "%.4g"); };
-  for (const StepCostRow& r : report.rows)
+  for (const StepCostRow& r : report.rows) {
+    const auto c = [&](double v) { return r.has_cycles ? n(v) : std::string(); };  // Intel's alone
     text += csvRow({r.target, r.technique, r.form, r.stage, r.simd, std::to_string(r.points), std::to_string(r.min_linear),
                     std::to_string(r.max_linear), n(r.instructions.base), n(r.instructions.per_linear),
-                    n(r.instructions.per_binary), n(r.instructions.residual), n(r.cycles.base), n(r.cycles.per_linear),
-                    n(r.cycles.per_binary), n(r.cycles.residual), r.spills_from, r.simd16_dropped_from,
-                    r.simd32_dropped_from});
+                    n(r.instructions.per_binary), n(r.instructions.residual), c(r.cycles.base), c(r.cycles.per_linear),
+                    c(r.cycles.per_binary), c(r.cycles.residual), r.spills_from, r.simd16_dropped_from,
+                    r.simd32_dropped_from, r.vendor, r.cost_unit, n(r.cost.base), n(r.cost.per_linear),
+                    n(r.cost.per_binary), n(r.cost.residual)});
+  }
   return text;
 }
 

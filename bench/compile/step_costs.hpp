@@ -27,10 +27,13 @@ struct StepFit {
 StepFit fitSteps(const std::vector<int>& linear, const std::vector<int>& binary, const std::vector<double>& y);
 
 struct StepCostRow {
-  std::string target, technique, form, stage, simd;
+  std::string target, vendor, technique, form, stage, simd;
   int points = 0;                    // budgets fitted
   int min_linear = 0, max_linear = 0;
-  StepFit instructions, cycles;
+  StepFit instructions, cycles;      // cycles: Intel's estimate; unset where the compiler gives none
+  bool has_cycles = false;
+  StepFit cost;                      // the vendor's figure (vendor_cost.hpp), in cost_unit
+  std::string cost_unit;
   std::string spills_from;           // the least budget ("L,B") whose program spills; "" if none
   std::string simd16_dropped_from;   // the least budget whose fragment SIMD16 was dropped (this
   std::string simd32_dropped_from;   // series' SIMD8 rows only); "" if never

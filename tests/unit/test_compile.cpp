@@ -18,6 +18,7 @@
 #include "compile/pixel_estimate.hpp"
 #include "compile/step_costs.hpp"
 #include "compile/targets.hpp"
+#include "compile/vulkan/vulkan_rows.hpp"
 #include "core/errors.hpp"
 
 namespace texbench {
@@ -33,7 +34,15 @@ TEST(CompilerNotes, ParsesAStatisticsLine) {
   const auto n = parseCompilerNote(kFs8);
   ASSERT_TRUE(n);
   EXPECT_EQ(n->kind, CompilerNote::Kind::stats);
-  EXPECT_EQ(n->stats, (ShaderStats{ShaderStage::fragment, 8, 197, 2, 19230, 0, 0, 5}));
+  const ShaderStats& st = n->stats;
+  EXPECT_EQ(st.stage, ShaderStage::fragment);
+  EXPECT_EQ(st.simd, 8);
+  EXPECT_EQ(std::vector<std::int64_t>({st.instructions, st.loops, st.cycles, st.spills, st.fills, st.sends}),
+            (std::vector<std::int64_t>{197, 2, 19230, 0, 0, 5}));
+  EXPECT_EQ(st.code_bytes, 2512);  // "compacted 3152 to 2512 bytes"
+  EXPECT_TRUE(st.has(Stat::cycles));
+  EXPECT_FALSE(st.has(Stat::registers));  // Intel's line names no register count
+  EXPECT_FALSE(st.has(Stat::throughput));
 }
 
 TEST(CompilerNotes, ParsesTheVec4BackEndAndEveryStage) {
@@ -179,6 +188,8 @@ CompileRow program(const std::string& name, const std::string& form, int l, int 
   r.simd = simd;
   r.has_stats = true;
   r.stats = {ShaderStage::fragment, std::stoi(simd), inst, loops, cycles, spills, spills, 1};
+  for (Stat k : {Stat::instructions, Stat::loops, Stat::cycles, Stat::spills, Stat::fills, Stat::sends}) r.stats.set(k, r.stats.get(k));
+  r.vendor = "intel";
   return r;
 }
 
@@ -206,14 +217,25 @@ TEST(StepCosts, OnlyTheUnrolledLadderIsFittedWithWhereSpillsAndDroppedWidthsBegi
 
 TEST(PixelEstimate, TheFitEvaluatedAtTheStepsTakenOverTheSimdWidth) {
   StepCostReport costs;
-  StepCostRow c{"tgl", "relief", "unrolled", "fragment", "8"};
-  c.cycles = {1000, 800, 600, 0};
+  StepCostRow c{"tgl", "intel", "relief", "unrolled", "fragment", "8"};
+  c.cycles = c.cost = {1000, 800, 600, 0};
+  c.has_cycles = true;
+  c.cost_unit = "cycles";
   costs.rows.push_back(c);
+  // AMD: ACO's inverse throughput per wave of 64, no cycles.
+  StepCostRow a{"navi21", "amd", "relief", "unrolled", "fragment", "64"};
+  a.cost = {100, 40, 30, 0};
+  a.cost_unit = "throughput";
+  costs.rows.push_back(a);
   const std::vector<PixelEstimate> e = estimatePixels(costs, {{"relief:view=45", "relief", "uniform", 3, 5, 73, "llvmpipe (egl)"}});
-  ASSERT_EQ(e.size(), 1u);
+  ASSERT_EQ(e.size(), 2u);
   EXPECT_DOUBLE_EQ(e[0].cycles_per_thread, 1000 + 800 * 3 + 600 * 5);
   EXPECT_DOUBLE_EQ(e[0].cycles_per_pixel, (1000 + 800 * 3 + 600 * 5) / 8.0);
+  EXPECT_DOUBLE_EQ(e[0].cost_per_pixel, e[0].cycles_per_pixel);
   EXPECT_EQ(e[0].ns_per_fragment, 73);
+  EXPECT_FALSE(e[1].has_cycles);
+  EXPECT_DOUBLE_EQ(e[1].cost_per_pixel, (100 + 40 * 3 + 30 * 5) / 64.0);
+  EXPECT_EQ(e[1].cost_unit, "throughput");
 }
 
 TEST(CompileGate, IdenticalRunsPassWithNothingAffected) {
@@ -259,12 +281,18 @@ TEST(CompileGate, CyclesPastTheThresholdANewSpillAndADroppedWidthHurt) {
   EXPECT_EQ(cycles.hurt, 2);
 }
 
-TEST(CompileGate, ConfigsOnlyOneRunHasAreNotesNotVerdicts) {
+TEST(CompileGate, AConfigGoneFromTheCurrentRunFailsANewOneIsANote) {
   const std::vector<CompileRow> base{program("a", "unrolled", 10, 5, "8", 400, 10000)};
   const std::vector<CompileRow> current{program("b", "unrolled", 10, 5, "8", 400, 10000)};
   const CompileComparison c = compareCompileRuns(base, current, {});
-  EXPECT_FALSE(c.failed());
+  EXPECT_TRUE(c.failed());  // a compiled in the baseline and is missing now: as a config that stopped working
+  EXPECT_EQ(c.hurt, 1);
+  ASSERT_EQ(c.configs.size(), 2u);
+  EXPECT_EQ(c.configs[0].verdict, "gone");
   EXPECT_EQ(c.notes.size(), 2u);
+  // Every program gone (a compile.csv of its header alone) fails, never passes on nothing.
+  EXPECT_TRUE(compareCompileRuns(base, {}, {}).failed());
+  EXPECT_FALSE(compareCompileRuns({}, current, {}).failed());
 }
 
 TEST(CompileClaims, UniformAgainstUnrolledConstAndSpills) {
@@ -283,8 +311,18 @@ TEST(CompileClaims, UniformAgainstUnrolledConstAndSpills) {
 }
 
 TEST(CompileTargets, NamesListsAndRefusals) {
-  EXPECT_EQ(parseTargets("all").size(), 7u);
-  EXPECT_EQ(parseTargets("").size(), 7u);
+  EXPECT_EQ(parseTargets("all").size(), 28u);
+  EXPECT_EQ(parseTargets("").size(), 28u);
+  EXPECT_EQ(parseTargets("intel").size(), 11u);  // 7 through GL, 4 through Vulkan
+  EXPECT_EQ(parseTargets("nvidia").size(), 10u);
+  EXPECT_EQ(parseTargets("amd").size(), 7u);
+  EXPECT_EQ(parseTargets("vulkan").size(), 11u);
+  EXPECT_EQ(parseTargets("nvidia,amd").size(), 17u);
+  EXPECT_EQ(parseTargets("intel,tgl").size(), 11u);  // a group may overlap a name
+  EXPECT_EQ(parseTargets("device").front()->api, CompileApi::vulkan);
+  EXPECT_EQ(parseTargets("all").back()->name, "anv-dg2");  // device is never in a group
+  EXPECT_EQ(findTarget("tu102").env_value, "162");
+  EXPECT_EQ(findTarget("navi21").driver, "radv");
   const auto two = parseTargets("tgl,ivb");
   ASSERT_EQ(two.size(), 2u);
   EXPECT_EQ(two[0]->name, "tgl");
@@ -293,7 +331,8 @@ TEST(CompileTargets, NamesListsAndRefusals) {
     parseTargets("tgl,xe9");
     ADD_FAILURE() << "accepted xe9";
   } catch (const UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("ivb hsw bdw skl icl tgl dg2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("ivb hsw bdw skl icl tgl dg2 g80"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a group: all intel nvidia amd gl vulkan"), std::string::npos) << e.what();
   }
   EXPECT_THROW(parseTargets("tgl,tgl"), UsageError);
   EXPECT_THROW(parseTargets("tgl,"), UsageError);
@@ -312,6 +351,196 @@ TEST(CompileLaunch, TargetsJoinInSuiteOrder) {
   EXPECT_EQ(rows[1].name + rows[1].target, "xtgl");
   EXPECT_EQ(rows[2].name + rows[2].target, "yivb");
   EXPECT_EQ(rows[3].name + rows[3].target, "ytgl");
+}
+
+// What RADV 22.3's null device for navi21 gave for relief's uniform fragment program (10+5), and
+// ANV's tgl SIMD8 one, as vkGetPipelineExecutableStatisticsKHR named them.
+Executable navi21Fragment() {
+  Executable e{"Fragment Shader", "Vulkan Fragment Shader", {ShaderStage::fragment}, 64, {}};
+  for (const auto& [name, v] : std::vector<std::pair<std::string, double>>{
+           {"Driver pipeline hash", 1611465654966913053.0}, {"SGPRs", 128}, {"VGPRs", 24}, {"Spilled SGPRs", 0},
+           {"Spilled VGPRs", 0}, {"Code size", 1080}, {"LDS size", 0}, {"Scratch size", 0}, {"Subgroups per SIMD", 32},
+           {"Hash", 1421805268}, {"Instructions", 208}, {"Copies", 10}, {"Branches", 5}, {"Latency", 6684},
+           {"Inverse Throughput", 536}, {"VMEM Clause", 4}, {"SMEM Clause", 8}, {"Pre-Sched SGPRs", 22},
+           {"Pre-Sched VGPRs", 20}})
+    e.stats.push_back({name, v, std::to_string(static_cast<long long>(v))});
+  return e;
+}
+
+TEST(VulkanRows, RadvStatisticsOntoTheCommonColumns) {
+  const auto st = executableStats(navi21Fragment(), "amd");
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->instructions, 208);
+  EXPECT_EQ(st->registers, 24);  // VGPRs
+  EXPECT_EQ(st->code_bytes, 1080);
+  EXPECT_EQ(st->occupancy, 32);
+  EXPECT_EQ(st->latency, 6684);
+  EXPECT_EQ(st->throughput, 536);
+  EXPECT_TRUE(st->has(Stat::spills));
+  EXPECT_EQ(st->spills, 0);
+  EXPECT_FALSE(st->has(Stat::cycles));  // ACO has no cycle estimate of Intel's kind
+  EXPECT_FALSE(st->has(Stat::loops));
+  Executable spilled = navi21Fragment();
+  for (ExecutableStat& s : spilled.stats)
+    if (s.name == "Spilled SGPRs" || s.name == "Spilled VGPRs") s.value = s.name == "Spilled SGPRs" ? 3 : 4;
+  EXPECT_EQ(executableStats(spilled, "amd")->spills, 7);  // both register files
+}
+
+TEST(VulkanRows, AnvStatisticsAndAnotherDriversByTheirWords) {
+  Executable anv{"SIMD8 fragment shader", "SIMD8 fragment shader", {ShaderStage::fragment}, 8,
+                 {{"Instruction Count", 195, "195"}, {"SEND Count", 5, "5"}, {"Loop Count", 2, "2"},
+                  {"Cycle Count", 19217, "19217"}, {"Spill Count", 0, "0"}, {"Fill Count", 0, "0"},
+                  {"Scratch Memory Size", 0, "0"}}};
+  const auto st = executableStats(anv, "intel");
+  ASSERT_TRUE(st);
+  EXPECT_EQ(std::vector<std::int64_t>({st->instructions, st->loops, st->cycles, st->sends}),
+            (std::vector<std::int64_t>{195, 2, 19217, 5}));
+  // A driver texbench does not know (the machine's own GPU): matched by the words of its names.
+  Executable other{"Fragment", "", {ShaderStage::fragment}, 32,
+                   {{"Register Count", 40, "40"}, {"Binary Size", 4096, "4096"}, {"Instruction count", 300, "300"}}};
+  const auto o = executableStats(other, "nvidia");
+  ASSERT_TRUE(o);
+  EXPECT_EQ(o->instructions, 300);
+  EXPECT_EQ(o->registers, 40);
+  EXPECT_EQ(o->code_bytes, 4096);
+  // Nothing that gives an instruction count: no figures, never zeros.
+  EXPECT_FALSE(executableStats(Executable{"x", "", {ShaderStage::fragment}, 32, {{"Something", 1, "1"}}}, "nvidia"));
+}
+
+TEST(VulkanRows, MergedStagesWidthsAndUnreportedPrograms) {
+  CompiledConfig c{"t:view=45", "tess-displacement", "none", 0, 0,
+                   {{ShaderStage::vertex, ShaderStage::tess_control, ShaderStage::tess_evaluation, ShaderStage::fragment}}};
+  Executable merged = navi21Fragment();
+  merged.name = "Vertex + Tessellation Control Shaders";
+  merged.stages = {ShaderStage::vertex, ShaderStage::tess_control};
+  Executable wave32 = navi21Fragment();
+  wave32.subgroup_size = 32;
+  const std::vector<CompileRow> rows = vulkanPassRows(c, "navi21", "amd", 0, {merged, navi21Fragment(), wave32});
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0].stage, "vertex");
+  EXPECT_EQ(rows[0].status, CompileStatus::unreported);
+  EXPECT_EQ(rows[0].note, "compiled into the tess_control program (the hardware runs them as one)");
+  EXPECT_EQ(rows[1].stage, "tess_control");
+  EXPECT_EQ(rows[1].status, CompileStatus::ok);
+  EXPECT_EQ(rows[2].stage, "tess_evaluation");
+  EXPECT_EQ(rows[2].note, "the driver reported no program for this stage");
+  EXPECT_EQ(rows[3].simd, "32");  // the narrower wave first
+  EXPECT_EQ(rows[4].simd, "64");
+  EXPECT_EQ(rows[4].vendor, "amd");
+  EXPECT_EQ(rows[4].compiler_stats.front().first, "Driver pipeline hash");  // verbatim, in the driver's order
+  EXPECT_TRUE(isPrimaryProgram(rows[3], rows));
+  EXPECT_FALSE(isPrimaryProgram(rows[4], rows));
+}
+
+// As Debian's nouveau (Mesa 22.3.6) sent them on the drm-shim: TU102's relief uniform fragment
+// program, and G80's (nv50) with its loops.
+TEST(NouveauNotes, ParsesShaderInfoLines) {
+  const auto n = parseNouveauNote("type: 4, local: 0, shared: 0, gpr: 30, inst: 225, bytes: 3600, cached: 0");
+  ASSERT_TRUE(n);
+  EXPECT_EQ(n->stats.stage, ShaderStage::fragment);
+  EXPECT_EQ(n->stats.instructions, 225);
+  EXPECT_EQ(n->stats.registers, 30);
+  EXPECT_EQ(n->stats.code_bytes, 3600);
+  EXPECT_EQ(n->stats.spills, 0);
+  EXPECT_EQ(n->stats.simd, 32);
+  EXPECT_FALSE(n->stats.has(Stat::loops));
+  EXPECT_EQ(n->pairs.size(), 7u);
+  EXPECT_EQ(n->pairs[6], (std::pair<std::string, std::string>{"cached", "0"}));
+  const auto nv50 = parseNouveauNote("type: 0, local: 16, shared: 0, gpr: 26, inst: 322, loops: 2, bytes: 2192");
+  ASSERT_TRUE(nv50);
+  EXPECT_EQ(nv50->stats.stage, ShaderStage::vertex);
+  EXPECT_EQ(nv50->stats.loops, 2);
+  EXPECT_EQ(nv50->stats.spills, 16);  // local memory: where spills go
+  EXPECT_EQ(parseNouveauNote("type: 1, local: 0, shared: 0, gpr: 8, inst: 20, bytes: 1, cached: 0")->stats.stage,
+            ShaderStage::tess_control);
+  for (const char* bad : {"", "type: 4", "type: 9, gpr: 1, inst: 2", "type: 4, gpr: x, inst: 2", "type: 4, gpr: -1, inst: 2",
+                          "FS SIMD8 shader: 197 inst, 2 loops", "type: 4, gpr: 30, inst: 225, bytes", "type:4,gpr:1,inst:2"})
+    EXPECT_FALSE(parseNouveauNote(bad)) << bad;
+}
+
+TEST(NouveauNotes, RowsOneProgramAStageNoWidthsDropped) {
+  const CompiledConfig c = reliefConfig();
+  const std::vector<CompileRow> rows =
+      compileRows(c, "tu102", {{{"type: 0, local: 0, shared: 0, gpr: 12, inst: 40, bytes: 640, cached: 0",
+                                 "type: 4, local: 0, shared: 0, gpr: 30, inst: 225, bytes: 3600, cached: 0"}, {}}},
+                  "nvidia");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1].stage, "fragment");
+  EXPECT_EQ(rows[1].simd, "32");
+  EXPECT_EQ(rows[1].vendor, "nvidia");
+  EXPECT_EQ(rows[1].compiler_stats.size(), 7u);
+  // Intel's lines mean nothing to nouveau's reader: the stage is unreported, not misread.
+  EXPECT_EQ(compileRows(c, "tu102", {{{kFs8}, {}}}, "nvidia")[1].status, CompileStatus::unreported);
+}
+
+TEST(CompileFiles, SchemaTwoRoundTripsAndSchemaOneIsReadAsIntels) {
+  std::vector<CompileRow> rows = vulkanPassRows(CompiledConfig{"r", "relief", "uniform", 10, 5, {{ShaderStage::fragment}}},
+                                                "navi21", "amd", 0, {navi21Fragment()});
+  const std::string path = (std::filesystem::temp_directory_path() / "texbench-compile-schema2.csv").string();
+  std::ofstream(path) << compileCsv(rows);
+  const std::vector<CompileRow> back = readCompileCsv(path);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(compileFields(back[0]), compileFields(rows[0]));
+  EXPECT_EQ(back[0].stats.reported, rows[0].stats.reported);
+  // A schema-1 file (before NVIDIA and AMD): no vendor, no later figures.
+  std::ofstream(path) << "name,technique,form,linear_steps,binary_steps,target,pass,stage,simd,instructions,loops,"
+                         "cycles,spills,fills,sends,status,note\n"
+                         "r,relief,uniform,10,5,tgl,0,fragment,8,197,2,19230,0,0,5,ok,\n";
+  const std::vector<CompileRow> old = readCompileCsv(path);
+  std::filesystem::remove(path);
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].vendor, "intel");
+  EXPECT_EQ(old[0].stats.cycles, 19230);
+  EXPECT_FALSE(old[0].stats.has(Stat::registers));
+}
+
+TEST(CompileGate, EachVendorJudgedByItsOwnFigure) {
+  std::vector<CompileRow> amd = vulkanPassRows(CompiledConfig{"r", "relief", "uniform", 10, 5, {{ShaderStage::fragment}}},
+                                               "navi21", "amd", 0, {navi21Fragment()});
+  std::vector<CompileRow> slower = amd;
+  slower[0].stats.throughput = 560;  // ACO's inverse throughput +4.5%
+  const CompileComparison c = compareCompileRuns(amd, slower, {});
+  EXPECT_TRUE(c.failed());
+  EXPECT_EQ(c.configs[0].reasons.at(0), "fragment SIMD64 throughput 536 -> 560 (+4.48%)");
+  std::vector<CompileRow> fewer_waves = amd;
+  fewer_waves[0].stats.occupancy = 16;
+  EXPECT_TRUE(compareCompileRuns(amd, fewer_waves, {}).failed());
+  std::vector<CompileRow> more_latency = amd;  // latency alone is not the gate's figure
+  more_latency[0].stats.latency = 9000;
+  EXPECT_FALSE(compareCompileRuns(amd, more_latency, {}).failed());
+  const std::vector<CompileRow> nv = compileRows(reliefConfig(), "tu102",
+      {{{"type: 4, local: 0, shared: 0, gpr: 30, inst: 225, bytes: 3600, cached: 0"}, {}}}, "nvidia");
+  std::vector<CompileRow> grown = nv;
+  grown[1].stats.instructions = 240;
+  EXPECT_TRUE(compareCompileRuns(nv, grown, {}).failed());
+  // The totals name only the figures some program reports: no cycles line for nouveau.
+  for (const StatTotals& t : compareCompileRuns(nv, grown, {}).totals) EXPECT_NE(t.stat, "cycles");
+}
+
+TEST(CompileClaims, AmdAsksOccupancyAndNouveauHasNoEstimate) {
+  const auto amdRow = [](const std::string& form, std::int64_t inst, std::int64_t tp, std::int64_t waves) {
+    std::vector<CompileRow> r = vulkanPassRows(CompiledConfig{form, "relief", form, 10, 5, {{ShaderStage::fragment}}},
+                                               "navi21", "amd", 0, {navi21Fragment()});
+    r[0].stats.instructions = inst;
+    r[0].stats.throughput = tp;
+    r[0].stats.occupancy = waves;
+    return r[0];
+  };
+  const std::vector<CompileClaim> a =
+      judgeCompileClaims({amdRow("uniform", 208, 536, 32), amdRow("unrolled", 420, 480, 24), amdRow("const", 420, 480, 24)});
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a[0].vendor, "amd");
+  EXPECT_EQ(a[0].verdict, "does not hold");  // the loop is the smaller program
+  EXPECT_EQ(a[1].verdict, "holds");          // 536 > 480
+  EXPECT_EQ(a[2].verdict, "holds");          // const within 2% of unrolled's size: unrolled (ACO counts no loops)
+  EXPECT_EQ(a[4].verdict, "holds");          // 32 -> 24 waves
+  EXPECT_EQ(a[4].figures, "waves per SIMD, uniform -> unrolled: relief 10+5 32 -> 24");
+  const std::vector<CompileRow> nv = compileRows(
+      CompiledConfig{"u", "relief", "uniform", 10, 5, {{ShaderStage::fragment}}}, "tu102",
+      {{{"type: 4, local: 0, shared: 0, gpr: 30, inst: 225, bytes: 3600, cached: 0"}, {}}}, "nvidia");
+  const std::vector<CompileClaim> n = judgeCompileClaims(nv);
+  ASSERT_EQ(n.size(), 4u);
+  EXPECT_EQ(n[1].verdict, "cannot tell");
 }
 
 }  // namespace
