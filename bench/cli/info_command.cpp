@@ -2,13 +2,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <thread>
 #include <iostream>
 #include <memory>
 
 #include "cli/context_options.hpp"
 #include "cli/stacks.hpp"
 #include "compile/target_context.hpp"
+#include "compile/vulkan/vulkan_target.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
 #include "gl/capabilities.hpp"
@@ -159,10 +163,14 @@ void printStacks(const std::vector<StackProbe>& stacks, const std::vector<std::s
     }
     const auto& j = p.info;
     if (j.contains("target")) {
-      out << "  compile only    " << j.value("renderer", "") << ", PCI id " << j.value("pci_id", "") << ", "
-          << j.value("driver", "") << " (" << j.value("generation", "") << ")\n";
-      out << "  OpenGL          " << j.value("version", "") << " (context " << j.value("context_version", "")
-          << " core); nothing executes: `texbench compile --targets " << j.value("target", "") << "`\n";
+      const std::string pci = j.value("pci_id", "");
+      out << "  compile only    " << j.value("gpu_vendor", "") << ": " << j.value("renderer", "")
+          << (pci.empty() ? "" : ", PCI id " + pci) << ", " << j.value("driver", "") << " (" << j.value("generation", "") << ")\n";
+      if (j.value("api", "") == "vulkan")
+        out << "  Vulkan          " << j.value("version", "");
+      else
+        out << "  OpenGL          " << j.value("version", "") << " (context " << j.value("context_version", "") << " core)";
+      out << "; nothing executes: `texbench compile --targets " << j.value("target", "") << "`\n";
       continue;
     }
     out << "  renderer        " << j.value("renderer", "") << " (" << j["device"].value("name", "") << ")\n";
@@ -181,7 +189,18 @@ int infoAll(bool json) {
   std::vector<std::string> notes;
   std::vector<StackProbe> stacks;
   const std::string exe = selfExecutable();
-  for (const StackRequest& s : candidateStacks(notes)) stacks.push_back(probeStack(exe, s));
+  const std::vector<StackRequest> candidates = candidateStacks(notes);
+  // Each probe is a process that waits on its context: two at a time a core (29 compile targets
+  // alone took 24 s one after the other here).
+  stacks.resize(candidates.size());
+  std::atomic<std::size_t> next{0};
+  const unsigned workers = std::max(1u, 2 * std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < workers && w < candidates.size(); ++w)
+    pool.emplace_back([&] {
+      for (std::size_t i = next++; i < candidates.size(); i = next++) stacks[i] = probeStack(exe, candidates[i], 90, i);
+    });
+  for (std::thread& t : pool) t.join();
   if (json) {
     nlohmann::ordered_json list = nlohmann::ordered_json::array();
     for (const StackProbe& p : stacks) list.push_back(stackJson(p));
@@ -200,8 +219,12 @@ int infoAll(bool json) {
 int infoTarget(const std::string& name, const std::vector<std::string>& argv, bool json) {
   const CompileTarget& target = findTarget(name);
   enterTarget(target, argv);
-  const TargetContext tc = openTargetContext(target);
-  nlohmann::ordered_json doc = targetInfoJson(tc);
+  nlohmann::ordered_json doc;
+  if (target.api == CompileApi::gl) {
+    doc = targetInfoJson(openTargetContext(target));
+  } else {
+    doc = vulkanTargetInfoJson(openVulkanTarget(target));
+  }
   doc["schema_version"] = kInfoSchemaVersion;
   doc["texbench_version"] = TEXBENCH_VERSION;
   if (json) {

@@ -36,19 +36,19 @@ std::vector<StackRequest> candidateStacks(std::vector<std::string>& notes) {
     notes.push_back(std::string("EGL devices could not be listed: ") + e.what());
   }
   for (GalliumDriver driver : galliumDrivers()) out.push_back({Backend::osmesa, std::nullopt, driver, ""});
-  // The GPU compilers the drm-shim reaches, as compile-only stacks (each probed under the shim).
-  try {
-    findDrmShim();
-    for (const CompileTarget& t : compileTargets()) out.push_back({Backend::egl, std::nullopt, std::nullopt, std::string(t.name)});
-  } catch (const EnvironmentError& e) {
-    notes.push_back(std::string("compile targets: ") + e.what());
-  }
+  // The GPU compilers reached without their GPU, and this machine's own GPU through its Vulkan
+  // driver, as compile-only stacks: each probed in its process, so one whose shim or driver is
+  // missing is listed with the reason.
+  for (const CompileTarget& t : compileTargets()) out.push_back({Backend::egl, std::nullopt, std::nullopt, std::string(t.name)});
+  out.push_back({Backend::egl, std::nullopt, std::nullopt, std::string(deviceTarget().name)});
   return out;
 }
 
-StackProbe probeStack(const std::string& exe, const StackRequest& stack, double timeout_s) {
+StackProbe probeStack(const std::string& exe, const StackRequest& stack, double timeout_s, std::size_t tag) {
   StackProbe p{stack, stackFlags(stack), "", false, "", {}};
-  const std::string base = (fs::temp_directory_path() / ("texbench-stack-" + std::to_string(getpid()) + "-")).string();
+  // Probes run side by side (infoAll): each its own files, told apart by the caller's tag.
+  const std::string base = (fs::temp_directory_path() / ("texbench-stack-" + std::to_string(getpid()) + "-" +
+                                                         std::to_string(tag) + "-")).string();
   const std::string out_path = base + "out.json", err_path = base + "err.log";
   std::vector<std::string> argv{exe, "info"};
   for (std::string& f : stackArgs(stack)) argv.push_back(std::move(f));

@@ -2,6 +2,7 @@
 // Every context texbench can make on this machine (`texbench info --all`): the candidates
 // (each EGL device, OSMesa with each Gallium driver), each probed by a child `texbench info`,
 // because a process holds one context for life and Mesa reads GALLIUM_DRIVER once.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ std::vector<StackRequest> candidateStacks(std::vector<std::string>& notes);
 
 // Runs `exe info FLAGS --json` with a deadline; a child that fails, crashes or hangs is an
 // unavailable stack with its reason, never an exception.
-StackProbe probeStack(const std::string& exe, const StackRequest& stack, double timeout_s = 90);
+// `tag` tells apart the files of probes run at once (their index).
+StackProbe probeStack(const std::string& exe, const StackRequest& stack, double timeout_s = 90, std::size_t tag = 0);
 
 }  // namespace texbench

@@ -63,6 +63,7 @@ std::string compileGateText(const CompileComparison& c, const CompileGateContext
         << ", targets " << ctx.targets << ", threshold " << th << ")\n\n";
   }
   verdictList(out, c, "hurt", markdown);
+  verdictList(out, c, "gone", markdown);
   verdictList(out, c, "helped", markdown);
   for (const std::string& n : c.notes) out << (markdown ? "- " : "note: ") << n << '\n';
   if (!c.notes.empty()) out << '\n';

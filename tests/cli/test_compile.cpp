@@ -219,14 +219,110 @@ TEST_F(Compile, InfoAllListsEveryTargetAsACompileOnlyStack) {
   const CommandResult r = compileExe({"info", "--all", "--json"}, {}, 180);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::vector<std::string> targets;
+  std::set<std::string> vendors;
   const nlohmann::json doc = nlohmann::json::parse(r.out);
   for (const auto& s : doc["stacks"])
     if (s.value("compile_only", false)) {
-      EXPECT_TRUE(s.value("available", false)) << s.dump();
-      EXPECT_EQ(s["flags"], "--target " + s["target"].get<std::string>());
-      targets.push_back(s["target"]);
+      const std::string target = s["target"];
+      EXPECT_EQ(s["flags"], "--target " + target);
+      // This machine has no GPU of its own: `device` is listed with the reason, every other answers.
+      if (target != "device") {
+        EXPECT_TRUE(s.value("available", false)) << s.dump();
+        vendors.insert(s.value("gpu_vendor", ""));
+      }
+      targets.push_back(target);
     }
-  EXPECT_EQ(targets, (std::vector<std::string>{"ivb", "hsw", "bdw", "skl", "icl", "tgl", "dg2"}));
+  EXPECT_EQ(targets, (std::vector<std::string>{"ivb", "hsw", "bdw", "skl", "icl", "tgl", "dg2", "g80", "gt215", "gf100",
+                                               "gk104", "gk110", "gm107", "gm204", "gp104", "gv100", "tu102", "tahiti",
+                                               "bonaire", "polaris10", "vega10", "navi10", "navi21", "gfx1100", "anv-hsw",
+                                               "anv-skl", "anv-tgl", "anv-dg2", "device"}));
+  EXPECT_EQ(vendors, (std::set<std::string>{"intel", "nvidia", "amd"}));
+}
+
+// Every maker's compiler on relief's three forms: NVIDIA's (nouveau, Tesla to Turing), AMD's (RADV,
+// GCN 1 to RDNA 3), Intel's through GL and through Vulkan; the same bytes twice; the uniform-bound
+// loop the smaller program on every target, and the claims saying so per vendor.
+TEST_F(Compile, EveryVendorsCompilerOnReliefTheSameBytesTwice) {
+  ASSERT_EQ(compileRelief(path("a"), "all").exit_code, 0);
+  ASSERT_EQ(compileRelief(path("b"), "all").exit_code, 0);
+  const std::string a = slurp(path("a") + "/compile.csv");
+  EXPECT_EQ(a, slurp(path("b") + "/compile.csv"));
+  std::map<std::string, std::map<std::string, int>> smallest;  // target -> form -> fragment instructions
+  std::map<std::string, std::string> vendor;
+  for (const auto& row : rows(path("a"))) {
+    EXPECT_NE(row.at("status"), "failed") << row.at("target") << ": " << row.at("note");
+    if (row.at("stage") != "fragment" || row.at("status") != "ok") continue;
+    vendor[row.at("target")] = row.at("vendor");
+    const int inst = std::stoi(row.at("instructions"));
+    int& have = smallest[row.at("target")][row.at("form")];
+    have = have == 0 ? inst : std::min(have, inst);  // the narrowest program is the smallest
+    if (row.at("vendor") == "amd") {
+      EXPECT_FALSE(row.at("throughput").empty());
+      EXPECT_FALSE(row.at("occupancy").empty());
+      EXPECT_FALSE(row.at("registers").empty());
+    }
+    if (row.at("vendor") == "nvidia") EXPECT_FALSE(row.at("registers").empty());
+  }
+  EXPECT_EQ(smallest.size(), 28u);
+  for (const auto& [target, forms] : smallest) {
+    ASSERT_TRUE(forms.count("uniform") && forms.count("unrolled")) << target;
+    EXPECT_LT(forms.at("uniform"), forms.at("unrolled")) << target;
+  }
+  const nlohmann::json compiled = readJson(path("a") + "/compile.json");
+  bool verbatim = false;
+  for (const auto& row : compiled["rows"])
+    if (row.value("vendor", "") == "amd" && row.contains("compiler_stats"))
+      verbatim = verbatim || row["compiler_stats"].contains("Inverse Throughput");
+  EXPECT_TRUE(verbatim) << "RADV's own statistics kept in compile.json";
+  const CommandResult claims = compileExe({"claims", path("a"), "--format", "json"});
+  ASSERT_EQ(claims.exit_code, 0) << claims.err;
+  std::set<std::string> smaller_on;
+  const nlohmann::json judged = nlohmann::json::parse(claims.out);
+  for (const auto& c : judged["claims"])
+    if (c["question"] == "a uniform-bound loop costs more instructions than the unrolled form") {
+      EXPECT_EQ(c["verdict"], "does not hold") << c.dump();
+      smaller_on.insert(c["vendor"].get<std::string>());
+    }
+  EXPECT_EQ(smaller_on, (std::set<std::string>{"intel", "nvidia", "amd"}));
+}
+
+// The compile gate on a real shader change, for every maker: relief's fragment shader given 48
+// more sines in a --shaders copy (18 moved Intel's estimate for the uniform form by 0.99%, under
+// the gate's 1%: the estimate counts the march's texture latency ten times over). Each vendor's own figure (Intel's cycles, AMD's throughput,
+// NVIDIA's instructions) rises on relief's programs and on no other technique's.
+TEST_F(Compile, TheGateFlagsAReliefChangeOnEveryVendorAndNothingElse) {
+  const std::string shaders = path("shaders");
+  fs::copy(std::string(TEXBENCH_SOURCE_DIR) + "/shaders", shaders, fs::copy_options::recursive);
+  const std::string frag = shaders + "/techniques/relief/relief.frag";
+  std::string text = slurp(frag);
+  const std::string last = "  frag_color = countedOr(vec4(shadeFound(uv, dx, dy, V, L, lit), 1.0));";
+  ASSERT_NE(text.find(last), std::string::npos) << "relief.frag's last line moved: update this test";
+  text.replace(text.find(last), last.size(),
+               "  vec3 shaded = shadeFound(uv, dx, dy, V, L, lit);\n"
+               "  for (int k = 0; k < 16; ++k) shaded = sin(shaded * 1.0001 + 0.5);\n"
+               "  frag_color = countedOr(vec4(shaded, 1.0));");
+  std::ofstream(frag) << text;
+  const std::vector<std::string> args{"compile", "--suite", "quick", "--filter", "^(relief|pom|steep):",
+                                      "--targets", "tgl,tu102,g80,navi21,tahiti,anv-tgl", "--quiet"};
+  std::vector<std::string> base = args, current = args;
+  base.insert(base.end(), {"--out", path("base")});
+  current.insert(current.end(), {"--shaders", shaders, "--out", path("current")});
+  ASSERT_EQ(compileExe(base, {}, 120).exit_code, 0);
+  ASSERT_EQ(compileExe(current, {}, 120).exit_code, 0);
+  const CommandResult r = compileExe({"compare", path("base"), path("current"), "--format", "json"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  std::set<std::string> hurt_on;
+  for (const auto& v : j["configs"]) {
+    const std::string name = v["name"];
+    if (name.rfind("relief:", 0) == 0) {
+      EXPECT_EQ(v["verdict"], "hurt") << v.dump();
+      hurt_on.insert(v["target"].get<std::string>());
+    } else {
+      EXPECT_EQ(v["verdict"], "unchanged") << v.dump();
+    }
+  }
+  EXPECT_EQ(hurt_on, (std::set<std::string>{"tgl", "tu102", "g80", "navi21", "tahiti", "anv-tgl"}));
 }
 
 TEST_F(Compile, RunAbAndRenderRefuseACompileOnlyStack) {
