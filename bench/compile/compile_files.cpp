@@ -183,12 +183,13 @@ std::string compileTargetList(const nlohmann::json& meta) {
 }
 
 void readCompilerStats(const std::string& json_path, std::vector<CompileRow>& rows) {
-  const nlohmann::json doc = readJsonObject(json_path, "not a whole compile run");
+  // Ordered: the compiler's statistics stay in the order the driver gave them.
+  const nlohmann::ordered_json doc = readJsonObject(json_path, "not a whole compile run");
   const auto list = doc.find("rows");
   if (list == doc.end() || !list->is_array() || list->size() != rows.size())
     throw UsageError(json_path + " does not hold the rows of compile.csv beside it");
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const nlohmann::json& j = (*list)[i];
+    const nlohmann::ordered_json& j = (*list)[i];
     if (!j.is_object() || j.value("name", "") != rows[i].name || j.value("target", "") != rows[i].target)
       throw UsageError(json_path + ": row " + std::to_string(i + 1) + " is not compile.csv's row " + std::to_string(i + 1));
     const auto own = j.find("compiler_stats");

@@ -20,17 +20,22 @@ def ladder(data, technique):
 
 
 def against_steps(data, stat, ylabel):
-    techniques = [t for t in dict.fromkeys(r["technique"] for r in data.fragment8()) if ladder(data, t)]
+    techniques = [t for t in dict.fromkeys(r["technique"] for r in data.fragment8()) if ladder(data, t)
+                  and any(p[1].get(stat) is not None for ps in ladder(data, t).values() for p in ps)]
     if not techniques:
         return None
     cols = min(2, len(techniques))
     rows_high = (len(techniques) + cols - 1) // cols
     fig, axes = plt.subplots(rows_high, cols, figsize=(WIDTH, 3.2 * rows_high + 0.8), dpi=DPI, squeeze=False)
-    fig.suptitle(f"{ylabel} of the unrolled fragment program (SIMD8) against the linear step budget", fontsize=12)
+    fig.suptitle(f"{ylabel} of the unrolled fragment program (Intel SIMD8, AMD's wave, NVIDIA's) against the linear "
+                 "step budget", fontsize=11)
     palette = colours(data.target_names or ["t"])
     for i, technique in enumerate(techniques):
         ax = axes[i // cols][i % cols]
         for target, points in ladder(data, technique).items():
+            points = [p for p in points if p[1].get(stat) is not None]  # cycles: Intel's alone
+            if not points:
+                continue
             xs = [p[0] for p in points]
             ys = [p[1][stat] for p in points]
             ax.plot(xs, ys, "o-", label=target, color=palette.get(target), markersize=3)
@@ -60,7 +65,8 @@ def cycles(data):
 
 def estimate(data):
     """Estimated cycles per pixel (a model) per technique and target, beside the CPU's ns/fragment."""
-    rows = [e for e in data.estimates if e["simd"] == "8"]
+    # Intel's SIMD8 rows: the one unit (cycles) a bar chart can put side by side.
+    rows = [e for e in data.estimates if e["simd"] == "8" and e.get("est_cycles_per_pixel") is not None]
     if not rows:
         return None
     per = defaultdict(dict)  # technique -> target -> mean estimate over its configs
@@ -91,6 +97,6 @@ def estimate(data):
 
 CHARTS = [
     ("compile_instructions", "Instructions against the step budget, per target", instructions),
-    ("compile_cycles", "Estimated cycles against the step budget, per target", cycles),
-    ("compile_estimate", "Estimated cycles per pixel, beside the CPU renderer's cost", estimate),
+    ("compile_cycles", "Estimated cycles against the step budget, per Intel target", cycles),
+    ("compile_estimate", "Estimated cycles per pixel on Intel's targets, beside the CPU renderer's cost", estimate),
 ]
