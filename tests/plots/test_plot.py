@@ -118,16 +118,20 @@ class Plot(unittest.TestCase):
         for stem in COMPILE_PLOTS:
             self.assertGreater(os.path.getsize(os.path.join(out, stem + ".png")), 10000, stem)
             self.assertIn(f'src="{stem}.png"', page)
-        for section in ("targets", "claims", "programs", "steps", "estimate", "plots"):
+        for section in ("gpus", "targets", "claims", "programs", "steps", "estimate", "plots"):
             self.assertIn(f'<h2 id="{section}">', page)
+        # The page opens with the technique x GPU table, targets grouped by maker.
+        self.assertLess(page.index('<h2 id="gpus">'), page.index('<h2 id="targets">'))
+        for vendor in ("intel", "nvidia", "amd"):
+            self.assertRegex(page, f'<th colspan="[0-9]+">{vendor}</th>')
         self.assertIn("A model, not a measurement", page)
         self.assertIn("not frame times", page)
         self.assertIn("10 iterations", page)
         with open(os.path.join(COMPILE_STEPS, "meta.json")) as f:
             for t in json.load(f)["targets"]:
                 self.assertIn(f"<td>{t['pci_id']}</td>", page)
-        # The claims are texbench's (texbench claims), one row per target and question.
-        self.assertEqual(page.count("the compiler unrolls a const-bound loop"), 7)
+        # The claims are texbench's (texbench claims), one row per target and question: 28 targets.
+        self.assertEqual(page.count("the compiler unrolls a const-bound loop"), 28)
 
     def test_compile_gate_page(self):
         current = os.path.join(self.tmp, "current")
