@@ -46,6 +46,7 @@ struct CompileOptions {
   std::string size = "512x512";
   int jobs = 0;  // 0: one a core
   std::string steps_from;  // a timing run with --count-steps: estimate.csv
+  std::string targets_from;  // a compile run whose targets to compile (the gate's other side)
   bool list = false;
   bool quiet = false;
   std::string worker_target;  // hidden: this process is one target's child
@@ -196,7 +197,16 @@ int compileCommand(const CompileOptions& o) {
   const TechniqueCatalog catalog = loadCatalog(o.folders, o.shaders);
   const std::vector<ConfigSpec> configs = selection(o, catalog);
   const std::vector<StepsTaken> taken = o.steps_from.empty() ? std::vector<StepsTaken>{} : stepsTaken(o.steps_from);
-  const std::vector<const CompileTarget*> asked = parseTargets(o.targets);
+  std::string target_list = o.targets;
+  if (!o.targets_from.empty()) {
+    if (!isCompileRun(o.targets_from))
+      throw UsageError("--targets-from " + o.targets_from + " is not a compile run (it has no compile.csv)");
+    std::string names = compileTargetList(readCompileMeta(o.targets_from));
+    if (names.empty()) throw UsageError("--targets-from " + o.targets_from + "/meta.json names no targets");
+    for (char& c : names) c = c == ' ' ? ',' : c;
+    target_list = names;  // every one named: one this build does not know is refused by name
+  }
+  const std::vector<const CompileTarget*> asked = parseTargets(target_list);
   settingsOf(o, "");  // a bad --size is refused before anything starts
   if (o.jobs < 0 || o.jobs > 64) throw UsageError("--jobs " + std::to_string(o.jobs) + " is not in 0..64 (0: one a core)");
   if (o.list) {
@@ -204,7 +214,7 @@ int compileCommand(const CompileOptions& o) {
     return 0;
   }
   std::vector<TargetOutcome> unavailable;
-  const std::vector<const CompileTarget*> targets = availableTargets(asked, o.targets, unavailable);
+  const std::vector<const CompileTarget*> targets = availableTargets(asked, target_list, unavailable);
   DrmShim shim;  // the Intel shim's Mesa names the drivers' Mesa (every driver here is one Mesa)
   try {
     shim = findDrmShim("intel");
@@ -290,6 +300,10 @@ std::function<int()> addCompileCommand(CLI::App& app, std::vector<std::string> a
   cmd->add_option("--targets", o->targets,
                   "Comma list of targets (Intel ivb..dg2 and anv-hsw..anv-dg2, NVIDIA g80..tu102, AMD tahiti..gfx1100, "
                   "device: this machine's GPU) and groups (intel, nvidia, amd, gl, vulkan, all; default all)");
+  cmd->add_option("--targets-from", o->targets_from,
+                  "Compile the targets another compile run compiled (its meta.json): the same set on both sides "
+                  "of a compile gate, whatever each build's 'all' is")
+      ->excludes(cmd->get_option("--targets"));
   cmd->add_option("--out", o->out, "The compile directory (default reports/compile/<UTC timestamp>; new or empty)");
   cmd->add_option("--filter", o->filter, "Only the configs whose name matches this regex (groups kept whole)");
   cmd->add_option("--size", o->size, "The frame drawn to compile the variant the driver uses (default 512x512)");
