@@ -384,6 +384,11 @@ TEST(VulkanRows, RadvStatisticsOntoTheCommonColumns) {
   for (ExecutableStat& s : spilled.stats)
     if (s.name == "Spilled SGPRs" || s.name == "Spilled VGPRs") s.value = s.name == "Spilled SGPRs" ? 3 : 4;
   EXPECT_EQ(executableStats(spilled, "amd")->spills, 7);  // both register files
+  // The fuzzer's finding (finding-38-statistic-overflow): counts no program has (1e19 spilled
+  // registers twice) overflowed the sum. They are left out of the columns, kept in compiler_stats.
+  for (ExecutableStat& s : spilled.stats)
+    if (s.name == "Spilled SGPRs" || s.name == "Spilled VGPRs") s.value = 1e19;
+  EXPECT_FALSE(executableStats(spilled, "amd")->has(Stat::spills));
 }
 
 TEST(VulkanRows, AnvStatisticsAndAnotherDriversByTheirWords) {

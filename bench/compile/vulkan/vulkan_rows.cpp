@@ -75,7 +75,10 @@ std::optional<ShaderStats> executableStats(const Executable& e, const std::strin
   st.simd = static_cast<int>(e.subgroup_size);
   for (const ExecutableStat& s : e.stats) {
     const std::optional<Stat> k = statOf(s.name, vendor);
-    if (!k || !std::isfinite(s.value) || s.value < 0) continue;
+    // A count past 2^50 is no program's (and would overflow once two are added): kept verbatim in
+    // compiler_stats, left out of the columns. The fuzzer found a 1e19 that did.
+    constexpr double kLargest = 1125899906842624.0;  // 2^50
+    if (!k || !std::isfinite(s.value) || s.value < 0 || s.value > kLargest) continue;
     const auto v = static_cast<std::int64_t>(std::llround(s.value));
     // Figures a driver splits (AMD's spilled SGPRs and VGPRs) add up; the first of any other wins.
     if (st.has(*k) && *k != Stat::spills) continue;
