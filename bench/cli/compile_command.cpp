@@ -20,6 +20,7 @@
 #include "compile/step_costs.hpp"
 #include "compile/target_context.hpp"
 #include "compile/targets.hpp"
+#include "compile/vulkan/vk_device.hpp"
 #include "compile/vulkan/vulkan_target.hpp"
 #include "compile/vulkan/vulkan_worker.hpp"
 #include "core/atomic_file.hpp"
@@ -178,6 +179,9 @@ std::vector<const CompileTarget*> availableTargets(const std::vector<const Compi
   for (const CompileTarget* t : asked) {
     try {
       targetEnvironment(*t);  // its shim and ICD are found, or it says which is missing
+      // This machine's GPU: whether Vulkan lists one is known only by asking it (what the
+      // child would be refused with, said before anything is written).
+      if (t->name == deviceTarget().name) VulkanDevice probe(DeviceChoice{"", true});
       out.push_back(t);
     } catch (const EnvironmentError& e) {
       if (namedInList(list, t->name)) throw;

@@ -338,6 +338,25 @@ TEST_F(Compile, BadTargetsAndAMissingShimAreRefused) {
   expectUsageError(compileExe({"compile", "--targets", "tgl", "--out", path("b")}, {{"TEXBENCH_DRM_SHIM", path("none.so")}}),
                    "scripts/drm-shim");
   EXPECT_FALSE(fs::exists(path("b")));
+  // This machine's own GPU: none here, so `device` is refused naming what Vulkan lists (on a
+  // machine with a GPU it compiles).
+  const CommandResult device = compileExe({"compile", "--filter", "^relief:form=uniform", "--targets", "device",
+                                           "--out", path("d"), "--quiet"});
+  if (device.exit_code != 0) {
+    expectUsageError(device, "no Vulkan device that is a GPU");
+    EXPECT_FALSE(fs::exists(path("d")));
+  }
+  expectUsageError(compileExe({"compile", "--targets-from", path("none"), "--out", path("e")}), "not a compile run");
+}
+
+// The gate's two sides: the current build compiles what the base compiled, read from its meta.json.
+TEST_F(Compile, TargetsFromAnotherCompileRun) {
+  ASSERT_EQ(compileRelief(path("a"), "tgl,tu102,navi21").exit_code, 0);
+  const CommandResult r = compileExe({"compile", "--suite", "quick", "--filter", "^relief", "--targets-from", path("a"),
+                                      "--out", path("b"), "--quiet"}, {}, 120);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(slurp(path("a") + "/compile.csv"), slurp(path("b") + "/compile.csv"));
+  EXPECT_EQ(compileExe({"compare", path("a"), path("b")}).exit_code, 0);
 }
 
 TEST_F(Compile, ADeviceThatExecutesNothingIsAnErrorNotAHang) {
