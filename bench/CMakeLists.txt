@@ -165,6 +165,13 @@ target_link_libraries(texbench_core
   PRIVATE Vulkan::Vulkan PkgConfig::SPIRV_CROSS_C ${TEXBENCH_GLSLANG_LIBRARIES}
           OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO PkgConfig::RE2 tinyobjloader::tinyobjloader Threads::Threads
           nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus SQLite::SQLite3)
+# glslang's static libraries are built without RTTI, so UBSan's vptr check (which reads a
+# polymorphic object's typeinfo) cannot link against its classes: off for the one file that
+# holds them, built apart from the unity batches so the others keep it.
+if(TEXBENCH_SANITIZE)
+  set_source_files_properties(compile/vulkan/spirv_build.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
+                              COMPILE_OPTIONS "-fno-sanitize=vptr")
+endif()
 # -Wno-missing-field-initializers: plain data is built with designated initialisers that leave
 # the fields they do not use at their defaults on purpose, which GCC 12 warns of anyway.
 target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

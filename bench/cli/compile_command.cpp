@@ -241,6 +241,11 @@ int compileCommand(const CompileOptions& o) {
     std::cerr << "compile: " << configs.size() << " configs for " << targets.size() << " targets, " << launch.jobs
               << " at a time\n";
   std::vector<TargetOutcome> outcomes = launchTargets(launch);
+  // The drivers' Mesa: the shim's where there is one, else the first target's own (a run of AMD's
+  // targets alone has no shim; a GPU's own driver is not Mesa's and does not count).
+  std::string mesa_version = shim.mesa_version;
+  for (const TargetOutcome& t : outcomes)
+    if (mesa_version.empty() && t.ok && t.target != deviceTarget().name) mesa_version = t.meta.value("mesa_version", "");
   std::vector<std::string> order;
   for (const ConfigSpec& c : configs) order.push_back(c.name);
   const std::vector<CompileRow> rows = joinTargets(outcomes, order);
@@ -255,7 +260,7 @@ int compileCommand(const CompileOptions& o) {
                                  {"configs", configs.size()},
                                  {"techniques", techniquesMeta(catalog, configs)},
                                  {"shaders", o.shaders.empty() ? "built-in" : o.shaders},
-                                 {"mesa_version", shim.mesa_version},
+                                 {"mesa_version", mesa_version},
                                  {"drm_shim",
                                   {{"library", shim.library},
                                    {"mesa_version", shim.mesa_version},

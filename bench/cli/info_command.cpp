@@ -198,7 +198,14 @@ int infoAll(bool json) {
   std::vector<std::thread> pool;
   for (unsigned w = 0; w < workers && w < candidates.size(); ++w)
     pool.emplace_back([&] {
-      for (std::size_t i = next++; i < candidates.size(); i = next++) stacks[i] = probeStack(exe, candidates[i], 90, i);
+      for (std::size_t i = next++; i < candidates.size(); i = next++) {
+        // An exception must not leave a thread (std::terminate): the stack says why instead.
+        try {
+          stacks[i] = probeStack(exe, candidates[i], 90, i);
+        } catch (const std::exception& e) {
+          stacks[i] = StackProbe{candidates[i], stackFlags(candidates[i]), "", false, oneLine(e.what()), {}};
+        }
+      }
     });
   for (std::thread& t : pool) t.join();
   if (json) {

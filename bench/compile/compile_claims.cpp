@@ -70,10 +70,12 @@ std::vector<CompileClaim> judgeCompileClaims(const std::vector<CompileRow>& rows
   std::map<Key, Forms> programs;
   std::vector<std::string> targets;
   std::map<std::string, std::string> vendors;
-  for (const CompileRow& r : rows) {
+  const std::vector<bool> primary = primaryPrograms(rows);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const CompileRow& r = rows[i];
     if (std::find(targets.begin(), targets.end(), r.target) == targets.end()) targets.push_back(r.target);
     vendors.try_emplace(r.target, r.vendor.empty() ? "intel" : r.vendor);
-    if (r.stage != "fragment" || r.pass != 0 || r.linear_steps <= 0 || !isPrimaryProgram(r, rows)) continue;
+    if (r.stage != "fragment" || r.pass != 0 || r.linear_steps <= 0 || !primary[i]) continue;
     programs[{r.target, r.technique, {r.linear_steps, r.binary_steps}}].by_form.try_emplace(r.form, &r);
   }
   std::vector<CompileClaim> out;
@@ -140,7 +142,8 @@ std::vector<CompileClaim> judgeCompileClaims(const std::vector<CompileRow>& rows
       add(costQuestion(vendor), verdictOf(cost_yes, cost_n),
           cost_fig.empty() ? "no uniform and unrolled pair compiled" : "uniform/unrolled: " + cost_fig);
     else
-      add(costQuestion(vendor), "cannot tell", "nouveau's compiler gives no cost estimate: its figure is the instruction count");
+      add(costQuestion(vendor), "cannot tell",
+          "this compiler gives no cost estimate texbench reads (nouveau: none): its figure is the instruction count");
     int const_yes = 0, const_n = 0;
     std::string const_fig;
     for (const auto& [tech, cf] : consts) {

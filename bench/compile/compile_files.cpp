@@ -1,6 +1,7 @@
 #include "compile/compile_files.hpp"
 
 #include <array>
+#include <cctype>
 #include <charconv>
 #include <filesystem>
 
@@ -39,6 +40,15 @@ int readInt(const CsvTable& t, std::size_t row, const std::string& col) {
 constexpr std::array<Stat, kStatCount> kStatColumns{Stat::instructions, Stat::loops,      Stat::cycles,    Stat::spills,
                                                     Stat::fills,        Stat::sends,      Stat::registers, Stat::code_bytes,
                                                     Stat::occupancy,    Stat::latency,    Stat::throughput};
+
+// What `texbench compile` writes as a vendor: a maker it knows, or a GPU's PCI vendor id.
+bool knownVendor(const std::string& v) {
+  if (v == "intel" || v == "nvidia" || v == "amd") return true;
+  if (v.size() != 6 || v.rfind("0x", 0) != 0) return false;
+  for (std::size_t i = 2; i < v.size(); ++i)
+    if (!std::isxdigit(static_cast<unsigned char>(v[i]))) return false;
+  return true;
+}
 
 // Schema 1's files (Intel alone) have no vendor and none of the later figures: read as Intel's,
 // those figures empty.
@@ -95,7 +105,12 @@ nlohmann::ordered_json compileJson(const std::vector<CompileRow>& rows, const nl
         if (r.stats.has(k)) j[std::string(statName(k))] = r.stats.get(k);
     if (!r.compiler_stats.empty()) {
       nlohmann::ordered_json own = nlohmann::ordered_json::object();
-      for (const auto& [k, v] : r.compiler_stats) own[k] = v;
+      // A name a driver gives twice keeps both: the later as "name (2)", never over the first.
+      for (const auto& [k, v] : r.compiler_stats) {
+        std::string key = k;
+        for (int n = 2; own.contains(key); ++n) key = k + " (" + std::to_string(n) + ")";
+        own[key] = v;
+      }
       j["compiler_stats"] = std::move(own);
     }
     list.push_back(std::move(j));
@@ -105,8 +120,11 @@ nlohmann::ordered_json compileJson(const std::vector<CompileRow>& rows, const nl
 
 std::vector<CompileRow> readCompileCsv(const std::string& path) {
   const CsvTable t = readCsv(path);
-  // Every column present, or the file is named; a schema-1 file may lack the later ones.
-  const bool schema_one = !t.has("vendor");
+  // Every column present, or the file is named. A schema-1 file has none of the later ones; a
+  // file with some of them is a damaged schema-2 file, refused naming the first one it lacks.
+  bool any_later = false;
+  for (const std::string& c : compileColumns()) any_later = any_later || (schemaOneColumn(c) && t.has(c));
+  const bool schema_one = !any_later;
   for (const std::string& c : compileColumns())
     if (!(schema_one && schemaOneColumn(c))) t.column(c);
   std::vector<CompileRow> rows;
@@ -121,6 +139,9 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
     r.binary_steps = readInt(t, i, "binary_steps");
     r.target = f[t.column("target")];
     r.vendor = schema_one ? "intel" : f[t.column("vendor")];
+    if (!knownVendor(r.vendor))
+      throw UsageError(path + ":" + std::to_string(t.lines[i]) + ": vendor " + quoteValue(r.vendor) +
+                       " is not intel, nvidia, amd or a PCI vendor id (0x10de)");
     r.pass = readInt(t, i, "pass");
     r.stage = f[t.column("stage")];
     r.simd = f[t.column("simd")];

@@ -50,6 +50,12 @@ void judge(const ProgramDelta& d, const CompileGateOptions& o, std::vector<std::
     helped.push_back(where(d) + " compiled now");
     return;
   }
+  // The compiler no longer says what it made of a program it reported before: judged as lost, not
+  // passed in silence.
+  if (b.status == CompileStatus::ok && c.status == CompileStatus::unreported) {
+    hurt.push_back(where(d) + " no longer reported (" + c.note + ")");
+    return;
+  }
   if (!b.has_stats || !c.has_stats) return;
   // Each vendor's own figure (vendor_cost.hpp): Intel's cycles, AMD's throughput, NVIDIA's instructions.
   const CostFigure figure = costFigure(b.vendor.empty() ? "intel" : b.vendor);
@@ -129,12 +135,26 @@ CompileComparison compareCompileRuns(const std::vector<CompileRow>& base, const 
     verdicts[ck] = v;
   }
   std::map<ConfigKey, std::vector<std::string>> hurt, helped;
+  std::set<ProgramKey> primary;  // the base's primary programs, found in one pass
+  const std::vector<bool> is_primary = primaryPrograms(base);
+  for (std::size_t i = 0; i < base.size(); ++i)
+    if (is_primary[i]) primary.insert(keyOf(base[i]));
   for (const ProgramDelta& d : out.programs) {
     const ConfigKey ck{d.name, d.target};
+    // A program the baseline compiled and the current run, which still has the config, no longer
+    // has: a width a Vulkan driver stopped making (it writes no dropped row), or a stage gone.
+    if (d.in_base && !d.in_current && d.base.status == CompileStatus::ok && in_current.count(ck)) {
+      hurt[ck].push_back(where(d) + " no longer compiled");
+      continue;
+    }
+    if (!d.in_base && d.in_current && d.current.status == CompileStatus::ok && in_base.count(ck)) {
+      helped[ck].push_back(where(d) + " compiled now");
+      continue;
+    }
     if (!d.in_base || !d.in_current) continue;
     judge(d, o, hurt[ck], helped[ck]);
     const Stat cost = costFigure(d.base.vendor.empty() ? "intel" : d.base.vendor).stat;
-    if (d.stage == "fragment" && d.pass == 0 && isPrimaryProgram(d.base, base) && d.current.has_stats &&
+    if (d.stage == "fragment" && d.pass == 0 && primary.count(keyOf(d.base)) && d.current.has_stats &&
         d.base.stats.get(cost) > 0 && d.current.stats.has(cost))
       verdicts[ck].cycles_ratio = static_cast<double>(d.current.stats.get(cost)) / static_cast<double>(d.base.stats.get(cost));
   }

@@ -73,8 +73,10 @@ CompileRow stageRow(const CompiledConfig& config, const std::string& target, con
                     ShaderStage stage);
 
 // The program that stands for a (config, target, pass, stage) where a compiler made several:
-// the narrowest width compiled (Intel's SIMD8, which every Intel target has), so that claims and
-// the gate compare one program per stage on every vendor. Whether `row` is it, given every row.
+// the narrowest width compiled (Intel's SIMD8, which every Intel target has; the first of two
+// alike), so that claims and the gate compare one program per stage on every vendor: a flag per
+// row, in one pass. isPrimaryProgram asks it of one row (a copy is matched by its key and width).
+std::vector<bool> primaryPrograms(const std::vector<CompileRow>& rows);
 bool isPrimaryProgram(const CompileRow& row, const std::vector<CompileRow>& rows);
 
 }  // namespace texbench

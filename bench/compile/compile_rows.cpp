@@ -4,6 +4,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <tuple>
 
 #include "core/errors.hpp"
 
@@ -99,13 +100,31 @@ CompileRow stageRow(const CompiledConfig& c, const std::string& target, const st
   return r;
 }
 
+std::vector<bool> primaryPrograms(const std::vector<CompileRow>& rows) {
+  // One pass: the narrowest width a (config, target, pass, stage) compiled, the first of equals;
+  // vec4 (Gen7's vertex back end) counts as the widest, so a real width stands for its stage.
+  const auto width = [](const CompileRow& r) { return r.stats.simd == kVec4 ? 1 << 20 : r.stats.simd; };
+  std::map<std::tuple<std::string, std::string, int, std::string>, std::size_t> best;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const CompileRow& r = rows[i];
+    if (r.status != CompileStatus::ok || !r.has_stats) continue;
+    auto [it, fresh] = best.try_emplace({r.name, r.target, r.pass, r.stage}, i);
+    if (!fresh && width(r) < width(rows[it->second])) it->second = i;
+  }
+  std::vector<bool> out(rows.size(), false);
+  for (const auto& [key, i] : best) out[i] = true;
+  return out;
+}
+
 bool isPrimaryProgram(const CompileRow& row, const std::vector<CompileRow>& rows) {
-  if (row.status != CompileStatus::ok || !row.has_stats) return false;
-  for (const CompileRow& o : rows)
-    if (&o != &row && o.status == CompileStatus::ok && o.has_stats && o.name == row.name && o.target == row.target &&
-        o.pass == row.pass && o.stage == row.stage && o.stats.simd != kVec4 && o.stats.simd < row.stats.simd)
-      return false;
-  return true;
+  const std::vector<bool> primary = primaryPrograms(rows);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const CompileRow& r = rows[i];
+    if (&r == &row) return primary[i];
+    if (primary[i] && r.name == row.name && r.target == row.target && r.pass == row.pass && r.stage == row.stage)
+      return r.simd == row.simd && row.status == CompileStatus::ok && row.has_stats;
+  }
+  return false;
 }
 
 std::string_view compileStatusName(CompileStatus s) {

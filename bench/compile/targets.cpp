@@ -204,6 +204,11 @@ DrmShim findDrmShim(std::string_view kind) {
   const std::string version = installedDriverVersion();
   const fs::path wanted = root / version / file;
   if (!root.empty() && !version.empty() && fs::is_regular_file(wanted, ec)) return readShim(wanted);
+  // This version's build left the shim out and said why: that, not another version's library.
+  if (std::string why = readText(root / version / (std::string(kind) + "-unavailable.txt")); !version.empty() && !why.empty()) {
+    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+    throw EnvironmentError("no drm-shim for Mesa's " + how + " (the last build: " + why + "); " + kHowToBuild);
+  }
   // Another version's build is still worth naming: the check against the driver says what differs.
   if (!root.empty() && fs::is_directory(root, ec)) {
     for (const fs::directory_entry& e : fs::directory_iterator(root, ec)) {

@@ -522,6 +522,61 @@ TEST(CompileGate, EachVendorJudgedByItsOwnFigure) {
   for (const StatTotals& t : compareCompileRuns(nv, grown, {}).totals) EXPECT_NE(t.stat, "cycles");
 }
 
+TEST(CompileGate, AWidthAVulkanDriverStopsMakingOrAProgramNoLongerReportedHurts) {
+  // ANV writes no dropped row: a SIMD16 program present in the baseline and absent now is hurt.
+  const std::vector<CompileRow> base{program("a", "unrolled", 10, 5, "8", 400, 10000), program("a", "unrolled", 10, 5, "16", 600, 12000)};
+  const std::vector<CompileRow> current{base[0]};
+  const CompileComparison c = compareCompileRuns(base, current, {});
+  EXPECT_TRUE(c.failed());
+  EXPECT_EQ(c.configs.at(0).reasons.at(0), "fragment SIMD16 no longer compiled");
+  EXPECT_EQ(compareCompileRuns(current, base, {}).configs.at(0).verdict, "helped");  // the width back
+  std::vector<CompileRow> silent = base;
+  silent[1].status = CompileStatus::unreported;
+  silent[1].has_stats = false;
+  silent[1].note = "the compiler reported no program for this stage";
+  EXPECT_TRUE(compareCompileRuns(base, silent, {}).failed());
+}
+
+TEST(CompileFiles, ADamagedSchemaTwoFileAndAnUnknownVendorAreRefused) {
+  const std::string path = (std::filesystem::temp_directory_path() / "texbench-compile-damaged.csv").string();
+  std::vector<CompileRow> rows = vulkanPassRows(CompiledConfig{"r", "relief", "uniform", 10, 5, {{ShaderStage::fragment}}},
+                                                "navi21", "amd", 0, {navi21Fragment()});
+  // The vendor column cut out of a schema-2 file: the later figures betray it.
+  std::string text = compileCsv(rows);
+  const auto cut = [](std::string line) {
+    std::vector<std::string> f;
+    std::size_t at = 0;
+    while (at <= line.size()) {
+      const std::size_t comma = std::min(line.find(',', at), line.size());
+      f.push_back(line.substr(at, comma - at));
+      at = comma + 1;
+    }
+    f.erase(f.begin() + 6);  // vendor
+    std::string out;
+    for (const std::string& x : f) out += (out.empty() ? "" : ",") + x;
+    return out;
+  };
+  const std::size_t nl = text.find('\n');
+  std::ofstream(path) << cut(text.substr(0, nl)) << "\n" << cut(text.substr(nl + 1, text.size() - nl - 2)) << "\n";
+  EXPECT_THROW(readCompileCsv(path), UsageError);
+  rows[0].vendor = "amdd";
+  std::ofstream(path) << compileCsv(rows);
+  try {
+    readCompileCsv(path);
+    ADD_FAILURE() << "took vendor amdd";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("vendor 'amdd'"), std::string::npos) << e.what();
+  }
+  rows[0].vendor = "0x10de";  // a GPU's own driver, named by its PCI vendor id
+  std::ofstream(path) << compileCsv(rows);
+  EXPECT_EQ(readCompileCsv(path).at(0).vendor, "0x10de");
+  std::filesystem::remove(path);
+  // A statistic a driver names twice keeps both in compile.json.
+  rows[0].compiler_stats = {{"VGPRs", "24"}, {"VGPRs", "32"}};
+  const auto j = compileJson(rows, nlohmann::ordered_json::object());
+  EXPECT_EQ(j["rows"][0]["compiler_stats"]["VGPRs (2)"], "32");
+}
+
 TEST(CompileClaims, AmdAsksOccupancyAndNouveauHasNoEstimate) {
   const auto amdRow = [](const std::string& form, std::int64_t inst, std::int64_t tp, std::int64_t waves) {
     std::vector<CompileRow> r = vulkanPassRows(CompiledConfig{form, "relief", form, 10, 5, {{ShaderStage::fragment}}},

@@ -133,8 +133,9 @@ PipelineLayout pipelineLayout(VkDevice device, const std::vector<SetLayout>& set
   return {device, layout};
 }
 
-// The GL target's formats: RGBA8 colour (OffscreenTarget), depth (GL's 24 bits; D32 is the depth
-// format every Vulkan device renders to, and depth's format does not reach the shaders).
+// The GL target's formats: RGBA8 colour (OffscreenTarget), depth (GL's 24 bits; D32_SFLOAT here,
+// which RADV and ANV render to, and Vulkan guarantees it or X8_D24; nothing of the depth format
+// reaches the shaders, and pipeline creation does not check the attachment's support).
 RenderPass renderPass(VkDevice device) {
   std::array<VkAttachmentDescription, 2> attachments{};
   attachments[0] = {0, VK_FORMAT_R8G8B8A8_UNORM, VK_SAMPLE_COUNT_1_BIT, VK_ATTACHMENT_LOAD_OP_CLEAR,

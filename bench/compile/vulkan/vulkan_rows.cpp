@@ -89,7 +89,8 @@ std::optional<ShaderStats> executableStats(const Executable& e, const std::strin
 }
 
 std::vector<CompileRow> vulkanPassRows(const CompiledConfig& c, const std::string& target, const std::string& vendor,
-                                       int pass, const std::vector<Executable>& executables) {
+                                       int pass, const std::vector<Executable>& executables, const std::string& dialect) {
+  const std::string& names = dialect.empty() ? vendor : dialect;
   std::vector<CompileRow> rows;
   const std::vector<ShaderStage>& stages = c.pass_stages.at(static_cast<std::size_t>(pass));
   for (ShaderStage stage : stages) {
@@ -109,7 +110,7 @@ std::vector<CompileRow> vulkanPassRows(const CompiledConfig& c, const std::strin
       // hasvk's Gen7 vertex programs are vec4 (SIMD4x2); its name says so, its subgroup size does not.
       const bool vec4 = e.name.find("vec4") != std::string::npos;
       r.simd = vec4 ? simdName(kVec4) : e.subgroup_size > 0 ? std::to_string(e.subgroup_size) : "";
-      if (const std::optional<ShaderStats> st = executableStats(e, vendor); st && !r.simd.empty()) {
+      if (const std::optional<ShaderStats> st = executableStats(e, names); st && !r.simd.empty()) {
         r.has_stats = true;
         r.stats = *st;
         r.stats.stage = stage;

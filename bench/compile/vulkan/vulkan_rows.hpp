@@ -19,7 +19,10 @@ namespace texbench {
 // statistic gives an instruction count.
 std::optional<ShaderStats> executableStats(const Executable& e, const std::string& vendor);
 
+// `dialect` names whose statistic names to read ("amd": RADV's, "intel": ANV's, anything else:
+// by their words); "" reads the vendor's (a GPU's own driver is not RADV because its maker is AMD).
 std::vector<CompileRow> vulkanPassRows(const CompiledConfig& config, const std::string& target, const std::string& vendor,
-                                       int pass, const std::vector<Executable>& executables);
+                                       int pass, const std::vector<Executable>& executables,
+                                       const std::string& dialect = "");
 
 }  // namespace texbench

@@ -27,14 +27,27 @@ VulkanTarget openVulkanTarget(const CompileTarget& target) {
   VulkanTarget t;
   t.target = &target;
   const bool own_gpu = target.name == deviceTarget().name;
-  if (!target.shim.empty()) t.drm_shim = findDrmShim(target.shim).library;
+  DrmShim shim;
+  if (!target.shim.empty()) {
+    shim = findDrmShim(target.shim);
+    t.drm_shim = shim.library;
+  }
   t.device = std::make_unique<VulkanDevice>(DeviceChoice{std::string(target.renderer_tag), own_gpu});
   const VulkanDeviceInfo& info = t.device->info();
   t.vendor = own_gpu ? vendorOfPciId(info.vendor_id) : std::string(target.vendor);
   t.mesa_version = mesaVersionOf(info.driver_info);
+  // By the driver, not the maker: AMDVLK on an AMD GPU does not name its statistics as RADV does.
+  t.dialect = info.driver_name == "radv" ? "amd"
+              : info.driver_name.find("Intel open-source Mesa") != std::string::npos ? "intel"
+                                                                                    : "other";
   if (!own_gpu && t.mesa_version.empty())
     throw EnvironmentError(std::string(target.name) + " answered with " + info.name + " (" + info.driver_info +
                            "), which is not Mesa's " + std::string(target.driver));
+  // ANV on the Intel shim: the shim and the driver must be one Mesa, as for iris.
+  if (!shim.mesa_version.empty() && shim.mesa_version != t.mesa_version)
+    throw EnvironmentError("the drm-shim at " + shim.library + " was built from Mesa " + shim.mesa_version +
+                           ", but " + std::string(target.driver) + " is Mesa " + t.mesa_version +
+                           "; rebuild it with scripts/drm-shim");
   return t;
 }
 

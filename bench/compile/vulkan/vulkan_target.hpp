@@ -15,6 +15,7 @@ struct VulkanTarget {
   const CompileTarget* target = nullptr;
   std::unique_ptr<VulkanDevice> device;
   std::string vendor;        // compile.csv's: the target's, or for `device` its GPU's maker
+  std::string dialect;       // whose statistic names its driver uses: "amd" (RADV), "intel" (ANV), "" (by words)
   std::string mesa_version;  // "" for a driver that is not Mesa's
   std::string drm_shim;      // the shim's library, for ANV; ""
 };

@@ -25,7 +25,7 @@ std::vector<CompileRow> compileOne(const VulkanTarget& target, const GlslangProc
     const PipelineInterface interface = reflectProgram(spirv);
     const PassState state{plan.blend, pass == 0, plan.patches, s.width, s.height};
     const std::vector<Executable> executables = compilePass(*target.device, spirv, interface, state);
-    for (CompileRow& r : vulkanPassRows(described, name, target.vendor, static_cast<int>(pass), executables))
+    for (CompileRow& r : vulkanPassRows(described, name, target.vendor, static_cast<int>(pass), executables, target.dialect))
       rows.push_back(std::move(r));
   }
   return rows;
