@@ -239,6 +239,13 @@ std::string mesaIcdFile(std::string_view driver) {
 
 std::vector<std::pair<std::string, std::string>> targetEnvironment(const CompileTarget& target) {
   std::vector<std::pair<std::string, std::string>> env;
+#ifdef __SANITIZE_ADDRESS__
+  // Measured: under AddressSanitizer nouveau on its shim never returns from context creation (a
+  // probe spun for ten minutes), where Intel's answers as Skylake (refused below, by its name).
+  if (target.shim == "nouveau")
+    throw EnvironmentError("the nouveau drm-shim does not run under AddressSanitizer (its driver never returns); "
+                           "use a build without sanitizers (scripts/build release)");
+#endif
   if (!target.shim.empty()) {
     const DrmShim shim = findDrmShim(target.shim);
     std::string preload = shim.library;
