@@ -241,10 +241,13 @@ std::vector<std::pair<std::string, std::string>> targetEnvironment(const Compile
   std::vector<std::pair<std::string, std::string>> env;
 #ifdef __SANITIZE_ADDRESS__
   // Measured: under AddressSanitizer nouveau on its shim never returns from context creation (a
-  // probe spun for ten minutes), where Intel's answers as Skylake (refused below, by its name).
-  if (target.shim == "nouveau")
-    throw EnvironmentError("the nouveau drm-shim does not run under AddressSanitizer (its driver never returns); "
-                           "use a build without sanitizers (scripts/build release)");
+  // probe spun for ten minutes), and the Intel shim does not read its platform (every target
+  // answers as Skylake, which openTargetContext would refuse by name after a context's cost).
+  // Refused at once; RADV's null device has no shim and runs.
+  if (!target.shim.empty())
+    throw EnvironmentError("the " + std::string(target.shim) + " drm-shim does not work under AddressSanitizer (" +
+                           (target.shim == "nouveau" ? "its driver never returns" : "every platform answers as Skylake") +
+                           "); use a build without sanitizers (scripts/build release)");
 #endif
   if (!target.shim.empty()) {
     const DrmShim shim = findDrmShim(target.shim);
