@@ -95,6 +95,13 @@ std::string readText(const fs::path& p) {
   return fs::is_regular_file(p, ec) ? readInputFile(p.string(), kMaxJsonBytes) : std::string();
 }
 
+// The reason scripts/drm-shim wrote to a file, its line end cut ("" where there is none).
+std::string reasonIn(const fs::path& p) {
+  std::string why = readText(p);
+  while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+  return why;
+}
+
 fs::path cacheRoot() {
   if (const char* d = std::getenv("TEXBENCH_CACHE_DIR"); d && *d) return fs::path(d) / "drm-shim";
   if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return fs::path(d) / "texbench" / "drm-shim";
@@ -205,10 +212,9 @@ DrmShim findDrmShim(std::string_view kind) {
   const fs::path wanted = root / version / file;
   if (!root.empty() && !version.empty() && fs::is_regular_file(wanted, ec)) return readShim(wanted);
   // This version's build left the shim out and said why: that, not another version's library.
-  if (std::string why = readText(root / version / (std::string(kind) + "-unavailable.txt")); !version.empty() && !why.empty()) {
-    while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+  if (const std::string why = reasonIn(root / version / (std::string(kind) + "-unavailable.txt"));
+      !version.empty() && !why.empty())
     throw EnvironmentError("no drm-shim for Mesa's " + how + " (the last build: " + why + "); " + kHowToBuild);
-  }
   // Another version's build is still worth naming: the check against the driver says what differs.
   if (!root.empty() && fs::is_directory(root, ec)) {
     for (const fs::directory_entry& e : fs::directory_iterator(root, ec)) {
@@ -216,9 +222,7 @@ DrmShim findDrmShim(std::string_view kind) {
       if (fs::is_regular_file(lib, ec)) return readShim(lib);
     }
   }
-  std::string why = readText(root / "unavailable.txt");
-  if (why.empty() && kind != "intel") why = readText(root / version / (std::string(kind) + "-unavailable.txt"));
-  while (!why.empty() && (why.back() == '\n' || why.back() == ' ')) why.pop_back();
+  const std::string why = reasonIn(root / "unavailable.txt");
   throw EnvironmentError("no drm-shim for Mesa's " + how + " in " + (root.empty() ? "$HOME/.cache" : root.string()) +
                          (why.empty() ? "" : " (the last build: " + why + ")") + "; " + kHowToBuild);
 }
