@@ -81,9 +81,7 @@ std::vector<CompileRow> compileConfigs(Context& context, const GlCapabilities& c
       rows.push_back(configFailureRow(described, target, CompileStatus::skipped, oneLine(e.what()), vendor));
     } catch (const std::exception& e) {
       // The compiler's first error line: what a reader needs, without the whole log.
-      std::string first = e.what();
-      first = first.substr(0, first.find('\n'));
-      rows.push_back(configFailureRow(described, target, CompileStatus::failed, oneLine(first), vendor));
+      rows.push_back(configFailureRow(described, target, CompileStatus::failed, firstLineOf(e.what()), vendor));
     }
     context.debugLog()->takeCompilerNotes();
     context.debugLog()->takeErrors();

@@ -2,6 +2,8 @@
 
 namespace texbench {
 
+std::string firstLineOf(const std::string& text) { return oneLine(text.substr(0, text.find('\n'))); }
+
 std::string oneLine(const std::string& text) {
   std::string out;
   out.reserve(text.size());

@@ -45,6 +45,8 @@ struct ShaderError : GlError {
 
 // Joins the lines of a multi-line text with "; " so that it fits the one-line error rule.
 std::string oneLine(const std::string& text);
+// The first line of a text (a compiler's log: its first error is what a reader needs).
+std::string firstLineOf(const std::string& text);
 
 // Where the first byte that does not begin a UTF-8 character is (npos: the text is UTF-8), and
 // the length of the character at text[i] (0: none starts there). Reports are JSON, which holds

@@ -10,8 +10,6 @@
 namespace texbench {
 namespace {
 
-std::string firstLine(const std::string& text) { return oneLine(text.substr(0, text.find('\n'))); }
-
 // One config's passes, each through glslang, reflection and the driver, in drawing order.
 std::vector<CompileRow> compileOne(const VulkanTarget& target, const GlslangProcess& glslang, const TechniqueInfo& t,
                                    const TechniqueConfig& c, const CompiledConfig& described, const CompileSettings& s) {
@@ -53,7 +51,7 @@ std::vector<CompileRow> compileConfigsVulkan(const VulkanTarget& target, const T
     } catch (const EnvironmentError& e) {
       rows.push_back(configFailureRow(described, name, CompileStatus::skipped, oneLine(e.what()), target.vendor));
     } catch (const std::exception& e) {
-      rows.push_back(configFailureRow(described, name, CompileStatus::failed, firstLine(e.what()), target.vendor));
+      rows.push_back(configFailureRow(described, name, CompileStatus::failed, firstLineOf(e.what()), target.vendor));
     }
   }
   return rows;
