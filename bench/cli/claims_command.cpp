@@ -33,7 +33,7 @@ int claims(const ClaimsOptions& o) {
   for (const std::string& dir : o.runs) {
     if (!isCompileRun(dir)) continue;
     ++compile_runs;
-    for (CompileRow& r : readCompileCsv(dir + "/" + kCompileCsv)) compiled.push_back(std::move(r));
+    for (CompileRow& r : readCompileRun(dir).rows) compiled.push_back(std::move(r));
   }
   if (compile_runs > 0 && compile_runs < o.runs.size())
     throw UsageError("claims takes timing runs or compile runs, not both at once");

@@ -72,10 +72,17 @@ std::map<std::string, double> imageDifferences(const RunData& base, const RunDat
 // compiled them (Mesa, targets) unless --allow-mismatch, and where only one is a compile run.
 int compareCompile(const CompareOptions& o, const std::string& base_dir, const std::string& current_dir) {
   const bool b = isCompileRun(base_dir), c = isCompileRun(current_dir);
-  if (b != c)
-    throw UsageError((b ? base_dir : current_dir) + " is a compile run (compile.csv) and " + (b ? current_dir : base_dir) +
+  if (b != c) {
+    const std::string& other = b ? current_dir : base_dir;
+    std::error_code ec;
+    if (!fs::exists(fs::symlink_status(fs::path(other) / "results.csv", ec)))
+      throw UsageError((b ? base_dir : current_dir) + " is a compile run (compile.csv) and " + other +
+                       " holds neither compile.csv nor results.csv: give two compile runs' directories");
+    throw UsageError((b ? base_dir : current_dir) + " is a compile run (compile.csv) and " + other +
                      " a timing run (results.csv): compare two compile runs or two timing runs");
-  const nlohmann::json bm = readCompileMeta(base_dir), cm = readCompileMeta(current_dir);
+  }
+  const CompileRun base = readCompileRun(base_dir), current = readCompileRun(current_dir);
+  const nlohmann::json &bm = base.meta, &cm = current.meta;
   const std::string bmesa = bm.value("mesa_version", std::string()), cmesa = cm.value("mesa_version", std::string());
   const std::string bt = compileTargetList(bm), ct = compileTargetList(cm);
   if (!o.allow_mismatch && bmesa != cmesa)
@@ -87,7 +94,7 @@ int compareCompile(const CompareOptions& o, const std::string& base_dir, const s
   CompileGateOptions go;
   go.threshold = (o.threshold_given ? o.threshold_pct : 1.0) / 100;
   const CompileComparison cmp =
-      compareCompileRuns(readCompileCsv(base_dir + "/" + kCompileCsv), readCompileCsv(current_dir + "/" + kCompileCsv), go);
+      compareCompileRuns(base.rows, current.rows, go);
   const CompileGateContext ctx{base_dir, current_dir, cmesa, ct, go.threshold};
   if (o.format == "json")
     std::cout << jsonText(compileGateJson(cmp, ctx)) << '\n';

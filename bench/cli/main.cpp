@@ -42,6 +42,22 @@ bool isCommand(const CLI::App& app, const std::string& word) {
                      [&word](const CLI::App* sub) { return sub->check_name(word); });
 }
 
+// The first option or argument of the parsed command given as '' ("" when none). An empty
+// value is never meant as the default: `--db ''` would be SQLite's temporary database, deleted on
+// close, `--shaders ''` the built-ins, `--commit ''` the build's own commit (issue 42). Refused
+// here for every command at once, before any is run, rather than by each option in turn.
+std::string emptyValue(const CLI::App& app) {
+  for (const CLI::App* sub : app.get_subcommands()) {
+    for (const CLI::Option* opt : sub->get_options()) {
+      if (opt->get_type_size_max() == 0 || opt->count() == 0) continue;  // a flag takes no value
+      for (const std::string& v : opt->results())
+        if (v.empty()) return opt->nonpositional() ? opt->get_name() : sub->get_name() + "'s " + opt->get_name();
+    }
+    if (std::string inner = emptyValue(*sub); !inner.empty()) return inner;
+  }
+  return {};
+}
+
 int run(int argc, char** argv) {
   CLI::App app{"texbench: what does a texture-mapping technique cost, and is it worth it?"};
   app.set_version_flag("--version", "texbench " TEXBENCH_VERSION);
@@ -88,6 +104,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return fail(ExitCode::bad_input, oneLine(e.what()) + "; see 'texbench --help'");
   }
+  if (const std::string name = emptyValue(app); !name.empty())
+    return fail(ExitCode::bad_input, name + " is given an empty value; give one, or leave it out for its default");
   for (const auto& command : commands) {
     const int rc = command();
     if (rc >= 0) return rc;

@@ -4,7 +4,10 @@
 #include <cctype>
 #include <charconv>
 #include <filesystem>
+#include <map>
+#include <tuple>
 
+#include "compile/targets.hpp"
 #include "core/errors.hpp"
 #include "report/json_input.hpp"
 #include "report/csv.hpp"
@@ -48,6 +51,34 @@ bool knownVendor(const std::string& v) {
   for (std::size_t i = 2; i < v.size(); ++i)
     if (!std::isxdigit(static_cast<unsigned char>(v[i]))) return false;
   return true;
+}
+
+// A row's identity: one config's one stage of one pass, at one width, on one target.
+using RowKeys = std::map<std::tuple<std::string, std::string, int, std::string, std::string>, std::size_t>;
+
+// What only texbench's own rows hold, beyond each field's form (issue 42: a file of every row
+// twice, a target no texbench has, an ok row without figures or a row without a name was read
+// and judged as if it were whole).
+void checkRow(const CompileRow& r, const CsvTable& t, std::size_t i, RowKeys& seen) {
+  const std::string at = t.path + ":" + std::to_string(t.lines[i]) + ": ";
+  if (r.name.empty()) throw UsageError(at + "a row with no config name");
+  if (r.technique.empty()) throw UsageError(at + "config " + quoteValue(r.name) + " has no technique");
+  const CompileTarget* target = nullptr;
+  try {
+    target = &findTarget(r.target);
+  } catch (const UsageError&) {
+    throw UsageError(at + "target " + quoteValue(r.target) +
+                     " is not one texbench compiles for (`texbench info --all` lists them)");
+  }
+  if (!target->vendor.empty() && target->vendor != r.vendor)
+    throw UsageError(at + "target " + r.target + " is " + std::string(target->vendor) + "'s, not " + quoteValue(r.vendor));
+  if (r.status == CompileStatus::ok && !r.has_stats)
+    throw UsageError(at + "an ok row with no instructions (a program its compiler did not report is 'unreported')");
+  const auto [it, fresh] = seen.try_emplace(std::make_tuple(r.name, r.target, r.pass, r.stage, r.simd), i);
+  if (!fresh)
+    throw UsageError(at + "the row of " + quoteValue(r.name) + " on " + r.target + " (pass " + std::to_string(r.pass) +
+                     ", " + (r.stage.empty() ? "no stage" : r.stage) + ", " + (r.simd.empty() ? "no width" : r.simd) +
+                     ") again, first at line " + std::to_string(t.lines[it->second]));
 }
 
 // Schema 1's files (Intel alone) have no vendor and none of the later figures: read as Intel's,
@@ -129,6 +160,7 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
     if (!(schema_one && schemaOneColumn(c))) t.column(c);
   std::vector<CompileRow> rows;
   rows.reserve(t.rows.size());
+  RowKeys seen;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const auto& f = t.rows[i];
     CompileRow r;
@@ -172,6 +204,7 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
     } else if (r.has_stats) {
       r.stats.simd = kVec4;
     }
+    checkRow(r, t, i, seen);
     rows.push_back(std::move(r));
   }
   return rows;
@@ -183,6 +216,20 @@ nlohmann::json readCompileMeta(const std::string& dir) {
   if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec)))
     throw UsageError(dir + " has compile.csv but no meta.json: not a whole compile run");
   const nlohmann::json meta = readJsonObject(path, "not a whole compile run");
+  // What it says it is: a finished compile run, of a schema this texbench reads.
+  if (const auto kind = meta.find("kind"); kind != meta.end() && *kind != "compile")
+    throw UsageError(path + " says kind " + quoteValue(kind->dump()) + ", not \"compile\": " + dir +
+                     " is not a compile run's directory");
+  if (const auto status = meta.find("status"); status != meta.end() && *status != "complete")
+    throw UsageError(path + " says status " + quoteValue(status->dump()) + ": " + dir +
+                     " is not a finished compile run; compile it again, whole");
+  if (const auto v = meta.find("schema_version"); v != meta.end()) {
+    if (!v->is_number_integer() || *v < 1)
+      throw UsageError(path + ": \"schema_version\" holds " + quoteValue(v->dump()) + ", not a schema number");
+    if (*v > kCompileSchemaVersion)
+      throw UsageError(path + " is of compile schema " + v->dump() + "; this texbench reads " +
+                       std::to_string(kCompileSchemaVersion) + " and older: use a newer texbench");
+  }
   // The fields the gate compares two runs by, of the type `texbench compile` writes.
   const auto it = meta.find("mesa_version");
   if (it != meta.end() && !it->is_string())
@@ -221,9 +268,19 @@ void readCompilerStats(const std::string& json_path, std::vector<CompileRow>& ro
   }
 }
 
+CompileRun readCompileRun(const std::string& dir) {
+  CompileRun run;
+  run.dir = dir;
+  run.meta = readCompileMeta(dir);
+  run.rows = readCompileCsv(dir + "/" + kCompileCsv);
+  return run;
+}
+
 bool isCompileRun(const std::string& dir) {
+  // Anything by that name: a FIFO or a directory called compile.csv is then named by the reader,
+  // not taken for the absence of one.
   std::error_code ec;
-  return std::filesystem::is_regular_file(std::filesystem::path(dir) / kCompileCsv, ec);
+  return std::filesystem::exists(std::filesystem::symlink_status(std::filesystem::path(dir) / kCompileCsv, ec));
 }
 
 }  // namespace texbench

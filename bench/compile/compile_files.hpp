@@ -34,12 +34,22 @@ std::vector<CompileRow> readCompileCsv(const std::string& path);
 void readCompilerStats(const std::string& json_path, std::vector<CompileRow>& rows);
 
 // DIR/meta.json of a compile run. Throws UsageError naming it when it is absent, not a regular
-// file (core/input_file.hpp), or not a JSON object.
+// file (core/input_file.hpp), not a JSON object, of another kind than "compile", of a status
+// other than "complete", or of a newer schema.
 nlohmann::json readCompileMeta(const std::string& dir);
 // The targets meta.json names, space-separated in its order ("" when it names none).
 std::string compileTargetList(const nlohmann::json& meta);
 
-// Whether a directory holds a compile run (its compile.csv), as `compare` and `plot` ask.
+// A compile run as every reader of one takes it (compare, claims, --targets-from): meta.json
+// checked (readCompileMeta) and compile.csv's rows (readCompileCsv). Throws UsageError, one line.
+struct CompileRun {
+  std::string dir;
+  nlohmann::json meta;
+  std::vector<CompileRow> rows;
+};
+CompileRun readCompileRun(const std::string& dir);
+
+// Whether a directory holds a compile run (anything named compile.csv), as `compare` and `plot` ask.
 bool isCompileRun(const std::string& dir);
 
 }  // namespace texbench

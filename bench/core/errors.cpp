@@ -1,5 +1,8 @@
 #include "core/errors.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 namespace texbench {
 
 std::string firstLineOf(const std::string& text) { return oneLine(text.substr(0, text.find('\n'))); }
@@ -81,6 +84,12 @@ std::size_t appendPrintable(std::string& out, std::string_view text, std::size_t
 }
 
 }  // namespace
+
+std::string numberText(double value, int digits) {
+  char buf[40];  // "-1.23456789012345e+308" at digits 17 is 23 characters
+  std::snprintf(buf, sizeof buf, "%.*g", std::clamp(digits, 1, 17), value);
+  return buf;
+}
 
 std::string quoteValue(std::string_view value, std::size_t cap) {
   std::string out = "'";

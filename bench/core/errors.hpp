@@ -60,6 +60,10 @@ std::size_t utf8Length(std::string_view text, std::size_t i);
 // are not UTF-8 are written as \xNN as well.
 std::string quoteValue(std::string_view value, std::size_t cap = 40);
 
+// A number as a message shows it: at most `digits` significant digits, an exponent where it is
+// large or small ("1e+308", not std::to_string's 309 digits), "nan" and "inf" as such.
+std::string numberText(double value, int digits = 6);
+
 // The whole message as printed: one line (oneLine), control characters escaped, at most `cap`
 // characters, the note that says it was cut included (a backstop for a message that quotes
 // something long unquoted). kMaxMessage is the whole line on stderr, "texbench: " included.

@@ -1,13 +1,15 @@
 #include "history/history_db.hpp"
 
 #include <sqlite3.h>
-#include <sys/stat.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <utility>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "report/machine.hpp"
 
 namespace texbench {
@@ -133,11 +135,86 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
+// Every column of every table as texbench writes it, checked in SQL on every open (one scan a
+// table): SQLite keeps whatever a hand edit puts in, and a reader that took text for a number, a
+// 7 for a flag or 'garbage' for a date would judge, draw or append on top of it (issue 42). The
+// C++ readers check the types again as they read; this is the check of the values.
+struct ColumnRule {
+  std::string column;
+  std::string valid;  // an SQL expression of the column, true when the value is one texbench writes
+  std::string what;   // what belongs there, for the message
+};
+struct TableRules {
+  std::string table;
+  std::string row;  // an SQL expression naming the row in the message
+  std::vector<ColumnRule> columns;
+};
+
+// SQL tests of one column: a finite number (SQLite reads 1e999 as infinity), a whole number from
+// `min`, text, a name, a flag, an ISO 8601 time (git's %cI, texbench's UTC), -1 for "unknown".
+std::string isNumber(const std::string& c) { return "(typeof(" + c + ") IN ('integer', 'real') AND abs(" + c + ") < 1e999)"; }
+std::string isCount(const std::string& c, int min) {
+  return "(typeof(" + c + ") = 'integer' AND " + c + " >= " + std::to_string(min) + ")";
+}
+std::string isText(const std::string& c) { return "(typeof(" + c + ") = 'text')"; }
+std::string isName(const std::string& c) { return "(" + isText(c) + " AND length(" + c + ") > 0)"; }
+std::string isFlag(const std::string& c) { return "(typeof(" + c + ") = 'integer' AND " + c + " IN (0, 1))"; }
+std::string isTime(const std::string& c) {
+  return "(" + isText(c) + " AND " + c + " GLOB '[0-9][0-9][0-9][0-9]-[01][0-9]-[0-3][0-9]T[0-2][0-9]:[0-5][0-9]:[0-6][0-9]*'" +
+         " AND julianday(" + c + ") IS NOT NULL)";
+}
+std::string isTimeOrEmpty(const std::string& c) { return "(" + isText(c) + " AND (" + c + " = '' OR " + isTime(c) + "))"; }
+std::string isUnknownOrAtLeastZero(const std::string& c) { return "(" + isNumber(c) + " AND (" + c + " = -1 OR " + c + " >= 0))"; }
+
+const std::vector<TableRules>& historyRules() {
+  static const std::vector<TableRules> rules = {
+      {"commits", "'commit ' || id",
+       {{"id", isName("id"), "a commit name"},
+        {"time", isTimeOrEmpty("time"), "an ISO 8601 time or ''"},
+        {"seq", isCount("seq", 1), "a whole number 1 or more"}}},
+      {"runs", "'run ' || run_id",
+       {{"run_id", isName("run_id"), "a run id"},
+        {"commit_id", isName("commit_id"), "a commit name"},
+        {"commit_given", isFlag("commit_given"), "0 or 1"},
+        {"date", isTimeOrEmpty("date"), "an ISO 8601 time or ''"},
+        {"host", isText("host"), "text"},
+        {"source", isText("source"), "text"},
+        {"texbench_version", isText("texbench_version"), "text"},
+        {"configs", isCount("configs", 0), "a whole number 0 or more"},
+        {"added", isTime("added"), "an ISO 8601 time"}}},
+      {"stacks", "'stack ' || id",
+       {{"key", "(" + isText("key") + " AND CASE WHEN json_valid(key) THEN json_type(key) = 'object' ELSE 0 END)", "a JSON object"},
+        {"label", isText("label"), "text"}}},
+      {"series", "'series ' || id",
+       {{"stack", isCount("stack", 1), "a stack's id"},
+        {"config", isName("config"), "a config name"},
+        {"technique", isName("technique"), "a technique name"}}},
+      {"points", "'run ' || run || ', series ' || series",
+       {{"run", isCount("run", 1), "a run's id"},
+        {"series", isCount("series", 1), "a series' id"},
+        {"median_ms", "(" + isNumber("median_ms") + " AND median_ms > 0)", "a time in ms above 0"},
+        {"ci_low_ms", "(" + isNumber("ci_low_ms") + " AND ci_low_ms > 0 AND ci_low_ms <= median_ms)",
+         "a time above 0 and at most the median"},
+        {"ci_high_ms", "(" + isNumber("ci_high_ms") + " AND ci_high_ms >= median_ms)", "a time at least the median"},
+        {"frames", isCount("frames", 0), "a whole number 0 or more"},
+        {"repetitions", isCount("repetitions", 1), "a whole number 1 or more"},
+        {"load_avg", isUnknownOrAtLeastZero("load_avg"), "a load 0 or more, or -1"},
+        {"other_cpu", isUnknownOrAtLeastZero("other_cpu"), "a share of cores 0 or more, or -1"},
+        {"busy", isFlag("busy"), "0 or 1"},
+        {"compile_ms", isUnknownOrAtLeastZero("compile_ms"), "a time 0 or more, or -1"},
+        {"program_bytes", isCount("program_bytes", -1), "a size 0 or more, or -1"},
+        {"technique_hash", isText("technique_hash"), "text"},
+        {"fragments", isUnknownOrAtLeastZero("fragments"), "a count 0 or more, or -1"},
+        {"steps_linear_mean", isUnknownOrAtLeastZero("steps_linear_mean"), "a mean 0 or more, or -1"}}},
+  };
+  return rules;
+}
+
 // A point's median and interval as texbench writes them: above 0, the median inside.
 void checkPoint(const std::string& path, double median_ms, double low_ms, double high_ms) {
   if (!(median_ms > 0 && low_ms > 0 && low_ms <= median_ms && high_ms >= median_ms))
-    throw UsageError(path + " is damaged: a point has median " + std::to_string(median_ms) + " ms and interval [" +
-                     std::to_string(low_ms) + ", " + std::to_string(high_ms) + "]; restore it from a copy");
+    throw UsageError(path + " is damaged: a point has median " + numberText(median_ms) + " ms and interval [" +
+                     numberText(low_ms) + ", " + numberText(high_ms) + "]; restore it from a copy");
 }
 
 void exec(sqlite3* db, const std::string& path, const char* sql, const char* doing) {
@@ -179,16 +256,66 @@ class Transaction {
   bool done_ = false;
 };
 
+// What SQLite may open: a regular file, or a new name in a directory there is. An empty name is
+// SQLite's temporary database, deleted on close (a history that keeps nothing); a device or a
+// FIFO is opened as a file and its journal written beside it (/dev/null-journal).
+void requireHistoryPath(const std::string& path, HistoryDb::Open mode) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw UsageError("--db is empty; give a history file, e.g. reports/history.sqlite");
+  std::error_code ec;
+  const fs::file_status own = fs::symlink_status(path, ec);
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::exists(st)) {
+    if (fs::is_directory(st)) throw UsageError("--db " + path + " is a directory; give a file, e.g. " + path + "/history.sqlite");
+    if (!fs::is_regular_file(st))
+      throw UsageError(path + " is a " + std::string(fileKind(st.type())) +
+                       ", not a history file; give a regular file or a new name");
+    return;
+  }
+  if (fs::is_symlink(own))
+    throw UsageError(path + " is a symbolic link to nothing; give the history file itself or a new name");
+  if (mode != HistoryDb::Open::create)
+    throw UsageError("no history at " + path + "; `texbench history add RUN --db " + path + "` makes one");
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec))
+    throw UsageError("no directory " + parent.string() + " to make the history " + path + " in; create it first");
+}
+
+// The first value of any table that texbench would not have written, named with its row, or
+// none: one query a table, the columns tested in order.
+void checkTables(sqlite3* db, const std::string& path) {
+  Transaction t(db, path, Transaction::Kind::read);
+  for (const TableRules& table : historyRules()) {
+    std::string which = "CASE", any;
+    for (const ColumnRule& c : table.columns) {
+      const std::string bad = "NOT coalesce(" + c.valid + ", 0)";
+      which += " WHEN " + bad + " THEN '" + c.column + "'";
+      any += (any.empty() ? "" : " OR ") + bad;
+    }
+    which += " END";
+    const std::string sql =
+        "SELECT " + which + ", coalesce(" + table.row + ", '?') FROM " + table.table + " WHERE " + any + " LIMIT 1";
+    Statement s(db, path, sql.c_str());
+    if (!s.step("checking its tables")) continue;
+    const std::string column = s.text(0);
+    const auto rule = std::find_if(table.columns.begin(), table.columns.end(),
+                                   [&](const ColumnRule& c) { return column == c.column; });
+    const std::string shown_sql = "SELECT CASE WHEN " + column + " IS NULL THEN 'NULL' ELSE CAST(" + column +
+                                  " AS TEXT) END FROM " + table.table + " WHERE " + which + " = '" + column + "' LIMIT 1";
+    Statement value(db, path, shown_sql.c_str());
+    const std::string shown = value.step("checking its tables") ? value.text(0) : "?";
+    throw UsageError(path + " is damaged: " + table.table + "." + column + " of " + s.text(1).substr(0, 80) +
+                     " holds " + quoteValue(shown, 40) + " where " + rule->what + " belongs; restore it from a copy");
+  }
+  t.commit();
+}
+
 }  // namespace
 
 void HistoryDb::Closer::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
 
 HistoryDb::HistoryDb(const std::string& path, Open mode) : path_(path) {
-  struct stat st{};
-  const bool exists = ::stat(path.c_str(), &st) == 0;
-  if (!exists && mode != Open::create)
-    throw UsageError("no history at " + path + "; `texbench history add RUN --db " + path + "` makes one");
-  if (exists && S_ISDIR(st.st_mode)) throw UsageError("--db " + path + " is a directory; give a file, e.g. " + path + "/history.sqlite");
+  requireHistoryPath(path, mode);
   const int flags = (mode == Open::read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE) |
                     (mode == Open::create ? SQLITE_OPEN_CREATE : 0);
   sqlite3* raw = nullptr;
@@ -226,6 +353,7 @@ HistoryDb::HistoryDb(const std::string& path, Open mode) : path_(path) {
     t.commit();
   }
   exec(raw, path, "PRAGMA foreign_keys=ON", "open");
+  checkTables(raw, path);
 }
 
 HistoryDb::HistoryDb(HistoryDb&&) noexcept = default;

@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 
+#include "core/errors.hpp"
 #include "core/fnv_hash.hpp"
 #include "timing/distributions.hpp"
 #include "report/machine.hpp"
@@ -15,7 +16,10 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// Fixed digits, as a reader compares times; a value too large for that (a hand-edited 1e308)
+// with an exponent, not cut off at the buffer's end.
 std::string fixed(double v, int digits) {
+  if (!(std::fabs(v) < 1e9)) return numberText(v);
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;

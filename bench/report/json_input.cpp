@@ -15,11 +15,19 @@ nlohmann::ordered_json readJsonObject(const std::string& path, const std::string
       throw UsageError(path + " nests values more than " + std::to_string(kMaxJsonDepth) + " levels deep; " + what);
     return true;
   };
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw UsageError(path + " is empty; " + what);
   nlohmann::ordered_json doc;
   try {
     doc = nlohmann::ordered_json::parse(text, bounded);
-  } catch (const nlohmann::json::exception& e) {
-    throw UsageError(path + " is not valid JSON: " + oneLine(e.what()) + "; " + what);
+  } catch (const nlohmann::json::parse_error& e) {
+    // The parser's own words without its "[json.exception.parse_error.101] parse error" tag:
+    // where, and what it met there.
+    std::string why = oneLine(e.what());
+    const std::size_t at = why.find(" at ");
+    if (why.starts_with("[json.exception.") && at != std::string::npos) why.erase(0, at + 1);
+    throw UsageError(path + " is not valid JSON (" + why + "); " + what);
+  } catch (const nlohmann::json::exception&) {
+    throw UsageError(path + " is not valid JSON; " + what);
   }
   if (!doc.is_object()) throw UsageError(path + " is not a JSON object; " + what);
   return doc;
