@@ -64,21 +64,22 @@ void buildFolderPasses(const TechniqueInfo& t, const std::vector<std::vector<Sha
     const std::string text = e.what();
     const std::size_t nl = text.find('\n');
     const std::string first = nl == std::string::npos ? text : text.substr(nl + 1, text.find('\n', nl + 1) - nl - 1);
-    throw UsageError(first + " (technique " + t.name + " from " + t.folder + ", " + what + ")");
+    throw UsageError(first + " (technique " + t.name + " from " + (t.builtIn() ? "the --shaders tree" : t.folder) + ", " +
+                     what + ")");
   }
 }
 
 }  // namespace
 
 void checkFolderProgram(const TechniqueInfo& t, const TechniqueConfig& c, const std::string& what) {
-  if (!t.builtIn()) buildFolderPasses(t, assembleTechnique(t, c), what);
+  if (!t.embedded) buildFolderPasses(t, assembleTechnique(t, c), what);
 }
 
 void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs, bool count_steps) {
   std::set<std::string> built;  // by the final sources' hash: a sweep of views builds once
   for (const ConfigSpec& spec : configs) {
     const TechniqueInfo& t = catalog.find(spec.technique);
-    if (t.builtIn()) continue;
+    if (t.embedded) continue;  // a --shaders tree's built-ins are GLSL from outside as a folder's is
     TechniqueConfig c = resolveTechnique(t, spec.request);
     // With --count-steps a march's counting program is built after the timed frames: it too.
     for (const bool counting : {false, true}) {

@@ -31,7 +31,8 @@ nlohmann::ordered_json techniquesMeta(const TechniqueCatalog& catalog, const std
 
 // Builds, on the current context, every distinct program the configs ask of a folder's
 // technique, before anything is measured: a compile error is the user's (exit 2), one line, the
-// driver's first diagnostic with the file and line in their folder. Built-ins are not rebuilt.
+// driver's first diagnostic with the file and line in their folder. The embedded built-ins are
+// not rebuilt; a --shaders tree's are, as GLSL from outside.
 // With `count_steps` (--count-steps), each march's step-counting program as well.
 void checkFolderPrograms(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs, bool count_steps);
 // One configuration's programs (nothing for a built-in); `what` says which, in the message.

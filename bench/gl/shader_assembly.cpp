@@ -52,6 +52,10 @@ Resolved resolve(const Assembly& a, std::string_view path, const std::string& wh
   if (const std::string why = badFileName(path); !why.empty()) throw UsageError(where + why);
   const auto it = a.own->files.find(path);
   if (it == a.own->files.end()) {
+    if (std::count(path.begin(), path.end(), '/') > kMaxShaderFolderDepth)
+      throw UsageError(where + "'" + std::string(path) + "' is nested deeper than the " +
+                       std::to_string(kMaxShaderFolderDepth) + " folders texbench reads of " + a.own->label +
+                       "; move it nearer the top");
     throw UsageError(where + "no file '" + std::string(path) + "' in " + a.own->label +
                      " (and only common/... names texbench's shared pieces)");
   }
@@ -59,6 +63,19 @@ Resolved resolve(const Assembly& a, std::string_view path, const std::string& wh
 }
 
 void append(Assembly& a, std::string_view path, const std::string& where, const std::vector<ShaderDefine>* defines);
+
+// A stage's first line: texbench's defines go after the #version line, which GLSL wants first (a
+// stage that starts otherwise, with a comment or a byte-order mark, would silently lose them),
+// and the version is one of desktop GLSL's from 3.30 (a GLSL ES "100" or a "9999" would be left
+// to the driver, which blames the first file it reads after the line).
+void checkVersionLine(const std::string& name, std::string_view line) {
+  if (!line.starts_with("#version"))
+    throw UsageError(name + ":1: a stage's first line must be its #version (texbench puts its defines after it)");
+  if (glslVersionOf(line) == 0)
+    throw UsageError(name + ":1: " + quoteValue(line, 60) +
+                     " is not a desktop GLSL version texbench runs: #version 330, 400, 410, 420, 430, 440, 450 or "
+                     "460, then core or compatibility");
+}
 
 // Handles one line; returns false when it was not an #include.
 bool include(Assembly& a, std::string_view line, const std::string& from, int from_index, int line_number) {
@@ -70,6 +87,11 @@ bool include(Assembly& a, std::string_view line, const std::string& from, int fr
   if (close == std::string_view::npos) {
     throw UsageError(where + "#include needs a \"path\": common/... or a file of the technique's own");
   }
+  // After the name, a comment at most: GLSL's #include takes one name, and text after it would
+  // be dropped here unread.
+  const std::string_view rest = trimmed(t.substr(close + 1));
+  if (!rest.empty() && !rest.starts_with("//"))
+    throw UsageError(where + "#include takes one \"path\" and nothing after it; " + quoteValue(rest) + " follows");
   const std::string target(t.substr(open + 1, close - open - 1));
   const Resolved r = resolve(a, target, where);
   if (std::find(a.active.begin(), a.active.end(), r.name) != a.active.end()) {
@@ -98,8 +120,7 @@ void append(Assembly& a, std::string_view path, const std::string& where, const 
     ++line_number;
     // texbench's defines go after the #version line, which GLSL wants first: a stage that starts
     // otherwise (a comment, a byte-order mark) would silently lose them.
-    if (defines && line_number == 1 && !trimmed(line).starts_with("#version"))
-      throw UsageError(r.name + ":1: a stage's first line must be its #version (texbench puts its defines after it)");
+    if (defines && line_number == 1) checkVersionLine(r.name, trimmed(line));
     if (include(a, line, r.name, index, line_number)) continue;
     a.text.append(line).append("\n");
     if (defines && line_number == 1) {
@@ -111,6 +132,19 @@ void append(Assembly& a, std::string_view path, const std::string& where, const 
 }
 
 }  // namespace
+
+int glslVersionOf(std::string_view line) {
+  std::string_view rest = trimmed(line);
+  if (!rest.starts_with("#version")) return 0;
+  rest = trimmed(rest.substr(8));
+  const std::size_t space = rest.find_first_of(" \t");
+  const std::string_view number = rest.substr(0, space);
+  const std::string_view profile = space == std::string_view::npos ? std::string_view() : trimmed(rest.substr(space));
+  constexpr std::string_view kVersions[] = {"330", "400", "410", "420", "430", "440", "450", "460"};
+  if (std::find(std::begin(kVersions), std::end(kVersions), number) == std::end(kVersions)) return 0;
+  if (!profile.empty() && profile != "core" && profile != "compatibility") return 0;
+  return (number[0] - '0') * 100 + (number[1] - '0') * 10;
+}
 
 std::string badFileName(std::string_view name) {
   const std::string quoted = "'" + std::string(name) + "'";

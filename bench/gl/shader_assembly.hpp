@@ -27,6 +27,14 @@ struct ShaderFiles {
   std::map<std::string, std::string, std::less<>> files;  // relative name (forward slashes) -> text
 };
 
+// How many folders deep texbench reads a technique folder or a --shaders tree: a file below
+// is not read, and an include of one says so.
+inline constexpr int kMaxShaderFolderDepth = 4;
+
+// The GLSL version of a stage's `#version N [core|compatibility]` line, 330 to 460 (400: GL 4.0);
+// 0 for anything else (not a #version line, GLSL ES's 100 or 300 es, a version GLSL lacks).
+int glslVersionOf(std::string_view line);
+
 // Why `name` cannot be a stage or include name ("" when it can): empty, absolute, with a
 // backslash, or with a `.` or `..` component.
 std::string badFileName(std::string_view name);

@@ -122,6 +122,19 @@ bool reservedDefine(std::string_view n) {
     if (n.starts_with(p)) return true;
   return n == "SHADOW" || n == "COUNT_STEPS" || n == "COUNT_STEP" || n == "COUNT_STEPS_ADD";
 }
+// Why a define's value cannot follow `#define NAME` on one line ("" when it can): a control
+// character (a NUL ends the string the driver reads), a comment that would swallow the stage's
+// next lines ("/*") or end one that is not there, a backslash that would join the next line.
+std::string badDefineValue(std::string_view v) {
+  if (std::any_of(v.begin(), v.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+    return "holds a control character; a define's value is one line of GLSL";
+  for (const std::string_view bad : {"/*", "*/", "//"})
+    if (v.find(bad) != std::string_view::npos)
+      return "holds a comment mark ('" + std::string(bad) + "'), which would comment out the stage's next lines";
+  if (v.find('\\') != std::string_view::npos) return "holds a backslash, which would join the stage's next line to it";
+  return {};
+}
+
 bool reservedUniform(std::string_view n) {
   for (const std::string_view u : {"u_model", "u_view_proj", "u_eye", "u_light_dir", "u_material", "u_world_per_uv",
                                    "u_albedo", "u_height", "u_normal_map", "u_emboss", "u_cone"})
@@ -154,8 +167,8 @@ unsigned parseMaps(const Reader& r, const toml::table& t) {
 }
 
 GlVersion parseVersion(const Reader& r, const toml::table& t) {
+  if (!t.get("min_gl")) return {3, 3};
   const std::string v = r.text(t, "min_gl", false, "");
-  if (v.empty()) return {3, 3};
   const bool ok = v.size() == 3 && std::isdigit(static_cast<unsigned char>(v[0])) && v[1] == '.' &&
                   std::isdigit(static_cast<unsigned char>(v[2]));
   const GlVersion g{ok ? v[0] - '0' : 0, ok ? v[2] - '0' : 0};
@@ -234,12 +247,12 @@ PassSpec parsePass(const Reader& r, const toml::table& p, const std::vector<Form
       if (reservedDefine(key.str()))
         r.failAt(key.source(), "define '" + std::string(key.str()) +
                                    "' is a macro texbench defines itself (loops, steps, SHADOW); choose another name");
-      std::string v;
-      if (value.is_string()) v = std::string(value.as_string()->get());
-      else if (value.is_integer()) v = std::to_string(value.as_integer()->get());
-      else r.fail(value, "define " + std::string(key.str()) + " must be a string or a whole number");
-      if (v.find_first_of("\r\n") != std::string::npos) r.fail(value, "define " + std::string(key.str()) + " spans lines");
-      s.defines.push_back({std::string(key.str()), v});
+      const std::string name(key.str());
+      if (!value.is_string()) r.fail(value, "define " + name + " must be a string in quotes, e.g. " + name + " = \"1\"");
+      const std::string v(value.as_string()->get());
+      if (const std::string why = badDefineValue(v); !why.empty())
+        r.fail(value, "define " + name + " = " + quoteValue(v) + " " + why);
+      s.defines.push_back({name, v});
     }
   }
   const std::string blend = r.text(p, "blend", false, "[[pass]]");
@@ -249,6 +262,8 @@ PassSpec parsePass(const Reader& r, const toml::table& p, const std::vector<Form
     r.fail(*p.get("blend"), "blend '" + blend + "' is not one of none, add, modulate2x");
   s.patches = r.flag(p, "patches");
   s.forms = parseForms(r, p, "forms");
+  if (p.get("forms") && s.forms.empty())
+    r.fail(*p.get("forms"), "the pass's forms is empty: name the forms it is drawn in, or leave the key out (every form)");
   for (const Form f : s.forms)
     if (std::find(technique_forms.begin(), technique_forms.end(), f) == technique_forms.end())
       r.fail(*p.get("forms"), "the pass draws in form '" + std::string(formName(f)) + "', which the technique's forms lack");
@@ -265,6 +280,13 @@ void checkWhole(const Reader& r, const toml::table& doc, const TechniqueInfo& t)
     const bool loop = f == Form::unrolled || f == Form::constant || f == Form::uniform || f == Form::dynamic;
     if (loop && !t.marches())
       r.fail(at("forms"), "form '" + std::string(formName(f)) + "' is a loop form: it needs a [march] with steps = N");
+    // A march is measured by its loop forms (unrolled against uniform-bound); 'none' or a pass
+    // form would draw it with no loop defined at all.
+    if (!loop && t.marches())
+      r.fail(at(doc.get("forms") ? "forms" : "march"),
+             std::string("a technique with a [march] has loop forms only: ") +
+                 (doc.get("forms") ? "not '" + std::string(formName(f)) + "'; " : "") +
+                 "forms = [\"uniform\", \"const\", \"unrolled\"] (and \"dynamic\" if it has one)");
   }
   if (t.forms.size() > 1 && std::find(t.forms.begin(), t.forms.end(), Form::none) != t.forms.end())
     r.fail(at("forms"), "form 'none' is for a technique with one form; drop it or the others");
@@ -395,7 +417,16 @@ void checkAgainstFiles(const TechniqueInfo& t, const std::string& where) {
     c.shadow = t.has_shadow;
     for (const ParamSpec& p : t.params) c.params.push_back({p.name, p.default_value});
     for (const PassPlan& plan : planPasses(t, c))
-      for (const std::string& stage : plan.stages) all += assembleShader(t.files.get(), stage, plan.defines).text;
+      for (const std::string& stage : plan.stages) {
+        const ShaderSource source = assembleShader(t.files.get(), stage, plan.defines);
+        // A stage of a later GLSL than min_gl says would be drawn on a context that cannot build it.
+        const int version = glslVersionOf(std::string_view(source.text).substr(0, source.text.find('\n')));
+        const GlVersion needs{version / 100, version / 10 % 10};
+        if (t.min_version < needs)
+          throw UsageError(where + ": " + stage + " is GLSL " + std::to_string(version) + ", which needs GL " +
+                           toString(needs) + ": set min_gl = \"" + toString(needs) + "\"");
+        all += source.text;
+      }
   }
   if (!t.marches()) return;
   // The macros' own #define lines do not count: a use is REPEAT_X( anywhere else.
@@ -442,37 +473,41 @@ bool shaderFileName(const std::filesystem::path& p) {
 
 }  // namespace
 
-std::shared_ptr<ShaderFiles> readShaderFolder(const std::string& folder, const std::string& label) {
+std::shared_ptr<ShaderFiles> readShaderFolder(const std::string& folder, const std::string& label, ShaderFolder kind) {
   namespace fs = std::filesystem;
+  const std::string what = kind == ShaderFolder::technique ? "technique folder" : "--shaders tree";
   std::error_code ec;
   const fs::file_status st = fs::symlink_status(folder, ec);
-  if (ec || !fs::exists(st)) throw UsageError("technique folder '" + folder + "' does not exist");
+  if (ec || !fs::exists(st)) throw UsageError(what + " '" + folder + "' does not exist");
   if (!fs::is_directory(st))
-    throw UsageError("technique folder '" + folder + "' is a " + std::string(fileKind(st.type())) +
-                     ", not a folder holding technique.toml");
+    throw UsageError(what + " '" + folder + "' is a " + std::string(fileKind(st.type())) +
+                     (kind == ShaderFolder::technique ? ", not a folder holding technique.toml" : ", not a folder"));
+  if (kind == ShaderFolder::technique && !fs::exists(fs::symlink_status(fs::path(folder) / "technique.toml", ec)))
+    throw UsageError("technique folder '" + folder +
+                     "' has no technique.toml; 'texbench new-technique NAME --out DIR' writes a folder that has one");
   auto files = std::make_shared<ShaderFiles>();
   files->label = label;
   fs::recursive_directory_iterator it(folder, fs::directory_options::none, ec);
-  if (ec) throw UsageError("technique folder '" + folder + "' cannot be read: " + ec.message());
+  if (ec) throw UsageError(what + " '" + folder + "' cannot be read: " + ec.message());
   for (; it != fs::recursive_directory_iterator(); it.increment(ec)) {
-    const fs::path rel = fs::relative(it->path(), folder, ec);
-    const std::string name = rel.generic_string();
+    // The entry's own name under the folder: fs::relative would follow a link to its target.
+    const std::string name = it->path().lexically_relative(folder).generic_string();
     const bool hidden = it->path().filename().string().starts_with(".");
     if (it->is_directory(ec) && !it->is_symlink(ec)) {
       // A hidden folder (.git) or one nested deeper than a technique needs is not read at all.
-      if (hidden || it.depth() >= 4) it.disable_recursion_pending();
+      if (hidden || it.depth() >= kMaxShaderFolderDepth) it.disable_recursion_pending();
       continue;
     }
     if (hidden || !shaderFileName(it->path())) continue;  // an editor's lock file, a README: not read
     if (it->is_symlink(ec))
-      throw UsageError(label + name + " is a symbolic link; a technique folder holds plain files (nothing outside it is read)");
+      throw UsageError(label + name + " is a symbolic link; a " + what + " holds plain files (nothing outside it is read)");
     if (files->files.size() == kMaxTechniqueFiles)
-      throw UsageError("technique folder '" + folder + "' holds more than " + std::to_string(kMaxTechniqueFiles) +
+      throw UsageError(what + " '" + folder + "' holds more than " + std::to_string(kMaxTechniqueFiles) +
                        " GLSL files; keep a technique's own files in its folder");
-    files->files.emplace(name, readInputFile((fs::path(folder) / rel).string(), kMaxTechniqueFileBytes));
+    files->files.emplace(name, readInputFile(it->path().string(), kMaxTechniqueFileBytes));
   }
   // The iterator ends itself on an error: a folder it could not read is said, not skipped.
-  if (ec) throw UsageError("technique folder '" + folder + "' cannot be read: " + ec.message());
+  if (ec) throw UsageError(what + " '" + folder + "' cannot be read: " + ec.message());
   return files;
 }
 

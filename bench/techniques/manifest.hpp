@@ -34,8 +34,13 @@ TechniqueInfo techniqueFromFiles(std::shared_ptr<const ShaderFiles> files);
 TechniqueInfo loadTechniqueFolder(const std::string& folder, const ShaderFiles* common = nullptr);
 
 // Every GLSL file (and technique.toml) under `folder`, by relative name, as loadTechniqueFolder
-// reads them (plain files only, bounded); `label` is put before names in messages.
-std::shared_ptr<ShaderFiles> readShaderFolder(const std::string& folder, const std::string& label);
+// reads them (plain files only, bounded); `label` is put before names in messages, and `what`
+// says what the folder is ("technique folder", "--shaders tree"). A technique folder without a
+// technique.toml at its top is refused before anything under it is read (TEXBENCH_TECHNIQUES=/
+// would walk the whole disk).
+enum class ShaderFolder { technique, shaders_tree };
+std::shared_ptr<ShaderFiles> readShaderFolder(const std::string& folder, const std::string& label,
+                                              ShaderFolder kind = ShaderFolder::technique);
 
 // Whether `name` may name a technique: 1 to 40 lower case letters, digits and '-' (it goes into
 // config strings and file names).

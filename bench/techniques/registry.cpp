@@ -35,6 +35,7 @@ std::vector<TechniqueInfo> builtins() {
   std::vector<TechniqueInfo> out;
   for (auto& [name, files] : folders) {
     out.push_back(techniqueFromFiles(files));
+    out.back().embedded = true;  // built and tested with this executable: not rebuilt at each start
     if (out.back().name != name)
       throw std::logic_error("shaders/techniques/" + name + "/ names its technique '" + out.back().name + "'");
   }
@@ -53,7 +54,7 @@ std::vector<TechniqueInfo> builtinsFrom(const std::string& dir, const ShaderFile
   std::sort(names.begin(), names.end());
   std::vector<TechniqueInfo> out;
   for (const std::string& name : names) {
-    auto files = readShaderFolder(dir + "/techniques/" + name, "shaders/techniques/" + name + "/");
+    auto files = readShaderFolder(dir + "/techniques/" + name, "shaders/techniques/" + name + "/", ShaderFolder::shaders_tree);
     for (const auto& [file, text] : common.files) files->files.insert_or_assign("common/" + file, text);
     out.push_back(techniqueFromFiles(files));
     if (out.back().name != name)
@@ -114,7 +115,7 @@ TechniqueCatalog::TechniqueCatalog(const std::vector<std::string>& folders, cons
     std::error_code ec;
     if (!std::filesystem::is_directory(shaders_dir + "/common", ec) || !std::filesystem::is_directory(shaders_dir + "/techniques", ec))
       throw UsageError("--shaders " + shaders_dir + " has no techniques/ and common/: give a texbench source tree's shaders/");
-    common = readShaderFolder(shaders_dir + "/common", "shaders/common/");
+    common = readShaderFolder(shaders_dir + "/common", "shaders/common/", ShaderFolder::shaders_tree);
     all_ = builtinsFrom(shaders_dir, *common);
   } else {
     const std::span<const TechniqueInfo> known = builtinCatalog().all();

@@ -124,6 +124,7 @@ struct TechniqueInfo {
   // Where its stage and include names resolve (besides common/): the folder's files, read once.
   std::shared_ptr<const ShaderFiles> files;
   std::string folder;        // the folder it was read from, as given; "" for a built-in
+  bool embedded = false;     // a built-in as this executable embeds it (not one of a --shaders tree)
   std::string content_hash;  // FNV-1a 64 of the folder's manifest and GLSL (techniques/manifest.hpp)
 
   const ParamSpec* param(std::string_view name) const;
