@@ -93,6 +93,7 @@ add_executable(texbench_cli_tests
   cli/test_compile.cpp
   cli/test_disk_full.cpp
   cli/test_hardening.cpp
+  cli/test_hardening_third.cpp
   cli/test_history.cpp
   cli/test_info.cpp
   cli/test_render.cpp
@@ -102,7 +103,8 @@ add_executable(texbench_cli_tests
   cli/test_run_processes.cpp
   cli/test_scene_inputs.cpp
   cli/test_technique_folders.cpp)
-target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(texbench_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json
+                      SQLite::SQLite3)  # the history tests' hand edits, made as the probe made them
 target_include_directories(texbench_cli_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_BINARY="$<TARGET_FILE:texbench>"
   TEXBENCH_RUN_FIXTURE="${CMAKE_CURRENT_SOURCE_DIR}/data/runs/fixture"

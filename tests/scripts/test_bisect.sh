@@ -56,6 +56,14 @@ refused "unknown ref 'nosuchref'" nosuchref "${c[5]}"
 refused "same commit" "${c[2]}" "${c[2]}"
 refused "give the older commit first" "${c[5]}" "${c[0]}"
 refused "is not WIDTHxHEIGHT" "${c[0]}" "${c[5]}" --size 64
+refused "--size is given an empty value" "${c[0]}" "${c[5]}" --size ''
+# Issue 42's finding 15: a --db in no directory is refused before anything is measured.
+status=0
+"$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --out "$tmp/refused" --db "$tmp/none/x.sqlite" \
+  >"$tmp/r.out" 2>"$tmp/r.err" || status=$?
+[ "$status" -eq 2 ] && [ "$(wc -l <"$tmp/r.err")" -eq 1 ] && grep -q "no directory $tmp/none" "$tmp/r.err" ||
+  fail "a --db in no directory: exit $status, $(cat "$tmp/r.err")"
+[ ! -e "$tmp/refused" ] || fail "a --db in no directory left --out behind"
 
 "$root/scripts/bisect-perf" --help >"$tmp/help.txt" || fail "--help exited $?"
 grep -q '^  scripts/bisect-perf GOOD BAD' "$tmp/help.txt" || fail "--help does not print the usage: $(head -n 3 "$tmp/help.txt")"

@@ -103,6 +103,27 @@ expect_refused "a join of no shard" "has no ab/base" "$root/scripts/gate" --join
 expect_refused "a full --out" "not empty" "$root/scripts/gate" --out "$tmp/g" HEAD
 expect_refused "bad ab flags" "--size '0x0'" \
   "$root/scripts/gate" --out "$tmp/x" --ab-args "--size 0x0 --quiet" HEAD "$tmp/s.suite"
+# Issue 42's findings 1, 14, 15 and 16: an empty --record (dirname '' is '.'), a device, a
+# shard too long for bash's arithmetic, a ref git names as no commit, a bad TEXBENCH before any
+# build: each one line.
+expect_refused "an empty --record (finding 1)" "--record is given an empty value" "$root/scripts/gate" --record '' HEAD
+expect_refused "--record on a device (finding 9)" "not a regular file" "$root/scripts/gate" --record /dev/null HEAD
+expect_refused "an empty --out" "--out is given an empty value" "$root/scripts/gate" --out '' HEAD
+expect_refused "a 20-digit shard (finding 16)" "--shard '1/99999999999999999999'" \
+  "$root/scripts/gate" --shard 1/99999999999999999999 HEAD
+expect_refused "a tree for a base (finding 16)" "unknown ref 'HEAD^{tree}'" "$root/scripts/gate" --out "$tmp/x" 'HEAD^{tree}'
+expect_refused "a TEXBENCH that is not (finding 15)" "TEXBENCH '/nonexistent'" \
+  env TEXBENCH=/nonexistent "$root/scripts/gate" --out "$tmp/x" HEAD
+grep -q "building" "$tmp/r.err" && fail "a bad TEXBENCH started a build: $(cat "$tmp/r.err")"
+# Finding 14: the suite is found where the caller stands, whatever CDPATH says. A CDPATH with
+# an s/ of its own would make `cd s` go there (and print it); the gate must resolve s/one.txt
+# here, and with ab refusing the bad size it stops right after, naming nothing of OTHER.
+mkdir -p "$tmp/cdpath/s" "$tmp/here/s"
+printf 'phong:view=45\n' >"$tmp/here/s/one.txt"
+printf 'not a suite\n' >"$tmp/cdpath/s/one.txt"
+(cd "$tmp/here" && expect_refused "a suite under CDPATH (finding 14)" "--size '0x0'" \
+  env CDPATH="$tmp/cdpath" "$root/scripts/gate" --out "$tmp/x" --ab-args "--size 0x0 --quiet" HEAD s/one.txt)
+grep -q "$tmp/cdpath" "$tmp/r.err" && fail "CDPATH moved the suite: $(cat "$tmp/r.err")"
 [ ! -e "$tmp/x" ] || fail "a refused gate left $tmp/x"
 
 # A base that does not build, and a working tree that does not build: a clone with a commit
