@@ -567,7 +567,8 @@ TEST(CompileFiles, ADamagedSchemaTwoFileAndAnUnknownVendorAreRefused) {
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("vendor 'amdd'"), std::string::npos) << e.what();
   }
-  rows[0].vendor = "0x10de";  // a GPU's own driver, named by its PCI vendor id
+  rows[0].vendor = "0x10de";  // a GPU's own driver, named by its PCI vendor id: `device`'s rows
+  rows[0].target = "device";
   std::ofstream(path) << compileCsv(rows);
   EXPECT_EQ(readCompileCsv(path).at(0).vendor, "0x10de");
   std::filesystem::remove(path);

@@ -24,7 +24,7 @@ HistoryRun run(const std::string& id, const std::string& commit, double ms, cons
   r.host = "vm";
   r.source = "/runs/" + id;
   r.texbench_version = "0.1.0";
-  r.stack = {stack, "stack " + stack};
+  r.stack = {"{\"renderer\":\"" + stack + "\"}", "stack " + stack};  // a key as historyStackOf writes one: JSON
   r.configs = 2;
   for (const char* config : {"pom:form=const", "phong:view=45"}) {
     HistoryPoint p;
@@ -80,7 +80,7 @@ TEST_F(HistoryDbTest, RunsComeBackAsFiledAndADuplicateIsLeftAlone) {
   const std::vector<HistoryRun> back = db.runs();
   ASSERT_EQ(back.size(), 3u);
   EXPECT_EQ(back[1].run_id, "b");
-  EXPECT_EQ(back[1].stack.key, "k");
+  EXPECT_EQ(back[1].stack.key, "{\"renderer\":\"k\"}");
   ASSERT_EQ(back[1].points.size(), 2u);
   EXPECT_DOUBLE_EQ(back[1].points[0].median_ms, 1.1);
 }
@@ -124,8 +124,8 @@ TEST_F(HistoryDbTest, AnOlderSchemaIsBroughtForwardWithItsRows) {
       " compile_ms REAL NOT NULL, program_bytes INTEGER NOT NULL, technique_hash TEXT NOT NULL,"
       " PRIMARY KEY(run, series)) WITHOUT ROWID;"
       "INSERT INTO commits VALUES('c1', '2026-12-01T10:00:00Z', 1);"
-      "INSERT INTO runs VALUES(1, 'old-run', 'c1', 0, '2026-12-01T10:00:00Z', 'vm', '/r', '0.1.0', 1, 'x');"
-      "INSERT INTO stacks VALUES(1, 'k', 'stack k');"
+      "INSERT INTO runs VALUES(1, 'old-run', 'c1', 0, '2026-12-01T10:00:00Z', 'vm', '/r', '0.1.0', 1, '2026-12-01T11:00:00Z');"
+      "INSERT INTO stacks VALUES(1, '{\"renderer\":\"k\"}', 'stack k');"
       "INSERT INTO series VALUES(1, 1, 'pom:form=const', 'pom');"
       "INSERT INTO points VALUES(1, 1, 2.0, 1.9, 2.1, 50, 1, 0.5, 0.1, 0, 3.0, 100, '');"
       "PRAGMA user_version=1; PRAGMA application_id=1954046568;");
@@ -179,10 +179,10 @@ TEST_F(HistoryDbTest, AValueOfTheWrongTypeIsDamageNotZero) {
   const std::string file = path("h.sqlite");
   { HistoryDb(file, HistoryDb::Open::create).addRuns({run("a", "c1", 1.0)}); }
   sql(file, "UPDATE points SET median_ms = 'fast' WHERE series = 1");
-  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "column median_ms holds a value where a number belongs");
+  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "points.median_ms of run 1, series 1 holds 'fast' where a time in ms above 0 belongs");
   sql(file, "UPDATE points SET median_ms = 5.0 WHERE series = 1");
-  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "has median 5.000000 ms and interval");
-  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).runs(); }, "has median 5.000000 ms and interval");
+  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "points.ci_high_ms of run 1, series 1 holds '1.01'");
+  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).runs(); }, "points.ci_high_ms of run 1, series 1 holds '1.01'");
   sql(file, "PRAGMA user_version=-1");
   expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing); }, "its schema number is -1");
 }

@@ -40,7 +40,7 @@ description = "depth"
 
 [[pass]]
 stages = ["common/surface.vert", "mine.frag"]
-defines = { OCCLUSION = "1", LAYERS = 4 }
+defines = { OCCLUSION = "1", LAYERS = "4" }
 )";
 
 TEST(Manifest, EveryKeyBecomesItsField) {
