@@ -1,6 +1,6 @@
 // A compile run as compare, claims and `compile --steps-from`'s readers take it: meta.json and
 // compile.csv from one input, split at the first line that is exactly "@@" (an input without
-// one is all compile.csv), read with readCompileMeta and readCompileCsv; then what every
+// one is all compile.csv), read with readCompileMeta, readCompileCsv and readCompileRun; then what every
 // consumer of the rows does with them (the compile gate against itself and its report, the
 // claims, the cost per step), since a row the reader lets through must not break any of them.
 #include "compile/compile_claims.hpp"
@@ -22,6 +22,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::refusedOrAccepted([&] {
     const nlohmann::json m = readCompileMeta(dir);
     compileTargetList(m);
+  });
+  // The whole run as compare, claims and --targets-from read it (meta.json's kind, status and
+  // schema; the rows' names, targets, duplicates and figures: issue 42).
+  fuzz::refusedOrAccepted([&] {
+    const CompileRun run = readCompileRun(dir);
+    compileTargetList(run.meta);
+    judgeCompileClaims(run.rows);
   });
   fuzz::refusedOrAccepted([&] {
     const std::vector<CompileRow> rows = readCompileCsv(dir + "/compile.csv");

@@ -1,6 +1,7 @@
 // A history file (texbench history's SQLite database), as every history command reads it: opened
-// (its header, application id and schema checked, an older schema migrated), read whole with
-// every column type-checked, analysed (commit order, points pooled, change points), and written
+// (its header, application id and schema checked, an older schema migrated, every column of
+// every table checked in SQL: issue 42's hand edits), read whole with every column type-checked,
+// appended to as `history add` does, analysed (commit order, points pooled, change points), and written
 // out as the reports and the page's data. SQLite itself judges the file's pages; what is fuzzed
 // is texbench's reading of what SQLite hands back from a file anyone may have written.
 #include <filesystem>
@@ -29,7 +30,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const HistoryAnalysis a = analyseHistory(h, {}, q);
     changesText(a, file, q, true);
     pageData(a, file, q);
-    db.runs();
+    // history add and merge: the file's runs appended again (each a duplicate, skipped) and one new.
+    std::vector<HistoryRun> runs = db.runs();
+    if (!runs.empty()) {
+      runs.push_back(runs.front());
+      runs.back().run_id += "-again";
+    }
+    db.addRuns(runs);
   });
   return 0;
 }
