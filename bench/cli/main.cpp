@@ -42,20 +42,19 @@ bool isCommand(const CLI::App& app, const std::string& word) {
                      [&word](const CLI::App* sub) { return sub->check_name(word); });
 }
 
-// The first option or argument of the parsed command given as '' ("" when none). An empty
-// value is never meant as the default: `--db ''` would be SQLite's temporary database, deleted on
-// close, `--shaders ''` the built-ins, `--commit ''` the build's own commit (issue 42). Refused
-// here for every command at once, before any is run, rather than by each option in turn.
-std::string emptyValue(const CLI::App& app) {
-  for (const CLI::App* sub : app.get_subcommands()) {
-    for (const CLI::Option* opt : sub->get_options()) {
-      if (opt->get_type_size_max() == 0 || opt->count() == 0) continue;  // a flag takes no value
-      for (const std::string& v : opt->results())
-        if (v.empty()) return opt->nonpositional() ? opt->get_name() : sub->get_name() + "'s " + opt->get_name();
-    }
-    if (std::string inner = emptyValue(*sub); !inner.empty()) return inner;
-  }
-  return {};
+// Which option (or which argument) argv[i] gives an empty value to ("" when it gives none). An
+// empty value is never meant as the default: `--db ''` would be SQLite's temporary database,
+// deleted on close, `--shaders ''` the built-ins, `--commit ''` the build's own commit (issue
+// 42). Read from argv, not from CLI11's results, which hold '' for a bare `list --techniques`
+// as well.
+std::string emptyValueOf(char** argv, int i) {
+  const std::string_view arg(argv[i]);
+  if (arg.starts_with("--") && arg.size() > 3 && arg.back() == '=' && arg.find('=') == arg.size() - 1)
+    return std::string(arg.substr(0, arg.size() - 1));
+  if (!arg.empty()) return {};
+  if (i > 1 && argv[i - 1][0] == '-' && std::string_view(argv[i - 1]).find('=') == std::string_view::npos)
+    return argv[i - 1];
+  return "argument " + std::to_string(i) + (i > 1 ? std::string(" (after '") + argv[i - 1] + "')" : "");
 }
 
 int run(int argc, char** argv) {
@@ -89,6 +88,9 @@ int run(int argc, char** argv) {
                                            " is not UTF-8 text (byte " + std::to_string(at + 1) +
                                            "); texbench's reports are JSON: give names and paths in UTF-8");
   }
+  for (int i = 1; i < argc; ++i)
+    if (const std::string name = emptyValueOf(argv, i); !name.empty())
+      return fail(ExitCode::bad_input, name + " is given an empty value; give one, or leave it out for its default");
   // CLI11 would call an unknown word "a missing subcommand"; name it instead.
   if (argc > 1 && argv[1][0] != '-' && !isCommand(app, argv[1])) {
     return fail(ExitCode::bad_input, std::string("unknown command '") + argv[1] + "'; see 'texbench --help'");
@@ -104,8 +106,6 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return fail(ExitCode::bad_input, oneLine(e.what()) + "; see 'texbench --help'");
   }
-  if (const std::string name = emptyValue(app); !name.empty())
-    return fail(ExitCode::bad_input, name + " is given an empty value; give one, or leave it out for its default");
   for (const auto& command : commands) {
     const int rc = command();
     if (rc >= 0) return rc;

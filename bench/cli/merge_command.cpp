@@ -7,6 +7,7 @@
 #include <memory>
 #include <set>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/input_file.hpp"
 #include "report/run_reader.hpp"
@@ -56,9 +57,8 @@ struct MergeOptions {
 
 int merge(const MergeOptions& o) {
   if (o.out.empty()) throw UsageError("merge needs --out DIR for the merged run");
+  requireNewOrEmptyDir("--out", o.out);
   std::error_code ec;
-  if (fs::exists(o.out, ec) && !(fs::is_directory(o.out, ec) && fs::is_empty(o.out, ec)))
-    throw UsageError("--out " + o.out + " exists and is not empty; choose a new directory");
   std::vector<RunData> runs;
   for (const std::string& dir : o.runs) {
     runs.push_back(readRun(dir));

@@ -12,6 +12,7 @@
 #include <algorithm>
 
 #include "core/cpu_placement.hpp"
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/machine_load.hpp"
 #include "core/parse.hpp"
@@ -373,8 +374,7 @@ nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, c
 
 void makeRunDir(const std::string& dir, bool images, bool fresh) {
   std::error_code ec;
-  if (fresh && std::filesystem::exists(dir, ec) && !std::filesystem::is_empty(dir, ec))
-    throw UsageError("--out " + dir + " exists and is not empty; choose a new directory");
+  if (fresh) requireNewOrEmptyDir("--out", dir);
   std::filesystem::create_directories(dir, ec);
   if (ec) throw UsageError("cannot create --out directory '" + dir + "': " + ec.message());
   if (fresh) {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/input_file.hpp"
 
@@ -90,6 +91,8 @@ void writeAtomically(const std::string& path, int width, int height, int channel
   std::error_code ec;
   if (std::filesystem::is_directory(target, ec))
     throw UsageError("cannot write image " + quoteValue(path, 200) + ": it is a directory; give a file name");
+  // A device or a FIFO would have the temporary made beside it (in /dev) and then renamed over it.
+  requireFileTarget("image", path);
   // The extension stays last so that OpenImageIO picks the format from the temporary's name too.
   std::filesystem::path temp = target;
   // (Built with append: GCC 12 misreports "literal" + string here as an overlapping memcpy.)

@@ -215,6 +215,15 @@ TEST_F(HardeningThird, F09ADeviceOrAFifoIsNoHistoryAndNothingIsWrittenBesideIt) 
   expectUsageError(runTexbench({"history", "add", TEXBENCH_RUN_FIXTURE, "--db", path("none/h.sqlite"), "--commit", "c1"}),
                    "no directory");
   EXPECT_FALSE(fs::exists(path("nothing")));
+  // The class: every option a command writes to. A device, a FIFO or a link to nothing is named
+  // as what it is, and nothing is made beside it (an image's temporary in /dev).
+  expectUsageError(runTexbench({"run", "--suite", "quick", "--out", "/dev/null"}), "--out /dev/null is a character device");
+  expectUsageError(runTexbench({"merge", TEXBENCH_RUN_FIXTURE, "--out", path("fifo")}), "--out " + path("fifo") + " is a FIFO");
+  expectUsageError(runTexbench({"compile", "--targets", "ivb", "--out", path("dangling")}), "symbolic link to nothing");
+  expectUsageError(runTexbench({"render", "--technique", "phong", "--size", "16x16", "--out", "/dev/null"}),
+                   "/dev/null is a character device");
+  for (const auto& e : fs::directory_iterator("/dev"))
+    EXPECT_EQ(e.path().filename().string().find(".null.tmp"), std::string::npos) << e.path();
 }
 
 TEST_F(HardeningThird, F10AnEmptyCommitIsRefusedAsADashIs) {

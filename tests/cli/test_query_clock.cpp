@@ -144,7 +144,7 @@ TEST(QueryClockErrors, DriversAreCheckedBeforeAnythingRuns) {
   expectUsageError(runTexbench({"render", "--technique", "phong", "--backend", "egl", "--driver", "llvmpipe"}),
                    "needs --backend osmesa");
   expectUsageError(runTexbench({"info", "--all", "--driver", "softpipe"}), "drop --driver");
-  expectUsageError(runTexbench({"info", "--backend", "osmesa", "--driver", ""}), "unknown --driver ''");
+  expectUsageError(runTexbench({"info", "--backend", "osmesa", "--driver", ""}), "--driver is given an empty value");
 }
 
 }  // namespace texbench::testing
