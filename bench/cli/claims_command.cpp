@@ -31,6 +31,9 @@ int claims(const ClaimsOptions& o) {
   std::vector<CompileRow> compiled;
   std::size_t compile_runs = 0;
   for (const std::string& dir : o.runs) {
+    std::error_code ec;
+    if (!isCompileRun(dir) && !std::filesystem::exists(std::filesystem::symlink_status(dir + "/results.csv", ec)))
+      throw UsageError(dir + " holds neither compile.csv nor results.csv: give timing runs or compile runs");
     if (!isCompileRun(dir)) continue;
     ++compile_runs;
     for (CompileRow& r : readCompileRun(dir).rows) compiled.push_back(std::move(r));

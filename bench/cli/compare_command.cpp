@@ -11,6 +11,7 @@
 #include "compile/compile_gate.hpp"
 #include "compile/compile_gate_report.hpp"
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "gate/comparison.hpp"
 #include "gate/compare_report.hpp"
 #include "report/run_files.hpp"
@@ -75,13 +76,18 @@ int compareCompile(const CompareOptions& o, const std::string& base_dir, const s
   if (b != c) {
     const std::string& other = b ? current_dir : base_dir;
     std::error_code ec;
+    const fs::file_status st = fs::status(other, ec);
+    if (!fs::exists(st)) throw UsageError("no run directory " + quoteValue(other, 200) + " (" + (b ? "current" : "base") + ")");
+    if (!fs::is_directory(st))
+      throw UsageError(quoteValue(other, 200) + " is a " + std::string(fileKind(st.type())) + ", not a run directory");
     if (!fs::exists(fs::symlink_status(fs::path(other) / "results.csv", ec)))
       throw UsageError((b ? base_dir : current_dir) + " is a compile run (compile.csv) and " + other +
                        " holds neither compile.csv nor results.csv: give two compile runs' directories");
     throw UsageError((b ? base_dir : current_dir) + " is a compile run (compile.csv) and " + other +
                      " a timing run (results.csv): compare two compile runs or two timing runs");
   }
-  const CompileRun base = readCompileRun(base_dir), current = readCompileRun(current_dir);
+  // A current run of no rows is every config gone, the gate's failure; a base of none judges nothing.
+  const CompileRun base = readCompileRun(base_dir), current = readCompileRun(current_dir, false);
   const nlohmann::json &bm = base.meta, &cm = current.meta;
   const std::string bmesa = bm.value("mesa_version", std::string()), cmesa = cm.value("mesa_version", std::string());
   const std::string bt = compileTargetList(bm), ct = compileTargetList(cm);

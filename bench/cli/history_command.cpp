@@ -177,7 +177,8 @@ void dbOption(CLI::App* cmd, HistoryOptions& o) {
 void repoOption(CLI::App* cmd, HistoryOptions& o) {
   cmd->add_option("--repo", o.repo,
                   "A git checkout whose history orders the commits (default: the current directory; "
-                  "commits it does not know keep the order they were added in)");
+                  "commits it does not know keep the order they were added in)")
+      ->check(CLI::ExistingDirectory);  // a path that is no folder would order nothing, silently
 }
 void queryOptions(CLI::App* cmd, HistoryOptions& o) {
   cmd->add_option("--config", o.query.config, "Only configs this pattern matches (RE2, searched anywhere in the name)");

@@ -1,5 +1,6 @@
 #include "compile/compile_files.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <charconv>
@@ -9,6 +10,7 @@
 
 #include "compile/targets.hpp"
 #include "core/errors.hpp"
+#include "techniques/technique.hpp"
 #include "report/json_input.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
@@ -63,6 +65,8 @@ void checkRow(const CompileRow& r, const CsvTable& t, std::size_t i, RowKeys& se
   const std::string at = t.path + ":" + std::to_string(t.lines[i]) + ": ";
   if (r.name.empty()) throw UsageError(at + "a row with no config name");
   if (r.technique.empty()) throw UsageError(at + "config " + quoteValue(r.name) + " has no technique");
+  if (!r.form.empty() && !parseForm(r.form))
+    throw UsageError(at + "form " + quoteValue(r.form) + " is not one of texbench's forms");
   const CompileTarget* target = nullptr;
   try {
     target = &findTarget(r.target);
@@ -217,13 +221,15 @@ nlohmann::json readCompileMeta(const std::string& dir) {
     throw UsageError(dir + " has compile.csv but no meta.json: not a whole compile run");
   const nlohmann::json meta = readJsonObject(path, "not a whole compile run");
   // What it says it is: a finished compile run, of a schema this texbench reads.
-  if (const auto kind = meta.find("kind"); kind != meta.end() && *kind != "compile")
-    throw UsageError(path + " says kind " + quoteValue(kind->dump()) + ", not \"compile\": " + dir +
-                     " is not a compile run's directory");
+  if (const auto kind = meta.find("kind"); kind == meta.end() || *kind != "compile")
+    throw UsageError(path + (kind == meta.end() ? std::string(" says no kind") : " says kind " + quoteValue(kind->dump())) +
+                     ", not \"compile\": " + dir + " is not a compile run's directory");
   if (const auto status = meta.find("status"); status != meta.end() && *status != "complete")
     throw UsageError(path + " says status " + quoteValue(status->dump()) + ": " + dir +
                      " is not a finished compile run; compile it again, whole");
-  if (const auto v = meta.find("schema_version"); v != meta.end()) {
+  if (const auto v = meta.find("schema_version"); v == meta.end()) {
+    throw UsageError(path + " has no \"schema_version\": not a compile run texbench wrote");
+  } else {
     if (!v->is_number_integer() || *v < 1)
       throw UsageError(path + ": \"schema_version\" holds " + quoteValue(v->dump()) + ", not a schema number");
     if (*v > kCompileSchemaVersion)
@@ -268,11 +274,41 @@ void readCompilerStats(const std::string& json_path, std::vector<CompileRow>& ro
   }
 }
 
-CompileRun readCompileRun(const std::string& dir) {
+CompileRun readCompileRun(const std::string& dir, bool rows_required) {
   CompileRun run;
   run.dir = dir;
   run.meta = readCompileMeta(dir);
+  const std::string meta_path = dir + "/meta.json";
+  // The targets it compiled: each once, each one this texbench knows (a bare name or an entry
+  // without one is no target's record).
+  const auto targets = run.meta.find("targets");
+  if (targets == run.meta.end() || targets->empty())
+    throw UsageError(meta_path + " names no targets: not a whole compile run");
+  std::vector<std::string> named;
+  for (const auto& t : *targets) {
+    if (!t.is_object() || !t.contains("target") || !t["target"].is_string())
+      throw UsageError(meta_path + ": a \"targets\" entry " + quoteValue(t.dump()) + " is not a target's record");
+    const std::string name = t["target"].get<std::string>();
+    try {
+      findTarget(name);
+    } catch (const UsageError&) {
+      throw UsageError(meta_path + ": target " + quoteValue(name) + " is not one texbench compiles for");
+    }
+    if (std::find(named.begin(), named.end(), name) != named.end())
+      throw UsageError(meta_path + " names target " + name + " twice");
+    named.push_back(name);
+  }
+  const auto configs = run.meta.find("configs");
+  if (configs != run.meta.end() && !(configs->is_number_unsigned() || (configs->is_number_integer() && *configs >= 0)))
+    throw UsageError(meta_path + ": \"configs\" holds " + quoteValue(configs->dump()) + ", not a count");
   run.rows = readCompileCsv(dir + "/" + kCompileCsv);
+  // Rows of nothing judge nothing: a gate, a claim or a target list over them would pass.
+  if (run.rows.empty() && rows_required)
+    throw UsageError(dir + "/" + kCompileCsv + " holds no rows: not a whole compile run");
+  for (const CompileRow& r : run.rows)
+    if (std::find(named.begin(), named.end(), r.target) == named.end())
+      throw UsageError(dir + "/" + kCompileCsv + " has rows of target " + r.target + ", which " + meta_path +
+                       " does not name: not one run's files");
   return run;
 }
 

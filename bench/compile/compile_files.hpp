@@ -47,7 +47,9 @@ struct CompileRun {
   nlohmann::json meta;
   std::vector<CompileRow> rows;
 };
-CompileRun readCompileRun(const std::string& dir);
+// `rows_required`: a compile.csv of its header alone is refused too (rows of nothing judge
+// nothing); the compile gate's current side takes it, as every config gone (exit 1).
+CompileRun readCompileRun(const std::string& dir, bool rows_required = true);
 
 // Whether a directory holds a compile run (anything named compile.csv), as `compare` and `plot` ask.
 bool isCompileRun(const std::string& dir);

@@ -39,9 +39,20 @@ struct Resolved {
 // `common/` is texbench's in every technique; any other name is the technique's own file.
 // `where` says who asked ("shaders/x.frag:3: "), for the message when nothing answers.
 Resolved resolve(const Assembly& a, std::string_view path, const std::string& where) {
-  // A technique read with another shaders/ tree (--shaders) carries that tree's common/ too.
-  if (a.own && path.starts_with("common/"))
-    if (const auto it = a.own->files.find(path); it != a.own->files.end()) return {"shaders/" + std::string(path), it->second};
+  // A technique read with another shaders/ tree (--shaders) carries that tree's common/ too,
+  // and a piece it lacks is missing from that tree, not from texbench.
+  if (a.own && path.starts_with("common/")) {
+    const std::string label = a.own->common_label.empty() ? "shaders/common/" : a.own->common_label;
+    if (const auto it = a.own->files.find(path); it != a.own->files.end())
+      return {label + std::string(path.substr(7)), it->second};
+    if (!a.own->common_label.empty()) {
+      const std::string_view rest = path.substr(7);
+      if (std::count(rest.begin(), rest.end(), '/') > kMaxShaderFolderDepth)
+        throw UsageError(where + "'" + std::string(path) + "' is nested deeper than the " +
+                         std::to_string(kMaxShaderFolderDepth) + " folders texbench reads of " + label + "; move it nearer the top");
+      throw UsageError(where + "no file '" + std::string(rest) + "' in " + label);
+    }
+  }
   if (!a.own || path.starts_with("common/")) {
     try {
       return {"shaders/" + std::string(path), embeddedShader(path)};
@@ -112,6 +123,7 @@ void append(Assembly& a, std::string_view path, const std::string& where, const 
   int line_number = 0;
   std::size_t pos = 0;
   const std::string_view text = r.text;
+  if (defines && text.empty()) checkVersionLine(r.name, "");  // an empty stage has no #version line either
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();

@@ -24,6 +24,9 @@ struct ShaderDefine {
 // a file, and no name can reach outside the folder.
 struct ShaderFiles {
   std::string label;  // put before a name in diagnostics: "shaders/techniques/pom/", "examples/pom-steps/"
+  // Where its common/ pieces came from, as diagnostics name them: "" for texbench's embedded
+  // ones, a --shaders tree's folder ("../old/shaders/common/") when that tree brought them.
+  std::string common_label;
   std::map<std::string, std::string, std::less<>> files;  // relative name (forward slashes) -> text
 };
 

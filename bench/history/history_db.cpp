@@ -64,7 +64,9 @@ constexpr const char* kMigrations[kHistorySchema] = {
     throw UsageError("cannot " + doing + " " + path + ": " + what + "; check the path and its permissions");
   if (primary == SQLITE_FULL || primary == SQLITE_IOERR)
     throw WriteError("cannot " + doing + " " + path + ": " + what + "; the history is as it was before");
-  throw UsageError(path + ": " + what + " (" + doing + ")");
+  // Anything else from a file texbench opened is the file's (a table dropped by hand: "no such
+  // table"), not the command's.
+  throw UsageError(path + " is damaged (" + what + ", " + doing + "); restore it from a copy");
 }
 
 // A prepared statement, finalized when it goes.
@@ -307,6 +309,16 @@ void checkTables(sqlite3* db, const std::string& path) {
     throw UsageError(path + " is damaged: " + table.table + "." + column + " of " + s.text(1).substr(0, 80) +
                      " holds " + quoteValue(shown, 40) + " where " + rule->what + " belongs; restore it from a copy");
   }
+  // Every reference to a row that is there: a point of a run or series the file does not hold,
+  // a run of a commit it does not list, a series of a stack it lacks (hand deletes, hand edits).
+  {
+    Statement s(db, path, "PRAGMA foreign_key_check");
+    if (s.step("checking its tables")) {
+      const std::string table = s.text(0), parent = s.text(2);
+      throw UsageError(path + " is damaged: a row of " + table + " refers to a row of " + parent +
+                       " that is not there; restore it from a copy");
+    }
+  }
   t.commit();
 }
 
@@ -331,8 +343,10 @@ HistoryDb::HistoryDb(const std::string& path, Open mode) : path_(path) {
   if (app != kApplicationId && !(app == 0 && version == 0 && tables == 0))
     throw UsageError(path + " is an SQLite database but not a texbench history (application_id " + std::to_string(app) +
                      "); give another --db");
-  // user_version is a signed 32-bit field: below 0 no texbench wrote it.
+  // user_version is a signed 32-bit field: below 0 no texbench wrote it; 0 is an empty file's.
   if (version < 0) throw UsageError(path + " is damaged: its schema number is " + std::to_string(version) + "; restore it from a copy");
+  if (version == 0 && tables > 0)
+    throw UsageError(path + " is damaged: it holds tables but no schema number; restore it from a copy");
   if (version > kHistorySchema)
     throw UsageError(path + " is a history of schema " + std::to_string(version) + "; this texbench reads schema " +
                      std::to_string(kHistorySchema) + " and older: use a newer texbench");

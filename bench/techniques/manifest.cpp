@@ -172,8 +172,9 @@ GlVersion parseVersion(const Reader& r, const toml::table& t) {
   const bool ok = v.size() == 3 && std::isdigit(static_cast<unsigned char>(v[0])) && v[1] == '.' &&
                   std::isdigit(static_cast<unsigned char>(v[2]));
   const GlVersion g{ok ? v[0] - '0' : 0, ok ? v[2] - '0' : 0};
-  if (!ok || g < GlVersion{3, 3} || GlVersion{4, 6} < g)
-    r.fail(*t.get("min_gl"), "min_gl \"" + v + "\" is not a GL version from \"3.3\" to \"4.6\"");
+  // The versions there are: 3.3, then 4.0 to 4.6 (no 3.4 or 3.5).
+  if (!ok || g < GlVersion{3, 3} || GlVersion{4, 6} < g || (g.major == 3 && g.minor != 3))
+    r.fail(*t.get("min_gl"), "min_gl \"" + v + "\" is not a GL version: \"3.3\" or \"4.0\" to \"4.6\"");
   return g;
 }
 
@@ -517,8 +518,10 @@ TechniqueInfo loadTechniqueFolder(const std::string& folder, const ShaderFiles* 
     if (name.starts_with("common/"))
       throw UsageError(files->label + name + ": common/ names texbench's shared pieces; give the folder's own "
                        "files other names");
-  if (common)
+  if (common) {
     for (const auto& [name, text] : common->files) files->files.emplace("common/" + name, text);
+    files->common_label = common->label;
+  }
   TechniqueInfo t = techniqueFromFiles(std::move(files));
   t.folder = folder;
   return t;

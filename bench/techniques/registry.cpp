@@ -54,8 +54,9 @@ std::vector<TechniqueInfo> builtinsFrom(const std::string& dir, const ShaderFile
   std::sort(names.begin(), names.end());
   std::vector<TechniqueInfo> out;
   for (const std::string& name : names) {
-    auto files = readShaderFolder(dir + "/techniques/" + name, "shaders/techniques/" + name + "/", ShaderFolder::shaders_tree);
+    auto files = readShaderFolder(dir + "/techniques/" + name, dir + "/techniques/" + name + "/", ShaderFolder::shaders_tree);
     for (const auto& [file, text] : common.files) files->files.insert_or_assign("common/" + file, text);
+    files->common_label = common.label;
     out.push_back(techniqueFromFiles(files));
     if (out.back().name != name)
       throw UsageError("--shaders " + dir + ": techniques/" + name + "/ names its technique '" + out.back().name + "'");
@@ -115,7 +116,7 @@ TechniqueCatalog::TechniqueCatalog(const std::vector<std::string>& folders, cons
     std::error_code ec;
     if (!std::filesystem::is_directory(shaders_dir + "/common", ec) || !std::filesystem::is_directory(shaders_dir + "/techniques", ec))
       throw UsageError("--shaders " + shaders_dir + " has no techniques/ and common/: give a texbench source tree's shaders/");
-    common = readShaderFolder(shaders_dir + "/common", "shaders/common/", ShaderFolder::shaders_tree);
+    common = readShaderFolder(shaders_dir + "/common", shaders_dir + "/common/", ShaderFolder::shaders_tree);
     all_ = builtinsFrom(shaders_dir, *common);
   } else {
     const std::span<const TechniqueInfo> known = builtinCatalog().all();

@@ -5,7 +5,6 @@
 // nothing, or answered in a library's words. Each test names its finding's number.
 #include <gtest/gtest.h>
 
-#include <sqlite3.h>
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include <sstream>
 
 #include "run_command.hpp"
+#include "support/raw_sql.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace texbench::testing {
@@ -32,16 +32,7 @@ class HardeningThird : public ScratchDir {
     return db;
   }
   // A hand edit, as the probe made them, through SQLite itself.
-  static void sql(const std::string& file, const std::string& text) {
-    sqlite3* db = nullptr;
-    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
-    char* err = nullptr;
-    const int rc = sqlite3_exec(db, text.c_str(), nullptr, nullptr, &err);
-    const std::string why = err ? err : "";
-    sqlite3_free(err);
-    sqlite3_close(db);
-    ASSERT_EQ(rc, SQLITE_OK) << why;
-  }
+  static void sql(const std::string& file, const std::string& text) { rawSql(file, text); }
   // The recorded compile run of the quick suite on every target (the gate's baseline), its
   // first target's rows alone: a whole compile run, small enough for a sanitizer build.
   std::string compileRun(const std::string& name) {
@@ -100,6 +91,11 @@ TEST_F(HardeningThird, F02ACompileGateOverAHeaderAloneFailsNamingWhatIsGone) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.out.find("gone"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("phong:view=45 on ivb"), std::string::npos) << r.out;
+  // The re-probe's variant: no rows at all is no whole compile run for every other reader (the
+  // gate's base among them): only the gate's current side takes it, as every config gone.
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"compare", bad, good}, {"claims", bad},
+                                               {"compile", "--targets-from", bad, "--out", path("o")}})
+    expectUsageError(runTexbench(args), "holds no rows: not a whole compile run");
 }
 
 TEST_F(HardeningThird, F03ADamagedCompileMetaIsOneLineForCompareAndClaims) {
@@ -174,6 +170,13 @@ TEST_F(HardeningThird, F06ManifestValuesThatLoadedButShouldNotAreRefused) {
     replaceIn(dir + "/steep.frag", "#version 330 core", version);
     expectUsageError(listFolder(dir), needle);
   }
+  // The re-probe's variants: a GL version there never was, a stage of no bytes.
+  const std::string gl35 = folder("gl35", "phong");
+  manifestLine(gl35, "min_gl = \"3.5\"", false);
+  expectUsageError(listFolder(gl35), "min_gl \"3.5\" is not a GL version");
+  const std::string empty = folder("empty", "steep");
+  write("empty/steep.frag", "");
+  expectUsageError(listFolder(empty), "steep.frag:1: a stage's first line must be its #version");
 }
 
 TEST_F(HardeningThird, F07ALinkIsNamedByItsOwnNameInFoldersAndShadersTrees) {
@@ -187,7 +190,7 @@ TEST_F(HardeningThird, F07ALinkIsNamedByItsOwnNameInFoldersAndShadersTrees) {
   fs::copy(std::string(TEXBENCH_SOURCE_DIR) + "/shaders", path("tree"), fs::copy_options::recursive);
   fs::create_symlink("/etc/passwd", path("tree/common/evil.glsl"));
   const CommandResult t = runTexbench({"run", "--shaders", path("tree"), "--suite", "quick", "--out", path("o")});
-  expectUsageError(t, "shaders/common/evil.glsl is a symbolic link; a --shaders tree holds plain files");
+  expectUsageError(t, path("tree") + "/common/evil.glsl is a symbolic link; a --shaders tree holds plain files");
   EXPECT_EQ(t.err.find("passwd"), std::string::npos) << t.err;
   EXPECT_FALSE(fs::exists(path("o")));
 }
@@ -198,6 +201,17 @@ TEST_F(HardeningThird, F08AnIncludePastTheDepthLimitSaysTheLimit) {
   write("deep/d/d/d/d/d/x.glsl", "// too deep\n");
   replaceIn(dir + "/steep.frag", "\n", "\n#include \"d/d/d/d/d/x.glsl\"\n");
   expectUsageError(listFolder(dir), "is nested deeper than the 4 folders");
+  // The same in a --shaders tree's common/, named by the tree's own path.
+  fs::copy(std::string(TEXBENCH_SOURCE_DIR) + "/shaders", path("tree"), fs::copy_options::recursive);
+  fs::create_directories(path("tree/common/d/d/d/d/d"));
+  write("tree/common/d/d/d/d/d/x.glsl", "// too deep\n");
+  replaceIn(path("tree/common/shade.frag"), "\nvoid main", "\n#include \"common/d/d/d/d/d/x.glsl\"\nvoid main");
+  expectUsageError(runTexbench({"list", "--techniques", dir}, {}), "is nested deeper");
+  const CommandResult t = runTexbench({"run", "--shaders", path("tree"), "--suite", "quick", "--filter", "^phong:",
+                                       "--size", "16x16", "--quiet", "--out", path("o")});
+  expectUsageError(t, path("tree") + "/common/shade.frag:");
+  EXPECT_NE(t.err.find("is nested deeper than the 4 folders texbench reads of " + path("tree") + "/common/"),
+            std::string::npos) << t.err;
 }
 
 TEST_F(HardeningThird, F09ADeviceOrAFifoIsNoHistoryAndNothingIsWrittenBesideIt) {
@@ -261,6 +275,20 @@ TEST_F(HardeningThird, F11EveryHandEditedColumnIsDamageForEveryReaderAndForAdd) 
     EXPECT_EQ(fs::file_size(db), before) << e.sql << ": add appended to a damaged history";
     EXPECT_FALSE(fs::exists(path("page"))) << e.sql;
   }
+  // The re-probe's variants: references to rows that are not there, a table dropped, tables
+  // without a schema number; each damage for list and for add alike.
+  for (const auto& [edit, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"UPDATE points SET series = 999 WHERE series = 1", "a row of points refers to a row of series"},
+           {"UPDATE runs SET commit_id = 'nosuch'", "a row of runs refers to a row of commits"},
+           {"DROP TABLE points", "no such table: points"},
+           {"PRAGMA user_version = 0", "holds tables but no schema number"}}) {
+    const std::string db = path("linked.sqlite");
+    fs::copy_file(clean, db, fs::copy_options::overwrite_existing);
+    sql(db, edit);
+    expectUsageError(runTexbench({"history", "list", "--db", db}), needle);
+    expectUsageError(runTexbench({"history", "add", TEXBENCH_RUN_FIXTURE, "--db", db, "--commit", "c2"}), needle);
+  }
+  expectUsageError(runTexbench({"history", "list", "--db", clean, "--repo", path("no-such-checkout")}), "--repo");
 }
 
 TEST_F(HardeningThird, F12AHugeNumberIsShownBounded) {
@@ -320,6 +348,19 @@ TEST_F(HardeningThird, F13CompileContentTheReadersTookSilentlyIsRefused) {
     expectUsageError(runTexbench({"claims", dir}), needle);
     expectUsageError(runTexbench({"compile", "--targets-from", dir, "--out", path("o")}), needle);
   }
+  // The re-probe's variants: no kind, rows of a target meta.json does not name, a form texbench lacks.
+  const std::string nokind = compileRun("nokind");
+  replaceIn(nokind + "/meta.json", "\"kind\": \"compile\",", "");
+  expectUsageError(runTexbench({"claims", nokind}), "says no kind");
+  const std::string other = compileRun("other");
+  replaceIn(other + "/meta.json", "\"target\": \"ivb\"", "\"target\": \"hsw-not\"");
+  expectUsageError(runTexbench({"claims", other}), "is not one texbench compiles for");
+  const std::string form = compileRun("form");
+  std::string text = slurp(form + "/compile.csv");
+  const std::size_t at = text.find(",unrolled,");
+  ASSERT_NE(at, std::string::npos);
+  write("form/compile.csv", text.replace(at, 10, ",nosuch,"));
+  expectUsageError(runTexbench({"compare", good, form}), "form 'nosuch' is not one of texbench's forms");
 }
 
 TEST_F(HardeningThird, F17ARootFolderAndATreesBrokenBuiltInAreRefusedAtStart) {
@@ -332,7 +373,7 @@ TEST_F(HardeningThird, F17ARootFolderAndATreesBrokenBuiltInAreRefusedAtStart) {
                                        "--size", "16x16", "--min-time", "0.01", "--max-time", "0.02", "--quiet",
                                        "--out", path("o")},
                                       {}, 120);
-  expectUsageError(r, "shaders/common/shade.frag:");
+  expectUsageError(r, path("tree") + "/common/shade.frag:");
   EXPECT_NE(r.err.find("the --shaders tree"), std::string::npos) << r.err;
 }
 

@@ -64,6 +64,18 @@ status=0
 [ "$status" -eq 2 ] && [ "$(wc -l <"$tmp/r.err")" -eq 1 ] && grep -q "no directory $tmp/none" "$tmp/r.err" ||
   fail "a --db in no directory: exit $status, $(cat "$tmp/r.err")"
 [ ! -e "$tmp/refused" ] || fail "a --db in no directory left --out behind"
+# The re-probe's variants: an empty TEXBENCH, and a damaged history, refused before measuring.
+status=0
+env TEXBENCH= "$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --out "$tmp/refused" \
+  >"$tmp/r.out" 2>"$tmp/r.err" || status=$?
+[ "$status" -eq 2 ] && grep -q "TEXBENCH is set but empty" "$tmp/r.err" || fail "an empty TEXBENCH: exit $status, $(cat "$tmp/r.err")"
+printf 'not a history' >"$tmp/damaged.sqlite"
+status=0
+"$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --out "$tmp/refused" --db "$tmp/damaged.sqlite" \
+  >"$tmp/r.out" 2>"$tmp/r.err" || status=$?
+[ "$status" -eq 2 ] && [ "$(wc -l <"$tmp/r.err")" -eq 1 ] && grep -q "cannot be added to" "$tmp/r.err" ||
+  fail "a damaged --db: exit $status, $(cat "$tmp/r.err")"
+[ ! -e "$tmp/refused" ] || fail "a damaged --db left --out behind"
 
 "$root/scripts/bisect-perf" --help >"$tmp/help.txt" || fail "--help exited $?"
 grep -q '^  scripts/bisect-perf GOOD BAD' "$tmp/help.txt" || fail "--help does not print the usage: $(head -n 3 "$tmp/help.txt")"

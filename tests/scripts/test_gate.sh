@@ -115,6 +115,11 @@ expect_refused "a tree for a base (finding 16)" "unknown ref 'HEAD^{tree}'" "$ro
 expect_refused "a TEXBENCH that is not (finding 15)" "TEXBENCH '/nonexistent'" \
   env TEXBENCH=/nonexistent "$root/scripts/gate" --out "$tmp/x" HEAD
 grep -q "building" "$tmp/r.err" && fail "a bad TEXBENCH started a build: $(cat "$tmp/r.err")"
+# The re-probe's variants, each before any build: an empty cache variable, a dangling --out.
+expect_refused "an empty TEXBENCH_GATE_CACHE" "TEXBENCH_GATE_CACHE is set but empty" \
+  env TEXBENCH_GATE_CACHE= "$root/scripts/gate" --out "$tmp/x" HEAD
+ln -s "$tmp/nothing" "$tmp/dangling"
+expect_refused "a dangling --out" "symbolic link to nothing" "$root/scripts/gate" --out "$tmp/dangling" HEAD
 # Finding 14: the suite is found where the caller stands, whatever CDPATH says. A CDPATH with
 # an s/ of its own would make `cd s` go there (and print it); the gate must resolve s/one.txt
 # here, and with ab refusing the bad size it stops right after, naming nothing of OTHER.

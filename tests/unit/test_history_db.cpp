@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <fstream>
 #include <string>
@@ -7,6 +6,7 @@
 #include "core/errors.hpp"
 #include "history/history_changes.hpp"
 #include "history/history_db.hpp"
+#include "support/raw_sql.hpp"
 #include "support/scratch_dir.hpp"
 #include "support/usage_error.hpp"
 
@@ -40,16 +40,7 @@ HistoryRun run(const std::string& id, const std::string& commit, double ms, cons
 }
 
 // Raw SQL on a history file, as another program (or a hand) would.
-void sql(const std::string& path, const std::string& text) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  char* err = nullptr;
-  const int rc = sqlite3_exec(db, text.c_str(), nullptr, nullptr, &err);
-  const std::string message = err ? err : "";
-  sqlite3_free(err);
-  sqlite3_close(db);
-  ASSERT_EQ(rc, SQLITE_OK) << message;
-}
+void sql(const std::string& path, const std::string& text) { texbench::testing::rawSql(path, text); }
 
 void expectRefusal(const std::function<void()>& f, const std::string& part) {
   const std::string message = usageError(f);
