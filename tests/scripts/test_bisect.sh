@@ -57,25 +57,21 @@ refused "same commit" "${c[2]}" "${c[2]}"
 refused "give the older commit first" "${c[5]}" "${c[0]}"
 refused "is not WIDTHxHEIGHT" "${c[0]}" "${c[5]}" --size 64
 refused "--size is given an empty value" "${c[0]}" "${c[5]}" --size ''
-# Issue 42's finding 15: a --db in no directory is refused before anything is measured.
-status=0
-"$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --out "$tmp/refused" --db "$tmp/none/x.sqlite" \
-  >"$tmp/r.out" 2>"$tmp/r.err" || status=$?
-[ "$status" -eq 2 ] && [ "$(wc -l <"$tmp/r.err")" -eq 1 ] && grep -q "no directory $tmp/none" "$tmp/r.err" ||
-  fail "a --db in no directory: exit $status, $(cat "$tmp/r.err")"
-[ ! -e "$tmp/refused" ] || fail "a --db in no directory left --out behind"
-# The re-probe's variants: an empty TEXBENCH, and a damaged history, refused before measuring.
-status=0
-env TEXBENCH= "$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --out "$tmp/refused" \
-  >"$tmp/r.out" 2>"$tmp/r.err" || status=$?
-[ "$status" -eq 2 ] && grep -q "TEXBENCH is set but empty" "$tmp/r.err" || fail "an empty TEXBENCH: exit $status, $(cat "$tmp/r.err")"
+# Issue 42's finding 15 and the re-probe's variants, each refused before anything is measured:
+# a --db in no directory, a damaged one, an empty TEXBENCH (ENV...: set for that run).
+refused_early() {  # EXPECTED_TEXT ENV_ASSIGNMENT ARGS...
+  local want=$1 assign=$2 status=0
+  shift 2
+  env "$assign" "$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --out "$tmp/refused" "$@" \
+    >"$tmp/r.out" 2>"$tmp/r.err" || status=$?
+  [ "$status" -eq 2 ] && [ "$(wc -l <"$tmp/r.err")" -eq 1 ] && grep -q -- "$want" "$tmp/r.err" ||
+    fail "bisect-perf $assign $*: exit $status, $(cat "$tmp/r.err")"
+  [ ! -e "$tmp/refused" ] || fail "bisect-perf $assign $* left --out behind"
+}
 printf 'not a history' >"$tmp/damaged.sqlite"
-status=0
-"$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --out "$tmp/refused" --db "$tmp/damaged.sqlite" \
-  >"$tmp/r.out" 2>"$tmp/r.err" || status=$?
-[ "$status" -eq 2 ] && [ "$(wc -l <"$tmp/r.err")" -eq 1 ] && grep -q "cannot be added to" "$tmp/r.err" ||
-  fail "a damaged --db: exit $status, $(cat "$tmp/r.err")"
-[ ! -e "$tmp/refused" ] || fail "a damaged --db left --out behind"
+refused_early "no directory $tmp/none" "TB_TEST=1" --db "$tmp/none/x.sqlite"
+refused_early "cannot be added to" "TB_TEST=1" --db "$tmp/damaged.sqlite"
+refused_early "TEXBENCH is set but empty" "TEXBENCH="
 
 "$root/scripts/bisect-perf" --help >"$tmp/help.txt" || fail "--help exited $?"
 grep -q '^  scripts/bisect-perf GOOD BAD' "$tmp/help.txt" || fail "--help does not print the usage: $(head -n 3 "$tmp/help.txt")"
