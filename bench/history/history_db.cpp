@@ -288,26 +288,23 @@ void requireHistoryPath(const std::string& path, HistoryDb::Open mode) {
 void checkTables(sqlite3* db, const std::string& path) {
   Transaction t(db, path, Transaction::Kind::read);
   for (const TableRules& table : historyRules()) {
-    std::string which = "CASE", any;
+    // The first column off in the first row off, and its value, in one scan.
+    std::string which = "CASE", value = "CASE", any;
     for (const ColumnRule& c : table.columns) {
       const std::string bad = "NOT coalesce(" + c.valid + ", 0)";
       which += " WHEN " + bad + " THEN '" + c.column + "'";
+      value += " WHEN " + bad + " THEN coalesce(CAST(" + c.column + " AS TEXT), 'NULL')";
       any += (any.empty() ? "" : " OR ") + bad;
     }
-    which += " END";
-    const std::string sql =
-        "SELECT " + which + ", coalesce(" + table.row + ", '?') FROM " + table.table + " WHERE " + any + " LIMIT 1";
+    const std::string sql = "SELECT " + which + " END, " + value + " END, coalesce(" + table.row + ", '?') FROM " +
+                            table.table + " WHERE " + any + " LIMIT 1";
     Statement s(db, path, sql.c_str());
     if (!s.step("checking its tables")) continue;
     const std::string column = s.text(0);
     const auto rule = std::find_if(table.columns.begin(), table.columns.end(),
                                    [&](const ColumnRule& c) { return column == c.column; });
-    const std::string shown_sql = "SELECT CASE WHEN " + column + " IS NULL THEN 'NULL' ELSE CAST(" + column +
-                                  " AS TEXT) END FROM " + table.table + " WHERE " + which + " = '" + column + "' LIMIT 1";
-    Statement value(db, path, shown_sql.c_str());
-    const std::string shown = value.step("checking its tables") ? value.text(0) : "?";
-    throw UsageError(path + " is damaged: " + table.table + "." + column + " of " + s.text(1).substr(0, 80) +
-                     " holds " + quoteValue(shown, 40) + " where " + rule->what + " belongs; restore it from a copy");
+    throw UsageError(path + " is damaged: " + table.table + "." + column + " of " + s.text(2).substr(0, 80) +
+                     " holds " + quoteValue(s.text(1), 40) + " where " + rule->what + " belongs; restore it from a copy");
   }
   // Every reference to a row that is there: a point of a run or series the file does not hold,
   // a run of a commit it does not list, a series of a stack it lacks (hand deletes, hand edits).
