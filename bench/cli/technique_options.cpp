@@ -23,6 +23,8 @@ std::vector<std::string> techniqueFolders(const std::vector<std::string>& given)
   const char* env = std::getenv("TEXBENCH_TECHNIQUES");
   if (!env) return out;
   const std::string text(env);
+  if (text.empty())  // as an empty --techniques is: '' is never meant for "none"
+    throw UsageError("TEXBENCH_TECHNIQUES is set but empty; name technique folders, or unset it");
   // Arguments are checked in main(); the variable's folders go into meta.json just the same.
   if (firstNonUtf8(text) != std::string::npos)
     throw UsageError("TEXBENCH_TECHNIQUES is not UTF-8 text; texbench's reports are JSON: give the folders in UTF-8");

@@ -128,6 +128,8 @@ bool reservedDefine(std::string_view n) {
 std::string badDefineValue(std::string_view v) {
   if (std::any_of(v.begin(), v.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
     return "holds a control character; a define's value is one line of GLSL";
+  if (std::any_of(v.begin(), v.end(), [](char c) { return static_cast<unsigned char>(c) >= 0x80; }))
+    return "holds a character outside ASCII, which GLSL's character set lacks (a stricter driver refuses it)";
   for (const std::string_view bad : {"/*", "*/", "//"})
     if (v.find(bad) != std::string_view::npos)
       return "holds a comment mark ('" + std::string(bad) + "'), which would comment out the stage's next lines";

@@ -126,6 +126,7 @@ TEST_F(HardeningThird, F04ADirectoryWithoutCompileCsvIsNotCalledATimingRun) {
 TEST_F(HardeningThird, F05ADefineThatIsNotOneLineOfGlslIsRefusedAtLoadNamingTheManifest) {
   int made = 0;
   for (const std::string& value : {std::string("\"\\u0000\""), std::string("\"/*\""), std::string("\"1 // x\""),
+                                   std::string("\"\\u00e9\""),
                                    std::string("\"1 \\\\\"")}) {
     const std::string dir = folder("d" + std::to_string(++made), "phong");
     manifestLine(dir, "defines = { A = " + value + " }", true);
@@ -366,6 +367,7 @@ TEST_F(HardeningThird, F13CompileContentTheReadersTookSilentlyIsRefused) {
 TEST_F(HardeningThird, F17ARootFolderAndATreesBrokenBuiltInAreRefusedAtStart) {
   // TEXBENCH_TECHNIQUES=/ is a folder without technique.toml: refused before a byte is read.
   expectUsageError(runTexbench({"list"}, {{"TEXBENCH_TECHNIQUES", "/"}}), "technique folder '/' has no technique.toml");
+  expectUsageError(runTexbench({"list"}, {{"TEXBENCH_TECHNIQUES", ""}}), "TEXBENCH_TECHNIQUES is set but empty");
   // A GLSL error in a --shaders tree's built-in is the user's, found before anything is measured.
   fs::copy(std::string(TEXBENCH_SOURCE_DIR) + "/shaders", path("tree"), fs::copy_options::recursive);
   replaceIn(path("tree/common/shade.frag"), "\nvoid main", "\nthis is not glsl;\nvoid main");

@@ -99,6 +99,10 @@ expect_refused "a bad shard" "--shard '3/2'" "$root/scripts/gate" --shard 3/2 HE
 expect_refused "--record of one shard" "give it to --join" "$root/scripts/gate" --shard 1/2 --record "$tmp/h2.sqlite" HEAD
 expect_refused "--record in no directory" "no directory" "$root/scripts/gate" --record "$tmp/none/h.sqlite" HEAD
 expect_refused "a missing suite" "neither quick" "$root/scripts/gate" --out "$tmp/x" HEAD "$tmp/nope.suite"
+printf 'no-such-technique\n' >"$tmp/bad.suite"
+expect_refused "a suite texbench refuses, before any build" "unknown technique 'no-such-technique'" \
+  "$root/scripts/gate" --out "$tmp/x" HEAD "$tmp/bad.suite"
+grep -q "building" "$tmp/r.err" && fail "a bad suite started a build: $(cat "$tmp/r.err")"
 expect_refused "a join of no shard" "has no ab/base" "$root/scripts/gate" --join --out "$tmp/x" "$tmp"
 expect_refused "a full --out" "not empty" "$root/scripts/gate" --out "$tmp/g" HEAD
 expect_refused "bad ab flags" "--size '0x0'" \
