@@ -234,7 +234,10 @@ TEST_F(HardeningThird, F09ADeviceOrAFifoIsNoHistoryAndNothingIsWrittenBesideIt) 
   // as what it is, and nothing is made beside it (an image's temporary in /dev).
   expectUsageError(runTexbench({"run", "--suite", "quick", "--out", "/dev/null"}), "--out /dev/null is a character device");
   expectUsageError(runTexbench({"merge", TEXBENCH_RUN_FIXTURE, "--out", path("fifo")}), "--out " + path("fifo") + " is a FIFO");
-  expectUsageError(runTexbench({"compile", "--targets", "ivb", "--out", path("dangling")}), "symbolic link to nothing");
+  // (compile by the release build, as the compile tests do: a sanitizer build refuses the drm-shim
+  // targets before it looks at --out.)
+  expectUsageError(runBinary(TEXBENCH_COMPILE_BINARY, {"compile", "--targets", "ivb", "--out", path("dangling")}),
+                   "symbolic link to nothing");
   expectUsageError(runTexbench({"render", "--technique", "phong", "--size", "16x16", "--out", "/dev/null"}),
                    "/dev/null is a character device");
   for (const auto& e : fs::directory_iterator("/dev"))
