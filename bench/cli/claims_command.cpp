@@ -32,7 +32,8 @@ int claims(const ClaimsOptions& o) {
   std::size_t compile_runs = 0;
   for (const std::string& dir : o.runs) {
     std::error_code ec;
-    if (!isCompileRun(dir) && !std::filesystem::exists(std::filesystem::symlink_status(dir + "/results.csv", ec)))
+    if (std::filesystem::is_directory(dir, ec) && !isCompileRun(dir) &&
+        !std::filesystem::exists(std::filesystem::symlink_status(dir + "/results.csv", ec)))
       throw UsageError(dir + " holds neither compile.csv nor results.csv: give timing runs or compile runs");
     if (!isCompileRun(dir)) continue;
     ++compile_runs;
