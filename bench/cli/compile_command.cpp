@@ -205,8 +205,8 @@ int compileCommand(const CompileOptions& o) {
   if (!o.targets_from.empty()) {
     if (!isCompileRun(o.targets_from))
       throw UsageError("--targets-from " + o.targets_from + " is not a compile run (it has no compile.csv)");
+    // readCompileRun refuses a meta.json that names no targets, or names one badly.
     std::string names = compileTargetList(readCompileRun(o.targets_from).meta);
-    if (names.empty()) throw UsageError("--targets-from " + o.targets_from + "/meta.json names no targets");
     for (char& c : names) c = c == ' ' ? ',' : c;
     target_list = names;  // every one named: one this build does not know is refused by name
   }
