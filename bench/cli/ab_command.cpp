@@ -272,7 +272,7 @@ int abCommand(AbOptions& a) {
     sinks.push_back([writer, &busy](const std::vector<ConfigResult>& group) {
       for (const ConfigResult& r : group) {
         writer->add(r);
-        busy.add(r.other_cpu);
+        busy.add(r.other_cpu, r.other_cpu_own);
       }
     });
   }

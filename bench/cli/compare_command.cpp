@@ -1,5 +1,6 @@
 #include "cli/compare_command.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -143,8 +144,17 @@ int compare(const CompareOptions& o) {
     std::cout << jsonText(compareJson(c, co)) << '\n';
   else
     std::cout << compareText(c, co, o.format == "markdown");
-  if (c.failed()) std::cerr << "texbench: compare: " << compareSummary(c) << '\n';
-  return c.failed() ? static_cast<int>(ExitCode::failure) : 0;
+  if (c.failed()) {
+    std::cerr << "texbench: compare: " << compareSummary(c) << '\n';
+    return static_cast<int>(ExitCode::failure);
+  }
+  // No config measured on both sides: nothing was judged, which a gate must not read as a pass.
+  if (std::none_of(c.configs.begin(), c.configs.end(), [](const ConfigComparison& k) { return k.estimate.has_value(); })) {
+    std::cerr << "texbench: compare: nothing was judged: no config was measured (ok) in both runs (of "
+              << c.configs.size() << " in the current run); exit 3\n";
+    return static_cast<int>(ExitCode::nothing_judged);
+  }
+  return 0;
 }
 
 }  // namespace

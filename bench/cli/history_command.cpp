@@ -146,11 +146,15 @@ int changes(const HistoryOptions& o) {
   else
     std::cout << changesText(l->analysis, o.db, o.query, o.format == "markdown");
   const int regressions = l->analysis.regressions_in_window();
-  // A window with nothing in it judged nothing: said, so a CI job's pass is not taken for a verdict.
-  if (l->analysis.window_points == 0)
-    std::cerr << "texbench: history changes: warning: no point of " << l->analysis.window << " was taken ("
-              << l->analysis.busy_left_out << " measured busy were left out; --include-busy takes them): "
-              << "nothing was judged there\n";
+  if (regressions == 0) {
+    // A window with nothing in it judged nothing: exit 3, so a CI job's pass is always a verdict.
+    const std::string why = l->analysis.unjudgedReason();
+    if (!why.empty()) {
+      std::cerr << "texbench: history changes: nothing was judged in the window (" << l->analysis.window
+                << "): " << why << '\n';
+      return static_cast<int>(ExitCode::nothing_judged);
+    }
+  }
   if (regressions > 0) {
     std::cerr << "texbench: history changes: " << regressions << " series regressed in the window ("
               << l->analysis.window << ")\n";
@@ -215,7 +219,7 @@ std::function<int()> addHistoryCommand(CLI::App& app) {
   repoOption(list_cmd, *o);
   list_cmd->add_option("--format", o->format, "text (default) or json");
 
-  CLI::App* changes_cmd = history->add_subcommand("changes", "Change points per series; exit 1 when one in the window regressed");
+  CLI::App* changes_cmd = history->add_subcommand("changes", "Change points per series; exit 1 when one in the window regressed, 3 when nothing there could be judged");
   dbOption(changes_cmd, *o);
   repoOption(changes_cmd, *o);
   queryOptions(changes_cmd, *o);

@@ -66,7 +66,7 @@ int runSuiteCommand(RunOptions o) {
   const GroupSink write = [&](const std::vector<ConfigResult>& group) {
     for (const ConfigResult& r : group) {
       writer.add(r);
-      busy.add(r.other_cpu);
+      busy.add(r.other_cpu, r.other_cpu_own);
     }
   };
   hooks.group_done = write;

@@ -65,6 +65,9 @@ void sideFlags(RunOptions& o, Visit& v) {
            "Record GL_TIME_ELAPSED beside wall time: auto (when the driver has them), on, off");
   v.flag("--count-steps", o.count_steps,
          "After the timed frames, count each ray march's steps per pixel (steps_* columns)");
+  v.flag("--keep-disturbed", o.keep_disturbed,
+         "Keep the rounds in which another process took the drawing thread's CPU (default: measure them "
+         "again; only where the driver draws in the calling thread, e.g. --lp-threads 0)");
   v.option("--lp-threads", o.lp_threads,
            "llvmpipe's rasteriser threads (sets LP_NUM_THREADS; 0: none, the calling thread draws)");
   v.option("--shaders", o.shaders,
@@ -227,6 +230,7 @@ RunSettings runSettings(const RunOptions& o) {
   s.input_cache_dir = o.worker_input_cache;
   s.fidelity = o.fidelity;
   s.count_steps = o.count_steps;
+  s.remeasure_disturbed = !o.keep_disturbed;
   if (!o.lp_threads.empty()) {
     const double t = parseNumber("--lp-threads", o.lp_threads);
     if (t < 0 || t > 256 || t != static_cast<int>(t))
@@ -299,6 +303,7 @@ nlohmann::ordered_json settingsJson(const RunSettings& s) {
           {"gpu_queries", s.gpu_queries},
           {"fidelity", s.fidelity},
           {"count_steps", s.count_steps},
+          {"remeasure_disturbed", s.remeasure_disturbed},
           {"lp_threads", s.lp_threads >= 0 ? nlohmann::ordered_json(s.lp_threads) : nlohmann::ordered_json()},
           {"cpus", s.cpus}};
 }

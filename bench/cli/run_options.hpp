@@ -45,6 +45,7 @@ struct RunOptions {
   bool plots = false;
   bool fidelity = false;
   bool count_steps = false;
+  bool keep_disturbed = false;
   std::string lp_threads;  // "" leaves LP_NUM_THREADS as the environment has it
   std::string cpus = "auto";  // "auto" (placeAutomatically), "all" or "" (the affinity as it is), or a list
   bool quiet = false;

@@ -11,6 +11,9 @@ enum class ExitCode : int {
   ok = 0,
   failure = 1,    // the run itself failed (GL error, broken shader, write failure)
   bad_input = 2,  // bad arguments, or an environment that cannot serve them
+  // A verdict was asked for and nothing could be judged (history changes: no point of the
+  // window taken; compare: no config measured on both sides): never a pass.
+  nothing_judged = 3,
 };
 
 // A bad argument or input file: the user can fix the command line.

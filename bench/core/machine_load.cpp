@@ -73,7 +73,7 @@ std::map<int, CpuTicks> parseProcStatCpus(std::string_view text) {
 LoadLook lookAtLoad(double seconds) {
   LoadLook look;
   const std::string before = slurp("/proc/stat");
-  LoadMeter meter;
+  LoadMeter meter({});  // the machine's load only
   meter.begin();
   std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
   meter.end();
@@ -100,10 +100,10 @@ double otherCpu(double machine_busy_s, double own_cpu_s, double wall_s) {
   return std::max(0.0, machine_busy_s - own_cpu_s) / wall_s;
 }
 
-void BusyTally::add(double other_cpu) {
-  if (other_cpu < kBusyOtherCpu) return;
+void BusyTally::add(double other_cpu, double other_cpu_own) {
+  if (!measuredBusy(other_cpu, other_cpu_own)) return;
   ++busy;
-  worst = std::max(worst, other_cpu);
+  worst = std::max(worst, busyFigure(other_cpu, other_cpu_own));
 }
 
 std::string BusyTally::warning(int configs) const {
@@ -111,15 +111,25 @@ std::string BusyTally::warning(int configs) const {
   char worst_text[32];
   std::snprintf(worst_text, sizeof worst_text, "%.2f", worst);
   return "warning: the machine was busy: other processes took up to " + std::string(worst_text) +
-         " cores while " + std::to_string(busy) + " of " + std::to_string(configs) +
-         " configs were measured (other_cpu in results.csv); their times are less trustworthy: "
+         " cores of the CPUs texbench ran on while " + std::to_string(busy) + " of " + std::to_string(configs) +
+         " configs were measured (other_cpu_own in results.csv); their times are less trustworthy: "
          "measure on a quiet machine, or keep clear of the other load with --cpus and --lp-threads "
          "(docs/timing.md, Busy machines); texbench ab's paired turns share what load there is";
 }
 
-LoadMeter::Reading LoadMeter::read() {
+LoadMeter::Reading LoadMeter::read() const {
   Reading r;
-  r.ticks = parseProcStat(slurp("/proc/stat"));
+  const std::string stat = slurp("/proc/stat");
+  r.ticks = parseProcStat(stat);
+  const std::map<int, CpuTicks> cpus = parseProcStatCpus(stat);
+  std::uint64_t own = 0;
+  bool all_there = !own_cpus_.empty();
+  for (const int c : own_cpus_) {
+    const auto it = cpus.find(c);
+    if (it == cpus.end()) all_there = false;
+    else own += it->second.busy;
+  }
+  if (all_there) r.own_cpus_busy = own;
   rusage u{};
   if (getrusage(RUSAGE_SELF, &u) == 0)
     r.own_s = static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
@@ -138,6 +148,10 @@ void LoadMeter::end() {
   }
   const double ticks_per_s = static_cast<double>(sysconf(_SC_CLK_TCK));
   busy_s_ += static_cast<double>(stop.ticks->busy - start_.ticks->busy) / ticks_per_s;
+  if (start_.own_cpus_busy && stop.own_cpus_busy && *stop.own_cpus_busy >= *start_.own_cpus_busy)
+    own_cpus_busy_s_ += static_cast<double>(*stop.own_cpus_busy - *start_.own_cpus_busy) / ticks_per_s;
+  else
+    own_known_ = false;
   own_s_ += stop.own_s - start_.own_s;
   wall_s_ += stop.wall_s - start_.wall_s;
 }
@@ -145,6 +159,7 @@ void LoadMeter::end() {
 MachineLoad LoadMeter::result() const {
   MachineLoad load;
   if (known_ && wall_s_ > 0) load.other_cpu = otherCpu(busy_s_, own_s_, wall_s_);
+  if (known_ && own_known_ && wall_s_ > 0) load.other_cpu_own = otherCpu(own_cpus_busy_s_, own_s_, wall_s_);
   load.load_avg = parseLoadAvg(slurp("/proc/loadavg")).value_or(-1);
   return load;
 }

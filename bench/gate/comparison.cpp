@@ -276,7 +276,9 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   for (const ConfigResult& c : current.results) {
     const ConfigResult* b = find(base_index, c.spec.name);
     if (c.status == Status::ok) {
-      out.busy.add(std::max(c.other_cpu, b ? b->other_cpu : -1.0));
+      // The busier side's load on the CPUs it ran on (the machine's, for runs before that).
+      out.busy.add(-1, std::max(busyFigure(c.other_cpu, c.other_cpu_own),
+                                b ? busyFigure(b->other_cpu, b->other_cpu_own) : -1.0));
       ++out.measured;
     }
     rows.push_back(estimateConfig(c, b, paired, ref, o.gate, seed));

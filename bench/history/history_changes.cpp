@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <ctime>
 #include <optional>
+#include <set>
 #include <tuple>
 
 #include "core/errors.hpp"
@@ -155,6 +156,15 @@ std::vector<OrderedCommit> orderCommits(const std::vector<StoredCommit>& commits
   return ordered;
 }
 
+std::string HistoryAnalysis::unjudgedReason() const {
+  if (window_series_judged > 0) return "";
+  if (window_points == 0 && window_busy_left_out > 0)
+    return "every point there (" + std::to_string(window_busy_left_out) +
+           ") was measured busy on its own CPUs; measure again on a quieter runner, or --include-busy takes them";
+  if (window_points == 0) return "no series was measured at those commits";
+  return "every series measured there has fewer than 3 commits; file more runs";
+}
+
 HistoryAnalysis analyseHistory(const StoredHistory& h, const std::map<std::string, long long>& positions,
                                const HistoryQuery& q) {
   HistoryAnalysis a;
@@ -169,15 +179,20 @@ HistoryAnalysis analyseHistory(const StoredHistory& h, const std::map<std::strin
   // Each series' points by commit index.
   std::map<long long, std::map<int, std::vector<const StoredPoint*>>> by_series;
   std::map<long long, int> busy_left;
+  std::set<long long> selected;  // the series --config takes
+  for (const StoredSeries& s : h.series)
+    if (!pattern || pattern->search(s.config)) selected.insert(s.id);
   for (const StoredPoint& p : h.points) {
-    if (p.busy && !q.include_busy) {
-      ++busy_left[p.series];
-      continue;
-    }
     const auto commit = commit_index.find(p.commit);
     if (commit == commit_index.end())
       throw UsageError("the history is damaged: a run is filed under commit " + quoteValue(p.commit) +
                        ", which it does not list; restore it from a copy");
+    if (p.busy && !q.include_busy) {
+      ++busy_left[p.series];
+      if (a.in_window[static_cast<std::size_t>(commit->second)] && selected.count(p.series))
+        ++a.window_busy_left_out;
+      continue;
+    }
     by_series[p.series][commit->second].push_back(&p);
   }
   std::vector<const StoredSeries*> order;
@@ -205,6 +220,11 @@ HistoryAnalysis analyseHistory(const StoredHistory& h, const std::map<std::strin
       if (a.in_window[static_cast<std::size_t>(commit)]) a.window_points += static_cast<long long>(points.size());
     }
     found.push_back(findChangePoints(levels, q.settings));
+    // findChangePoints tests a series of 3 commits or more (the newest may change alone).
+    if (levels.size() >= 3 && std::any_of(it->second.begin(), it->second.end(), [&](const auto& c) {
+          return a.in_window[static_cast<std::size_t>(c.first)];
+        }))
+      ++a.window_series_judged;
     double first = 0;
     const std::size_t first_end = found.back().empty() ? levels.size() : found.back().front().index;
     for (std::size_t i = 0; i < first_end; ++i) first += levels[i].y;

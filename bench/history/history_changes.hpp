@@ -72,6 +72,12 @@ struct HistoryAnalysis {
   long long points = 0;                // points taken
   int regressions_in_window() const;
   long long window_points = 0;          // points taken at the window's commits
+  long long window_busy_left_out = 0;   // points at the window's commits measured busy, left out
+  int window_series_judged = 0;         // series with a point in the window and enough points to test
+  // Why nothing in the window could be judged (all its points busy, no series measured there,
+  // every series there too short to test); "" when something was judged. history changes
+  // exits 3 on it: a pass must be a verdict.
+  std::string unjudgedReason() const;
 };
 
 // Throws UsageError for a --since that names no commit of the history and is no date

@@ -48,6 +48,10 @@ constexpr const char* kMigrations[kHistorySchema] = {
       ALTER TABLE points ADD COLUMN steps_linear_mean REAL NOT NULL DEFAULT -1;
       CREATE INDEX points_by_series ON points(series);
     )sql",
+    // 3: the load on the CPUs the run used (busy is judged by it where it is known; -1 before).
+    R"sql(
+      ALTER TABLE points ADD COLUMN other_cpu_own REAL NOT NULL DEFAULT -1;
+    )sql",
 };
 
 [[noreturn]] void refuse(const std::string& path, sqlite3* db, const std::string& doing) {
@@ -207,7 +211,8 @@ const std::vector<TableRules>& historyRules() {
         {"program_bytes", isCount("program_bytes", -1), "a size 0 or more, or -1"},
         {"technique_hash", isText("technique_hash"), "text"},
         {"fragments", isUnknownOrAtLeastZero("fragments"), "a count 0 or more, or -1"},
-        {"steps_linear_mean", isUnknownOrAtLeastZero("steps_linear_mean"), "a mean 0 or more, or -1"}}},
+        {"steps_linear_mean", isUnknownOrAtLeastZero("steps_linear_mean"), "a mean 0 or more, or -1"},
+        {"other_cpu_own", isUnknownOrAtLeastZero("other_cpu_own"), "a share of cores 0 or more, or -1"}}},
   };
   return rules;
 }
@@ -391,8 +396,8 @@ AddOutcome HistoryDb::addRuns(const std::vector<HistoryRun>& runs) {
   Statement find_series(db, path_, "SELECT id FROM series WHERE stack = ? AND config = ?");
   Statement add_point(db, path_,
                       "INSERT INTO points(run, series, median_ms, ci_low_ms, ci_high_ms, frames, repetitions, load_avg, "
-                      "other_cpu, busy, compile_ms, program_bytes, technique_hash, fragments, steps_linear_mean) "
-                      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                      "other_cpu, busy, compile_ms, program_bytes, technique_hash, fragments, steps_linear_mean, "
+                      "other_cpu_own) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   const std::string added = utcNowIso();
   for (const HistoryRun& run : runs) {
     find_run.bind(1, run.run_id);
@@ -429,7 +434,8 @@ AddOutcome HistoryDb::addRuns(const std::vector<HistoryRun>& runs) {
       add_point.bind(1, run_row).bind(2, series).bind(3, p.median_ms).bind(4, p.ci_low_ms).bind(5, p.ci_high_ms)
           .bind(6, p.frames).bind(7, static_cast<long long>(p.repetitions)).bind(8, p.load_avg).bind(9, p.other_cpu)
           .bind(10, static_cast<long long>(p.busy)).bind(11, p.compile_ms).bind(12, p.program_bytes)
-          .bind(13, p.technique_hash).bind(14, p.fragments).bind(15, p.steps_linear_mean).run("writing");
+          .bind(13, p.technique_hash).bind(14, p.fragments).bind(15, p.steps_linear_mean)
+          .bind(16, p.other_cpu_own).run("writing");
       ++out.points;
     }
     ++out.added;
@@ -495,7 +501,7 @@ std::vector<HistoryRun> HistoryDb::runs() const {
     Statement points(db, path_,
                      "SELECT p.run, st.key, st.label, s.config, s.technique, p.median_ms, p.ci_low_ms, p.ci_high_ms, "
                      "p.frames, p.repetitions, p.load_avg, p.other_cpu, p.busy, p.compile_ms, p.program_bytes, "
-                     "p.technique_hash, p.fragments, p.steps_linear_mean "
+                     "p.technique_hash, p.fragments, p.steps_linear_mean, p.other_cpu_own "
                      "FROM points p JOIN series s ON s.id = p.series JOIN stacks st ON st.id = s.stack "
                      "ORDER BY p.run, p.series");
     while (points.step()) {
@@ -521,6 +527,7 @@ std::vector<HistoryRun> HistoryDb::runs() const {
       p.technique_hash = points.text(15);
       p.fragments = points.real(16);
       p.steps_linear_mean = points.real(17);
+      p.other_cpu_own = points.real(18);
       r.points.push_back(std::move(p));
     }
   }

@@ -14,7 +14,7 @@ struct sqlite3;
 
 namespace texbench {
 
-inline constexpr int kHistorySchema = 2;
+inline constexpr int kHistorySchema = 3;
 
 // What a read of the whole history gives: plain rows, for the analysis and the page.
 struct StoredCommit {

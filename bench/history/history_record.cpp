@@ -127,7 +127,10 @@ HistoryRun historyRunOf(const RunData& run, const std::string& commit) {
     p.repetitions = r.repetitions;
     p.load_avg = r.load_avg;
     p.other_cpu = r.other_cpu;
-    p.busy = r.other_cpu >= kBusyOtherCpu;
+    p.other_cpu_own = r.other_cpu_own;
+    // Busy is load on the CPUs the run used: a run --cpus auto pinned away from a neighbour is a
+    // normal point of its (pinned) series.
+    p.busy = measuredBusy(r.other_cpu, r.other_cpu_own);
     p.compile_ms = r.compile_ms;
     p.program_bytes = r.program_bytes;
     p.technique_hash = techniqueHash(run.meta, r.spec.technique);

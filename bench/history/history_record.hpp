@@ -15,6 +15,7 @@ struct HistoryPoint {
   long long frames = 0;
   int repetitions = 1;
   double load_avg = -1, other_cpu = -1;  // -1: unknown
+  double other_cpu_own = -1;             // on the run's own CPUs; busy is judged by it where known
   bool busy = false;                      // other processes took a quarter of a core or more
   double compile_ms = 0;
   long long program_bytes = 0;

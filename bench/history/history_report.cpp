@@ -113,8 +113,8 @@ std::string changesText(const HistoryAnalysis& a, const std::string& db, const H
                                              : "");
   const std::string verdict =
       regressions        ? std::to_string(regressions) + " series regressed in the window (" + a.window + ")"
-      : a.window_points  ? "no regression starts in the window (" + a.window + ")"
-                         : "nothing was judged in the window (" + a.window + "): no point there was taken";
+      : a.window_series_judged ? "no regression starts in the window (" + a.window + ")"
+                         : "nothing was judged in the window (" + a.window + "): " + a.unjudgedReason();
   const auto groups = findings(a);
   if (markdown) {
     out += std::string("### texbench history: ") + (regressions ? "regression" : "no regression") + "\n\n";
@@ -192,6 +192,10 @@ Json changesJson(const HistoryAnalysis& a, const std::string& db, const HistoryQ
           {"busy_left_out", a.busy_left_out},
           {"regressions_in_window", a.regressions_in_window()},
           {"window_points", a.window_points},
+          {"window_busy_left_out", a.window_busy_left_out},
+          {"window_series_judged", a.window_series_judged},
+          {"judged", a.unjudgedReason().empty()},
+          {"unjudged_reason", a.unjudgedReason()},
           {"changes", changes}};
 }
 

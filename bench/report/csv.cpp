@@ -59,7 +59,10 @@ const std::vector<std::string>& resultColumns() {
       "steps_linear_mean", "steps_linear_p95", "steps_binary_mean", "steps_shadow_mean", "steps_budget",
       "fragments", "vertices_shaded", "ns_per_fragment", "tess_evaluations", "samples_passed", "work_source",
       // The machine's state while it was measured (after work_source; runs before it lack them).
-      "load_avg", "other_cpu"};
+      "load_avg", "other_cpu",
+      // After other_cpu (runs before them lack them): the load on the run's own CPUs, and the
+      // rounds measured again because another process took the drawing thread's CPU.
+      "other_cpu_own", "rounds_dropped"};
   return columns;
 }
 
@@ -131,7 +134,9 @@ std::vector<std::string> resultFields(const ConfigResult& r) {
           r.samples_passed >= 0 ? std::to_string(r.samples_passed) : "",
           r.work_source,
           optional(r.load_avg, timed && r.load_avg >= 0),
-          optional(r.other_cpu, timed && r.other_cpu >= 0)};
+          optional(r.other_cpu, timed && r.other_cpu >= 0),
+          optional(r.other_cpu_own, timed && r.other_cpu_own >= 0),
+          timed ? std::to_string(r.rounds_dropped) : ""};
 }
 
 CsvFile::CsvFile(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {

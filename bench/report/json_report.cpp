@@ -81,6 +81,8 @@ nlohmann::ordered_json constantCounters(const ConfigResult& r) {
   // The machine's state (over launches, the busiest's): a config's, not a launch's, here.
   if (r.load_avg >= 0) c["load_avg"] = r.load_avg;
   if (r.other_cpu >= 0) c["other_cpu"] = r.other_cpu;
+  if (r.other_cpu_own >= 0) c["other_cpu_own"] = r.other_cpu_own;
+  if (r.status == Status::ok) c["rounds_dropped"] = r.rounds_dropped;
   return c;
 }
 

@@ -142,6 +142,9 @@ ConfigResult resultOf(const Row& row) {
   if (!row.has("other_cpu")) return r;  // a run from before the machine-state columns
   r.load_avg = row.number("load_avg", -1);
   r.other_cpu = row.number("other_cpu", -1);
+  if (!row.has("other_cpu_own")) return r;  // a run from before the own-CPU columns
+  r.other_cpu_own = row.number("other_cpu_own", -1);
+  r.rounds_dropped = static_cast<int>(row.integer("rounds_dropped"));
   return r;
 }
 

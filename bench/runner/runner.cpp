@@ -1,6 +1,7 @@
 #include "runner/runner.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -9,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/fnv_hash.hpp"
+#include "core/cpu_placement.hpp"
 #include "core/machine_load.hpp"
 #include "core/turns.hpp"
 #include "geometry/mesh_source.hpp"
@@ -177,7 +179,70 @@ void warmUpAll(std::vector<Member*>& members, const RunSettings& s, const RunHoo
   totals.warmup_s += secondsSince(warm_start);
 }
 
-void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks& hooks, RunTotals& totals) {
+// A round is measured again when the drawing thread was off its CPU for more than this share
+// of the round's frames (wall time less the thread's own CPU time): another process took the
+// CPU for a while (on a shared runner the scheduler moves a busy neighbour onto a pinned run's
+// CPU now and then). Quiet rounds here lose 0.1 to 0.5% to interrupts and the kernel's own work.
+constexpr double kDisturbedShare = 0.02;
+
+// Where the driver rasterises in the thread that calls it (softpipe; llvmpipe with no worker
+// threads, as --cpus auto sets it beside a busy core), the thread's own CPU time is the frame's
+// work, and the wall time beyond it is time another process had. Elsewhere (worker threads, a
+// real GPU) the thread waits by design, and rounds are not watched.
+bool drawsInCallingThread(const GlCapabilities& caps) {
+  if (caps.renderer.find("softpipe") != std::string::npos) return true;
+  const char* threads = std::getenv("LP_NUM_THREADS");
+  return caps.renderer.find("llvmpipe") != std::string::npos && threads && std::string(threads) == "0";
+}
+
+// One round's frames, timed twice: wall and the drawing thread's CPU.
+class RoundWatch {
+ public:
+  explicit RoundWatch(bool on) : on_(on) {}
+  void blockStarts() {
+    if (!on_) return;
+    wall_start_ = Clock::now();
+    cpu_start_ = threadCpuSeconds();
+  }
+  void blockEnds() {
+    if (!on_) return;
+    wall_s_ += secondsSince(wall_start_);
+    cpu_s_ += threadCpuSeconds() - cpu_start_;
+  }
+  // Whether the round just ended was disturbed; starts the next round.
+  bool roundDisturbed() {
+    const bool disturbed = on_ && wall_s_ > 0 && (wall_s_ - cpu_s_) > kDisturbedShare * wall_s_;
+    wall_s_ = cpu_s_ = 0;
+    return disturbed;
+  }
+
+ private:
+  bool on_;
+  Clock::time_point wall_start_{};
+  double cpu_start_ = 0, wall_s_ = 0, cpu_s_ = 0;
+};
+
+// Takes a disturbed round's frames back out of every member (they are the last ones pushed):
+// the round is measured again by the rounds that follow. Never more rounds dropped than kept
+// (three at the start): a CPU taken for good is the machine's state, not a burst, and the run
+// then keeps what it measures and reports the load (other_cpu_own) instead of starving.
+bool dropRound(std::vector<Member*>& members, int round, int kept, int& dropped, RunTotals& totals) {
+  if (dropped + 1 > std::max(3, kept)) return false;
+  ++dropped;
+  for (Member* m : members) {
+    while (!m->rounds.empty() && m->rounds.back() == round) {
+      totals.frame_s += m->cpu_all.back() / 1000.0;  // drawn, so the harness's figures count them
+      ++totals.frames;
+      m->cpu_all.pop_back();
+      m->gpu_all.pop_back();
+      m->rounds.pop_back();
+    }
+  }
+  return true;
+}
+
+void measure(std::vector<Member*>& members, const RunSettings& s, bool watch_rounds, const RunHooks& hooks,
+             RunTotals& totals) {
   SplitMix64 rng(s.seed ^ (0x9E37u * static_cast<std::uint64_t>(members.front()->result.spec.group + 2)));
   const double n = static_cast<double>(members.size());
   double last_check = 0;
@@ -188,7 +253,9 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
   std::vector<Member*> order = members;
   // The machine's load over the frames: the whole loop alone; with turns, our turns only (the
   // other side is meant to run between them).
-  LoadMeter load;
+  LoadMeter load(allowedCpus());
+  RoundWatch watch(watch_rounds);
+  int kept = 0, dropped = 0;
   if (!hooks.turns) load.begin();
   for (int round = 0; !hooks.stopRequested(); ++round) {
     // Fisher-Yates with the seeded generator: a fresh order every round (the same on both sides
@@ -197,11 +264,14 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
     for (Member* m : order) {
       const Turn turn(hooks, &waited);  // with turns, every member's block is one
       if (hooks.turns) load.begin();
+      watch.blockStarts();
       for (int b = 0; b < m->block && !hooks.stopRequested(); ++b) frame(*m, round);
+      watch.blockEnds();
       if (hooks.turns) load.end();
     }
+    if (!(watch.roundDisturbed() && dropRound(members, round, kept, dropped, totals))) ++kept;
     elapsed = secondsSince(start) - waited;
-    if (round + 1 < s.min_rounds) continue;
+    if (kept < s.min_rounds) continue;
     if (elapsed >= s.max_time_s * n) break;
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.
     if (elapsed >= s.min_time_s * n && elapsed - last_check > 0.2) {
@@ -215,6 +285,8 @@ void measure(std::vector<Member*>& members, const RunSettings& s, const RunHooks
   for (Member* m : members) {
     m->result.load_avg = machine.load_avg;
     m->result.other_cpu = machine.other_cpu;
+    m->result.other_cpu_own = machine.other_cpu_own;
+    m->result.rounds_dropped = dropped;
     for (double ms : m->cpu_all) totals.frame_s += ms / 1000.0;
     totals.frames += m->cpu_all.size();
     const auto w = static_cast<std::ptrdiff_t>(m->result.warmup_frames);
@@ -306,6 +378,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const Techniq
   InputCache cache;
   cache.cone_cache_dir = s.input_cache_dir;
   const OffscreenTarget target({s.width, s.height, 0}, caps);
+  const bool watch_rounds = s.remeasure_disturbed && drawsInCallingThread(caps);
   const auto groups = measurementUnits(configs);
   std::size_t done = 0;
   for (const auto& g : groups) {
@@ -327,7 +400,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const Techniq
       try {
         warmUpAll(runnable, s, hooks, totals);
         setup_turn.reset();
-        measure(runnable, s, hooks, totals);
+        measure(runnable, s, watch_rounds, hooks, totals);
         const Turn final_turn(hooks);
         const auto final_start = Clock::now();
         finalFrames(runnable, target, s);

@@ -46,6 +46,9 @@ struct RunSettings {
   bool gpu_queries = false;  // as resolved against the driver: record GL_TIME_ELAPSED too
   bool fidelity = false;     // measure each height-field config's frame against real geometry
   bool count_steps = false;  // after the timed frames, one counting frame per ray-march config
+  // Where the driver draws in the calling thread: a round in which another process took that
+  // thread's CPU is measured again (runner.cpp, RoundWatch); false keeps every round.
+  bool remeasure_disturbed = true;
   int lp_threads = -1;       // LP_NUM_THREADS set for the driver (-1: the environment's)
   std::vector<int> cpus;     // the CPUs the process is pinned to (empty: not pinned)
   // --cpus auto (the default): cpus and lp_threads are decided before the first config from a

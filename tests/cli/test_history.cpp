@@ -223,7 +223,7 @@ TEST_F(History, EveryBadInputIsOneLineExit2AndTheFileUntouched) {
     f.seekp(60);
     f.write("\0\0\0\x63", 4);
   }
-  expectUsageError(runTexbench({"history", "changes", "--db", newer}), "schema 99; this texbench reads schema 2");
+  expectUsageError(runTexbench({"history", "changes", "--db", newer}), "schema 99; this texbench reads schema 3");
   expectUsageError(runTexbench({"history", "add", good, "--db", newer, "--commit", "c2"}), "use a newer texbench");
 }
 

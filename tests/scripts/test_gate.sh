@@ -58,9 +58,10 @@ status=0
 if grep -q '"git_dirty": true' "$tmp/joined/ab/current/meta.json"; then
   [ "$status" -eq 2 ] && grep -q "was not recorded in $tmp/h.sqlite" "$tmp/join.err" ||
     fail "--record of a modified tree's build: exit $status, $(tail -n 2 "$tmp/join.err")"
-  status=0
 else
-  [ "$status" -le 1 ] || fail "--join exited $status: $(tail -n 3 "$tmp/join.err")"
+  # A history of one commit judges nothing: exit 3 (issue 40), the run filed all the same.
+  { [ "$status" -eq 3 ] || [ "$status" -eq 1 ]; } && grep -q "fewer than 3 commits" "$tmp/join.err" && grep -q "exit 3; --allow-unjudged" "$tmp/join.err" ||
+    fail "--record into a new history: exit $status (3 expected), $(tail -n 3 "$tmp/join.err")"
   "$exe" history list --db "$tmp/h.sqlite" --format json >"$tmp/h.json" || fail "history list of --record's file"
   /usr/bin/python3 - "$tmp/h.json" "$tmp/joined/ab/current/meta.json" <<'PY' || fail "--record"
 import json, sys
@@ -68,8 +69,13 @@ h, m = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 assert [r["run_id"] for r in h["runs"]] == [m["run_id"]], (h["runs"], m["run_id"])
 assert h["commits"][0]["id"] == m["git_commit"] and h["points"] == 4, h
 PY
+  # --allow-unjudged: the same join passes on the verdict alone.
+  status=0
+  "$root/scripts/gate" --join --record "$tmp/h2.sqlite" --allow-unjudged --out "$tmp/joined2" "$tmp/shard1" "$tmp/shard2" \
+    >/dev/null 2>"$tmp/join2.err" || status=$?
+  [ "$status" -le 1 ] || fail "--join --allow-unjudged exited $status: $(tail -n 3 "$tmp/join2.err")"
 fi
-[ "$status" -le 1 ] || fail "--join exited $status: $(tail -n 3 "$tmp/join.err")"
+status=0
 grep -q '^### Compile gate' "$tmp/joined/summary.md" || fail "the joined summary has no compile gate"
 "$exe" compare "$tmp/joined/ab/base" "$tmp/joined/ab/current" --format json >"$tmp/j.json" 2>/dev/null || true
 /usr/bin/python3 - "$tmp/j.json" <<'PY' || fail "the joined comparison"
@@ -97,6 +103,7 @@ expect_refused "an unknown ref" "unknown ref 'no-such-ref'" "$root/scripts/gate"
 expect_refused "an unknown flag" "unknown flag '--frobnicate'" "$root/scripts/gate" --frobnicate HEAD
 expect_refused "a bad shard" "--shard '3/2'" "$root/scripts/gate" --shard 3/2 HEAD
 expect_refused "--record of one shard" "give it to --join" "$root/scripts/gate" --shard 1/2 --record "$tmp/h2.sqlite" HEAD
+expect_refused "--allow-unjudged without --record" "give --record DB" "$root/scripts/gate" --allow-unjudged HEAD
 expect_refused "--record in no directory" "no directory" "$root/scripts/gate" --record "$tmp/none/h.sqlite" HEAD
 expect_refused "a missing suite" "neither quick" "$root/scripts/gate" --out "$tmp/x" HEAD "$tmp/nope.suite"
 printf 'no-such-technique\n' >"$tmp/bad.suite"

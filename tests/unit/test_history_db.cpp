@@ -122,12 +122,13 @@ TEST_F(HistoryDbTest, AnOlderSchemaIsBroughtForwardWithItsRows) {
       "PRAGMA user_version=1; PRAGMA application_id=1954046568;");
   expectRefusal([&] { HistoryDb(file, HistoryDb::Open::read_only); }, "schema 1, older");
   HistoryDb db(file, HistoryDb::Open::existing);
-  EXPECT_EQ(db.schema(), 2);
+  EXPECT_EQ(db.schema(), kHistorySchema);  // 1 -> 2 -> 3
   const std::vector<HistoryRun> runs = db.runs();
   ASSERT_EQ(runs.size(), 1u);
   EXPECT_EQ(runs[0].run_id, "old-run");
   EXPECT_DOUBLE_EQ(runs[0].points.at(0).median_ms, 2.0);
   EXPECT_DOUBLE_EQ(runs[0].points.at(0).fragments, -1);  // schema 2's column, unknown for old rows
+  EXPECT_DOUBLE_EQ(runs[0].points.at(0).other_cpu_own, -1);  // schema 3's, likewise
   db.addRuns({run("new", "c2", 2.0)});
   EXPECT_EQ(db.load().points.size(), 3u);
 }
@@ -136,7 +137,7 @@ TEST_F(HistoryDbTest, ANewerSchemaAnotherProgramsFileAndDamageAreRefusedByName) 
   const std::string newer = path("newer.sqlite");
   { HistoryDb db(newer, HistoryDb::Open::create); }
   sql(newer, "PRAGMA user_version=99");
-  expectRefusal([&] { HistoryDb(newer, HistoryDb::Open::existing); }, "schema 99; this texbench reads schema 2");
+  expectRefusal([&] { HistoryDb(newer, HistoryDb::Open::existing); }, "schema 99; this texbench reads schema 3");
 
   const std::string other = path("other.sqlite");
   sql(other, "CREATE TABLE t(x)");

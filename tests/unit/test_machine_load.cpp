@@ -50,15 +50,16 @@ TEST(MachineLoad, OtherCpuIsTheMachinesBusyTimeLessOursPerSecond) {
 
 TEST(MachineLoad, TheTallyWarnsOnlyOfBusyConfigsAndNamesTheWorst) {
   BusyTally tally;
-  tally.add(-1);   // unknown
-  tally.add(0.1);  // quiet
+  tally.add(-1, -1);   // unknown
+  tally.add(0.1, -1);  // quiet (a run from before other_cpu_own: the machine's load judges)
+  tally.add(0.97, 0.02);  // a neighbour on the other CPU, this run pinned away from it: not busy
   EXPECT_EQ(tally.warning(3), "");
-  tally.add(0.97);
-  tally.add(kBusyOtherCpu);
+  tally.add(0.97, -1);
+  tally.add(0.2, kBusyOtherCpu);  // its own CPUs taken: busy, whatever the machine's figure
   EXPECT_EQ(tally.busy, 2);
   const std::string w = tally.warning(4);
-  EXPECT_NE(w.find("up to 0.97 cores while 2 of 4 configs"), std::string::npos) << w;
-  EXPECT_NE(w.find("other_cpu"), std::string::npos);
+  EXPECT_NE(w.find("up to 0.97 cores of the CPUs texbench ran on while 2 of 4 configs"), std::string::npos) << w;
+  EXPECT_NE(w.find("other_cpu_own"), std::string::npos);
   EXPECT_EQ(w.find('\n'), std::string::npos) << "one line";
 }
 
@@ -70,7 +71,7 @@ TEST(MachineLoad, AMeterSeesAChildThatSpinsAndNotItsOwnWork) {
     volatile unsigned x = 0;
     while (std::chrono::steady_clock::now() < end) x = x + 1;
   };
-  LoadMeter alone;
+  LoadMeter alone(allowedCpus());
   alone.begin();
   spin(0.6);
   alone.end();
@@ -85,7 +86,7 @@ TEST(MachineLoad, AMeterSeesAChildThatSpinsAndNotItsOwnWork) {
     _exit(0);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  LoadMeter crowded;
+  LoadMeter crowded(allowedCpus());
   crowded.begin();
   std::this_thread::sleep_for(std::chrono::milliseconds(600));
   crowded.end();
@@ -93,6 +94,40 @@ TEST(MachineLoad, AMeterSeesAChildThatSpinsAndNotItsOwnWork) {
   waitpid(child, nullptr, 0);
   EXPECT_GT(crowded.result().other_cpu, own.other_cpu + kBusyOtherCpu)
       << "alone " << own.other_cpu << ", beside a spinning child " << crowded.result().other_cpu;
+}
+
+TEST(MachineLoad, ANeighbourOnAnotherCpuIsTheMachinesLoadNotThisThreadsOwn) {
+  // Issue 40: a run pinned away from a spinning neighbour was marked busy by the machine's
+  // figure. Here a child spins on CPU 1 while a thread kept to CPU 0 measures: the machine's
+  // other_cpu holds the child's core, other_cpu_own (CPU 0 alone) does not. Affinity is per
+  // thread, so the test process's own placement is left as it was.
+  const std::vector<int> cpus = allowedCpus();
+  if (cpus.size() < 2) GTEST_SKIP() << "one CPU: nowhere to be away from";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    pinToCpus({cpus[1]});
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    volatile unsigned x = 0;
+    while (std::chrono::steady_clock::now() < end) x = x + 1;
+    _exit(0);
+  }
+  MachineLoad load;
+  std::thread([&] {
+    pinToCpus({cpus[0]});
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    LoadMeter meter(allowedCpus());
+    meter.begin();
+    std::this_thread::sleep_for(std::chrono::milliseconds(600));
+    meter.end();
+    load = meter.result();
+  }).join();
+  kill(child, SIGKILL);
+  waitpid(child, nullptr, 0);
+  ASSERT_GE(load.other_cpu_own, 0) << "/proc/stat's cpuN lines are readable here";
+  // Whatever else runs on CPU 0 is in both figures; the child's core only in the machine's.
+  EXPECT_GT(load.other_cpu - load.other_cpu_own, 1 - kBusyOtherCpu)
+      << "machine " << load.other_cpu << ", own CPU " << load.other_cpu_own;
 }
 
 TEST(CpuPlacement, CpuListsParseAndBadOnesAreRefusedByName) {
