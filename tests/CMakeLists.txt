@@ -174,6 +174,11 @@ endif()
 add_test(NAME scripts.bisect_perf
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_bisect.sh" "${bisect_texbench}")
 set_tests_properties(scripts.bisect_perf PROPERTIES LABELS scripts TIMEOUT 300 SKIP_RETURN_CODE 77)
+# The record, changes and bisect loop beside one spinning core (issue 40): alone, so that the
+# spinner is the one neighbour (RUN_SERIAL), by the release build as the bisection is.
+add_test(NAME scripts.busy_runner
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_busy_runner.sh" "${bisect_texbench}")
+set_tests_properties(scripts.busy_runner PROPERTIES LABELS scripts TIMEOUT 400 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
 # The longest tests start first (COST: seconds under ASan here; ctest orders by it where it has no
 # timings of its own, as on a fresh clone): scripts.gate, declared last, used to end alone, a core

@@ -61,8 +61,8 @@ const std::vector<std::string>& resultColumns() {
       // The machine's state while it was measured (after work_source; runs before it lack them).
       "load_avg", "other_cpu",
       // After other_cpu (runs before them lack them): the load on the run's own CPUs, and the
-      // rounds measured again because another process took the drawing thread's CPU.
-      "other_cpu_own", "rounds_dropped"};
+      // rounds in which another process took the drawing thread's CPU, and those measured again.
+      "other_cpu_own", "rounds_disturbed", "rounds_dropped"};
   return columns;
 }
 
@@ -136,6 +136,7 @@ std::vector<std::string> resultFields(const ConfigResult& r) {
           optional(r.load_avg, timed && r.load_avg >= 0),
           optional(r.other_cpu, timed && r.other_cpu >= 0),
           optional(r.other_cpu_own, timed && r.other_cpu_own >= 0),
+          timed && r.rounds_disturbed >= 0 ? std::to_string(r.rounds_disturbed) : "",
           timed ? std::to_string(r.rounds_dropped) : ""};
 }
 

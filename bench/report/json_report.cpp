@@ -82,6 +82,7 @@ nlohmann::ordered_json constantCounters(const ConfigResult& r) {
   if (r.load_avg >= 0) c["load_avg"] = r.load_avg;
   if (r.other_cpu >= 0) c["other_cpu"] = r.other_cpu;
   if (r.other_cpu_own >= 0) c["other_cpu_own"] = r.other_cpu_own;
+  if (r.status == Status::ok && r.rounds_disturbed >= 0) c["rounds_disturbed"] = r.rounds_disturbed;
   if (r.status == Status::ok) c["rounds_dropped"] = r.rounds_dropped;
   return c;
 }

@@ -144,6 +144,7 @@ ConfigResult resultOf(const Row& row) {
   r.other_cpu = row.number("other_cpu", -1);
   if (!row.has("other_cpu_own")) return r;  // a run from before the own-CPU columns
   r.other_cpu_own = row.number("other_cpu_own", -1);
+  r.rounds_disturbed = static_cast<int>(row.integer("rounds_disturbed", -1, -1));
   r.rounds_dropped = static_cast<int>(row.integer("rounds_dropped"));
   return r;
 }

@@ -255,7 +255,7 @@ void measure(std::vector<Member*>& members, const RunSettings& s, bool watch_rou
   // other side is meant to run between them).
   LoadMeter load(allowedCpus());
   RoundWatch watch(watch_rounds);
-  int kept = 0, dropped = 0;
+  int kept = 0, dropped = 0, disturbed = 0;
   if (!hooks.turns) load.begin();
   for (int round = 0; !hooks.stopRequested(); ++round) {
     // Fisher-Yates with the seeded generator: a fresh order every round (the same on both sides
@@ -269,7 +269,9 @@ void measure(std::vector<Member*>& members, const RunSettings& s, bool watch_rou
       watch.blockEnds();
       if (hooks.turns) load.end();
     }
-    if (!(watch.roundDisturbed() && dropRound(members, round, kept, dropped, totals))) ++kept;
+    const bool taken = watch.roundDisturbed();
+    disturbed += taken ? 1 : 0;
+    if (!(taken && s.remeasure_disturbed && dropRound(members, round, kept, dropped, totals))) ++kept;
     elapsed = secondsSince(start) - waited;
     if (kept < s.min_rounds) continue;
     if (elapsed >= s.max_time_s * n) break;
@@ -286,6 +288,7 @@ void measure(std::vector<Member*>& members, const RunSettings& s, bool watch_rou
     m->result.load_avg = machine.load_avg;
     m->result.other_cpu = machine.other_cpu;
     m->result.other_cpu_own = machine.other_cpu_own;
+    m->result.rounds_disturbed = watch_rounds ? disturbed : -1;
     m->result.rounds_dropped = dropped;
     for (double ms : m->cpu_all) totals.frame_s += ms / 1000.0;
     totals.frames += m->cpu_all.size();
@@ -378,7 +381,7 @@ RunTotals runConfigs(Context& context, const GlCapabilities& caps, const Techniq
   InputCache cache;
   cache.cone_cache_dir = s.input_cache_dir;
   const OffscreenTarget target({s.width, s.height, 0}, caps);
-  const bool watch_rounds = s.remeasure_disturbed && drawsInCallingThread(caps);
+  const bool watch_rounds = drawsInCallingThread(caps);
   const auto groups = measurementUnits(configs);
   std::size_t done = 0;
   for (const auto& g : groups) {

@@ -70,10 +70,11 @@ struct ConfigResult {
   // repetitions, the busiest launch's.
   double load_avg = -1, other_cpu = -1;
   double other_cpu_own = -1;  // on the CPUs the run could use (its affinity), where it was known
-  // Rounds measured again: rounds in which the drawing thread lost its CPU to another process
-  // for more than kDisturbedShare of the round (runner.cpp; only where the driver draws in the
-  // calling thread); their frames are not among cpu_ms. Over repetitions, the sum.
-  int rounds_dropped = 0;
+  // Rounds in which the drawing thread lost its CPU to another process for more than
+  // kDisturbedShare of the round (runner.cpp; only where the driver draws in the calling
+  // thread; -1 where rounds were not watched), and those of them measured again (their frames
+  // are not among cpu_ms; none with --keep-disturbed). Over repetitions, the sums.
+  int rounds_disturbed = -1, rounds_dropped = 0;
 
   // The median frame time per fragment shaded (render/work_counts.hpp).
   double nsPerFragment() const { return texbench::nsPerFragment(median_ms, fragments); }

@@ -158,6 +158,7 @@ ConfigResult combineRepetitions(std::vector<ConfigResult> launches, std::uint64_
     out.other_cpu = std::max(out.other_cpu, l.other_cpu);
     out.other_cpu_own = std::max(out.other_cpu_own, l.other_cpu_own);
     if (k > 0) out.rounds_dropped += l.rounds_dropped;
+    if (k > 0 && l.rounds_disturbed >= 0) out.rounds_disturbed = std::max(out.rounds_disturbed, 0) + l.rounds_disturbed;
     out.cpu_ms.insert(out.cpu_ms.end(), l.cpu_ms.begin(), l.cpu_ms.end());
     for (std::size_t i = 0; i < l.cpu_ms.size(); ++i) out.gpu_ms.push_back(i < l.gpu_ms.size() ? l.gpu_ms[i] : -1);
     out.repetition.insert(out.repetition.end(), l.cpu_ms.size(), static_cast<int>(k));

@@ -2,11 +2,12 @@
 # scripts/bisect-perf end to end on a throwaway repository of six commits: the first holds a copy
 # of shaders/ and a README, the fourth plants a slowdown in pom alone (TEXBENCH_EXTRA_ALU under
 # OCCLUSION in shaders/common/steep.frag), the others edit the README. The bisection must name the
-# fourth commit, measuring four commits (GOOD, BAD, two midpoints), each filed in the history
-# (a run not fit to judge by is measured again; only the one kept is filed). Before it, the
-# refusals (an unknown ref, GOOD == BAD, reversed refs, a bad --size: each one line, exit 2,
-# nothing written), and a run that fails (exit 1, named) or is interrupted (SIGTERM: 143), each
-# leaving no run directory and no history. About 20 s with a release build.
+# fourth commit, measuring four commits (GOOD, BAD, two midpoints; each against GOOD in one
+# texbench ab), each filed in the history. Then a change the size of a real one, 5% on relief in
+# a second six-commit repository (small_step.sh). Before them, the refusals (an unknown ref,
+# GOOD == BAD, reversed refs, a bad --size: each one line, exit 2, nothing written), and an ab
+# that fails (exit 1, named) or is interrupted (SIGTERM: 143), each leaving no directory and no
+# history. About 1.5 minutes with a release build.
 # Usage: test_bisect.sh TEXBENCH_BINARY
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -29,11 +30,11 @@ g add -A && g commit -q -m "C1 shaders and a README"
 readme() { echo "$1" >>"$tmp/repo/README"; g commit -q -am "$2"; }
 readme "two" "C2 README"
 readme "three" "C3 README"
-# The slowdown, in pom only (the one technique that defines OCCLUSION): 3000 dependent
-# multiply-adds a pixel, so that pom:form=const is 7x to 11x slower at 64x64 on CPU 0: at 600
-# (1.7x to 2.5x unpinned) a clean-clone scripts/test, this test beside another, once put C4's
-# position at 0.45 (GOOD and BAD measured under other load than the midpoints) and named C6.
-sed -i '1a #ifdef OCCLUSION\n#define TEXBENCH_EXTRA_ALU 3000\n#endif' "$tmp/repo/shaders/common/steep.frag"
+# The slowdown, in pom only (the one technique that defines OCCLUSION): 600 dependent
+# multiply-adds a pixel, pom:form=const 1.7x to 2.5x slower at 64x64. Separate runs once put C4's
+# position at 0.45 at this size (GOOD and BAD measured under other load than the midpoints, in a
+# clean-clone scripts/test beside another test); the paired abs against GOOD share the load.
+sed -i '1a #ifdef OCCLUSION\n#define TEXBENCH_EXTRA_ALU 600\n#endif' "$tmp/repo/shaders/common/steep.frag"
 g commit -q -am "C4 pom slower"
 readme "five" "C5 README"
 readme "six" "C6 README"
@@ -76,15 +77,14 @@ refused_early "TEXBENCH is set but empty" "TEXBENCH="
 "$root/scripts/bisect-perf" --help >"$tmp/help.txt" || fail "--help exited $?"
 grep -q '^  scripts/bisect-perf GOOD BAD' "$tmp/help.txt" || fail "--help does not print the usage: $(head -n 3 "$tmp/help.txt")"
 
-# A run that fails, and one interrupted: neither leaves its directory or files it. The stand-in
-# texbench passes everything through but a measuring run, which writes half a run and then fails
-# (exit 3) or hangs until it is killed.
+# An ab that fails, and one interrupted: neither leaves its directory or files it. The stand-in
+# texbench passes everything through but the measuring ab, which writes half of one and then
+# fails (exit 3) or hangs until it is killed.
 cat >"$tmp/broken" <<EOF
 #!/usr/bin/env bash
-[ "\$1" = run ] || exec "$exe" "\$@"
+[ "\$1" = ab ] || exec "$exe" "\$@"
 out="" prev=""
 for a in "\$@"; do
-  [ "\$a" = --list ] && exec "$exe" "\$@"
   [ "\$prev" = --out ] && out=\$a
   prev=\$a
 done
@@ -97,29 +97,28 @@ status=0
 TEXBENCH=$tmp/broken "$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --db "$tmp/broken.sqlite" \
   --out "$tmp/broken-out" >"$tmp/f.out" 2>"$tmp/f.err" || status=$?
 [ "$status" -eq 1 ] || fail "a failing run: exit $status, not 1: $(cat "$tmp/f.err")"
-grep -q "texbench run of ${c[0]:0:12} (C1 shaders and a README) exited with 3" "$tmp/f.err" ||
-  fail "a failing run is not named: $(cat "$tmp/f.err")"
-[ ! -e "$tmp/broken-out" ] && [ ! -e "$tmp/broken.sqlite" ] || fail "a failing run left $(ls -A "$tmp/broken-out" 2>&1)"
+grep -q "texbench ab of GOOD ${c[0]:0:12} against ${c[5]:0:12} (C6 README) exited with 3" "$tmp/f.err" ||
+  fail "a failing ab is not named: $(cat "$tmp/f.err")"
+[ ! -e "$tmp/broken-out" ] && [ ! -e "$tmp/broken.sqlite" ] || fail "a failing ab left $(ls -A "$tmp/broken-out" 2>&1)"
 HANG=1 TEXBENCH=$tmp/broken "$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" \
   --db "$tmp/broken.sqlite" --out "$tmp/broken-out" >"$tmp/f.out" 2>"$tmp/f.err" &
 pid=$!
-for _ in $(seq 100); do [ -e "$tmp/broken-out/.${c[0]:0:12}.partial/results.csv" ] && break; sleep 0.1; done
-[ -e "$tmp/broken-out/.${c[0]:0:12}.partial/results.csv" ] || { kill "$pid"; fail "the hanging run never started"; }
+for _ in $(seq 100); do [ -e "$tmp/broken-out/.${c[5]:0:12}.partial/results.csv" ] && break; sleep 0.1; done
+[ -e "$tmp/broken-out/.${c[5]:0:12}.partial/results.csv" ] || { kill "$pid"; fail "the hanging ab never started"; }
 kill -TERM "$pid"
 status=0
 wait "$pid" || status=$?
 [ "$status" -eq 143 ] || fail "an interrupted bisection: exit $status, not 143: $(cat "$tmp/f.err")"
-[ ! -e "$tmp/broken-out" ] && [ ! -e "$tmp/broken.sqlite" ] || fail "an interrupted run left $(ls -A "$tmp/broken-out" 2>&1)"
+[ ! -e "$tmp/broken-out" ] && [ ! -e "$tmp/broken.sqlite" ] || fail "an interrupted ab left $(ls -A "$tmp/broken-out" 2>&1)"
 
-# The bisection: GOOD C1, BAD C6; midpoints C3 (good) and C4 (bad), adjacent: C4. Runs of 0.1 to
-# 0.25 s a config: at 0.05 to 0.1 s an AddressSanitizer build on a busy machine got 8 frames a
-# config, intervals too wide for compare to call the plant (every config inconclusive). On CPU 0
-# with llvmpipe drawing in its thread, as docs/ci measures on a shared runner: a test beside
-# this one moves its numbers less.
+# The bisection: GOOD C1, BAD C6; midpoints C3 (good) and C4 (bad), adjacent: C4. Each commit
+# is measured against GOOD in one texbench ab (ab's brief launches, paired). On CPU 0 with
+# llvmpipe drawing in its thread, as docs/ci measures on a shared runner: a test beside this one
+# moves its numbers less.
 start=$(date +%s)
 status=0
 "$root/scripts/bisect-perf" "${c[0]}" "${c[5]}" --repo "$tmp/repo" --filter '^(pom:form=const|phong):' \
-  --size 64x64 --db "$tmp/h.sqlite" --out "$tmp/out" --run-args '--min-time 0.1 --max-time 0.25 --cpus 0 --lp-threads 0' \
+  --size 64x64 --db "$tmp/h.sqlite" --out "$tmp/out" --run-args '--cpus 0 --lp-threads 0' \
   >"$tmp/b.out" 2>"$tmp/b.err" || status=$?
 took=$(($(date +%s) - start))
 [ "$status" -eq 0 ] || fail "bisect-perf exited $status: $(cat "$tmp/b.out" "$tmp/b.err")"
@@ -132,11 +131,13 @@ grep -q "^following .* pom:form=" "$tmp/b.out" || fail "no config of pom was fol
 # its best split there.
 grep -q -E "^(confirmed: the history shows the change at ${planted:0:12}|not yet a change point .* best split is at ${planted:0:12})" \
   "$tmp/b.out" || fail "history changes does not put the change at C4: $(cat "$tmp/b.out")"
-# Each run in OUT/<sha> and filed under its commit, nothing half-written beside them.
-for i in 0 2 3 5; do
-  [ -f "$tmp/out/${c[i]:0:12}/results.json" ] || fail "no run of C$((i + 1)) in $tmp/out: $(ls -A "$tmp/out")"
+# Each ab in OUT/<sha of the commit judged> (GOOD's side of BAD's ab is GOOD's run), each side
+# filed under its commit, nothing half-written beside them.
+for i in 2 3 5; do
+  [ -f "$tmp/out/${c[i]:0:12}/current/results.json" ] && [ -f "$tmp/out/${c[i]:0:12}/base/results.json" ] ||
+    fail "no ab of C$((i + 1)) in $tmp/out: $(ls -A "$tmp/out")"
 done
-[ "$(ls -A "$tmp/out" | sort | tr '\n' ' ')" = "$(printf '%s\n' "${c[0]:0:12}" "${c[2]:0:12}" "${c[3]:0:12}" \
+[ "$(ls -A "$tmp/out" | sort | tr '\n' ' ')" = "$(printf '%s\n' "${c[2]:0:12}" "${c[3]:0:12}" \
   "${c[5]:0:12}" bisect.json | sort | tr '\n' ' ')" ] || fail "unexpected files in OUT: $(ls -A "$tmp/out")"
 "$exe" history list --db "$tmp/h.sqlite" --repo "$tmp/repo" >"$tmp/list.txt" || fail "history list"
 grep -q "4 runs, 4 commits" "$tmp/list.txt" || fail "the history does not hold 4 runs of 4 commits: $(cat "$tmp/list.txt")"
@@ -151,8 +152,14 @@ assert [m["side"] for m in j["measured"]] == ["good", "good", "bad", "bad"], j["
 assert all(m["binary"].startswith("texbench --shaders") for m in j["measured"]), j["measured"]
 # The configs followed: pom's (the one technique slowed) moved by the plant, pom:form=const first.
 pom = sorted((f for f in j["followed"] if f["config"].startswith("pom:")), key=lambda f: "const" not in f["config"])
-assert pom and sorted(f["ratio_good_first_bad"] for f in pom)[len(pom) // 2] >= 1.3, j["followed"]
-print(f'{pom[0]["config"]} {pom[0]["ratio_good_first_bad"]:.2f}x slower at C4, {j["runs"]} runs')
+assert pom and sorted(f["ratio_good_first_bad"] for f in pom)[len(pom) // 2] >= 1.2, j["followed"]
+print(f'{pom[0]["config"]} {pom[0]["ratio_good_first_bad"]:.2f}x slower at C4, {j["abs"]} abs')
 PY
 ) || fail "bisect.json: $(cat "$tmp/out/bisect.json")"
 echo "scripts/bisect-perf: named C4 (${planted:0:12}), 4 commits measured in ${took} s; ${ratio}"
+
+# A change the size of a real one (issue 40: a 5% step the quick ab flags, which separate runs
+# missed), beside the huge one above.
+# shellcheck source=tests/scripts/small_step.sh
+. "$root/tests/scripts/small_step.sh"
+small_step_bisect "$exe" "$tmp/small" || fail "the 5% bisection"
