@@ -338,4 +338,23 @@ TEST_F(Compare, ARunKilledMidwayDoesNotPassTheGate) {
   EXPECT_FALSE(std::filesystem::exists(path("merged"))) << "nothing merged from a killed shard";
 }
 
+TEST_F(Compare, NothingJudgedIsExitThreeNotAPass) {
+  // Issue 40: every config skipped on both sides (tessellation on softpipe's GL 3.3) judges
+  // nothing; a gate that read exit 0 there would pass on no evidence.
+  for (const std::string side : {"base", "current"}) {
+    const CommandResult r = runTexbench({"run", "--suite", "quick", "--filter", "^tess-displacement:", "--backend",
+                                         "osmesa", "--driver", "softpipe", "--size", "16x16", "--quiet", "--out",
+                                         path(side)});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const CommandResult r = compare({path("base"), path("current")});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("nothing was judged: no config was measured (ok) in both runs (of 1 in the current run)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("skipped"), std::string::npos) << "the table is still written: " << r.out;
+  // One config measured on both sides is a verdict again.
+  EXPECT_EQ(compare({TEXBENCH_RUN_FIXTURE, TEXBENCH_RUN_FIXTURE}).exit_code, 0);
+}
+
 }  // namespace texbench::testing

@@ -306,7 +306,9 @@ TEST_F(HardeningThird, F12AHugeNumberIsShownBounded) {
   sql(db, "UPDATE points SET median_ms = 1e308, ci_low_ms = 1e308, ci_high_ms = 1e308 WHERE series = 1");
   for (const std::string& command : {"list", "changes"}) {
     const CommandResult ok = runTexbench({"history", command, "--db", db});
-    EXPECT_EQ(ok.exit_code, 0) << ok.err;
+    // A history of one commit judges nothing: changes exits 3 (issue 40), its output written.
+    EXPECT_EQ(ok.exit_code, command == "changes" ? 3 : 0) << ok.err;
+    EXPECT_FALSE(ok.out.empty());
     for (const std::string& line : lines(ok.out)) EXPECT_LT(line.size(), 300u) << line;
   }
 }

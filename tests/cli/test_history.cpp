@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "run_command.hpp"
+#include "support/raw_sql.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace texbench::testing {
@@ -277,6 +278,41 @@ TEST_F(History, TwoAddsAtOnceBothLandAndAMergeKnowsDuplicates) {
   EXPECT_NE(m.out.find("merged 1 run"), std::string::npos) << m.out;
   EXPECT_NE(m.out.find("1 were there already"), std::string::npos) << m.out;
   EXPECT_EQ(list(db())["runs"].size(), 41u);
+}
+
+TEST_F(History, NothingJudgedInTheWindowIsExitThreeSayingWhy) {
+  // Issue 40: a window history changes could judge nothing in is exit 3, never a pass, with the
+  // reason: too few commits yet, every point busy, no series measured there.
+  add({copyFixture("r1")}, "c1");
+  CommandResult r = runTexbench({"history", "changes", "--db", db()});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("nothing was judged in the window (the newest commit, c1): every series measured there "
+                       "has fewer than 3 commits"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.out.find("nothing was judged in the window"), std::string::npos) << "the report says it too: " << r.out;
+  add({copyFixture("r2")}, "c2");
+  add({copyFixture("r3")}, "c3");
+  EXPECT_EQ(runTexbench({"history", "changes", "--db", db()}).exit_code, 0) << "three commits: judged, no change";
+  // The newest commit's points all measured busy: left out, so nothing there to judge.
+  add({copyFixture("r4")}, "c4");
+  rawSql(db(), "UPDATE points SET busy = 1 WHERE run = (SELECT id FROM runs WHERE commit_id = 'c4')");
+  r = runTexbench({"history", "changes", "--db", db()});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("every point there (32) was measured busy on its own CPUs"), std::string::npos) << r.err;
+  EXPECT_EQ(runTexbench({"history", "changes", "--db", db(), "--include-busy"}).exit_code, 0) << "taken: judged";
+  const nlohmann::json j = changes();
+  EXPECT_TRUE(j["judged"].get<bool>());
+  // A --config that selects no series measured there.
+  r = runTexbench({"history", "changes", "--db", db(), "--config", "^nothing-like-it$", "--since", "c1"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find("no series was measured at those commits"), std::string::npos) << r.err;
+  const CommandResult busy_json = runTexbench({"history", "changes", "--db", db(), "--format", "json"});
+  EXPECT_EQ(busy_json.exit_code, 3);
+  const nlohmann::json b = nlohmann::json::parse(busy_json.out);
+  EXPECT_FALSE(b["judged"].get<bool>());
+  EXPECT_EQ(b["window_busy_left_out"], 32);  // the fixture's 32 configs
+  EXPECT_NE(b["unjudged_reason"].get<std::string>().find("measured busy"), std::string::npos);
 }
 
 }  // namespace texbench::testing
