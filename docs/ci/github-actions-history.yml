@@ -7,7 +7,10 @@
 # one (keyed by its run id) and restores the newest (restore-keys prefix). One job at a time
 # (concurrency), so no merge's point is lost to another job's save. The page and the file are
 # also kept as an artifact: if the cache is evicted (7 days unused), download the last artifact
-# and `texbench history merge` it into a new file. Copy to .github/workflows/history.yml.
+# and `texbench history merge` it into a new file. A commit the history could judge nothing at
+# (every point measured busy on its own CPUs, or a history of fewer than 3 commits) fails the job
+# (exit 3: never a silent pass); set ALLOW_UNJUDGED to 1 for a new history's first two merges.
+# Copy to .github/workflows/history.yml.
 name: frame-time history
 on:
   push:
@@ -19,6 +22,8 @@ jobs:
   history:
     runs-on: ubuntu-latest        # the same runner class every time: a history is one machine class
     container: debian:12
+    env:
+      ALLOW_UNJUDGED: ''          # '1' while the history holds fewer than 3 commits
     steps:
       - name: git, for a full clone (the base is built from it, and git orders the commits)
         run: apt-get update && apt-get install -y git
@@ -44,7 +49,7 @@ jobs:
           mkdir -p reports
           status=0
           # The same placement every time: a point measured another way is another series.
-          scripts/gate --out gate --record reports/history.sqlite \
+          scripts/gate --out gate --record reports/history.sqlite ${ALLOW_UNJUDGED:+--allow-unjudged} \
             --ab-args '--cpus 0 --lp-threads 0' HEAD~1 quick || status=$?
           if [ -f gate/summary.md ]; then cat gate/summary.md >>"$GITHUB_STEP_SUMMARY"; fi
           exit "$status"
@@ -55,6 +60,8 @@ jobs:
           status=0
           "$tb" history changes --db reports/history.sqlite --format markdown >history.md || status=$?
           cat history.md >>"$GITHUB_STEP_SUMMARY"
+          # 3: nothing judged at this commit (the reason is the report's last line).
+          if [ "$status" -eq 3 ] && [ -n "$ALLOW_UNJUDGED" ]; then status=0; fi
           "$tb" history page --db reports/history.sqlite --out history-page
           exit "$status"
       - name: Keep the history for the next merge

@@ -87,29 +87,35 @@ std::string slowPomShaders(const fs::path& dir) {
 }  // namespace
 
 TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFlagNothing) {
-  // Twenty real runs filed as commits c01..c20, c11 onwards measured with pom slowed: pom's four
-  // configs have a change at c11; phong's and normal's series, whose GLSL never changed, are
-  // 20-point A/A histories of the same runs and must flag nothing.
+  // Twenty commits c01..c20, c11 onwards measured with pom slowed: pom's four configs have a
+  // change at c11; phong's and normal's series, whose GLSL never changed, are 20-point A/A
+  // histories and must flag nothing. The A/A configs are measured in runs of their own, with the
+  // same shaders every time: measured in the same process as a slowed pom, phong drew 7% faster
+  // (3.16 against 3.41 ms, six runs each, alternating; normal did not move), a real change of its
+  // level that a clean-clone CI run found (phong "improved" at c09), so those runs were no A/A.
   const std::string slow = slowPomShaders(dir_ / "slow-shaders");
-  const std::string filter = "^(pom|phong|normal):";
   auto name = [](int i) { return std::string(i < 10 ? "c0" : "c") + std::to_string(i); };
   // Measured in a shuffled order (fixed, so every run of the test is alike): the machine's speed
   // changing during the test (a neighbour's load coming and going) lands on commits scattered
   // over both halves instead of standing as a step in commit order.
-  for (const int i : {7, 14, 3, 19, 11, 1, 16, 9, 20, 5, 12, 2, 18, 8, 15, 4, 13, 10, 17, 6})
-    measure(filter, path(name(i)), i > 10 ? std::vector<std::string>{"--shaders", slow} : std::vector<std::string>{});
+  for (const int i : {7, 14, 3, 19, 11, 1, 16, 9, 20, 5, 12, 2, 18, 8, 15, 4, 13, 10, 17, 6}) {
+    measure("^pom:", path(name(i) + "-pom"), i > 10 ? std::vector<std::string>{"--shaders", slow} : std::vector<std::string>{});
+    measure("^(phong|normal):", path(name(i) + "-aa"));
+  }
   // Filed in one `history add`, each under its own commit: the runs' meta.json say the commit
   // that built them (here named c01..c20, clean), as twenty builds' runs would (one add, not
-  // twenty processes: 20 s less under the sanitizers). `--commit` is ARunFiledAsBuilt's and the
+  // forty processes: 20 s less under the sanitizers). `--commit` is ARunFiledAsBuilt's and the
   // refusals' to test.
   std::vector<std::string> runs;
   for (int i = 1; i <= 20; ++i) {
-    nlohmann::json meta = readJson(path(name(i)) + "/meta.json");
-    meta["git_commit"] = name(i);
-    meta["git_dirty"] = false;
-    meta["git_commit_time"] = "2026-12-" + std::string(i < 10 ? "0" : "") + std::to_string(i) + "T10:00:00Z";
-    std::ofstream(path(name(i)) + "/meta.json") << meta.dump(2);
-    runs.push_back(path(name(i)));
+    for (const std::string part : {"-pom", "-aa"}) {
+      nlohmann::json meta = readJson(path(name(i) + part) + "/meta.json");
+      meta["git_commit"] = name(i);
+      meta["git_dirty"] = false;
+      meta["git_commit_time"] = "2026-12-" + std::string(i < 10 ? "0" : "") + std::to_string(i) + "T10:00:00Z";
+      std::ofstream(path(name(i) + part) + "/meta.json") << meta.dump(2);
+      runs.push_back(path(name(i) + part));
+    }
   }
   const CommandResult filed = runTexbench(with({"history", "add", "--db", db()}, runs));
   ASSERT_EQ(filed.exit_code, 0) << filed.err;
@@ -145,7 +151,7 @@ TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFla
             0);
 
   const nlohmann::json l = list(db());
-  EXPECT_EQ(l["runs"].size(), 20u);
+  EXPECT_EQ(l["runs"].size(), 40u);  // two a commit
   EXPECT_EQ(l["commits"].size(), 20u);
   const CommandResult page = runTexbench({"history", "page", "--db", db(), "--include-busy", "--out", path("page")});
   ASSERT_EQ(page.exit_code, 0) << page.err;
