@@ -65,9 +65,6 @@ void sideFlags(RunOptions& o, Visit& v) {
            "Record GL_TIME_ELAPSED beside wall time: auto (when the driver has them), on, off");
   v.flag("--count-steps", o.count_steps,
          "After the timed frames, count each ray march's steps per pixel (steps_* columns)");
-  v.flag("--keep-disturbed", o.keep_disturbed,
-         "Keep the rounds in which another process took the drawing thread's CPU (default: measure them "
-         "again; only where the driver draws in the calling thread, e.g. --lp-threads 0)");
   v.option("--lp-threads", o.lp_threads,
            "llvmpipe's rasteriser threads (sets LP_NUM_THREADS; 0: none, the calling thread draws)");
   v.option("--shaders", o.shaders,
@@ -87,6 +84,10 @@ void selectionFlags(RunOptions& o, Visit& v) {
   v.option("--seed", o.seed, "Seed of the interleaving order and the bootstrap (default 1)");
   v.option("--filter", o.filter, "Only configs whose name matches this regex (groups kept whole)");
   v.option("--shard", o.shard, "I/N: only the I-th of N deterministic parts of the suite");
+  // How rounds are kept: one method on both sides of ab, so no pair mixes two.
+  v.flag("--keep-disturbed", o.keep_disturbed,
+         "Keep the rounds in which another process took the drawing thread's CPU (default: measure them "
+         "again; only where the driver draws in the calling thread, e.g. --lp-threads 0)");
 }
 // `run`'s own: what else each config measures, and the clock the parent judged (hidden).
 template <class Visit>

@@ -53,8 +53,9 @@ struct Comparison {
   // Techniques measured in two versions (their folder's content hash differs): "pom-layers
   // (examples/pom-layers 9902b402 -> 1c2d3e4f)".
   std::vector<std::string> changed_techniques;
-  // How busy the machine was: configs whose other_cpu (the larger of the two runs') reached
-  // kBusyOtherCpu, out of `measured`; a verdict from a crowded machine says so.
+  // How busy the machine was: configs whose load on their own CPUs (other_cpu_own, else
+  // other_cpu; the larger of the two runs') reached kBusyOtherCpu, out of `measured`; a verdict
+  // from a crowded machine says so.
   BusyTally busy;
   int measured = 0;
   std::vector<Verdict> fail_on;  // as asked (ComparisonOptions::fail_on)

@@ -117,7 +117,8 @@ std::string changesText(const HistoryAnalysis& a, const std::string& db, const H
                          : "nothing was judged in the window (" + a.window + "): " + a.unjudgedReason();
   const auto groups = findings(a);
   if (markdown) {
-    out += std::string("### texbench history: ") + (regressions ? "regression" : "no regression") + "\n\n";
+    const char* heading = regressions ? "regression" : a.unjudgedReason().empty() ? "no regression" : "nothing judged";
+    out += std::string("### texbench history: ") + heading + "\n\n";
     out += facts + ".  \n" + settings + ".  \n**" + verdict + "**.\n\n";
     if (groups.empty()) return out + "No change points found.\n";
     out += "| commit | after | config | stack | before | after | ratio | p | |\n|---|---|---|---|---|---|---|---|---|\n";

@@ -60,7 +60,7 @@ jobs:
           status=0
           "$tb" history changes --db reports/history.sqlite --format markdown >history.md || status=$?
           cat history.md >>"$GITHUB_STEP_SUMMARY"
-          # 3: nothing judged at this commit (the reason is the report's last line).
+          # 3: nothing judged at this commit (the reason is in the report's verdict).
           if [ "$status" -eq 3 ] && [ -n "$ALLOW_UNJUDGED" ]; then status=0; fi
           "$tb" history page --db reports/history.sqlite --out history-page
           exit "$status"

@@ -33,7 +33,7 @@ def compare(base_dir, current_dir, threshold_pct):
         r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)
     except (OSError, subprocess.TimeoutExpired) as e:
         raise InputError(f"texbench compare did not run: {e}")
-    if r.returncode not in (0, 1):
+    if r.returncode not in (0, 1, 3):  # 3: nothing judged, the report still whole
         lines = r.stderr.strip().splitlines()
         reason = lines[-1] if lines else f"exit {r.returncode}"
         raise InputError(reason.removeprefix("texbench: "))

@@ -36,10 +36,17 @@ def flags(row):
                         if row["ratio"] not in (None, 1) else None) if w is not None]
     if any(w > WIDE_CI for w in wide):
         out.append("wide-interval")
-    busy = _number(row.get("other_cpu"))
+    busy = busy_figure(row)
     if busy is not None and busy >= BUSY_CPU:
         out.append("busy")
     return out
+
+
+def busy_figure(row):
+    """What busy is judged by, as texbench judges it (measuredBusy): the load on the CPUs the run
+    used (other_cpu_own) where recorded, else the machine's (other_cpu); None when neither is."""
+    own = _number(row.get("other_cpu_own"))
+    return own if own is not None else _number(row.get("other_cpu"))
 
 
 def _number(text):
@@ -52,7 +59,7 @@ def _number(text):
 FLAG_TEXT = {
     "few-frames": f"fewer than {FEW_FRAMES} frames: its interval rests on few samples",
     "wide-interval": f"its 95% interval is wider than +-{WIDE_CI * 100:g}%: too noisy to lean on",
-    "busy": f"other processes took {BUSY_CPU:g} cores or more while it was measured (other_cpu)",
+    "busy": f"other processes took {BUSY_CPU:g} cores or more of its CPUs while it was measured (other_cpu_own)",
 }
 
 
@@ -91,12 +98,12 @@ def load_text(meta, rows, link=True):
     text = "load average " + ", ".join(f"{x:.2f}" for x in avg) if isinstance(avg, list) else "load not recorded"
     busy = [r for r in rows if "busy" in flags(r)]
     if busy:
-        worst = max(_number(r.get("other_cpu")) for r in busy)
+        worst = max(busy_figure(r) for r in busy)
         what = f"busy while {len(busy)} config{'s' if len(busy) != 1 else ''} {'were' if len(busy) != 1 else 'was'} measured"
         text += ("; " + (f'<a class="warn" href="#filter=flag:busy">{what}</a>' if link else
                          f'<span class="warn">{what}</span>') + f" (other processes up to {worst:.2f} cores)")
-    elif any(_number(r.get("other_cpu")) is not None for r in rows):
-        text += "; quiet while measuring (other_cpu under a quarter of a core throughout)"
+    elif any(busy_figure(r) is not None for r in rows):
+        text += "; quiet while measuring (other processes under a quarter of a core of its CPUs throughout)"
     return text
 
 

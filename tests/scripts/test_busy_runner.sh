@@ -18,6 +18,7 @@ exe=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 [ -x "$exe" ] || { echo "FAIL: no texbench at '$exe'" >&2; exit 1; }
 command -v git >/dev/null 2>&1 || { echo "busy runner: skipped (no git)"; exit 77; }
 [ "$(nproc)" -ge 2 ] || { echo "busy runner: skipped (one CPU: no core to keep clear)"; exit 77; }
+command -v taskset >/dev/null 2>&1 || { echo "busy runner: skipped (no taskset)"; exit 77; }
 tmp=$(mktemp -d /tmp/texbench-scripts-busy-XXXXXX)
 spinners=()
 cleanup() {
