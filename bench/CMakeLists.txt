@@ -117,6 +117,7 @@ add_library(texbench_core STATIC
   textures/derived_maps.cpp
   textures/image_diff.cpp
   textures/image_io.cpp
+  textures/image_module.cpp
   textures/noise.cpp
   textures/procedural.cpp
   textures/texture_source.cpp
@@ -163,7 +164,7 @@ set_source_files_properties(cli/plot_step.cpp PROPERTIES COMPILE_DEFINITIONS
 target_link_libraries(texbench_core
   PUBLIC glad_gl glm::glm
   PRIVATE Vulkan::Vulkan PkgConfig::SPIRV_CROSS_C ${TEXBENCH_GLSLANG_LIBRARIES}
-          OpenGL::EGL PkgConfig::OSMESA PkgConfig::OpenImageIO PkgConfig::RE2 tinyobjloader::tinyobjloader Threads::Threads
+          OpenGL::EGL PkgConfig::RE2 tinyobjloader::tinyobjloader Threads::Threads ${CMAKE_DL_LIBS}
           nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus SQLite::SQLite3)
 # glslang's static libraries are built without RTTI, so UBSan's vptr check (which reads a
 # polymorphic object's typeinfo) cannot link against its classes: off for the one file that
@@ -200,6 +201,21 @@ add_executable(texbench
   cli/stacks.cpp
   cli/technique_options.cpp)
 target_link_libraries(texbench PRIVATE texbench_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# OpenImageIO behind texbench's image module, loaded when an image file is first touched
+# (textures/image_module.hpp): linked into texbench, its 260 libraries cost every start 0.41 s
+# and 130 MB. Made beside the executable (where texbench looks first, and where scripts/gate and
+# bisect-perf copy it with a cached build); the test executables find it where it was built.
+add_library(texbench_image MODULE textures/oiio_codec.cpp)
+target_include_directories(texbench_image PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(texbench_image PRIVATE PkgConfig::OpenImageIO)
+set_target_properties(texbench_image PROPERTIES PREFIX "lib" OUTPUT_NAME texbench_image
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+target_compile_options(texbench_image PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+target_compile_definitions(texbench_core PRIVATE
+  TEXBENCH_IMAGE_MODULE_BUILT_AT="${CMAKE_CURRENT_BINARY_DIR}/libtexbench_image.so")
+# Every executable that reads or writes images needs the module built: texbench and the tests.
+add_dependencies(texbench_core texbench_image)
 target_compile_options(texbench PRIVATE -Wall -Wextra -Wpedantic -Wshadow)
 # GCC 12 misreads `"literal" + std::string` (operator+ inserting at 0) as an overlapping memcpy
 # of 2^63 bytes once inlined at -O2 (GCC bugs 105329 and 105651): a false positive at a

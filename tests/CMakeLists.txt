@@ -95,6 +95,7 @@ add_executable(texbench_cli_tests
   cli/test_hardening.cpp
   cli/test_hardening_third.cpp
   cli/test_history.cpp
+  cli/test_image_module.cpp
   cli/test_info.cpp
   cli/test_render.cpp
   cli/test_run.cpp

@@ -130,6 +130,8 @@ int main(int argc, char** argv) {
     return fail(ExitCode::failure, e.what(), true);  // multi-line on purpose: one diagnostic a line
   } catch (const texbench::WriteError& e) {
     return fail(ExitCode::failure, oneLine(e.what()));
+  } catch (const texbench::ModuleError& e) {
+    return fail(ExitCode::failure, oneLine(e.what()));
   } catch (const texbench::GlError& e) {
     return fail(ExitCode::failure, oneLine(e.what()));
   } catch (const std::bad_alloc&) {

@@ -34,6 +34,13 @@ struct WriteError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A part of texbench itself that is missing or broken where it is needed (the image module,
+// textures/image_module.hpp; OSMesa's library for --backend osmesa): the installation failed
+// the command, exit 1, and every command that does not need that part runs as ever.
+struct ModuleError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // A GL failure at run time: a GL error, a KHR_debug message of high severity, an incomplete
 // framebuffer.
 struct GlError : std::runtime_error {

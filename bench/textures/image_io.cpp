@@ -1,6 +1,5 @@
 #include "textures/image_io.hpp"
 
-#include <OpenImageIO/imageio.h>
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -13,6 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/input_file.hpp"
+#include "textures/image_module.hpp"
 
 namespace texbench {
 namespace {
@@ -46,46 +46,53 @@ class QuietStderr {
   int saved_;
 };
 
-std::unique_ptr<OIIO::ImageInput> openInput(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw UsageError("image '" + path + "' does not exist");
-  // What it is, said (a FIFO would block OpenImageIO's open for ever), and bounded by its size.
-  requireRegularInput(path);
-  std::unique_ptr<OIIO::ImageInput> in;
-  {
+// The module's reason for a failure (its error buffer).
+struct Reason {
+  char text[512] = {};
+  std::string str() const { return oneLine(text); }
+};
+
+// An image file open for reading through the module, closed when it goes.
+class Input {
+ public:
+  Input(const TexbenchImageCodec& codec, const std::string& path, Reason& why) : codec_(codec) {
     const QuietStderr quiet;
-    in = OIIO::ImageInput::open(path);
+    handle_ = codec_.open_input(path.c_str(), &width, &height, &channels, why.text, sizeof why.text);
   }
-  if (!in) throw UsageError("cannot read image '" + path + "': " + oneLine(OIIO::geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw UsageError("image '" + path + "' has no pixels");
-  return in;
+  ~Input() {
+    if (handle_) codec_.close_input(handle_);
+  }
+  Input(const Input&) = delete;
+  Input& operator=(const Input&) = delete;
+  explicit operator bool() const { return handle_ != nullptr; }
+  bool readFloats(float* pixels, Reason& why) {
+    const QuietStderr quiet;
+    return codec_.read_floats(handle_, pixels, why.text, sizeof why.text) == 0;
+  }
+  int width = 0, height = 0, channels = 0;
+
+ private:
+  const TexbenchImageCodec& codec_;
+  void* handle_ = nullptr;
+};
+
+std::size_t valuesOf(int width, int height, int channels) {
+  return static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(channels);
 }
 
 // Why the file just written does not read back whole at its size, or "" when it does.
-std::string unreadableReason(const std::string& path, int width, int height) {
-  std::unique_ptr<OIIO::ImageInput> in;
-  {
-    const QuietStderr quiet;
-    in = OIIO::ImageInput::open(path);
-  }
-  if (!in) return "it does not read back: " + OIIO::geterror();
-  const OIIO::ImageSpec spec = in->spec();
-  if (spec.width != width || spec.height != height) return "it reads back at another size";
-  std::vector<float> pixels(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
-                            static_cast<std::size_t>(spec.nchannels));
-  bool ok = false;
-  {
-    const QuietStderr quiet;
-    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
-  }
-  return ok ? "" : "it does not read back whole: " + in->geterror();
+std::string unreadableReason(const TexbenchImageCodec& codec, const std::string& path, int width, int height) {
+  Reason why;
+  Input in(codec, path, why);
+  if (!in) return "it does not read back: " + why.str();
+  if (in.width != width || in.height != height) return "it reads back at another size";
+  std::vector<float> pixels(valuesOf(in.width, in.height, in.channels));
+  return in.readFloats(pixels.data(), why) ? "" : "it does not read back whole: " + why.str();
 }
 
 // Writes through a temporary in the target's directory, renamed into place on success.
-void writeAtomically(const std::string& path, int width, int height, int channels, OIIO::TypeDesc file_type,
-                     OIIO::TypeDesc memory_type, const void* pixels) {
+void writeAtomically(const std::string& path, int width, int height, int channels, TexbenchPixelType file_type,
+                     TexbenchPixelType memory_type, const void* pixels) {
   const std::filesystem::path target(path);
   // Renaming over a directory fails only after the work: a bad path, said before (exit 2).
   std::error_code ec;
@@ -93,6 +100,7 @@ void writeAtomically(const std::string& path, int width, int height, int channel
     throw UsageError("cannot write image " + quoteValue(path, 200) + ": it is a directory; give a file name");
   // A device or a FIFO would have the temporary made beside it (in /dev) and then renamed over it.
   requireFileTarget("image", path);
+  const TexbenchImageCodec& codec = imageCodec();
   // The extension stays last so that OpenImageIO picks the format from the temporary's name too.
   std::filesystem::path temp = target;
   // (Built with append: GCC 12 misreports "literal" + string here as an overlapping memcpy.)
@@ -101,22 +109,24 @@ void writeAtomically(const std::string& path, int width, int height, int channel
                             .append(".tmp")
                             .append(std::to_string(::getpid()))
                             .append(target.extension().string()));
-  auto out = OIIO::ImageOutput::create(temp.string());
-  if (!out) throw UsageError("cannot write image '" + path + "': " + oneLine(OIIO::geterror()));
   const auto fail = [&](const std::string& why) {
     std::remove(temp.string().c_str());
     throw WriteError("cannot write image '" + path + "': " + oneLine(why));
   };
-  const OIIO::ImageSpec spec(width, height, channels, file_type);
-  // A file that cannot be created (no such directory, not writable) is a bad path, exit 2; one
-  // that cannot be written once open (a full disk) is a failed run, exit 1.
-  if (!out->open(temp.string(), spec))
-    throw UsageError("cannot write image '" + path + "': " + oneLine(out->geterror()));
-  if (!(out->write_image(memory_type, pixels) && out->close())) fail(out->geterror());
+  Reason why;
+  const int status = codec.write_pixels(temp.string().c_str(), width, height, channels, file_type, memory_type, pixels,
+                                        why.text, sizeof why.text);
+  // A file that cannot be created (an unknown format, no such directory, not writable) is a bad
+  // path, exit 2; one that cannot be written once open (a full disk) is a failed run, exit 1.
+  if (status == kTexbenchCannotCreate) {
+    std::remove(temp.string().c_str());
+    throw UsageError("cannot write image '" + path + "': " + why.str());
+  }
+  if (status != kTexbenchWritten) fail(why.str());
   // OpenImageIO's PNG writer can report success for a file the disk had no room for (a 0-byte
   // PNG, measured on a full tmpfs): the file is read back whole before it takes the name.
-  if (const std::string why = unreadableReason(temp.string(), width, height); !why.empty())
-    fail(why + " (disk full?)");
+  if (const std::string reason = unreadableReason(codec, temp.string(), width, height); !reason.empty())
+    fail(reason + " (disk full?)");
   std::filesystem::rename(temp, target, ec);
   if (ec) fail(ec.message());
 }
@@ -124,21 +134,20 @@ void writeAtomically(const std::string& path, int width, int height, int channel
 }  // namespace
 
 void writeImage(const Image& image, const std::string& path) {
-  writeAtomically(path, image.width, image.height, 4, OIIO::TypeDesc::UINT8, OIIO::TypeDesc::UINT8,
-                  image.rgba.data());
+  writeAtomically(path, image.width, image.height, 4, kTexbenchUint8, kTexbenchUint8, image.rgba.data());
 }
 
 void writeImage(const FloatImage& image, const std::string& path) {
   const bool exr = lowerExtension(path) == ".exr";
   if (exr) {
-    writeAtomically(path, image.width, image.height, image.channels, OIIO::TypeDesc::HALF,
-                    OIIO::TypeDesc::FLOAT, image.data.data());
+    writeAtomically(path, image.width, image.height, image.channels, kTexbenchHalf, kTexbenchFloat,
+                    image.data.data());
     return;
   }
   std::vector<float> clamped(image.data);
   for (float& v : clamped) v = std::clamp(v, 0.0f, 1.0f);
-  writeAtomically(path, image.width, image.height, image.channels, OIIO::TypeDesc::UINT16,
-                  OIIO::TypeDesc::FLOAT, clamped.data());
+  writeAtomically(path, image.width, image.height, image.channels, kTexbenchUint16, kTexbenchFloat,
+                  clamped.data());
 }
 
 Image readImage(const std::string& path) {
@@ -158,18 +167,17 @@ Image readImage(const std::string& path) {
 }
 
 FloatImage readFloatImage(const std::string& path, const std::function<void(int, int, int)>& check_header) {
-  auto in = openInput(path);
-  const OIIO::ImageSpec& spec = in->spec();
-  if (check_header) check_header(spec.width, spec.height, spec.nchannels);
-  FloatImage image(spec.width, spec.height, spec.nchannels);
-  bool ok = false;
-  {
-    const QuietStderr quiet;
-    ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.data.data());
-  }
-  if (!ok) {
-    throw UsageError("cannot read image '" + path + "': " + oneLine(in->geterror()));
-  }
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw UsageError("image '" + path + "' does not exist");
+  // What it is, said (a FIFO would block OpenImageIO's open for ever), and bounded by its size.
+  requireRegularInput(path);
+  Reason why;
+  Input in(imageCodec(), path, why);
+  if (!in) throw UsageError("cannot read image '" + path + "': " + why.str());
+  if (in.width <= 0 || in.height <= 0 || in.channels <= 0) throw UsageError("image '" + path + "' has no pixels");
+  if (check_header) check_header(in.width, in.height, in.channels);
+  FloatImage image(in.width, in.height, in.channels);
+  if (!in.readFloats(image.data.data(), why)) throw UsageError("cannot read image '" + path + "': " + why.str());
   return image;
 }
 

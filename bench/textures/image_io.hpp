@@ -1,6 +1,7 @@
 #pragma once
 // Image files through OpenImageIO (PNG, JPEG, TGA, EXR and the rest it knows); the format
-// follows the file name's extension.
+// follows the file name's extension. OpenImageIO is reached through texbench's image module,
+// loaded on the first call (image_module.hpp): a missing or broken module is a ModuleError.
 #include <functional>
 #include <string>
 
