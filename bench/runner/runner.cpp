@@ -273,7 +273,9 @@ void measure(std::vector<Member*>& members, const RunSettings& s, bool watch_rou
     disturbed += taken ? 1 : 0;
     if (!(taken && s.remeasure_disturbed && dropRound(members, round, kept, dropped, totals))) ++kept;
     elapsed = secondsSince(start) - waited;
-    if (kept < s.min_rounds) continue;
+    // Neither time limit ends sampling before a round is kept: a short --max-time whose first
+    // rounds were all disturbed (and dropped) would otherwise report a config with no frames.
+    if (kept < std::max(1, s.min_rounds)) continue;
     if (elapsed >= s.max_time_s * n) break;
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.
     if (elapsed >= s.min_time_s * n && elapsed - last_check > 0.2) {

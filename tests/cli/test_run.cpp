@@ -3,7 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sched.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -343,6 +345,46 @@ TEST_F(Run, SigintMidRunLeavesEveryFileValid) {
   EXPECT_EQ(nlohmann::json::parse(json)["benchmarks"].size(), rows.size() - 1);
   std::ifstream meta(path("out/meta.json"));
   EXPECT_EQ(nlohmann::json::parse(meta)["status"], "interrupted");
+}
+
+TEST_F(Run, RoundsTakenByAnotherProcessAreMeasuredAgainAndNoConfigIsLeftWithoutFrames) {
+  // Issue 40: a round whose drawing thread lost its CPU is dropped and measured again. A
+  // process spinning on the run's own CPU takes part of nearly every round; with a --max-time
+  // shorter than a round, the run once ended a config with no frame kept (a clean-clone
+  // scripts/test: 119 points of 120, a results.json entry without its timing source).
+  const pid_t spinner = fork();
+  ASSERT_GE(spinner, 0);
+  if (spinner == 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(0, &set);
+    sched_setaffinity(0, sizeof set, &set);
+    for (volatile unsigned x = 0;; x = x + 1) {
+    }
+  }
+  const CommandResult r = runTexbench({"run", "--suite", "quick", "--filter", "^(phong|relief):", "--size", "32x32",
+                                       "--min-time", "0", "--max-time", "0.001", "--cpus", "0", "--lp-threads", "0",
+                                       "--quiet", "--out", path("run")},
+                                      {}, 180);
+  kill(spinner, SIGKILL);
+  waitpid(spinner, nullptr, 0);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = readCsv(path("run/results.csv"));
+  ASSERT_GE(rows.size(), 5u);
+  int disturbed = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    ASSERT_EQ(row[col(rows[0], "status")], "ok") << row[0];
+    EXPECT_GT(std::stoi(row[col(rows[0], "frames")]), 0) << row[0];
+    EXPECT_EQ(row[col(rows[0], "timing_source")], "cpu-wall") << row[0];
+    const int d = std::stoi(row[col(rows[0], "rounds_disturbed")]);
+    const int dropped = std::stoi(row[col(rows[0], "rounds_dropped")]);
+    EXPECT_LE(dropped, d) << row[0];
+    disturbed += d;
+  }
+  EXPECT_GT(disturbed, 0) << "a spinner on the run's own CPU took part of its rounds";
+  // And the run says it was busy on its own CPU.
+  EXPECT_NE(r.err.find("of the CPUs texbench ran on"), std::string::npos) << r.err;
 }
 
 }  // namespace texbench::testing
