@@ -359,8 +359,8 @@ TEST_F(Run, RoundsTakenByAnotherProcessAreMeasuredAgainAndNoConfigIsLeftWithoutF
     CPU_ZERO(&set);
     CPU_SET(0, &set);
     sched_setaffinity(0, sizeof set, &set);
-    for (volatile unsigned x = 0;; x = x + 1) {
-    }
+    volatile unsigned x = 0;
+    for (;;) x = x + 1;
   }
   const CommandResult r = runTexbench({"run", "--suite", "quick", "--filter", "^(phong|relief):", "--size", "32x32",
                                        "--min-time", "0", "--max-time", "0.001", "--cpus", "0", "--lp-threads", "0",
