@@ -14,6 +14,8 @@ texbench_embed_files(texbench_history_page "${CMAKE_CURRENT_SOURCE_DIR}/history/
 
 add_library(texbench_core STATIC
   analysis/claims.cpp
+  analysis/frontier.cpp
+  analysis/frontier_sources.cpp
   compile/compile_claims.cpp
   compile/compile_files.cpp
   compile/compile_gate.cpp
@@ -72,6 +74,7 @@ add_library(texbench_core STATIC
   gl/shader_log.cpp
   gl/texture_upload.cpp
   analysis/claims_report.cpp
+  analysis/frontier_report.cpp
   gate/compare_report.cpp
   report/csv.cpp
   report/csv_reader.cpp
@@ -185,6 +188,7 @@ add_executable(texbench
   cli/compare_command.cpp
   cli/history_command.cpp
   cli/compile_command.cpp
+  cli/frontier_command.cpp
   cli/context_options.cpp
   cli/info_command.cpp
   cli/inspect_command.cpp

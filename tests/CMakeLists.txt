@@ -39,6 +39,7 @@ add_executable(texbench_unit_tests
   unit/test_machine_load.cpp
   unit/test_mapping.cpp
   unit/test_claims.cpp
+  unit/test_frontier.cpp
   unit/test_fits.cpp
   unit/test_matrix.cpp
   unit/test_obj.cpp

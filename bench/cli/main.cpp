@@ -14,6 +14,7 @@
 #include "cli/claims_command.hpp"
 #include "cli/compare_command.hpp"
 #include "cli/compile_command.hpp"
+#include "cli/frontier_command.hpp"
 #include "cli/history_command.hpp"
 #include "cli/info_command.hpp"
 #include "cli/inspect_command.hpp"
@@ -75,6 +76,7 @@ int run(int argc, char** argv) {
       addMatrixCommand(app),
       addCompileCommand(app, std::vector<std::string>(argv, argv + argc)),
       addClaimsCommand(app),
+      addFrontierCommand(app, std::vector<std::string>(argv, argv + argc)),
       addNewTechniqueCommand(app),
       addHistoryCommand(app)};
 

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "runner/launched_run.hpp"
+#include "cli/frontier_command.hpp"
 #include "cli/plot_step.hpp"
 #include "cli/run_options.hpp"
 #include "cli/technique_options.hpp"
@@ -112,6 +113,12 @@ int runSuiteCommand(RunOptions o) {
   if (!isWorker(o) && busy.busy > 0) std::cerr << "texbench: " << busy.warning(static_cast<int>(configs.size())) << '\n';
   if (!placed.empty() && o.quiet) std::cerr << "texbench: " << placed << '\n';
   if (stop.stopped()) return 130;
+  // A run with fidelity answers "which is cheapest for its quality" on its own renderer at once:
+  // RUN/frontier, which its page links (compile targets are added by texbench frontier).
+  if (s.fidelity && !isWorker(o)) {
+    const std::string said = writeRunFrontier(dir);
+    if (!o.quiet) std::cerr << "texbench: " << said << '\n';
+  }
   if (o.plots && !isWorker(o)) {
     const PlotOutcome plots = drawPlots(dir);
     if (!o.quiet || plots.failed) std::cerr << "texbench: " << plots.message << '\n';

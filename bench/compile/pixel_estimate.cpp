@@ -1,9 +1,12 @@
 #include "compile/pixel_estimate.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <string>
 
+#include "core/errors.hpp"
 #include "report/csv.hpp"
+#include "report/csv_reader.hpp"
 
 namespace texbench {
 
@@ -13,7 +16,7 @@ std::vector<PixelEstimate> estimatePixels(const StepCostReport& costs, const std
     for (const StepCostRow& c : costs.rows) {
       if (c.technique != s.technique || c.form != "unrolled" || c.stage != "fragment") continue;
       // A thread shades `width` pixels: Intel's SIMD width, AMD's wave, NVIDIA's warp.
-      const int width = c.simd == "vec4" || c.simd.empty() ? 8 : std::max(1, std::stoi(c.simd));
+      const int width = threadWidth(c.simd);
       PixelEstimate e{s.name, s.technique, s.form, c.target, c.simd, s.linear_mean, s.binary_mean};
       const auto at = [&](const StepFit& f) { return f.base + f.per_linear * s.linear_mean + f.per_binary * s.binary_mean; };
       e.has_cycles = c.has_cycles;
@@ -42,6 +45,59 @@ std::string estimateCsv(const std::vector<PixelEstimate>& estimates) {
                     e.has_cycles ? formatNumber(e.cycles_per_pixel, "%.5g") : "", formatNumber(e.ns_per_fragment, "%.4g"), e.renderer, e.vendor,
                     e.cost_unit, formatNumber(e.cost_per_thread, "%.5g"), formatNumber(e.cost_per_pixel, "%.5g")});
   return text;
+}
+
+int threadWidth(std::string_view simd) {
+  int width = 0;
+  const auto [end, ec] = std::from_chars(simd.data(), simd.data() + simd.size(), width);
+  if (ec != std::errc() || end != simd.data() + simd.size() || width < 1) return 8;
+  return width;
+}
+
+std::vector<PixelEstimate> readEstimateCsv(const std::string& path) {
+  const CsvTable t = readCsv(path);
+  for (const char* col : {"name", "technique", "form", "target", "simd", "steps_linear_mean", "steps_binary_mean",
+                          "est_cycles_per_thread", "est_cycles_per_pixel"})
+    t.column(col);  // each one missing is refused by name
+  const bool vendors = t.has("est_cost_per_pixel");
+  std::vector<PixelEstimate> out;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const CsvRow row(t, i);
+    PixelEstimate e;
+    e.name = row.text("name");
+    e.technique = row.text("technique");
+    e.form = row.text("form");
+    e.target = row.text("target");
+    e.simd = row.text("simd");
+    if (e.name.empty() || e.technique.empty() || e.target.empty()) row.refuse(e.name.empty() ? "name" : e.technique.empty() ? "technique" : "target", "empty");
+    const auto figure = [&](const std::string& col) {
+      const double v = row.number(col, -1);
+      if (row.text(col).empty() || v < 0 || v > 1e15) row.refuse(col, "not an estimate (0 to 1e15)");
+      return v;
+    };
+    e.steps_linear = row.number("steps_linear_mean");
+    e.steps_binary = row.number("steps_binary_mean");
+    if (e.steps_linear < 0) row.refuse("steps_linear_mean", "negative");
+    if (e.steps_binary < 0) row.refuse("steps_binary_mean", "negative");
+    e.has_cycles = !row.text("est_cycles_per_pixel").empty();
+    if (e.has_cycles) e.cycles_per_thread = figure("est_cycles_per_thread"), e.cycles_per_pixel = figure("est_cycles_per_pixel");
+    if (vendors) {
+      e.vendor = row.text("vendor");
+      e.cost_unit = row.text("cost_unit");
+      if (e.cost_unit.empty()) row.refuse("cost_unit", "empty");
+      e.cost_per_thread = figure("est_cost_per_thread");
+      e.cost_per_pixel = figure("est_cost_per_pixel");
+    } else {
+      if (!e.has_cycles) row.refuse("est_cycles_per_pixel", "empty in a file without est_cost_per_pixel");
+      e.vendor = "intel";
+      e.cost_unit = "cycles";
+      e.cost_per_thread = e.cycles_per_thread;
+      e.cost_per_pixel = e.cycles_per_pixel;
+    }
+    if (t.has("cpu_renderer")) e.renderer = row.text("cpu_renderer");
+    out.push_back(std::move(e));
+  }
+  return out;
 }
 
 }  // namespace texbench

@@ -6,6 +6,7 @@
 // depend on the rasteriser), divided by the SIMD width (a thread shades that many pixels). Beside
 // it, what the CPU renderer that counted the steps measured per fragment. Pure.
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "compile/step_costs.hpp"
@@ -37,5 +38,14 @@ struct PixelEstimate {
 std::vector<PixelEstimate> estimatePixels(const StepCostReport& costs, const std::vector<StepsTaken>& steps);
 
 std::string estimateCsv(const std::vector<PixelEstimate>& estimates);
+
+// estimate.csv read back (`texbench frontier`): every row's figures checked, each error naming
+// the file, line and column (UsageError). A file written before the vendor columns holds Intel's
+// cycles, which are then its cost figure.
+std::vector<PixelEstimate> readEstimateCsv(const std::string& path);
+
+// How many pixels one thread of a program shades: its SIMD width, wave or warp ("8", "32");
+// Intel's vec4 programs and rows without a width count as 8.
+int threadWidth(std::string_view simd);
 
 }  // namespace texbench

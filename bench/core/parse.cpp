@@ -115,4 +115,15 @@ std::vector<std::string> splitArguments(std::string_view flag, std::string_view 
   return words;
 }
 
+std::vector<std::string> splitList(std::string_view text, char sep) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = text.find(sep, start);
+    out.emplace_back(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) return out;
+    start = end + 1;
+  }
+}
+
 }  // namespace texbench

@@ -29,4 +29,7 @@ std::uint64_t parseSeed(std::string_view flag, std::string_view text);
 // trailing backslash is refused naming the flag and where, never guessed at.
 std::vector<std::string> splitArguments(std::string_view flag, std::string_view text);
 
+// "0,45,75" at each `sep`, each item as it is (an empty one kept, for its parser to refuse).
+std::vector<std::string> splitList(std::string_view text, char sep = ',');
+
 }  // namespace texbench

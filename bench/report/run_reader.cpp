@@ -19,55 +19,7 @@
 namespace texbench {
 namespace {
 
-// One row's typed fields, each error naming file, line and column.
-class Row {
- public:
-  Row(const CsvTable& t, std::size_t r) : t_(t), r_(r) {}
-  const std::string& text(const std::string& col) const { return t_.rows[r_][t_.column(col)]; }
-  bool has(const std::string& col) const { return t_.has(col); }
-  double number(const std::string& col, double if_empty = 0) const { return parse(col, text(col), if_empty); }
-  // A frame time: positive and under an hour (a config is killed long before), or the gate
-  // would take -1, 0 or 1e308 ms for a measurement. `optional` allows an empty cell (if_empty).
-  // A measured time is at least 1e-6 ms, the resolution samples.csv is written at (%.6f): one
-  // below it would be written back as 0 by merge, which every reader then refuses.
-  double frameTime(const std::string& col, bool optional) const {
-    if (optional && text(col).empty()) return -1;
-    const double v = number(col);
-    if (text(col).empty() || !(v >= 0) || v > 3.6e6 || (!optional && v < 1e-6))
-      fail(col, text(col), optional ? "not a frame time (0 to 3.6e6 ms)" : "not a frame time (1e-6 to 3.6e6 ms)");
-    return v;
-  }
-  // A whole number in lo..hi: a count or size texbench writes is never negative (-1 only
-  // where it means "none": `lo` -1), and one beyond an int (or 2^53 for the big counts) is no
-  // longer what was written, so it is refused rather than wrapped.
-  long integer(const std::string& col, long if_empty = 0, long lo = 0, long hi = kIntMax) const {
-    const double v = number(col, static_cast<double>(if_empty));
-    if (v != std::floor(v)) fail(col, text(col), "not an integer");
-    if (v < static_cast<double>(lo) || v > static_cast<double>(hi))
-      fail(col, text(col), ("not an integer in " + std::to_string(lo) + ".." + std::to_string(hi)).c_str());
-    return static_cast<long>(v);
-  }
-  [[noreturn]] void refuse(const std::string& col, const char* what) const { fail(col, text(col), what); }
-  static constexpr long kIntMax = 2147483647;
-  static constexpr long kCountMax = 9007199254740992;  // 2^53: exact in a double
-
- private:
-  const CsvTable& t_;
-  std::size_t r_;
-
-  [[noreturn]] void fail(const std::string& col, const std::string& v, const char* what) const {
-    // A value quoted in part: a 5 MB cell is not a readable message.
-    throw UsageError(t_.path + ":" + std::to_string(t_.lines[r_]) + ": column '" + col + "' holds " + quoteValue(v) +
-                     ", " + what);
-  }
-  double parse(const std::string& col, const std::string& v, double if_empty) const {
-    if (v.empty()) return if_empty;
-    double out = 0;
-    const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), out);
-    if (ec != std::errc() || end != v.data() + v.size() || !std::isfinite(out)) fail(col, v, "not a number");
-    return out;
-  }
-};
+using Row = CsvRow;
 
 ConfigResult resultOf(const Row& row) {
   ConfigResult r;

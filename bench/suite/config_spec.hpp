@@ -41,4 +41,12 @@ std::vector<ConfigSpec> expandConfigLine(const TechniqueCatalog& catalog, std::s
 // A suite: one config string a line; blank lines and `#` comments ignored. Errors name the line.
 std::vector<ConfigSpec> expandSuite(const TechniqueCatalog& catalog, std::string_view text, std::string_view source_name);
 
+// A canonical name without one of its fields ("relief:steps=16,5:view=45", "view" ->
+// "relief:steps=16,5"): a name's fields are split at ':', which no value can hold, so this is
+// exact. The name itself when it has no such field.
+std::string nameWithoutField(std::string_view name, std::string_view field);
+// The value of one of a canonical name's fields ("relief:steps=16,5", "steps" -> "16,5"); empty
+// when it has none (a value is never empty).
+std::string nameField(std::string_view name, std::string_view field);
+
 }  // namespace texbench

@@ -1,0 +1,182 @@
+#include "cli/frontier_command.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <set>
+
+#include "analysis/frontier.hpp"
+#include "analysis/frontier_report.hpp"
+#include "analysis/frontier_sources.hpp"
+#include "cli/plot_step.hpp"
+#include "compile/compile_files.hpp"
+#include "compile/pixel_estimate.hpp"
+#include "core/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/parse.hpp"
+#include "matrix/matrix.hpp"
+#include "report/csv.hpp"
+#include "report/json_text.hpp"
+#include "report/run_reader.hpp"
+
+namespace texbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FrontierOptions {
+  std::string run, compile, out, views, over_views = "worst", format = "text";
+  std::optional<double> min_psnr;
+  bool plots = false;
+  std::vector<std::string> argv;
+};
+
+// The views asked for ("0,45"), each as the run writes it ("%g").
+std::set<std::string> parseViews(const std::string& list) {
+  std::set<std::string> out;
+  for (const std::string& item : splitList(list)) {
+    const double v = parseNumber("--views", item);
+    if (!(v >= 0 && v <= 90)) throw UsageError("--views: " + quoteValue(item) + " is not a view in 0..90 degrees");
+    out.insert(formatNumber(v, "%g"));
+  }
+  if (out.empty()) throw UsageError("--views '" + list + "' names no view; give a comma list such as 0,45,75");
+  return out;
+}
+
+// Where the frontier goes: a new or empty directory, or one a frontier was written to before
+// (its files are replaced), never another command's directory.
+void requireFrontierDir(const std::string& dir) {
+  std::error_code ec;
+  if (fs::is_directory(dir, ec) && fs::exists(fs::path(dir) / kFrontierJson, ec)) return;
+  requireNewOrEmptyDir("--out", dir);
+}
+
+// The sources' points: the run's renderer, then each compile target. Refuses (exit 2) a run
+// without fidelity, a compile dir of another suite or without estimates, sources sharing nothing.
+FrontierInputs gather(const RunData& run, const std::string& compile_dir, nlohmann::ordered_json& meta) {
+  if (std::none_of(run.results.begin(), run.results.end(), [](const ConfigResult& r) { return r.has_fidelity; }))
+    throw UsageError(run.dir + " has no PSNR: measure it with texbench run --fidelity (texbench run --suite frontier "
+                     "--fidelity --count-steps)");
+  const std::string label = renderersOf({run}).front().label;
+  FrontierInputs in = runSource(run, label);
+  meta["run"] = {{"dir", run.dir}, {"renderer", label}, {"suite", metaText(run.meta, "suite")}};
+  if (compile_dir.empty()) return in;
+  if (!isCompileRun(compile_dir))
+    throw UsageError(compile_dir + " is not a compile dir (it has no compile.csv): give one texbench compile wrote");
+  const CompileRun compile = readCompileRun(compile_dir);
+  const std::string run_suite = metaText(run.meta, "suite"), compile_suite = metaText(compile.meta, "suite");
+  if (!run_suite.empty() && !compile_suite.empty() && run_suite != compile_suite)
+    throw UsageError(compile_dir + " compiled suite '" + compile_suite + "', " + run.dir + " measured '" + run_suite +
+                     "': compile the run's suite (texbench compile --suite " + run_suite + " --steps-from " + run.dir + ")");
+  const std::string estimates = compile_dir + "/" + kEstimateCsv;
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(estimates, ec)))
+    throw UsageError(compile_dir + " has no " + std::string(kEstimateCsv) + ": compile with --steps-from " + run.dir +
+                     " (a run measured with --count-steps)");
+  std::vector<std::string> targets;
+  for (const std::string& t : splitList(compileTargetList(compile.meta), ' '))
+    if (!t.empty()) targets.push_back(t);
+  FrontierInputs priced = compileSources(run, targets, compile.rows, readEstimateCsv(estimates));
+  if (priced.points.empty()) {
+    const std::string why = priced.left_out.empty() ? "no target" : priced.left_out.front().reason;
+    throw UsageError(run.dir + " and " + compile_dir + " share no config a target could price (" + why +
+                     "): give a compile dir of the run's suite, compiled with --steps-from the run");
+  }
+  meta["compile"] = {{"dir", compile_dir}, {"suite", compile_suite}, {"mesa_version", metaText(compile.meta, "mesa_version")},
+                     {"targets", targets}};
+  in.points.insert(in.points.end(), priced.points.begin(), priced.points.end());
+  in.left_out.insert(in.left_out.end(), priced.left_out.begin(), priced.left_out.end());
+  return in;
+}
+
+int frontier(const FrontierOptions& o) {
+  if (o.format != "text" && o.format != "json") throw UsageError("--format '" + o.format + "': use text or json");
+  if (o.over_views != "worst" && o.over_views != "mean")
+    throw UsageError("--over-views '" + o.over_views + "': use worst (default) or mean");
+  if (o.min_psnr && !(*o.min_psnr > 0 && *o.min_psnr < 200))
+    throw UsageError("--min-psnr " + formatNumber(*o.min_psnr, "%g") + " is not a PSNR in (0, 200) dB");
+  const std::string out = o.out.empty() ? o.run + "/frontier" : o.out;
+  RunData run = readRun(o.run, Samples::skipped);
+  requireFinished(run);
+  requireFrontierDir(out);
+  nlohmann::ordered_json meta = {{"texbench_version", TEXBENCH_VERSION}, {"command", o.argv}};
+  FrontierInputs in = gather(run, o.compile, meta);
+  if (!o.views.empty()) {
+    const std::set<std::string> want = parseViews(o.views);
+    std::set<std::string> have;
+    for (const FrontierPoint& p : in.points) have.insert(p.view);
+    for (const std::string& v : want)
+      if (!have.count(v)) {
+        std::string known;
+        for (const std::string& h : have) known += (known.empty() ? "" : ", ") + h;
+        throw UsageError("--views: the run has no config with a PSNR at view " + v + " (it has " + known + ")");
+      }
+    std::erase_if(in.points, [&](const FrontierPoint& p) { return !want.count(p.view); });
+  }
+  const OverViews over = o.over_views == "worst" ? OverViews::worst : OverViews::mean;
+  const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), over);
+  meta["over_views"] = o.over_views;
+  fs::create_directories(out);
+  writeFileAtomically(out + "/" + kFrontierCsv, frontierCsv(report));
+  writeFileAtomically(out + "/" + kFrontierJson, jsonText(frontierJson(report, meta, o.min_psnr)) + "\n");
+  if (o.format == "json")
+    std::cout << jsonText(frontierJson(report, meta, o.min_psnr)) << '\n';
+  else
+    std::cout << frontierText(report, o.min_psnr) << "\nwritten: " << out << "/" << kFrontierCsv << ", " << kFrontierJson
+              << '\n';
+  if (o.plots) {
+    const PlotOutcome plots = drawPlots(out);
+    std::cerr << "texbench: " << plots.message << '\n';
+    if (plots.failed) return static_cast<int>(ExitCode::failure);
+  }
+  return 0;
+}
+
+}  // namespace
+
+std::string writeRunFrontier(const std::string& run_dir) {
+  try {
+    RunData run = readRun(run_dir, Samples::skipped);
+    nlohmann::ordered_json meta = {{"texbench_version", TEXBENCH_VERSION}, {"command", "texbench run --fidelity"}};
+    FrontierInputs in = gather(run, "", meta);
+    meta["over_views"] = "worst";
+    const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), OverViews::worst);
+    const std::string out = run_dir + "/frontier";
+    fs::create_directories(out);
+    writeFileAtomically(out + "/" + kFrontierCsv, frontierCsv(report));
+    writeFileAtomically(out + "/" + kFrontierJson, jsonText(frontierJson(report, meta, std::nullopt)) + "\n");
+    std::size_t on = 0;
+    for (const FrontierRow& r : report.rows) on += r.on_frontier;
+    return "frontier: " + out + "/ (" + std::to_string(on) + " of " + std::to_string(report.rows.size()) +
+           " rows on it; texbench frontier " + run_dir + " COMPILE_DIR adds each GPU compiler's)";
+  } catch (const std::exception& e) {
+    return std::string("no frontier written: ") + e.what();
+  }
+}
+
+std::function<int()> addFrontierCommand(CLI::App& app, std::vector<std::string> argv) {
+  CLI::App* cmd = app.add_subcommand(
+      "frontier",
+      "The configs no other beats on both cost and PSNR, per cost source: the run's renderer (ms per frame) "
+      "and each compile target (estimated cost per pixel), per view and over the views");
+  auto o = std::make_shared<FrontierOptions>();
+  o->argv = std::move(argv);
+  cmd->add_option("run", o->run, "A run measured with --fidelity (and --count-steps for a compile dir)")->required();
+  cmd->add_option("compile", o->compile,
+                  "A compile dir of the same suite, compiled with --steps-from RUN: each target a cost source");
+  cmd->add_option("--out", o->out, "Where frontier.csv and frontier.json go (default RUN/frontier)");
+  cmd->add_option("--min-psnr", o->min_psnr, "Also print the cheapest config reaching this PSNR (dB) per source");
+  cmd->add_option("--views", o->views, "Only these views, a comma list (default: every view the run has)");
+  cmd->add_option("--over-views", o->over_views,
+                  "A config's PSNR over the views: worst (default: it must hold at grazing views too) or mean");
+  cmd->add_option("--format", o->format, "text (default) or json (frontier.json's content) on stdout");
+  cmd->add_flag("--plots", o->plots, "Draw DIR/plots/ with scripts/plot (needs matplotlib)");
+  return [cmd, o]() -> int {
+    if (!cmd->parsed()) return -1;
+    return frontier(*o);
+  };
+}
+
+}  // namespace texbench
