@@ -15,6 +15,7 @@ texbench_embed_files(texbench_history_page "${CMAKE_CURRENT_SOURCE_DIR}/history/
 add_library(texbench_core STATIC
   analysis/claims.cpp
   analysis/frontier.cpp
+  analysis/frontier_claims.cpp
   analysis/frontier_sources.cpp
   compile/compile_claims.cpp
   compile/compile_files.cpp

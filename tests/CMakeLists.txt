@@ -3,7 +3,8 @@ include(GoogleTest)
 # Fuzz targets (tests/fuzz/): every parser of outside input. In a libFuzzer build (clang,
 # TEXBENCH_FUZZ: scripts/fuzz) they are fuzzers and nothing else is built; in every other build
 # they are replayed over their committed corpus and crashers as ordinary tests (label fuzz).
-set(TEXBENCH_FUZZ_TARGETS obj suite run_dir image compile_run values manifest history nouveau_notes vulkan_stats)
+set(TEXBENCH_FUZZ_TARGETS obj suite run_dir image compile_run values manifest history nouveau_notes vulkan_stats
+    frontier)
 if(TEXBENCH_FUZZ)
   foreach(target IN LISTS TEXBENCH_FUZZ_TARGETS)
     add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
@@ -92,6 +93,7 @@ add_executable(texbench_cli_tests
   cli/test_cli_errors.cpp
   cli/test_compare.cpp
   cli/test_compile.cpp
+  cli/test_frontier.cpp
   cli/test_disk_full.cpp
   cli/test_hardening.cpp
   cli/test_hardening_third.cpp

@@ -25,13 +25,15 @@ const std::vector<std::string> kColumns = {
     "tied_with"};
 
 std::string psnrText(double db) { return std::isinf(db) ? (db > 0 ? "inf" : "-inf") : formatNumber(db, "%.4f"); }
+// In what a person reads: two decimals, "exact" for an image equal to its reference.
+std::string dbText(double db) { return std::isinf(db) ? "exact" : formatNumber(db, "%.2f") + " dB"; }
 std::string interval(double v) { return v < 0 ? "" : formatNumber(v, "%.6g"); }
 
 // "relief 8+4 unrolled" and the like: what a person reads in a list of configs.
 std::string shortName(const FrontierPoint& p) {
   std::string s = p.technique;
   if (!p.budget.empty()) s += " " + p.budget;
-  if (!p.form.empty()) s += " " + p.form;
+  if (!p.form.empty() && p.form != "none") s += " " + p.form;
   return s;
 }
 
@@ -141,7 +143,7 @@ std::string frontierText(const FrontierReport& report, std::optional<double> min
       out << "  " << k.scene << ", " << viewWords(report, k.view) << ": " << on.size() << " of " << in_group
           << " on the frontier\n";
       for (const FrontierRow* r : on) {
-        out << "    " << costText(r->point) << "  " << psnrText(r->point.psnr_db) << " dB  " << shortName(r->point);
+        out << "    " << costText(r->point) << "  " << dbText(r->point.psnr_db) << "  " << shortName(r->point);
         if (!r->tied_with.empty()) out << "  (tied with " << r->tied_with << ")";
         out << "\n";
       }
@@ -153,11 +155,11 @@ std::string frontierText(const FrontierReport& report, std::optional<double> min
         continue;
       }
       const FrontierPoint& b = found->best->point;
-      out << b.name << " (" << psnrText(b.psnr_db) << " dB, " << costText(b) << ")";
+      out << b.name << " (" << dbText(b.psnr_db) << ", " << costText(b) << ")";
       if (found->next_technique) {
         const FrontierPoint& n = found->next_technique->point;
         out << "; the next technique, " << shortName(n) << ", costs x" << formatNumber(n.cost / b.cost, "%.3g")
-            << " (" << psnrText(n.psnr_db) << " dB, " << costText(n) << ")";
+            << " (" << dbText(n.psnr_db) << ", " << costText(n) << ")";
       } else {
         out << "; no other technique reaches it";
       }

@@ -101,8 +101,14 @@ FrontierInputs runSource(const RunData& run, const std::string& label) {
 FrontierInputs compileSources(const RunData& run, const std::vector<std::string>& targets,
                               const std::vector<CompileRow>& rows, const std::vector<PixelEstimate>& estimates) {
   const std::vector<bool> primary = primaryPrograms(rows);
-  std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> by_config;  // (name, target)
-  for (std::size_t i = 0; i < rows.size(); ++i) by_config[{rows[i].name, rows[i].target}].push_back(i);
+  // (name, target), and (name without its view, target): a program does not depend on the view,
+  // so a compile of one view (--filter view=45) prices the run's every view.
+  std::map<std::pair<std::string, std::string>, std::vector<std::size_t>> by_config, by_program;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    by_config[{rows[i].name, rows[i].target}].push_back(i);
+    auto& same = by_program[{nameWithoutField(rows[i].name, "view"), rows[i].target}];
+    if (same.empty() || rows[same.front()].name == rows[i].name) same.push_back(i);
+  }
   std::map<std::pair<std::string, std::string>, const PixelEstimate*> estimate;  // the narrowest width's
   for (const PixelEstimate& e : estimates) {
     const PixelEstimate*& at = estimate[{e.name, e.target}];
@@ -113,12 +119,17 @@ FrontierInputs compileSources(const RunData& run, const std::vector<std::string>
     for (const ConfigResult& r : run.results) {
       if (!unpriced(r).empty()) continue;  // said once, under the run's own source
       const auto leave = [&](const std::string& why) { in.left_out.push_back({target, r.spec.name, why}); };
-      const auto it = by_config.find({r.spec.name, target});
-      if (it == by_config.end()) {
+      const std::vector<std::size_t>* programs = nullptr;
+      if (const auto exact = by_config.find({r.spec.name, target}); exact != by_config.end())
+        programs = &exact->second;
+      else if (const auto any_view = by_program.find({nameWithoutField(r.spec.name, "view"), target});
+               any_view != by_program.end())
+        programs = &any_view->second;
+      if (programs == nullptr) {
         leave("not in the compile dir");
         continue;
       }
-      const CompileRow& first = rows[it->second.front()];
+      const CompileRow& first = rows[programs->front()];
       if (first.status == CompileStatus::failed || first.status == CompileStatus::skipped) {
         leave(std::string(compileStatusName(first.status)) + " on " + target + ": " + first.note);
         continue;
@@ -136,7 +147,7 @@ FrontierInputs compileSources(const RunData& run, const std::vector<std::string>
           cost += e->second->cost_per_pixel;
       }
       bool fragment = r.linear_steps > 0 && why.empty();
-      for (const std::size_t i : it->second) {
+      for (const std::size_t i : *programs) {
         const CompileRow& c = rows[i];
         if (!why.empty()) break;
         if (!primary[i] || c.status != CompileStatus::ok || c.stage.empty()) continue;

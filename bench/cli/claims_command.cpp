@@ -1,11 +1,14 @@
 #include "cli/claims_command.hpp"
 #include "cli/technique_options.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "analysis/claims.hpp"
+#include "analysis/frontier_claims.hpp"
+#include "analysis/frontier_report.hpp"
 #include "compile/compile_claims.hpp"
 #include "compile/compile_files.hpp"
 #include "core/errors.hpp"
@@ -27,6 +30,23 @@ int claims(const ClaimsOptions& o) {
     throw UsageError("--format '" + o.format + "': use text, markdown or json");
   if (o.runs.empty())
     throw UsageError("claims needs one or more run directories (texbench run --suite claims)");
+  // A frontier dir states what the frontier found (analysis/frontier_claims.hpp).
+  const auto is_frontier = [](const std::string& dir) {
+    std::error_code ec;
+    return std::filesystem::exists(std::filesystem::path(dir) / kFrontierCsv, ec);
+  };
+  const std::size_t frontiers = static_cast<std::size_t>(std::count_if(o.runs.begin(), o.runs.end(), is_frontier));
+  if (frontiers > 0) {
+    if (frontiers < o.runs.size()) throw UsageError("claims takes frontier dirs alone, not with runs beside them");
+    std::vector<FrontierFinding> findings;
+    for (const std::string& dir : o.runs)
+      for (FrontierFinding& f : frontierFindings(readFrontierDir(dir))) findings.push_back(std::move(f));
+    if (o.format == "json")
+      std::cout << jsonText(frontierFindingsJson(findings)) << '\n';
+    else
+      std::cout << frontierFindingsText(findings, o.format == "markdown");
+    return 0;
+  }
   // Compile runs ask the loop-form questions of each GPU compiler instead (compile_claims.hpp).
   std::vector<CompileRow> compiled;
   std::size_t compile_runs = 0;
@@ -34,7 +54,7 @@ int claims(const ClaimsOptions& o) {
     std::error_code ec;
     if (std::filesystem::is_directory(dir, ec) && !isCompileRun(dir) &&
         !std::filesystem::exists(std::filesystem::symlink_status(dir + "/results.csv", ec)))
-      throw UsageError(dir + " holds neither compile.csv nor results.csv: give timing runs or compile runs");
+      throw UsageError(dir + " holds neither compile.csv nor results.csv: give timing runs, compile runs or a frontier dir");
     if (!isCompileRun(dir)) continue;
     ++compile_runs;
     for (CompileRow& r : readCompileRun(dir).rows) compiled.push_back(std::move(r));
@@ -75,7 +95,8 @@ std::function<int()> addClaimsCommand(CLI::App& app) {
       "hold, cannot tell");
   auto o = std::make_shared<ClaimsOptions>();
   cmd->add_option("runs", o->runs,
-                  "Run directories, one per renderer (texbench run --suite claims --fidelity)");
+                  "Run directories, one per renderer (texbench run --suite claims --fidelity); or compile dirs; or "
+                  "frontier dirs (texbench frontier): what the frontier found");
   cmd->add_option("--techniques", o->folders,
                   "A technique folder (repeatable; default TEXBENCH_TECHNIQUES): the runs must have measured its "
                   "version of its technique");

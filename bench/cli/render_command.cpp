@@ -112,8 +112,9 @@ RenderInputs parse(const RenderOptions& o, const TechniqueCatalog& catalog) {
     throw UsageError("--fidelity: " + std::string(p.technique->name) +
                      " has no height field to compare with real geometry; use a technique that takes --scale");
   }
-  if (p.fidelity && p.mesh.name() != "plane")
-    throw UsageError("--fidelity needs --mesh plane: the reference is the height field as a displaced plane");
+  if (p.fidelity && !fidelityMeasures(p.mesh))
+    throw UsageError("--fidelity needs a built-in shape (plane, box, sphere, cylinder, torus): the reference is the "
+                     "height field displacing that shape, and " + p.mesh.name() + " has none");
   p.count_steps = o.count_steps && p.technique->steps.linear;
   if (o.count_steps && !p.count_steps)
     std::cerr << "texbench: note: --count-steps: " << p.technique->name << " marches no ray; no steps to count\n";
@@ -144,7 +145,7 @@ int runRender(const RenderOptions& o) {
   std::optional<Fidelity> fidelity;
   if (p.fidelity) {
     const Image reference = renderReference(*context, caps, texture, p.config.heightScale(), p.view,
-                                            p.target);
+                                            p.target, p.mesh);
     fidelity = measureFidelity(r.image, reference);
   }
   const std::string form(formName(p.config.form));
@@ -174,7 +175,7 @@ int runRender(const RenderOptions& o) {
       j["psnr_db"] = std::isinf(fidelity->psnr_db) ? nlohmann::ordered_json("inf")
                                                    : nlohmann::ordered_json(fidelity->psnr_db);
       j["ssim"] = fidelity->ssim;
-      j["fidelity_reference"] = "displacement on a plane of one vertex per texel, covered pixels";
+      j["fidelity_reference"] = "displacement on the same shape, a vertex per texel or finer, covered pixels";
     }
     j["work_source"] = r.work.source;
     j["fragments"] = r.work.fragments;
@@ -253,7 +254,7 @@ std::function<int()> addRenderCommand(CLI::App& app) {
       "--frames", o->frames,
       "Time this many frames after two warm-up frames and report their median (default 1, no warm-up)");
   cmd->add_flag("--fidelity", o->fidelity,
-                "Also render the height field as real geometry and report PSNR and SSIM against it (plane only)");
+                "Also render the height field as real geometry and report PSNR and SSIM against it (built-in shapes)");
   cmd->add_flag("--count-steps", o->count_steps,
                 "Also count the steps each pixel's ray march took, in one more frame (steep, pom, relief, cone)");
   cmd->add_flag("--json", o->json, "Print the summary as one JSON object");

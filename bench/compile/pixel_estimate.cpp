@@ -1,6 +1,7 @@
 #include "compile/pixel_estimate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <charconv>
 #include <string>
 
@@ -70,9 +71,11 @@ std::vector<PixelEstimate> readEstimateCsv(const std::string& path) {
     e.target = row.text("target");
     e.simd = row.text("simd");
     if (e.name.empty() || e.technique.empty() || e.target.empty()) row.refuse(e.name.empty() ? "name" : e.technique.empty() ? "technique" : "target", "empty");
+    // A fit's extrapolation may fall below zero (a wide program's fit over few budgets): kept as
+    // written, and never priced (`texbench frontier` leaves a cost that is not positive out).
     const auto figure = [&](const std::string& col) {
-      const double v = row.number(col, -1);
-      if (row.text(col).empty() || v < 0 || v > 1e15) row.refuse(col, "not an estimate (0 to 1e15)");
+      const double v = row.number(col, 0);
+      if (row.text(col).empty() || std::fabs(v) > 1e15) row.refuse(col, "not an estimate (-1e15 to 1e15)");
       return v;
     };
     e.steps_linear = row.number("steps_linear_mean");

@@ -1,5 +1,8 @@
 #include "render/fidelity.hpp"
 
+#include <algorithm>
+#include <variant>
+
 #include "geometry/shapes.hpp"
 #include "render/render_once.hpp"
 #include "techniques/registry.hpp"
@@ -7,15 +10,24 @@
 
 namespace texbench {
 
+bool fidelityMeasures(const MeshSpec& mesh) { return std::holds_alternative<Shape>(mesh.source); }
+
+MeshSpec referenceMesh(const MeshSpec& mesh, int texture_width) {
+  MeshSpec out = mesh;
+  const Shape shape = std::get<Shape>(mesh.source);
+  const bool halved = shape == Shape::sphere || shape == Shape::cylinder || shape == Shape::torus;
+  out.tess = std::min(shapeInfo(shape).max_tess, (halved ? 2 : 1) * texture_width);
+  return out;
+}
+
 Image renderReference(Context& context, const GlCapabilities& caps, const HeightTexture& texture, double scale,
-                      double view_degrees, const TargetSpec& target) {
+                      double view_degrees, const TargetSpec& target, const MeshSpec& mesh) {
   const TechniqueInfo& displacement = findTechnique("displacement");
   TechniqueRequest request;
   request.params.emplace_back("scale", scale);
   const TechniqueConfig config = resolveTechnique(displacement, request);
-  // One vertex per texel: the plane's grid is the height map's.
-  const MeshData plane = generateShape(Shape::plane, texture.height.width);
-  return renderOnce(context, caps, displacement, config, plane, texture, view_degrees, target).image;
+  const LoadedMesh fine = loadMesh(referenceMesh(mesh, texture.height.width));
+  return renderOnce(context, caps, displacement, config, fine.mesh, texture, view_degrees, target).image;
 }
 
 Fidelity measureFidelity(const Image& frame, const Image& reference) {

@@ -38,11 +38,16 @@ const SceneMaps& InputCache::sceneMaps(const ConfigSpec& c, unsigned bits, float
 
 const Image& InputCache::reference(Context& context, const GlCapabilities& caps, const ConfigSpec& c, double scale,
                                    const RunSettings& s) {
-  const std::string key = textureKey(c) + "|" + std::to_string(scale) + "|" + std::to_string(c.view);
+  const std::string key =
+      textureKey(c) + "|" + std::to_string(scale) + "|" + std::to_string(c.view) + "|" + c.mesh + "|" + c.mapping;
   auto it = references.find(key);
-  if (it == references.end())
-    it = references.emplace(key, renderReference(context, caps, texture(c), scale, c.view, {s.width, s.height, 0}))
+  if (it == references.end()) {
+    MeshSpec mesh = parseMeshSpec(c.mesh);
+    if (!c.mapping.empty()) mesh.mapping = parseMapping(c.mapping);
+    it = references
+             .emplace(key, renderReference(context, caps, texture(c), scale, c.view, {s.width, s.height, 0}, mesh))
              .first;
+  }
   return it->second;
 }
 

@@ -322,7 +322,7 @@ void finalFrames(std::vector<Member*>& members, const OffscreenTarget& target, c
 void fidelity(std::vector<Member*>& members, Context& context, const GlCapabilities& caps, InputCache& cache,
               const RunSettings& s) {
   for (Member* m : members) {
-    if (!m->technique->height_field || m->result.spec.mesh != "plane") continue;
+    if (!m->technique->height_field || !fidelityMeasures(parseMeshSpec(m->result.spec.mesh))) continue;
     const double scale = m->config.heightScale();
     const Fidelity f = measureFidelity(m->final_image, cache.reference(context, caps, m->result.spec, scale, s));
     m->result.has_fidelity = true;

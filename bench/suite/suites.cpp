@@ -161,6 +161,40 @@ std::string stepsSuite(std::span<const TechniqueInfo> all) {
   return s;
 }
 
+// What `texbench frontier` answers from (run with --fidelity --count-steps, then `texbench
+// compile --suite frontier --steps-from RUN`): every height-field technique over a ladder of
+// the budget that buys its quality, at the views where the techniques part (head-on, 45, grazing
+// 75), on the plane the papers assume and on a sphere (a curved surface). The marches at linear
+// budgets 4 to 64 (binary 0 to 8 where they have a binary search: a ladder the compile's step
+// fit can solve, the binary count moving apart from the linear), unrolled and uniform (dynamic
+// where there is one) on the plane; on the sphere unrolled at three of those budgets (the fit
+// takes the plane's ladder: a program does not depend on its mesh); displacement over the
+// mesh's tessellation, tessellation shaders over their level (1 to 16: at 32 llvmpipe took 5.4 s
+// a frame and its PSNR fell from 48 to 25 dB, which would be a third of the suite's time spent
+// on a broken image); the others once. 255 configs, within 10 minutes here.
+std::string frontierSuite(std::span<const TechniqueInfo> all) {
+  std::string s = "# texbench frontier: run with --fidelity --count-steps, compile with --steps-from RUN\n";
+  for (const TechniqueInfo& t : all) {
+    if (!t.height_field) continue;
+    for (const char* mesh : {"plane", "sphere"}) {
+      const bool plane = std::string_view(mesh) == "plane";
+      std::string line = std::string(t.name) + ":mesh=" + mesh;
+      if (t.marches()) {
+        line += plane ? stepsField(t, t.steps.binary ? "4,0|8,2|16,4|32,6|64,8" : "4|8|16|32|64")
+                      : stepsField(t, t.steps.binary ? "4,0|16,4|64,8" : "4|16|64");
+        line += plane ? formsField(t, {Form::unrolled, Form::uniform, Form::dynamic})
+                      : formsField(t, {Form::unrolled});
+      } else if (t.param("level") != nullptr) {
+        line += ":tess=16:level=1|2|4|8|16";  // triangles grow with the level squared
+      } else if (t.needs_vertex_texture_fetch) {
+        line += plane ? ":tess=16|32|64|128|256" : ":tess=32|64|128|256|512";  // the reference: 512, 1024
+      }
+      s += line + ":view=0|45|75\n";
+    }
+  }
+  return s;
+}
+
 std::string readFile(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
@@ -190,6 +224,10 @@ std::vector<BuiltinSuite> builtinSuites(const TechniqueCatalog& catalog) {
        "views, "
        "loop forms at 3 step counts, relief and cone without binary search (--fidelity --count-steps)",
        claimsSuite()},
+      {"frontier",
+       "every height-field technique over a ladder of step budgets (tessellations, levels), each loop form, at "
+       "views 0, 45, 75 on the plane and the sphere (--fidelity --count-steps; texbench frontier)",
+       frontierSuite(all)},
       {"steps",
        "every ray march unrolled and const-bound at step budgets 4 to 128 (texbench compile: cost per step, "
        "where spilling begins)",

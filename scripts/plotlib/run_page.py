@@ -351,13 +351,26 @@ def plot_links(stem, names, run):
     return text
 
 
-def document(run, drawn):
-    """drawn: (stem, title, files or None, note, names drawn) per chart."""
+def frontier_note(run, link):
+    """Where the run's frontier is (RUN/frontier, which run --fidelity writes), or how to get one."""
+    if link:
+        return (f'<p class="frontier-link">Which technique is cheapest for its quality on this renderer: '
+                f'<a href="{esc(link)}">the quality and cost frontier</a> (texbench frontier; '
+                f'<code>texbench frontier {esc(run.dir)} COMPILE_DIR</code> adds each GPU compiler\'s).</p>')
+    if run.meta.get("fidelity"):
+        return (f'<p class="note">No frontier page: <code>texbench frontier {esc(run.dir)} --plots</code> draws '
+                f'which technique is cheapest for its quality.</p>')
+    return ""
+
+
+def document(run, drawn, frontier_link=None):
+    """drawn: (stem, title, files or None, note, names drawn) per chart; frontier_link: the
+    frontier page's address from this page, where there is one."""
     m = run.meta
     chart_rows = {stem: set(names or ()) for stem, _, files, _, names in drawn if files}
     entries = [(stem, title, files, note, plot_links(stem, sorted(names or ()), run))
                for stem, title, files, note, names in drawn]
-    intro = (measured_on(run) +
+    intro = (measured_on(run) + frontier_note(run, frontier_link) +
              '<div class="cols"><div><h2 id="costs">What each technique costs</h2>' + technique_costs(run) +
              '</div><div><h2 id="forms">Loop forms against their base</h2>' + form_ratios(run) +
              '<h2 id="attention">What to check</h2>' + attention(run) + "</div></div>")

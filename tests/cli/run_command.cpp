@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
 #include <csignal>
 #include <cstdlib>
 #include <fstream>
@@ -177,6 +178,30 @@ std::size_t usableCpus() {
   cpu_set_t set;
   CPU_ZERO(&set);
   return sched_getaffinity(0, sizeof set, &set) == 0 ? static_cast<std::size_t>(CPU_COUNT(&set)) : 1;
+}
+
+CommandResult compileExe(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                         int timeout_s) {
+  return runBinary(TEXBENCH_COMPILE_BINARY, args, env, timeout_s);
+}
+
+std::string shimLibrary(std::string& why) {
+  static std::string library, reason;
+  static bool probed = false;
+  if (!probed) {
+    probed = true;
+    if (!std::filesystem::exists(TEXBENCH_COMPILE_BINARY)) {
+      reason = std::string("no texbench at ") + TEXBENCH_COMPILE_BINARY + " (scripts/test builds the release build first)";
+      return "";
+    }
+    const CommandResult r = compileExe({"info", "--target", "tgl", "--json"});
+    if (r.exit_code == 0)
+      library = nlohmann::json::parse(r.out).value("drm_shim", "");
+    else
+      reason = r.err.empty() ? "texbench info --target tgl failed" : lines(r.err).back();
+  }
+  why = reason;
+  return library;
 }
 
 }  // namespace texbench::testing

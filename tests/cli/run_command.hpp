@@ -23,6 +23,14 @@ CommandResult runTexbench(const std::vector<std::string>& args,
 CommandResult runBinary(const std::string& exe, const std::vector<std::string>& args,
                         const std::map<std::string, std::string>& env = {}, int timeout_s = 60);
 
+// The texbench the compile tests drive: this build's, or in the sanitizer build the release
+// build's (Mesa's drm-shim does not read its platform under AddressSanitizer: tests/CMakeLists.txt).
+CommandResult compileExe(const std::vector<std::string>& args, const std::map<std::string, std::string>& env = {},
+                         int timeout_s = 60);
+// The drm-shim's path as `info --target tgl` reports it; "" with the reason in `why` where the
+// compile targets cannot run here (the tests that need them skip, naming it).
+std::string shimLibrary(std::string& why);
+
 // Starts TEXBENCH_BINARY with `args` in the background, stdout and stderr to /dev/null, for tests
 // that signal it mid-run; waitTexbench returns its exit status, or -signal when a signal ended
 // it, killing it after `timeout_s`.

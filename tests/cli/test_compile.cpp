@@ -22,33 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The texbench these tests drive: this build's, or in the sanitizer build the release build's
-// (tests/CMakeLists.txt says why).
-CommandResult compileExe(const std::vector<std::string>& args, const std::map<std::string, std::string>& env = {},
-                         int timeout_s = 60) {
-  return runBinary(TEXBENCH_COMPILE_BINARY, args, env, timeout_s);
-}
-
-// The shim's path as `info --target` reports it; "" with the reason in `why` where it cannot run.
-std::string shimLibrary(std::string& why) {
-  static std::string library, reason;
-  static bool probed = false;
-  if (!probed) {
-    probed = true;
-    if (!fs::exists(TEXBENCH_COMPILE_BINARY)) {
-      reason = std::string("no texbench at ") + TEXBENCH_COMPILE_BINARY + " (scripts/test builds the release build first)";
-      return "";
-    }
-    const CommandResult r = compileExe({"info", "--target", "tgl", "--json"});
-    if (r.exit_code == 0)
-      library = nlohmann::json::parse(r.out).value("drm_shim", "");
-    else
-      reason = r.err.empty() ? "texbench info --target tgl failed" : lines(r.err).back();
-  }
-  why = reason;
-  return library;
-}
-
 class Compile : public ScratchDir {
  protected:
   void SetUp() override {

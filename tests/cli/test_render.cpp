@@ -54,11 +54,18 @@ TEST_F(Render, FidelityAgainstTheHeightFieldAsGeometry) {
   const auto flat = fidelity({"--technique", "parallax", "--view", "0"});
   const auto grazing = fidelity({"--technique", "parallax", "--view", "75"});
   EXPECT_LT(grazing["psnr_db"].get<double>(), flat["psnr_db"].get<double>());
+  // On a curved shape the reference is the shape itself displaced: displacement converges to it as
+  // its mesh approaches a vertex per texel (the sphere's reference: tessellation 256 here).
+  const auto coarse = fidelity({"--technique", "displacement", "--mesh", "sphere", "--tess", "16", "--view", "45"});
+  const auto fine = fidelity({"--technique", "displacement", "--mesh", "sphere", "--tess", "128", "--view", "45"});
+  EXPECT_LT(coarse["psnr_db"].get<double>() + 5, fine["psnr_db"].get<double>());
+  const auto exact = fidelity({"--technique", "displacement", "--mesh", "sphere", "--tess", "256", "--view", "45"});
+  EXPECT_EQ(exact["psnr_db"], "inf") << "the reference's own mesh is the reference";
   expectUsageError(runTexbench({"render", "--technique", "phong", "--fidelity", "--out", path("p.png")}),
                    "no height field");
-  expectUsageError(runTexbench({"render", "--technique", "relief", "--mesh", "torus", "--fidelity", "--out",
+  expectUsageError(runTexbench({"render", "--technique", "relief", "--mesh", "bunny", "--fidelity", "--out",
                                 path("p.png")}),
-                   "--mesh plane");
+                   "needs a built-in shape");
 }
 
 TEST_F(Render, CountStepsAndWorkPerFrame) {

@@ -27,6 +27,8 @@ MATRIX_PLOTS = ["ranks", "relative", "form_ratios"]
 COMPILE_QUICK = os.path.join(ROOT, "reports", "baselines", "compile", "quick")
 COMPILE_STEPS = os.path.join(ROOT, "reports", "baselines", "compile", "steps")
 COMPILE_PLOTS = ["compile_instructions", "compile_cycles", "compile_estimate"]
+# A frontier dir texbench frontier wrote (tests/data/frontier/HOW.md): a run and three compile targets.
+FRONTIER_FIXTURE = os.path.join(ROOT, "tests", "data", "frontier", "fixture")
 PLOTS = ["techniques", "triangles", "steps", "ratios", "unrolling", "views", "view_grid", "fidelity"]
 
 
@@ -282,6 +284,53 @@ assert(rowMatches(row, ["steps=8"]) && rowMatches(row, []), "text terms are subs
         from plotlib import charts
         points = [(1, 20, "a", ""), (2, 25, "b", ""), (3, 22, "c", ""), (4, 40, "d", ""), (0.5, 10, "e", "")]
         self.assertEqual([p[2] for p in charts.pareto(points)], ["e", "a", "b", "d"])
+
+    def test_frontier_page(self):
+        frontier = os.path.join(self.tmp, "frontier")
+        shutil.copytree(FRONTIER_FIXTURE, frontier)
+        r = plot(frontier)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        out = os.path.join(frontier, "plots")
+        with open(os.path.join(out, "index.html")) as f:
+            page = f.read().replace("&quot;", '"').replace("&#x27;", "'")
+        with open(os.path.join(frontier, "frontier.json")) as f:
+            doc = json.load(f)
+        scenes = list(dict.fromkeys(row["scene"] for row in doc["rows"]))
+        for i in range(len(scenes)):
+            png = os.path.join(out, f"frontier-{i}.png")
+            self.assertGreater(os.path.getsize(png), 10000)
+            self.assertIn(f'src="frontier-{i}.png"', page)
+        for source in doc["sources"]:
+            self.assertIn(source["source"], page)
+        self.assertIn("The cheapest config for 30, 35, 40 dB", page)
+        self.assertIn("Techniques on each source's frontier", page)
+        # Every frontier row is on the page, named; no dominance judged here (texbench's marks).
+        for row in doc["rows"]:
+            if row["on_frontier"]:
+                self.assertIn(row["name"], page)
+        self.assertNotIn("http", page.replace("http-equiv", ""), "no network references")
+
+    def test_a_run_page_links_its_frontier(self):
+        run = self.copy_fixture("run")
+        shutil.copytree(FRONTIER_FIXTURE, os.path.join(run, "frontier"))
+        r = plot(run)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(run, "plots", "index.html")) as f:
+            page = f.read()
+        self.assertIn('href="../frontier/plots/index.html"', page)
+        self.assertTrue(os.path.isfile(os.path.join(run, "frontier", "plots", "index.html")))
+
+    def test_a_damaged_frontier_is_refused(self):
+        frontier = os.path.join(self.tmp, "frontier")
+        shutil.copytree(FRONTIER_FIXTURE, frontier)
+        with open(os.path.join(frontier, "frontier.json"), "w") as f:
+            json.dump({"kind": "run"}, f)
+        self.assert_bad(plot(frontier), "is not a frontier")
+        shutil.copy(os.path.join(FRONTIER_FIXTURE, "frontier.json"), frontier)
+        with open(os.path.join(frontier, "frontier.csv"), "w") as f:
+            f.write("source,view\nx,1\n")
+        self.assert_bad(plot(frontier), "lacks the columns")
+        self.assertFalse(os.path.exists(os.path.join(frontier, "plots")), "nothing half-written")
 
     def test_fits_are_read_and_labelled_on_the_steps_chart(self):
         # The fixture predates fits.csv (a run without one still draws); add one as texbench

@@ -190,6 +190,26 @@ TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
       EXPECT_TRUE(unique.count("steep:mesh=plane:steps=4:form=unrolled:view=45"));
       continue;
     }
+    if (b.name == "frontier") {
+      // Every height-field technique at three views on the plane and the sphere; the marches'
+      // ladders unrolled and uniform (dynamic for pom) on the plane, unrolled on the sphere; the
+      // budgets that buy the others' quality (displacement's tessellation, tess-displacement's level).
+      std::set<std::string> height_field, views, meshes;
+      for (const TechniqueInfo& t : techniques())
+        if (t.height_field) height_field.insert(std::string(t.name));
+      EXPECT_EQ(techs, height_field);
+      EXPECT_EQ(forms, (std::set<std::string>{"unrolled", "uniform", "dynamic"}));
+      for (const ConfigSpec& s : c) views.insert(std::to_string(static_cast<int>(s.view))), meshes.insert(s.mesh);
+      EXPECT_EQ(views, (std::set<std::string>{"0", "45", "75"}));
+      EXPECT_EQ(meshes, (std::set<std::string>{"plane", "sphere"}));
+      for (const char* name : {"relief:mesh=plane:steps=4,0:form=unrolled:view=0",
+                               "relief:mesh=plane:steps=64,8:form=uniform:view=75",
+                               "pom:mesh=plane:steps=32:form=dynamic:view=45", "steep:mesh=sphere:steps=16:form=unrolled:view=45",
+                               "displacement:mesh=plane:tess=256:view=0", "displacement:mesh=sphere:tess=512:view=75",
+                               "tess-displacement:mesh=plane:tess=16:view=45:level=16", "parallax:mesh=sphere:view=0"})
+        EXPECT_TRUE(unique.count(name)) << name;
+      continue;
+    }
     EXPECT_EQ(techs.size(), techniques().size()) << b.name;
     EXPECT_EQ(forms,
               (std::set<std::string>{"unrolled", "const", "uniform", "dynamic", "one-pass", "multi-pass"}))
