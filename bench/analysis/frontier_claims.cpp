@@ -60,8 +60,21 @@ void neverOnFrontier(const FrontierReport& report, const std::vector<FrontierKey
                             db(best->point.psnr_db) + ", " + cost(best->point) + ")";
       if (by != nullptr)
         figures += ", is beaten by " + by->point.name + " (" + db(by->point.psnr_db) + ", " + cost(by->point) + ")";
+      // A view's own frontier may still hold it where the summary over views does not.
+      std::string at_views;
+      std::set<std::string> seen;
+      for (const FrontierRow& r : report.rows)
+        if (r.on_frontier && r.point.technique == t && r.point.view != "all" &&
+            seen.insert(r.point.source + " " + r.point.view).second && seen.size() <= 4)
+          at_views += (at_views.empty() ? "" : ", ") + r.point.source + " at view " + r.point.view;
+      if (!at_views.empty()) figures += "; on a single view's frontier: " + at_views + (seen.size() > 4 ? ", ..." : "");
+      const bool summaries = std::any_of(keys.begin(), keys.end(), [](const FrontierKey& x) { return x.view == "all"; });
       out.push_back({"never-on-frontier", "", "",
-                     t + " is on no frontier: on every source and scene another technique is as good for no more",
+                     t + " is on no source's frontier in any scene" +
+                         (summaries ? std::string(" over the views (") + std::string(overViewsName(report.over_views)) +
+                                          " view's PSNR)"
+                                    : std::string()) +
+                         ": another technique is as good for no more",
                      figures});
       break;
     }
@@ -133,9 +146,13 @@ void knees(const FrontierReport& report, const std::vector<FrontierKey>& keys, s
                  " on " + source;
       any = true;
     }
+    // A larger budget that renders worse is no plateau: said as what it is (llvmpipe's
+    // tessellator at level 16, measured here), for the user to look at.
+    const double gain = top.psnr_db - at.psnr_db;
     out.push_back({"knee", key.first, "",
-                   t + "'s PSNR stops rising past " + at.budget + " (" + key.first + "): " + top.budget + " adds " +
-                       formatNumber(top.psnr_db - at.psnr_db, "%.2f") + " dB",
+                   t + "'s PSNR stops rising past " + at.budget + " (" + key.first + "): " + top.budget +
+                       (gain >= 0 ? " adds " + formatNumber(gain, "%.2f") + " dB"
+                                  : " is " + formatNumber(-gain, "%.2f") + " dB worse (a larger budget rendering worse: look at its image)"),
                    figures});
   }
 }
@@ -165,6 +182,14 @@ void formsPicked(const FrontierReport& report, const std::vector<FrontierKey>& k
     if (ties == pairs) {
       statement = "on " + k.source + " every loop form costs the same (" + where(k) + ")";
       figures = std::to_string(pairs) + " technique and budget pairs, every form priced alike";
+    } else if (ties > 0) {
+      const auto best = std::max_element(cheapest.begin(), cheapest.end(),
+                                         [](auto& a, auto& b) { return a.second < b.second; });
+      statement = "on " + k.source + " the loop forms cost the same for " + std::to_string(ties) + " of " +
+                  std::to_string(pairs) + " technique and budget pairs; of the rest " + best->first +
+                  " is the cheapest for " + std::to_string(best->second) + " (" + where(k) + ")";
+      for (const auto& [form, n] : cheapest) figures += (figures.empty() ? "cheapest: " : ", ") + form + " " + std::to_string(n);
+      figures += ", tied " + std::to_string(ties);
     } else {
       const auto best = std::max_element(cheapest.begin(), cheapest.end(),
                                          [](auto& a, auto& b) { return a.second < b.second; });
