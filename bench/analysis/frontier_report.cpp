@@ -142,9 +142,18 @@ std::string frontierText(const FrontierReport& report, std::optional<double> min
         }
       out << "  " << k.scene << ", " << viewWords(report, k.view) << ": " << on.size() << " of " << in_group
           << " on the frontier\n";
+      // Tied configs on one line ("relief 16+4 uniform = unrolled"): a compile source prices a
+      // march's loop forms alike, and a line each would double its frontier.
+      std::set<std::string> printed;
       for (const FrontierRow* r : on) {
+        if (printed.count(r->point.name)) continue;
         out << "    " << costText(r->point) << "  " << dbText(r->point.psnr_db) << "  " << shortName(r->point);
-        if (!r->tied_with.empty()) out << "  (tied with " << r->tied_with << ")";
+        for (const FrontierRow* t : on) {
+          if (t == r || ("|" + r->tied_with + "|").find("|" + t->point.name + "|") == std::string::npos) continue;
+          printed.insert(t->point.name);
+          const bool same = t->point.technique == r->point.technique && t->point.budget == r->point.budget;
+          out << (same ? " = " + t->point.form : " = " + shortName(t->point));
+        }
         out << "\n";
       }
       if (!min_psnr) continue;

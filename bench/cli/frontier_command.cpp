@@ -16,6 +16,7 @@
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/parse.hpp"
+#include "core/pattern.hpp"
 #include "matrix/matrix.hpp"
 #include "report/csv.hpp"
 #include "report/json_text.hpp"
@@ -27,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct FrontierOptions {
-  std::string run, compile, out, views, over_views = "worst", format = "text";
+  std::string run, compile, out, views, over_views = "worst", format = "text", filter;
   std::optional<double> min_psnr;
   bool plots = false;
   std::vector<std::string> argv;
@@ -97,6 +98,8 @@ int frontier(const FrontierOptions& o) {
     throw UsageError("--over-views '" + o.over_views + "': use worst (default) or mean");
   if (o.min_psnr && !(*o.min_psnr > 0 && *o.min_psnr < 200))
     throw UsageError("--min-psnr " + formatNumber(*o.min_psnr, "%g") + " is not a PSNR in (0, 200) dB");
+  const std::optional<Pattern> filter =
+      o.filter.empty() ? std::nullopt : std::optional<Pattern>(Pattern("--filter", o.filter));  // refused before reading
   const std::string out = o.out.empty() ? o.run + "/frontier" : o.out;
   RunData run = readRun(o.run, Samples::skipped);
   requireFinished(run);
@@ -114,6 +117,14 @@ int frontier(const FrontierOptions& o) {
         throw UsageError("--views: the run has no config with a PSNR at view " + v + " (it has " + known + ")");
       }
     std::erase_if(in.points, [&](const FrontierPoint& p) { return !want.count(p.view); });
+  }
+  if (filter) {
+    // The configs a user can ship (say, no dense mesh: '^(steep|pom|relief|cone)'): the others
+    // are not compared, and said.
+    for (const FrontierPoint& p : in.points)
+      if (!filter->search(p.name)) in.left_out.push_back({p.source, p.name, "not matched by --filter"});
+    std::erase_if(in.points, [&](const FrontierPoint& p) { return !filter->search(p.name); });
+    if (in.points.empty()) throw UsageError("--filter '" + o.filter + "' keeps no config with a PSNR");
   }
   const OverViews over = o.over_views == "worst" ? OverViews::worst : OverViews::mean;
   const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), over);
@@ -169,6 +180,9 @@ std::function<int()> addFrontierCommand(CLI::App& app, std::vector<std::string> 
   cmd->add_option("--out", o->out, "Where frontier.csv and frontier.json go (default RUN/frontier)");
   cmd->add_option("--min-psnr", o->min_psnr, "Also print the cheapest config reaching this PSNR (dB) per source");
   cmd->add_option("--views", o->views, "Only these views, a comma list (default: every view the run has)");
+  cmd->add_option("--filter", o->filter,
+                  "Only the configs whose name matches this RE2 pattern anywhere (what you can ship: "
+                  "'^(steep|pom|relief|cone):' without a dense mesh)");
   cmd->add_option("--over-views", o->over_views,
                   "A config's PSNR over the views: worst (default: it must hold at grazing views too) or mean");
   cmd->add_option("--format", o->format, "text (default) or json (frontier.json's content) on stdout");

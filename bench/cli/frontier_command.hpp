@@ -1,6 +1,6 @@
 #pragma once
-// `texbench frontier RUN [COMPILE] [--out DIR] [--min-psnr DB] [--views LIST] [--over-views
-// worst|mean] [--format text|json] [--plots]`: per cost source (the run's renderer, each
+// `texbench frontier RUN [COMPILE] [--out DIR] [--min-psnr DB] [--views LIST] [--filter REGEX]
+// [--over-views worst|mean] [--format text|json] [--plots]`: per cost source (the run's renderer, each
 // compile target) the configs no other beats on both cost and PSNR (analysis/frontier.hpp),
 // written to DIR (default RUN/frontier) and printed.
 #include <CLI/CLI.hpp>

@@ -93,7 +93,7 @@ void selectionFlags(RunOptions& o, Visit& v) {
 template <class Visit>
 void runFlags(RunOptions& o, Visit& v) {
   v.flag("--fidelity", o.fidelity,
-         "psnr_db and ssim of each height-field config on the plane against the height field as geometry");
+         "psnr_db and ssim of each height-field config on a built-in shape against the height field as geometry");
   v.hidden("--timing-source", o.timing_source);
 }
 

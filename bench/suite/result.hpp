@@ -53,8 +53,8 @@ struct ConfigResult {
   double cpu_median_ms = 0, gpu_median_ms = -1;
   int outliers = 0;
   // Fidelity (--fidelity): the final frame against the height field as real geometry, over the
-  // covered pixels; absent for techniques without a height field and for meshes other than the
-  // plane.
+  // covered pixels; absent for techniques without a height field and for OBJ models (a built-in
+  // shape's reference is that shape displaced: render/fidelity.hpp).
   bool has_fidelity = false;
   double psnr_db = 0, ssim = 0;
   // Steps taken (--count-steps, ray marches only): one untimed counting frame, over covered

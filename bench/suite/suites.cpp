@@ -171,7 +171,7 @@ std::string stepsSuite(std::span<const TechniqueInfo> all) {
 // takes the plane's ladder: a program does not depend on its mesh); displacement over the
 // mesh's tessellation, tessellation shaders over their level (1 to 16: at 32 llvmpipe took 5.4 s
 // a frame and its PSNR fell from 48 to 25 dB, which would be a third of the suite's time spent
-// on a broken image); the others once. 255 configs, within 10 minutes here.
+// on a broken image); the others once. 261 configs, 9 min 14 s here.
 std::string frontierSuite(std::span<const TechniqueInfo> all) {
   std::string s = "# texbench frontier: run with --fidelity --count-steps, compile with --steps-from RUN\n";
   for (const TechniqueInfo& t : all) {

@@ -111,6 +111,15 @@ TEST_F(FrontierCli, TheRunsOwnRendererAloneAndTheRefusals) {
   EXPECT_EQ(j["left_out"][0]["name"], "phong:view=0");
   EXPECT_FALSE(j["cheapest"].empty());
 
+  // What can be shipped without a dense mesh: the marches alone, the others said.
+  const CommandResult marches = runTexbench({"frontier", path("r"), "--out", path("m"), "--filter", "^(steep|relief):"});
+  ASSERT_EQ(marches.exit_code, 0) << marches.err;
+  for (const Row& row : frontierRows(path("m/frontier.csv")))
+    EXPECT_TRUE(row.f.at("technique") == "steep" || row.f.at("technique") == "relief") << row.f.at("name");
+  EXPECT_NE(marches.out.find("not matched by --filter"), std::string::npos) << marches.out;
+  expectUsageError(runTexbench({"frontier", path("r"), "--out", path("v"), "--filter", "^nothing"}), "keeps no config");
+  expectUsageError(runTexbench({"frontier", path("r"), "--out", path("v"), "--filter", "("}), "--filter");
+
   // One view, the mean over views, and the same directory written again.
   const CommandResult one = runTexbench({"frontier", path("r"), "--out", path("f"), "--views", "60", "--over-views", "mean"});
   ASSERT_EQ(one.exit_code, 0) << one.err;

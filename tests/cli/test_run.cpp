@@ -265,11 +265,12 @@ TEST_F(Run, PlotsAtTheEnd) {
 
 TEST_F(Run, FidelityColumnsOnlyWhereThereIsAHeightField) {
   const std::string suite =
-      write("f.suite", "relief:steps=10,5:texture=four-shapes:form=unrolled|uniform\nphong\nrelief:mesh=torus\n");
+      write("f.suite", "relief:steps=10,5:texture=four-shapes:form=unrolled|uniform\nphong\nrelief:mesh=torus\n"
+                       "relief:mesh=bunny\n");
   const CommandResult r = run({"--suite", suite, "--out", path("out"), "--fidelity"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = readCsv(path("out/results.csv"));
-  ASSERT_EQ(rows.size(), 5u);
+  ASSERT_EQ(rows.size(), 6u);
   const auto col = [&](const std::string& c) {
     return static_cast<std::size_t>(std::find(rows[0].begin(), rows[0].end(), c) - rows[0].begin());
   };
@@ -278,7 +279,11 @@ TEST_F(Run, FidelityColumnsOnlyWhereThereIsAHeightField) {
   EXPECT_GT(std::stod(rows[1][col("ssim")]), 0.5);
   EXPECT_EQ(rows[3][col("psnr_db")], "") << "phong has no height field: empty, not zero";
   EXPECT_EQ(rows[3][col("ssim")], "");
-  EXPECT_EQ(rows[4][col("psnr_db")], "") << "the reference is a plane";
+  EXPECT_GT(std::stod(rows[4][col("psnr_db")]), 10.0) << "a built-in shape's reference is that shape displaced";
+  EXPECT_EQ(rows[5][col("psnr_db")], "") << "an OBJ model has no reference";
+  // The run's own frontier, written at its end: relief's configs, phong and the bunny left out.
+  const nlohmann::json frontier = readJson(path("out/frontier/frontier.json"));
+  EXPECT_EQ(frontier["left_out"].size(), 2u) << frontier["left_out"].dump();
 }
 
 TEST_F(Run, CountStepsFillsTheStepColumnsOfMarchesAndFitsTheSweeps) {
