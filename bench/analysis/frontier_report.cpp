@@ -121,8 +121,6 @@ nlohmann::ordered_json frontierJson(const FrontierReport& report, const nlohmann
 
 std::string frontierText(const FrontierReport& report, std::optional<double> min_psnr) {
   std::ostringstream out;
-  std::size_t configs = 0;
-  for (const FrontierRow& r : report.rows) configs += r.point.view != "all";
   out << "frontier: " << report.sources.size() << " sources, " << report.rows.size() << " rows; cost against PSNR"
       << " to real geometry, over the views by the " << overViewsName(report.over_views) << " view\n";
   const std::vector<FrontierKey> keys = frontierKeys(report);
@@ -181,7 +179,6 @@ std::string frontierText(const FrontierReport& report, std::optional<double> min
     out << "\nleft out (" << report.left_out.size() << ", each in frontier.json's left_out):\n";
     for (const auto& [key, n] : reasons) out << "  " << key.first << ": " << n << " x " << key.second << "\n";
   }
-  (void)configs;
   return out.str();
 }
 

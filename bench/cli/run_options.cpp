@@ -77,7 +77,7 @@ void sideFlags(RunOptions& o, Visit& v) {
 // What is measured, the same on both sides of `ab`.
 template <class Visit>
 void selectionFlags(RunOptions& o, Visit& v) {
-  v.option("--suite", o.suite, "quick (default), default, full, or a suite file");
+  v.option("--suite", o.suite, "quick (default), default, full, fidelity, claims, steps, frontier, or a suite file");
   v.option("--techniques", o.techniques,
            "A folder holding a technique of your own (technique.toml and its GLSL); repeatable. "
            "Default: TEXBENCH_TECHNIQUES, folders separated by ':'");
