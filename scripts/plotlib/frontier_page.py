@@ -78,24 +78,34 @@ def scatter(data, scene):
 
 
 def cheapest_table(data):
-    """Per source and scene, at the page's view: the cheapest config reaching each bar."""
-    rows = []
+    """One row a source and scene (at the page's view of it), a column a quality bar: the cheapest
+    config reaching it, its cost and PSNR, and the next technique's cheapest with how many times
+    dearer it is."""
+    cells, order, bars = {}, [], []
     for c in data.doc.get("cheapest", []):
         if c.get("view") != data.summary_view(c.get("source"), c.get("scene")):
             continue
+        key = (c.get("source"), c.get("scene"))
+        if key not in cells:
+            cells[key] = {}
+            order.append(key)
+        bar = c.get("min_psnr")
+        if bar not in bars:
+            bars.append(bar)
         best, nxt = c.get("best"), c.get("next_technique")
-        rows.append({
-            "source": c.get("source"), "scene": c.get("scene"), "bar (dB)": c.get("min_psnr"),
-            "cheapest": short(best) if best else "none reaches it",
-            "cost": page.fmt(best["cost"]) + " " + best["cost_unit"] if best else "",
-            "PSNR": psnr_text(best.get("psnr_db") if not best.get("psnr_exact") else math.inf) if best else "",
-            "next technique": short(nxt) if nxt else "",
-            "its cost": f"x{c['lead']:.3g}" if c.get("lead") else "",
-        })
-    if not rows:
+        if not best:
+            cells[key][bar] = "none reaches it"
+            continue
+        psnr = "exact" if best.get("psnr_exact") else psnr_text(best.get("psnr_db")) + " dB"
+        text = f"{short(best)}: {best['cost']:.4g} {best['cost_unit']}, {psnr}"
+        if nxt:
+            text += f"; next {short(nxt)} x{c['lead']:.3g}"
+        cells[key][bar] = text
+    if not order:
         return '<p class="note">No config reaches any bar.</p>'
-    return page.table(["source", "scene", "bar (dB)", "cheapest", "cost", "PSNR", "next technique", "its cost"],
-                      rows)
+    columns = ["source", "scene"] + [f"{b:g} dB" for b in bars]
+    rows = [dict({"source": k[0], "scene": k[1]}, **{f"{b:g} dB": cells[k].get(b, "") for b in bars}) for k in order]
+    return page.table(columns, rows)
 
 
 def techniques_on_frontier(data):
