@@ -155,11 +155,13 @@ TEST_F(Run, ResultsJsonReadsAsGoogleBenchmarkReadersReadIt) {
 TEST_F(Run, EachConfigRecordsTheMachinesLoadAndABusyMachineIsWarnedOf) {
   const std::string suite = write("one.suite", "phong:mesh=sphere:tess=16:view=45\n");
   // A child spinning beside the run takes most of a core from it: other_cpu shows it, and the
-  // run says so on stderr although --quiet.
+  // run says so on stderr although --quiet. Unpinned (--cpus all): busy is the load on the CPUs
+  // the run used, and --cpus auto would keep clear of the spinner where the scheduler leaves
+  // a CPU quiet for it (a clean-clone CI run, the other ctest job on the second core, did so).
   SpinningCore spinner;
   ASSERT_TRUE(spinner.started());
   const CommandResult r = runTexbench({"run", "--suite", suite, "--out", path("busy"), "--size", "48x48", "--min-time",
-                                       "0.6", "--max-time", "1", "--quiet"}, {}, 120);
+                                       "0.6", "--max-time", "1", "--quiet", "--cpus", "all"}, {}, 120);
   spinner.stop();
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = readCsv(path("busy/results.csv"));
