@@ -18,19 +18,6 @@ constexpr std::string_view kSceneFields[] = {"mapping", "texture-size", "scale"}
 constexpr std::string_view kConfigFields[] = {"mesh", "tess", "mapping", "texture", "texture-size",
                                               "steps", "form", "view", "shadow", "scale"};
 
-std::vector<std::pair<std::string, std::string>> nameFields(const std::string& name) {
-  std::vector<std::pair<std::string, std::string>> out;
-  std::size_t start = name.find(':');
-  while (start != std::string::npos && start < name.size()) {
-    const std::size_t end = std::min(name.find(':', start + 1), name.size());
-    const std::string part = name.substr(start + 1, end - start - 1);
-    const std::size_t eq = part.find('=');
-    if (eq != std::string::npos) out.emplace_back(part.substr(0, eq), part.substr(eq + 1));
-    start = end;
-  }
-  return out;
-}
-
 // What one config is, whoever prices it: the run's fidelity, its scene and its budget.
 FrontierPoint pointOf(const ConfigResult& r) {
   FrontierPoint p;

@@ -92,6 +92,17 @@ FrontierInputs gather(const RunData& run, const std::string& compile_dir, nlohma
   return in;
 }
 
+// DIR/frontier.csv and DIR/frontier.json (each through a rename); returns the JSON written, for
+// --format json to print the same document.
+nlohmann::ordered_json writeFrontierDir(const std::string& out, const FrontierReport& report,
+                                        const nlohmann::ordered_json& meta, std::optional<double> min_psnr) {
+  fs::create_directories(out);
+  nlohmann::ordered_json doc = frontierJson(report, meta, min_psnr);
+  writeFileAtomically(out + "/" + kFrontierCsv, frontierCsv(report));
+  writeFileAtomically(out + "/" + kFrontierJson, jsonText(doc) + "\n");
+  return doc;
+}
+
 int frontier(const FrontierOptions& o) {
   if (o.format != "text" && o.format != "json") throw UsageError("--format '" + o.format + "': use text or json");
   if (o.over_views != "worst" && o.over_views != "mean")
@@ -129,11 +140,9 @@ int frontier(const FrontierOptions& o) {
   const OverViews over = o.over_views == "worst" ? OverViews::worst : OverViews::mean;
   const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), over);
   meta["over_views"] = o.over_views;
-  fs::create_directories(out);
-  writeFileAtomically(out + "/" + kFrontierCsv, frontierCsv(report));
-  writeFileAtomically(out + "/" + kFrontierJson, jsonText(frontierJson(report, meta, o.min_psnr)) + "\n");
+  const nlohmann::ordered_json doc = writeFrontierDir(out, report, meta, o.min_psnr);
   if (o.format == "json")
-    std::cout << jsonText(frontierJson(report, meta, o.min_psnr)) << '\n';
+    std::cout << jsonText(doc) << '\n';
   else
     std::cout << frontierText(report, o.min_psnr) << "\nwritten: " << out << "/" << kFrontierCsv << ", " << kFrontierJson
               << '\n';
@@ -155,9 +164,7 @@ std::string writeRunFrontier(const std::string& run_dir) {
     meta["over_views"] = "worst";
     const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), OverViews::worst);
     const std::string out = run_dir + "/frontier";
-    fs::create_directories(out);
-    writeFileAtomically(out + "/" + kFrontierCsv, frontierCsv(report));
-    writeFileAtomically(out + "/" + kFrontierJson, jsonText(frontierJson(report, meta, std::nullopt)) + "\n");
+    writeFrontierDir(out, report, meta, std::nullopt);
     std::size_t on = 0;
     for (const FrontierRow& r : report.rows) on += r.on_frontier;
     return "frontier: " + out + "/ (" + std::to_string(on) + " of " + std::to_string(report.rows.size()) +

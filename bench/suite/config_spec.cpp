@@ -195,31 +195,29 @@ std::vector<ConfigSpec> expandSuite(const TechniqueCatalog& catalog, std::string
   return out;
 }
 
-std::string nameWithoutField(std::string_view name, std::string_view field) {
-  std::string out;
-  std::size_t start = 0;
-  bool first = true;
-  while (start <= name.size()) {
-    const std::size_t end = std::min(name.find(':', start), name.size());
-    const std::string_view part = name.substr(start, end - start);
-    const bool drop = !first && part.size() > field.size() && part.substr(0, field.size()) == field &&
-                      part[field.size()] == '=';
-    if (!drop) out.append(out.empty() && first ? "" : ":").append(part);
-    first = false;
-    start = end + 1;
-  }
-  return out;
-}
-
-std::string nameField(std::string_view name, std::string_view field) {
+std::vector<std::pair<std::string, std::string>> nameFields(std::string_view name) {
+  std::vector<std::pair<std::string, std::string>> out;
   std::size_t start = name.find(':');
   while (start != std::string_view::npos && start < name.size()) {
     const std::size_t end = std::min(name.find(':', start + 1), name.size());
     const std::string_view part = name.substr(start + 1, end - start - 1);
-    if (part.size() > field.size() && part.substr(0, field.size()) == field && part[field.size()] == '=')
-      return std::string(part.substr(field.size() + 1));
+    if (const std::size_t eq = part.find('='); eq != std::string_view::npos)
+      out.emplace_back(part.substr(0, eq), part.substr(eq + 1));
     start = end;
   }
+  return out;
+}
+
+std::string nameWithoutField(std::string_view name, std::string_view field) {
+  std::string out(name.substr(0, name.find(':')));
+  for (const auto& [key, value] : nameFields(name))
+    if (key != field) out += ":" + key + "=" + value;
+  return out;
+}
+
+std::string nameField(std::string_view name, std::string_view field) {
+  for (const auto& [key, value] : nameFields(name))
+    if (key == field) return value;
   return "";
 }
 

@@ -45,6 +45,9 @@ std::vector<ConfigSpec> expandSuite(const TechniqueCatalog& catalog, std::string
 // "relief:steps=16,5"): a name's fields are split at ':', which no value can hold, so this is
 // exact. The name itself when it has no such field.
 std::string nameWithoutField(std::string_view name, std::string_view field);
+// Every field of a canonical name, in order, as (key, value) ("relief:steps=16,5:view=45" ->
+// {steps, 16,5}, {view, 45}); the technique before the first ':' is not a field.
+std::vector<std::pair<std::string, std::string>> nameFields(std::string_view name);
 // The value of one of a canonical name's fields ("relief:steps=16,5", "steps" -> "16,5"); empty
 // when it has none (a value is never empty).
 std::string nameField(std::string_view name, std::string_view field);
