@@ -123,8 +123,12 @@ if(TEXBENCH_SANITIZE)
 else()
   target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_COMPILE_BINARY="$<TARGET_FILE:texbench>")
 endif()
-gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." PROPERTIES LABELS cli
-                     DISCOVERY_TIMEOUT 120)  # a sanitizer build lists its tests slowly
+gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." TEST_FILTER "-History.TwentyCommits*"
+                     PROPERTIES LABELS cli DISCOVERY_TIMEOUT 120)  # a sanitizer build lists its tests slowly
+# The history of twenty runs judges frame times across about 45 s: alone, since another test on
+# the second core for part of it moved an A/A config's level 27% (a clean-clone CI run).
+gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." TEST_FILTER "History.TwentyCommits*"
+                     PROPERTIES LABELS cli RUN_SERIAL TRUE DISCOVERY_TIMEOUT 120)
 
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # Files that stand alone (no #include, no harness defines) are validated as they are; the
