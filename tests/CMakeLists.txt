@@ -125,7 +125,7 @@ else()
 endif()
 gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." TEST_FILTER "-History.TwentyCommits*"
                      PROPERTIES LABELS cli DISCOVERY_TIMEOUT 120)  # a sanitizer build lists its tests slowly
-# The history of twenty runs judges frame times across about 45 s: alone, since another test on
+# The history of eighty runs judges frame times across about 60 s: alone, since another test on
 # the second core for part of it moved an A/A config's level 27% (a clean-clone CI run).
 gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." TEST_FILTER "History.TwentyCommits*"
                      PROPERTIES LABELS cli RUN_SERIAL TRUE DISCOVERY_TIMEOUT 120)

@@ -97,24 +97,38 @@ TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFla
   auto name = [](int i) { return std::string(i < 10 ? "c0" : "c") + std::to_string(i); };
   // Measured in a shuffled order (fixed, so every run of the test is alike): the machine's speed
   // changing during the test (a neighbour's load coming and going) lands on commits scattered
-  // over both halves instead of standing as a step in commit order.
-  for (const int i : {7, 14, 3, 19, 11, 1, 16, 9, 20, 5, 12, 2, 18, 8, 15, 4, 13, 10, 17, 6}) {
-    measure("^pom:", path(name(i) + "-pom"), i > 10 ? std::vector<std::string>{"--shaders", slow} : std::vector<std::string>{});
-    measure("^(phong|normal):", path(name(i) + "-aa"));
+  // over both halves instead of standing as a step in commit order. Each commit is measured
+  // twice, in two passes, its second run ten places after its first in the order (about 15 s
+  // apart): a clean-clone CI run, this test alone on the machine, drew every config 10% slower
+  // for the two runs of c20, the newest commit, which a single run a commit makes a change of
+  // every series there; two runs a commit pool into one level whose error holds how far apart
+  // they landed, so a moment of a slower machine is no longer a commit's level.
+  const std::vector<int> order = {7, 14, 3, 19, 11, 1, 16, 9, 20, 5, 12, 2, 18, 8, 15, 4, 13, 10, 17, 6};
+  auto run = [&](int i, const std::string& part, int pass) { return path(name(i) + part + "-" + std::to_string(pass)); };
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const int i = order[(k + 10 * pass) % order.size()];
+      measure("^pom:", run(i, "-pom", pass),
+              i > 10 ? std::vector<std::string>{"--shaders", slow} : std::vector<std::string>{});
+      measure("^(phong|normal):", run(i, "-aa", pass));
+    }
   }
   // Filed in one `history add`, each under its own commit: the runs' meta.json say the commit
   // that built them (here named c01..c20, clean), as twenty builds' runs would (one add, not
-  // forty processes: 20 s less under the sanitizers). `--commit` is ARunFiledAsBuilt's and the
+  // eighty processes: 40 s less under the sanitizers). `--commit` is ARunFiledAsBuilt's and the
   // refusals' to test.
   std::vector<std::string> runs;
   for (int i = 1; i <= 20; ++i) {
-    for (const std::string part : {"-pom", "-aa"}) {
-      nlohmann::json meta = readJson(path(name(i) + part) + "/meta.json");
-      meta["git_commit"] = name(i);
-      meta["git_dirty"] = false;
-      meta["git_commit_time"] = "2026-12-" + std::string(i < 10 ? "0" : "") + std::to_string(i) + "T10:00:00Z";
-      std::ofstream(path(name(i) + part) + "/meta.json") << meta.dump(2);
-      runs.push_back(path(name(i) + part));
+    for (int pass = 0; pass < 2; ++pass) {
+      for (const std::string part : {"-pom", "-aa"}) {
+        const std::string dir = run(i, part, pass);
+        nlohmann::json meta = readJson(dir + "/meta.json");
+        meta["git_commit"] = name(i);
+        meta["git_dirty"] = false;
+        meta["git_commit_time"] = "2026-12-" + std::string(i < 10 ? "0" : "") + std::to_string(i) + "T10:00:00Z";
+        std::ofstream(dir + "/meta.json") << meta.dump(2);
+        runs.push_back(dir);
+      }
     }
   }
   const CommandResult filed = runTexbench(with({"history", "add", "--db", db()}, runs));
@@ -122,7 +136,7 @@ TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFla
 
   const nlohmann::json j = changes({"--since", "c01"});
   EXPECT_EQ(j["series"], 6);
-  EXPECT_EQ(j["points"], 120);
+  EXPECT_EQ(j["points"], 240);
   std::set<std::string> moved;
   for (const auto& c : j["changes"]) {
     EXPECT_EQ(c["technique"], "pom") << c.dump();
@@ -151,7 +165,7 @@ TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFla
             0);
 
   const nlohmann::json l = list(db());
-  EXPECT_EQ(l["runs"].size(), 40u);  // two a commit
+  EXPECT_EQ(l["runs"].size(), 80u);  // four a commit
   EXPECT_EQ(l["commits"].size(), 20u);
   const CommandResult page = runTexbench({"history", "page", "--db", db(), "--include-busy", "--out", path("page")});
   ASSERT_EQ(page.exit_code, 0) << page.err;
