@@ -101,6 +101,7 @@ add_library(texbench_core STATIC
   history/history_report.cpp
   render/camera.cpp
   render/fidelity.cpp
+  render/patch_draws.cpp
   render/render_once.cpp
   render/scene.cpp
   render/step_count.cpp

@@ -25,6 +25,7 @@ endforeach()
 add_executable(texbench_unit_tests
   unit/test_backend.cpp
   unit/test_capabilities.cpp
+  unit/test_patch_draws.cpp
   unit/test_change_points.cpp
   unit/test_child_process.cpp
   unit/test_compile.cpp

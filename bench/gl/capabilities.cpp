@@ -1,6 +1,7 @@
 #include "gl/capabilities.hpp"
 
 #include "gl/gl.hpp"
+#include "render/patch_draws.hpp"
 
 namespace texbench {
 namespace {
@@ -33,6 +34,8 @@ GlCapabilities queryCapabilities(const Context& context) {
   glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &bits);
   caps.timer_query_bits = bits;
   caps.tessellation_shaders = GLAD_GL_VERSION_4_0 || GLAD_GL_ARB_tessellation_shader;
+  if (caps.tessellation_shaders) caps.max_tess_gen_level = glInt(GL_MAX_TESS_GEN_LEVEL);
+  caps.tess_vertices_per_draw = tessVerticesPerDraw(caps.renderer);
   caps.khr_debug = GLAD_GL_VERSION_4_3 || GLAD_GL_KHR_debug;
   caps.program_binary_length = GLAD_GL_VERSION_4_1 || GLAD_GL_ARB_get_program_binary;
   caps.pipeline_statistics = GLAD_GL_ARB_pipeline_statistics_query;  // the loader stops at 4.5
@@ -43,6 +46,15 @@ std::vector<Limitation> limitations(const GlCapabilities& caps) {
   std::vector<Limitation> out;
   if (!caps.tessellation_shaders) {
     out.push_back({"tessellation shaders", "GL 4.0 or GL_ARB_tessellation_shader", "tess-displacement"});
+  }
+  if (caps.tessellation_shaders && caps.tess_vertices_per_draw > 0) {
+    out.push_back({"tessellated vertices per draw",
+                   "a draw's vertices numbered past " + std::to_string(caps.tess_vertices_per_draw - 1) +
+                       " (Mesa's draw module numbers them in 16 bits)",
+                   "tess-displacement: patches counted in draws of " +
+                       std::to_string(patchesPerDraw(caps.tess_vertices_per_draw, caps.max_tess_gen_level)) +
+                       ", then drawn about " + std::to_string(kTessVerticesPerDrawAim) +
+                       " vertices a draw, so that none tears"});
   }
   if (caps.max_vertex_texture_units <= 0) {
     out.push_back(

@@ -20,6 +20,8 @@ struct GlCapabilities {
   int max_vertex_texture_units = 0;
   int timer_query_bits = 0;  // GL_QUERY_COUNTER_BITS of GL_TIME_ELAPSED; 0 = no GPU timing
   bool tessellation_shaders = false;
+  int max_tess_gen_level = 0;       // GL_MAX_TESS_GEN_LEVEL where there is tessellation
+  long tess_vertices_per_draw = 0;  // the most one draw may tessellate into; 0: no limit known
   bool khr_debug = false;
   bool program_binary_length = false;
   // Shader invocation counters (GL 4.6 or the ARB extension); without them, work per frame is

@@ -9,6 +9,8 @@
 #include "techniques/loop_defines.hpp"
 #include "techniques/registry.hpp"
 #include "core/clock.hpp"
+#include "gl/query_wait.hpp"
+#include "render/patch_draws.hpp"
 
 namespace texbench {
 
@@ -86,12 +88,57 @@ void setUniforms(const BuiltTechnique& built, const TechniqueInfo& t, const Tech
   glUseProgram(0);
 }
 
+namespace {
+
+void drawPatches(std::size_t first_index, std::size_t count) {
+  glDrawElements(GL_PATCHES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                 reinterpret_cast<const void*>(first_index * sizeof(GLuint)));
+}
+
+// Each tessellated pass's draws on a driver that limits a draw's vertices: probe draws of the
+// most patches that can never pass the limit, each counted under a tess-evaluation query with
+// the rasteriser off, then joined up to kTessVerticesPerDrawAim. After setUniforms: the counts
+// are this config's (a control stage may choose its levels by the view). Without the counters
+// the probes are the draws.
+void planPatchDraws(BuiltTechnique& built, const Scene& scene, const GlCapabilities& caps) {
+  const std::size_t probe = patchesPerDraw(caps.tess_vertices_per_draw, caps.max_tess_gen_level);
+  if (probe == 0) return;
+  const auto indices = static_cast<std::size_t>(scene.mesh.index_count);
+  for (BuiltPass& pass : built.passes) {
+    if (!pass.patches) continue;
+    std::vector<long> vertices;
+    if (caps.pipeline_statistics) {
+      std::vector<Query> queries;
+      glUseProgram(pass.program.id());
+      glPatchParameteri(GL_PATCH_VERTICES, 3);
+      glBindVertexArray(scene.mesh.vao.id());
+      glEnable(GL_RASTERIZER_DISCARD);
+      forEachPatchDraw(indices, 3, probe, [&](std::size_t first, std::size_t count) {
+        queries.push_back(createQuery());
+        glBeginQuery(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB, queries.back().id());
+        drawPatches(first, count);
+        glEndQuery(GL_TESS_EVALUATION_SHADER_INVOCATIONS_ARB);
+      });
+      glDisable(GL_RASTERIZER_DISCARD);
+      glBindVertexArray(0);
+      glUseProgram(0);
+      glFinish();
+      for (const Query& q : queries)
+        vertices.push_back(static_cast<long>(waitQueryResult(q.id(), "GL_TESS_EVALUATION_SHADER_INVOCATIONS")));
+    }
+    pass.draws = joinPatchDraws(vertices, indices, 3, probe, std::min(kTessVerticesPerDrawAim, caps.tess_vertices_per_draw));
+  }
+}
+
+}  // namespace
+
 PreparedFrame prepareFrame(Context& context, const GlCapabilities& caps, const TechniqueInfo& t,
                            const TechniqueConfig& c, const MeshData& mesh, const SceneMaps& maps,
                            double view_degrees, int width, int height, const PassHook& built_pass) {
   if (const std::string why = unsupportedReason(t, caps); !why.empty()) throw EnvironmentError(why);
   PreparedFrame p{uploadScene(mesh, maps), buildTechnique(t, c, built_pass)};
   setUniforms(p.built, t, c, makeView(view_degrees, width, height), p.scene);
+  planPatchDraws(p.built, p.scene, caps);
   context.check("preparing " + std::string(t.name));
   return p;
 }
@@ -126,7 +173,8 @@ void drawFrame(const BuiltTechnique& built, const Scene& scene, const glm::vec4&
     if (pass.patches) {
       glPatchParameteri(GL_PATCH_VERTICES, 3);
       glBindVertexArray(scene.mesh.vao.id());
-      glDrawElements(GL_PATCHES, scene.mesh.index_count, GL_UNSIGNED_INT, nullptr);
+      if (pass.draws.empty()) drawPatches(0, static_cast<std::size_t>(scene.mesh.index_count));
+      for (const IndexRange& r : pass.draws) drawPatches(r.first, r.count);
       glBindVertexArray(0);
     } else {
       scene.mesh.draw();

@@ -11,6 +11,7 @@
 #include "gl/handles.hpp"
 #include "gl/program.hpp"
 #include "render/camera.hpp"
+#include "render/patch_draws.hpp"
 #include "render/scene.hpp"
 #include "techniques/technique.hpp"
 
@@ -23,6 +24,9 @@ struct BuiltPass {
   Program program;
   Blend blend = Blend::none;
   bool patches = false;
+  // A tessellated pass's draws where the driver limits a draw's vertices (render/patch_draws.hpp),
+  // set by prepareFrame; empty: one draw of the whole mesh.
+  std::vector<IndexRange> draws;
 };
 
 struct BuiltTechnique {

@@ -169,9 +169,8 @@ std::string stepsSuite(std::span<const TechniqueInfo> all) {
 // fit can solve, the binary count moving apart from the linear), unrolled and uniform (dynamic
 // where there is one) on the plane; on the sphere unrolled at three of those budgets (the fit
 // takes the plane's ladder: a program does not depend on its mesh); displacement over the
-// mesh's tessellation, tessellation shaders over their level (1 to 16: at 32 llvmpipe took 5.4 s
-// a frame and its PSNR fell from 48 to 25 dB, which would be a third of the suite's time spent
-// on a broken image); the others once. 261 configs, 9 min 14 s here.
+// mesh's tessellation, tessellation shaders over their level (1 to 32: the level a patch of the
+// tess-16 plane needs for a vertex per texel of a 512 map); the others once.
 std::string frontierSuite(std::span<const TechniqueInfo> all) {
   std::string s = "# texbench frontier: run with --fidelity --count-steps, compile with --steps-from RUN\n";
   for (const TechniqueInfo& t : all) {
@@ -185,7 +184,7 @@ std::string frontierSuite(std::span<const TechniqueInfo> all) {
         line += plane ? formsField(t, {Form::unrolled, Form::uniform, Form::dynamic})
                       : formsField(t, {Form::unrolled});
       } else if (t.param("level") != nullptr) {
-        line += ":tess=16:level=1|2|4|8|16";  // triangles grow with the level squared
+        line += ":tess=16:level=1|2|4|8|16|32";  // triangles grow with the level squared
       } else if (t.needs_vertex_texture_fetch) {
         line += plane ? ":tess=16|32|64|128|256" : ":tess=32|64|128|256|512";  // the reference: 512, 1024
       }

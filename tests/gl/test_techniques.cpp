@@ -191,6 +191,26 @@ TEST_P(TechniqueTest, HeadOnRayMarchingConvergesToTrueDisplacement) {
   EXPECT_LT(compareImages(render("relief", few, shapes_, 0, &dense), geometry, true).psnr, d.psnr);
 }
 
+TEST_P(TechniqueTest, TessellationPastADrawsVertexLimitMatchesDisplacementAtItsDensity) {
+  // 512 patches at level 32 tessellate into 418,304 vertices, six times what Mesa's draw module
+  // numbers in one draw (render/patch_draws.hpp): drawn at once on llvmpipe, the surface tore
+  // into strips of the clear colour (17.8 dB against the geometry at 256x256, where drawn 15
+  // patches at a time it is 42 dB). The same density as a grid: a tess-16 plane's every edge
+  // cut 32 times is a tess-512 plane.
+  if (!caps_.tessellation_shaders) GTEST_SKIP() << "no tessellation on " << caps_.renderer;
+  const MeshData coarse = generateShape(Shape::plane, 16);
+  const MeshData fine = generateShape(Shape::plane, 512);
+  TechniqueRequest level;
+  level.params = {{"level", 32.0}};
+  const Image tess = render("tess-displacement", level, shapes_, 75, &coarse, 128);
+  const Image geometry = render("displacement", {}, shapes_, 75, &fine, 128);
+  const ImageDiff d = compareImages(tess, geometry);
+  std::printf("[ psnr ] tess-displacement at level 32 on 512 patches against displacement at tess 512: %.1f dB\n",
+              d.psnr);
+  EXPECT_GT(d.psnr, 35.0) << "kept " << keepImage(tess, "tess-level-32") << ", "
+                          << keepImage(geometry, "displacement-512");
+}
+
 TEXBENCH_GL_TEST_SUITE(TechniqueTest);
 
 }  // namespace texbench::testing

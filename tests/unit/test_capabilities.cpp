@@ -39,6 +39,24 @@ TEST(Limitations, NoTessellationRulesOutTessDisplacementOnly) {
   EXPECT_TRUE(mentions(limits, "tess-displacement"));
 }
 
+TEST(Limitations, LlvmpipesTessellatedVertexLimitIsSaidWithThePatchesADraw) {
+  GlCapabilities c = full45();
+  c.renderer = "llvmpipe (LLVM 15.0.6, 256 bits)";
+  c.max_tess_gen_level = 64;
+  c.tess_vertices_per_draw = 65536;
+  const auto limits = limitations(c);
+  ASSERT_EQ(limits.size(), 1u);
+  EXPECT_EQ(limits[0].feature, "tessellated vertices per draw");
+  EXPECT_NE(limits[0].needs.find("65535"), std::string::npos) << limits[0].needs;
+  EXPECT_NE(limits[0].affects.find("tess-displacement: patches counted in draws of 15, then drawn about 4096"),
+            std::string::npos)
+      << limits[0].affects;
+  c.tessellation_shaders = false;  // softpipe: the limit, and no tessellation to meet it
+  const auto soft = limitations(c);
+  ASSERT_EQ(soft.size(), 1u);
+  EXPECT_EQ(soft[0].feature, "tessellation shaders");
+}
+
 TEST(Limitations, EachMissingFeatureIsReported) {
   GlCapabilities c;  // nothing at all
   const auto limits = limitations(c);

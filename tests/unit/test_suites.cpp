@@ -206,7 +206,8 @@ TEST(Suites, BuiltinsExpandAndCoverEveryTechniqueAndForm) {
                                "relief:mesh=plane:steps=64,8:form=uniform:view=75",
                                "pom:mesh=plane:steps=32:form=dynamic:view=45", "steep:mesh=sphere:steps=16:form=unrolled:view=45",
                                "displacement:mesh=plane:tess=256:view=0", "displacement:mesh=sphere:tess=512:view=75",
-                               "tess-displacement:mesh=plane:tess=16:view=45:level=16", "parallax:mesh=sphere:view=0"})
+                               "tess-displacement:mesh=plane:tess=16:view=45:level=16",
+                               "tess-displacement:mesh=sphere:tess=16:view=75:level=32", "parallax:mesh=sphere:view=0"})
         EXPECT_TRUE(unique.count(name)) << name;
       continue;
     }
