@@ -211,6 +211,30 @@ TEST_P(TechniqueTest, TessellationPastADrawsVertexLimitMatchesDisplacementAtItsD
                           << keepImage(geometry, "displacement-512");
 }
 
+TEST_P(TechniqueTest, PhongTessellationCurvesASpheresPatchesAndLeavesThePlaneAsItIs) {
+  // tess-displacement's patches are a coarse mesh's triangles: flat (curve 0), the tess-16
+  // sphere stays a polyhedron however high the level; curved towards the vertex normals (0.75,
+  // Boubekeur and Alexa's), its silhouette and relief land nearer the sphere's own dense mesh,
+  // displaced (at 512x512, 45 degrees, level 16 against the geometry: 22.5 dB flat, 25.4 curved).
+  if (!caps_.tessellation_shaders) GTEST_SKIP() << "no tessellation on " << caps_.renderer;
+  const MeshData coarse = generateShape(Shape::sphere, 16);
+  const MeshData dense = generateShape(Shape::sphere, 256);
+  auto tess = [&](const MeshData& m, double curve) {
+    TechniqueRequest r;
+    r.params = {{"level", 16.0}, {"curve", curve}};
+    return render("tess-displacement", r, shapes_, 45, &m, 128);
+  };
+  const Image geometry = render("displacement", {}, shapes_, 45, &dense, 128);
+  const double flat = compareImages(tess(coarse, 0.0), geometry).psnr;
+  const double curved = compareImages(tess(coarse, 0.75), geometry).psnr;
+  std::printf("[ psnr ] tess-displacement on the tess-16 sphere, level 16, against displacement at tess 256: "
+              "flat %.1f dB, curved %.1f dB\n", flat, curved);
+  EXPECT_GT(curved, flat + 1.5);
+  // On the plane every corner's tangent plane is the plane: the curve moves nothing.
+  const MeshData plane = generateShape(Shape::plane, 16);
+  expectClose(tess(plane, 0.0), tess(plane, 0.75), 2, 0.05, "tess-displacement-plane-curve");
+}
+
 TEXBENCH_GL_TEST_SUITE(TechniqueTest);
 
 }  // namespace texbench::testing
