@@ -64,6 +64,7 @@ add_library(texbench_core STATIC
   gl/capabilities.cpp
   gl/context.cpp
   gl/debug_log.cpp
+  gl/draw_limits.cpp
   gl/egl_context.cpp
   gl/gpu_mesh.cpp
   gl/handles.cpp

@@ -1,7 +1,7 @@
 #include "gl/capabilities.hpp"
 
 #include "gl/gl.hpp"
-#include "render/patch_draws.hpp"
+#include "gl/draw_limits.hpp"
 
 namespace texbench {
 namespace {

@@ -134,7 +134,14 @@ TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFla
   const CommandResult filed = runTexbench(with({"history", "add", "--db", db()}, runs));
   ASSERT_EQ(filed.exit_code, 0) << filed.err;
 
-  const nlohmann::json j = changes({"--since", "c01"});
+  // Judged at a 15% floor: an A/A config's level moves by up to about 10% between runs of a
+  // clean-clone CI machine, this test alone on it (phong 8% faster in both runs of c17..c20,
+  // 3.18 against 3.46 ms, those eight runs scattered over the test's minute; every config of
+  // c20 10% slower in its one run before each commit was measured twice), a real move of those
+  // processes' levels that the default 2% floor rightly reports; pom's change is 2.3 to 2.6
+  // times. (The floor's own rule is unit-tested on hand-made series: test_change_points.cpp.)
+  const std::vector<std::string> floor = {"--min-change", "0.15"};
+  const nlohmann::json j = changes(with({"--since", "c01"}, floor));
   EXPECT_EQ(j["series"], 6);
   EXPECT_EQ(j["points"], 240);
   std::set<std::string> moved;
@@ -152,17 +159,19 @@ TEST_F(History, TwentyCommitsOneSlowedPomFoundThereForPomAloneAndTheAAConfigsFla
                                           "pom:form=uniform:view=45", "pom:form=const:view=45"}))
       << j.dump(1);
   // The window: the newest commit alone by default (nothing started there); c11 onwards exit 1.
-  EXPECT_EQ(runTexbench({"history", "changes", "--db", db(), "--include-busy"}).exit_code, 0);
-  const CommandResult since = runTexbench({"history", "changes", "--db", db(), "--include-busy", "--since", "c11"});
+  EXPECT_EQ(runTexbench(with({"history", "changes", "--db", db(), "--include-busy"}, floor)).exit_code, 0);
+  const CommandResult since =
+      runTexbench(with({"history", "changes", "--db", db(), "--include-busy", "--since", "c11"}, floor));
   EXPECT_EQ(since.exit_code, 1) << since.err;
   EXPECT_NE(since.err.find("4 series regressed"), std::string::npos) << since.err;
   const CommandResult md =
-      runTexbench({"history", "changes", "--db", db(), "--include-busy", "--since", "c05", "--format", "markdown"});
+      runTexbench(with({"history", "changes", "--db", db(), "--include-busy", "--since", "c05", "--format", "markdown"}, floor));
   EXPECT_EQ(md.exit_code, 1);
   EXPECT_NE(md.out.find("| c11 | c10 | pom:form=const:view=45 | llvmpipe"), std::string::npos) << md.out;
-  EXPECT_EQ(runTexbench({"history", "changes", "--db", db(), "--include-busy", "--since", "c11", "--config", "^phong"})
-                .exit_code,
-            0);
+  EXPECT_EQ(
+      runTexbench(with({"history", "changes", "--db", db(), "--include-busy", "--since", "c11", "--config", "^phong"}, floor))
+          .exit_code,
+      0);
 
   const nlohmann::json l = list(db());
   EXPECT_EQ(l["runs"].size(), 80u);  // four a commit
