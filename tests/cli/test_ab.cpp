@@ -87,11 +87,19 @@ TEST_F(Ab, PairsOfLaunchesAlternateAndCompareJudgesThemAsPairs) {
     EXPECT_EQ(current[i][col(current[0], "repetitions")], base[i][col(base[0], "repetitions")]) << "pairs";
   }
   EXPECT_FALSE(fs::exists(path("ab/.launches")));
-  // The sides took turns a round each: both have every frame's round, from 0 in each launch.
+  // The sides took turns a round each: both have every frame's round, from 0 in each launch,
+  // unless a round another process took part of was dropped and measured again (its frames are
+  // not in samples.csv: a clean-clone CI run, another test on the second core, began at round 1).
   for (const std::string side : {"base", "current"}) {
     const auto samples = readCsv(path("ab/" + side + "/samples.csv"));
+    const auto results = side == "base" ? base : current;
+    int dropped = 0;
+    for (std::size_t i = 1; i < results.size(); ++i) {
+      const std::string d = results[i][col(results[0], "rounds_dropped")];
+      dropped += d.empty() ? 0 : std::stoi(d);
+    }
     ASSERT_GT(samples.size(), 10u);
-    EXPECT_EQ(samples[1][col(samples[0], "round")], "0");
+    EXPECT_LE(std::stoi(samples[1][col(samples[0], "round")]), dropped) << side;
     for (std::size_t i = 1; i < samples.size(); ++i) EXPECT_FALSE(samples[i][col(samples[0], "round")].empty());
   }
 
