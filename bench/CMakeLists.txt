@@ -45,6 +45,7 @@ add_library(texbench_core STATIC
   core/embedded_files.cpp
   core/errors.cpp
   core/input_file.cpp
+  core/allocator.cpp
   core/machine_load.cpp
   core/memory_budget.cpp
   core/parse.cpp
@@ -112,6 +113,7 @@ add_library(texbench_core STATIC
   runner/input_cache.cpp
   runner/launched_run.cpp
   runner/runner.cpp
+  suite/relative_cost.cpp
   suite/summary.cpp
   suite/suites.cpp
   techniques/loop_defines.cpp

@@ -25,6 +25,7 @@
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/shaders_command.hpp"
+#include "core/allocator.hpp"
 #include "core/errors.hpp"
 
 namespace texbench {
@@ -122,6 +123,9 @@ int main(int argc, char** argv) {
   using texbench::ExitCode;
   using texbench::fail;
   using texbench::oneLine;
+  // Before any driver loads: a frame's cost must not depend on what the process drew before it
+  // (core/allocator.hpp).
+  texbench::keepFreedMemory();
   try {
     return texbench::run(argc, argv);
   } catch (const texbench::UsageError& e) {

@@ -18,9 +18,23 @@
 #include "report/json_report.hpp"
 #include "report/run_writer.hpp"
 #include "runner/runner.hpp"
+#include "suite/relative_cost.hpp"
+
+#include <cstdio>
 
 namespace texbench {
 namespace {
+
+// meta.json's interleave, as the run ended: the mode, whether rounds were shared, the budget and
+// the chunks it was measured in.
+nlohmann::ordered_json interleaveMeta(const RunSettings& s, bool launched,
+                                       const nlohmann::ordered_json& chunks, const std::vector<std::string>& notes) {
+  return {{"mode", interleaveName(s.interleave)},
+          {"rounds_shared", !launched && s.interleave == Interleave::run},
+          {"memory_budget_bytes", s.memory_budget_bytes},
+          {"chunks", chunks},
+          {"notes", notes}};
+}
 
 int runSuiteCommand(RunOptions o) {
   const TechniqueCatalog catalog = loadCatalog(o.techniques, o.shaders);
@@ -53,6 +67,12 @@ int runSuiteCommand(RunOptions o) {
   const bool launched = !isWorker(o) && (o.isolate || o.repetitions > 1);
   nlohmann::ordered_json meta = runMeta(o, m, s, configs.size(), launched);
   meta["techniques"] = techniquesMeta(catalog, configs);
+  // Whether a round names a moment every config shared (one process, run-wide rounds): the
+  // writer's relative costs divide by the round's level only then (suite/relative_cost.hpp).
+  meta["interleave"] = {{"mode", interleaveName(s.interleave)},
+                        {"rounds_shared", !launched && s.interleave == Interleave::run},
+                        {"memory_budget_bytes", s.memory_budget_bytes}};
+  if (!o.reference.empty()) meta["reference"] = o.reference;
   RunWriter writer(dir, std::move(meta));
   // Said once every input has passed (a refusal stays one line): here, or with --quiet after the
   // run, beside the busy warning, since it changes what the frame times mean.
@@ -71,6 +91,13 @@ int runSuiteCommand(RunOptions o) {
     }
   };
   hooks.group_done = write;
+  RunLog log;
+  hooks.log = &log;
+  std::vector<std::string> notes;
+  hooks.note = [&](const std::string& note) {
+    notes.push_back(note);
+    if (!o.quiet) std::cerr << "texbench: note: " << note << '\n';
+  };
   if (!o.quiet) {
     hooks.progress = [&](std::size_t done, std::size_t total, const std::string& current) {
       printProgress(done, total, current, start);
@@ -103,7 +130,12 @@ int runSuiteCommand(RunOptions o) {
     }
   }
   extra["wall_s"] = secondsSince(start);
-  writer.finish(stop.stopped() ? "interrupted" : "complete", extra);
+  if (!launched) {
+    nlohmann::ordered_json chunks = nlohmann::ordered_json::array();
+    for (const ChunkLog& c : log.chunks) chunks.push_back({{"configs", c.configs}, {"bytes", c.bytes}, {"rounds", c.rounds}});
+    extra["interleave"] = interleaveMeta(s, launched, chunks, notes);
+  }
+  writer.finish(stop.stopped() ? "interrupted" : "complete", extra, log);
   if (!o.quiet) {
     std::cerr << "texbench: " << writer.done() << " of " << configs.size() << " configs in " << dir << "/ ("
               << writer.failed() << " failed, " << writer.skipped() << " skipped; timing "
@@ -111,6 +143,15 @@ int runSuiteCommand(RunOptions o) {
   }
   // Never silent, --quiet or not: a busy machine moves every number the run wrote.
   if (!isWorker(o) && busy.busy > 0) std::cerr << "texbench: " << busy.warning(static_cast<int>(configs.size())) << '\n';
+  // Never silent either: absolute milliseconds of such a run hold the machine's moments.
+  if (!isWorker(o) && writer.speedSpread() > kSpeedMovedWarning) {
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "texbench: warning: the machine's speed moved by %.1f%% over the run (speed index, 5th to 95th "
+                  "percentile of %d rounds: rounds.csv, meta.json speed): median_ms carries it, rel_cost does not\n",
+                  writer.speedSpread() * 100, writer.speedRounds());
+    std::cerr << line;
+  }
   if (!placed.empty() && o.quiet) std::cerr << "texbench: " << placed << '\n';
   if (stop.stopped()) return 130;
   // A run with fidelity answers "which is cheapest for its quality" on its own renderer at once:

@@ -14,6 +14,7 @@
 #include "core/cpu_placement.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "core/memory_budget.hpp"
 #include "core/machine_load.hpp"
 #include "core/parse.hpp"
 #include "gl/offscreen_target.hpp"
@@ -85,6 +86,15 @@ void selectionFlags(RunOptions& o, Visit& v) {
   v.option("--filter", o.filter, "Only configs whose name matches this regex (groups kept whole)");
   v.option("--shard", o.shard, "I/N: only the I-th of N deterministic parts of the suite");
   // How rounds are kept: one method on both sides of ab, so no pair mixes two.
+  v.option("--interleave", o.interleave,
+           "run (default for run): every config of the run measured in the same rounds; group: each paired "
+           "group alone (ab's launches); none: each config alone");
+  v.option("--memory-budget", o.memory_budget,
+           "Most GPU-side input one interleaved chunk holds prepared, e.g. 2GiB (default) or 512MiB; a run "
+           "that needs more is interleaved in chunks that fit");
+  v.option("--reference", o.reference,
+           "A config of the run: rel_cost is each config's block over this config's block of the same round "
+           "(default: over the round's geometric mean of all configs)");
   v.flag("--keep-disturbed", o.keep_disturbed,
          "Keep the rounds in which another process took the drawing thread's CPU (default: measure them "
          "again; only where the driver draws in the calling thread, e.g. --lp-threads 0)");
@@ -177,6 +187,9 @@ std::vector<ConfigSpec> selectConfigs(const RunOptions& o, const TechniqueCatalo
   if (!o.filter.empty()) configs = filterConfigs(std::move(configs), Pattern("--filter", o.filter));
   if (!o.shard.empty()) configs = shardConfigs(configs, parseShard(o.shard));
   if (configs.empty()) throw UsageError("no configs left to run after --filter/--shard");
+  if (!o.reference.empty() && std::none_of(configs.begin(), configs.end(), [&](const ConfigSpec& c) { return c.name == o.reference; }))
+    throw UsageError("--reference '" + o.reference + "' is not a config of this run; `texbench run --list` with the "
+                     "same --suite and --filter names them");
   if (isWorker(o)) configs = workerConfigs(configs, o.worker_configs);
   return configs;
 }
@@ -232,6 +245,9 @@ RunSettings runSettings(const RunOptions& o) {
   s.fidelity = o.fidelity;
   s.count_steps = o.count_steps;
   s.remeasure_disturbed = !o.keep_disturbed;
+  s.interleave = o.interleave.empty() ? (o.worker_turns.empty() ? Interleave::run : Interleave::group)
+                                      : parseInterleave(o.interleave);
+  if (!o.memory_budget.empty()) s.memory_budget_bytes = parseBytes("--memory-budget", o.memory_budget);
   if (!o.lp_threads.empty()) {
     const double t = parseNumber("--lp-threads", o.lp_threads);
     if (t < 0 || t > 256 || t != static_cast<int>(t))
@@ -305,6 +321,8 @@ nlohmann::ordered_json settingsJson(const RunSettings& s) {
           {"fidelity", s.fidelity},
           {"count_steps", s.count_steps},
           {"remeasure_disturbed", s.remeasure_disturbed},
+          {"interleave", interleaveName(s.interleave)},
+          {"memory_budget_bytes", s.memory_budget_bytes},
           {"lp_threads", s.lp_threads >= 0 ? nlohmann::ordered_json(s.lp_threads) : nlohmann::ordered_json()},
           {"cpus", s.cpus}};
 }

@@ -46,6 +46,11 @@ struct RunOptions {
   bool fidelity = false;
   bool count_steps = false;
   bool keep_disturbed = false;
+  // "" is the default: run for `texbench run`, group for a child of ab (its pairs of launches
+  // are paired unit by unit), so that a base executable that predates the flag is never given it.
+  std::string interleave;
+  std::string memory_budget;  // "" is 2 GiB
+  std::string reference;      // a config of the run: rel_cost against it rather than the run's mean
   std::string lp_threads;  // "" leaves LP_NUM_THREADS as the environment has it
   std::string cpus = "auto";  // "auto" (placeAutomatically), "all" or "" (the affinity as it is), or a list
   bool quiet = false;

@@ -13,6 +13,11 @@ struct MemoryBudget {
 // "1.50 GiB", "12.0 MiB", "512 B".
 std::string formatBytes(std::uint64_t bytes);
 
+// A size as a user writes it: a number of bytes, or a number with KiB, MiB, GiB or TiB (K, M, G,
+// T and KB.. taken as the same binary units), at least 1 MiB and at most 1 TiB. Throws
+// UsageError naming `flag` and the forms it takes.
+std::uint64_t parseBytes(const std::string& flag, const std::string& text);
+
 // Throws UsageError "<what> needs <size>, above the <limit> limit; <advice>" when over budget.
 void requireWithinBudget(std::uint64_t bytes, const MemoryBudget& budget, const std::string& what,
                          const std::string& advice);

@@ -62,7 +62,10 @@ const std::vector<std::string>& resultColumns() {
       "load_avg", "other_cpu",
       // After other_cpu (runs before them lack them): the load on the run's own CPUs, and the
       // rounds in which another process took the drawing thread's CPU, and those measured again.
-      "other_cpu_own", "rounds_disturbed", "rounds_dropped"};
+      "other_cpu_own", "rounds_disturbed", "rounds_dropped",
+      // After rounds_dropped (runs before them lack them): the cost relative to the run's other
+      // configs, round by round, with its interval resampled by rounds (suite/relative_cost.hpp).
+      "rel_cost", "rel_ci_low", "rel_ci_high"};
   return columns;
 }
 
@@ -137,7 +140,10 @@ std::vector<std::string> resultFields(const ConfigResult& r) {
           optional(r.other_cpu, timed && r.other_cpu >= 0),
           optional(r.other_cpu_own, timed && r.other_cpu_own >= 0),
           timed && r.rounds_disturbed >= 0 ? std::to_string(r.rounds_disturbed) : "",
-          timed ? std::to_string(r.rounds_dropped) : ""};
+          timed ? std::to_string(r.rounds_dropped) : "",
+          optional(r.rel_cost, timed && r.rel_cost > 0),
+          optional(r.rel_ci_low, timed && r.rel_cost > 0),
+          optional(r.rel_ci_high, timed && r.rel_cost > 0)};
 }
 
 CsvFile::CsvFile(const std::string& path, const std::vector<std::string>& header) : path_(path), out_(path) {
@@ -165,6 +171,11 @@ void CsvFile::row(const std::vector<std::string>& fields) {
 const std::vector<std::string>& sampleColumns() {
   static const std::vector<std::string> columns = {"config", "frame", "cpu_ms", "gpu_ms", "repetition",
                                                      "round"};
+  return columns;
+}
+
+const std::vector<std::string>& roundColumns() {
+  static const std::vector<std::string> columns = {"round", "chunk", "configs", "start_s", "speed_index"};
   return columns;
 }
 

@@ -39,6 +39,9 @@ class CsvFile {
 // samples.csv: config, frame (from 0 within each repetition), cpu_ms, gpu_ms (empty where none),
 // repetition (0-based launch), round (the interleaving round; empty when unknown).
 const std::vector<std::string>& sampleColumns();
+// rounds.csv: a row a round of a run-wide interleave (round, chunk, configs drawn, start_s since
+// the chunk's first round, speed_index).
+const std::vector<std::string>& roundColumns();
 void writeSamples(CsvFile& file, const ConfigResult& r);
 
 }  // namespace texbench

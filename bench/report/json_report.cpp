@@ -84,6 +84,11 @@ nlohmann::ordered_json constantCounters(const ConfigResult& r) {
   if (r.other_cpu_own >= 0) c["other_cpu_own"] = r.other_cpu_own;
   if (r.status == Status::ok && r.rounds_disturbed >= 0) c["rounds_disturbed"] = r.rounds_disturbed;
   if (r.status == Status::ok) c["rounds_dropped"] = r.rounds_dropped;
+  if (r.rel_cost > 0) {
+    c["rel_cost"] = r.rel_cost;
+    c["rel_ci_low"] = r.rel_ci_low;
+    c["rel_ci_high"] = r.rel_ci_high;
+  }
   return c;
 }
 

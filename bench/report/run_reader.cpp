@@ -98,6 +98,10 @@ ConfigResult resultOf(const Row& row) {
   r.other_cpu_own = row.number("other_cpu_own", -1);
   r.rounds_disturbed = static_cast<int>(row.integer("rounds_disturbed", -1, -1));
   r.rounds_dropped = static_cast<int>(row.integer("rounds_dropped"));
+  if (!row.has("rel_cost")) return r;  // a run from before the relative costs
+  r.rel_cost = row.number("rel_cost");
+  r.rel_ci_low = row.number("rel_ci_low");
+  r.rel_ci_high = row.number("rel_ci_high");
   return r;
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/fnv_hash.hpp"
+#include "core/memory_budget.hpp"
 #include "core/cpu_placement.hpp"
 #include "core/machine_load.hpp"
 #include "core/turns.hpp"
@@ -241,63 +242,121 @@ bool dropRound(std::vector<Member*>& members, int round, int kept, int& dropped,
   return true;
 }
 
-void measure(std::vector<Member*>& members, const RunSettings& s, bool watch_rounds, const RunHooks& hooks,
-             RunTotals& totals) {
-  SplitMix64 rng(s.seed ^ (0x9E37u * static_cast<std::uint64_t>(members.front()->result.spec.group + 2)));
-  const double n = static_cast<double>(members.size());
+// What stops together: a paired group's members (their ratios are judged together), or a lone
+// config. Its sampling time counts its own blocks only.
+struct SamplingSet {
+  std::vector<Member*> members;
+  double sampled_s = 0;
+  bool done = false;
+};
+
+// The blocks of one round-robin: sets sampling side by side, every round every member of every
+// set still sampling drawing one block, in a fresh seeded order; a set stops by its own
+// precision, or at the time limits, after at least `least_rounds` kept rounds. Rounds are
+// numbered from `first_round`, so that rounds of different round-robins never share a number.
+struct RoundRobin {
+  std::vector<SamplingSet*> sets;
+  std::uint64_t seed = 1;
+  int first_round = 0;
+  int chunk = 0;
+  int least_rounds = 1;
+};
+
+void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunHooks& hooks, RunTotals& totals,
+             const std::function<void(const SamplingSet&)>& set_done, int& next_round) {
+  SplitMix64 rng(rr.seed);
   double last_check = 0;
   // The time this process spent sampling, its own overhead included: with turns, the other
   // side's turns are not ours.
   const auto start = Clock::now();
   double waited = 0, elapsed = 0;
-  std::vector<Member*> order = members;
   // The machine's load over the frames: the whole loop alone; with turns, our turns only (the
   // other side is meant to run between them).
   LoadMeter load(allowedCpus());
   RoundWatch watch(watch_rounds);
   int kept = 0, dropped = 0, disturbed = 0;
   if (!hooks.turns) load.begin();
-  for (int round = 0; !hooks.stopRequested(); ++round) {
+  std::vector<Member*> order, active;
+  int round = rr.first_round;
+  for (; !hooks.stopRequested(); ++round) {
+    active.clear();
+    for (SamplingSet* set : rr.sets)
+      if (!set->done) active.insert(active.end(), set->members.begin(), set->members.end());
+    if (active.empty()) break;
+    if (hooks.log) hooks.log->rounds.push_back({round, rr.chunk, static_cast<int>(active.size()), secondsSince(start)});
     // Fisher-Yates with the seeded generator: a fresh order every round (the same on both sides
     // of texbench ab, which share the seed, so their turns line up block for block).
+    order = active;
     for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+    std::map<const Member*, double> block_s;
     for (Member* m : order) {
       const Turn turn(hooks, &waited);  // with turns, every member's block is one
       if (hooks.turns) load.begin();
       watch.blockStarts();
+      const auto block_start = Clock::now();
       for (int b = 0; b < m->block && !hooks.stopRequested(); ++b) frame(*m, round);
+      block_s[m] = secondsSince(block_start);
       watch.blockEnds();
       if (hooks.turns) load.end();
     }
     const bool taken = watch.roundDisturbed();
     disturbed += taken ? 1 : 0;
-    if (!(taken && s.remeasure_disturbed && dropRound(members, round, kept, dropped, totals))) ++kept;
+    const bool drop = taken && s.remeasure_disturbed && dropRound(active, round, kept, dropped, totals);
+    if (drop) {
+      if (hooks.log) hooks.log->rounds.pop_back();  // measured again: the round is not in the files
+    } else {
+      ++kept;
+      for (SamplingSet* set : rr.sets)
+        if (!set->done)
+          for (const Member* m : set->members) set->sampled_s += block_s[m];
+    }
     elapsed = secondsSince(start) - waited;
     // Neither time limit ends sampling before a round is kept: a short --max-time whose first
     // rounds were all disturbed (and dropped) would otherwise report a config with no frames.
-    if (kept < std::max(1, s.min_rounds)) continue;
-    if (elapsed >= s.max_time_s * n) break;
+    if (kept < std::max(1, rr.least_rounds)) continue;
     // The stopping rule costs O(n) per member: checked a few times a second, not every round.
-    if (elapsed >= s.min_time_s * n && elapsed - last_check > 0.2) {
-      last_check = elapsed;
-      if (precise(members, s.target_ci)) break;
+    const bool due = elapsed - last_check > 0.2;
+    bool checked = false;
+    for (SamplingSet* set : rr.sets) {
+      if (set->done) continue;
+      const double n = static_cast<double>(set->members.size());
+      // One set alone keeps the loop's time (overhead included) as before the run-wide rounds.
+      const double t = rr.sets.size() == 1 ? elapsed : set->sampled_s;
+      bool stop = t >= s.max_time_s * n;
+      if (!stop && due && t >= s.min_time_s * n) {
+        checked = true;
+        stop = precise(set->members, s.target_ci);
+      }
+      if (!stop) continue;
+      set->done = true;
+      for (Member* m : set->members) {
+        m->result.rounds_dropped = dropped;
+        m->result.rounds_disturbed = watch_rounds ? disturbed : -1;
+      }
+      if (set_done) set_done(*set);
     }
+    if (checked) last_check = elapsed;
   }
+  next_round = round + 1;
   if (!hooks.turns) load.end();
   totals.measure_s += elapsed;
   const MachineLoad machine = load.result();
-  for (Member* m : members) {
-    m->result.load_avg = machine.load_avg;
-    m->result.other_cpu = machine.other_cpu;
-    m->result.other_cpu_own = machine.other_cpu_own;
-    m->result.rounds_disturbed = watch_rounds ? disturbed : -1;
-    m->result.rounds_dropped = dropped;
-    for (double ms : m->cpu_all) totals.frame_s += ms / 1000.0;
-    totals.frames += m->cpu_all.size();
-    const auto w = static_cast<std::ptrdiff_t>(m->result.warmup_frames);
-    m->result.cpu_ms.assign(m->cpu_all.begin() + w, m->cpu_all.end());
-    m->result.gpu_ms.assign(m->gpu_all.begin() + w, m->gpu_all.end());
-    m->result.round = m->rounds;
+  for (SamplingSet* set : rr.sets) {
+    for (Member* m : set->members) {
+      m->result.load_avg = machine.load_avg;
+      m->result.other_cpu = machine.other_cpu;
+      m->result.other_cpu_own = machine.other_cpu_own;
+      if (!set->done) {  // stopped by a signal: the counts so far
+        m->result.rounds_disturbed = watch_rounds ? disturbed : -1;
+        m->result.rounds_dropped = dropped;
+      }
+      for (double ms : m->cpu_all) totals.frame_s += ms / 1000.0;
+      totals.frames += m->cpu_all.size();
+      const auto w = static_cast<std::ptrdiff_t>(m->result.warmup_frames);
+      m->result.cpu_ms.assign(m->cpu_all.begin() + w, m->cpu_all.end());
+      m->result.gpu_ms.assign(m->gpu_all.begin() + w, m->gpu_all.end());
+      m->result.round = m->rounds;
+    }
   }
 }
 
@@ -377,68 +436,240 @@ GpuQueryMode parseGpuQueryMode(std::string_view text) {
   throw UsageError("--gpu-queries '" + std::string(text) + "': use auto, on or off");
 }
 
-RunTotals runConfigs(Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
-                     const std::vector<ConfigSpec>& configs, const RunSettings& s, const RunHooks& hooks) {
-  RunTotals totals;
-  InputCache cache;
-  cache.cone_cache_dir = s.input_cache_dir;
-  const OffscreenTarget target({s.width, s.height, 0}, caps);
-  const bool watch_rounds = drawsInCallingThread(caps);
-  const auto groups = measurementUnits(configs);
-  std::size_t done = 0;
-  for (const auto& g : groups) {
-    if (hooks.stopRequested()) break;
-    if (hooks.progress) hooks.progress(done, configs.size(), configs[g.front()].name);
-    std::vector<Member> members(g.size());
-    std::vector<Member*> runnable;
-    std::optional<Turn> setup_turn(std::in_place, hooks);  // setup and warm-up: one turn
-    const auto setup_start = Clock::now();
-    for (std::size_t k = 0; k < g.size(); ++k) {
-      members[k].result.spec = configs[g[k]];
-      members[k].result.timing_source = std::string(timingSourceName(s.source));
-      prepare(members[k], context, caps, catalog, cache, s);
-      if (members[k].result.status == Status::ok) runnable.push_back(&members[k]);
+std::string_view interleaveName(Interleave mode) {
+  switch (mode) {
+    case Interleave::group: return "group";
+    case Interleave::none: return "none";
+    case Interleave::run: break;
+  }
+  return "run";
+}
+
+Interleave parseInterleave(std::string_view text) {
+  for (const Interleave m : {Interleave::run, Interleave::group, Interleave::none})
+    if (interleaveName(m) == text) return m;
+  throw UsageError("--interleave '" + std::string(text) + "': use run, group or none");
+}
+
+namespace {
+
+// A measurement unit (a paired group or a lone config) from preparation to its results.
+struct Unit {
+  std::vector<std::size_t> configs;  // indices into the selection
+  std::vector<Member> members;
+  std::vector<Member*> runnable;
+  std::vector<SamplingSet> sets;  // one (the unit), or one a member with --interleave none
+  std::uint64_t bytes = 0;
+};
+
+// What one config's prepared inputs hold on the GPU side: its vertex and index buffers and the
+// maps its technique samples (with mipmaps: a third more). Programs and the target are small
+// beside them and not counted. 0 where the inputs cannot be loaded (prepare says why).
+std::uint64_t preparedBytes(const ConfigSpec& spec, const TechniqueCatalog& catalog, InputCache& cache) {
+  try {
+    const TechniqueInfo& t = catalog.find(spec.technique);
+    const MeshData& mesh = cache.mesh(spec).mesh;
+    std::uint64_t bytes = mesh.vertices.size() * sizeof(Vertex) + mesh.indices.size() * sizeof(std::uint32_t);
+    const TechniqueConfig c = resolveTechnique(t, spec.request);
+    const SceneMaps& maps = cache.sceneMaps(spec, t.maps, static_cast<float>(c.heightScale()));
+    const auto image = [](std::uint64_t texels, std::uint64_t bytes_per) { return texels * bytes_per * 4 / 3; };
+    bytes += image(maps.albedo.rgba.size() / 4, 4) + image(maps.normal.rgba.size() / 4, 4);
+    bytes += image(maps.height.data.size(), 4) + image(maps.emboss.data.size(), 4) + image(maps.cone.data.size(), 4);
+    return bytes;
+  } catch (const std::exception&) {
+    return 0;
+  }
+}
+
+class RunMeasurer {
+ public:
+  RunMeasurer(Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
+              const std::vector<ConfigSpec>& configs, const RunSettings& s, const RunHooks& hooks)
+      : context_(context), caps_(caps), catalog_(catalog), configs_(configs), s_(s), hooks_(hooks),
+        target_({s.width, s.height, 0}, caps), watch_rounds_(drawsInCallingThread(caps)) {
+    cache_.cone_cache_dir = s.input_cache_dir;
+  }
+
+  RunTotals run() {
+    std::vector<std::unique_ptr<Unit>> chunk;
+    std::uint64_t chunk_bytes = 0;
+    int chunks = 0;
+    for (auto& indices : measurementUnits(configs_)) {
+      if (hooks_.stopRequested()) break;
+      auto unit = std::make_unique<Unit>();
+      unit->configs = std::move(indices);
+      if (s_.interleave == Interleave::run) {
+        for (std::size_t i : unit->configs) unit->bytes += preparedBytes(configs_[i], catalog_, cache_);
+        // The largest chunk that fits: a unit that alone exceeds the budget is a chunk of its own.
+        if (!chunk.empty() && chunk_bytes + unit->bytes > s_.memory_budget_bytes) {
+          measureChunk(chunk, chunk_bytes, chunks++);
+          chunk.clear();
+          chunk_bytes = 0;
+        }
+      }
+      if (hooks_.progress && chunk.empty()) hooks_.progress(done_, configs_.size(), configs_[unit->configs.front()].name);
+      prepareUnit(*unit);
+      chunk_bytes += unit->bytes;
+      chunk.push_back(std::move(unit));
+      if (s_.interleave != Interleave::run) {
+        measureChunk(chunk, chunk_bytes, chunks++);
+        chunk.clear();
+        chunk_bytes = 0;
+      }
     }
-    totals.setup_s += secondsSince(setup_start);
-    if (!runnable.empty()) {
-      target.bind();
+    if (!chunk.empty()) measureChunk(chunk, chunk_bytes, chunks++);
+    if (hooks_.progress) hooks_.progress(done_, configs_.size(), "");
+    return totals_;
+  }
+
+ private:
+  void prepareUnit(Unit& u) {
+    if (!setup_turn_) setup_turn_.emplace(hooks_);  // a chunk's setup and warm-up: one turn
+    const auto setup_start = Clock::now();
+    u.members.resize(u.configs.size());
+    for (std::size_t k = 0; k < u.configs.size(); ++k) {
+      u.members[k].result.spec = configs_[u.configs[k]];
+      u.members[k].result.timing_source = std::string(timingSourceName(s_.source));
+      prepare(u.members[k], context_, caps_, catalog_, cache_, s_);
+      if (u.members[k].result.status == Status::ok) u.runnable.push_back(&u.members[k]);
+    }
+    totals_.setup_s += secondsSince(setup_start);
+  }
+
+  // Warm-up of every member, the round-robin, the final and statistics frames, the results: a
+  // chunk is measured whole before the next is prepared, and its GL objects are released with it.
+  void measureChunk(std::vector<std::unique_ptr<Unit>>& chunk, std::uint64_t bytes, int index) {
+    std::vector<Member*> all;
+    for (auto& u : chunk) all.insert(all.end(), u->runnable.begin(), u->runnable.end());
+    const bool run_wide = s_.interleave == Interleave::run;
+    if (run_wide && hooks_.log) hooks_.log->chunks.push_back({static_cast<int>(all.size()), bytes, 0});
+    if (run_wide && index == 1 && hooks_.note)
+      hooks_.note("the run's prepared inputs exceed --memory-budget " + formatBytes(s_.memory_budget_bytes) +
+                  ": its configs are interleaved in chunks that fit (rel_cost across chunks carries the machine's "
+                  "drift between them; meta.json interleave.chunks)");
+    const int rounds_before = next_round_;
+    bool measured = false;
+    if (!all.empty()) {
+      target_.bind();
       try {
-        warmUpAll(runnable, s, hooks, totals);
-        setup_turn.reset();
-        measure(runnable, s, watch_rounds, hooks, totals);
-        const Turn final_turn(hooks);
+        // Blocks of about block_ms_run in a run-wide round-robin, so that each config gets about
+        // the same time a round; a group alone keeps its short blocks of block_frames.
+        RunSettings warm = s_;
+        if (run_wide && s_.block_ms <= 0) {
+          warm.block_ms = s_.block_ms_run;
+          warm.block_frames = s_.block_frames_run;
+        }
+        warmUpAll(all, warm, hooks_, totals_);
+        setup_turn_.reset();
+        sample(chunk, index);
+        measured = true;
+        const Turn final_turn(hooks_);
         const auto final_start = Clock::now();
-        finalFrames(runnable, target, s);
-        if (s.fidelity) fidelity(runnable, context, caps, cache, s);
+        std::vector<Member*> finished = finishedMembers(chunk);
+        finalFrames(finished, target_, s_);
+        if (s_.fidelity) fidelity(finished, context_, caps_, cache_, s_);
         const auto statistics_start = Clock::now();
-        if (s.statistics_frames) statisticsFrames(runnable, target, caps, s);
-        totals.statistics_s += secondsSince(statistics_start);
-        totals.final_s += secondsSince(final_start);
-        context.check("measuring " + configs[g.front()].name);
+        if (s_.statistics_frames) statisticsFrames(finished, target_, caps_, s_);
+        totals_.statistics_s += secondsSince(statistics_start);
+        totals_.final_s += secondsSince(final_start);
+        context_.check("measuring " + configs_[chunk.front()->configs.front()].name);
       } catch (const std::exception& e) {
-        setup_turn.reset();
-        for (Member* m : runnable) {
+        setup_turn_.reset();
+        for (Member* m : all) {
           m->result.status = Status::failed;
           m->result.error = oneLine(e.what());
         }
       }
-      if (hooks.stopRequested()) break;  // an interrupted group is not reported half-measured
-      for (Member* m : runnable) summarise(m->result, s.seed);
     }
-    setup_turn.reset();
-    std::vector<ConfigResult> results;
-    for (Member& m : members) results.push_back(std::move(m.result));
-    pairRatios(results, s.seed);
-    done += results.size();
-    {
+    setup_turn_.reset();
+    if (run_wide && hooks_.log && !hooks_.log->chunks.empty())
+      hooks_.log->chunks.back().rounds = next_round_ - rounds_before;
+    const bool stopped = hooks_.stopRequested();
+    for (auto& u : chunk) {
+      // An interrupted unit is not reported half-measured; one that had finished sampling is.
+      if (stopped && !(measured && unitFinished(*u))) continue;
+      for (Member* m : u->runnable)
+        if (m->result.status == Status::ok) summarise(m->result, s_.seed);
+      std::vector<ConfigResult> results;
+      for (Member& m : u->members) results.push_back(std::move(m.result));
+      pairRatios(results, s_.seed);
+      done_ += results.size();
       // Written in a turn of its own, which ends the unit: with several units a launch, the
       // sides start the next one together.
-      const Turn unit_end(hooks, nullptr, true);
-      if (hooks.group_done) hooks.group_done(results);
+      const Turn unit_end(hooks_, nullptr, true);
+      if (hooks_.group_done) hooks_.group_done(results);
     }
   }
-  if (hooks.progress) hooks.progress(done, configs.size(), "");
-  return totals;
+
+  void sample(std::vector<std::unique_ptr<Unit>>& chunk, int index) {
+    std::vector<SamplingSet*> sets;
+    for (auto& u : chunk) {
+      if (u->runnable.empty()) continue;
+      if (s_.interleave == Interleave::none) {
+        for (Member* m : u->runnable) u->sets.push_back({{m}});
+      } else {
+        u->sets.push_back({u->runnable});
+      }
+    }
+    for (auto& u : chunk)
+      for (SamplingSet& set : u->sets) sets.push_back(&set);
+    const auto set_done = [&](const SamplingSet& set) {
+      if (hooks_.progress && s_.interleave == Interleave::run)
+        hooks_.progress(done_ + ++retired_, configs_.size(), set.members.front()->result.spec.name);
+    };
+    if (s_.interleave == Interleave::run) {
+      RoundRobin rr{sets, s_.seed ^ (0x5851F42D4C957F2Dull * static_cast<std::uint64_t>(index + 1)), next_round_,
+                    index, std::max(s_.min_rounds, s_.min_rounds_run)};
+      measure(rr, s_, watch_rounds_, hooks_, totals_, set_done, next_round_);
+      retired_ = 0;
+      return;
+    }
+    // One round-robin a set, its rounds numbered from 0 as before the run-wide rounds (both
+    // sides of texbench ab pair their blocks by these numbers).
+    for (SamplingSet* set : sets) {
+      if (hooks_.stopRequested()) break;
+      const int group = set->members.front()->result.spec.group;
+      RoundRobin rr{{set}, s_.seed ^ (0x9E37u * static_cast<std::uint64_t>(group + 2)), 0, index, s_.min_rounds};
+      if (s_.interleave == Interleave::none)
+        rr.seed ^= 0xA24BAED4963EE407ull * static_cast<std::uint64_t>(set->members.front()->result.spec.index + 2);
+      int next = 0;
+      measure(rr, s_, watch_rounds_, hooks_, totals_, {}, next);
+    }
+  }
+
+  static bool unitFinished(const Unit& u) {
+    return std::all_of(u.sets.begin(), u.sets.end(), [](const SamplingSet& set) { return set.done; });
+  }
+
+  std::vector<Member*> finishedMembers(std::vector<std::unique_ptr<Unit>>& chunk) const {
+    std::vector<Member*> out;
+    const bool stopped = hooks_.stopRequested();
+    for (auto& u : chunk)
+      if (!stopped || unitFinished(*u)) out.insert(out.end(), u->runnable.begin(), u->runnable.end());
+    return out;
+  }
+
+  Context& context_;
+  const GlCapabilities& caps_;
+  const TechniqueCatalog& catalog_;
+  const std::vector<ConfigSpec>& configs_;
+  const RunSettings& s_;
+  const RunHooks& hooks_;
+  InputCache cache_;
+  const OffscreenTarget target_;
+  const bool watch_rounds_;
+  RunTotals totals_;
+  std::optional<Turn> setup_turn_;
+  std::size_t done_ = 0;
+  std::size_t retired_ = 0;
+  int next_round_ = 0;  // the run-wide round-robins number their rounds on from here
+};
+
+}  // namespace
+
+RunTotals runConfigs(Context& context, const GlCapabilities& caps, const TechniqueCatalog& catalog,
+                     const std::vector<ConfigSpec>& configs, const RunSettings& s, const RunHooks& hooks) {
+  return RunMeasurer(context, caps, catalog, configs, s, hooks).run();
 }
 
 }  // namespace texbench

@@ -1,7 +1,9 @@
 #pragma once
-// The measuring loop. Each paired group (a form sweep) is prepared together and measured
-// interleaved: short blocks of frames per member, in a seeded random order each round, so
-// machine drift lands on every member alike. A lone config is a group of one.
+// The measuring loop. Configs are prepared and warmed up together, then measured in rounds: each
+// round visits every config still sampling once, in a fresh seeded random order, for a block of
+// frames, so that what the machine does at any moment lands on every config alike. By default
+// the whole run is interleaved so (in chunks that fit the memory budget); --interleave group
+// interleaves each paired group (a form sweep) alone, none measures every config alone.
 #include <csignal>
 #include <cstdint>
 #include <functional>
@@ -24,6 +26,13 @@ std::string_view gpuQueryModeName(GpuQueryMode mode);  // "auto", "on", "off"
 // Throws UsageError naming the value and the three modes.
 GpuQueryMode parseGpuQueryMode(std::string_view text);
 
+// --interleave: what is measured in one round-robin: the run (in chunks that fit the memory
+// budget), each paired group, or each config alone.
+enum class Interleave { run, group, none };
+std::string_view interleaveName(Interleave mode);  // "run", "group", "none"
+// Throws UsageError naming the value and the three modes.
+Interleave parseInterleave(std::string_view text);
+
 struct RunSettings {
   int width = 512;
   int height = 512;
@@ -39,6 +48,15 @@ struct RunSettings {
   int min_rounds = 0;             // neither time limit ends sampling before this many rounds
   bool statistics_frames = true;  // the untimed work-count (and step-count) frames after the final ones
   std::uint64_t seed = 1;
+  Interleave interleave = Interleave::run;
+  // The most GPU-side input (vertex and index buffers, textures) one interleaved chunk may hold
+  // prepared at once (--memory-budget); a run whose configs need more is measured in chunks.
+  std::uint64_t memory_budget_bytes = std::uint64_t{2} << 30;
+  // Blocks of an interleaved run: as many frames (1..block_frames_run) as last about
+  // block_ms_run, so that every config gets about the same time in every round.
+  int block_frames_run = 16;
+  double block_ms_run = 20;
+  int min_rounds_run = 10;  // a config in a run-wide round-robin stops after this many rounds at least
   bool save_images = false;
   std::string image_dir;  // with save_images
   TimingSource source = TimingSource::cpu_wall;
@@ -67,6 +85,9 @@ class TurnClient;
 struct RunHooks {
   std::function<void(const std::vector<ConfigResult>&)> group_done;  // results of one finished group
   std::function<void(std::size_t done, std::size_t total, const std::string& current)> progress;
+  RunLog* log = nullptr;  // when given, receives the rounds and chunks as they are measured
+  // Said once when the run is measured in more than one chunk (the memory budget).
+  std::function<void(const std::string&)> note;
   const volatile std::sig_atomic_t* stop = nullptr;  // set by a signal: finish the frame, then stop
   bool stopRequested() const { return stop && *stop; }
   // Set in a child of `texbench ab`: the process works only in its turns (core/turns.hpp):

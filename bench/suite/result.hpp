@@ -81,6 +81,29 @@ struct ConfigResult {
   // Against the first member of its paired group (1 for that member; 0 when alone): the median
   // over rounds of the round's ratio (see summary.hpp), with its 95% interval.
   double ratio = 0, ratio_ci_low = 0, ratio_ci_high = 0;
+  // What it costs relative to the run's other configs, round by round (suite/relative_cost.hpp):
+  // the median over rounds of its block over the round's geometric mean (or the reference's
+  // block), its interval resampled by rounds; 0 where the run has no rounds to pair.
+  double rel_cost = 0, rel_ci_low = 0, rel_ci_high = 0;
+};
+
+// One round of an interleaved run: when it began (seconds since the run's first round), the
+// configs that drew a block in it, and its chunk.
+struct RoundLog {
+  int round = 0;
+  int chunk = 0;
+  int configs = 0;
+  double start_s = 0;
+};
+// One chunk of a run-wide interleave: its configs and their prepared inputs' size.
+struct ChunkLog {
+  int configs = 0;
+  std::uint64_t bytes = 0;
+  int rounds = 0;
+};
+struct RunLog {
+  std::vector<RoundLog> rounds;
+  std::vector<ChunkLog> chunks;
 };
 
 // Where a run's time went, for its meta.json and the harness's own-cost figures: setup (inputs,
