@@ -113,6 +113,7 @@ add_library(texbench_core STATIC
   runner/input_cache.cpp
   runner/launched_run.cpp
   runner/runner.cpp
+  runner/schedule.cpp
   suite/relative_cost.cpp
   suite/summary.cpp
   suite/suites.cpp

@@ -43,6 +43,7 @@ add_executable(texbench_unit_tests
   unit/test_claims.cpp
   unit/test_frontier.cpp
   unit/test_fits.cpp
+  unit/test_relative_cost.cpp
   unit/test_matrix.cpp
   unit/test_obj.cpp
   unit/test_reports.cpp

@@ -20,17 +20,28 @@
 #include "runner/runner.hpp"
 #include "suite/relative_cost.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace texbench {
 namespace {
 
+// --repetitions with the run-wide interleave: every launch measures every config, in its rounds.
+bool wholeSelection(const RunOptions& o, const RunSettings& s) {
+  return s.interleave == Interleave::run && o.repetitions > 1 && !o.isolate;
+}
+
+// Whether a round names a moment every config of its launch shared.
+bool roundsShared(const RunOptions& o, const RunSettings& s, bool launched) {
+  return s.interleave == Interleave::run && (!launched || wholeSelection(o, s));
+}
+
 // meta.json's interleave, as the run ended: the mode, whether rounds were shared, the budget and
-// the chunks it was measured in.
-nlohmann::ordered_json interleaveMeta(const RunSettings& s, bool launched,
-                                       const nlohmann::ordered_json& chunks, const std::vector<std::string>& notes) {
+// the chunks it was measured in (this process's; a launched run's are its children's).
+nlohmann::ordered_json interleaveMeta(const RunOptions& o, const RunSettings& s, bool launched,
+                                      const nlohmann::ordered_json& chunks, const std::vector<std::string>& notes) {
   return {{"mode", interleaveName(s.interleave)},
-          {"rounds_shared", !launched && s.interleave == Interleave::run},
+          {"rounds_shared", roundsShared(o, s, launched)},
           {"memory_budget_bytes", s.memory_budget_bytes},
           {"chunks", chunks},
           {"notes", notes}};
@@ -70,7 +81,7 @@ int runSuiteCommand(RunOptions o) {
   // Whether a round names a moment every config shared (one process, run-wide rounds): the
   // writer's relative costs divide by the round's level only then (suite/relative_cost.hpp).
   meta["interleave"] = {{"mode", interleaveName(s.interleave)},
-                        {"rounds_shared", !launched && s.interleave == Interleave::run},
+                        {"rounds_shared", roundsShared(o, s, launched)},
                         {"memory_budget_bytes", s.memory_budget_bytes}};
   if (!o.reference.empty()) meta["reference"] = o.reference;
   RunWriter writer(dir, std::move(meta));
@@ -115,6 +126,7 @@ int runSuiteCommand(RunOptions o) {
     plan.seed = o.seed;
     plan.work_dir = dir + "/.launches";
     plan.save_images = s.save_images;
+    plan.whole_selection = wholeSelection(o, s);
     const SideOutcome outcome = runLaunched(configs, plan, hooks, {write}).front();
     extra["totals"] = totalsJson(outcome.totals);
     if (outcome.child_meta.is_object() && outcome.child_meta.contains("settings"))
@@ -130,10 +142,10 @@ int runSuiteCommand(RunOptions o) {
     }
   }
   extra["wall_s"] = secondsSince(start);
-  if (!launched) {
+  {
     nlohmann::ordered_json chunks = nlohmann::ordered_json::array();
     for (const ChunkLog& c : log.chunks) chunks.push_back({{"configs", c.configs}, {"bytes", c.bytes}, {"rounds", c.rounds}});
-    extra["interleave"] = interleaveMeta(s, launched, chunks, notes);
+    extra["interleave"] = interleaveMeta(o, s, launched, chunks, notes);
   }
   writer.finish(stop.stopped() ? "interrupted" : "complete", extra, log);
   if (!o.quiet) {
@@ -190,6 +202,10 @@ std::function<int()> addRunCommand(CLI::App& app, std::vector<std::string> argv)
   cmd->add_option("--worker-input-cache", o->worker_input_cache)->group("");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;
+    // Run-wide, every member draws in every round until every member may stop, so the slowest
+    // sets the run's length: 1 s of a member's own blocks (50 rounds of 20 ms) unless given.
+    const bool run_wide = (o->interleave.empty() && o->worker_turns.empty()) || o->interleave == "run";
+    if (run_wide && cmd->count("--max-time") == 0) o->max_time = std::max(kRunWideMaxTime, o->min_time);
     return runSuiteCommand(*o);
   };
 }

@@ -22,6 +22,9 @@ namespace texbench {
 // The bounds of the time flags (docs/commands/run.md): an hour of sampling per config, a day
 // before a config's process is killed.
 inline constexpr double kMaxSampleSeconds = 3600;
+// --max-time's default where `run` interleaves run-wide (cli/run_command.cpp): every member
+// draws in every round until all may stop, so this bounds the whole run.
+inline constexpr double kRunWideMaxTime = 0.8;
 inline constexpr double kMaxConfigTimeout = 86400;
 
 struct RunOptions {
@@ -34,7 +37,7 @@ struct RunOptions {
   std::string size = "512x512";
   std::string out;
   double min_time = 0.5;
-  double max_time = 3.0;
+  double max_time = 3.0;  // kRunWideMaxTime where `run` interleaves run-wide and none is given
   double target_ci = 0.01;
   std::uint64_t seed = 1;
   int repetitions = 1;

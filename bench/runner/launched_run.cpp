@@ -210,7 +210,15 @@ void emit(UnitLaunches& u, const std::vector<ConfigSpec>& configs, const LaunchP
       r.spec = configs[u.indices[k]];  // the parent's spec: group, index and request as the suite has them
       results.push_back(std::move(r));
     }
-    pairRatios(results, plan.seed);
+    // A unit of the whole selection holds many groups: each is paired on its own first member.
+    std::vector<ConfigSpec> specs;
+    for (const ConfigResult& r : results) specs.push_back(r.spec);
+    for (const auto& group : measurementUnits(specs)) {
+      std::vector<ConfigResult> members;
+      for (std::size_t k : group) members.push_back(std::move(results[k]));
+      pairRatios(members, plan.seed);
+      for (std::size_t i = 0; i < group.size(); ++i) results[group[i]] = std::move(members[i]);
+    }
     if (s < sinks.size() && sinks[s]) sinks[s](results);
   }
   u.emitted = true;
@@ -400,7 +408,13 @@ std::vector<SideOutcome> runLaunched(const std::vector<ConfigSpec>& configs, con
   std::vector<SideOutcome> outcomes(plan.sides.size());
   fs::create_directories(plan.work_dir);
   std::vector<UnitLaunches> units;
-  for (auto& unit : measurementUnits(configs)) units.emplace_back(std::move(unit), plan.sides.size());
+  if (plan.whole_selection) {
+    std::vector<std::size_t> all(configs.size());
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+    units.emplace_back(std::move(all), plan.sides.size());
+  } else {
+    for (auto& unit : measurementUnits(configs)) units.emplace_back(std::move(unit), plan.sides.size());
+  }
   if (plan.batched && plan.sides.size() == 2)
     runBatched(units, configs, plan, hooks, sinks, outcomes);
   else

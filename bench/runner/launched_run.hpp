@@ -53,6 +53,9 @@ struct LaunchPlan {
   // launches per repetition, the launch effect sampled as before. A launch that fails costs the
   // unit it was measuring; the units after it are measured again in a launch of their own.
   bool batched = false;
+  // One side: every launch measures the whole selection (run --repetitions with the run-wide
+  // interleave, so that each launch's configs share its rounds); false: a launch a unit.
+  bool whole_selection = false;
 };
 
 struct SideOutcome {

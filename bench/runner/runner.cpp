@@ -20,6 +20,7 @@
 #include "render/fidelity.hpp"
 #include "report/run_files.hpp"
 #include "runner/input_cache.hpp"
+#include "runner/schedule.hpp"
 #include "render/scene.hpp"
 #include "render/step_count.hpp"
 #include "render/technique_program.hpp"
@@ -111,7 +112,10 @@ void warmUp(Member& m, const RunSettings& s, const RunHooks& hooks) {
     // other side's turn.
     const std::size_t k = std::min<std::size_t>(4, m.cpu_all.size());
     const double ms = median(std::span<const double>(m.cpu_all).last(k));
-    m.block = std::clamp(static_cast<int>(std::lround(s.block_ms / std::max(ms, 1e-3))), 1, s.block_frames);
+    // Run-wide, a block lasts block_ms at least (a 15 ms config draws two frames, not one): the
+    // run's length is rounds of every config, and rounds come from each config's own time.
+    const double frames = s.block_at_least ? std::ceil(s.block_ms / std::max(ms, 1e-3)) : std::round(s.block_ms / std::max(ms, 1e-3));
+    m.block = std::clamp(static_cast<int>(frames), 1, s.block_frames);
   }
 }
 
@@ -247,7 +251,8 @@ bool dropRound(std::vector<Member*>& members, int round, int kept, int& dropped,
 struct SamplingSet {
   std::vector<Member*> members;
   double sampled_s = 0;
-  bool done = false;
+  bool satisfied = false;  // precise enough, or at --max-time: it may stop
+  bool done = false;       // stopped: its members' results hold their frames
 };
 
 // The blocks of one round-robin: sets sampling side by side, every round every member of every
@@ -260,8 +265,31 @@ struct RoundRobin {
   int first_round = 0;
   int chunk = 0;
   int least_rounds = 1;
+  // Every set samples until every set may stop (the run-wide interleave); false: each set stops
+  // by itself.
+  bool together = false;
+  std::function<void(const SamplingSet&)> satisfied;  // together: as each set may stop (progress)
+  int warm_rounds = 0;  // untimed rounds before the first kept one
+  double block_ms = 0;  // with warm rounds: each member's block set again to last this long
+  int block_frames = 1;
 };
 
+// A member's frames handed to its result once it has stopped sampling: the timed ones (warm-up
+// left out) with their rounds, and the machine's load while they were drawn.
+void collect(Member& m, const MachineLoad& machine, RunTotals& totals) {
+  m.result.load_avg = machine.load_avg;
+  m.result.other_cpu = machine.other_cpu;
+  m.result.other_cpu_own = machine.other_cpu_own;
+  for (double ms : m.cpu_all) totals.frame_s += ms / 1000.0;
+  totals.frames += m.cpu_all.size();
+  const auto w = static_cast<std::ptrdiff_t>(m.result.warmup_frames);
+  m.result.cpu_ms.assign(m.cpu_all.begin() + w, m.cpu_all.end());
+  m.result.gpu_ms.assign(m.gpu_all.begin() + w, m.gpu_all.end());
+  m.result.round = m.rounds;
+}
+
+// `set_done` is called as each set stops sampling (its members' results hold their frames by
+// then), between rounds, so that its unit can be finished and reported while others sample on.
 void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunHooks& hooks, RunTotals& totals,
              const std::function<void(const SamplingSet&)>& set_done, int& next_round) {
   SplitMix64 rng(rr.seed);
@@ -275,8 +303,32 @@ void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunH
   LoadMeter load(allowedCpus());
   RoundWatch watch(watch_rounds);
   int kept = 0, dropped = 0, disturbed = 0;
+  std::vector<Member*> order, active;  // order: the last round's
+  // Warm rounds: the round-robin itself, untimed, so that every member has drawn beside the
+  // others before its first kept frame (a block costs what its neighbours leave in the caches,
+  // which a member's warm-up alone does not show). Their frames count as warm-up.
+  for (SamplingSet* set : rr.sets) order.insert(order.end(), set->members.begin(), set->members.end());
+  for (int w = 0; w < rr.warm_rounds && !hooks.stopRequested(); ++w) {
+    shuffleRound(std::span<Member*>(order), rng);
+    for (Member* m : order) {
+      const Turn turn(hooks, &waited);
+      for (int b = 0; b < m->block && !hooks.stopRequested(); ++b) frame(*m);
+    }
+  }
+  if (rr.warm_rounds > 0) {
+    for (Member* m : order) {
+      // The block again, from the last warm round's frames: beside the others a frame costs
+      // more than alone (texture on the quick suite's plane: 3.5 ms in its warm-up, 4.8 ms in
+      // the rounds), and the blocks' length is the run's length.
+      const auto k = static_cast<std::size_t>(std::min<std::size_t>(static_cast<std::size_t>(m->block), m->cpu_all.size()));
+      if (k > 0 && rr.block_ms > 0) {
+        const double ms = median(std::span<const double>(m->cpu_all).last(k));
+        m->block = std::clamp(static_cast<int>(std::ceil(rr.block_ms / std::max(ms, 1e-3))), 1, rr.block_frames);
+      }
+      m->result.warmup_frames = static_cast<int>(m->cpu_all.size());
+    }
+  }
   if (!hooks.turns) load.begin();
-  std::vector<Member*> order, active;
   int round = rr.first_round;
   for (; !hooks.stopRequested(); ++round) {
     active.clear();
@@ -286,8 +338,11 @@ void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunH
     if (hooks.log) hooks.log->rounds.push_back({round, rr.chunk, static_cast<int>(active.size()), secondsSince(start)});
     // Fisher-Yates with the seeded generator: a fresh order every round (the same on both sides
     // of texbench ab, which share the seed, so their turns line up block for block).
-    order = active;
-    for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[rng.below(i)]);
+    // Each round shuffles the last round's order (as a group's rounds always have, so that a
+    // base executable from before the run-wide rounds draws in the same order); a set that
+    // stopped starts it afresh from the members still sampling.
+    if (order.size() != active.size()) order = active;
+    shuffleRound(std::span<Member*>(order), rng);
     std::map<const Member*, double> block_s;
     for (Member* m : order) {
       const Turn turn(hooks, &waited);  // with turns, every member's block is one
@@ -318,7 +373,7 @@ void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunH
     const bool due = elapsed - last_check > 0.2;
     bool checked = false;
     for (SamplingSet* set : rr.sets) {
-      if (set->done) continue;
+      if (set->done || set->satisfied) continue;
       const double n = static_cast<double>(set->members.size());
       // One set alone keeps the loop's time (overhead included) as before the run-wide rounds.
       const double t = rr.sets.size() == 1 ? elapsed : set->sampled_s;
@@ -327,36 +382,44 @@ void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunH
         checked = true;
         stop = precise(set->members, s.target_ci);
       }
-      if (!stop) continue;
+      set->satisfied = stop;
+      if (stop && rr.together && rr.satisfied) rr.satisfied(*set);
+    }
+    if (checked) last_check = elapsed;
+    // Together: nobody stops until everybody may, so that every round holds the same configs
+    // (a config's block costs what its neighbours leave in the caches: docs/timing.md).
+    const bool all = std::all_of(rr.sets.begin(), rr.sets.end(), [](const SamplingSet* x) { return x->done || x->satisfied; });
+    if (rr.together && !all) continue;
+    for (SamplingSet* set : rr.sets) {
+      if (set->done || !set->satisfied) continue;
       set->done = true;
+      // The load so far (with turns, the meter only runs inside our blocks anyway).
+      if (!hooks.turns) load.end();
+      const MachineLoad machine = load.result();
+      if (!hooks.turns) load.begin();
       for (Member* m : set->members) {
         m->result.rounds_dropped = dropped;
         m->result.rounds_disturbed = watch_rounds ? disturbed : -1;
+        collect(*m, machine, totals);
       }
       if (set_done) set_done(*set);
     }
-    if (checked) last_check = elapsed;
   }
   next_round = round + 1;
   if (!hooks.turns) load.end();
   totals.measure_s += elapsed;
   const MachineLoad machine = load.result();
   for (SamplingSet* set : rr.sets) {
+    if (set->done) continue;
+    // Stopped by a signal: a set already precise enough is finished (set_done reports it); the
+    // others keep their counts so far and are not reported.
+    if (set->satisfied) set->done = true;
     for (Member* m : set->members) {
-      m->result.load_avg = machine.load_avg;
-      m->result.other_cpu = machine.other_cpu;
-      m->result.other_cpu_own = machine.other_cpu_own;
-      if (!set->done) {  // stopped by a signal: the counts so far
-        m->result.rounds_disturbed = watch_rounds ? disturbed : -1;
-        m->result.rounds_dropped = dropped;
-      }
-      for (double ms : m->cpu_all) totals.frame_s += ms / 1000.0;
-      totals.frames += m->cpu_all.size();
-      const auto w = static_cast<std::ptrdiff_t>(m->result.warmup_frames);
-      m->result.cpu_ms.assign(m->cpu_all.begin() + w, m->cpu_all.end());
-      m->result.gpu_ms.assign(m->gpu_all.begin() + w, m->gpu_all.end());
-      m->result.round = m->rounds;
+      m->result.rounds_disturbed = watch_rounds ? disturbed : -1;
+      m->result.rounds_dropped = dropped;
+      collect(*m, machine, totals);
     }
+    if (set->done && set_done) set_done(*set);
   }
 }
 
@@ -460,6 +523,7 @@ struct Unit {
   std::vector<Member*> runnable;
   std::vector<SamplingSet> sets;  // one (the unit), or one a member with --interleave none
   std::uint64_t bytes = 0;
+  bool reported = false;
 };
 
 // What one config's prepared inputs hold on the GPU side: its vertex and index buffers and the
@@ -491,33 +555,35 @@ class RunMeasurer {
   }
 
   RunTotals run() {
-    std::vector<std::unique_ptr<Unit>> chunk;
-    std::uint64_t chunk_bytes = 0;
-    int chunks = 0;
-    for (auto& indices : measurementUnits(configs_)) {
-      if (hooks_.stopRequested()) break;
-      auto unit = std::make_unique<Unit>();
-      unit->configs = std::move(indices);
-      if (s_.interleave == Interleave::run) {
-        for (std::size_t i : unit->configs) unit->bytes += preparedBytes(configs_[i], catalog_, cache_);
-        // The largest chunk that fits: a unit that alone exceeds the budget is a chunk of its own.
-        if (!chunk.empty() && chunk_bytes + unit->bytes > s_.memory_budget_bytes) {
-          measureChunk(chunk, chunk_bytes, chunks++);
-          chunk.clear();
-          chunk_bytes = 0;
-        }
-      }
-      if (hooks_.progress && chunk.empty()) hooks_.progress(done_, configs_.size(), configs_[unit->configs.front()].name);
-      prepareUnit(*unit);
-      chunk_bytes += unit->bytes;
-      chunk.push_back(std::move(unit));
-      if (s_.interleave != Interleave::run) {
-        measureChunk(chunk, chunk_bytes, chunks++);
-        chunk.clear();
-        chunk_bytes = 0;
-      }
+    std::vector<std::vector<std::size_t>> units = measurementUnits(configs_);
+    // Run-wide: the chunks are planned from every unit's inputs before any is uploaded (the CPU
+    // side is built once per process anyway, in the cache); otherwise a unit is a chunk.
+    std::vector<std::vector<std::size_t>> plan;
+    std::vector<std::uint64_t> bytes(units.size(), 0);
+    if (s_.interleave == Interleave::run) {
+      const auto setup_start = Clock::now();
+      for (std::size_t u = 0; u < units.size(); ++u)
+        for (std::size_t i : units[u]) bytes[u] += preparedBytes(configs_[i], catalog_, cache_);
+      totals_.setup_s += secondsSince(setup_start);
+      plan = planChunks(bytes, s_.memory_budget_bytes);
+    } else {
+      for (std::size_t u = 0; u < units.size(); ++u) plan.push_back({u});
     }
-    if (!chunk.empty()) measureChunk(chunk, chunk_bytes, chunks++);
+    for (std::size_t k = 0; k < plan.size() && !hooks_.stopRequested(); ++k) {
+      std::vector<std::unique_ptr<Unit>> chunk;
+      std::uint64_t chunk_bytes = 0;
+      for (std::size_t u : plan[k]) {
+        if (hooks_.stopRequested()) break;
+        auto unit = std::make_unique<Unit>();
+        unit->configs = units[u];
+        unit->bytes = bytes[u];
+        if (hooks_.progress && chunk.empty()) hooks_.progress(done_, configs_.size(), configs_[unit->configs.front()].name);
+        prepareUnit(*unit);
+        chunk_bytes += unit->bytes;
+        chunk.push_back(std::move(unit));
+      }
+      if (!chunk.empty()) measureChunk(chunk, chunk_bytes, static_cast<int>(k));
+    }
     if (hooks_.progress) hooks_.progress(done_, configs_.size(), "");
     return totals_;
   }
@@ -536,19 +602,19 @@ class RunMeasurer {
     totals_.setup_s += secondsSince(setup_start);
   }
 
-  // Warm-up of every member, the round-robin, the final and statistics frames, the results: a
-  // chunk is measured whole before the next is prepared, and its GL objects are released with it.
+  // Warm-up of every member, then the round-robin; each unit is finished (final and statistics
+  // frames, results) as soon as it stops sampling, and its GL objects released with it. A chunk
+  // is measured whole before the next is prepared.
   void measureChunk(std::vector<std::unique_ptr<Unit>>& chunk, std::uint64_t bytes, int index) {
     std::vector<Member*> all;
     for (auto& u : chunk) all.insert(all.end(), u->runnable.begin(), u->runnable.end());
     const bool run_wide = s_.interleave == Interleave::run;
     if (run_wide && hooks_.log) hooks_.log->chunks.push_back({static_cast<int>(all.size()), bytes, 0});
-    if (run_wide && index == 1 && hooks_.note)
+    if (run_wide && index == 1 && hooks_.note)  // said once, when the second chunk starts
       hooks_.note("the run's prepared inputs exceed --memory-budget " + formatBytes(s_.memory_budget_bytes) +
                   ": its configs are interleaved in chunks that fit (rel_cost across chunks carries the machine's "
                   "drift between them; meta.json interleave.chunks)");
     const int rounds_before = next_round_;
-    bool measured = false;
     if (!all.empty()) {
       target_.bind();
       try {
@@ -558,51 +624,83 @@ class RunMeasurer {
         if (run_wide && s_.block_ms <= 0) {
           warm.block_ms = s_.block_ms_run;
           warm.block_frames = s_.block_frames_run;
+          warm.block_at_least = true;
+        }
+        // Run-wide, a member's own warm-up only needs to reach warm frames (the shader's first
+        // use) and its block length; the warm rounds that follow warm it beside the others.
+        if (run_wide) {
+          warm.warmup_window = std::min(warm.warmup_window, 2);
+          warm.warmup_max_s = std::min(warm.warmup_max_s, 0.5);
         }
         warmUpAll(all, warm, hooks_, totals_);
         setup_turn_.reset();
         sample(chunk, index);
-        measured = true;
-        const Turn final_turn(hooks_);
-        const auto final_start = Clock::now();
-        std::vector<Member*> finished = finishedMembers(chunk);
-        finalFrames(finished, target_, s_);
-        if (s_.fidelity) fidelity(finished, context_, caps_, cache_, s_);
-        const auto statistics_start = Clock::now();
-        if (s_.statistics_frames) statisticsFrames(finished, target_, caps_, s_);
-        totals_.statistics_s += secondsSince(statistics_start);
-        totals_.final_s += secondsSince(final_start);
-        context_.check("measuring " + configs_[chunk.front()->configs.front()].name);
       } catch (const std::exception& e) {
         setup_turn_.reset();
-        for (Member* m : all) {
-          m->result.status = Status::failed;
-          m->result.error = oneLine(e.what());
-        }
+        for (auto& u : chunk)
+          if (!u->reported) failUnit(*u, e.what());
       }
     }
     setup_turn_.reset();
     if (run_wide && hooks_.log && !hooks_.log->chunks.empty())
       hooks_.log->chunks.back().rounds = next_round_ - rounds_before;
-    const bool stopped = hooks_.stopRequested();
-    for (auto& u : chunk) {
-      // An interrupted unit is not reported half-measured; one that had finished sampling is.
-      if (stopped && !(measured && unitFinished(*u))) continue;
-      for (Member* m : u->runnable)
-        if (m->result.status == Status::ok) summarise(m->result, s_.seed);
-      std::vector<ConfigResult> results;
-      for (Member& m : u->members) results.push_back(std::move(m.result));
-      pairRatios(results, s_.seed);
-      done_ += results.size();
-      // Written in a turn of its own, which ends the unit: with several units a launch, the
-      // sides start the next one together.
-      const Turn unit_end(hooks_, nullptr, true);
-      if (hooks_.group_done) hooks_.group_done(results);
+    // Units that never sampled (nothing runnable) are reported as they are; an interrupted unit
+    // is not reported half-measured.
+    for (auto& u : chunk)
+      if (!u->reported && (u->runnable.empty() || !hooks_.stopRequested())) report(*u);
+  }
+
+  // The unit's final frames (hash, saved image, fidelity) and its untimed statistics frames,
+  // then its results; a GL error fails the unit's configs, not the run.
+  void finishUnit(Unit& u) {
+    try {
+      const Turn final_turn(hooks_);
+      const auto final_start = Clock::now();
+      finalFrames(u.runnable, target_, s_);
+      if (s_.fidelity) fidelity(u.runnable, context_, caps_, cache_, s_);
+      const auto statistics_start = Clock::now();
+      if (s_.statistics_frames) statisticsFrames(u.runnable, target_, caps_, s_);
+      totals_.statistics_s += secondsSince(statistics_start);
+      totals_.final_s += secondsSince(final_start);
+      context_.check("measuring " + configs_[u.configs.front()].name);
+      target_.bind();
+    } catch (const std::exception& e) {
+      failUnit(u, e.what());
+      return;
     }
+    for (Member* m : u.runnable) summarise(m->result, s_.seed);
+    report(u);
+  }
+
+  void failUnit(Unit& u, const std::string& why) {
+    for (Member* m : u.runnable) {
+      m->result.status = Status::failed;
+      m->result.error = oneLine(why);
+    }
+    report(u);
+  }
+
+  void report(Unit& u) {
+    std::vector<ConfigResult> results;
+    for (Member& m : u.members) results.push_back(std::move(m.result));
+    pairRatios(results, s_.seed);
+    done_ += results.size();
+    u.reported = true;
+    for (Member& m : u.members) {  // its GL objects go now, not with the chunk
+      m.frame.reset();
+      m.clock.reset();
+      m.cpu_all = {};
+      m.gpu_all = {};
+    }
+    // Written in a turn of its own, which ends the unit: with several units a launch, the
+    // sides start the next one together.
+    const Turn unit_end(hooks_, nullptr, true);
+    if (hooks_.group_done) hooks_.group_done(results);
   }
 
   void sample(std::vector<std::unique_ptr<Unit>>& chunk, int index) {
     std::vector<SamplingSet*> sets;
+    std::map<const SamplingSet*, Unit*> unit_of;
     for (auto& u : chunk) {
       if (u->runnable.empty()) continue;
       if (s_.interleave == Interleave::none) {
@@ -612,16 +710,24 @@ class RunMeasurer {
       }
     }
     for (auto& u : chunk)
-      for (SamplingSet& set : u->sets) sets.push_back(&set);
+      for (SamplingSet& set : u->sets) {
+        sets.push_back(&set);
+        unit_of[&set] = u.get();
+      }
     const auto set_done = [&](const SamplingSet& set) {
-      if (hooks_.progress && s_.interleave == Interleave::run)
-        hooks_.progress(done_ + ++retired_, configs_.size(), set.members.front()->result.spec.name);
+      Unit& u = *unit_of.at(&set);
+      if (unitFinished(u)) finishUnit(u);
+    };
+    std::size_t satisfied = 0;
+    const auto progress = [&](const SamplingSet& set) {
+      satisfied += set.members.size();
+      if (hooks_.progress) hooks_.progress(done_ + satisfied, configs_.size(), set.members.front()->result.spec.name);
     };
     if (s_.interleave == Interleave::run) {
       RoundRobin rr{sets, s_.seed ^ (0x5851F42D4C957F2Dull * static_cast<std::uint64_t>(index + 1)), next_round_,
-                    index, std::max(s_.min_rounds, s_.min_rounds_run)};
+                    index, std::max(s_.min_rounds, s_.min_rounds_run), true, progress, s_.warm_rounds_run,
+                    s_.block_ms > 0 ? s_.block_ms : s_.block_ms_run, s_.block_ms > 0 ? s_.block_frames : s_.block_frames_run};
       measure(rr, s_, watch_rounds_, hooks_, totals_, set_done, next_round_);
-      retired_ = 0;
       return;
     }
     // One round-robin a set, its rounds numbered from 0 as before the run-wide rounds (both
@@ -633,20 +739,12 @@ class RunMeasurer {
       if (s_.interleave == Interleave::none)
         rr.seed ^= 0xA24BAED4963EE407ull * static_cast<std::uint64_t>(set->members.front()->result.spec.index + 2);
       int next = 0;
-      measure(rr, s_, watch_rounds_, hooks_, totals_, {}, next);
+      measure(rr, s_, watch_rounds_, hooks_, totals_, set_done, next);
     }
   }
 
   static bool unitFinished(const Unit& u) {
     return std::all_of(u.sets.begin(), u.sets.end(), [](const SamplingSet& set) { return set.done; });
-  }
-
-  std::vector<Member*> finishedMembers(std::vector<std::unique_ptr<Unit>>& chunk) const {
-    std::vector<Member*> out;
-    const bool stopped = hooks_.stopRequested();
-    for (auto& u : chunk)
-      if (!stopped || unitFinished(*u)) out.insert(out.end(), u->runnable.begin(), u->runnable.end());
-    return out;
   }
 
   Context& context_;
@@ -661,7 +759,6 @@ class RunMeasurer {
   RunTotals totals_;
   std::optional<Turn> setup_turn_;
   std::size_t done_ = 0;
-  std::size_t retired_ = 0;
   int next_round_ = 0;  // the run-wide round-robins number their rounds on from here
 };
 

@@ -45,6 +45,7 @@ struct RunSettings {
   int warmup_window = 10;         // warm-up ends once this many frames are stable (split halves within 5%)
   double warmup_max_s = 2.0;      // or after this long
   double block_ms = 0;            // > 0: a block is as many frames (1..block_frames) as last about this long
+  bool block_at_least = false;    // with block_ms: at least that long (rounded up, not to the nearest)
   int min_rounds = 0;             // neither time limit ends sampling before this many rounds
   bool statistics_frames = true;  // the untimed work-count (and step-count) frames after the final ones
   std::uint64_t seed = 1;
@@ -54,9 +55,13 @@ struct RunSettings {
   std::uint64_t memory_budget_bytes = std::uint64_t{2} << 30;
   // Blocks of an interleaved run: as many frames (1..block_frames_run) as last about
   // block_ms_run, so that every config gets about the same time in every round.
-  int block_frames_run = 16;
+  // The cap is high so that a cheap config's block (null draws in 0.17 ms) is still ~20 ms of
+  // warm frames: its first frames after another config's block pay for the switch, and a short
+  // block's median would carry that neighbour.
+  int block_frames_run = 256;
   double block_ms_run = 20;
   int min_rounds_run = 10;  // a config in a run-wide round-robin stops after this many rounds at least
+  int warm_rounds_run = 2;  // untimed rounds of the run-wide round-robin before the first kept one
   bool save_images = false;
   std::string image_dir;  // with save_images
   TimingSource source = TimingSource::cpu_wall;

@@ -66,6 +66,34 @@ std::vector<Blocks> collectBlocks(const std::vector<ConfigResult>& results, std:
   return out;
 }
 
+// The median of values weighted by their weights (the lower of two middle values where the
+// halves balance exactly).
+double weightedMedian(std::vector<std::pair<double, double>> v) {
+  std::sort(v.begin(), v.end());
+  double total = 0;
+  for (const auto& [x, w] : v) total += w;
+  double seen = 0;
+  for (const auto& [x, w] : v) {
+    seen += w;
+    if (seen >= total / 2) return x;
+  }
+  return v.empty() ? 0.0 : v.back().first;
+}
+
+// The p-th percentile (0..100) of values weighted by their weights: the smallest value whose
+// cumulative weight reaches p% of the total.
+double weightedPercentile(std::vector<std::pair<double, double>> v, double p) {
+  std::sort(v.begin(), v.end());
+  double total = 0;
+  for (const auto& [x, w] : v) total += w;
+  double seen = 0;
+  for (const auto& [x, w] : v) {
+    seen += w;
+    if (seen >= total * p / 100) return x;
+  }
+  return v.empty() ? 0.0 : v.back().first;
+}
+
 // Rounds joined by the configs they share: each group is levelled on its own median round.
 std::vector<std::size_t> connectedRounds(const std::vector<Blocks>& blocks, std::size_t n) {
   std::vector<std::size_t> parent(n);
@@ -115,12 +143,13 @@ Fit fit(const std::vector<Blocks>& blocks, std::size_t n_rounds, bool shared = t
       }
     std::vector<double> b(n_rounds, 0.0);
     for (std::size_t j = 0; j < n_rounds; ++j) b[j] = count[j] > 0 ? sum[j] / count[j] : 0.0;
-    // Centred on each group's median round: 1 is the run's usual speed (the split between a and
-    // b is otherwise free).
-    std::map<std::size_t, std::vector<double>> by_group;
-    for (std::size_t j = 0; j < n_rounds; ++j) by_group[group[j]].push_back(b[j]);
+    // Centred on each group's median block (rounds weighted by the configs that drew in them):
+    // 1 is the speed most blocks saw. A run's last rounds hold the few configs still sampling,
+    // many short rounds, and a plain median of rounds would centre on them.
+    std::map<std::size_t, std::vector<std::pair<double, double>>> by_group;
+    for (std::size_t j = 0; j < n_rounds; ++j) by_group[group[j]].push_back({b[j], count[j]});
     std::map<std::size_t, double> centre;
-    for (auto& [g, v] : by_group) centre[g] = median(v);
+    for (auto& [g, v] : by_group) centre[g] = weightedMedian(v);
     for (std::size_t j = 0; j < n_rounds; ++j) {
       b[j] -= centre[group[j]];
       change = std::max(change, std::abs(b[j] - f.b[j]));
@@ -214,12 +243,16 @@ SpeedSummary summariseSpeed(const std::vector<RoundSpeed>& rounds) {
   SpeedSummary s;
   if (rounds.empty()) return s;
   std::vector<double> x;
-  for (const RoundSpeed& r : rounds) x.push_back(r.speed_index);
+  std::vector<std::pair<double, double>> weighted;
+  for (const RoundSpeed& r : rounds) {
+    x.push_back(r.speed_index);
+    weighted.push_back({r.speed_index, static_cast<double>(std::max(r.configs, 1))});
+  }
   s.rounds = static_cast<int>(x.size());
   s.min = minimum(x);
   s.max = *std::max_element(x.begin(), x.end());
-  s.p5 = percentile(x, 5);
-  s.p95 = percentile(x, 95);
+  s.p5 = weightedPercentile(weighted, 5);
+  s.p95 = weightedPercentile(weighted, 95);
   s.spread = s.p5 > 0 ? s.p95 / s.p5 - 1 : 0;
   return s;
 }

@@ -12,7 +12,7 @@
 namespace texbench {
 
 // One interleaving round of one launch: how many configs drew a block in it and the speed index,
-// the round's level against the run's usual (1: the median round; 1.10: blocks 10% slower).
+// the round's level against the run's usual (1: the median block's round; 1.10: blocks 10% slower).
 struct RoundSpeed {
   int repetition = 0;
   int round = 0;
@@ -44,9 +44,10 @@ RoundFit fitRounds(const std::vector<ConfigResult>& results);
 std::vector<RoundSpeed> relativeCosts(std::vector<ConfigResult>& results, int reference, std::uint64_t seed,
                                       bool shared_rounds = true);
 
-// How far the speed moved over a run: its 5th and 95th percentiles over rounds (a round drawn
-// by a single config is as noisy as that config; percentiles keep one round from being the
-// figure), the extremes, and spread = p95 / p5 - 1. rounds 0 without any.
+// How far the speed moved over a run: its 5th and 95th percentiles over the run's blocks (each
+// round weighted by the configs that drew in it: a run's last rounds are many short ones of the
+// few configs still sampling, each as noisy as its config; percentiles keep one round from being
+// the figure), the extremes, and spread = p95 / p5 - 1. rounds 0 without any.
 struct SpeedSummary {
   int rounds = 0;
   double min = 1, max = 1, p5 = 1, p95 = 1, spread = 0;

@@ -35,6 +35,23 @@ int repetitionOf(const ConfigResult& r, std::size_t i) {
 
 }  // namespace
 
+std::vector<std::vector<std::span<const double>>> roundBlocks(const RepetitionSplit& split) {
+  std::vector<std::vector<std::span<const double>>> out;
+  for (std::size_t k = 0; k < split.spans.size(); ++k) {
+    const std::span<const double> x = split.spans[k];
+    const std::span<const int> r = split.rounds[k];
+    std::vector<std::span<const double>> blocks;
+    std::size_t begin = 0;
+    for (std::size_t i = 1; i <= x.size(); ++i)
+      if (i == x.size() || r[i] != r[begin]) {
+        blocks.push_back(x.subspan(begin, i - begin));
+        begin = i;
+      }
+    if (!blocks.empty()) out.push_back(std::move(blocks));
+  }
+  return out;
+}
+
 RepetitionSplit splitByRepetition(const ConfigResult& r) {
   RepetitionSplit out;
   const bool gpu = reportsGpu(r);
@@ -85,8 +102,11 @@ void summarise(ConfigResult& r, std::uint64_t seed) {
   std::vector<double> rep_medians;
   for (const auto& s : split.spans) rep_medians.push_back(median(s));
   r.repetition_cv = rep_medians.size() > 1 ? cv(rep_medians) : 0;
-  const Interval ci = split.spans.size() > 1 ? clusteredMedianCi(split.spans, 0.95, kResamples, seed)
-                                             : bootstrapMedianCi(x, 0.95, kResamples, seed);
+  // Resampled where the variation is: launches, then rounds (a round's frames share the
+  // machine's moment), then frames; frames alone only where no round is known.
+  const Interval ci = !split.round_values.empty() ? nestedMedianCi(roundBlocks(split), 0.95, kResamples, seed)
+                      : split.spans.size() > 1    ? clusteredMedianCi(split.spans, 0.95, kResamples, seed)
+                                                  : bootstrapMedianCi(x, 0.95, kResamples, seed);
   r.ci_low_ms = ci.low;
   r.ci_high_ms = ci.high;
 }

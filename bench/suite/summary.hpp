@@ -51,4 +51,8 @@ bool reportsGpu(const ConfigResult& r);
 
 RepetitionSplit splitByRepetition(const ConfigResult& r);
 
+// The split's frames as blocks: per launch, one span a round (consecutive frames of the same
+// round). Needs the split's rounds (round_values not empty).
+std::vector<std::vector<std::span<const double>>> roundBlocks(const RepetitionSplit& split);
+
 }  // namespace texbench

@@ -237,6 +237,27 @@ Interval clusteredMedianCi(const std::vector<std::span<const double>>& clusters,
   return quantiles(medians, level);
 }
 
+Interval nestedMedianCi(const std::vector<std::vector<std::span<const double>>>& launches, double level,
+                        int resamples, std::uint64_t seed) {
+  if (launches.empty()) throw std::invalid_argument("nestedMedianCi needs launches");
+  for (const auto& l : launches) requireClusters(l, "nestedMedianCi");
+  SplitMix64 rng(seed);
+  std::vector<std::size_t> launch_picks, block_picks;
+  std::vector<double> pool, part, medians;
+  medians.reserve(static_cast<std::size_t>(resamples));
+  for (int i = 0; i < resamples; ++i) {
+    pickClusters(launches.size(), launch_picks, rng);
+    pool.clear();
+    for (std::size_t l : launch_picks) {
+      pickClusters(launches[l].size(), block_picks, rng);
+      resampleClusters(launches[l], block_picks, part, rng);
+      pool.insert(pool.end(), part.begin(), part.end());
+    }
+    medians.push_back(medianInPlace(pool));
+  }
+  return quantiles(medians, level);
+}
+
 Interval clusteredRatioCi(const std::vector<std::span<const double>>& a,
                           const std::vector<std::span<const double>>& b, double level, int resamples,
                           std::uint64_t seed) {

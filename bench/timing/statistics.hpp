@@ -78,6 +78,15 @@ std::vector<double> clusteredMedianReplicates(const std::vector<std::span<const 
 // The (1 - level)/2 and (1 + level)/2 quantiles of a bootstrap distribution (reorders it).
 Interval percentileInterval(std::vector<double>& replicates, double level);
 
+// Three levels, for frames that come in blocks (interleaving rounds) within launches: each
+// resample draws launches with replacement, then blocks with replacement within each drawn
+// launch, then frames within each drawn block, and takes the median of the pool. The rounds of
+// one launch see the machine at different moments, so their spread is variation a rerun sees
+// and the frames of one block are not (docs/timing.md, "Honest intervals"). With one launch,
+// blocks and frames; with one block a launch, clusteredMedianCi.
+Interval nestedMedianCi(const std::vector<std::vector<std::span<const double>>>& launches, double level,
+                        int resamples, std::uint64_t seed);
+
 // The ratio of pooled medians (b over a) where a[k] and b[k] were measured together (the same
 // launch, interleaved): clusters are drawn in pairs, the same k for both, so what the launch did
 // to both cancels in the ratio as it does in the measurement.

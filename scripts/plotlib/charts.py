@@ -64,6 +64,8 @@ def technique_times(run):
     rows = run.ok_rows()
     if not rows:
         return None
+    if run.has_rel_cost():
+        return technique_rel_costs(run)
     chosen = sorted(default_config(rows).values(), key=lambda r: r["median_ms"])
     fig, ax = figure("Median frame time per technique (its plainest config in this run)", run.describe())
     ax = ax[0][0]
@@ -80,6 +82,59 @@ def technique_times(run):
     ax.set_xlim(0, max(r["ci_high_ms"] or r["median_ms"] for r in chosen) * 1.6)
     ax.invert_yaxis()
     return finish(fig), [r["name"] for r in chosen]
+
+
+def technique_rel_costs(run):
+    """What each technique costs against the others, from the run's shared rounds: rel_cost (each
+    block over its round's geometric mean), which a machine that changed speed during the run
+    leaves where it was; the median ms beside it for scale."""
+    chosen = sorted(default_config(run.ok_rows()).values(), key=lambda r: r["rel_cost"])
+    spread = (run.meta.get("speed") or {}).get("spread")
+    moved = f"; the machine's speed moved {100 * spread:.1f}% over the run" if isinstance(spread, (int, float)) else ""
+    fig, ax = figure("Cost per technique relative to the run's configs (its plainest config)" + moved, run.describe())
+    ax = ax[0][0]
+    names = [r["technique"] for r in chosen]
+    ax.barh(names, [r["rel_cost"] for r in chosen],
+            xerr=error_bars(chosen, "rel_cost", "rel_ci_low", "rel_ci_high"), color="#4878a8", ecolor="black",
+            capsize=3)
+    for i, r in enumerate(chosen):
+        end = max(r["rel_ci_high"] or r["rel_cost"], r["rel_cost"])
+        ax.text(end, i, f"  {r['rel_cost']:.3g}  ({r['median_ms']:.2f} ms)  {config_fields(r['name'])}",
+                va="center", fontsize=7)
+    ax.set_xlabel("rel_cost: block over its round's geometric mean of all configs, median over rounds, 95% CI by rounds")
+    ax.set_ylabel("technique")
+    ax.set_xlim(0, max(r["rel_ci_high"] or r["rel_cost"] for r in chosen) * 1.6)
+    ax.invert_yaxis()
+    return finish(fig), [r["name"] for r in chosen]
+
+
+def speed(run):
+    """The machine's speed index round by round (rounds.csv): how far absolute milliseconds of
+    this run carry the machine's moments, which rel_cost cancels."""
+    rounds = run.rounds()
+    if not rounds:
+        return None
+    m = run.meta.get("speed") or {}
+    fig, ax = figure("The machine's speed over the run (speed index per round; 1 = the run's usual)", run.describe())
+    ax = ax[0][0]
+    # Chunks restart their clock: lay them end to end.
+    offset, last_chunk, last_start, xs = 0.0, None, 0.0, []
+    for r in rounds:
+        if last_chunk is not None and r["chunk"] != last_chunk:
+            offset += last_start
+        last_chunk, last_start = r["chunk"], r["start_s"]
+        xs.append(offset + r["start_s"])
+    ax.plot(xs, [r["speed_index"] for r in rounds], color="#4878a8", lw=1, marker=".", ms=3)
+    ax.axhspan(0.95, 1.05, color="#dddddd", alpha=0.5, lw=0)
+    if isinstance(m.get("p5"), (int, float)) and isinstance(m.get("p95"), (int, float)):
+        for y in (m["p5"], m["p95"]):
+            ax.axhline(y, color="#a84848", lw=0.8, ls="--")
+        ax.text(xs[-1], m["p95"], f" p95/p5 - 1 = {100 * m.get('spread', 0):.1f}%", va="bottom", ha="right",
+                fontsize=8, color="#a84848")
+    ax.set_xlabel("seconds since the first round")
+    ax.set_ylabel("speed index (block / config's level, geometric mean)")
+    ax.grid(True, alpha=0.3)
+    return finish(fig), []
 
 
 def config_fields(name):
@@ -423,7 +478,8 @@ def compare(base, current, decided, threshold):
 
 
 SINGLE_RUN = [
-    ("techniques", "Median frame time per technique", technique_times),
+    ("techniques", "Cost per technique (rel_cost where the run has it, else median frame time)", technique_times),
+    ("speed", "The machine's speed over the run", speed),
     ("triangles", "Frame time against triangle count", triangles),
     ("steps", "Frame time against step count, per loop form", steps),
     ("ratios", "Paired ratios per technique", ratios),

@@ -37,7 +37,8 @@ NUMERIC = {"tessellation": int, "triangles": int, "view": float, "linear_steps":
            "ratio_ci_high": float, "compile_ms": float, "program_bytes": int, "index": int,
            "group": int, "psnr_db": float, "ssim": float, "steps_linear_mean": float,
            "steps_linear_p95": float, "steps_binary_mean": float, "steps_shadow_mean": float,
-           "fragments": int, "vertices_shaded": int, "ns_per_fragment": float}
+           "fragments": int, "vertices_shaded": int, "ns_per_fragment": float,
+           "rel_cost": float, "rel_ci_low": float, "rel_ci_high": float}
 FIT_NUMERIC = ["fixed_ms", "fixed_ci_low", "fixed_ci_high", "slope_ms", "slope_ci_low", "slope_ci_high", "r2"]
 
 
@@ -142,6 +143,36 @@ class Run:
                         raise InputError(f"{path}:{line}: '{text}' is not a frame time")
             self._samples = {k: np.asarray(v) for k, v in values.items()}
         return self._samples
+
+    def rounds(self):
+        """rounds.csv's rows with a speed index (round, chunk, configs, start_s, speed_index as
+        numbers), in the file's order; [] for a run without one (written before issue 46, or
+        not interleaved run-wide)."""
+        path = os.path.join(self.dir, "rounds.csv")
+        if not os.path.isfile(path):
+            return []
+        out = []
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            if not {"round", "chunk", "configs", "start_s", "speed_index"} <= set(reader.fieldnames or []):
+                raise InputError(f"{path} lacks the round/chunk/configs/start_s/speed_index columns")
+            for line, raw in enumerate(reader, start=2):
+                if raw["speed_index"] == "":
+                    continue
+                try:
+                    row = {"round": int(raw["round"]), "chunk": int(raw["chunk"]), "configs": int(raw["configs"]),
+                           "start_s": float(raw["start_s"]), "speed_index": float(raw["speed_index"])}
+                except ValueError:
+                    raise InputError(f"{path}:{line}: a round's numbers do not parse")
+                if not (math.isfinite(row["start_s"]) and row["speed_index"] > 0 and math.isfinite(row["speed_index"])):
+                    raise InputError(f"{path}:{line}: speed_index '{raw['speed_index']}' is not a positive number")
+                out.append(row)
+        return out
+
+    def has_rel_cost(self):
+        """Whether every timed config has a relative cost (runs written before issue 46 have none)."""
+        ok = self.ok_rows()
+        return bool(ok) and all(r.get("rel_cost") is not None for r in ok)
 
     def describe(self):
         """What was measured on what, for every plot's footer."""
