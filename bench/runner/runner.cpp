@@ -335,7 +335,8 @@ void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunH
     for (SamplingSet* set : rr.sets)
       if (!set->done) active.insert(active.end(), set->members.begin(), set->members.end());
     if (active.empty()) break;
-    if (hooks.log) hooks.log->rounds.push_back({round, rr.chunk, static_cast<int>(active.size()), secondsSince(start)});
+    if (hooks.log && rr.together)
+      hooks.log->rounds.push_back({round, rr.chunk, static_cast<int>(active.size()), secondsSince(start)});
     // Fisher-Yates with the seeded generator: a fresh order every round (the same on both sides
     // of texbench ab, which share the seed, so their turns line up block for block).
     // Each round shuffles the last round's order (as a group's rounds always have, so that a
@@ -358,7 +359,7 @@ void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunH
     disturbed += taken ? 1 : 0;
     const bool drop = taken && s.remeasure_disturbed && dropRound(active, round, kept, dropped, totals);
     if (drop) {
-      if (hooks.log) hooks.log->rounds.pop_back();  // measured again: the round is not in the files
+      if (hooks.log && rr.together) hooks.log->rounds.pop_back();  // measured again: not in the files
     } else {
       ++kept;
       for (SamplingSet* set : rr.sets)
@@ -730,16 +731,19 @@ class RunMeasurer {
       measure(rr, s_, watch_rounds_, hooks_, totals_, set_done, next_round_);
       return;
     }
-    // One round-robin a set, its rounds numbered from 0 as before the run-wide rounds (both
-    // sides of texbench ab pair their blocks by these numbers).
+    // One round-robin a set. A group's rounds are numbered from 0 as before the run-wide
+    // rounds (both sides of texbench ab pair their blocks by these numbers); a config measured
+    // alone (none) numbers on from the last, so that no two configs share a round's number.
     for (SamplingSet* set : sets) {
       if (hooks_.stopRequested()) break;
       const int group = set->members.front()->result.spec.group;
-      RoundRobin rr{{set}, s_.seed ^ (0x9E37u * static_cast<std::uint64_t>(group + 2)), 0, index, s_.min_rounds};
-      if (s_.interleave == Interleave::none)
-        rr.seed ^= 0xA24BAED4963EE407ull * static_cast<std::uint64_t>(set->members.front()->result.spec.index + 2);
+      const bool alone = s_.interleave == Interleave::none;
+      RoundRobin rr{{set}, s_.seed ^ (0x9E37u * static_cast<std::uint64_t>(group + 2)), alone ? next_round_ : 0, index,
+                    s_.min_rounds};
+      if (alone) rr.seed ^= 0xA24BAED4963EE407ull * static_cast<std::uint64_t>(set->members.front()->result.spec.index + 2);
       int next = 0;
       measure(rr, s_, watch_rounds_, hooks_, totals_, set_done, next);
+      if (alone) next_round_ = next;
     }
   }
 

@@ -160,21 +160,28 @@ Fit fit(const std::vector<Blocks>& blocks, std::size_t n_rounds, bool shared = t
   return f;
 }
 
-// exp of the median of v, with its bootstrap interval: rounds resampled, within launches when
-// there are several (the launch's own level is variation a rerun would see).
+// exp of the median of v, with the interval a rerun's value falls in: the rounds resampled
+// (launches first, then their rounds, where there are several: a launch's own level is
+// variation a rerun sees), and the rerun's own resampling error added to this run's, as the
+// difference of two independent replicates (so about sqrt(2) times a confidence interval's
+// half-width: a rerun is as uncertain as this run).
 void medianWithInterval(const std::vector<double>& v, const std::vector<int>& rep, std::uint64_t seed, double& mid,
                         double& low, double& high) {
-  mid = std::exp(median(v));
+  const double m = median(v);
+  mid = std::exp(m);
   std::map<int, std::vector<double>> by_rep;
   for (std::size_t i = 0; i < v.size(); ++i) by_rep[rep[i]].push_back(v[i]);
-  Interval ci;
-  if (by_rep.size() > 1) {
-    std::vector<std::span<const double>> clusters;
-    for (const auto& [k, x] : by_rep) clusters.emplace_back(x);
-    ci = clusteredMedianCi(clusters, 0.95, kRelativeResamples, seed);
-  } else {
-    ci = bootstrapMedianCi(v, 0.95, kRelativeResamples, seed);
+  std::vector<std::span<const double>> clusters;
+  for (const auto& [k, x] : by_rep) clusters.emplace_back(x);
+  if (clusters.size() == 1) {
+    // One launch: its rounds are the clusters (a block's value each), resampled as rounds.
+    clusters.clear();
+    for (const double& x : v) clusters.emplace_back(&x, 1);
   }
+  const std::vector<double> r = clusteredMedianReplicates(clusters, kRelativeResamples, seed);
+  std::vector<double> d(r.size());
+  for (std::size_t i = 0; i < r.size(); ++i) d[i] = m + (r[i] - r[(i + r.size() / 2) % r.size()]);
+  const Interval ci = percentileInterval(d, 0.95);
   low = std::exp(ci.low);
   high = std::exp(ci.high);
 }

@@ -34,8 +34,10 @@ RoundFit fitRounds(const std::vector<ConfigResult>& results);
 // Fills rel_cost, rel_ci_low and rel_ci_high of every measured result with rounds: per round,
 // its block over the round's geometric mean of all configs (fitRounds: exactly that where every
 // config drew in every round), or with `reference` (an index into results, -1 for none) over the
-// reference's block of the same round; the median over the rounds, its 95% interval a seeded
-// bootstrap of rounds (launches first, then their rounds, with repetitions). Returns the fit's
+// reference's block of the same round; the median over the rounds, and its 95% rerun interval:
+// where a rerun's value falls, from a seeded bootstrap of rounds (launches first, then their
+// rounds, with repetitions), the difference of two independent resamples, since a rerun carries
+// its own error beside this run's. Returns the fit's
 // rounds (the speed index); leaves results without rounds alone (rel_cost 0).
 // `shared_rounds` false: the configs were measured apart (--interleave group or none, separate
 // launches), so a round number names no moment they share: each config's blocks are divided by

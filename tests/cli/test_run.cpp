@@ -336,8 +336,9 @@ TEST_F(Run, CountStepsFillsTheStepColumnsOfMarchesAndFitsTheSweeps) {
 TEST_F(Run, SigintMidRunLeavesEveryFileValid) {
   const std::string suite =
       write("long.suite", "relief:steps=64,8:form=uniform|const|unrolled:view=15|30|45|60|75\n");
+  // Group by group, so that groups finish one after another (run-wide: test_interleave.cpp).
   const int pid = spawnTexbench({"run", "--suite", suite, "--out", path("out"), "--size", "96x96", "--min-time",
-                                 "0.3", "--max-time", "0.5", "--quiet"});
+                                 "0.3", "--max-time", "0.5", "--quiet", "--interleave", "group"});
   // Wait for the first finished group, then interrupt.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (std::chrono::steady_clock::now() < deadline && readCsv(path("out/results.csv")).size() < 2)

@@ -115,7 +115,7 @@ TEST(RelativeCost, AgainstAReferenceItIsTheBlockOverTheReferencesBlockOfTheSameR
   EXPECT_NEAR(rs[2].rel_cost, 3.0, 0.03);
   // By hand for one round: the median block ratio is what rel_cost is made of.
   const std::vector<double> r = pairedBlockRatios(rs[0].cpu_ms, rs[0].round, rs[1].cpu_ms, rs[1].round);
-  EXPECT_NEAR(median(r), rs[1].rel_cost, 1e-12);
+  EXPECT_NEAR(median(r), rs[1].rel_cost, 1e-9);  // through log and exp
 }
 
 TEST(RelativeCost, RoundsNotSharedDivideByTheLevelsWithoutASpeedIndex) {
@@ -163,8 +163,11 @@ TEST(NestedMedianCi, RoundsThatMoveTogetherWidenTheMediansInterval) {
   const Interval frames = bootstrapMedianCi(split.values, 0.95, 2000, 1);
   const Interval rounds = nestedMedianCi(roundBlocks(split), 0.95, 2000, 1);
   EXPECT_GT((rounds.high - rounds.low) / (frames.high - frames.low), 2.0);
-  EXPECT_LE(rounds.low, 10.0);
-  EXPECT_GE(rounds.high, 10.0);
+  EXPECT_LE(rounds.low, r.median_ms);
+  EXPECT_GE(rounds.high, r.median_ms);
+  // And it holds what the blocks scatter by: 30 blocks within +-5% put their median within a
+  // few percent of 10, which the frames' interval (+-0.1% around the sample) need not hold.
+  EXPECT_GT(rounds.high - rounds.low, 0.01 * 10.0);
   // summarise reports the round-level one.
   EXPECT_DOUBLE_EQ(r.ci_low_ms, rounds.low);
   EXPECT_DOUBLE_EQ(r.ci_high_ms, rounds.high);
