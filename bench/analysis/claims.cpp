@@ -68,7 +68,11 @@ struct Pooled {
   }
 };
 
+// a's cost over b's: their relative costs where the run has them (the same rounds: what the
+// machine did at each moment divides out), else their medians, measured apart.
 Estimate ratio(const ConfigResult& a, const ConfigResult& b) {
+  if (a.rel_cost > 0 && b.rel_cost > 0)
+    return ratioOfMedians(a.rel_cost, a.rel_ci_low, a.rel_ci_high, b.rel_cost, b.rel_ci_low, b.rel_ci_high, kLevel);
   return ratioOfMedians(a.median_ms, a.ci_low_ms, a.ci_high_ms, b.median_ms, b.ci_low_ms, b.ci_high_ms,
                         kLevel);
 }

@@ -312,6 +312,7 @@ std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) 
   // A launch is one of several pairs whose scatter is the interval: a short one each suffices
   // (docs/gate.md, "What it costs").
   a->run.min_time = 0.1;
+  a->run.in_ab = true;
   a->run.max_time = 0.2;
   addMeasurementOptions(*cmd, a->run);
   cmd->add_option("--base-exe", a->base_exe,

@@ -245,8 +245,13 @@ RunSettings runSettings(const RunOptions& o) {
   s.fidelity = o.fidelity;
   s.count_steps = o.count_steps;
   s.remeasure_disturbed = !o.keep_disturbed;
-  s.interleave = o.interleave.empty() ? (o.worker_turns.empty() ? Interleave::run : Interleave::group)
-                                      : parseInterleave(o.interleave);
+  // ab's pairs of launches are paired unit by unit (core/turns.hpp): its launches, and the
+  // children that take turns, interleave by group.
+  const bool in_turns = o.in_ab || !o.worker_turns.empty();
+  s.interleave = o.interleave.empty() ? (in_turns ? Interleave::group : Interleave::run) : parseInterleave(o.interleave);
+  if (o.in_ab && s.interleave == Interleave::run)
+    throw UsageError("--interleave run is texbench run's: ab's launches take turns unit by unit; use group (its "
+                     "default) or none");
   if (!o.memory_budget.empty()) s.memory_budget_bytes = parseBytes("--memory-budget", o.memory_budget);
   if (!o.lp_threads.empty()) {
     const double t = parseNumber("--lp-threads", o.lp_threads);

@@ -52,6 +52,7 @@ struct RunOptions {
   // "" is the default: run for `texbench run`, group for a child of ab (its pairs of launches
   // are paired unit by unit), so that a base executable that predates the flag is never given it.
   std::string interleave;
+  bool in_ab = false;  // the options of texbench ab or one of its sides (not a flag)
   std::string memory_budget;  // "" is 2 GiB
   std::string reference;      // a config of the run: rel_cost against it rather than the run's mean
   std::string lp_threads;  // "" leaves LP_NUM_THREADS as the environment has it

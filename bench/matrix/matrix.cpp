@@ -92,6 +92,9 @@ MatrixCell cellOf(const ConfigResult& r) {
   c.median_ms = r.median_ms;
   c.ci_low_ms = r.ci_low_ms;
   c.ci_high_ms = r.ci_high_ms;
+  c.rel_cost = r.rel_cost;
+  c.rel_ci_low = r.rel_ci_low;
+  c.rel_ci_high = r.rel_ci_high;
   return c;
 }
 
@@ -123,8 +126,13 @@ void fillRelative(Matrix& m, double level) {
     for (MatrixRow& row : m.rows) {
       MatrixCell& c = row.cells[k];
       if (!c.ok()) continue;
-      c.relative = ratioOfMedians(c.median_ms, c.ci_low_ms, c.ci_high_ms, r.median_ms, r.ci_low_ms,
-                                  r.ci_high_ms, level);
+      // Relative costs of one run share its rounds: their ratio has the machine's moments
+      // divided out, which two medians measured apart do not.
+      c.relative = c.rel_cost > 0 && r.rel_cost > 0
+                       ? ratioOfMedians(c.rel_cost, c.rel_ci_low, c.rel_ci_high, r.rel_cost, r.rel_ci_low,
+                                        r.rel_ci_high, level)
+                       : ratioOfMedians(c.median_ms, c.ci_low_ms, c.ci_high_ms, r.median_ms, r.ci_low_ms,
+                                        r.ci_high_ms, level);
     }
     m.rows[ref].cells[k].relative = {true, 1, 1, 1};
   }

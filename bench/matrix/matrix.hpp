@@ -34,7 +34,10 @@ struct MatrixRenderer {
 struct MatrixCell {
   std::string status;  // the run's status: ok, failed, skipped
   double median_ms = 0, ci_low_ms = 0, ci_high_ms = 0;
-  Estimate relative;   // median over the reference config's median, same run
+  double rel_cost = 0, rel_ci_low = 0, rel_ci_high = 0;  // the run's own (0 in runs without one)
+  // Over the reference config, same run: its rel_cost over the reference's where the run has
+  // them (measured in the same rounds: the machine's moments cancel), else median over median.
+  Estimate relative;
   Estimate ratio;      // loop-form ratio to the first member of its paired group (the run's own)
   int rank = 0;        // 1 = cheapest among this renderer's ranked configs; 0 = not ranked
   bool ok() const { return status == "ok" && median_ms > 0; }

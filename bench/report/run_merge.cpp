@@ -65,6 +65,14 @@ RunData mergeRuns(const std::vector<RunData>& runs, bool allow_partial) {
   out.meta["merged_from"] = nlohmann::ordered_json::array();
   // The merged run is a run of its own to a history (its shards' ids are not its id).
   out.meta["run_id"] = newRunId();
+  // Shards were measured apart: their rounds share no moment (each numbers its own from 0), so
+  // the merged run's relative costs come from the configs' levels (RunWriter::finish), and the
+  // first shard's speed is not the merged run's.
+  if (out.meta.contains("interleave") && out.meta["interleave"].is_object()) {
+    out.meta["interleave"]["rounds_shared"] = false;
+    out.meta["interleave"]["chunks"] = nlohmann::ordered_json::array();
+  }
+  out.meta.erase("speed");
   std::set<std::string> names;
   bool complete = true;
   double wall = 0;

@@ -102,6 +102,13 @@ ConfigResult resultOf(const Row& row) {
   r.rel_cost = row.number("rel_cost");
   r.rel_ci_low = row.number("rel_ci_low");
   r.rel_ci_high = row.number("rel_ci_high");
+  // Empty, or a positive cost inside its positive interval: claims and the matrix divide by it.
+  const bool empty = row.text("rel_cost").empty() && row.text("rel_ci_low").empty() && row.text("rel_ci_high").empty();
+  if (!empty && !(r.rel_cost > 0 && std::isfinite(r.rel_cost) && r.rel_ci_low > 0 && r.rel_ci_low <= r.rel_cost &&
+                  r.rel_cost <= r.rel_ci_high && std::isfinite(r.rel_ci_high)))
+    throw UsageError("config '" + r.spec.name + "' has rel_cost '" + row.text("rel_cost") + "' with interval [" +
+                     row.text("rel_ci_low") + ", " + row.text("rel_ci_high") +
+                     "]: a relative cost is a positive number inside its interval, or empty");
   return r;
 }
 

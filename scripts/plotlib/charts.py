@@ -90,8 +90,8 @@ def technique_rel_costs(run):
     leaves where it was; the median ms beside it for scale."""
     chosen = sorted(default_config(run.ok_rows()).values(), key=lambda r: r["rel_cost"])
     spread = (run.meta.get("speed") or {}).get("spread")
-    moved = f"; the machine's speed moved {100 * spread:.1f}% over the run" if isinstance(spread, (int, float)) else ""
-    fig, ax = figure("Cost per technique relative to the run's configs (its plainest config)" + moved, run.describe())
+    moved = f" (speed moved {100 * spread:.1f}% over the run)" if isinstance(spread, (int, float)) else ""
+    fig, ax = figure("Relative cost per technique, its plainest config" + moved, run.describe())
     ax = ax[0][0]
     names = [r["technique"] for r in chosen]
     ax.barh(names, [r["rel_cost"] for r in chosen],
@@ -101,7 +101,7 @@ def technique_rel_costs(run):
         end = max(r["rel_ci_high"] or r["rel_cost"], r["rel_cost"])
         ax.text(end, i, f"  {r['rel_cost']:.3g}  ({r['median_ms']:.2f} ms)  {config_fields(r['name'])}",
                 va="center", fontsize=7)
-    ax.set_xlabel("rel_cost: block over its round's geometric mean of all configs, median over rounds, 95% CI by rounds")
+    ax.set_xlabel("rel_cost: block over its round's geometric mean, median over rounds (95% rerun interval)")
     ax.set_ylabel("technique")
     ax.set_xlim(0, max(r["rel_ci_high"] or r["rel_cost"] for r in chosen) * 1.6)
     ax.invert_yaxis()

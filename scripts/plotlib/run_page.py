@@ -182,14 +182,21 @@ def technique_costs(run):
     # Against per-pixel Phong, the thesis's baseline, where the run has it (null, the empty
     # frame, is cheaper but no technique); else against the cheapest.
     reference = next((r for r in chosen if r["technique"] == "phong"), chosen[0])
-    cheapest = reference["median_ms"]
-    out = ['<table><thead><tr><th>technique</th><th>median ms [95% CI]</th>'
-           f'<th>x {esc(reference["technique"])}</th><th>its config</th></tr></thead><tbody>']
+    # Against the reference by relative cost where the run has it (the same rounds: the
+    # machine's moments divide out), else by the medians, measured apart.
+    rel = run.has_rel_cost()
+    key = "rel_cost" if rel else "median_ms"
+    cheapest = reference[key]
+    spread = (run.meta.get("speed") or {}).get("spread")
+    label = "median ms [95% CI]" + (f" (the machine's speed moved {100 * spread:.1f}% over the run)"
+                                    if isinstance(spread, (int, float)) else "")
+    out = [f'<table><thead><tr><th>technique</th><th>{esc(label)}</th>'
+           f'<th>x {esc(reference["technique"])}{" (rel_cost)" if rel else ""}</th><th>its config</th></tr></thead><tbody>']
     for r in chosen:
         warn = "".join(warn_mark(f) for f in flags(r) if f in FLAG_TEXT)
         out.append(f'<tr><td>{esc(r["technique"])}</td>'
                    f'<td class="num">{interval(r["median_ms"], r["ci_low_ms"], r["ci_high_ms"])}{warn}</td>'
-                   f'<td class="num">{r["median_ms"] / cheapest:.2f}</td><td>{link(r, charts.short(r["name"], 48))}</td>'
+                   f'<td class="num">{r[key] / cheapest:.2f}</td><td>{link(r, charts.short(r["name"], 48))}</td>'
                    f'</tr>')
     out.append("</tbody></table>")
     return "".join(out)

@@ -343,8 +343,8 @@ TEST_F(Compare, NothingJudgedIsExitThreeNotAPass) {
   // nothing; a gate that read exit 0 there would pass on no evidence.
   for (const std::string side : {"base", "current"}) {
     const CommandResult r = runTexbench({"run", "--suite", "quick", "--filter", "^tess-displacement:", "--backend",
-                                         "osmesa", "--driver", "softpipe", "--size", "16x16", "--quiet", "--out",
-                                         path(side)});
+                                         "osmesa", "--driver", "softpipe", "--size", "16x16", "--quiet", "--cpus",
+                                         "all", "--out", path(side)});  // placed alike, whatever else runs
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   const CommandResult r = compare({path("base"), path("current")});

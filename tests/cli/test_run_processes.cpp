@@ -67,8 +67,20 @@ TEST_F(Processes, RepetitionsRunInFreshProcessesAndStayApart) {
   const auto meta = readJson(path("out/meta.json"));
   EXPECT_EQ(meta["repetitions"], 2);
   EXPECT_EQ(meta["isolate"], true);
-  EXPECT_EQ(meta["totals"]["launches"], 4) << "two units, two repetitions each";
+  // Run-wide, each repetition is one launch measuring every config in its rounds.
+  EXPECT_EQ(meta["totals"]["launches"], 2) << "two repetitions of the whole selection";
+  EXPECT_EQ(meta["interleave"]["rounds_shared"], true);
   EXPECT_FALSE(std::filesystem::exists(path("out/.launches"))) << "scratch removed";
+  for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_NE(rows[i][col(rows[0], "rel_cost")], "");
+  // Group by group, a launch a unit and repetition.
+  const CommandResult g = runTexbench(
+      with({"run", "--suite", suite, "--out", path("group"), "--repetitions", "2", "--interleave", "group"}, kProcessFast),
+      {}, 180);
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  const auto gmeta = readJson(path("group/meta.json"));
+  EXPECT_EQ(gmeta["totals"]["launches"], 4) << "two units, two repetitions each";
+  EXPECT_EQ(gmeta["interleave"]["rounds_shared"], false);
+  EXPECT_EQ(readCsv(path("group/results.csv"))[3][col(rows[0], "ratio")].empty(), false);
 }
 
 // The settings a child measures with are its parent's, every one of them: a flag that did not
