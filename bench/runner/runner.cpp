@@ -272,6 +272,7 @@ struct RoundRobin {
   int warm_rounds = 0;  // untimed rounds before the first kept one
   double block_ms = 0;  // with warm rounds: each member's block set again to last this long
   int block_frames = 1;
+  int max_rounds = 0;   // > 0: a set may stop after this many kept rounds whatever its time
 };
 
 // A member's frames handed to its result once it has stopped sampling: the timed ones (warm-up
@@ -337,11 +338,10 @@ void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunH
     if (active.empty()) break;
     if (hooks.log && rr.together)
       hooks.log->rounds.push_back({round, rr.chunk, static_cast<int>(active.size()), secondsSince(start)});
-    // Fisher-Yates with the seeded generator: a fresh order every round (the same on both sides
-    // of texbench ab, which share the seed, so their turns line up block for block).
-    // Each round shuffles the last round's order (as a group's rounds always have, so that a
-    // base executable from before the run-wide rounds draws in the same order); a set that
-    // stopped starts it afresh from the members still sampling.
+    // A fresh seeded order every round (the same on both sides of texbench ab, which share the
+    // seed, so their turns line up block for block): the last round's order shuffled again, as
+    // a group's rounds always were, so a base executable from before the run-wide rounds draws
+    // in the same order; a set that stopped starts it afresh from the members still sampling.
     if (order.size() != active.size()) order = active;
     shuffleRound(std::span<Member*>(order), rng);
     std::map<const Member*, double> block_s;
@@ -378,7 +378,9 @@ void measure(RoundRobin& rr, const RunSettings& s, bool watch_rounds, const RunH
       const double n = static_cast<double>(set->members.size());
       // One set alone keeps the loop's time (overhead included) as before the run-wide rounds.
       const double t = rr.sets.size() == 1 ? elapsed : set->sampled_s;
-      bool stop = t >= s.max_time_s * n;
+      // Together, --max-time is also a number of rounds (at blocks of block_ms): a block set
+      // short by a slow warm frame would otherwise hold every set for rounds on end.
+      bool stop = t >= s.max_time_s * n || (rr.max_rounds > 0 && kept >= rr.max_rounds);
       if (!stop && due && t >= s.min_time_s * n) {
         checked = true;
         stop = precise(set->members, s.target_ci);
@@ -728,6 +730,7 @@ class RunMeasurer {
       RoundRobin rr{sets, s_.seed ^ (0x5851F42D4C957F2Dull * static_cast<std::uint64_t>(index + 1)), next_round_,
                     index, std::max(s_.min_rounds, s_.min_rounds_run), true, progress, s_.warm_rounds_run,
                     s_.block_ms > 0 ? s_.block_ms : s_.block_ms_run, s_.block_ms > 0 ? s_.block_frames : s_.block_frames_run};
+      rr.max_rounds = std::max(rr.least_rounds, static_cast<int>(std::ceil(s_.max_time_s * 1000 / rr.block_ms)));
       measure(rr, s_, watch_rounds_, hooks_, totals_, set_done, next_round_);
       return;
     }

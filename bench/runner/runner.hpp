@@ -55,11 +55,13 @@ struct RunSettings {
   std::uint64_t memory_budget_bytes = std::uint64_t{2} << 30;
   // Blocks of an interleaved run: as many frames (1..block_frames_run) as last about
   // block_ms_run, so that every config gets about the same time in every round.
-  // The cap is high so that a cheap config's block (null draws in 0.17 ms) is still ~20 ms of
+  // The cap is high so that a cheap config's block (null draws in 0.17 ms) is still ~50 ms of
   // warm frames: its first frames after another config's block pay for the switch, and a short
   // block's median would carry that neighbour.
   int block_frames_run = 256;
-  double block_ms_run = 20;
+  // 50 ms: a cheap config reaches --min-time's 0.5 s in 10 rounds, and --max-time's 0.8 s run-wide
+  // in 16, which bounds the run: every config draws in every round.
+  double block_ms_run = 50;
   int min_rounds_run = 10;  // a config in a run-wide round-robin stops after this many rounds at least
   int warm_rounds_run = 2;  // untimed rounds of the run-wide round-robin before the first kept one
   bool save_images = false;

@@ -66,20 +66,6 @@ std::vector<Blocks> collectBlocks(const std::vector<ConfigResult>& results, std:
   return out;
 }
 
-// The median of values weighted by their weights (the lower of two middle values where the
-// halves balance exactly).
-double weightedMedian(std::vector<std::pair<double, double>> v) {
-  std::sort(v.begin(), v.end());
-  double total = 0;
-  for (const auto& [x, w] : v) total += w;
-  double seen = 0;
-  for (const auto& [x, w] : v) {
-    seen += w;
-    if (seen >= total / 2) return x;
-  }
-  return v.empty() ? 0.0 : v.back().first;
-}
-
 // The p-th percentile (0..100) of values weighted by their weights: the smallest value whose
 // cumulative weight reaches p% of the total.
 double weightedPercentile(std::vector<std::pair<double, double>> v, double p) {
@@ -93,6 +79,9 @@ double weightedPercentile(std::vector<std::pair<double, double>> v, double p) {
   }
   return v.empty() ? 0.0 : v.back().first;
 }
+
+// The median of values weighted by their weights.
+double weightedMedian(std::vector<std::pair<double, double>> v) { return weightedPercentile(std::move(v), 50); }
 
 // Rounds joined by the configs they share: each group is levelled on its own median round.
 std::vector<std::size_t> connectedRounds(const std::vector<Blocks>& blocks, std::size_t n) {

@@ -61,49 +61,35 @@ def default_config(rows):
 
 
 def technique_times(run):
+    """Each technique at its plainest config, sorted by cost: its rel_cost (each block over its
+    round's geometric mean: a machine that changed speed during the run leaves it where it was)
+    where the run has relative costs, with the median ms beside it for scale; else the median
+    frame time."""
     rows = run.ok_rows()
     if not rows:
         return None
-    if run.has_rel_cost():
-        return technique_rel_costs(run)
-    chosen = sorted(default_config(rows).values(), key=lambda r: r["median_ms"])
-    fig, ax = figure("Median frame time per technique (its plainest config in this run)", run.describe())
+    rel = run.has_rel_cost()
+    key, low, high = ("rel_cost", "rel_ci_low", "rel_ci_high") if rel else ("median_ms", "ci_low_ms", "ci_high_ms")
+    chosen = sorted(default_config(rows).values(), key=lambda r: r[key])
+    spread = (run.meta.get("speed") or {}).get("spread")
+    moved = f" (speed moved {100 * spread:.1f}% over the run)" if rel and isinstance(spread, (int, float)) else ""
+    title = ("Relative cost per technique, its plainest config" + moved if rel else
+             "Median frame time per technique (its plainest config in this run)")
+    fig, ax = figure(title, run.describe())
     ax = ax[0][0]
     names = [r["technique"] for r in chosen]
-    ax.barh(names, [r["median_ms"] for r in chosen], xerr=error_bars(chosen), color="#4878a8",
+    ax.barh(names, [r[key] for r in chosen], xerr=error_bars(chosen, key, low, high), color="#4878a8",
             ecolor="black", capsize=3)
     # The label starts past the whisker's end, so the interval never runs through it, and says
     # which config the bar is (its fields beyond the technique).
     for i, r in enumerate(chosen):
-        end = max(r["ci_high_ms"] or r["median_ms"], r["median_ms"])
-        ax.text(end, i, f"  {r['median_ms']:.2f} ms  {config_fields(r['name'])}", va="center", fontsize=7)
-    ax.set_xlabel("median frame time (ms), 95% CI")
+        end = max(r[high] or r[key], r[key])
+        figure_text = f"{r['rel_cost']:.3g}  ({r['median_ms']:.2f} ms)" if rel else f"{r['median_ms']:.2f} ms"
+        ax.text(end, i, f"  {figure_text}  {config_fields(r['name'])}", va="center", fontsize=7)
+    ax.set_xlabel("rel_cost: block over its round's geometric mean, median over rounds (95% rerun interval)" if rel
+                  else "median frame time (ms), 95% CI")
     ax.set_ylabel("technique")
-    ax.set_xlim(0, max(r["ci_high_ms"] or r["median_ms"] for r in chosen) * 1.6)
-    ax.invert_yaxis()
-    return finish(fig), [r["name"] for r in chosen]
-
-
-def technique_rel_costs(run):
-    """What each technique costs against the others, from the run's shared rounds: rel_cost (each
-    block over its round's geometric mean), which a machine that changed speed during the run
-    leaves where it was; the median ms beside it for scale."""
-    chosen = sorted(default_config(run.ok_rows()).values(), key=lambda r: r["rel_cost"])
-    spread = (run.meta.get("speed") or {}).get("spread")
-    moved = f" (speed moved {100 * spread:.1f}% over the run)" if isinstance(spread, (int, float)) else ""
-    fig, ax = figure("Relative cost per technique, its plainest config" + moved, run.describe())
-    ax = ax[0][0]
-    names = [r["technique"] for r in chosen]
-    ax.barh(names, [r["rel_cost"] for r in chosen],
-            xerr=error_bars(chosen, "rel_cost", "rel_ci_low", "rel_ci_high"), color="#4878a8", ecolor="black",
-            capsize=3)
-    for i, r in enumerate(chosen):
-        end = max(r["rel_ci_high"] or r["rel_cost"], r["rel_cost"])
-        ax.text(end, i, f"  {r['rel_cost']:.3g}  ({r['median_ms']:.2f} ms)  {config_fields(r['name'])}",
-                va="center", fontsize=7)
-    ax.set_xlabel("rel_cost: block over its round's geometric mean, median over rounds (95% rerun interval)")
-    ax.set_ylabel("technique")
-    ax.set_xlim(0, max(r["rel_ci_high"] or r["rel_cost"] for r in chosen) * 1.6)
+    ax.set_xlim(0, max(r[high] or r[key] for r in chosen) * 1.6)
     ax.invert_yaxis()
     return finish(fig), [r["name"] for r in chosen]
 

@@ -158,8 +158,14 @@ std::vector<std::string> with(std::vector<std::string> args, const std::vector<s
   return args;
 }
 
-SpinningCore::SpinningCore() : pid_(fork()) {
+SpinningCore::SpinningCore(int cpu) : pid_(fork()) {
   if (pid_ == 0) {
+    if (cpu >= 0) {
+      cpu_set_t set;
+      CPU_ZERO(&set);
+      CPU_SET(cpu, &set);
+      sched_setaffinity(0, sizeof set, &set);
+    }
     volatile unsigned spins = 0;
     while (true) spins = spins + 1;
   }

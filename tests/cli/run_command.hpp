@@ -57,11 +57,11 @@ std::size_t col(const std::vector<std::string>& header, const std::string& name)
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more);
 
 // A child process that spins on one core for as long as it lives: the busy neighbour of the
-// load and placement tests. Killed and reaped when it goes out of scope; `started()` is false
-// where fork failed.
+// load and placement tests; on CPU `cpu` alone where given. Killed and reaped when it goes out
+// of scope; `started()` is false where fork failed.
 class SpinningCore {
  public:
-  SpinningCore();
+  explicit SpinningCore(int cpu = -1);
   ~SpinningCore();
   SpinningCore(const SpinningCore&) = delete;
   SpinningCore& operator=(const SpinningCore&) = delete;

@@ -239,19 +239,10 @@ TEST_F(Interleave, AMachineThatSlowsHalfwayMovesTheSpeedIndexAndNotTheRelativeCo
                                  path("out")});
   ASSERT_GT(pid, 0);
   std::this_thread::sleep_for(std::chrono::seconds(10));
-  const pid_t spinner = fork();
-  ASSERT_GE(spinner, 0);
-  if (spinner == 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(0, &set);
-    sched_setaffinity(0, sizeof set, &set);
-    volatile unsigned x = 0;
-    for (;;) x = x + 1;
-  }
+  SpinningCore spinner(0);
+  ASSERT_TRUE(spinner.started());
   const int status = waitTexbench(pid, 300);
-  kill(spinner, SIGKILL);
-  waitpid(spinner, nullptr, 0);
+  spinner.stop();
   ASSERT_EQ(status, 0);
   // The speed index shows the step: two levels, the later at least 1.4 times the earlier.
   const auto rr = readCsv(path("out/rounds.csv"));

@@ -360,22 +360,13 @@ TEST_F(Run, RoundsTakenByAnotherProcessAreMeasuredAgainAndNoConfigIsLeftWithoutF
   // process spinning on the run's own CPU takes part of nearly every round; with a --max-time
   // shorter than a round, the run once ended a config with no frame kept (a clean-clone
   // scripts/test: 119 points of 120, a results.json entry without its timing source).
-  const pid_t spinner = fork();
-  ASSERT_GE(spinner, 0);
-  if (spinner == 0) {
-    cpu_set_t set;
-    CPU_ZERO(&set);
-    CPU_SET(0, &set);
-    sched_setaffinity(0, sizeof set, &set);
-    volatile unsigned x = 0;
-    for (;;) x = x + 1;
-  }
+  SpinningCore spinner(0);
+  ASSERT_TRUE(spinner.started());
   const CommandResult r = runTexbench({"run", "--suite", "quick", "--filter", "^(phong|relief):", "--size", "32x32",
                                        "--min-time", "0", "--max-time", "0.001", "--cpus", "0", "--lp-threads", "0",
                                        "--quiet", "--out", path("run")},
                                       {}, 180);
-  kill(spinner, SIGKILL);
-  waitpid(spinner, nullptr, 0);
+  spinner.stop();
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = readCsv(path("run/results.csv"));
   ASSERT_GE(rows.size(), 5u);

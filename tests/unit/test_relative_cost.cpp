@@ -86,6 +86,26 @@ TEST(RelativeCost, AMachineThatSlowsHalfwayLeavesRelativeCostsWhereTheyWere) {
   EXPECT_GT(sum.spread, kSpeedMovedWarning);
 }
 
+TEST(RelativeCost, TheSpeedIndexIsCentredOnTheBlocksNotOnManyShortRounds) {
+  // Six configs share rounds 0..19; then one of them draws alone for 100 more rounds, 30%
+  // faster (no neighbour to evict its caches). A plain median of rounds would centre the index
+  // on those 100 short rounds and call the shared ones 1.3x slow; weighted by the configs in
+  // each round, the shared rounds are the run's usual speed.
+  const std::vector<double> speed(120, 1.0);
+  std::vector<ConfigResult> rs;
+  ConfigResult first = drawn("c0", 1.0, 0, 20, speed, 50);
+  const ConfigResult alone = drawn("c0", 0.7, 20, 120, speed, 51);
+  first.cpu_ms.insert(first.cpu_ms.end(), alone.cpu_ms.begin(), alone.cpu_ms.end());
+  first.round.insert(first.round.end(), alone.round.begin(), alone.round.end());
+  summarise(first, 1);
+  rs.push_back(first);
+  for (int i = 1; i < 6; ++i) rs.push_back(drawn("c" + std::to_string(i), 2.0, 0, 20, speed, 60 + i));
+  const std::vector<RoundSpeed> index = relativeCosts(rs, -1, 1);
+  ASSERT_EQ(index.size(), 120u);
+  for (const RoundSpeed& r : index)
+    if (r.round < 20) EXPECT_NEAR(r.speed_index, 1.0, 0.02) << r.round;
+}
+
 TEST(RelativeCost, AConfigThatStoppedEarlyIsLevelledByTheRoundsItDrewIn) {
   // c0 stopped sampling after round 10, while the machine was still fast; the others drew on
   // through the slow half. Medians alone put c0 15% too cheap against them; the fit does not.
