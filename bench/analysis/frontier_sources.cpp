@@ -63,8 +63,9 @@ std::string unpriced(const ConfigResult& r) {
 
 }  // namespace
 
-FrontierInputs runSource(const RunData& run, const std::string& label) {
+FrontierInputs runSource(const RunData& run, const std::string& label, RunCost cost) {
   FrontierInputs in;
+  const bool rel = cost == RunCost::rel_cost;
   for (const ConfigResult& r : run.results) {
     if (const std::string why = unpriced(r); !why.empty()) {
       in.left_out.push_back({label, r.spec.name, why});
@@ -74,12 +75,16 @@ FrontierInputs runSource(const RunData& run, const std::string& label) {
       in.left_out.push_back({label, r.spec.name, "no frame time"});
       continue;
     }
+    if (rel && !(r.rel_cost > 0)) {
+      in.left_out.push_back({label, r.spec.name, "no rel_cost (a run written before relative costs)"});
+      continue;
+    }
     FrontierPoint p = pointOf(r);
     p.source = label;
-    p.cost_unit = "ms/frame";
-    p.cost = r.median_ms;
-    p.cost_low = r.ci_low_ms;
-    p.cost_high = r.ci_high_ms;
+    p.cost_unit = rel ? "x run mean" : "ms/frame";
+    p.cost = rel ? r.rel_cost : r.median_ms;
+    p.cost_low = rel ? r.rel_ci_low : r.ci_low_ms;
+    p.cost_high = rel ? r.rel_ci_high : r.ci_high_ms;
     in.points.push_back(std::move(p));
   }
   return in;

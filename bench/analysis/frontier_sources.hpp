@@ -18,10 +18,16 @@ struct FrontierInputs {
   std::vector<FrontierLeftOut> left_out;
 };
 
-// Every config of the run with a PSNR at its median frame time ("ms/frame"), under `label`
-// (the run's renderer). Configs without fidelity (no height field, a mesh fidelity does not
-// measure, failed or skipped) are left out, each with its reason.
-FrontierInputs runSource(const RunData& run, const std::string& label);
+// What prices the run's renderer: its median frame time ("ms/frame"), or its relative cost
+// ("rel_cost": the block over its round's geometric mean, measured in the same rounds, so that
+// what the machine did between configs divides out; docs/timing.md, "Relative cost").
+enum class RunCost { median_ms, rel_cost };
+
+// Every config of the run with a PSNR at its median frame time ("ms/frame") or its relative
+// cost ("x run mean"), under `label` (the run's renderer). Configs without fidelity (no height
+// field, a mesh fidelity does not measure, failed or skipped), or without the figure asked, are
+// left out, each with its reason.
+FrontierInputs runSource(const RunData& run, const std::string& label, RunCost cost = RunCost::median_ms);
 
 // Each target of the compile dir (in `targets`' order) pricing the run's configs that have a
 // PSNR: per pixel, the fragment program's cost figure (vendor_cost.hpp) over its width, a ray

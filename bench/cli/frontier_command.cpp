@@ -28,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct FrontierOptions {
-  std::string run, compile, out, views, over_views = "worst", format = "text", filter;
+  std::string run, compile, out, views, over_views = "worst", format = "text", filter, run_cost = "ms";
   std::optional<double> min_psnr;
   bool plots = false;
   std::vector<std::string> argv;
@@ -56,13 +56,23 @@ void requireFrontierDir(const std::string& dir) {
 
 // The sources' points: the run's renderer, then each compile target. Refuses (exit 2) a run
 // without fidelity, a compile dir of another suite or without estimates, sources sharing nothing.
-FrontierInputs gather(const RunData& run, const std::string& compile_dir, nlohmann::ordered_json& meta) {
+RunCost parseRunCost(const std::string& text) {
+  if (text == "ms") return RunCost::median_ms;
+  if (text == "rel") return RunCost::rel_cost;
+  throw UsageError("--run-cost '" + text + "': use ms (median frame time) or rel (rel_cost)");
+}
+
+FrontierInputs gather(const RunData& run, const std::string& compile_dir, RunCost cost, nlohmann::ordered_json& meta) {
   if (std::none_of(run.results.begin(), run.results.end(), [](const ConfigResult& r) { return r.has_fidelity; }))
     throw UsageError(run.dir + " has no PSNR: measure it with texbench run --fidelity (texbench run --suite frontier "
                      "--fidelity --count-steps)");
   const std::string label = renderersOf({run}).front().label;
-  FrontierInputs in = runSource(run, label);
-  meta["run"] = {{"dir", run.dir}, {"renderer", label}, {"suite", metaText(run.meta, "suite")}};
+  if (cost == RunCost::rel_cost &&
+      std::none_of(run.results.begin(), run.results.end(), [](const ConfigResult& r) { return r.rel_cost > 0; }))
+    throw UsageError(run.dir + " has no rel_cost (written before relative costs): measure it again, or use --run-cost ms");
+  FrontierInputs in = runSource(run, label, cost);
+  meta["run"] = {{"dir", run.dir}, {"renderer", label}, {"suite", metaText(run.meta, "suite")},
+                 {"cost", cost == RunCost::rel_cost ? "rel_cost" : "median_ms"}};
   if (compile_dir.empty()) return in;
   if (!isCompileRun(compile_dir))
     throw UsageError(compile_dir + " is not a compile dir (it has no compile.csv): give one texbench compile wrote");
@@ -111,12 +121,13 @@ int frontier(const FrontierOptions& o) {
     throw UsageError("--min-psnr " + formatNumber(*o.min_psnr, "%g") + " is not a PSNR in (0, 200) dB");
   const std::optional<Pattern> filter =
       o.filter.empty() ? std::nullopt : std::optional<Pattern>(Pattern("--filter", o.filter));  // refused before reading
+  const RunCost cost = parseRunCost(o.run_cost);
   const std::string out = o.out.empty() ? o.run + "/frontier" : o.out;
   RunData run = readRun(o.run, Samples::skipped);
   requireFinished(run);
   requireFrontierDir(out);
   nlohmann::ordered_json meta = {{"texbench_version", TEXBENCH_VERSION}, {"command", o.argv}};
-  FrontierInputs in = gather(run, o.compile, meta);
+  FrontierInputs in = gather(run, o.compile, cost, meta);
   if (!o.views.empty()) {
     const std::set<std::string> want = parseViews(o.views);
     std::set<std::string> have;
@@ -160,7 +171,7 @@ std::string writeRunFrontier(const std::string& run_dir) {
   try {
     RunData run = readRun(run_dir, Samples::skipped);
     nlohmann::ordered_json meta = {{"texbench_version", TEXBENCH_VERSION}, {"command", "texbench run --fidelity"}};
-    FrontierInputs in = gather(run, "", meta);
+    FrontierInputs in = gather(run, "", RunCost::median_ms, meta);
     meta["over_views"] = "worst";
     const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), OverViews::worst);
     const std::string out = run_dir + "/frontier";
@@ -193,6 +204,9 @@ std::function<int()> addFrontierCommand(CLI::App& app, std::vector<std::string> 
   cmd->add_option("--over-views", o->over_views,
                   "A config's PSNR over the views: worst (default: it must hold at grazing views too) or mean");
   cmd->add_option("--format", o->format, "text (default) or json (frontier.json's content) on stdout");
+  cmd->add_option("--run-cost", o->run_cost,
+                  "What prices the run's renderer: ms (median frame time, default) or rel (rel_cost: measured in "
+                  "the same rounds, the machine's moments divided out)");
   cmd->add_flag("--plots", o->plots, "Draw DIR/plots/ with scripts/plot (needs matplotlib)");
   return [cmd, o]() -> int {
     if (!cmd->parsed()) return -1;

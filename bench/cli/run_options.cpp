@@ -59,7 +59,7 @@ template <class Visit>
 void sideFlags(RunOptions& o, Visit& v) {
   v.option("--size", o.size, "Frame size WIDTHxHEIGHT (default 512x512)");
   v.option("--min-time", o.min_time, "Seconds each config is sampled at least (default 0.5; ab: 0.1 a launch)");
-  v.option("--max-time", o.max_time, "Seconds each config is sampled at most (default 3; ab: 0.2 a launch)");
+  v.option("--max-time", o.max_time, "Seconds each config is sampled at most (default 3; 0.8, and 16 rounds, run-wide; ab: 0.2 a launch)");
   v.option("--target-ci", o.target_ci,
            "Stop once the median's (and a group's ratios') 95% CI half-width is this fraction (0.01)");
   v.option("--gpu-queries", o.gpu_queries,
@@ -87,8 +87,8 @@ void selectionFlags(RunOptions& o, Visit& v) {
   v.option("--shard", o.shard, "I/N: only the I-th of N deterministic parts of the suite");
   // How rounds are kept: one method on both sides of ab, so no pair mixes two.
   v.option("--interleave", o.interleave,
-           "run (default for run): every config of the run measured in the same rounds; group: each paired "
-           "group alone (ab's launches); none: each config alone");
+           "run (run's default): every config of the run measured in the same rounds; group (ab's default): "
+           "each paired group alone; none: each config alone");
   v.option("--memory-budget", o.memory_budget,
            "Most GPU-side input one interleaved chunk holds prepared, e.g. 2GiB (default) or 512MiB; a run "
            "that needs more is interleaved in chunks that fit");

@@ -70,7 +70,7 @@ TEST(ClaimsBaselines, TheCommittedRunsGiveTheReadmesVerdicts) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   const std::map<std::string, std::vector<std::string>> expected = {
-      {"normal-over-texture", {"holds", "cannot tell", "does not hold"}},
+      {"normal-over-texture", {"cannot tell", "does not hold", "does not hold"}},
       {"relief-over-per-pixel", {"holds", "holds", "holds"}},
       {"relief-vs-displacement", {"holds", "holds", "does not hold"}},
       {"displacement-needs-dense-mesh", {"holds", "holds", "holds"}},

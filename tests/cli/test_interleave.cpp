@@ -283,3 +283,29 @@ TEST_F(Interleave, AMachineThatSlowsHalfwayMovesTheSpeedIndexAndNotTheRelativeCo
 }
 
 }  // namespace texbench::testing
+
+namespace texbench::testing {
+
+TEST_F(Interleave, TheFrontierPricesTheRunByItsRelativeCostsWhenAsked) {
+  const std::string suite = write("f.suite", "parallax:view=45\nrelief:steps=8,3:view=45\nsteep:steps=8:view=45\n");
+  const CommandResult r = runTexbench({"run", "--suite", suite, "--size", "48x48", "--min-time", "0.05", "--max-time",
+                                       "0.2", "--fidelity", "--quiet", "--out", path("run")},
+                                      {}, 120);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const CommandResult f = runTexbench({"frontier", path("run"), "--run-cost", "rel", "--out", path("fr")});
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  const auto rows = readCsv(path("fr/frontier.csv"));
+  ASSERT_GE(rows.size(), 4u);
+  const auto results = readCsv(path("run/results.csv"));
+  std::map<std::string, std::string> rel;
+  for (std::size_t i = 1; i < results.size(); ++i) rel[results[i][0]] = results[i][col(results[0], "rel_cost")];
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    EXPECT_EQ(rows[i][col(rows[0], "cost_unit")], "x run mean");
+    EXPECT_NEAR(num(rows[i][col(rows[0], "cost")]), num(rel.at(rows[i][col(rows[0], "name")])), 1e-5);
+  }
+  EXPECT_EQ(readJson(path("fr/frontier.json"))["meta"]["run"]["cost"], "rel_cost");
+  expectUsageError(runTexbench({"frontier", path("run"), "--run-cost", "seconds", "--out", path("fr2")}),
+                   "--run-cost 'seconds'");
+}
+
+}  // namespace texbench::testing
