@@ -175,6 +175,10 @@ add_test(NAME scripts.matrix
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_matrix.sh" "$<TARGET_FILE:texbench>")
 set_tests_properties(scripts.matrix PROPERTIES LABELS scripts TIMEOUT 300)
 
+# scripts/rerun-spread on hand-made runs (no texbench needed).
+add_test(NAME scripts.rerun_spread COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_rerun_spread.sh")
+set_tests_properties(scripts.rerun_spread PROPERTIES LABELS scripts TIMEOUT 60)
+
 add_test(NAME scripts.gate
          COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_gate.sh" "$<TARGET_FILE:texbench>")
 set_tests_properties(scripts.gate PROPERTIES LABELS scripts TIMEOUT 600 SKIP_RETURN_CODE 77)
