@@ -223,6 +223,12 @@ int abCommand(AbOptions& a) {
     meta["techniques"] = techniquesMeta(catalogs[k], configs);
     meta["gpu_queries"] = settings.gpu_queries;
     meta["executable"] = s.executable;
+    // A side's configs are measured a unit at a time across launches: its rounds name no moment
+    // the configs share, so its rel_cost comes from their levels (suite/relative_cost.hpp).
+    meta["interleave"] = {{"mode", interleaveName(settings.interleave)},
+                          {"rounds_shared", false},
+                          {"memory_budget_bytes", settings.memory_budget_bytes}};
+    if (!s.options.reference.empty()) meta["reference"] = s.options.reference;
     meta["ab"] = {{"pair_id", id},
                   {"side", s.name},
                   {"order", batched ? "each repetition one pair of launches measures every unit still short of "

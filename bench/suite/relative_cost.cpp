@@ -203,8 +203,11 @@ std::vector<RoundSpeed> relativeCosts(std::vector<ConfigResult>& results, int re
     if (rb.round.empty()) return rounds;  // the reference was not measured: nothing to divide by
     for (std::size_t i = 0; i < rb.round.size(); ++i) ref_log[rb.round[i]] = rb.log_ms[i];
   }
-  // Without a reference: the round's geometric mean of all configs' blocks, which in the fit is
-  // b(k) plus the mean level (exactly, where every config drew in round k).
+  // Without a reference: the round's level in the fit, b(k), plus the mean of the configs'
+  // levels, so that the run's relative costs have a geometric mean of 1. Where every config drew
+  // in round k this is the round's geometric mean of the blocks up to one constant for the whole
+  // run (the mean over configs of their medians of block / geometric mean, which the
+  // normalisation takes out: a sanitizer build's noisy ten rounds put it at 8%).
   double mean_a = 0;
   int n = 0;
   for (double a : f.a)

@@ -33,7 +33,8 @@ RoundFit fitRounds(const std::vector<ConfigResult>& results);
 
 // Fills rel_cost, rel_ci_low and rel_ci_high of every measured result with rounds: per round,
 // its block over the round's geometric mean of all configs (fitRounds: exactly that where every
-// config drew in every round), or with `reference` (an index into results, -1 for none) over the
+// config drew in every round, up to one constant for the run that makes the geometric mean of
+// all relative costs 1), or with `reference` (an index into results, -1 for none) over the
 // reference's block of the same round; the median over the rounds, and its 95% rerun interval:
 // where a rerun's value falls, from a seeded bootstrap of rounds (launches first, then their
 // rounds, with repetitions), the difference of two independent resamples, since a rerun carries

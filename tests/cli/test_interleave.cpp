@@ -43,7 +43,8 @@ double medianOf(std::vector<double> v) {
 }
 
 // Each config's relative cost over the given rounds, computed here as the issue defines it:
-// per round, its block's median over the round's geometric mean of all blocks; the median.
+// per round, its block's median over the round's geometric mean of all blocks; the median;
+// scaled, as texbench scales them, to a geometric mean of 1 over the configs.
 std::map<std::string, double> relativeOver(const std::map<std::string, std::map<int, std::vector<double>>>& b,
                                            const std::set<int>& rounds) {
   std::map<std::string, std::vector<double>> per;
@@ -58,7 +59,9 @@ std::map<std::string, double> relativeOver(const std::map<std::string, std::map<
       if (r.count(k)) per[c].push_back(std::log(medianOf(r.at(k))) - g);
   }
   std::map<std::string, double> out;
-  for (auto& [c, v] : per) out[c] = std::exp(medianOf(v));
+  double mean_log = 0;
+  for (auto& [c, v] : per) mean_log += medianOf(v) / static_cast<double>(per.size());
+  for (auto& [c, v] : per) out[c] = std::exp(medianOf(v) - mean_log);
   return out;
 }
 
@@ -81,8 +84,8 @@ TEST_F(Interleave, EveryConfigOfARunDrawsInEveryRoundAndGetsARelativeCost) {
     EXPECT_GE(num(rows[i][col(h, "rel_ci_high")]), v) << rows[i][0];
     log_sum += std::log(v);
   }
-  // The geometric mean of the relative costs is about 1 (medians of ratios, not exactly).
-  EXPECT_NEAR(std::exp(log_sum / 4), 1.0, 0.05);
+  // The relative costs are scaled to a geometric mean of 1 (to the files' six digits).
+  EXPECT_NEAR(std::exp(log_sum / 4), 1.0, 1e-4);
   // Every config drew a block in every kept round: the same rounds for all four, at least ten.
   const auto b = blocks(path("out/samples.csv"));
   ASSERT_EQ(b.size(), 4u);
@@ -104,11 +107,13 @@ TEST_F(Interleave, EveryConfigOfARunDrawsInEveryRoundAndGetsARelativeCost) {
     EXPECT_EQ(rr[i][2], "4");
     speed.push_back(num(rr[i][4]));
   }
-  EXPECT_NEAR(medianOf(speed), 1.0, 0.02);
-  // The reported relative costs are the issue's definition over these very rounds.
+  // Centred on the median block: some round is the usual speed, 1, and rounds lie either side.
+  EXPECT_NE(std::find(speed.begin(), speed.end(), 1.0), speed.end());
+  // The reported relative costs are the issue's definition over these very rounds (the median
+  // of block over round geometric mean, scaled to a geometric mean of 1), to the files' digits.
   const auto mine = relativeOver(b, rounds);
   for (std::size_t i = 1; i < rows.size(); ++i)
-    EXPECT_NEAR(mine.at(rows[i][0]) / num(rows[i][col(h, "rel_cost")]), 1.0, 0.03) << rows[i][0];
+    EXPECT_NEAR(mine.at(rows[i][0]) / num(rows[i][col(h, "rel_cost")]), 1.0, 1e-4) << rows[i][0];
   // The paired group keeps its pairing: its second member's ratio is there.
   EXPECT_FALSE(rows[4][col(h, "ratio")].empty());
   const nlohmann::json meta = readJson(path("out/meta.json"));
