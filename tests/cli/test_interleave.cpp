@@ -235,11 +235,11 @@ TEST_F(Interleave, SigintDuringTheRoundsLeavesEveryFileValidAndNothingHalfMeasur
 
 TEST_F(Interleave, AMachineThatSlowsHalfwayMovesTheSpeedIndexAndNotTheRelativeCosts) {
   // The run keeps to CPU 0 and draws in the calling thread; after 10 s a process spinning on
-  // CPU 0 takes half of it for the rest of the run. Frames of 8 ms and more (192x192) are
+  // CPU 0 takes half of it for the rest of the run. Frames of 15 ms and more (256x256) are
   // stretched alike by the time slices; shorter ones would be stretched by chance (a whole slice
   // or none: docs/timing.md, "Relative cost").
   const std::string filter = "^(sobel|steep|pom|relief):";
-  const int pid = spawnTexbench({"run", "--filter", filter, "--size", "192x192", "--cpus", "0", "--lp-threads", "0",
+  const int pid = spawnTexbench({"run", "--filter", filter, "--size", "256x256", "--cpus", "0", "--lp-threads", "0",
                                  "--keep-disturbed", "--min-time", "3", "--max-time", "3", "--quiet", "--out",
                                  path("out")});
   ASSERT_GT(pid, 0);
