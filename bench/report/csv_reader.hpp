@@ -57,6 +57,13 @@ class CsvRow {
       fail(col, text(col), ("not an integer in " + std::to_string(lo) + ".." + std::to_string(hi)).c_str());
     return static_cast<long>(v);
   }
+  // A number in lo..hi (a PSNR, an SSIM, a view, a share of cores): what it can be, or the
+  // file is named, since a damaged cell would otherwise outweigh every real row (issue 47).
+  double within(const std::string& col, double lo, double hi, const std::string& what, double if_empty = 0) const {
+    const double v = number(col, if_empty);
+    if (!text(col).empty() && !(v >= lo && v <= hi)) fail(col, text(col), what.c_str());
+    return v;
+  }
   [[noreturn]] void refuse(const std::string& col, const char* what) const { fail(col, text(col), what); }
   static constexpr long kIntMax = 2147483647;
   static constexpr long kCountMax = 9007199254740992;  // 2^53: exact in a double

@@ -13,6 +13,8 @@
 #include "report/csv_reader.hpp"
 #include "report/json_input.hpp"
 #include "report/meta_check.hpp"
+#include "render/camera.hpp"
+#include "suite/config_spec.hpp"
 #include "suite/summary.hpp"
 #include "timing/statistics.hpp"
 
@@ -21,13 +23,38 @@ namespace {
 
 using Row = CsvRow;
 
-ConfigResult resultOf(const Row& row) {
+// A config's name says its technique, mesh and view (config_spec.cpp writes it from them): a
+// row whose columns say otherwise is not one texbench wrote, and a frontier or a claim would
+// file it under the wrong scene.
+void requireNameAgrees(const Row& row, const ConfigResult& r) {
+  const std::string& name = r.spec.name;
+  if (name.empty()) row.refuse("name", "not a config name");
+  if (name.substr(0, name.find(':')) != r.spec.technique)
+    row.refuse("technique", ("not the technique config '" + name + "' names").c_str());
+  if (const std::string mesh = nameField(name, "mesh"); !mesh.empty() && mesh != r.spec.mesh)
+    row.refuse("mesh", ("not the mesh config '" + name + "' names").c_str());
+  if (const std::string view = nameField(name, "view"); !view.empty() && view != row.text("view"))
+    row.refuse("view", ("not the view config '" + name + "' names").c_str());
+}
+
+// A timed config's frame-time figures (results.csv's summary of samples.csv): 0 to an hour,
+// the median above 0, as samples.csv's own frame times are (csv_reader.hpp's frameTime).
+void requireFrameFigures(const Row& row, const ConfigResult& r) {
+  static const char* const kFigures[] = {"mean_ms", "min_ms", "p5_ms", "p95_ms", "p99_ms", "stddev_ms",
+                                         "mad_ms", "ci_low_ms", "ci_high_ms", "cpu_median_ms"};
+  for (const char* col : kFigures)
+    if (row.has(col)) row.within(col, 0, 3.6e6, "not a frame-time figure (0 to 3.6e6 ms)");
+  if (!(r.median_ms >= 1e-6 && r.median_ms <= 3.6e6)) row.refuse("median_ms", "not a frame time (1e-6 to 3.6e6 ms)");
+}
+
+ConfigResult resultOf(const Row& row, double cores) {
   ConfigResult r;
   r.spec.name = row.text("name");
   r.spec.technique = row.text("technique");
   r.spec.mesh = row.text("mesh");
   r.spec.texture = row.text("texture");
-  r.spec.view = row.number("view");
+  r.spec.view = row.within("view", 0, kMaxViewDegrees, "not a view (0 to 89 degrees)");
+  requireNameAgrees(row, r);
   r.spec.group = static_cast<int>(row.integer("group", -1, -1));
   r.spec.index = static_cast<int>(row.integer("index", -1, -1));
   const std::string status = row.text("status");
@@ -45,7 +72,6 @@ ConfigResult resultOf(const Row& row) {
   r.shadow = row.text("shadow") == "on";
   r.width = static_cast<int>(row.integer("width"));
   r.height = static_cast<int>(row.integer("height"));
-  r.compile_ms = row.number("compile_ms");
   r.program_bytes = row.integer("program_bytes", 0, 0, Row::kCountMax);
   r.image_hash = row.text("image_hash");
   r.warmup_frames = static_cast<int>(row.integer("warmup_frames"));
@@ -56,19 +82,22 @@ ConfigResult resultOf(const Row& row) {
   const bool timed = r.status == Status::ok && row.text("frames") != "0";
   if (!(r.timing_source == "cpu-wall" || r.timing_source == "gpu-query" || (r.timing_source.empty() && !timed)))
     row.refuse("timing_source", timed ? "not a clock (cpu-wall or gpu-query)" : "not a clock (cpu-wall, gpu-query or empty)");
-  r.median_ms = row.number("median_ms");
+  r.median_ms = row.within("median_ms", 0, 3.6e6, "not a frame time (0 to 3.6e6 ms)");
   r.mean_ms = row.number("mean_ms");
   r.min_ms = row.number("min_ms");
   r.p5_ms = row.number("p5_ms");
   r.p95_ms = row.number("p95_ms");
   r.p99_ms = row.number("p99_ms");
   r.stddev_ms = row.number("stddev_ms");
-  r.cv = row.number("cv");
+  r.cv = row.within("cv", 0, 1e6, "not a coefficient of variation (0 or more)");
   r.mad_ms = row.number("mad_ms");
   r.ci_low_ms = row.number("ci_low_ms");
   r.ci_high_ms = row.number("ci_high_ms");
   r.cpu_median_ms = row.number("cpu_median_ms");
   r.gpu_median_ms = row.number("gpu_median_ms", -1);
+  if (r.gpu_median_ms != -1) row.within("gpu_median_ms", 0, 3.6e6, "not a frame time (0 to 3.6e6 ms) or empty");
+  r.compile_ms = row.within("compile_ms", 0, 3.6e6, "not a compile time (0 to 3.6e6 ms)");
+  if (timed) requireFrameFigures(row, r);
   r.outliers = static_cast<int>(row.integer("outliers"));
   r.ratio = row.number("ratio");
   r.ratio_ci_low = row.number("ratio_ci_low");
@@ -77,8 +106,12 @@ ConfigResult resultOf(const Row& row) {
   r.repetition_cv = row.number("repetition_cv");
   // Fidelity: empty when not measured; "inf" for a frame identical to its reference.
   r.has_fidelity = !row.text("psnr_db").empty();
-  r.psnr_db = row.text("psnr_db") == "inf" ? std::numeric_limits<double>::infinity() : row.number("psnr_db");
-  r.ssim = row.number("ssim");
+  // A PSNR of images in 0..1 is above 0 dB (a mean squared error under 1) and, short of
+  // identical ("inf"), within 200 dB, the range --min-psnr takes; an SSIM is in -1..1.
+  r.psnr_db = row.text("psnr_db") == "inf" ? std::numeric_limits<double>::infinity()
+                                            : row.within("psnr_db", 0, 200, "not a PSNR (above 0, to 200 dB, or inf)");
+  if (r.has_fidelity && !(r.psnr_db > 0)) row.refuse("psnr_db", "not a PSNR (above 0, to 200 dB, or inf)");
+  r.ssim = row.within("ssim", -1, 1, "not an SSIM (-1 to 1)");
   if (!row.has("steps_budget")) return r;  // a run from before the work and step columns
   r.has_steps = !row.text("steps_linear_mean").empty();
   r.steps_linear_mean = row.number("steps_linear_mean");
@@ -92,10 +125,13 @@ ConfigResult resultOf(const Row& row) {
   r.samples_passed = row.integer("samples_passed", -1, -1, Row::kCountMax);
   r.work_source = row.text("work_source");
   if (!row.has("other_cpu")) return r;  // a run from before the machine-state columns
-  r.load_avg = row.number("load_avg", -1);
-  r.other_cpu = row.number("other_cpu", -1);
+  // Cores' worth of others' CPU time: -1 (not measured) up to the machine's cores, with room
+  // for the sampling's rounding; a load average has no such bound but a sign.
+  const std::string over_cores = "not -1 or a share of the machine's " + formatNumber(cores, "%g") + " cores";
+  r.load_avg = row.within("load_avg", -1, 1e6, "not a load average (-1 or 0 and more)", -1);
+  r.other_cpu = row.within("other_cpu", -1, cores * 1.1, over_cores, -1);
   if (!row.has("other_cpu_own")) return r;  // a run from before the own-CPU columns
-  r.other_cpu_own = row.number("other_cpu_own", -1);
+  r.other_cpu_own = row.within("other_cpu_own", -1, cores * 1.1, over_cores, -1);
   r.rounds_disturbed = static_cast<int>(row.integer("rounds_disturbed", -1, -1));
   r.rounds_dropped = static_cast<int>(row.integer("rounds_dropped"));
   if (!row.has("rel_cost")) return r;  // a run from before the relative costs
@@ -181,12 +217,23 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
   // The columns every run has, or say which is not there; later ones are read when present.
   for (std::size_t i = 0; i < requiredResultColumns(); ++i) results.column(resultColumns()[i]);
   std::map<std::string, std::size_t> by_name;
+  // The cores others' CPU time is bounded by (meta_check.cpp has checked the field's form).
+  const auto cores_it = run.meta.find("cores");
+  const double cores = cores_it != run.meta.end() && cores_it->is_number() && *cores_it >= 1 ? cores_it->get<double>() : 4096;
   for (std::size_t i = 0; i < results.rows.size(); ++i) {
-    run.results.push_back(resultOf(Row(results, i)));
+    run.results.push_back(resultOf(Row(results, i), cores));
     if (!by_name.emplace(run.results.back().spec.name, i).second) {
       throw UsageError(results.path + ":" + std::to_string(results.lines[i]) + ": config '" +
                        run.results.back().spec.name + "' appears twice");
     }
+  }
+  // No more rows than meta.json's configs: rows beyond them (another suite's, appended) are no
+  // config this run measured. Fewer are a run stopped early, or rows a user took out.
+  if (const auto configs = run.meta.find("configs"); configs != run.meta.end() && configs->is_number_unsigned()) {
+    const std::size_t want = configs->get<std::size_t>();
+    if (results.rows.size() > want)
+      throw UsageError(results.path + " holds " + std::to_string(results.rows.size()) + " configs where " + dir +
+                       "/meta.json says the run had " + std::to_string(want) + ": not one run's files");
   }
   if (samples_wanted == Samples::skipped) return run;
   const CsvTable samples = readCsv(dir + "/samples.csv");

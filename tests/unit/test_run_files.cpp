@@ -82,7 +82,7 @@ TEST_F(RunFiles, WhatTheWriterWritesTheReaderReadsBack) {
   failed_late.status = Status::failed;
   failed_late.error = "GL_INVALID_OPERATION in the final frame";
   std::vector<ConfigResult> in{timed("relief:steps=16,5:form=uniform", 4.0, 2, 60),
-                               timed("relief:steps=16,5:form=unrolled", 5.0, 2, 61, 3), skipped("tess"), failed_late};
+                               timed("relief:steps=16,5:form=unrolled", 5.0, 2, 61, 3), skipped("tess-displacement:tess=8"), failed_late};
   pairRatios(in, 1);
   {
     RunWriter w(dir_.string(), {{"renderer", "llvmpipe"}, {"date", "2026-12-14T00:00:00Z"}});
