@@ -190,6 +190,7 @@ target_compile_options(texbench_core PRIVATE -Wall -Wextra -Wpedantic -Wshadow -
 add_executable(texbench
   cli/main.cpp
   cli/ab_command.cpp
+  cli/check_command.cpp
   cli/claims_command.cpp
   cli/compare_command.cpp
   cli/history_command.cpp

@@ -9,7 +9,9 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/fnv_hash.hpp"
 #include "core/input_file.hpp"
+#include "render/camera.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
 #include "report/json_input.hpp"
@@ -182,6 +184,41 @@ std::string frontierText(const FrontierReport& report, std::optional<double> min
   return out.str();
 }
 
+std::string frontierCsvHash(std::string_view csv) {
+  Fnv1a h;
+  h.add(csv);
+  return h.hex();
+}
+
+namespace {
+
+// frontier.json's parts as frontierJson writes them, each a reader (scripts/plot's page,
+// through `texbench check`) takes as it is: the lists lists, their entries objects of text.
+template <typename Bad>
+void checkFrontierJsonShape(const nlohmann::ordered_json& doc, const Bad& bad) {
+  if (!doc.contains("meta") || !doc["meta"].is_object()) bad("has no meta object");
+  for (const char* list : {"sources", "views", "rows", "left_out", "cheapest"})
+    if (!doc.contains(list) || !doc[list].is_array()) bad(std::string(list) + " is not a list");
+  for (const auto& s : doc["sources"])
+    if (!s.is_object() || !s.contains("source") || !s["source"].is_string() || !s.contains("cost_unit") ||
+        !s["cost_unit"].is_string())
+      bad("a sources entry " + jsonValueText(s) + " is not a source (source, cost_unit)");
+  for (const auto& l : doc["left_out"])
+    if (!l.is_object() || !l.value("source", nlohmann::ordered_json()).is_string() ||
+        !l.value("name", nlohmann::ordered_json()).is_string() || !l.value("reason", nlohmann::ordered_json()).is_string())
+      bad("a left_out entry " + jsonValueText(l) + " is not a config left out (source, name, reason)");
+  for (const auto& c : doc["cheapest"]) {
+    if (!c.is_object() || !c.value("source", nlohmann::ordered_json()).is_string() ||
+        !c.value("scene", nlohmann::ordered_json()).is_string() || !c.value("view", nlohmann::ordered_json()).is_string() ||
+        !c.value("min_psnr", nlohmann::ordered_json()).is_number())
+      bad("a cheapest entry " + jsonValueText(c) + " is not an answer (source, scene, view, min_psnr)");
+    for (const char* k : {"best", "next_technique"})
+      if (c.contains(k) && !c[k].is_null() && !c[k].is_object()) bad("a cheapest entry's " + std::string(k) + " is not a config");
+  }
+}
+
+}  // namespace
+
 FrontierReport readFrontierDir(const std::string& dir) {
   const std::string json_path = dir + "/" + kFrontierJson;
   const nlohmann::ordered_json doc = readJsonObject(json_path, "is it a frontier dir texbench frontier wrote?");
@@ -196,8 +233,24 @@ FrontierReport readFrontierDir(const std::string& dir) {
     bad("over_views is not \"worst\" or \"mean\"");
   report.over_views = doc["over_views"] == "worst" ? OverViews::worst : OverViews::mean;
 
-  const CsvTable t = readCsv(dir + "/" + kFrontierCsv);
+  // frontier.csv is the rows frontier.json was written with (frontierCsvHash): a rewrite that
+  // stopped between the two renames leaves files of two frontiers, which no reader takes.
+  const std::string csv_path = dir + "/" + kFrontierCsv;
+  const std::string csv_text = readInputFile(csv_path);
+  if (const auto hash = doc.find("frontier_csv_fnv1a"); hash != doc.end()) {
+    if (!hash->is_string()) bad("frontier_csv_fnv1a is not a hash");
+    if (*hash != frontierCsvHash(csv_text))
+      throw UsageError(csv_path + " is not the frontier.csv " + json_path +
+                       " was written with (a rewrite stopped between them?): write the frontier again");
+  }
+  checkFrontierJsonShape(doc, bad);
+  const CsvTable t = parseCsv(csv_text, csv_path);
   for (const std::string& c : kColumns) t.column(c);
+  // No rows is no frontier: texbench frontier refuses to write one (nothing priced).
+  if (t.rows.empty()) throw UsageError(csv_path + " holds no rows: not a frontier texbench wrote");
+  if (doc["rows"].size() != t.rows.size())
+    throw UsageError(json_path + " holds " + std::to_string(doc["rows"].size()) + " rows where " + csv_path + " holds " +
+                     std::to_string(t.rows.size()) + ": not one frontier's files");
   std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, std::size_t>> groups;
   std::set<std::string> views;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -214,22 +267,26 @@ FrontierReport readFrontierDir(const std::string& dir) {
       if (row.text(col).empty()) row.refuse(col, "empty");
     if (p.view != "all") {
       const double v = row.number("view");
-      if (!(v >= 0 && v <= 90)) row.refuse("view", "not a view (0 to 90 degrees, or all)");
+      if (!(v >= 0 && v <= kMaxViewDegrees) || formatNumber(v, "%g") != p.view)
+        row.refuse("view", "not a view (0 to 89 degrees as texbench writes it, or all)");
     }
     p.form = row.text("form");
     p.budget = row.text("budget");
     p.linear_steps = static_cast<int>(row.integer("linear_steps"));
     p.binary_steps = static_cast<int>(row.integer("binary_steps"));
-    p.budget_rank = row.number("budget_rank");
+    p.budget_rank = row.within("budget_rank", 0, 1e15, "not a budget rank (0 to 1e15)");
     p.cost = row.number("cost", -1);
     if (!(p.cost > 0) || p.cost > 1e15) row.refuse("cost", "not a cost (above 0, at most 1e15)");
-    p.cost_low = row.text("cost_low").empty() ? -1 : row.number("cost_low");
-    p.cost_high = row.text("cost_high").empty() ? -1 : row.number("cost_high");
+    p.cost_low = row.text("cost_low").empty() ? -1 : row.within("cost_low", 0, 1e15, "not a cost (0 to 1e15) or empty");
+    p.cost_high = row.text("cost_high").empty() ? -1 : row.within("cost_high", 0, 1e15, "not a cost (0 to 1e15) or empty");
     const auto psnr = [&](const char* col) {
       const std::string& v = row.text(col);
       if (v == "inf") return std::numeric_limits<double>::infinity();
       if (v.empty()) row.refuse(col, "empty");
-      return row.number(col);
+      // The run reader's range (run_reader.cpp): above 0 dB, to 200 dB.
+      const double db = row.number(col);
+      if (!(db > 0 && db <= 200)) row.refuse(col, "not a PSNR (above 0, to 200 dB, or inf)");
+      return db;
     };
     p.psnr_db = psnr("psnr_db");
     p.psnr_mean_db = psnr("psnr_mean_db");
@@ -274,6 +331,10 @@ FrontierReport readFrontierDir(const std::string& dir) {
       if (!group.count(name)) where("tied_with names '" + name + "', no config of its source, scene and view");
     }
   }
+  std::set<std::string> named;
+  for (const auto& src : doc["sources"]) named.insert(src["source"].get<std::string>());
+  for (const std::string& src : report.sources)
+    if (!named.count(src)) bad("sources does not name " + quoteValue(src) + ", a source of " + csv_path);
   report.views.assign(views.begin(), views.end());
   std::sort(report.views.begin(), report.views.end(), [](const std::string& a, const std::string& b) {
     return (a == "all" ? 1e9 : std::strtod(a.c_str(), nullptr)) < (b == "all" ? 1e9 : std::strtod(b.c_str(), nullptr));

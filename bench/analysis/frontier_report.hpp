@@ -5,6 +5,7 @@
 // takes frontier.csv back (the plots, `texbench claims`), every field checked.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,9 @@ inline constexpr int kFrontierSchemaVersion = 1;
 inline constexpr double kFrontierBars[] = {30, 35, 40};
 
 std::string frontierCsv(const FrontierReport& report);
+// frontier.csv's fingerprint, which frontier.json carries as "frontier_csv_fnv1a": the reader
+// refuses a pair whose rows are not the ones the JSON was written with.
+std::string frontierCsvHash(std::string_view csv);
 // {schema_version, kind: "frontier", meta, sources, views, rows, left_out, cheapest}
 nlohmann::ordered_json frontierJson(const FrontierReport& report, const nlohmann::ordered_json& meta,
                                     std::optional<double> min_psnr);

@@ -87,8 +87,8 @@ int compareCompile(const CompareOptions& o, const std::string& base_dir, const s
     throw UsageError((b ? base_dir : current_dir) + " is a compile run (compile.csv) and " + other +
                      " a timing run (results.csv): compare two compile runs or two timing runs");
   }
-  // A current run of no rows is every config gone, the gate's failure; a base of none judges nothing.
-  const CompileRun base = readCompileRun(base_dir), current = readCompileRun(current_dir, false);
+  // Either side of no rows judges nothing: refused alike (exit 2), whichever side it is.
+  const CompileRun base = readCompileRun(base_dir), current = readCompileRun(current_dir);
   const nlohmann::json &bm = base.meta, &cm = current.meta;
   const std::string bmesa = bm.value("mesa_version", std::string()), cmesa = cm.value("mesa_version", std::string());
   const std::string bt = compileTargetList(bm), ct = compileTargetList(cm);

@@ -62,6 +62,27 @@ RunCost parseRunCost(const std::string& text) {
   throw UsageError("--run-cost '" + text + "': use ms (median frame time) or rel (rel_cost)");
 }
 
+// estimate.csv prices the steps a run took (compile --steps-from RUN): an estimate of a config
+// the run lacks is another run's, and none at all where the compile dir holds an unrolled ladder
+// of a technique the run marches is a file that lost its rows (a suite without an unrolled
+// ladder has none to give: its marches are left out, each said).
+void requireEstimatesOfRun(const RunData& run, const CompileRun& compile, const std::vector<PixelEstimate>& estimates) {
+  const std::string path = compile.dir + "/" + std::string(kEstimateCsv);
+  const auto by_name = resultsByName(run);
+  for (const PixelEstimate& e : estimates)
+    if (!by_name.count(e.name))
+      throw UsageError(path + " prices config '" + e.name + "', which " + run.dir +
+                       " does not have: compile with --steps-from " + run.dir + " (these estimates are another run's)");
+  if (!estimates.empty()) return;
+  std::set<std::string> marched;
+  for (const ConfigResult& r : run.results)
+    if (r.linear_steps > 0 && r.has_fidelity && r.has_steps) marched.insert(r.spec.technique);
+  for (const CompileRow& c : compile.rows)
+    if (c.form == "unrolled" && c.stage == "fragment" && c.status == CompileStatus::ok && marched.count(c.technique))
+      throw UsageError(path + " holds no estimate, though " + compile.dir + " compiled " + c.technique +
+                       "'s unrolled ladder and " + run.dir + " marches it: compile again with --steps-from " + run.dir);
+}
+
 FrontierInputs gather(const RunData& run, const std::string& compile_dir, RunCost cost, nlohmann::ordered_json& meta) {
   if (std::none_of(run.results.begin(), run.results.end(), [](const ConfigResult& r) { return r.has_fidelity; }))
     throw UsageError(run.dir + " has no PSNR: measure it with texbench run --fidelity (texbench run --suite frontier "
@@ -89,7 +110,9 @@ FrontierInputs gather(const RunData& run, const std::string& compile_dir, RunCos
   std::vector<std::string> targets;
   for (const std::string& t : splitList(compileTargetList(compile.meta), ' '))
     if (!t.empty()) targets.push_back(t);
-  FrontierInputs priced = compileSources(run, targets, compile.rows, readEstimateCsv(estimates));
+  const std::vector<PixelEstimate> priced_steps = readEstimateCsv(estimates);
+  requireEstimatesOfRun(run, compile, priced_steps);
+  FrontierInputs priced = compileSources(run, targets, compile.rows, priced_steps);
   if (priced.points.empty()) {
     const std::string why = priced.left_out.empty() ? "no target" : priced.left_out.front().reason;
     throw UsageError(run.dir + " and " + compile_dir + " share no config a target could price (" + why +
@@ -107,9 +130,17 @@ FrontierInputs gather(const RunData& run, const std::string& compile_dir, RunCos
 nlohmann::ordered_json writeFrontierDir(const std::string& out, const FrontierReport& report,
                                         const nlohmann::ordered_json& meta, std::optional<double> min_psnr) {
   fs::create_directories(out);
+  // A killed writer's temporaries, and the page of the frontier being replaced, go first.
+  removeStaleTemporaries(out, {kFrontierCsv, kFrontierJson});
+  const std::string csv = frontierCsv(report);
   nlohmann::ordered_json doc = frontierJson(report, meta, min_psnr);
-  writeFileAtomically(out + "/" + kFrontierCsv, frontierCsv(report));
-  writeFileAtomically(out + "/" + kFrontierJson, jsonText(doc) + "\n");
+  doc["frontier_csv_fnv1a"] = frontierCsvHash(csv);
+  FileSet files;
+  files.stage(out + "/" + kFrontierCsv, csv);
+  files.stage(out + "/" + kFrontierJson, jsonText(doc) + "\n");
+  std::error_code ec;
+  fs::remove_all(fs::path(out) / "plots", ec);
+  files.commit();
   return doc;
 }
 
@@ -123,6 +154,12 @@ int frontier(const FrontierOptions& o) {
       o.filter.empty() ? std::nullopt : std::optional<Pattern>(Pattern("--filter", o.filter));  // refused before reading
   const RunCost cost = parseRunCost(o.run_cost);
   const std::string out = o.out.empty() ? o.run + "/frontier" : o.out;
+  // The order of the two operands is the usual slip: name a compile dir or a frontier dir for
+  // what it is, with the call that takes it.
+  if (isCompileRun(o.run))
+    throw UsageError(o.run + " is a compile dir, not a run: give the run first (texbench frontier RUN " + o.run + ")");
+  if (std::error_code ec; fs::exists(fs::path(o.run) / kFrontierJson, ec))
+    throw UsageError(o.run + " is a frontier dir, not a run: give the run it was made of (texbench frontier RUN [COMPILE_DIR])");
   RunData run = readRun(o.run, Samples::skipped);
   requireFinished(run);
   requireFrontierDir(out);
@@ -148,6 +185,8 @@ int frontier(const FrontierOptions& o) {
     std::erase_if(in.points, [&](const FrontierPoint& p) { return !filter->search(p.name); });
     if (in.points.empty()) throw UsageError("--filter '" + o.filter + "' keeps no config with a PSNR");
   }
+  if (in.points.empty())
+    throw UsageError(o.run + " has no config with both a PSNR and a cost: nothing to put on a frontier");
   const OverViews over = o.over_views == "worst" ? OverViews::worst : OverViews::mean;
   const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), over);
   meta["over_views"] = o.over_views;
@@ -172,6 +211,7 @@ std::string writeRunFrontier(const std::string& run_dir) {
     RunData run = readRun(run_dir, Samples::skipped);
     nlohmann::ordered_json meta = {{"texbench_version", TEXBENCH_VERSION}, {"command", "texbench run --fidelity"}};
     FrontierInputs in = gather(run, "", RunCost::median_ms, meta);
+    if (in.points.empty()) return "no frontier written: no config has both a PSNR and a frame time";
     meta["over_views"] = "worst";
     const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), OverViews::worst);
     const std::string out = run_dir + "/frontier";

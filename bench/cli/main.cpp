@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cli/ab_command.hpp"
+#include "cli/check_command.hpp"
 #include "cli/claims_command.hpp"
 #include "cli/compare_command.hpp"
 #include "cli/compile_command.hpp"
@@ -77,6 +78,7 @@ int run(int argc, char** argv) {
       addMatrixCommand(app),
       addCompileCommand(app, std::vector<std::string>(argv, argv + argc)),
       addClaimsCommand(app),
+      addCheckCommand(app),
       addFrontierCommand(app, std::vector<std::string>(argv, argv + argc)),
       addNewTechniqueCommand(app),
       addHistoryCommand(app)};

@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <tuple>
@@ -92,6 +93,14 @@ bool schemaOneColumn(const std::string& c) {
 }
 
 }  // namespace
+
+std::optional<int> dispatchWidth(std::string_view simd) {
+  if (simd == "vec4") return kVec4;
+  int w = 0;
+  const auto [end, ec] = std::from_chars(simd.data(), simd.data() + simd.size(), w);
+  if (ec != std::errc() || end != simd.data() + simd.size() || w < 1 || w > 128 || (w & (w - 1)) != 0) return std::nullopt;
+  return w;
+}
 
 const std::vector<std::string>& compileColumns() {
   static const std::vector<std::string> columns = [] {
@@ -197,16 +206,12 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
     }
     r.has_stats = r.stats.has(Stat::instructions);
     if (!r.has_stats) r.stats.reported = 0;
-    if (r.has_stats && r.simd != "vec4") {
-      int w = 0;
-      const auto [end, ec] = std::from_chars(r.simd.data(), r.simd.data() + r.simd.size(), w);
-      // A dispatch width: a power of two up to 128 (Intel's SIMD8..32, AMD's waves, a GPU's own).
-      if (ec != std::errc() || end != r.simd.data() + r.simd.size() || w < 1 || w > 128 || (w & (w - 1)) != 0)
+    if (r.has_stats) {
+      const std::optional<int> w = dispatchWidth(r.simd);
+      if (!w)
         throw UsageError(path + ":" + std::to_string(t.lines[i]) + ": simd " + quoteValue(r.simd) +
                          " is not a width (1 to 128, a power of two) or vec4");
-      r.stats.simd = w;
-    } else if (r.has_stats) {
-      r.stats.simd = kVec4;
+      r.stats.simd = *w;
     }
     checkRow(r, t, i, seen);
     rows.push_back(std::move(r));
@@ -222,16 +227,21 @@ nlohmann::json readCompileMeta(const std::string& dir) {
   const nlohmann::json meta = readJsonObject(path, "not a whole compile run");
   // What it says it is: a finished compile run, of a schema this texbench reads.
   if (const auto kind = meta.find("kind"); kind == meta.end() || *kind != "compile")
-    throw UsageError(path + (kind == meta.end() ? std::string(" says no kind") : " says kind " + quoteValue(kind->dump())) +
+    throw UsageError(path + (kind == meta.end() ? std::string(" says no kind") : " says kind " + jsonValueText(*kind)) +
                      ", not \"compile\": " + dir + " is not a compile run's directory");
-  if (const auto status = meta.find("status"); status != meta.end() && *status != "complete")
-    throw UsageError(path + " says status " + quoteValue(status->dump()) + ": " + dir +
+  // Whole, as the writer says last (compile_command.cpp: "complete" once every target has
+  // finished): a compile stopped by a signal, or one from before the field, is not judged.
+  if (const auto status = meta.find("status"); status == meta.end())
+    throw UsageError(path + " says no status: " + dir + " is not a finished compile run (or one from before texbench "
+                     "recorded it); compile it again, whole");
+  else if (*status != "complete")
+    throw UsageError(path + " says status " + jsonValueText(*status) + ": " + dir +
                      " is not a finished compile run; compile it again, whole");
   if (const auto v = meta.find("schema_version"); v == meta.end()) {
     throw UsageError(path + " has no \"schema_version\": not a compile run texbench wrote");
   } else {
     if (!v->is_number_integer() || *v < 1)
-      throw UsageError(path + ": \"schema_version\" holds " + quoteValue(v->dump()) + ", not a schema number");
+      throw UsageError(path + ": \"schema_version\" holds " + jsonValueText(*v) + ", not a schema number");
     if (*v > kCompileSchemaVersion)
       throw UsageError(path + " is of compile schema " + v->dump() + "; this texbench reads " +
                        std::to_string(kCompileSchemaVersion) + " and older: use a newer texbench");
@@ -239,10 +249,10 @@ nlohmann::json readCompileMeta(const std::string& dir) {
   // The fields the gate compares two runs by, of the type `texbench compile` writes.
   const auto it = meta.find("mesa_version");
   if (it != meta.end() && !it->is_string())
-    throw UsageError(path + ": \"mesa_version\" holds " + quoteValue(it->dump()) + ", not a string");
+    throw UsageError(path + ": \"mesa_version\" holds " + jsonValueText(*it) + ", not a string");
   const auto targets = meta.find("targets");
   if (targets != meta.end() && !targets->is_array())
-    throw UsageError(path + ": \"targets\" holds " + quoteValue(targets->dump()) + ", not a list");
+    throw UsageError(path + ": \"targets\" holds " + jsonValueText(*targets) + ", not a list");
   return meta;
 }
 
@@ -259,22 +269,49 @@ std::string compileTargetList(const nlohmann::json& meta) {
 void readCompilerStats(const std::string& json_path, std::vector<CompileRow>& rows) {
   // Ordered: the compiler's statistics stay in the order the driver gave them.
   const nlohmann::ordered_json doc = readJsonObject(json_path, "not a whole compile run");
+  const auto bad = [&](const std::string& what) { throw UsageError(json_path + ": " + what + ": not a whole compile run"); };
+  // What compileJson writes: the kind, a schema this texbench reads, the meta, the rows.
+  if (const auto kind = doc.find("kind"); kind == doc.end() || *kind != "compile")
+    bad(kind == doc.end() ? "says no kind" : "says kind " + jsonValueText(*kind) + ", not 'compile'");
+  if (const auto v = doc.find("schema_version");
+      v == doc.end() || !v->is_number_integer() || *v < 1 || *v > kCompileSchemaVersion)
+    bad(v == doc.end() ? std::string("has no schema_version")
+                       : "is of schema " + jsonValueText(*v) + "; this texbench reads 1 to " +
+                             std::to_string(kCompileSchemaVersion) + " (a newer one: use a newer texbench)");
+  if (const auto meta = doc.find("meta"); meta == doc.end() || !meta->is_object()) bad("has no meta object");
   const auto list = doc.find("rows");
   if (list == doc.end() || !list->is_array() || list->size() != rows.size())
-    throw UsageError(json_path + " does not hold the rows of compile.csv beside it");
+    throw UsageError(json_path + " does not hold the rows of compile.csv beside it (" +
+                     (list != doc.end() && list->is_array() ? std::to_string(list->size()) : std::string("no list")) +
+                     " against " + std::to_string(rows.size()) + ")");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const nlohmann::ordered_json& j = (*list)[i];
-    if (!j.is_object() || j.value("name", "") != rows[i].name || j.value("target", "") != rows[i].target)
-      throw UsageError(json_path + ": row " + std::to_string(i + 1) + " is not compile.csv's row " + std::to_string(i + 1));
+    const std::string row = "row " + std::to_string(i + 1);
+    const auto text = [&](const char* key) {
+      const auto it = j.find(key);
+      return it != j.end() && it->is_string() ? it->get<std::string>() : std::string("\x01");
+    };
+    if (!j.is_object() || text("name") != rows[i].name || text("target") != rows[i].target ||
+        text("stage") != rows[i].stage || text("simd") != rows[i].simd ||
+        text("status") != compileStatusName(rows[i].status))
+      throw UsageError(json_path + ": " + row + " is not compile.csv's row " + std::to_string(i + 1));
     const auto own = j.find("compiler_stats");
     if (own == j.end()) continue;
-    if (!own->is_object()) throw UsageError(json_path + ": row " + std::to_string(i + 1) + "'s compiler_stats is not an object");
-    for (const auto& [k, v] : own->items())
+    if (!own->is_object()) bad(row + "'s compiler_stats is not an object");
+    // A driver's own figure is text or a count: a negative or non-finite number is no figure
+    // a compiler printed (compiler_notes.cpp reads them as written).
+    for (const auto& [k, v] : own->items()) {
+      if (k.empty()) bad(row + "'s compiler_stats has an empty name");
+      if (v.is_number() && !(std::isfinite(v.get<double>()) && v.get<double>() >= 0))
+        bad(row + "'s compiler_stats " + quoteValue(k) + " holds " + jsonValueText(v) + ", not a figure (0 or more)");
+      if (!v.is_number() && !v.is_string())
+        bad(row + "'s compiler_stats " + quoteValue(k) + " holds " + jsonValueText(v) + ", not a number or text");
       rows[i].compiler_stats.emplace_back(k, v.is_string() ? v.get<std::string>() : v.dump());
+    }
   }
 }
 
-CompileRun readCompileRun(const std::string& dir, bool rows_required) {
+CompileRun readCompileRun(const std::string& dir) {
   CompileRun run;
   run.dir = dir;
   run.meta = readCompileMeta(dir);
@@ -287,7 +324,7 @@ CompileRun readCompileRun(const std::string& dir, bool rows_required) {
   std::vector<std::string> named;
   for (const auto& t : *targets) {
     if (!t.is_object() || !t.contains("target") || !t["target"].is_string())
-      throw UsageError(meta_path + ": a \"targets\" entry " + quoteValue(t.dump()) + " is not a target's record");
+      throw UsageError(meta_path + ": a \"targets\" entry " + jsonValueText(t) + " is not a target's record");
     const std::string name = t["target"].get<std::string>();
     try {
       findTarget(name);
@@ -300,11 +337,17 @@ CompileRun readCompileRun(const std::string& dir, bool rows_required) {
   }
   const auto configs = run.meta.find("configs");
   if (configs != run.meta.end() && !(configs->is_number_unsigned() || (configs->is_number_integer() && *configs >= 0)))
-    throw UsageError(meta_path + ": \"configs\" holds " + quoteValue(configs->dump()) + ", not a count");
+    throw UsageError(meta_path + ": \"configs\" holds " + jsonValueText(*configs) + ", not a count");
   run.rows = readCompileCsv(dir + "/" + kCompileCsv);
   // Rows of nothing judge nothing: a gate, a claim or a target list over them would pass.
-  if (run.rows.empty() && rows_required)
+  if (run.rows.empty())
     throw UsageError(dir + "/" + kCompileCsv + " holds no rows: not a whole compile run");
+  // compile.json is the same rows with each compiler's own figures: one run's, or refused.
+  const std::string json_path = dir + "/" + kCompileJson;
+  std::error_code ec;
+  if (!std::filesystem::exists(std::filesystem::symlink_status(json_path, ec)))
+    throw UsageError(dir + " has compile.csv but no " + std::string(kCompileJson) + ": not a whole compile run");
+  readCompilerStats(json_path, run.rows);
   for (const CompileRow& r : run.rows)
     if (std::find(named.begin(), named.end(), r.target) == named.end())
       throw UsageError(dir + "/" + kCompileCsv + " has rows of target " + r.target + ", which " + meta_path +

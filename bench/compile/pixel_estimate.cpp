@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <charconv>
+#include <map>
 #include <string>
+#include <tuple>
 
+#include "compile/compile_files.hpp"
+#include "compile/targets.hpp"
+#include "compile/vendor_cost.hpp"
 #include "core/errors.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
@@ -29,6 +34,9 @@ std::vector<PixelEstimate> estimatePixels(const StepCostReport& costs, const std
       e.cost_per_pixel = e.cost_per_thread / width;
       e.ns_per_fragment = s.ns_per_fragment;
       e.renderer = s.renderer;
+      // A fit over few budgets may extrapolate to no cost at all: that is no estimate, and the
+      // frontier says the config has none on this target rather than price it at 0 or below.
+      if (!(e.cost_per_pixel > 0)) continue;
       out.push_back(std::move(e));
     }
   }
@@ -62,6 +70,8 @@ std::vector<PixelEstimate> readEstimateCsv(const std::string& path) {
     t.column(col);  // each one missing is refused by name
   const bool vendors = t.has("est_cost_per_pixel");
   std::vector<PixelEstimate> out;
+  // One estimate a config, target and width (estimatePixels' loop): a row again is a damaged file.
+  std::map<std::tuple<std::string, std::string, std::string>, std::size_t> seen;
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     const CsvRow row(t, i);
     PixelEstimate e;
@@ -71,23 +81,25 @@ std::vector<PixelEstimate> readEstimateCsv(const std::string& path) {
     e.target = row.text("target");
     e.simd = row.text("simd");
     if (e.name.empty() || e.technique.empty() || e.target.empty()) row.refuse(e.name.empty() ? "name" : e.technique.empty() ? "technique" : "target", "empty");
-    // A fit's extrapolation may fall below zero (a wide program's fit over few budgets): kept as
-    // written, and never priced (`texbench frontier` leaves a cost that is not positive out).
+    if (e.name.substr(0, e.name.find(':')) != e.technique)
+      row.refuse("technique", ("not the technique config '" + e.name + "' names").c_str());
+    // compile.csv's rules for what the estimate was fitted on: a target texbench compiles for,
+    // its vendor's, at a width its compiler dispatches.
+    const CompileTarget* target = knownTarget(e.target);
+    if (target == nullptr) row.refuse("target", "not one texbench compiles for (`texbench info --all` lists them)");
+    if (!dispatchWidth(e.simd)) row.refuse("simd", "not a width (1 to 128, a power of two) or vec4");
     const auto figure = [&](const std::string& col) {
       const double v = row.number(col, 0);
       if (row.text(col).empty() || std::fabs(v) > 1e15) row.refuse(col, "not an estimate (-1e15 to 1e15)");
       return v;
     };
-    e.steps_linear = row.number("steps_linear_mean");
-    e.steps_binary = row.number("steps_binary_mean");
-    if (e.steps_linear < 0) row.refuse("steps_linear_mean", "negative");
-    if (e.steps_binary < 0) row.refuse("steps_binary_mean", "negative");
+    e.steps_linear = row.within("steps_linear_mean", 0, 1e6, "not a mean step count (0 or more)");
+    e.steps_binary = row.within("steps_binary_mean", 0, 1e6, "not a mean step count (0 or more)");
     e.has_cycles = !row.text("est_cycles_per_pixel").empty();
     if (e.has_cycles) e.cycles_per_thread = figure("est_cycles_per_thread"), e.cycles_per_pixel = figure("est_cycles_per_pixel");
     if (vendors) {
       e.vendor = row.text("vendor");
       e.cost_unit = row.text("cost_unit");
-      if (e.cost_unit.empty()) row.refuse("cost_unit", "empty");
       e.cost_per_thread = figure("est_cost_per_thread");
       e.cost_per_pixel = figure("est_cost_per_pixel");
     } else {
@@ -97,7 +109,18 @@ std::vector<PixelEstimate> readEstimateCsv(const std::string& path) {
       e.cost_per_thread = e.cycles_per_thread;
       e.cost_per_pixel = e.cycles_per_pixel;
     }
+    if (!target->vendor.empty() && target->vendor != e.vendor)
+      row.refuse("vendor", ("not the vendor of target " + e.target + " (" + std::string(target->vendor) + ")").c_str());
+    if (e.cost_unit != costFigure(e.vendor).unit)
+      row.refuse("cost_unit", ("not " + e.vendor + "'s cost figure (" + std::string(costFigure(e.vendor).unit) + ")").c_str());
+    // The writer keeps only positive estimates (estimatePixels): a cost a pixel is above 0.
+    if (!(e.cost_per_pixel > 0 && e.cost_per_thread > 0))
+      row.refuse(e.cost_per_pixel > 0 ? "est_cost_per_thread" : "est_cost_per_pixel", "not a cost above 0");
     if (t.has("cpu_renderer")) e.renderer = row.text("cpu_renderer");
+    const auto [at, fresh] = seen.try_emplace({e.name, e.target, e.simd}, i);
+    if (!fresh)
+      throw UsageError(path + ":" + std::to_string(t.lines[i]) + ": the estimate of '" + e.name + "' on " + e.target +
+                       " at " + e.simd + " again, first at line " + std::to_string(t.lines[at->second]));
     out.push_back(std::move(e));
   }
   return out;

@@ -164,10 +164,14 @@ std::span<const CompileTarget> compileTargets() { return kTargets; }
 
 const CompileTarget& deviceTarget() { return kDevice; }
 
-const CompileTarget& findTarget(std::string_view name) {
+const CompileTarget* knownTarget(std::string_view name) {
   for (const CompileTarget& t : kTargets)
-    if (t.name == name) return t;
-  if (name == kDevice.name) return kDevice;
+    if (t.name == name) return &t;
+  return name == kDevice.name ? &kDevice : nullptr;
+}
+
+const CompileTarget& findTarget(std::string_view name) {
+  if (const CompileTarget* t = knownTarget(name)) return *t;
   throw UsageError("unknown compile target " + quoteValue(name) + "; use one of " + knownTargets());
 }
 

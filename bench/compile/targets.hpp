@@ -36,6 +36,8 @@ std::span<const CompileTarget> compileTargets();
 const CompileTarget& deviceTarget();
 // Throws UsageError naming the known targets and groups.
 const CompileTarget& findTarget(std::string_view name);
+// The same, or nullptr for a name no texbench target has (a reader names the file's line itself).
+const CompileTarget* knownTarget(std::string_view name);
 // A comma list of target names and groups: intel (iris, crocus and ANV), nvidia, amd, gl, vulkan,
 // all (every fixed target; "" too); `device` only by name. Duplicates refused. Throws UsageError.
 std::vector<const CompileTarget*> parseTargets(std::string_view list);

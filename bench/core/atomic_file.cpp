@@ -11,8 +11,13 @@
 
 namespace texbench {
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temp = path + ".tmp" + std::to_string(::getpid());
+namespace {
+
+std::string temporaryOf(const std::string& path) { return path + ".tmp" + std::to_string(::getpid()); }
+
+// The text in path's temporary, closed and checked (a full disk shows at close); its name.
+std::string writeTemporary(const std::string& path, const std::string& text) {
+  const std::string temp = temporaryOf(path);
   std::ofstream out(temp, std::ios::binary);
   out << text;
   out.close();
@@ -20,11 +25,54 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     std::remove(temp.c_str());
     throw WriteError("cannot write '" + path + "' (disk full or not writable?)");
   }
+  return temp;
+}
+
+void renameOver(const std::string& temp, const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(temp, path, ec);
   if (ec) {
     std::remove(temp.c_str());
     throw WriteError("cannot write '" + path + "': " + ec.message());
+  }
+}
+
+}  // namespace
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  renameOver(writeTemporary(path, text), path);
+}
+
+FileSet::~FileSet() {
+  for (const auto& [temp, path] : staged_) std::remove(temp.c_str());
+}
+
+void FileSet::stage(const std::string& path, const std::string& text) {
+  staged_.emplace_back(writeTemporary(path, text), path);
+}
+
+void FileSet::commit() {
+  // Renames do not take space: once every temporary is whole, these do not fail for a full disk.
+  while (!staged_.empty()) {
+    const auto [temp, path] = staged_.front();
+    staged_.erase(staged_.begin());
+    renameOver(temp, path);
+  }
+}
+
+void removeStaleTemporaries(const std::string& dir, const std::vector<std::string>& names) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string file = it->path().filename().string();
+    for (const std::string& name : names) {
+      const std::string prefix = name + ".tmp";
+      if (file.size() > prefix.size() && file.compare(0, prefix.size(), prefix) == 0 &&
+          file.find_first_not_of("0123456789", prefix.size()) == std::string::npos) {
+        std::error_code rm;
+        fs::remove(it->path(), rm);
+      }
+    }
   }
 }
 

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/errors.hpp"
+
 namespace texbench {
 
 inline constexpr int kMaxJsonDepth = 64;
@@ -15,5 +17,12 @@ inline constexpr int kMaxJsonDepth = 64;
 // too large, not JSON (the parser's reason), nested deeper than kMaxJsonDepth, not an object.
 // `what` ends the refusals a reader cannot act on ("is it a meta.json texbench wrote?").
 nlohmann::ordered_json readJsonObject(const std::string& path, const std::string& what);
+
+// A JSON value as a message quotes it (core/errors.hpp's quoteValue): a string as its text, not
+// its JSON spelling (kind 'run', never kind '"run"'), anything else as JSON.
+template <typename Json>
+std::string jsonValueText(const Json& v) {
+  return v.is_string() ? quoteValue(v.template get_ref<const std::string&>()) : quoteValue(v.dump(-1, ' ', false, Json::error_handler_t::replace));
+}
 
 }  // namespace texbench
