@@ -35,7 +35,7 @@ std::string kindOf(const std::string& dir) {
 // The directory read whole by its kind's reader; what it holds, in a few words.
 std::string check(const std::string& dir, const std::string& kind) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw UsageError("no directory '" + dir + "'");
+  if (kind != "run" && !fs::is_directory(dir, ec)) throw UsageError("no " + kind + " directory '" + dir + "'");
   if (kind == "compile") {
     const CompileRun run = readCompileRun(dir);
     return "a whole compile run (" + std::to_string(run.rows.size()) + " rows, targets " + compileTargetList(run.meta) + ")";

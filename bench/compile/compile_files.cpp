@@ -275,9 +275,10 @@ void readCompilerStats(const std::string& json_path, std::vector<CompileRow>& ro
     bad(kind == doc.end() ? "says no kind" : "says kind " + jsonValueText(*kind) + ", not 'compile'");
   if (const auto v = doc.find("schema_version");
       v == doc.end() || !v->is_number_integer() || *v < 1 || *v > kCompileSchemaVersion)
-    bad(v == doc.end() ? std::string("has no schema_version")
-                       : "is of schema " + jsonValueText(*v) + "; this texbench reads 1 to " +
-                             std::to_string(kCompileSchemaVersion) + " (a newer one: use a newer texbench)");
+    throw UsageError(json_path + (v == doc.end() ? std::string(" has no schema_version: not a whole compile run")
+                                                 : " is of schema " + (v->is_number_integer() ? v->dump() : jsonValueText(*v)) +
+                                                       "; this texbench reads 1 to " + std::to_string(kCompileSchemaVersion) +
+                                                       " (a newer one: use a newer texbench)"));
   if (const auto meta = doc.find("meta"); meta == doc.end() || !meta->is_object()) bad("has no meta object");
   const auto list = doc.find("rows");
   if (list == doc.end() || !list->is_array() || list->size() != rows.size())

@@ -5,7 +5,7 @@ import json
 import subprocess
 
 from . import page
-from .gate_verdicts import texbench_binary
+from .texbench import texbench_binary
 from .run_data import InputError
 
 WHAT_THEY_ARE = (

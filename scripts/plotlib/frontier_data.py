@@ -16,7 +16,8 @@ NUMBERS = ["linear_steps", "binary_steps", "cost", "psnr_db", "ssim", "budget_ra
 
 
 def is_frontier_dir(directory):
-    return os.path.isfile(os.path.join(directory, "frontier.csv"))
+    """Either file by that name (a dir that lost one is a frontier dir texbench check refuses)."""
+    return any(os.path.lexists(os.path.join(directory, f)) for f in ("frontier.csv", "frontier.json"))
 
 
 class FrontierData:

@@ -329,8 +329,128 @@ assert(rowMatches(row, ["steps=8"]) && rowMatches(row, []), "text terms are subs
         shutil.copy(os.path.join(FRONTIER_FIXTURE, "frontier.json"), frontier)
         with open(os.path.join(frontier, "frontier.csv"), "w") as f:
             f.write("source,view\nx,1\n")
-        self.assert_bad(plot(frontier), "lacks the columns")
+        self.assert_bad(plot(frontier), "has no 'name' column")
         self.assertFalse(os.path.exists(os.path.join(frontier, "plots")), "nothing half-written")
+
+    def assert_refused_as_claims_does(self, directory, needle):
+        """scripts/plot refuses the directory with the one line `texbench claims` gives for it
+        (issue 47: one reader per file kind, the page's and the C++ commands' alike)."""
+        result = plot(directory)
+        self.assert_bad(result, needle)
+        claims = subprocess.run([os.environ.get("TEXBENCH", "texbench"), "claims", directory],
+                                capture_output=True, text=True, timeout=300)
+        self.assertEqual(claims.returncode, 2, claims.stderr)
+        self.assertEqual(result.stderr.strip().removeprefix("plot: "),
+                         claims.stderr.strip().removeprefix("texbench: "))
+        self.assertFalse(os.path.exists(os.path.join(directory, "plots")), "nothing drawn")
+
+    def test_a_frontier_dir_claims_refuses_is_refused_in_claims_words(self):
+        # Issue 47, findings 7 and 10: each shape drew a page (or a traceback) that claims refused.
+        def edited(name, json_edit=None, csv_edit=None):
+            d = os.path.join(self.tmp, name)
+            shutil.copytree(FRONTIER_FIXTURE, d)
+            if json_edit:
+                path = os.path.join(d, "frontier.json")
+                with open(path) as f:
+                    doc = json.load(f)
+                json_edit(doc)
+                with open(path, "w") as f:
+                    json.dump(doc, f)
+            if csv_edit:
+                path = os.path.join(d, "frontier.csv")
+                with open(path, newline="") as f:
+                    rows = list(csv.reader(f))
+                rows = csv_edit(rows)
+                with open(path, "w", newline="") as f:
+                    csv.writer(f).writerows(rows)
+            return d
+
+        def cell(column, value, row=1):
+            def edit(rows):
+                rows[row][rows[0].index(column)] = value
+                return rows
+            return edit
+
+        cases = [
+            ("sources-null", lambda d: d.update(sources=None), None, "sources is not a list"),
+            ("cheapest-x", lambda d: d.update(cheapest="x"), None, "cheapest is not a list"),
+            ("schema-99", lambda d: d.update(schema_version=99), None, "schema_version"),
+            ("psnr-ninf", None, cell("psnr_db", "-inf"), "psnr_db"),
+            ("psnr-neg", None, cell("psnr_db", "-5"), "not a PSNR"),
+            ("psnr-huge", None, cell("psnr_db", "1e308"), "not a PSNR"),
+            ("cost-huge", None, cell("cost", "1e308"), "not a cost"),
+            ("on-frontier-2", None, cell("on_frontier", "2"), "not 0 or 1"),
+            ("row-twice", None, lambda rows: rows + [rows[1]], "twice"),
+            ("header-alone", lambda d: d.update(rows=[]), lambda rows: rows[:1], "holds no rows"),
+        ]
+        for name, json_edit, csv_edit, needle in cases:
+            with self.subTest(name):
+                self.assert_refused_as_claims_does(edited(name, json_edit, csv_edit), needle)
+        # One of the pair missing: named as the frontier file it is, not as a run's meta.json.
+        no_json = edited("no-json")
+        os.remove(os.path.join(no_json, "frontier.json"))
+        self.assert_bad(plot(no_json), "frontier.json")
+        no_csv = edited("no-csv")
+        os.remove(os.path.join(no_csv, "frontier.csv"))
+        self.assert_bad(plot(no_csv), "frontier.csv")
+
+    def test_a_compile_dir_claims_refuses_is_refused_in_claims_words(self):
+        # Issue 47, findings 8 and 9: compile.csv's rules and compile.json's, the page's too.
+        def edited(name, row_edit=None, json_edit=None):
+            d = os.path.join(self.tmp, name)
+            shutil.copytree(COMPILE_QUICK, d)
+            if row_edit:
+                path = os.path.join(d, "compile.csv")
+                with open(path, newline="") as f:
+                    rows = list(csv.reader(f))
+                row_edit(rows)
+                with open(path, "w", newline="") as f:
+                    csv.writer(f).writerows(rows)
+            if json_edit:
+                path = os.path.join(d, "compile.json")
+                with open(path) as f:
+                    doc = json.load(f)
+                json_edit(doc)
+                with open(path, "w") as f:
+                    json.dump(doc, f)
+            return d
+
+        def cell(column, value):
+            def edit(rows):
+                ok = next(i for i in range(1, len(rows)) if rows[i][rows[0].index("status")] == "ok")
+                rows[ok][rows[0].index(column)] = value
+            return edit
+
+        def stats(value):
+            def edit(doc):
+                doc["rows"][0]["compiler_stats"] = value
+            return edit
+
+        cases = [
+            ("vendor", cell("vendor", "zzz"), None, "vendor"),
+            ("registers-neg", cell("instructions", "-5"), None, "instructions"),
+            ("registers-frac", cell("registers", "2.5"), None, "registers"),
+            ("simd", cell("simd", "7"), None, "simd"),
+            ("stage", cell("stage", "zz"), None, "zz"),
+            ("status", cell("status", "weird"), None, "weird"),
+            ("no-column", lambda rows: [r.pop() for r in rows], None, "column"),
+            ("json-kind", None, lambda d: d.update(kind="run"), "kind 'run'"),
+            ("json-schema", None, lambda d: d.update(schema_version=99), "schema 99"),
+            ("json-rows", None, lambda d: d.update(rows=[]), "does not hold the rows"),
+            ("json-stats-x", None, stats("x"), "compiler_stats is not an object"),
+            ("json-stats-null", None, stats(None), "compiler_stats is not an object"),
+            ("json-stats-neg", None, stats({"SGPRs": -1}), "not a figure"),
+        ]
+        for name, row_edit, json_edit, needle in cases:
+            with self.subTest(name):
+                self.assert_refused_as_claims_does(edited(name, row_edit, json_edit), needle)
+        empty = edited("empty-json")
+        with open(os.path.join(empty, "compile.json"), "w"):
+            pass
+        self.assert_refused_as_claims_does(empty, "compile.json")
+        gone = edited("no-json")
+        os.remove(os.path.join(gone, "compile.json"))
+        self.assert_refused_as_claims_does(gone, "no compile.json")
 
     def test_fits_are_read_and_labelled_on_the_steps_chart(self):
         # The fixture predates fits.csv (a run without one still draws); add one as texbench
@@ -367,7 +487,7 @@ assert(rowMatches(row, ["steps=8"]) && rowMatches(row, []), "text terms are subs
         run = self.copy_fixture("cols")
         with open(os.path.join(run, "results.csv"), "w") as f:
             f.write("name,technique\nphong,phong\n")
-        self.assert_bad(plot(run), "lacks the column")
+        self.assert_bad(plot(run), "has no 'form' column")
         self.assertFalse(os.path.exists(os.path.join(run, "plots")), "nothing half-written")
         none_ok = self.copy_fixture("failed")
         path = os.path.join(none_ok, "results.csv")
