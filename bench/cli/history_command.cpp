@@ -175,6 +175,24 @@ int page(const HistoryOptions& o) {
   return 0;
 }
 
+// What every reader would refuse, found without writing the file or needing a run: a file that
+// is not SQLite, another program's, of a newer schema, or holding a value texbench would not have
+// written. The gate asks before it builds the base or measures (scripts/gate --record).
+int check(const HistoryOptions& o) {
+  const HistoryDb db(o.db, HistoryDb::Open::inspect);
+  const StoredHistory h = db.load();
+  const int schema = db.schemaAsOpened();
+  std::cout << "history: " << o.db << " is "
+            << (schema == 0 ? std::string("an empty file (history add makes it a history)")
+                            : "a texbench history of schema " + std::to_string(schema) +
+                                  (schema < kHistorySchema ? " (the next write brings it forward to " +
+                                                                 std::to_string(kHistorySchema) + ")"
+                                                           : ""))
+            << ": " << h.runs.size() << " run" << (h.runs.size() == 1 ? "" : "s") << ", " << h.points.size()
+            << " point" << (h.points.size() == 1 ? "" : "s") << ", every value as texbench writes it\n";
+  return 0;
+}
+
 void dbOption(CLI::App* cmd, HistoryOptions& o) {
   cmd->add_option("--db", o.db, std::string("The history file (default ") + kDefaultDb + ")");
 }
@@ -214,6 +232,10 @@ std::function<int()> addHistoryCommand(CLI::App& app) {
   merge_cmd->add_option("sources", o->inputs, "History files to read")->required();
   dbOption(merge_cmd, *o);
 
+  CLI::App* check_cmd = history->add_subcommand(
+      "check", "Check a history file whole without writing it: exit 0 when every command can read it, 2 with why not");
+  dbOption(check_cmd, *o);
+
   CLI::App* list_cmd = history->add_subcommand("list", "Series, points and commits covered");
   dbOption(list_cmd, *o);
   repoOption(list_cmd, *o);
@@ -235,6 +257,7 @@ std::function<int()> addHistoryCommand(CLI::App& app) {
     if (!history->parsed()) return -1;
     if (add_cmd->parsed()) return add(*o);
     if (merge_cmd->parsed()) return merge(*o);
+    if (check_cmd->parsed()) return check(*o);
     if (list_cmd->parsed()) return list(*o);
     if (changes_cmd->parsed()) return changes(*o);
     return page(*o);

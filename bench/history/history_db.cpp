@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "core/errors.hpp"
@@ -156,11 +157,11 @@ struct TableRules {
   std::vector<ColumnRule> columns;
 };
 
-// SQL tests of one column: a finite number (SQLite reads 1e999 as infinity), a whole number from
-// `min`, text, a name, a flag, an ISO 8601 time (git's %cI, texbench's UTC), -1 for "unknown".
+// SQL tests of one column: a finite number (SQLite reads 1e999 as infinity), a whole number in
+// a range, text, a name, a flag, an ISO 8601 time (git's %cI, texbench's UTC), -1 for "unknown".
 std::string isNumber(const std::string& c) { return "(typeof(" + c + ") IN ('integer', 'real') AND abs(" + c + ") < 1e999)"; }
-std::string isCount(const std::string& c, int min) {
-  return "(typeof(" + c + ") = 'integer' AND " + c + " >= " + std::to_string(min) + ")";
+std::string isCount(const std::string& c, long long min, long long max) {
+  return "(typeof(" + c + ") = 'integer' AND " + c + " BETWEEN " + std::to_string(min) + " AND " + std::to_string(max) + ")";
 }
 std::string isText(const std::string& c) { return "(typeof(" + c + ") = 'text')"; }
 std::string isName(const std::string& c) { return "(" + isText(c) + " AND length(" + c + ") > 0)"; }
@@ -170,14 +171,43 @@ std::string isTime(const std::string& c) {
          " AND julianday(" + c + ") IS NOT NULL)";
 }
 std::string isTimeOrEmpty(const std::string& c) { return "(" + isText(c) + " AND (" + c + " = '' OR " + isTime(c) + "))"; }
-std::string isUnknownOrAtLeastZero(const std::string& c) { return "(" + isNumber(c) + " AND (" + c + " = -1 OR " + c + " >= 0))"; }
+// -1 (unknown), or from 0 to `max` (an SQL expression).
+std::string isUnknownOrUpTo(const std::string& c, const std::string& max) {
+  return "(" + isNumber(c) + " AND (" + c + " = -1 OR (" + c + " >= 0 AND " + c + " <= " + max + ")))";
+}
+// A time in ms: above 0 and at most an hour, as every run reader takes a frame time (CsvRow::frameTime).
+std::string isFrameTime(const std::string& c) { return "(" + isNumber(c) + " AND " + c + " > 0 AND " + c + " <= 3.6e6)"; }
+
+// The bounds, each what the value can be (issue 47: other_cpu_own 1e308 was read as a load and
+// judged). Counts: 2^53, exact in a double and in the JSON and page that carry them; ints: what
+// the reader's int holds. A load average counts runnable tasks, at most Linux's PID_MAX_LIMIT.
+constexpr long long kCountMax = 9007199254740992LL;
+constexpr long long kIntMax = 2147483647LL;
+constexpr const char* kLoadMax = "4194304";
+constexpr const char* kMsMax = "3.6e6";
+// The cores meta.json may say (report/meta_check.cpp): the fallback where a stack records none.
+constexpr long long kCoresMax = 1 << 20;
+// Other processes' load, in cores, at most twice the cores of the machine the point's stack
+// records: they cannot take more than the machine has, and the factor leaves /proc/stat's
+// rounding to a whole tick per CPU at each end of an interval as short as one tick. Looked up
+// only above 2 (twice one core), so the scan reads the stack for no ordinary point.
+std::string isOtherLoad(const std::string& c) {
+  const std::string cores =
+      "(SELECT CASE WHEN json_valid(st.key) AND json_type(st.key, '$.cores') = 'integer' AND "
+      "json_extract(st.key, '$.cores') BETWEEN 1 AND " + std::to_string(kCoresMax) +
+      " THEN json_extract(st.key, '$.cores') ELSE " + std::to_string(kCoresMax) +
+      " END FROM series s JOIN stacks st ON st.id = s.stack WHERE s.id = points.series)";
+  return "(" + isNumber(c) + " AND (" + c + " = -1 OR (" + c + " >= 0 AND (" + c + " <= 2 OR " + c +
+         " <= 2 * coalesce(" + cores + ", " + std::to_string(kCoresMax) + ")))))";
+}
 
 const std::vector<TableRules>& historyRules() {
+  const std::string count = "a whole number 0 to 2^53";
   static const std::vector<TableRules> rules = {
       {"commits", "'commit ' || id",
        {{"id", isName("id"), "a commit name"},
         {"time", isTimeOrEmpty("time"), "an ISO 8601 time or ''"},
-        {"seq", isCount("seq", 1), "a whole number 1 or more"}}},
+        {"seq", isCount("seq", 1, kCountMax), "a whole number 1 to 2^53"}}},
       {"runs", "'run ' || run_id",
        {{"run_id", isName("run_id"), "a run id"},
         {"commit_id", isName("commit_id"), "a commit name"},
@@ -186,33 +216,45 @@ const std::vector<TableRules>& historyRules() {
         {"host", isText("host"), "text"},
         {"source", isText("source"), "text"},
         {"texbench_version", isText("texbench_version"), "text"},
-        {"configs", isCount("configs", 0), "a whole number 0 or more"},
+        {"configs", isCount("configs", 0, kIntMax), "a whole number 0 to 2^31-1"},
         {"added", isTime("added"), "an ISO 8601 time"}}},
+      // The key's cores bound every point's load (isOtherLoad): a whole number or none.
       {"stacks", "'stack ' || id",
        {{"key", "(" + isText("key") + " AND CASE WHEN json_valid(key) THEN json_type(key) = 'object' ELSE 0 END)", "a JSON object"},
+        {"key", "CASE WHEN json_valid(key) THEN coalesce(json_type(key, '$.cores'), 'null') = 'null' OR "
+                "(json_type(key, '$.cores') = 'integer' AND json_extract(key, '$.cores') BETWEEN 0 AND " +
+                std::to_string(kCoresMax) + ") ELSE 0 END",
+         "a JSON object whose cores is a whole number 0 to 2^20, or null"},
         {"label", isText("label"), "text"}}},
       {"series", "'series ' || id",
-       {{"stack", isCount("stack", 1), "a stack's id"},
+       {{"stack", isCount("stack", 1, kCountMax), "a stack's id"},
         {"config", isName("config"), "a config name"},
         {"technique", isName("technique"), "a technique name"}}},
-      {"points", "'run ' || run || ', series ' || series",
-       {{"run", isCount("run", 1), "a run's id"},
-        {"series", isCount("series", 1), "a series' id"},
-        {"median_ms", "(" + isNumber("median_ms") + " AND median_ms > 0)", "a time in ms above 0"},
-        {"ci_low_ms", "(" + isNumber("ci_low_ms") + " AND ci_low_ms > 0 AND ci_low_ms <= median_ms)",
+      // Named by the config and the run's id (what `history list` shows), looked up only for the
+      // row refused.
+      {"points",
+       "'config ' || coalesce((SELECT config FROM series WHERE id = points.series), 'of series ' || points.series) || "
+       "' of run ' || coalesce((SELECT run_id FROM runs WHERE id = points.run), points.run)",
+       {{"run", isCount("run", 1, kCountMax), "a run's id"},
+        {"series", isCount("series", 1, kCountMax), "a series' id"},
+        {"median_ms", isFrameTime("median_ms"), "a time in ms above 0 and at most 3.6e6 (an hour)"},
+        {"ci_low_ms", "(" + isFrameTime("ci_low_ms") + " AND ci_low_ms <= median_ms)",
          "a time above 0 and at most the median"},
-        {"ci_high_ms", "(" + isNumber("ci_high_ms") + " AND ci_high_ms >= median_ms)", "a time at least the median"},
-        {"frames", isCount("frames", 0), "a whole number 0 or more"},
-        {"repetitions", isCount("repetitions", 1), "a whole number 1 or more"},
-        {"load_avg", isUnknownOrAtLeastZero("load_avg"), "a load 0 or more, or -1"},
-        {"other_cpu", isUnknownOrAtLeastZero("other_cpu"), "a share of cores 0 or more, or -1"},
+        {"ci_high_ms", "(" + isFrameTime("ci_high_ms") + " AND ci_high_ms >= median_ms)",
+         "a time at least the median and at most 3.6e6 ms"},
+        {"frames", isCount("frames", 0, kCountMax), count},
+        {"repetitions", isCount("repetitions", 1, kIntMax), "a whole number 1 to 2^31-1"},
+        {"load_avg", isUnknownOrUpTo("load_avg", kLoadMax), "a load 0 to 4194304, or -1"},
+        {"other_cpu", isOtherLoad("other_cpu"), "a load of -1 (unknown) or 0 to twice its stack's cores"},
         {"busy", isFlag("busy"), "0 or 1"},
-        {"compile_ms", isUnknownOrAtLeastZero("compile_ms"), "a time 0 or more, or -1"},
-        {"program_bytes", isCount("program_bytes", -1), "a size 0 or more, or -1"},
+        {"compile_ms", isUnknownOrUpTo("compile_ms", kMsMax), "a time 0 to 3.6e6 ms, or -1"},
+        {"program_bytes", isCount("program_bytes", -1, kCountMax), "a size 0 to 2^53, or -1"},
         {"technique_hash", isText("technique_hash"), "text"},
-        {"fragments", isUnknownOrAtLeastZero("fragments"), "a count 0 or more, or -1"},
-        {"steps_linear_mean", isUnknownOrAtLeastZero("steps_linear_mean"), "a mean 0 or more, or -1"},
-        {"other_cpu_own", isUnknownOrAtLeastZero("other_cpu_own"), "a share of cores 0 or more, or -1"}}},
+        {"fragments", "(" + isUnknownOrUpTo("fragments", std::to_string(kCountMax)) + " AND fragments = round(fragments))",
+         "a whole count 0 to 2^53, or -1"},
+        {"steps_linear_mean", isUnknownOrUpTo("steps_linear_mean", std::to_string(kIntMax)),
+         "a mean 0 to 2^31-1, or -1"},
+        {"other_cpu_own", isOtherLoad("other_cpu_own"), "a load of -1 (unknown) or 0 to twice its stack's cores"}}},
   };
   return rules;
 }
@@ -288,16 +330,22 @@ void requireHistoryPath(const std::string& path, HistoryDb::Open mode) {
     throw UsageError("no directory " + parent.string() + " to make the history " + path + " in; create it first");
 }
 
+// A value texbench would not have written: where it is and what belongs there.
+struct BadValue {
+  std::string table, column, row, value, what;
+};
+
 // The first value of any table that texbench would not have written, named with its row, or
-// none: one query a table, the columns tested in order.
-void checkTables(sqlite3* db, const std::string& path) {
-  Transaction t(db, path, Transaction::Kind::read);
+// none: one query a table, the columns tested in order. Inside the caller's transaction.
+std::optional<BadValue> firstBadValue(sqlite3* db, const std::string& path) {
   for (const TableRules& table : historyRules()) {
-    // The first column off in the first row off, and its value, in one scan.
+    // The first rule broken in the first row off (by its index: a column may have several), and
+    // its value, in one scan.
     std::string which = "CASE", value = "CASE", any;
-    for (const ColumnRule& c : table.columns) {
+    for (std::size_t i = 0; i < table.columns.size(); ++i) {
+      const ColumnRule& c = table.columns[i];
       const std::string bad = "NOT coalesce(" + c.valid + ", 0)";
-      which += " WHEN " + bad + " THEN '" + c.column + "'";
+      which += " WHEN " + bad + " THEN " + std::to_string(i);
       value += " WHEN " + bad + " THEN coalesce(CAST(" + c.column + " AS TEXT), 'NULL')";
       any += (any.empty() ? "" : " OR ") + bad;
     }
@@ -305,12 +353,17 @@ void checkTables(sqlite3* db, const std::string& path) {
                             table.table + " WHERE " + any + " LIMIT 1";
     Statement s(db, path, sql.c_str());
     if (!s.step("checking its tables")) continue;
-    const std::string column = s.text(0);
-    const auto rule = std::find_if(table.columns.begin(), table.columns.end(),
-                                   [&](const ColumnRule& c) { return column == c.column; });
-    throw UsageError(path + " is damaged: " + table.table + "." + column + " of " + s.text(2).substr(0, 80) +
-                     " holds " + quoteValue(s.text(1), 40) + " where " + rule->what + " belongs; restore it from a copy");
+    const ColumnRule& rule = table.columns.at(static_cast<std::size_t>(s.integer(0)));
+    return BadValue{table.table, rule.column, s.text(2).substr(0, 80), s.text(1), rule.what};
   }
+  return std::nullopt;
+}
+
+void checkTables(sqlite3* db, const std::string& path) {
+  Transaction t(db, path, Transaction::Kind::read);
+  if (const std::optional<BadValue> bad = firstBadValue(db, path))
+    throw UsageError(path + " is damaged: " + bad->table + "." + bad->column + " of " + bad->row + " holds " +
+                     quoteValue(bad->value, 40) + " where " + bad->what + " belongs; restore it from a copy");
   // Every reference to a row that is there: a point of a run or series the file does not hold,
   // a run of a commit it does not list, a series of a stack it lacks (hand deletes, hand edits).
   {
@@ -328,14 +381,50 @@ void checkTables(sqlite3* db, const std::string& path) {
 
 void HistoryDb::Closer::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
 
+// The file copied whole into a database in memory, the file opened read-only: what `inspect`
+// checks and brings forward in place of the file, which it never writes.
+sqlite3* copyIntoMemory(const std::string& path) {
+  sqlite3* file = nullptr;
+  const int rc = sqlite3_open_v2(path.c_str(), &file, SQLITE_OPEN_READONLY, nullptr);
+  const std::unique_ptr<sqlite3, int (*)(sqlite3*)> owned(file, sqlite3_close_v2);
+  if (rc != SQLITE_OK) refuse(path, file, "open");
+  sqlite3_extended_result_codes(file, 1);
+  sqlite3_busy_timeout(file, kBusyTimeoutMs);
+  sqlite3* memory = nullptr;
+  if (sqlite3_open_v2(":memory:", &memory, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) {
+    sqlite3_close_v2(memory);
+    throw WriteError("cannot open a database in memory to check " + path + " in");
+  }
+  std::unique_ptr<sqlite3, int (*)(sqlite3*)> copy(memory, sqlite3_close_v2);
+  sqlite3_extended_result_codes(memory, 1);
+  sqlite3_backup* backup = sqlite3_backup_init(memory, "main", file, "main");
+  if (!backup) refuse(path, memory, "read");
+  int step = SQLITE_OK;
+  // A writer's lock is waited on as every open waits (the busy timeout), in short naps.
+  for (int waited_ms = 0; (step = sqlite3_backup_step(backup, -1)) == SQLITE_BUSY || step == SQLITE_LOCKED;) {
+    if (waited_ms >= kBusyTimeoutMs) break;
+    sqlite3_sleep(50);
+    waited_ms += 50;
+  }
+  // finish sets the step's error on the copy's connection, where refuse reads it.
+  sqlite3_backup_finish(backup);
+  if (step != SQLITE_DONE) refuse(path, memory, "read");
+  return copy.release();
+}
+
 HistoryDb::HistoryDb(const std::string& path, Open mode) : path_(path) {
   requireHistoryPath(path, mode);
   const int flags = (mode == Open::read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE) |
                     (mode == Open::create ? SQLITE_OPEN_CREATE : 0);
   sqlite3* raw = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
-  db_.reset(raw);
-  if (rc != SQLITE_OK) refuse(path, raw, "open");
+  if (mode == Open::inspect) {
+    raw = copyIntoMemory(path);
+    db_.reset(raw);
+  } else {
+    const int rc = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
+    db_.reset(raw);
+    if (rc != SQLITE_OK) refuse(path, raw, "open");
+  }
   sqlite3_extended_result_codes(raw, 1);
   sqlite3_busy_timeout(raw, kBusyTimeoutMs);
 
@@ -349,6 +438,7 @@ HistoryDb::HistoryDb(const std::string& path, Open mode) : path_(path) {
   if (version < 0) throw UsageError(path + " is damaged: its schema number is " + std::to_string(version) + "; restore it from a copy");
   if (version == 0 && tables > 0)
     throw UsageError(path + " is damaged: it holds tables but no schema number; restore it from a copy");
+  schema_as_opened_ = static_cast<int>(version);
   if (version > kHistorySchema)
     throw UsageError(path + " is a history of schema " + std::to_string(version) + "; this texbench reads schema " +
                      std::to_string(kHistorySchema) + " and older: use a newer texbench");
@@ -440,6 +530,12 @@ AddOutcome HistoryDb::addRuns(const std::vector<HistoryRun>& runs) {
     }
     ++out.added;
   }
+  // What was just written held to the rules every open holds the file to (the file was whole
+  // when opened, so a value off is one of these runs'): a run whose results.csv says a load of
+  // 1e308 is refused here, not filed to make the history unreadable.
+  if (const std::optional<BadValue> bad = firstBadValue(db, path_))
+    throw UsageError("cannot file " + bad->row + " in " + path_ + ": " + bad->table + "." + bad->column + " would hold " +
+                     quoteValue(bad->value, 40) + " where " + bad->what + " belongs; nothing was filed");
   t.commit();
   return out;
 }

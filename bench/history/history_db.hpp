@@ -60,11 +60,15 @@ struct AddOutcome {
 
 class HistoryDb {
  public:
-  enum class Open { create, existing, read_only };
+  enum class Open { create, existing, read_only, inspect };
   // create: a new file if there is none (its directory must exist); existing: refused when
   // there is no file; read_only: not written, so not migrated (a file of an older schema is
-  // refused: open it once for writing). Refused, naming the file: not an SQLite file or a damaged
-  // one, another application's database, a schema newer than this texbench reads.
+  // refused: open it once for writing); inspect: the file read once into memory and everything
+  // else done there (an older schema brought forward, checked whole), so it is never written
+  // (`history check`, the gate's look before it builds). Refused, naming the file: not an SQLite
+  // file or a damaged one, another application's database, a schema newer than this texbench
+  // reads, a value texbench would not have written (every column of every table is bounded by
+  // what it can be).
   HistoryDb(const std::string& path, Open mode);
   HistoryDb(HistoryDb&&) noexcept;
   HistoryDb& operator=(HistoryDb&&) noexcept;
@@ -76,6 +80,8 @@ class HistoryDb {
   // The runs as addRuns takes them (history merge reads its sources through this).
   std::vector<HistoryRun> runs() const;
   int schema() const;
+  // The schema the file was at when opened (before any migration; 0: an empty file).
+  int schemaAsOpened() const { return schema_as_opened_; }
   const std::string& path() const { return path_; }
 
  private:
@@ -84,6 +90,7 @@ class HistoryDb {
   };
   std::string path_;
   std::unique_ptr<sqlite3, Closer> db_;
+  int schema_as_opened_ = 0;
 };
 
 }  // namespace texbench

@@ -344,4 +344,148 @@ TEST_F(History, NothingJudgedInTheWindowIsExitThreeSayingWhy) {
   EXPECT_NE(b["unjudged_reason"].get<std::string>().find("measured busy"), std::string::npos);
 }
 
+TEST_F(History, AValueBeyondWhatItCanBeIsRefusedByEveryReaderNamingItsRowAndColumn) {
+  // Issue 47, finding 20: other_cpu_own 1e308 was read as a load (`changes` exit 3, `page` exit
+  // 0). Every command that reads the file refuses it with one line naming the file, the column
+  // and the row, exit 2; and the file is left as it was.
+  add({copyFixture("r1")}, "c1");
+  const std::string good = path("good.sqlite");
+  fs::copy_file(db(), good);
+  auto damaged = [&](const std::string& name, const std::string& sql) {
+    const std::string file = path(name + ".sqlite");
+    fs::copy_file(good, file);
+    rawSql(file, sql);
+    return file;
+  };
+  const std::string far = damaged("far", "UPDATE points SET other_cpu_own = 1e308");
+  const std::string before = slurp(far);
+  const std::string row = "points.other_cpu_own of config ";
+  expectUsageError(runTexbench({"history", "changes", "--db", far}), row);
+  expectUsageError(runTexbench({"history", "page", "--db", far, "--out", path("page")}), row);
+  expectUsageError(runTexbench({"history", "list", "--db", far}), row);
+  expectUsageError(runTexbench({"history", "check", "--db", far}), row);
+  expectUsageError(runTexbench({"history", "merge", far, "--db", path("into.sqlite")}), row);
+  expectUsageError(runTexbench({"history", "add", copyFixture("r2"), "--db", far, "--commit", "c2"}), row);
+  EXPECT_EQ(slurp(far), before);
+  EXPECT_FALSE(fs::exists(path("page/index.html")));
+  const CommandResult r = runTexbench({"history", "changes", "--db", far});
+  EXPECT_NE(r.err.find(far + " is damaged: points.other_cpu_own of config "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" of run r1 holds '1.0e+308' where a load of -1 (unknown) or 0 to twice its stack's cores belongs"),
+            std::string::npos)
+      << r.err;
+
+  // The fixture's machine has 2 cores: up to 4 is a load it can record, 4.5 is not (nor on a
+  // stack whose cores are unknown: 2^20 bounds it then, and 1e7 is past it).
+  EXPECT_EQ(runTexbench({"history", "check", "--db", damaged("four", "UPDATE points SET other_cpu = 4, other_cpu_own = 4")})
+                .exit_code,
+            0);
+  expectUsageError(runTexbench({"history", "changes", "--db", damaged("over", "UPDATE points SET other_cpu = 4.5")}),
+                   "points.other_cpu of config");
+  expectUsageError(
+      runTexbench({"history", "changes", "--db",
+                   damaged("nocores", "UPDATE stacks SET key = json_remove(key, '$.cores'); UPDATE points SET other_cpu_own = 1e7")}),
+      "points.other_cpu_own of config");
+  // The same class, column by column: negative, non-finite, beyond an int, beyond what it can be.
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"UPDATE points SET load_avg = 1e300", "points.load_avg of config"},
+      {"UPDATE points SET other_cpu = -5", "points.other_cpu of config"},
+      {"UPDATE points SET median_ms = 1e308, ci_high_ms = 1e308", "points.median_ms of config"},
+      {"UPDATE points SET ci_high_ms = 1e999", "points.ci_high_ms of config"},
+      {"UPDATE points SET repetitions = 4294967297", "points.repetitions of config"},
+      {"UPDATE points SET frames = -3", "points.frames of config"},
+      {"UPDATE points SET compile_ms = 1e308", "points.compile_ms of config"},
+      {"UPDATE points SET fragments = 2.5", "points.fragments of config"},
+      {"UPDATE points SET steps_linear_mean = 1e300", "points.steps_linear_mean of config"},
+      {"UPDATE runs SET configs = 4294967328", "runs.configs of run r1"},
+      {"UPDATE stacks SET key = json_set(key, '$.cores', 'x')", "stacks.key of stack 1"},
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::string file = damaged("case" + std::to_string(i), cases[i].first);
+    expectUsageError(runTexbench({"history", "changes", "--db", file}), cases[i].second);
+    expectUsageError(runTexbench({"history", "page", "--db", file, "--out", path("page")}), cases[i].second);
+  }
+
+  // history add holds what it appends to the same rules: a run whose results.csv says a compile
+  // of 1e308 ms is refused, and nothing of it is filed (the recorded fixture predates the load
+  // columns; compile_ms is read the same way).
+  const std::string run = copyFixture("loaded");
+  {
+    std::vector<std::vector<std::string>> rows = readCsv(run + "/results.csv");
+    const std::size_t c = col(rows[0], "compile_ms");
+    std::ofstream out(run + "/results.csv");
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (i > 0 && !rows[i][c].empty()) rows[i][c] = "1e308";
+      for (std::size_t k = 0; k < rows[i].size(); ++k) {
+        const std::string& v = rows[i][k];
+        const bool quote = v.find_first_of(",\"") != std::string::npos;
+        std::string q;
+        for (char ch : v) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+        out << (k ? "," : "") << (quote ? "\"" + q + "\"" : v);
+      }
+      out << '\n';
+    }
+  }
+  const std::string kept = slurp(good);
+  expectUsageError(runTexbench({"history", "add", run, "--db", good, "--commit", "c2"}),
+                   "points.compile_ms would hold '1.0e+308'");
+  EXPECT_EQ(slurp(good), kept);
+  EXPECT_EQ(list(good)["runs"].size(), 1u);
+}
+
+TEST_F(History, CheckReadsTheFileWholeWithoutWritingIt) {
+  // Issue 47, finding 16's check: what the gate asks before it builds or measures.
+  add({copyFixture("r1")}, "c1");
+  const CommandResult ok = runTexbench({"history", "check", "--db", db()});
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(lines(ok.out), std::vector<std::string>{"history: " + db() +
+                                                    " is a texbench history of schema 3: 1 run, 32 points, every value "
+                                                    "as texbench writes it"});
+  const std::string garbage = path("garbage.sqlite");
+  std::ofstream(garbage) << std::string(8192, 'x');
+  expectUsageError(runTexbench({"history", "check", "--db", garbage}), "not a texbench history or is damaged");
+  const std::string newer = path("newer.sqlite");
+  fs::copy_file(db(), newer);
+  rawSql(newer, "PRAGMA user_version = 4");
+  expectUsageError(runTexbench({"history", "check", "--db", newer}), "is a history of schema 4; this texbench reads schema 3 and older");
+  expectUsageError(runTexbench({"history", "check", "--db", path("absent.sqlite")}), "no history at");
+  // An older schema is taken (the next write brings it forward) and left as it is.
+  const std::string older = path("older.sqlite");
+  fs::copy_file(db(), older);
+  rawSql(older, "ALTER TABLE points DROP COLUMN other_cpu_own; PRAGMA user_version = 2");
+  const std::string before = slurp(older);
+  const CommandResult old = runTexbench({"history", "check", "--db", older});
+  EXPECT_EQ(old.exit_code, 0) << old.err;
+  EXPECT_NE(old.out.find("schema 2 (the next write brings it forward to 3)"), std::string::npos) << old.out;
+  EXPECT_EQ(slurp(older), before);
+  const std::string empty = path("empty.sqlite");
+  std::ofstream(empty).close();
+  const CommandResult e = runTexbench({"history", "check", "--db", empty});
+  EXPECT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_NE(e.out.find("an empty file"), std::string::npos) << e.out;
+  EXPECT_EQ(fs::file_size(empty), 0u);
+}
+
+TEST_F(History, TheDocsQuoteTheSchemaThisTexbenchReads) {
+  // Issue 47, finding 19: docs/commands/history.md said schema "2 today" and quoted "reads schema
+  // 2 and older" while the binary reads 3. The schema it names is the binary's, and the refusal
+  // it quotes is the binary's own line for a file of the next schema.
+  // Markdown wraps its lines: every run of white space read as one space.
+  std::string doc;
+  for (const char c : slurp(std::string(TEXBENCH_SOURCE_DIR) + "/docs/commands/history.md")) {
+    const bool space = c == ' ' || c == '\n';
+    if (!space || doc.empty() || doc.back() != ' ') doc += space ? ' ' : c;
+  }
+  add({copyFixture("r1")}, "c1");
+  const std::string newer = path("newer.sqlite");
+  fs::copy_file(db(), newer);
+  rawSql(newer, "PRAGMA user_version = 4");
+  const CommandResult r = runTexbench({"history", "list", "--db", newer});
+  expectUsageError(r, "is a history of schema 4; this texbench reads schema 3 and older: use a newer texbench");
+  EXPECT_NE(doc.find("is a history of schema 4; this texbench reads schema 3 and older: use a newer texbench"),
+            std::string::npos);
+  EXPECT_NE(doc.find("is the schema (3 today)"), std::string::npos);
+  EXPECT_EQ(doc.find("2 today"), std::string::npos);
+  EXPECT_EQ(doc.find("reads schema 2 and older"), std::string::npos);
+}
+
 }  // namespace texbench::testing
