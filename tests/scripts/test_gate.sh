@@ -120,6 +120,25 @@ expect_refused "bad ab flags" "--size '0x0'" \
 expect_refused "an empty --record (finding 1)" "--record is given an empty value" "$root/scripts/gate" --record '' HEAD
 expect_refused "--record on a device (finding 9)" "not a regular file" "$root/scripts/gate" --record /dev/null HEAD
 expect_refused "an empty --out" "--out is given an empty value" "$root/scripts/gate" --out '' HEAD
+# Issue 47, finding 16: a --record history that is garbage or of a newer schema was found only
+# after the base's build and the measuring, in two lines. It is checked first (`texbench history
+# check`), one line, exit 2, nothing built, measured or written.
+head -c 8192 /dev/zero | tr '\0' 'x' >"$tmp/garbage.sqlite"
+expect_refused "a --record that is not SQLite (issue 47)" "^gate: --record: .*is not a texbench history or is damaged" \
+  "$root/scripts/gate" --out "$tmp/x" --record "$tmp/garbage.sqlite" --ab-args "$fast" HEAD "$tmp/s.suite"
+grep -q -e "building" -e "is cached" "$tmp/r.err" && fail "a garbage --record got past the check: $(cat "$tmp/r.err")"
+"$exe" history add "$root/tests/data/runs/fixture" --db "$tmp/newer.sqlite" --commit c1 >/dev/null ||
+  fail "history add of the fixture"
+/usr/bin/python3 - "$tmp/newer.sqlite" <<'PY'
+import sys
+with open(sys.argv[1], "r+b") as f:  # PRAGMA user_version: bytes 60..63, big-endian
+    f.seek(60)
+    f.write((99).to_bytes(4, "big"))
+PY
+expect_refused "a --record of a newer schema (issue 47)" "^gate: --record: .*is a history of schema 99; this texbench reads schema 3" \
+  "$root/scripts/gate" --out "$tmp/x" --record "$tmp/newer.sqlite" --ab-args "$fast" HEAD "$tmp/s.suite"
+grep -q -e "building" -e "is cached" "$tmp/r.err" && fail "a newer --record got past the check: $(cat "$tmp/r.err")"
+[ ! -e "$tmp/x" ] || fail "a refused --record left $tmp/x"
 expect_refused "a 20-digit shard (finding 16)" "--shard '1/99999999999999999999'" \
   "$root/scripts/gate" --shard 1/99999999999999999999 HEAD
 expect_refused "a tree for a base (finding 16)" "unknown ref 'HEAD^{tree}'" "$root/scripts/gate" --out "$tmp/x" 'HEAD^{tree}'
