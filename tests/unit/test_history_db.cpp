@@ -171,10 +171,10 @@ TEST_F(HistoryDbTest, AValueOfTheWrongTypeIsDamageNotZero) {
   const std::string file = path("h.sqlite");
   { HistoryDb(file, HistoryDb::Open::create).addRuns({run("a", "c1", 1.0)}); }
   sql(file, "UPDATE points SET median_ms = 'fast' WHERE series = 1");
-  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "points.median_ms of run 1, series 1 holds 'fast' where a time in ms above 0 belongs");
+  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "points.median_ms of config pom:form=const of run a holds 'fast' where a time in ms above 0 and at most 3.6e6 (an hour) belongs");
   sql(file, "UPDATE points SET median_ms = 5.0 WHERE series = 1");
-  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "points.ci_high_ms of run 1, series 1 holds '1.01'");
-  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).runs(); }, "points.ci_high_ms of run 1, series 1 holds '1.01'");
+  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).load(); }, "points.ci_high_ms of config pom:form=const of run a holds '1.01'");
+  expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing).runs(); }, "points.ci_high_ms of config pom:form=const of run a holds '1.01'");
   sql(file, "PRAGMA user_version=-1");
   expectRefusal([&] { HistoryDb(file, HistoryDb::Open::existing); }, "its schema number is -1");
 }
