@@ -203,6 +203,7 @@ add_executable(texbench
   cli/matrix_command.cpp
   cli/merge_command.cpp
   cli/new_technique_command.cpp
+  cli/parse_errors.cpp
   cli/plot_step.cpp
   cli/render_command.cpp
   cli/run_command.cpp

@@ -40,7 +40,9 @@ std::set<std::string> parseViews(const std::string& list) {
   for (const std::string& item : splitList(list)) {
     const double v = parseNumber("--views", item);
     if (!(v >= 0 && v <= 90)) throw UsageError("--views: " + quoteValue(item) + " is not a view in 0..90 degrees");
-    out.insert(formatNumber(v, "%g"));
+    // As compile's --targets: a view named twice is a slip, never a weight.
+    if (!out.insert(formatNumber(v, "%g")).second)
+      throw UsageError("--views names view " + formatNumber(v, "%g") + " twice; give each view once");
   }
   if (out.empty()) throw UsageError("--views '" + list + "' names no view; give a comma list such as 0,45,75");
   return out;
@@ -153,6 +155,7 @@ int frontier(const FrontierOptions& o) {
   const std::optional<Pattern> filter =
       o.filter.empty() ? std::nullopt : std::optional<Pattern>(Pattern("--filter", o.filter));  // refused before reading
   const RunCost cost = parseRunCost(o.run_cost);
+  const std::set<std::string> want = o.views.empty() ? std::set<std::string>() : parseViews(o.views);
   const std::string out = o.out.empty() ? o.run + "/frontier" : o.out;
   // The order of the two operands is the usual slip: name a compile dir or a frontier dir for
   // what it is, with the call that takes it.
@@ -165,8 +168,7 @@ int frontier(const FrontierOptions& o) {
   requireFrontierDir(out);
   nlohmann::ordered_json meta = {{"texbench_version", TEXBENCH_VERSION}, {"command", o.argv}};
   FrontierInputs in = gather(run, o.compile, cost, meta);
-  if (!o.views.empty()) {
-    const std::set<std::string> want = parseViews(o.views);
+  if (!want.empty()) {
     std::set<std::string> have;
     for (const FrontierPoint& p : in.points) have.insert(p.view);
     for (const std::string& v : want)

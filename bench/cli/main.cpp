@@ -23,6 +23,7 @@
 #include "cli/matrix_command.hpp"
 #include "cli/merge_command.hpp"
 #include "cli/new_technique_command.hpp"
+#include "cli/parse_errors.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/shaders_command.hpp"
@@ -109,7 +110,7 @@ int run(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    return fail(ExitCode::bad_input, oneLine(e.what()) + "; see 'texbench --help'");
+    return fail(ExitCode::bad_input, parseErrorMessage(app, argc > 1 ? argv[1] : "", e));
   }
   for (const auto& command : commands) {
     const int rc = command();

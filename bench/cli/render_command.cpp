@@ -78,7 +78,13 @@ TechniqueRequest techniqueRequest(const RenderOptions& o) {
   }
   if (!o.shadow.empty()) r.shadow = parseOnOff("--shadow", o.shadow);
   if (!o.scale.empty()) r.params.emplace_back("scale", parseNumber("--scale", o.scale));
-  for (const std::string& p : o.params) r.params.push_back(parseParam(p));
+  for (const std::string& p : o.params) {
+    auto param = parseParam(p);
+    // The later would win unseen: a parameter given twice is refused, as a target or view is.
+    for (const auto& [name, value] : r.params)
+      if (name == param.first) throw UsageError("--param " + name + " is given twice; give each parameter once");
+    r.params.push_back(std::move(param));
+  }
   return r;
 }
 

@@ -53,12 +53,12 @@ bool parseOnOff(std::string_view flag, std::string_view text) {
 }
 
 double parseNumber(std::string_view flag, std::string_view text) {
-  const std::string s(text);
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v)) {
-    throw UsageError(std::string(flag) + " " + quoteValue(s) + " is not a number");
-  }
+  // Decimal or scientific, nothing around it: strtod also read hex ("0x2d" as 45, "0x1p-1" as
+  // 0.5) and skipped leading blanks (' 0' taken, '0 ' refused), neither of which a user means.
+  double v = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v, std::chars_format::general);
+  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
+    throw UsageError(std::string(flag) + " " + quoteValue(text) + " is not a number (decimal, such as 45, 0.5 or 1e-3)");
   return v;
 }
 
