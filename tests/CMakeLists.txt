@@ -99,6 +99,7 @@ add_executable(texbench_cli_tests
   cli/test_disk_full.cpp
   cli/test_hardening.cpp
   cli/test_hardening_third.cpp
+  cli/test_hardening_fourth.cpp
   cli/test_history.cpp
   cli/test_image_module.cpp
   cli/test_info.cpp

@@ -60,7 +60,8 @@ int checkAll(const CheckOptions& o) {
     const std::string found = kindOf(dir);
     if (!o.kind.empty() && found != o.kind)
       throw UsageError(dir + " is a " + found + " dir, not a " + o.kind + " dir");
-    std::cout << dir << ": " << check(dir, o.kind.empty() ? found : o.kind) << '\n';
+    const std::string what = check(dir, o.kind.empty() ? found : o.kind);  // printed whole, or not at all
+    std::cout << dir << ": " << what << '\n';
   }
   return 0;
 }
