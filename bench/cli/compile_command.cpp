@@ -27,8 +27,10 @@
 #include "core/child_process.hpp"
 #include "core/clock.hpp"
 #include "core/errors.hpp"
+#include "core/frame_size.hpp"
 #include "core/parse.hpp"
 #include "core/stop_signal.hpp"
+#include "gl/offscreen_target.hpp"
 #include "report/machine.hpp"
 #include "report/run_reader.hpp"
 #include "suite/suites.hpp"
@@ -64,7 +66,7 @@ std::vector<ConfigSpec> selection(const CompileOptions& o, const TechniqueCatalo
 }
 
 CompileSettings settingsOf(const CompileOptions& o, const std::string& inputs) {
-  const auto [w, h] = parseSize(o.size);
+  const auto [w, h] = parseFrameSize(o.size);
   return {w, h, inputs};
 }
 
@@ -81,6 +83,9 @@ int compileWorker(const CompileOptions& o) {
   nlohmann::ordered_json meta;
   if (target.api == CompileApi::gl) {
     TargetContext tc = openTargetContext(target);
+    // A size this target's driver cannot draw is the target's one failure, said once (the
+    // child's last line), not a failed row per config.
+    { const OffscreenTarget probe({s.width, s.height, 0}, tc.caps); }
     rows = compileConfigs(*tc.context, tc.caps, catalog, configs, std::string(target.name), std::string(target.vendor), s,
                           {}, stop.flag());
     meta = targetInfoJson(tc);
@@ -89,6 +94,8 @@ int compileWorker(const CompileOptions& o) {
     rows = compileConfigsVulkan(vt, catalog, configs, s, stop.flag());
     meta = vulkanTargetInfoJson(vt);
   }
+  // Stopped part-way: its rows are not the target's, and its parent reads none of them.
+  if (stop.stopped()) return kStoppedExitCode;
   makeRunDir(o.out, false, false);
   writeFileAtomically(o.out + "/" + kCompileCsv, compileCsv(rows));
   writeFileAtomically(o.out + "/" + kCompileJson, jsonText(compileJson(rows, meta), -1) + "\n");
@@ -109,6 +116,10 @@ std::vector<std::string> childSelectionArgs(const CompileOptions& o, const Techn
 
 void printSummary(const std::vector<TargetOutcome>& outcomes, const std::vector<CompileRow>& rows, std::ostream& out) {
   for (const TargetOutcome& t : outcomes) {
+    if (t.stopped) {
+      out << t.target << "  " << t.reason << '\n';
+      continue;
+    }
     if (!t.ok) {
       out << t.target << "  failed: " << t.reason << '\n';
       continue;
@@ -250,8 +261,13 @@ int compileCommand(const CompileOptions& o) {
   for (const ConfigSpec& c : configs) order.push_back(c.name);
   const std::vector<CompileRow> rows = joinTargets(outcomes, order);
 
+  // A signal (every target not finished then is said "stopped by a signal" or "not started: ...")
+  // leaves the directory "interrupted", as a run directory's meta.json says: the readers take a
+  // compile directory whole only when it says "complete".
+  const bool interrupted = stop.stopped();
   nlohmann::ordered_json meta = {{"schema_version", kCompileSchemaVersion},
                                  {"kind", "compile"},
+                                 {"status", interrupted ? "interrupted" : "complete"},
                                  {"texbench_version", TEXBENCH_VERSION},
                                  {"command", o.argv},
                                  {"suite", o.suite},
@@ -287,6 +303,7 @@ int compileCommand(const CompileOptions& o) {
   printSummary(outcomes, rows, std::cout);
   for (const TargetOutcome& t : unavailable) std::cout << t.target << "  " << t.reason << '\n';
   if (!o.quiet) std::cerr << "compile: " << dir << " (" << rows.size() << " rows, " << static_cast<int>(secondsSince(start)) << " s)\n";
+  if (interrupted) return kStoppedExitCode;
   for (const TargetOutcome& t : outcomes)
     if (!t.ok) return static_cast<int>(ExitCode::failure);
   return 0;

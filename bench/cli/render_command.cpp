@@ -14,6 +14,7 @@
 #include "cli/context_options.hpp"
 #include "cli/scene_options.hpp"
 #include "core/errors.hpp"
+#include "core/frame_size.hpp"
 #include "core/parse.hpp"
 #include "geometry/mesh_source.hpp"
 #include "render/camera.hpp"
@@ -22,6 +23,8 @@
 #include "cli/technique_options.hpp"
 #include "techniques/registry.hpp"
 #include "textures/image_io.hpp"
+#include "textures/image_module.hpp"
+#include "core/stop_signal.hpp"
 #include "textures/texture_source.hpp"
 #include "timing/statistics.hpp"
 #include "report/json_text.hpp"
@@ -103,7 +106,7 @@ RenderInputs parse(const RenderOptions& o, const TechniqueCatalog& catalog) {
     throw UsageError(buf);
   }
   p.view = o.view;
-  const auto [w, h] = parseSize(o.size);
+  const auto [w, h] = parseFrameSize(o.size);
   p.target = {w, h, 0};
   p.out = o.out.empty() ? std::string(p.technique->name) + ".png" : o.out;
   // Before the frame is drawn: a directory can never take the image's name.
@@ -128,8 +131,10 @@ RenderInputs parse(const RenderOptions& o, const TechniqueCatalog& catalog) {
 }
 
 int runRender(const RenderOptions& o) {
+  const StopOnSignal stop;  // a signal ends it within its deadline, never with a partial image
   const TechniqueCatalog catalog = loadCatalog(o.folders);
   const RenderInputs p = parse(o, catalog);
+  requireImageModule();  // the image is written last: a missing or broken module is said first
   const LoadedMesh mesh = loadMesh(p.mesh);
   const HeightTexture texture = loadTexture(p.texture);
   const auto context = createContext(p.context);
@@ -147,6 +152,10 @@ int runRender(const RenderOptions& o) {
   const StepsTaken taken = counted ? summariseStepCounts(r.step_frame) : StepsTaken{};
   const std::string budget = stepsBudget(p.config, p.technique->steps.binary);
   const double ns_per_fragment = nsPerFragment(frame_median, r.work.fragments);
+  if (stop.stopped()) {
+    std::cerr << "texbench: render stopped by a signal; no image written\n";
+    return kStoppedExitCode;
+  }
   writeImage(r.image, p.out);
   std::optional<Fidelity> fidelity;
   if (p.fidelity) {
