@@ -13,6 +13,7 @@
 #include "cli/plot_step.hpp"
 #include "compile/compile_files.hpp"
 #include "compile/pixel_estimate.hpp"
+#include "compile/step_costs.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "core/parse.hpp"
@@ -79,9 +80,10 @@ void requireEstimatesOfRun(const RunData& run, const CompileRun& compile, const 
   std::set<std::string> marched;
   for (const ConfigResult& r : run.results)
     if (r.linear_steps > 0 && r.has_fidelity && r.has_steps) marched.insert(r.spec.technique);
-  for (const CompileRow& c : compile.rows)
-    if (c.form == "unrolled" && c.stage == "fragment" && c.status == CompileStatus::ok && marched.count(c.technique))
-      throw UsageError(path + " holds no estimate, though " + compile.dir + " compiled " + c.technique +
+  // The step fits the compile made of its rows (as compile_command.cpp's estimate.csv came from).
+  for (const StepCostRow& c : stepCosts(compile.rows).rows)
+    if (c.form == "unrolled" && c.stage == "fragment" && marched.count(c.technique))
+      throw UsageError(path + " holds no estimate, though " + compile.dir + " fitted " + c.technique +
                        "'s unrolled ladder and " + run.dir + " marches it: compile again with --steps-from " + run.dir);
 }
 

@@ -24,7 +24,7 @@ const std::string kQuickCompileRun = std::string(TEXBENCH_SOURCE_DIR) + "/report
 // A march over two budgets in its unrolled form (the step fit's ladder), parallax, and phong (no
 // height field): small enough for the sanitizer build, every source of a frontier present.
 constexpr const char* kProbeSuite =
-    "steep:steps=4|8|16:form=unrolled:view=0\n"
+    "steep:steps=4|8|16|32:form=unrolled:view=0\n"
     "parallax:view=0|30\n"
     "phong:view=0\n";
 
