@@ -37,8 +37,9 @@ std::vector<ParetoMark> paretoMarks(const std::vector<double>& cost, const std::
       for (std::size_t k = start; k < end && quality[order[k]] == top; ++k) tied.push_back(order[k]);
     for (const int i : tied) {
       marks[i].on_frontier = true;
+      // The first kMaxTiedNames others (by index): a group of k ties would otherwise hold k^2.
       for (const int j : tied)
-        if (j != i) marks[i].tied_with.push_back(j);
+        if (j != i && marks[i].tied_with.size() < kMaxTiedNames) marks[i].tied_with.push_back(j);
       std::sort(marks[i].tied_with.begin(), marks[i].tied_with.end());
     }
     if (!tied.empty()) frontier.push_back(*std::min_element(tied.begin(), tied.end()));
@@ -73,7 +74,9 @@ void markGroup(std::vector<FrontierPoint> points, std::vector<FrontierRow>& out)
   for (std::size_t i = 0; i < points.size(); ++i) {
     FrontierRow row{points[i], marks[i].on_frontier};
     if (marks[i].dominated_by >= 0) row.dominated_by = points[marks[i].dominated_by].name;
-    for (const int j : marks[i].tied_with) row.tied_with += (row.tied_with.empty() ? "" : "|") + points[j].name;  // no name holds a |
+    // At most kMaxTiedNames of them: a group of k equal points would otherwise write k^2 names.
+    for (std::size_t n = 0; n < marks[i].tied_with.size() && n < kMaxTiedNames; ++n)
+      row.tied_with += (row.tied_with.empty() ? "" : "|") + points[marks[i].tied_with[n]].name;  // no name holds a |
     out.push_back(std::move(row));
   }
 }
@@ -108,7 +111,7 @@ double viewNumber(const std::string& v) { return v == "all" ? 1e9 : std::strtod(
 
 }  // namespace
 
-FrontierReport buildFrontier(const std::vector<FrontierPoint>& points, std::vector<FrontierLeftOut> left_out,
+FrontierReport buildFrontier(std::vector<FrontierPoint> points, std::vector<FrontierLeftOut> left_out,
                              OverViews over_views) {
   FrontierReport report;
   report.over_views = over_views;
@@ -120,9 +123,7 @@ FrontierReport buildFrontier(const std::vector<FrontierPoint>& points, std::vect
     if (std::find(report.sources.begin(), report.sources.end(), p.source) == report.sources.end())
       report.sources.push_back(p.source);
     GroupKey key{p.source, p.scene, p.view};
-    auto [it, inserted] = groups.try_emplace(key);
-    if (inserted) order.push_back(key);
-    it->second.push_back(p);
+    if (groups.try_emplace(key).second) order.push_back(key);
     views.insert(p.view);
   }
   // The summary over views, per (source, scene): the configs that every view of it has.
@@ -155,6 +156,13 @@ FrontierReport buildFrontier(const std::vector<FrontierPoint>& points, std::vect
     std::sort(at.begin(), at.end(), [](auto* a, auto* b) { return viewNumber(a->view) < viewNumber(b->view); });
     summaries[{std::get<0>(key), std::get<1>(key), "all"}].push_back(summary(at, over_views));
   }
+  // The points into their groups, moved: each is held once (a run of 10^5 configs, issue 47).
+  by_config.clear();
+  for (FrontierPoint& p : points) {
+    const GroupKey key{p.source, p.scene, p.view};
+    groups[key].push_back(std::move(p));
+  }
+  std::vector<FrontierPoint>().swap(points);
   // Sources in the order given; within one, scenes as they came; views in number order, then all.
   for (const std::string& source : report.sources) {
     std::vector<std::string> scenes;
@@ -166,9 +174,9 @@ FrontierReport buildFrontier(const std::vector<FrontierPoint>& points, std::vect
       for (const GroupKey& k : order)
         if (std::get<0>(k) == source && std::get<1>(k) == scene) keyed.push_back(std::get<2>(k));
       std::sort(keyed.begin(), keyed.end(), [](auto& a, auto& b) { return viewNumber(a) < viewNumber(b); });
-      for (const std::string& view : keyed) markGroup(groups[{source, scene, view}], report.rows);
+      for (const std::string& view : keyed) markGroup(std::move(groups[{source, scene, view}]), report.rows);
       if (auto it = summaries.find({source, scene, "all"}); it != summaries.end()) {
-        markGroup(it->second, report.rows);
+        markGroup(std::move(it->second), report.rows);
         views.insert("all");
       }
     }

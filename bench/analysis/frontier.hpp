@@ -38,6 +38,10 @@ struct FrontierLeftOut {
   std::string source, name, reason;
 };
 
+// The most configs a frontier row names as tied with it (tied_with): a thousand equal points
+// would otherwise name each other a million times.
+inline constexpr std::size_t kMaxTiedNames = 16;
+
 struct FrontierRow {
   FrontierPoint point;
   bool on_frontier = false;
@@ -68,7 +72,7 @@ struct FrontierReport {
 // The frontier of every (source, scene, view) of `points` (per-view points), and of the summary
 // over the views of each config that every view has (a config missing from a view is left out
 // of the summary, said). `left_out` is carried into the report.
-FrontierReport buildFrontier(const std::vector<FrontierPoint>& points, std::vector<FrontierLeftOut> left_out,
+FrontierReport buildFrontier(std::vector<FrontierPoint> points, std::vector<FrontierLeftOut> left_out,
                              OverViews over_views);
 
 // The cheapest config of (source, scene, view) whose PSNR reaches `min_psnr`, and the cheapest

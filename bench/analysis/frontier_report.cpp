@@ -15,6 +15,7 @@
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
 #include "report/json_input.hpp"
+#include "report/json_text.hpp"
 
 namespace texbench {
 namespace {
@@ -87,10 +88,29 @@ std::string frontierCsv(const FrontierReport& report) {
   return text;
 }
 
-nlohmann::ordered_json frontierJson(const FrontierReport& report, const nlohmann::ordered_json& meta,
-                                    std::optional<double> min_psnr) {
-  nlohmann::ordered_json doc = {{"schema_version", kFrontierSchemaVersion}, {"kind", "frontier"}, {"meta", meta}};
-  doc["over_views"] = std::string(overViewsName(report.over_views));
+namespace {
+
+// One top-level list of frontier.json, an entry a line: written as text entry by entry, so that
+// a frontier of 10^5 rows never stands as one JSON tree in memory (issue 47: 3 GB for 1.3 x 10^6
+// rows, about 8 KB a row).
+template <typename Range, typename ToJson>
+void appendList(std::string& out, const char* key, const Range& items, const ToJson& to_json) {
+  out += std::string("  \"") + key + "\": [";
+  bool first = true;
+  for (const auto& item : items) {
+    out += first ? "\n    " : ",\n    ";
+    out += jsonText(to_json(item), -1);
+    first = false;
+  }
+  out += first ? "],\n" : "\n  ],\n";
+}
+
+}  // namespace
+
+std::string frontierJsonText(const FrontierReport& report, const nlohmann::ordered_json& meta,
+                             std::optional<double> min_psnr, const std::string& csv_hash) {
+  nlohmann::ordered_json head = {{"schema_version", kFrontierSchemaVersion}, {"kind", "frontier"}, {"meta", meta}};
+  head["over_views"] = std::string(overViewsName(report.over_views));
   nlohmann::ordered_json sources = nlohmann::ordered_json::array();
   for (const std::string& s : report.sources) {
     std::string unit;
@@ -99,26 +119,36 @@ nlohmann::ordered_json frontierJson(const FrontierReport& report, const nlohmann
       if (r.point.source == s) unit = r.point.cost_unit, ++all, on += r.on_frontier;
     sources.push_back({{"source", s}, {"cost_unit", unit}, {"rows", all}, {"on_frontier", on}});
   }
-  doc["sources"] = sources;
-  doc["views"] = report.views;
-  doc["rows"] = nlohmann::ordered_json::array();
-  for (const FrontierRow& r : report.rows) doc["rows"].push_back(pointJson(r));
-  doc["left_out"] = nlohmann::ordered_json::array();
-  for (const FrontierLeftOut& l : report.left_out)
-    doc["left_out"].push_back({{"source", l.source}, {"name", l.name}, {"reason", l.reason}});
+  head["sources"] = sources;
+  head["views"] = report.views;
+  std::string out = "{\n";
+  for (const auto& [key, value] : head.items()) out += "  " + jsonText(nlohmann::ordered_json(key), -1) + ": " + jsonText(value, -1) + ",\n";
+  appendList(out, "rows", report.rows, [](const FrontierRow& r) { return pointJson(r); });
+  appendList(out, "left_out", report.left_out, [](const FrontierLeftOut& l) {
+    return nlohmann::ordered_json{{"source", l.source}, {"name", l.name}, {"reason", l.reason}};
+  });
   std::vector<double> bars(std::begin(kFrontierBars), std::end(kFrontierBars));
   if (min_psnr && std::find(bars.begin(), bars.end(), *min_psnr) == bars.end()) bars.push_back(*min_psnr);
-  doc["cheapest"] = nlohmann::ordered_json::array();
+  std::vector<std::pair<FrontierKey, double>> asked;
   for (const FrontierKey& k : frontierKeys(report))
-    for (const double bar : bars) {
-      nlohmann::ordered_json c = {{"source", k.source}, {"scene", k.scene}, {"view", k.view}, {"min_psnr", bar}};
-      const auto found = cheapestReaching(report, k.source, k.scene, k.view, bar);
-      c["best"] = found ? pointJson(*found->best) : nlohmann::ordered_json(nullptr);
-      c["next_technique"] = found && found->next_technique ? pointJson(*found->next_technique) : nlohmann::ordered_json(nullptr);
-      if (found && found->next_technique) c["lead"] = found->next_technique->point.cost / found->best->point.cost;
-      doc["cheapest"].push_back(std::move(c));
-    }
-  return doc;
+    for (const double bar : bars) asked.emplace_back(k, bar);
+  appendList(out, "cheapest", asked, [&](const std::pair<FrontierKey, double>& a) {
+    const auto& [k, bar] = a;
+    nlohmann::ordered_json c = {{"source", k.source}, {"scene", k.scene}, {"view", k.view}, {"min_psnr", bar}};
+    const auto found = cheapestReaching(report, k.source, k.scene, k.view, bar);
+    c["best"] = found ? pointJson(*found->best) : nlohmann::ordered_json(nullptr);
+    c["next_technique"] = found && found->next_technique ? pointJson(*found->next_technique) : nlohmann::ordered_json(nullptr);
+    if (found && found->next_technique) c["lead"] = found->next_technique->point.cost / found->best->point.cost;
+    return c;
+  });
+  // No fingerprint where none is given (a test's unsealed frontier, as one from before it).
+  if (csv_hash.empty()) {
+    out.erase(out.size() - 2);  // the last list's ",\n"
+    out += "\n}\n";
+  } else {
+    out += "  \"frontier_csv_fnv1a\": " + jsonText(nlohmann::ordered_json(csv_hash), -1) + "\n}\n";
+  }
+  return out;
 }
 
 std::string frontierText(const FrontierReport& report, std::optional<double> min_psnr) {

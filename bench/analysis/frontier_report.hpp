@@ -25,9 +25,11 @@ std::string frontierCsv(const FrontierReport& report);
 // frontier.csv's fingerprint, which frontier.json carries as "frontier_csv_fnv1a": the reader
 // refuses a pair whose rows are not the ones the JSON was written with.
 std::string frontierCsvHash(std::string_view csv);
-// {schema_version, kind: "frontier", meta, sources, views, rows, left_out, cheapest}
-nlohmann::ordered_json frontierJson(const FrontierReport& report, const nlohmann::ordered_json& meta,
-                                    std::optional<double> min_psnr);
+// frontier.json's text: {schema_version, kind: "frontier", meta, over_views, sources, views, rows,
+// left_out, cheapest, frontier_csv_fnv1a (frontierCsvHash of the frontier.csv beside it)}, each
+// list an entry a line, written without building the document whole.
+std::string frontierJsonText(const FrontierReport& report, const nlohmann::ordered_json& meta,
+                             std::optional<double> min_psnr, const std::string& csv_hash);
 // Per source and scene, the frontier in order of cost (the summary over the views where there
 // is one, else each view's), the configs left out counted by reason, and with `min_psnr` the
 // cheapest config reaching it and its lead over the next technique's cheapest.

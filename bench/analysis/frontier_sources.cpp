@@ -65,6 +65,7 @@ std::string unpriced(const ConfigResult& r) {
 
 FrontierInputs runSource(const RunData& run, const std::string& label, RunCost cost) {
   FrontierInputs in;
+  in.points.reserve(run.results.size());
   const bool rel = cost == RunCost::rel_cost;
   for (const ConfigResult& r : run.results) {
     if (const std::string why = unpriced(r); !why.empty()) {

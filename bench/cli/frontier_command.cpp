@@ -91,7 +91,11 @@ FrontierInputs gather(const RunData& run, const std::string& compile_dir, RunCos
   if (std::none_of(run.results.begin(), run.results.end(), [](const ConfigResult& r) { return r.has_fidelity; }))
     throw UsageError(run.dir + " has no PSNR: measure it with texbench run --fidelity (texbench run --suite frontier "
                      "--fidelity --count-steps)");
-  const std::string label = renderersOf({run}).front().label;
+  // The label from the run's meta alone: a copy of the whole run for it was a second run in memory.
+  RunData head;
+  head.dir = run.dir;
+  head.meta = run.meta;
+  const std::string label = renderersOf({head}).front().label;
   if (cost == RunCost::rel_cost &&
       std::none_of(run.results.begin(), run.results.end(), [](const ConfigResult& r) { return r.rel_cost > 0; }))
     throw UsageError(run.dir + " has no rel_cost (written before relative costs): measure it again, or use --run-cost ms");
@@ -129,23 +133,22 @@ FrontierInputs gather(const RunData& run, const std::string& compile_dir, RunCos
   return in;
 }
 
-// DIR/frontier.csv and DIR/frontier.json (each through a rename); returns the JSON written, for
-// --format json to print the same document.
-nlohmann::ordered_json writeFrontierDir(const std::string& out, const FrontierReport& report,
-                                        const nlohmann::ordered_json& meta, std::optional<double> min_psnr) {
+// DIR/frontier.csv and DIR/frontier.json, both written before either replaces its old file
+// (core/atomic_file.hpp's FileSet); returns the JSON written, for --format json to print.
+std::string writeFrontierDir(const std::string& out, const FrontierReport& report, const nlohmann::ordered_json& meta,
+                             std::optional<double> min_psnr) {
   fs::create_directories(out);
   // A killed writer's temporaries, and the page of the frontier being replaced, go first.
   removeStaleTemporaries(out, {kFrontierCsv, kFrontierJson});
   const std::string csv = frontierCsv(report);
-  nlohmann::ordered_json doc = frontierJson(report, meta, min_psnr);
-  doc["frontier_csv_fnv1a"] = frontierCsvHash(csv);
+  const std::string json = frontierJsonText(report, meta, min_psnr, frontierCsvHash(csv));
   FileSet files;
   files.stage(out + "/" + kFrontierCsv, csv);
-  files.stage(out + "/" + kFrontierJson, jsonText(doc) + "\n");
+  files.stage(out + "/" + kFrontierJson, json);
   std::error_code ec;
   fs::remove_all(fs::path(out) / "plots", ec);
   files.commit();
-  return doc;
+  return json;
 }
 
 int frontier(const FrontierOptions& o) {
@@ -170,6 +173,7 @@ int frontier(const FrontierOptions& o) {
   requireFrontierDir(out);
   nlohmann::ordered_json meta = {{"texbench_version", TEXBENCH_VERSION}, {"command", o.argv}};
   FrontierInputs in = gather(run, o.compile, cost, meta);
+  std::vector<ConfigResult>().swap(run.results);  // the points hold what the frontier needs
   if (!want.empty()) {
     std::set<std::string> have;
     for (const FrontierPoint& p : in.points) have.insert(p.view);
@@ -192,11 +196,11 @@ int frontier(const FrontierOptions& o) {
   if (in.points.empty())
     throw UsageError(o.run + " has no config with both a PSNR and a cost: nothing to put on a frontier");
   const OverViews over = o.over_views == "worst" ? OverViews::worst : OverViews::mean;
-  const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), over);
+  const FrontierReport report = buildFrontier(std::move(in.points), std::move(in.left_out), over);
   meta["over_views"] = o.over_views;
-  const nlohmann::ordered_json doc = writeFrontierDir(out, report, meta, o.min_psnr);
+  const std::string doc = writeFrontierDir(out, report, meta, o.min_psnr);
   if (o.format == "json")
-    std::cout << jsonText(doc) << '\n';
+    std::cout << doc;
   else
     std::cout << frontierText(report, o.min_psnr) << "\nwritten: " << out << "/" << kFrontierCsv << ", " << kFrontierJson
               << '\n';
@@ -217,7 +221,7 @@ std::string writeRunFrontier(const std::string& run_dir) {
     FrontierInputs in = gather(run, "", RunCost::median_ms, meta);
     if (in.points.empty()) return "no frontier written: no config has both a PSNR and a frame time";
     meta["over_views"] = "worst";
-    const FrontierReport report = buildFrontier(in.points, std::move(in.left_out), OverViews::worst);
+    const FrontierReport report = buildFrontier(std::move(in.points), std::move(in.left_out), OverViews::worst);
     const std::string out = run_dir + "/frontier";
     writeFrontierDir(out, report, meta, std::nullopt);
     std::size_t on = 0;

@@ -11,6 +11,7 @@
 
 #include "compile/targets.hpp"
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "techniques/technique.hpp"
 #include "report/json_input.hpp"
 #include "report/csv.hpp"
@@ -56,7 +57,7 @@ bool knownVendor(const std::string& v) {
   return true;
 }
 
-// A row's identity: one config's one stage of one pass, at one width, on one target.
+// A row's identity: one config's one stage of one pass, at one width, on one target; its line.
 using RowKeys = std::map<std::tuple<std::string, std::string, int, std::string, std::string>, std::size_t>;
 
 // What only texbench's own rows hold, beyond each field's form (issue 42: a file of every row
@@ -79,11 +80,11 @@ void checkRow(const CompileRow& r, const CsvTable& t, std::size_t i, RowKeys& se
     throw UsageError(at + "target " + r.target + " is " + std::string(target->vendor) + "'s, not " + quoteValue(r.vendor));
   if (r.status == CompileStatus::ok && !r.has_stats)
     throw UsageError(at + "an ok row with no instructions (a program its compiler did not report is 'unreported')");
-  const auto [it, fresh] = seen.try_emplace(std::make_tuple(r.name, r.target, r.pass, r.stage, r.simd), i);
+  const auto [it, fresh] = seen.try_emplace(std::make_tuple(r.name, r.target, r.pass, r.stage, r.simd), t.lines[i]);
   if (!fresh)
     throw UsageError(at + "the row of " + quoteValue(r.name) + " on " + r.target + " (pass " + std::to_string(r.pass) +
                      ", " + (r.stage.empty() ? "no stage" : r.stage) + ", " + (r.simd.empty() ? "no width" : r.simd) +
-                     ") again, first at line " + std::to_string(t.lines[it->second]));
+                     ") again, first at line " + std::to_string(it->second));
 }
 
 // Schema 1's files (Intel alone) have no vendor and none of the later figures: read as Intel's,
@@ -163,18 +164,21 @@ nlohmann::ordered_json compileJson(const std::vector<CompileRow>& rows, const nl
 }
 
 std::vector<CompileRow> readCompileCsv(const std::string& path) {
-  const CsvTable t = readCsv(path);
-  // Every column present, or the file is named. A schema-1 file has none of the later ones; a
-  // file with some of them is a damaged schema-2 file, refused naming the first one it lacks.
-  bool any_later = false;
-  for (const std::string& c : compileColumns()) any_later = any_later || (schemaOneColumn(c) && t.has(c));
-  const bool schema_one = !any_later;
-  for (const std::string& c : compileColumns())
-    if (!(schema_one && schemaOneColumn(c))) t.column(c);
+  bool schema_one = false;
+  const auto header = [&](const CsvTable& t) {
+    // Every column present, or the file is named. A schema-1 file has none of the later ones; a
+    // file with some of them is a damaged schema-2 file, refused naming the first one it lacks.
+    bool any_later = false;
+    for (const std::string& c : compileColumns()) any_later = any_later || (schemaOneColumn(c) && t.has(c));
+    schema_one = !any_later;
+    for (const std::string& c : compileColumns())
+      if (!(schema_one && schemaOneColumn(c))) t.column(c);
+  };
   std::vector<CompileRow> rows;
-  rows.reserve(t.rows.size());
   RowKeys seen;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+  // Row by row (csv_reader.hpp): 10^6 rows are read in the memory of their CompileRows.
+  const auto row = [&](CsvTable& t) {
+    constexpr std::size_t i = 0;
     const auto& f = t.rows[i];
     CompileRow r;
     r.name = f[t.column("name")];
@@ -215,7 +219,8 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
     }
     checkRow(r, t, i, seen);
     rows.push_back(std::move(r));
-  }
+  };
+  forEachCsvRow(readInputFile(path), path, header, row);
   return rows;
 }
 

@@ -19,11 +19,11 @@ bool CsvTable::has(const std::string& name) const {
   return std::find(header.begin(), header.end(), name) != header.end();
 }
 
-CsvTable parseCsv(const std::string& text, const std::string& path) {
+void forEachCsvRow(const std::string& text, const std::string& path, const std::function<void(const CsvTable&)>& on_header,
+                   const std::function<void(CsvTable&)>& on_row) {
   CsvTable t;
   t.path = path;
-  std::vector<std::vector<std::string>> records;
-  std::vector<int> starts;
+  bool have_header = false;
   std::vector<std::string> fields;
   std::string field;
   bool quoted = false, in_record = false;
@@ -32,16 +32,25 @@ CsvTable parseCsv(const std::string& text, const std::string& path) {
     fields.push_back(std::move(field));
     field.clear();
     // Judged as each row ends, so that a damaged file stops here rather than after all of it
-    // is held in memory: texbench writes no empty line and no row of another width.
+    // is read: texbench writes no empty line and no row of another width.
     if (fields.size() == 1 && fields[0].empty())
       throw UsageError(path + ":" + std::to_string(start) + ": an empty line; texbench writes none (an edited file?)");
-    if (!records.empty() && fields.size() != records.front().size()) {
+    if (have_header && fields.size() != t.header.size()) {
       throw UsageError(path + ":" + std::to_string(start) + ": " + std::to_string(fields.size()) +
-                       " fields where the header has " + std::to_string(records.front().size()));
+                       " fields where the header has " + std::to_string(t.header.size()));
     }
-    records.push_back(std::move(fields));
+    if (!have_header) {
+      t.header = std::move(fields);
+      have_header = true;
+      on_header(t);
+    } else {
+      t.rows.assign(1, std::move(fields));
+      t.lines.assign(1, start);
+      on_row(t);
+      t.rows.clear();
+      t.lines.clear();
+    }
     fields.clear();
-    starts.push_back(start);
     in_record = false;
   };
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -80,13 +89,19 @@ CsvTable parseCsv(const std::string& text, const std::string& path) {
   // copy or a disk that failed), and its last field may have lost digits and still parse.
   if (in_record)
     throw UsageError(path + ":" + std::to_string(start) + ": the last row has no line end: the file was cut short");
-  if (records.empty()) throw UsageError(path + " is empty: no header line");
-  t.header = std::move(records.front());
-  for (std::size_t r = 1; r < records.size(); ++r) {
-    t.rows.push_back(std::move(records[r]));
-    t.lines.push_back(starts[r]);
-  }
-  return t;
+  if (!have_header) throw UsageError(path + " is empty: no header line");
+}
+
+CsvTable parseCsv(const std::string& text, const std::string& path) {
+  CsvTable whole;
+  whole.path = path;
+  forEachCsvRow(
+      text, path, [&](const CsvTable& t) { whole.header = t.header; },
+      [&](CsvTable& t) {
+        whole.rows.push_back(std::move(t.rows.front()));
+        whole.lines.push_back(t.lines.front());
+      });
+  return whole;
 }
 
 CsvTable readCsv(const std::string& path) {

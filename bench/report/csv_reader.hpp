@@ -4,6 +4,7 @@
 // the file and the line.
 #include <charconv>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,13 @@ struct CsvTable {
 // (a file cut short), or a row whose field count differs from the header's.
 CsvTable readCsv(const std::string& path);
 CsvTable parseCsv(const std::string& text, const std::string& path);
+
+// The same checks, one row at a time, for files of 10^5 rows and more (a frontier's run): a
+// table of every row as strings was most of `texbench frontier`'s memory (issue 47). `on_header`
+// sees the table with no rows; `on_row` sees it holding exactly one row (rows[0], lines[0]), so
+// CsvRow(t, 0) reads it; the row is gone once it returns.
+void forEachCsvRow(const std::string& text, const std::string& path, const std::function<void(const CsvTable&)>& on_header,
+                   const std::function<void(CsvTable&)>& on_row);
 
 // One row's typed fields, each error naming file, line and column (every reader of texbench's
 // CSV files: results, estimates, frontiers).

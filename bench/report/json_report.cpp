@@ -10,7 +10,6 @@
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
-#include "report/json_input.hpp"
 #include "report/csv.hpp"
 #include "suite/summary.hpp"
 #include "timing/statistics.hpp"
@@ -266,21 +265,21 @@ nlohmann::ordered_json totalsJson(const RunTotals& t) {
 RunTotals totalsFromJson(const nlohmann::ordered_json& j) {
   RunTotals t;
   if (j.is_null()) return t;  // a run from before the totals
-  if (!j.is_object()) throw UsageError("meta.json's 'totals' holds " + jsonValueText(j) + ", not an object");
+  if (!j.is_object()) throw UsageError("meta.json's 'totals' holds " + quoteValue(j.dump()) + ", not an object");
   // Each as totalsJson writes it: seconds and counts, never negative, never past what a double
   // holds exactly (2^53), or the cast below would be undefined and the merge's sums nonsense.
   const auto number = [&](const char* key, double hi) {
     if (!j.contains(key)) return 0.0;
     const auto& v = j[key];
     if (!v.is_number() || !(v.get<double>() >= 0) || v.get<double>() > hi)
-      throw UsageError("totals." + std::string(key) + " holds " + jsonValueText(v) +
+      throw UsageError("totals." + std::string(key) + " holds " + quoteValue(v.dump()) +
                        ", not a figure in 0.." + formatNumber(hi, "%.6g"));
     return v.get<double>();
   };
   const auto count = [&](const char* key, double hi) {
     const double v = number(key, hi);
     if (v != std::floor(v))
-      throw UsageError("totals." + std::string(key) + " holds " + jsonValueText(j[key]) +
+      throw UsageError("totals." + std::string(key) + " holds " + quoteValue(j[key].dump()) +
                        ", not a whole number");
     return v;
   };

@@ -4,7 +4,6 @@
 #include <string_view>
 
 #include "core/errors.hpp"
-#include "report/json_input.hpp"
 #include "report/json_report.hpp"
 #include "suite/suites.hpp"
 
@@ -101,7 +100,7 @@ bool fits(const Field& f, const nlohmann::ordered_json& v) {
 
 [[noreturn]] void refuse(const std::string& path, std::string_view key, const nlohmann::ordered_json& v,
                          const std::string& what) {
-  throw UsageError(path + ": \"" + std::string(key) + "\" holds " + jsonValueText(v) + ", not " + what +
+  throw UsageError(path + ": \"" + std::string(key) + "\" holds " + quoteValue(v.dump()) + ", not " + what +
                    "; is it a meta.json texbench wrote?");
 }
 

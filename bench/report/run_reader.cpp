@@ -9,6 +9,7 @@
 #include <map>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 #include "report/csv.hpp"
 #include "report/csv_reader.hpp"
 #include "report/json_input.hpp"
@@ -213,26 +214,33 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
   run.meta = readMeta(dir + "/meta.json");
   requireSchema(run);
   checkRunMeta(run.meta, dir + "/meta.json");
-  const CsvTable results = readCsv(dir + "/results.csv");
-  // The columns every run has, or say which is not there; later ones are read when present.
-  for (std::size_t i = 0; i < requiredResultColumns(); ++i) results.column(resultColumns()[i]);
-  std::map<std::string, std::size_t> by_name;
+  // Row by row (csv_reader.hpp): a run of 10^5 configs is read in the memory of its results.
+  const std::string results_path = dir + "/results.csv";
   // The cores others' CPU time is bounded by (meta_check.cpp has checked the field's form).
   const auto cores_it = run.meta.find("cores");
   const double cores = cores_it != run.meta.end() && cores_it->is_number() && *cores_it >= 1 ? cores_it->get<double>() : 4096;
-  for (std::size_t i = 0; i < results.rows.size(); ++i) {
-    run.results.push_back(resultOf(Row(results, i), cores));
-    if (!by_name.emplace(run.results.back().spec.name, i).second) {
-      throw UsageError(results.path + ":" + std::to_string(results.lines[i]) + ": config '" +
-                       run.results.back().spec.name + "' appears twice");
-    }
-  }
+  std::map<std::string, std::size_t> by_name;
+  std::vector<std::string> frames_written;  // each row's frames cell, against samples.csv below
+  forEachCsvRow(
+      readInputFile(results_path), results_path,
+      [](const CsvTable& header) {
+        // The columns every run has, or say which is not there; later ones are read when present.
+        for (std::size_t i = 0; i < requiredResultColumns(); ++i) header.column(resultColumns()[i]);
+      },
+      [&](CsvTable& t) {
+        run.results.push_back(resultOf(Row(t, 0), cores));
+        if (!by_name.emplace(run.results.back().spec.name, run.results.size() - 1).second)
+          throw UsageError(results_path + ":" + std::to_string(t.lines[0]) + ": config '" + run.results.back().spec.name +
+                           "' appears twice");
+        frames_written.push_back(t.rows[0][t.column("frames")]);
+      });
+  run.results.shrink_to_fit();
   // No more rows than meta.json's configs: rows beyond them (another suite's, appended) are no
   // config this run measured. Fewer are a run stopped early, or rows a user took out.
   if (const auto configs = run.meta.find("configs"); configs != run.meta.end() && configs->is_number_unsigned()) {
     const std::size_t want = configs->get<std::size_t>();
-    if (results.rows.size() > want)
-      throw UsageError(results.path + " holds " + std::to_string(results.rows.size()) + " configs where " + dir +
+    if (run.results.size() > want)
+      throw UsageError(results_path + " holds " + std::to_string(run.results.size()) + " configs where " + dir +
                        "/meta.json says the run had " + std::to_string(want) + ": not one run's files");
   }
   if (samples_wanted == Samples::skipped) return run;
@@ -254,14 +262,13 @@ RunData readRun(const std::string& dir, Samples samples_wanted) {
   // Rounds are all there or not at all: a config measured apart has none.
   for (ConfigResult& r : run.results)
     if (std::find(r.round.begin(), r.round.end(), -1) != r.round.end()) r.round.clear();
-  const std::size_t frames_col = results.column("frames");
   for (std::size_t i = 0; i < run.results.size(); ++i) {
     const ConfigResult& r = run.results[i];
-    if (std::to_string(r.cpu_ms.size()) != results.rows[i][frames_col]) {
-      throw UsageError(results.path + ": config '" + r.spec.name + "' has " + results.rows[i][frames_col] +
+    if (std::to_string(r.cpu_ms.size()) != frames_written[i]) {
+      throw UsageError(results_path + ": config '" + r.spec.name + "' has " + frames_written[i] +
                        " frames but samples.csv holds " + std::to_string(r.cpu_ms.size()));
     }
-    requireMedianOfSamples(r, results.path);
+    requireMedianOfSamples(r, results_path);
   }
   return run;
 }

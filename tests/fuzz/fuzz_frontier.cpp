@@ -26,7 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     frontierFindingsText(findings, true);
     jsonText(frontierFindingsJson(findings));
     frontierText(report, 35.0);
-    jsonText(frontierJson(report, {}, 30.0));
+    frontierJsonText(report, {}, 30.0, "");
     std::vector<FrontierPoint> points;
     for (const FrontierRow& r : report.rows)
       if (r.point.view != "all") points.push_back(r.point);

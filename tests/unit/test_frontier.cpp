@@ -312,8 +312,11 @@ class FrontierFiles : public ::testing::Test {
     const std::vector<FrontierPoint> points = {point("steep", "8", 0, 1, 40), point("steep", "8", 75, 1, 20),
                                                point("relief", "8", 0, 2, 32), point("relief", "8", 75, 2, kInf)};
     const FrontierReport r = buildFrontier(points, {}, OverViews::worst);
-    writeFileAtomically(dir + "/frontier.csv", frontierCsv(r));
-    writeFileAtomically(dir + "/frontier.json", jsonText(frontierJson(r, {{"run", "x"}}, 35)) + "\n");
+    const std::string csv = frontierCsv(r);
+    writeFileAtomically(dir + "/frontier.csv", csv);
+    // Unsealed (no fingerprint: a frontier from before it), so that each cell's check is what
+    // refuses the edits below.
+    writeFileAtomically(dir + "/frontier.json", frontierJsonText(r, {{"run", "x"}}, 35, ""));
     return r;
   }
   void replaceInCsv(const std::string& from, const std::string& to) {
