@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "core/stop_signal.hpp"
 #include "matrix/matrix.hpp"
 #include "matrix/matrix_report.hpp"
 #include "report/run_reader.hpp"
@@ -41,6 +42,9 @@ std::string render(const Matrix& m, const std::string& format) {
 }
 
 int matrix(const MatrixCommandOptions& o) {
+  // Caught, so that a signal never ends it between two of its three files: one before them
+  // writes none, one while they are written waits for the last (its deadline bounds the wait).
+  const StopOnSignal stop;
   if (o.format != "text" && o.format != "markdown" && o.format != "json" && o.format != "csv")
     throw UsageError("--format '" + o.format + "': use text, markdown, json or csv");
   if (o.runs.size() < 2)
@@ -57,6 +61,10 @@ int matrix(const MatrixCommandOptions& o) {
   const Matrix m = buildMatrix(runs, options);
   // Every text is made before anything is written, so a failure leaves no partial directory.
   const std::string printed = render(m, o.format);
+  if (stop.stopped()) {
+    std::cerr << "texbench: matrix stopped by a signal; nothing written\n";
+    return kStoppedExitCode;
+  }
   if (!o.out.empty()) {
     const std::string json = matrixJsonText(m), csv = matrixCsv(m), markdown = matrixMarkdown(m);
     std::error_code ec;
@@ -67,7 +75,7 @@ int matrix(const MatrixCommandOptions& o) {
     writeFileAtomically(o.out + "/matrix.md", markdown);
   }
   std::cout << printed;
-  return 0;
+  return stop.stopped() ? kStoppedExitCode : 0;  // one that came while they were written: all three are whole
 }
 
 }  // namespace

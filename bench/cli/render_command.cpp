@@ -22,6 +22,7 @@
 #include "cli/technique_options.hpp"
 #include "techniques/registry.hpp"
 #include "textures/image_io.hpp"
+#include "core/stop_signal.hpp"
 #include "textures/texture_source.hpp"
 #include "timing/statistics.hpp"
 #include "report/json_text.hpp"
@@ -122,6 +123,7 @@ RenderInputs parse(const RenderOptions& o, const TechniqueCatalog& catalog) {
 }
 
 int runRender(const RenderOptions& o) {
+  const StopOnSignal stop;  // a signal ends it within its deadline, never with a partial image
   const TechniqueCatalog catalog = loadCatalog(o.folders);
   const RenderInputs p = parse(o, catalog);
   const LoadedMesh mesh = loadMesh(p.mesh);
@@ -141,6 +143,10 @@ int runRender(const RenderOptions& o) {
   const StepsTaken taken = counted ? summariseStepCounts(r.step_frame) : StepsTaken{};
   const std::string budget = stepsBudget(p.config, p.technique->steps.binary);
   const double ns_per_fragment = nsPerFragment(frame_median, r.work.fragments);
+  if (stop.stopped()) {
+    std::cerr << "texbench: render stopped by a signal; no image written\n";
+    return kStoppedExitCode;
+  }
   writeImage(r.image, p.out);
   std::optional<Fidelity> fidelity;
   if (p.fidelity) {

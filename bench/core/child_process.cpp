@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -116,11 +117,21 @@ bool Child::waitFor(double wait_s, ChildOutcome& outcome) {
   return true;
 }
 
+void Child::askToStop() {
+  if (pid_ > 0) ::kill(pid_, SIGTERM);
+}
+
 void Child::stop(double grace_s) {
-  if (pid_ <= 0) return;
-  ::kill(pid_, SIGTERM);
-  ChildOutcome ignored;
-  if (!waitFor(grace_s, ignored)) kill();
+  stopChildren({this}, grace_s);
+}
+
+void stopChildren(const std::vector<Child*>& children, double grace_s) {
+  for (Child* c : children) c->askToStop();
+  const Clock::time_point asked = Clock::now();
+  for (Child* c : children) {
+    ChildOutcome ignored;
+    if (!c->waitFor(std::max(0.0, grace_s - secondsSince(asked)), ignored)) c->kill();
+  }
 }
 
 ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,

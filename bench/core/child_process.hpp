@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/clock.hpp"
+#include "core/stop_signal.hpp"
 
 namespace texbench {
 
@@ -23,11 +24,13 @@ struct ChildOutcome {
 // Runs argv (argv[0] a path) with stdin from /dev/null and stdout and stderr into `log_path`,
 // and waits at most `timeout_s` seconds, then kills it (SIGKILL) and reports timed_out. While it
 // waits, a set `stop` flag (the parent's SIGINT/SIGTERM) is passed on as SIGTERM, the child given
-// `grace_s` to finish its frame and write its files, and the outcome is `stopped`.
+// `grace_s` to finish its frame and write its files (then killed), and the outcome is `stopped`.
+// The default grace lies inside the parent's own stop deadline (core/stop_signal.hpp).
 // Throws std::runtime_error if the process cannot be started.
 // `err_path`, when given, takes stderr apart from stdout (a child whose stdout is a document).
 ChildOutcome runChild(const std::vector<std::string>& argv, const std::string& log_path, double timeout_s,
-                      const volatile std::sig_atomic_t* stop, double grace_s = 10, const std::string& err_path = "");
+                      const volatile std::sig_atomic_t* stop, double grace_s = kChildStopGraceSeconds,
+                      const std::string& err_path = "");
 
 // A started child process (posix_spawn: stdin /dev/null, stdout and stderr into a log). Not
 // copyable; whoever holds it reaps it (finished), or kills it.
@@ -47,6 +50,9 @@ class Child {
   bool waitFor(double seconds, ChildOutcome& outcome);
   // SIGTERM, then SIGKILL after grace_s; reaped either way.
   void stop(double grace_s);
+  // SIGTERM alone, never blocking: several children asked at once, then waited for together
+  // (stopChildren), so that stopping N of them takes one grace, not N.
+  void askToStop();
   void kill();  // SIGKILL, reaped
   double seconds() const;
 
@@ -54,6 +60,10 @@ class Child {
   int pid_ = -1;
   Clock::time_point started_;
 };
+
+// Asks every child still running to stop (SIGTERM), waits at most `grace_s` for them together,
+// then kills those still there; every one reaped.
+void stopChildren(const std::vector<Child*>& children, double grace_s = kChildStopGraceSeconds);
 
 // This executable's path (/proc/self/exe), for running texbench as its own child.
 std::string selfExecutable();

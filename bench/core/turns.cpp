@@ -82,7 +82,11 @@ enum class TurnEnd { released, unit_ended, exited, timed_out, stopped };
 // seconds), or a stop is asked.
 TurnEnd turn(Slot& s, double limit, const volatile std::sig_atomic_t* stop) {
   const char t = 't';
-  if (::write(s.token.get(), &t, 1) != 1) return TurnEnd::exited;  // EPIPE: it has gone
+  ssize_t put = 0;
+  // A signal now returns EINTR (core/stop_signal.hpp: no SA_RESTART): write again, then see it.
+  while ((put = ::write(s.token.get(), &t, 1)) < 0 && errno == EINTR) {
+  }
+  if (put != 1) return TurnEnd::exited;  // EPIPE: it has gone
   for (;;) {
     if (stop && *stop) return TurnEnd::stopped;
     if (s.child->seconds() > limit) return TurnEnd::timed_out;
@@ -197,18 +201,18 @@ std::vector<ChildOutcome> runTakingTurns(const std::vector<TurnChild>& children,
     }
   }
   std::vector<ChildOutcome> out;
+  std::vector<Child*> to_stop;
   for (Slot& s : slots) {
     if (stopped && !s.done) {
       s.token.reset();  // a child waiting for its turn sees the end of the pipe and gives up
-      const double at = s.child->seconds();
-      s.child->stop(grace_s);
-      s.outcome.kind = ChildOutcome::Kind::stopped;
-      s.outcome.seconds = at;
-    } else if (stopped) {
-      s.outcome.kind = ChildOutcome::Kind::stopped;
+      s.outcome.seconds = s.child->seconds();
+      to_stop.push_back(s.child.get());
     }
-    out.push_back(s.outcome);
+    if (stopped) s.outcome.kind = ChildOutcome::Kind::stopped;
   }
+  // All asked at once and given one grace together, inside this process's own stop deadline.
+  stopChildren(to_stop);
+  for (Slot& s : slots) out.push_back(s.outcome);
   return out;
 }
 

@@ -50,7 +50,9 @@ using UnitEnded = std::function<void(std::size_t child, std::size_t units_done)>
 // that exits leaves the rotation; one past its timeout is killed (timed_out). A child that ends a
 // unit waits out of the rotation until every child still running has ended it; then all start
 // the next one, the first child alternating by unit (first, first + 1, ...). The stop flag is
-// passed on as SIGTERM (grace_s to write its files), and every outcome is then `stopped`.
+// passed on as SIGTERM to every child at once, which have kChildStopGraceSeconds together to
+// write their files before they are killed (core/stop_signal.hpp), and every outcome is then
+// `stopped`. `grace_s`: how long a child that has closed its end of the pipe has to exit.
 std::vector<ChildOutcome> runTakingTurns(const std::vector<TurnChild>& children, std::size_t first,
                                          const volatile std::sig_atomic_t* stop, double grace_s = 10,
                                          const UnitEnded& unit_ended = {});

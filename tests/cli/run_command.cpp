@@ -92,6 +92,16 @@ int spawnTexbench(const std::vector<std::string>& args) {
   return pid;
 }
 
+int spawnTexbench(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                  const std::string& err_path, const std::string& exe) {
+  const int null = open("/dev/null", O_WRONLY);
+  const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const pid_t pid = start(args, null, err, env, exe.c_str());
+  close(null);
+  close(err);
+  return pid;
+}
+
 int waitTexbench(int pid, int timeout_s) {
   const int status = waitStatus(pid, timeout_s);
   return WIFSIGNALED(status) ? -WTERMSIG(status) : WEXITSTATUS(status);

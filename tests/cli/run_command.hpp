@@ -36,6 +36,10 @@ std::string shimLibrary(std::string& why);
 // it, killing it after `timeout_s`.
 int spawnTexbench(const std::vector<std::string>& args);
 int waitTexbench(int pid, int timeout_s = 120);
+// The same with `env` on top of the inherited environment and stderr into the file `err_path`
+// (the line a signalled texbench says), started from `exe` (the compile tests' build, say).
+int spawnTexbench(const std::vector<std::string>& args, const std::map<std::string, std::string>& env,
+                  const std::string& err_path, const std::string& exe = TEXBENCH_BINARY);
 
 // A small RFC 4180 reader of its own (line by line: no quoted line breaks), so the tests check
 // texbench's CSV with code that is not texbench's.

@@ -224,6 +224,52 @@ TEST_F(Processes, SigintStopsAnIsolatedRunWithValidFiles) {
   EXPECT_FALSE(std::filesystem::exists(path("out/.launches")));
 }
 
+// Issue 47: a texbench that has caught SIGTERM stops within a second whatever it waits on. Here
+// it is busy where nothing polls the flag: deriving a relaxed cone map (seconds at 1024x1024,
+// longer than the sanitizer build's longer deadline too), then drawing frames of seconds. The
+// deadline ends it: exit 130, one line, and the run directory as it stood, meta.json still
+// "running", which the readers refuse as a run that never finished.
+TEST_F(Processes, SigtermWhereNothingPollsEndsTheRunAtTheDeadlineMarkedUnfinished) {
+  const std::string suite = write("slow.suite", "cone:texture-size=1024:view=75\n");
+  const int pid = spawnTexbench({"run", "--suite", suite, "--out", path("out"), "--size", "4096x4096", "--min-time",
+                                 "30", "--max-time", "60", "--cpus", "all", "--quiet"},
+                                {}, path("err"));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  while (std::chrono::steady_clock::now() < deadline && !std::filesystem::exists(path("out/meta.json")))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(std::filesystem::exists(path("out/meta.json"))) << slurp(path("err"));
+  // Into the preparing of the inputs (the cone map), where nothing polls.
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  kill(pid, SIGTERM);
+  EXPECT_EQ(waitTexbench(pid, 30), 130) << "it outlived its deadline by far: " << slurp(path("err"));
+  const std::vector<std::string> said = lines(slurp(path("err")));
+  ASSERT_EQ(said.size(), 1u) << slurp(path("err"));
+  EXPECT_EQ(said[0].rfind("texbench: stopped by SIGTERM and still busy ", 0), 0u) << said[0];
+  EXPECT_NE(said[0].find("marked unfinished"), std::string::npos) << said[0];
+  EXPECT_EQ(readJson(path("out/meta.json"))["status"], "running");
+  const CommandResult claims = runTexbench({"claims", path("out")});
+  EXPECT_EQ(claims.exit_code, 2) << claims.err;
+  EXPECT_NE(claims.err.find("never finished"), std::string::npos) << claims.err;
+}
+
+// render draws its frames without a flag to poll: a signal gives exit 130 and one line, never an
+// image, whether it came between its steps or in a frame the deadline ended.
+TEST_F(Processes, SigintDuringRenderWritesNoImage) {
+  const int pid = spawnTexbench({"render", "--technique", "relief", "--steps", "256,32", "--view", "75", "--size",
+                                 "4096x4096", "--frames", "50", "--out", path("x.png")},
+                                {}, path("err"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGINT);
+  EXPECT_EQ(waitTexbench(pid, 30), 130) << slurp(path("err"));
+  const std::vector<std::string> said = lines(slurp(path("err")));
+  ASSERT_EQ(said.size(), 1u) << slurp(path("err"));
+  EXPECT_EQ(said[0].rfind("texbench: ", 0), 0u) << said[0];
+  EXPECT_TRUE(said[0].find("stopped by SIGINT") != std::string::npos ||
+              said[0].find("stopped by a signal") != std::string::npos)
+      << said[0];
+  EXPECT_FALSE(std::filesystem::exists(path("x.png")));
+}
+
 TEST_F(Processes, MergeJoinsShardsIntoTheWholeSuite) {
   const std::string suite = write(
       "s.suite", "phong:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\ntexture\nbump:view=0|60\n");
