@@ -89,6 +89,8 @@ int compileWorker(const CompileOptions& o) {
     rows = compileConfigsVulkan(vt, catalog, configs, s, stop.flag());
     meta = vulkanTargetInfoJson(vt);
   }
+  // Stopped part-way: its rows are not the target's, and its parent reads none of them.
+  if (stop.stopped()) return kStoppedExitCode;
   makeRunDir(o.out, false, false);
   writeFileAtomically(o.out + "/" + kCompileCsv, compileCsv(rows));
   writeFileAtomically(o.out + "/" + kCompileJson, jsonText(compileJson(rows, meta), -1) + "\n");
@@ -109,6 +111,10 @@ std::vector<std::string> childSelectionArgs(const CompileOptions& o, const Techn
 
 void printSummary(const std::vector<TargetOutcome>& outcomes, const std::vector<CompileRow>& rows, std::ostream& out) {
   for (const TargetOutcome& t : outcomes) {
+    if (t.stopped) {
+      out << t.target << "  " << t.reason << '\n';
+      continue;
+    }
     if (!t.ok) {
       out << t.target << "  failed: " << t.reason << '\n';
       continue;
@@ -250,8 +256,13 @@ int compileCommand(const CompileOptions& o) {
   for (const ConfigSpec& c : configs) order.push_back(c.name);
   const std::vector<CompileRow> rows = joinTargets(outcomes, order);
 
+  // A signal (every target not finished then is said "stopped by a signal" or "not started: ...")
+  // leaves the directory "interrupted", as a run directory's meta.json says: the readers take a
+  // compile directory whole only when it says "complete".
+  const bool interrupted = stop.stopped();
   nlohmann::ordered_json meta = {{"schema_version", kCompileSchemaVersion},
                                  {"kind", "compile"},
+                                 {"status", interrupted ? "interrupted" : "complete"},
                                  {"texbench_version", TEXBENCH_VERSION},
                                  {"command", o.argv},
                                  {"suite", o.suite},
@@ -287,6 +298,7 @@ int compileCommand(const CompileOptions& o) {
   printSummary(outcomes, rows, std::cout);
   for (const TargetOutcome& t : unavailable) std::cout << t.target << "  " << t.reason << '\n';
   if (!o.quiet) std::cerr << "compile: " << dir << " (" << rows.size() << " rows, " << static_cast<int>(secondsSince(start)) << " s)\n";
+  if (interrupted) return kStoppedExitCode;
   for (const TargetOutcome& t : outcomes)
     if (!t.ok) return static_cast<int>(ExitCode::failure);
   return 0;

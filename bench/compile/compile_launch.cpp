@@ -42,6 +42,34 @@ void collect(TargetOutcome& out, const Running& r, const ChildOutcome& how) {
   }
 }
 
+// A signal stopped the command: a child that has already exited keeps its outcome; every other
+// one is asked to stop, all at once, and given one grace together (inside the parent's own
+// deadline, core/stop_signal.hpp), its reason the signal's, not the last line it logged (a
+// driver's or the shim's stderr, which says nothing of why it ended); targets not yet started
+// say so.
+void stopTargets(const CompileLaunch& l, std::size_t next, std::vector<Running>& running,
+                 std::vector<TargetOutcome>& outcomes) {
+  std::vector<Child*> still;
+  for (Running& r : running) {
+    ChildOutcome how;
+    if (r.child->finished(how)) {
+      collect(outcomes[r.index], r, how);
+      continue;
+    }
+    outcomes[r.index].seconds = r.child->seconds();
+    outcomes[r.index].reason = kStoppedReason;
+    outcomes[r.index].stopped = true;
+    still.push_back(r.child.get());
+  }
+  stopChildren(still);
+  running.clear();
+  for (std::size_t i = next; i < l.targets.size(); ++i) {
+    outcomes[i].target = std::string(l.targets[i]->name);
+    outcomes[i].reason = std::string("not started: ") + kStoppedReason;
+    outcomes[i].stopped = true;
+  }
+}
+
 }  // namespace
 
 std::vector<TargetOutcome> launchTargets(const CompileLaunch& l) {
@@ -61,12 +89,9 @@ std::vector<TargetOutcome> launchTargets(const CompileLaunch& l) {
       running.push_back(std::move(r));
       ++next;
     }
-    if (l.stop && *l.stop && next < l.targets.size()) {
-      for (std::size_t i = next; i < l.targets.size(); ++i) {
-        outcomes[i].target = std::string(l.targets[i]->name);
-        outcomes[i].reason = "not started: stopped by a signal";
-      }
-      next = l.targets.size();
+    if (l.stop && *l.stop) {
+      stopTargets(l, next, running, outcomes);
+      break;
     }
     for (auto it = running.begin(); it != running.end();) {
       ChildOutcome how;
@@ -75,10 +100,6 @@ std::vector<TargetOutcome> launchTargets(const CompileLaunch& l) {
         it->child->kill();
         how.kind = ChildOutcome::Kind::timed_out;
         how.seconds = it->child->seconds();
-        done = true;
-      } else if (!done && l.stop && *l.stop) {
-        it->child->stop(5);
-        how.kind = ChildOutcome::Kind::stopped;
         done = true;
       }
       if (!done) {

@@ -24,16 +24,21 @@ struct CompileLaunch {
   const volatile std::sig_atomic_t* stop = nullptr;
 };
 
+// The reason of a target whose child a signal to texbench stopped.
+inline constexpr const char* kStoppedReason = "stopped by a signal";
+
 struct TargetOutcome {
   std::string target;
   bool ok = false;
-  std::string reason;          // when not ok: the child's own last error line, or how it ended
+  bool stopped = false;        // a signal to texbench ended it, or it never started because of one
+  std::string reason;          // when not ok: the child's own last error line, how it ended, or kStoppedReason
   nlohmann::ordered_json meta;  // the child's meta.json (device, PCI id, GL, Mesa)
   std::vector<CompileRow> rows;
   double seconds = 0;
 };
 
-// Every target, in the order given (an outcome each, whatever became of its child).
+// Every target, in the order given (an outcome each, whatever became of its child). Once `stop`
+// is set, no target starts and those running are stopped (stopped, kStoppedReason).
 std::vector<TargetOutcome> launchTargets(const CompileLaunch& launch);
 
 // The rows of all targets in one order (pure): configs as `config_order` lists them, targets in

@@ -7,12 +7,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
+
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "run_command.hpp"
 #include "support/scratch_dir.hpp"
@@ -343,6 +347,38 @@ TEST_F(Compile, ADeviceThatExecutesNothingIsAnErrorNotAHang) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("GL_SAMPLES_PASSED query had no result"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("TGL"), std::string::npos) << r.err;
+}
+
+// Issue 47: SIGINT part-way through a compile left a meta.json without `status`, taken whole by
+// every reader, and the running target's reason was the shim's last stderr line ("Unknown
+// drm_i915_query_item id=5 (stopped by a signal ...)"). Now: exit 130, "interrupted", the
+// running target "stopped by a signal", the one not started "not started: ...", and the
+// directory refused where a whole compile run is needed.
+TEST_F(Compile, ASignalPartWayLeavesTheDirectoryInterruptedWithCleanReasons) {
+  const std::string dir = path("k");
+  const int pid = spawnTexbench({"compile", "--suite", "quick", "--targets", "dg2,tgl", "--jobs", "1", "--out", dir,
+                                 "--quiet"},
+                                {}, path("k.err"), TEXBENCH_COMPILE_BINARY);
+  // dg2's child has started (its log is there, the shim's lines in it): stop the compile.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline && slurp(dir + "/.work/dg2.log").empty())
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_FALSE(slurp(dir + "/.work/dg2.log").empty()) << "dg2's child never started";
+  kill(pid, SIGINT);
+  EXPECT_EQ(waitTexbench(pid, 60), 130) << slurp(path("k.err"));
+  const nlohmann::json meta = readJson(dir + "/meta.json");
+  EXPECT_EQ(meta.value("status", ""), "interrupted") << meta.dump();
+  ASSERT_EQ(meta["targets"].size(), 2u);
+  EXPECT_EQ(meta["targets"][0]["target"], "dg2");
+  EXPECT_EQ(meta["targets"][0]["ok"], false);
+  EXPECT_EQ(meta["targets"][0]["reason"], "stopped by a signal") << "not the shim's stderr";
+  EXPECT_EQ(meta["targets"][1]["target"], "tgl");
+  EXPECT_EQ(meta["targets"][1]["reason"], "not started: stopped by a signal");
+  // Not a whole compile run to any reader.
+  const CommandResult again = compileExe({"compile", "--targets-from", dir, "--out", path("again"), "--list"});
+  EXPECT_EQ(again.exit_code, 2) << again.err;
+  EXPECT_NE(again.err.find("interrupted"), std::string::npos) << again.err;
+  EXPECT_EQ(compileExe({"claims", dir}).exit_code, 2);
 }
 
 }  // namespace

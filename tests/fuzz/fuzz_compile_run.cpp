@@ -24,7 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     compileTargetList(m);
   });
   // The whole run as compare, claims and --targets-from read it (meta.json's kind, status and
-  // schema; the rows' names, targets, duplicates and figures: issue 42).
+  // schema; the rows' names, targets, duplicates and figures: issue 42). seed-interrupted is a
+  // compile a SIGINT stopped (issue 47): "status": "interrupted", a target "stopped by a signal",
+  // one "not started", the finished target's rows.
   fuzz::refusedOrAccepted([&] {
     const CompileRun run = readCompileRun(dir);
     compileTargetList(run.meta);
