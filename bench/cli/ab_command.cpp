@@ -199,6 +199,7 @@ int abCommand(AbOptions& a) {
     // predates it takes too).
     placementFlags(sides[k].options, s);
   }
+  requireImagesIfNeeded(o.save_images, configs);  // before any launch: its children write the images
   MeasuringContext m = openMeasuringContext(o, side_settings[0]);
   for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
   for (std::size_t k = 0; k < catalogs.size(); ++k)

@@ -19,6 +19,7 @@
 #include "textures/cone_map.hpp"
 #include "textures/derived_maps.hpp"
 #include "textures/image_io.hpp"
+#include "textures/image_module.hpp"
 #include "textures/texture_source.hpp"
 #include "core/clock.hpp"
 #include "report/json_text.hpp"
@@ -86,6 +87,8 @@ void saveMaps(const std::string& dir, const HeightTexture& t, const Image& norma
 
 int runInspect(const InspectOptions& o) {
   const InspectInputs p = parse(o);
+  // The maps are saved after they are derived (a cone map takes seconds): the module first.
+  if (!o.save_maps.empty()) requireImageModule();
   nlohmann::ordered_json r;
   double mesh_ms = 0;
   const LoadedMesh mesh = timed(mesh_ms, [&] { return loadMesh(p.mesh, p.budget); });

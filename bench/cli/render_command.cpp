@@ -22,6 +22,7 @@
 #include "cli/technique_options.hpp"
 #include "techniques/registry.hpp"
 #include "textures/image_io.hpp"
+#include "textures/image_module.hpp"
 #include "core/stop_signal.hpp"
 #include "textures/texture_source.hpp"
 #include "timing/statistics.hpp"
@@ -126,6 +127,7 @@ int runRender(const RenderOptions& o) {
   const StopOnSignal stop;  // a signal ends it within its deadline, never with a partial image
   const TechniqueCatalog catalog = loadCatalog(o.folders);
   const RenderInputs p = parse(o, catalog);
+  requireImageModule();  // the image is written last: a missing or broken module is said first
   const LoadedMesh mesh = loadMesh(p.mesh);
   const HeightTexture texture = loadTexture(p.texture);
   const auto context = createContext(p.context);

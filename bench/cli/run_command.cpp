@@ -56,6 +56,7 @@ int runSuiteCommand(RunOptions o) {
     for (const ConfigSpec& c : configs) std::cout << c.name << '\n';
     return 0;
   }
+  requireImagesIfNeeded(s.save_images, configs);
   // A child of texbench ab works only in its turns, starting up included.
   std::optional<TurnClient> turns;
   if (!o.worker_turns.empty()) {

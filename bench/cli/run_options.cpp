@@ -22,6 +22,8 @@
 #include "report/stack.hpp"
 #include "suite/suites.hpp"
 #include "techniques/registry.hpp"
+#include "textures/image_module.hpp"
+#include "textures/texture_source.hpp"
 #include "timing/timer_calibration.hpp"
 #include "cli/option_checks.hpp"
 
@@ -168,6 +170,13 @@ std::string defaultOutDir(const std::string& under) {
   const std::time_t now = std::time(nullptr);
   std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::gmtime(&now));
   return under + "/" + stamp;
+}
+
+void requireImagesIfNeeded(bool save_images, const std::vector<ConfigSpec>& configs) {
+  const bool reads_images = std::any_of(configs.begin(), configs.end(), [](const ConfigSpec& c) {
+    return std::holds_alternative<std::string>(parseTextureSpec(c.texture).source);
+  });
+  if (save_images || reads_images) requireImageModule();
 }
 
 void noteUncountedTechniques(const TechniqueCatalog& catalog, const std::vector<ConfigSpec>& configs) {

@@ -99,6 +99,11 @@ void noteUncountedTechniques(const TechniqueCatalog& catalog, const std::vector<
 // Every flag checked; throws UsageError naming the bad one.
 RunSettings runSettings(const RunOptions& o);
 
+// Loads the image module now when the run will need it (--save-images, a config whose texture is
+// an image file), so that a missing or broken one is refused before anything is measured (exit 1,
+// one line: textures/image_module.hpp), not found config by config once each has been measured.
+void requireImagesIfNeeded(bool save_images, const std::vector<ConfigSpec>& configs);
+
 // --cpus auto, before the first config and before the driver loads: looks at the machine for a
 // quarter of a second and, where other processes are busy, keeps the run to the CPUs they leave
 // (core/cpu_placement.hpp's choosePlacement), an --lp-threads given by hand kept. Returns the

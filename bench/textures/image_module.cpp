@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "core/errors.hpp"
+#include "core/input_file.hpp"
 
 namespace texbench {
 namespace {
@@ -24,6 +25,14 @@ struct Loaded {
 };
 
 Loaded load(const std::string& path) {
+  // A regular file only, judged before dlopen opens it: the loader's open() of a FIFO blocks
+  // until a writer comes (for ever, and past SIGTERM), a directory or a device is never a
+  // library (issue 47). The check opens without blocking (core/input_file.hpp).
+  try {
+    requireRegularInput(path);
+  } catch (const UsageError& e) {
+    return {nullptr, e.what()};
+  }
   // RTLD_LOCAL: OpenImageIO's symbols stay the module's. Never unloaded: OpenImageIO keeps
   // plugins and threads that outlive any one call.
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -73,6 +82,10 @@ std::vector<std::string> imageModuleCandidates() {
   if (out.empty() || out.front() != TEXBENCH_IMAGE_MODULE_BUILT_AT) out.push_back(TEXBENCH_IMAGE_MODULE_BUILT_AT);
 #endif
   return out;
+}
+
+void requireImageModule() {
+  imageCodec();
 }
 
 const TexbenchImageCodec& imageCodec() {

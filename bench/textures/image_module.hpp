@@ -18,7 +18,13 @@ inline constexpr const char* kImageModuleName = "libtexbench_image.so";
 std::vector<std::string> imageModuleCandidates();
 
 // The loaded module; the first call loads it (thread-safe). Throws ModuleError, one line naming
-// the file, when it is missing, does not load, or is of another build (its ABI number).
+// the file, when it is missing, is not a regular file (a FIFO, a directory: refused before the
+// loader opens it), does not load, or is of another build (its ABI number).
 const TexbenchImageCodec& imageCodec();
+
+// The module loaded now, for a command that will need it later (run --save-images writes its
+// first image after the first config's measurement): a missing or broken module is refused
+// before any work, one line, exit 1, rather than costing every config. Throws as imageCodec.
+void requireImageModule();
 
 }  // namespace texbench

@@ -4,6 +4,8 @@
 // exit 1, on the commands that need it, and changes nothing for the rest.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -70,6 +72,42 @@ TEST_F(ImageModule, AMissingOrBrokenModuleIsOneLineExitOneWhereImagesAreNeededAn
                                           env);
     EXPECT_EQ(run.exit_code, 0) << run.err;
   }
+}
+
+// Issue 47: `run --save-images` with a module that cannot serve went on, every config measured
+// and then `failed` at its image, exit 0; a FIFO as the module blocked the loader's open() for
+// ever, past SIGTERM. Each is refused before anything is measured (nothing written), one line
+// naming the file, exit 1; and so is `render` with the FIFO, without drawing.
+TEST_F(ImageModule, RunWithSaveImagesRefusesAModuleThatCannotServeBeforeMeasuringAnything) {
+  fs::create_directories(path("a-directory"));
+  std::ofstream(path("empty.so")).flush();
+  ASSERT_EQ(mkfifo(path("fifo.so").c_str(), 0644), 0);
+  const std::vector<std::pair<std::string, std::string>> modules{
+      {"/nonexistent/lib.so", "which is not there"},
+      {path("a-directory"), "is a directory, not a regular file"},
+      {path("empty.so"), "does not load"},
+      {path("fifo.so"), "is a FIFO, not a regular file"}};
+  int i = 0;
+  for (const auto& [module, said] : modules) {
+    const std::map<std::string, std::string> env{{"TEXBENCH_IMAGE_MODULE", module}};
+    const std::string out = path("s" + std::to_string(++i));
+    const CommandResult run = runTexbench({"run", "--suite", "quick", "--filter", "^(phong|texture):", "--size", "16x16",
+                                           "--min-time", "0.01", "--max-time", "0.02", "--quiet", "--save-images",
+                                           "--out", out},
+                                          env, 60);
+    EXPECT_EQ(run.exit_code, 1) << module << ": " << run.err;
+    ASSERT_EQ(lines(run.err).size(), 1u) << run.err;
+    EXPECT_EQ(run.err.rfind("texbench: ", 0), 0u) << run.err;
+    EXPECT_NE(run.err.find(said), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find(module), std::string::npos) << "the file is named: " << run.err;
+    EXPECT_FALSE(fs::exists(out)) << "refused before the run directory was made: " << module;
+  }
+  const CommandResult render = runTexbench({"render", "--technique", "phong", "--size", "16x16", "--out", path("p.png")},
+                                           {{"TEXBENCH_IMAGE_MODULE", path("fifo.so")}}, 60);
+  EXPECT_EQ(render.exit_code, 1) << render.err;
+  EXPECT_EQ(lines(render.err).size(), 1u) << render.err;
+  EXPECT_NE(render.err.find("is a FIFO, not a regular file"), std::string::npos) << render.err;
+  EXPECT_FALSE(fs::exists(path("p.png")));
 }
 
 }  // namespace texbench::testing
