@@ -44,6 +44,7 @@ add_library(texbench_core STATIC
   core/cpu_placement.cpp
   core/embedded_files.cpp
   core/errors.cpp
+  core/frame_size.cpp
   core/input_file.cpp
   core/allocator.cpp
   core/machine_load.cpp

@@ -27,8 +27,10 @@
 #include "core/child_process.hpp"
 #include "core/clock.hpp"
 #include "core/errors.hpp"
+#include "core/frame_size.hpp"
 #include "core/parse.hpp"
 #include "core/stop_signal.hpp"
+#include "gl/offscreen_target.hpp"
 #include "report/machine.hpp"
 #include "report/run_reader.hpp"
 #include "suite/suites.hpp"
@@ -64,7 +66,7 @@ std::vector<ConfigSpec> selection(const CompileOptions& o, const TechniqueCatalo
 }
 
 CompileSettings settingsOf(const CompileOptions& o, const std::string& inputs) {
-  const auto [w, h] = parseSize(o.size);
+  const auto [w, h] = parseFrameSize(o.size);
   return {w, h, inputs};
 }
 
@@ -81,6 +83,9 @@ int compileWorker(const CompileOptions& o) {
   nlohmann::ordered_json meta;
   if (target.api == CompileApi::gl) {
     TargetContext tc = openTargetContext(target);
+    // A size this target's driver cannot draw is the target's one failure, said once (the
+    // child's last line), not a failed row per config.
+    { const OffscreenTarget probe({s.width, s.height, 0}, tc.caps); }
     rows = compileConfigs(*tc.context, tc.caps, catalog, configs, std::string(target.name), std::string(target.vendor), s,
                           {}, stop.flag());
     meta = targetInfoJson(tc);

@@ -14,6 +14,7 @@
 #include "cli/context_options.hpp"
 #include "cli/scene_options.hpp"
 #include "core/errors.hpp"
+#include "core/frame_size.hpp"
 #include "core/parse.hpp"
 #include "geometry/mesh_source.hpp"
 #include "render/camera.hpp"
@@ -99,7 +100,7 @@ RenderInputs parse(const RenderOptions& o, const TechniqueCatalog& catalog) {
     throw UsageError(buf);
   }
   p.view = o.view;
-  const auto [w, h] = parseSize(o.size);
+  const auto [w, h] = parseFrameSize(o.size);
   p.target = {w, h, 0};
   p.out = o.out.empty() ? std::string(p.technique->name) + ".png" : o.out;
   // Before the frame is drawn: a directory can never take the image's name.

@@ -14,6 +14,7 @@
 #include "core/cpu_placement.hpp"
 #include "core/atomic_file.hpp"
 #include "core/errors.hpp"
+#include "core/frame_size.hpp"
 #include "core/memory_budget.hpp"
 #include "core/machine_load.hpp"
 #include "core/parse.hpp"
@@ -205,7 +206,7 @@ std::vector<ConfigSpec> selectConfigs(const RunOptions& o, const TechniqueCatalo
 
 RunSettings runSettings(const RunOptions& o) {
   RunSettings s;
-  const auto [w, h] = parseSize(o.size);
+  const auto [w, h] = parseFrameSize(o.size);
   s.width = w;
   s.height = h;
   if (!(o.min_time >= 0 && o.max_time > 0 && o.min_time <= o.max_time)) {
@@ -370,7 +371,7 @@ MeasuringContext openMeasuringContext(const RunOptions& o, const RunSettings& s)
 
 nlohmann::ordered_json runMeta(const RunOptions& o, const MeasuringContext& m, const RunSettings& s,
                                std::size_t configs, bool launched) {
-  const auto [w, h] = parseSize(o.size);
+  const auto [w, h] = parseFrameSize(o.size);
   nlohmann::ordered_json meta = machineInfo();
   meta["run_id"] = newRunId();
   meta["renderer"] = m.caps.renderer;

@@ -381,5 +381,35 @@ TEST_F(Compile, ASignalPartWayLeavesTheDirectoryInterruptedWithCleanReasons) {
   EXPECT_EQ(compileExe({"claims", dir}).exit_code, 2);
 }
 
+// A size the target's driver cannot draw (below the bound every command shares): the target
+// fails once, with the driver's limit, not config by config.
+TEST_F(Compile, ASizeTheTargetsDriverCannotDrawFailsTheTargetOnce) {
+  const CommandResult r = compileExe({"compile", "--suite", "quick", "--filter", "^phong", "--targets", "tgl",
+                                      "--size", "20000x20000", "--out", path("big"), "--quiet"},
+                                     {}, 120);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const nlohmann::json meta = readJson(path("big/meta.json"));
+  EXPECT_EQ(meta["targets"][0]["ok"], false);
+  EXPECT_NE(meta["targets"][0]["reason"].get<std::string>().find("GL_MAX_RENDERBUFFER_SIZE"), std::string::npos)
+      << meta["targets"][0]["reason"];
+  EXPECT_EQ(readCsv(path("big/compile.csv")).size(), 1u) << "no failed row per config";
+}
+
+// Flags refused (or taken) where they are read, before any target starts: no shim needed.
+TEST(CompileFlags, AnOutOfRangeSizeIsExitTwoAndJobsZeroIsOneACore) {
+  const std::string out = ::testing::TempDir() + "texbench-compile-size";
+  expectUsageError(compileExe({"compile", "--targets", "tgl", "--size", "99999x99999", "--out", out}),
+                   "--size '99999x99999' is above 32768 pixels a side");
+  EXPECT_FALSE(fs::exists(out));
+  // run and render read --size with the same parser and bound.
+  expectUsageError(runTexbench({"run", "--size", "99999x99999", "--list"}), "--size '99999x99999' is above 32768");
+  expectUsageError(runTexbench({"render", "--technique", "phong", "--size", "40000x16", "--out", out + ".png"}),
+                   "--size '40000x16' is above 32768");
+  // --jobs: 0 (one a core) and 64 taken, 65 refused, as compile.md says.
+  EXPECT_EQ(compileExe({"compile", "--jobs", "0", "--list"}).exit_code, 0);
+  EXPECT_EQ(compileExe({"compile", "--jobs", "64", "--list"}).exit_code, 0);
+  expectUsageError(compileExe({"compile", "--jobs", "65", "--list"}), "--jobs 65 is not in 0..64");
+}
+
 }  // namespace
 }  // namespace texbench::testing

@@ -249,9 +249,10 @@ TEST_F(Run, ListFilterAndShardSelectConfigs) {
   expectUsageError(run({"--suite", "quick", "--filter", "^zzz$", "--list"}), "no configs left");
   expectUsageError(run({"--suite", "quick", "--shard", "4/3", "--list"}), "--shard");
   expectUsageError(run({"--suite", write("bad.suite", "phong\nrelief:steps=0\n"), "--list"}), "bad.suite:2:");
-  // A frame size the driver refuses: an error before any report is written.
+  // A frame size the driver refuses (llvmpipe: 16384 a side, below the 32768 every command
+  // refuses as it reads --size): an error before any report is written.
   const CommandResult huge =
-      runTexbench({"run", "--suite", "quick", "--size", "99999x99999", "--out", path("huge"), "--quiet"});
+      runTexbench({"run", "--suite", "quick", "--size", "20000x20000", "--out", path("huge"), "--quiet"});
   expectUsageError(huge, "GL_MAX_RENDERBUFFER_SIZE");
   EXPECT_FALSE(std::filesystem::exists(path("huge")));
 }
