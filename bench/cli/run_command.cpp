@@ -174,8 +174,9 @@ int runSuiteCommand(RunOptions o) {
     if (!o.quiet) std::cerr << "texbench: " << said << '\n';
   }
   if (o.plots && !isWorker(o)) {
-    const PlotOutcome plots = drawPlots(dir);
-    if (!o.quiet || plots.failed) std::cerr << "texbench: " << plots.message << '\n';
+    const PlotOutcome plots = drawPlots(dir, stop.flag());
+    if (!o.quiet || plots.failed || plots.stopped) std::cerr << "texbench: " << plots.message << '\n';
+    if (plots.stopped) return kStoppedExitCode;
     if (plots.failed) return static_cast<int>(ExitCode::failure);
   }
   return 0;

@@ -7,6 +7,7 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -268,6 +269,27 @@ TEST_F(Processes, SigintDuringRenderWritesNoImage) {
               said[0].find("stopped by a signal") != std::string::npos)
       << said[0];
   EXPECT_FALSE(std::filesystem::exists(path("x.png")));
+}
+
+// The plotter is a child that may draw for minutes: a signal while it draws is passed on to it,
+// and the run says so and exits 130 rather than leaving it drawing behind it.
+TEST_F(Processes, SigintWhilePlottingStopsThePlotter) {
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") != 0) GTEST_SKIP() << "no matplotlib";
+  const int pid = spawnTexbench({"run", "--suite", "quick", "--filter", "^phong:", "--size", "16x16", "--min-time",
+                                 "0.01", "--max-time", "0.02", "--cpus", "all", "--quiet", "--plots", "--out", path("out")},
+                                {}, path("err"));
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  while (std::chrono::steady_clock::now() < deadline && !std::filesystem::exists(path("out/plot.log")))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(std::filesystem::exists(path("out/plot.log"))) << slurp(path("err"));
+  kill(pid, SIGINT);
+  EXPECT_EQ(waitTexbench(pid, 30), 130) << slurp(path("err"));
+  // Its last line (a busy machine's warnings may come before it).
+  const std::vector<std::string> said = lines(slurp(path("err")));
+  ASSERT_FALSE(said.empty());
+  EXPECT_NE(said.back().find("texbench: --plots: the plotter was stopped by a signal"), std::string::npos)
+      << slurp(path("err"));
+  EXPECT_EQ(readJson(path("out/meta.json"))["status"], "complete") << "the run itself had finished";
 }
 
 TEST_F(Processes, MergeJoinsShardsIntoTheWholeSuite) {
