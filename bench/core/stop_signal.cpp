@@ -44,6 +44,8 @@ extern "C" void onStopDeadline(int) {
     sayOnStderr(TEXBENCH_STOP_DEADLINE_LINE("SIGINT"));
   ::_exit(kStoppedExitCode);
 }
+#undef TEXBENCH_STOP_DEADLINE_LINE
+#undef TEXBENCH_STOP_DEADLINE_TEXT
 
 void installHandler(int sig, void (*handler)(int), struct sigaction* old) {
   struct sigaction sa {};
