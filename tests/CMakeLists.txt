@@ -4,7 +4,7 @@ include(GoogleTest)
 # TEXBENCH_FUZZ: scripts/fuzz) they are fuzzers and nothing else is built; in every other build
 # they are replayed over their committed corpus and crashers as ordinary tests (label fuzz).
 set(TEXBENCH_FUZZ_TARGETS obj suite run_dir image compile_run values manifest history nouveau_notes vulkan_stats
-    frontier)
+    frontier compile_json)
 if(TEXBENCH_FUZZ)
   foreach(target IN LISTS TEXBENCH_FUZZ_TARGETS)
     add_executable(fuzz_${target} fuzz/fuzz_${target}.cpp)
