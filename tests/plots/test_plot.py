@@ -332,6 +332,27 @@ assert(rowMatches(row, ["steps=8"]) && rowMatches(row, []), "text terms are subs
         self.assert_bad(plot(frontier), "has no 'name' column")
         self.assertFalse(os.path.exists(os.path.join(frontier, "plots")), "nothing half-written")
 
+    def edited_copy(self, source, name, csv_name, csv_edit, json_name, json_edit):
+        """A copy of `source` as `name`, its CSV's rows passed through `csv_edit` (which returns
+        the rows, or None to keep them edited in place) and its JSON document through `json_edit`."""
+        d = os.path.join(self.tmp, name)
+        shutil.copytree(source, d)
+        if csv_edit:
+            path = os.path.join(d, csv_name)
+            with open(path, newline="") as f:
+                rows = list(csv.reader(f))
+            rows = csv_edit(rows) or rows
+            with open(path, "w", newline="") as f:
+                csv.writer(f).writerows(rows)
+        if json_edit:
+            path = os.path.join(d, json_name)
+            with open(path) as f:
+                doc = json.load(f)
+            json_edit(doc)
+            with open(path, "w") as f:
+                json.dump(doc, f)
+        return d
+
     def assert_refused_as_claims_does(self, directory, needle):
         """scripts/plot refuses the directory with the one line `texbench claims` gives for it
         (issue 47: one reader per file kind, the page's and the C++ commands' alike)."""
@@ -347,23 +368,7 @@ assert(rowMatches(row, ["steps=8"]) && rowMatches(row, []), "text terms are subs
     def test_a_frontier_dir_claims_refuses_is_refused_in_claims_words(self):
         # Issue 47, findings 7 and 10: each shape drew a page (or a traceback) that claims refused.
         def edited(name, json_edit=None, csv_edit=None):
-            d = os.path.join(self.tmp, name)
-            shutil.copytree(FRONTIER_FIXTURE, d)
-            if json_edit:
-                path = os.path.join(d, "frontier.json")
-                with open(path) as f:
-                    doc = json.load(f)
-                json_edit(doc)
-                with open(path, "w") as f:
-                    json.dump(doc, f)
-            if csv_edit:
-                path = os.path.join(d, "frontier.csv")
-                with open(path, newline="") as f:
-                    rows = list(csv.reader(f))
-                rows = csv_edit(rows)
-                with open(path, "w", newline="") as f:
-                    csv.writer(f).writerows(rows)
-            return d
+            return self.edited_copy(FRONTIER_FIXTURE, name, "frontier.csv", csv_edit, "frontier.json", json_edit)
 
         def cell(column, value, row=1):
             def edit(rows):
@@ -397,23 +402,7 @@ assert(rowMatches(row, ["steps=8"]) && rowMatches(row, []), "text terms are subs
     def test_a_compile_dir_claims_refuses_is_refused_in_claims_words(self):
         # Issue 47, findings 8 and 9: compile.csv's rules and compile.json's, the page's too.
         def edited(name, row_edit=None, json_edit=None):
-            d = os.path.join(self.tmp, name)
-            shutil.copytree(COMPILE_QUICK, d)
-            if row_edit:
-                path = os.path.join(d, "compile.csv")
-                with open(path, newline="") as f:
-                    rows = list(csv.reader(f))
-                row_edit(rows)
-                with open(path, "w", newline="") as f:
-                    csv.writer(f).writerows(rows)
-            if json_edit:
-                path = os.path.join(d, "compile.json")
-                with open(path) as f:
-                    doc = json.load(f)
-                json_edit(doc)
-                with open(path, "w") as f:
-                    json.dump(doc, f)
-            return d
+            return self.edited_copy(COMPILE_QUICK, name, "compile.csv", row_edit, "compile.json", json_edit)
 
         def cell(column, value):
             def edit(rows):
@@ -433,7 +422,7 @@ assert(rowMatches(row, ["steps=8"]) && rowMatches(row, []), "text terms are subs
             ("simd", cell("simd", "7"), None, "simd"),
             ("stage", cell("stage", "zz"), None, "zz"),
             ("status", cell("status", "weird"), None, "weird"),
-            ("no-column", lambda rows: [r.pop() for r in rows], None, "column"),
+            ("no-column", lambda rows: [r[:-1] for r in rows], None, "column"),
             ("json-kind", None, lambda d: d.update(kind="run"), "kind 'run'"),
             ("json-schema", None, lambda d: d.update(schema_version=99), "schema 99"),
             ("json-rows", None, lambda d: d.update(rows=[]), "does not hold the rows"),
