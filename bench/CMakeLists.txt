@@ -178,8 +178,8 @@ target_link_libraries(texbench_core
           nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus SQLite::SQLite3)
 # glslang's static libraries are built without RTTI, so UBSan's vptr check (which reads a
 # polymorphic object's typeinfo) cannot link against its classes: off for the one file that
-# holds them, built apart from the unity batches so the others keep it.
-if(TEXBENCH_SANITIZE)
+# holds them, built apart from the unity batches so the others keep it (the fuzz build too).
+if(TEXBENCH_SANITIZE OR TEXBENCH_FUZZ)
   set_source_files_properties(compile/vulkan/spirv_build.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON
                               COMPILE_OPTIONS "-fno-sanitize=vptr")
 endif()

@@ -26,6 +26,7 @@ add_executable(texbench_unit_tests
   unit/test_backend.cpp
   unit/test_capabilities.cpp
   unit/test_patch_draws.cpp
+  unit/test_file_set.cpp
   unit/test_change_points.cpp
   unit/test_child_process.cpp
   unit/test_compile.cpp
