@@ -242,8 +242,19 @@ void checkFrontierJsonShape(const nlohmann::ordered_json& doc, const Bad& bad) {
         !c.value("scene", nlohmann::ordered_json()).is_string() || !c.value("view", nlohmann::ordered_json()).is_string() ||
         !c.value("min_psnr", nlohmann::ordered_json()).is_number())
       bad("a cheapest entry " + jsonValueText(c) + " is not an answer (source, scene, view, min_psnr)");
-    for (const char* k : {"best", "next_technique"})
-      if (c.contains(k) && !c[k].is_null() && !c[k].is_object()) bad("a cheapest entry's " + std::string(k) + " is not a config");
+    // What the page prints of an answer: its config's name, cost and PSNR, and the lead.
+    for (const char* k : {"best", "next_technique"}) {
+      if (!c.contains(k) || c[k].is_null()) continue;
+      const auto& p = c[k];
+      const auto number = [&](const char* key) { return p.contains(key) && p[key].is_number() ? p[key].get<double>() : -1.0; };
+      const bool exact = p.contains("psnr_exact") && p["psnr_exact"] == true;
+      if (!p.is_object() || !p.value("name", nlohmann::ordered_json()).is_string() ||
+          !(number("cost") > 0 && number("cost") <= 1e15) ||
+          !(exact ? p.value("psnr_db", nlohmann::ordered_json(0)).is_null() : number("psnr_db") > 0 && number("psnr_db") <= 200))
+        bad("a cheapest entry's " + std::string(k) + " " + jsonValueText(p) + " is not a config (name, a cost, a PSNR)");
+    }
+    if (c.contains("lead") && !(c["lead"].is_number() && c["lead"].get<double>() >= 1 && c["lead"].get<double>() <= 1e30))
+      bad("a cheapest entry's lead " + jsonValueText(c["lead"]) + " is not a ratio of costs (1 or more)");
   }
 }
 
@@ -251,7 +262,8 @@ void checkFrontierJsonShape(const nlohmann::ordered_json& doc, const Bad& bad) {
 
 FrontierReport readFrontierDir(const std::string& dir) {
   const std::string json_path = dir + "/" + kFrontierJson;
-  const nlohmann::ordered_json doc = readJsonObject(json_path, "is it a frontier dir texbench frontier wrote?");
+  // As large as any input file (256 MiB): a frontier of 10^5 rows writes 50 to 70 MB of it.
+  const nlohmann::ordered_json doc = readJsonObject(json_path, "is it a frontier dir texbench frontier wrote?", kMaxInputBytes);
   const auto bad = [&](const std::string& what) -> void { throw UsageError(json_path + ": " + what); };
   if (!doc.contains("kind") || doc["kind"] != "frontier") bad("is not a frontier (its kind is not \"frontier\")");
   if (!doc.contains("schema_version") || !doc["schema_version"].is_number_integer() ||
@@ -295,6 +307,8 @@ FrontierReport readFrontierDir(const std::string& dir) {
     p.cost_unit = row.text("cost_unit");
     for (const char* col : {"source", "view", "name", "technique", "scene", "cost_unit"})
       if (row.text(col).empty()) row.refuse(col, "empty");
+    if (p.name.substr(0, p.name.find(':')) != p.technique)
+      row.refuse("technique", ("not the technique config '" + p.name + "' names").c_str());
     if (p.view != "all") {
       const double v = row.number("view");
       if (!(v >= 0 && v <= kMaxViewDegrees) || formatNumber(v, "%g") != p.view)
@@ -323,7 +337,7 @@ FrontierReport readFrontierDir(const std::string& dir) {
     p.psnr_worst_db = psnr("psnr_worst_db");
     p.ssim = row.number("ssim");
     if (!(p.ssim >= -1 && p.ssim <= 1)) row.refuse("ssim", "not an SSIM (-1 to 1)");
-    p.views = static_cast<int>(row.integer("views", 0, 1, 1000));
+    p.views = static_cast<int>(row.integer("views", 0, 1, 90));  // distinct views in 0..89
     const std::string& on = row.text("on_frontier");
     if (on != "0" && on != "1") row.refuse("on_frontier", "not 0 or 1");
     r.on_frontier = on == "1";

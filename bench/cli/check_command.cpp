@@ -45,7 +45,11 @@ std::string check(const std::string& dir, const std::string& kind) {
     return "a whole frontier (" + std::to_string(report.rows.size()) + " rows, " + std::to_string(report.sources.size()) +
            " sources)";
   }
-  const RunData run = readRun(dir, Samples::required);
+  // samples.csv where the run has one (and then it must agree with results.csv), as compare
+  // reads it; a run kept without it (reports/baselines/: the summaries alone) as claims and the
+  // page read it.
+  const bool samples = fs::exists(fs::symlink_status(fs::path(dir) / "samples.csv", ec));
+  const RunData run = readRun(dir, samples ? Samples::required : Samples::skipped);
   requireSchema(run);
   requireFinished(run);
   const std::string status = metaText(run.meta, "status");

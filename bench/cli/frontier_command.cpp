@@ -155,8 +155,8 @@ int frontier(const FrontierOptions& o) {
   if (o.format != "text" && o.format != "json") throw UsageError("--format '" + o.format + "': use text or json");
   if (o.over_views != "worst" && o.over_views != "mean")
     throw UsageError("--over-views '" + o.over_views + "': use worst (default) or mean");
-  if (o.min_psnr && !(*o.min_psnr > 0 && *o.min_psnr < 200))
-    throw UsageError("--min-psnr " + formatNumber(*o.min_psnr, "%g") + " is not a PSNR in (0, 200) dB");
+  if (o.min_psnr && !(*o.min_psnr > 0 && *o.min_psnr <= 200))
+    throw UsageError("--min-psnr " + formatNumber(*o.min_psnr, "%g") + " is not a PSNR in (0, 200] dB (the range a run's PSNR is read in)");
   const std::optional<Pattern> filter =
       o.filter.empty() ? std::nullopt : std::optional<Pattern>(Pattern("--filter", o.filter));  // refused before reading
   const RunCost cost = parseRunCost(o.run_cost);

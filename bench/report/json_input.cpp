@@ -5,8 +5,8 @@
 
 namespace texbench {
 
-nlohmann::ordered_json readJsonObject(const std::string& path, const std::string& what) {
-  const std::string text = readInputFile(path, kMaxJsonBytes);
+nlohmann::ordered_json readJsonObject(const std::string& path, const std::string& what, std::size_t max_bytes) {
+  const std::string text = readInputFile(path, max_bytes);
   // The callback sees each value's depth as the parser reaches it, so the refusal comes at the
   // 65th '[' and not after the whole document is built.
   const nlohmann::ordered_json::parser_callback_t bounded = [&](int depth, nlohmann::ordered_json::parse_event_t,

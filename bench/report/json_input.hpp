@@ -16,7 +16,8 @@ inline constexpr int kMaxJsonDepth = 64;
 // The document, which must be an object. Throws UsageError naming `path`: not a regular file,
 // too large, not JSON (the parser's reason), nested deeper than kMaxJsonDepth, not an object.
 // `what` ends the refusals a reader cannot act on ("is it a meta.json texbench wrote?").
-nlohmann::ordered_json readJsonObject(const std::string& path, const std::string& what);
+// `max_bytes`: kMaxJsonBytes (64 MiB) for a meta.json; a frontier.json of 10^5 rows is larger.
+nlohmann::ordered_json readJsonObject(const std::string& path, const std::string& what, std::size_t max_bytes = kMaxJsonBytes);
 
 // A JSON value as a message quotes it (core/errors.hpp's quoteValue): a string as its text, not
 // its JSON spelling (kind 'run', never kind '"run"'), anything else as JSON.

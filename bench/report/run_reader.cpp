@@ -45,7 +45,7 @@ void requireFrameFigures(const Row& row, const ConfigResult& r) {
                                          "mad_ms", "ci_low_ms", "ci_high_ms", "cpu_median_ms"};
   for (const char* col : kFigures)
     if (row.has(col)) row.within(col, 0, 3.6e6, "not a frame-time figure (0 to 3.6e6 ms)");
-  if (!(r.median_ms >= 1e-6 && r.median_ms <= 3.6e6)) row.refuse("median_ms", "not a frame time (1e-6 to 3.6e6 ms)");
+  if (!(r.median_ms >= 1e-6 && r.median_ms <= 3.6e6)) row.refuse("median_ms", "not a frame time (1e-6 to 3.6e6 ms where timed, else 0)");
 }
 
 ConfigResult resultOf(const Row& row, double cores) {
@@ -83,7 +83,7 @@ ConfigResult resultOf(const Row& row, double cores) {
   const bool timed = r.status == Status::ok && row.text("frames") != "0";
   if (!(r.timing_source == "cpu-wall" || r.timing_source == "gpu-query" || (r.timing_source.empty() && !timed)))
     row.refuse("timing_source", timed ? "not a clock (cpu-wall or gpu-query)" : "not a clock (cpu-wall, gpu-query or empty)");
-  r.median_ms = row.within("median_ms", 0, 3.6e6, "not a frame time (0 to 3.6e6 ms)");
+  r.median_ms = row.within("median_ms", 0, 3.6e6, "not a frame time (1e-6 to 3.6e6 ms where timed, else 0)");
   r.mean_ms = row.number("mean_ms");
   r.min_ms = row.number("min_ms");
   r.p5_ms = row.number("p5_ms");
@@ -209,6 +209,12 @@ std::map<std::string, const ConfigResult*> resultsByName(const RunData& run) {
 RunData readRun(const std::string& dir, Samples samples_wanted) {
   std::error_code ec;
   if (!std::filesystem::is_directory(dir, ec)) throw UsageError("no run directory '" + dir + "'");
+  // Another command's directory given where a run goes: named for what it is (issue 47).
+  for (const auto& [file, kind] : {std::pair{"compile.csv", "a compile dir"}, std::pair{"frontier.json", "a frontier dir"},
+                                   std::pair{"matrix.json", "a matrix dir"}})
+    if (!std::filesystem::exists(std::filesystem::path(dir) / "results.csv", ec) &&
+        std::filesystem::exists(std::filesystem::symlink_status(std::filesystem::path(dir) / file, ec)))
+      throw UsageError("'" + dir + "' is " + kind + ", not a run directory (it has " + file + " and no results.csv)");
   RunData run;
   run.dir = dir;
   run.meta = readMeta(dir + "/meta.json");

@@ -172,6 +172,15 @@ TEST_F(HardeningFourth, F05ADamagedEstimateCsvIsRefusedByFrontier) {
 
 TEST_F(HardeningFourth, F06ACompileDirGivenAsTheRunIsNamedWithTheCall) {
   expectUsageError(runTexbench({"frontier", kQuickCompileRun}), "is a compile dir, not a run: give the run first");
+  // The class: every reader of a run names another command's directory for what it is.
+  const std::string frontier = std::string(TEXBENCH_SOURCE_DIR) + "/tests/data/frontier/fixture";
+  expectUsageError(runTexbench({"history", "add", kQuickCompileRun, "--db", path("h.sqlite"), "--commit", "c1"}),
+                   "is a compile dir, not a run directory");
+  expectUsageError(runTexbench({"compare", frontier, frontier}), "is a frontier dir, not a run directory");
+  expectUsageError(runTexbench({"check", "--kind", "run", frontier}), "is a frontier dir, not a run dir");
+  // A run kept without samples.csv (the baselines' summaries) is whole to check, as to claims.
+  const CommandResult kept = runTexbench({"check", std::string(TEXBENCH_SOURCE_DIR) + "/reports/baselines/llvmpipe-egl/quick-128x128"});
+  EXPECT_EQ(kept.exit_code, 0) << kept.err;
 }
 
 TEST_F(HardeningFourth, F12F13AFrontierDirIsOneFrontierAndARewriteLeavesNothingStale) {

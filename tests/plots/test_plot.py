@@ -387,6 +387,11 @@ assert(rowMatches(row, ["steps=8"]) && rowMatches(row, []), "text terms are subs
             ("on-frontier-2", None, cell("on_frontier", "2"), "not 0 or 1"),
             ("row-twice", None, lambda rows: rows + [rows[1]], "twice"),
             ("header-alone", lambda d: d.update(rows=[]), lambda rows: rows[:1], "holds no rows"),
+            ("technique", None, cell("technique", "pom"), "not the technique config"),
+            ("cheapest-cost-x", lambda d: next(c for c in d["cheapest"] if c["best"])["best"].update(cost="x"), None,
+             "is not a config"),
+            ("cheapest-lead-q", lambda d: next(c for c in d["cheapest"] if c["best"]).update(lead="q"), None,
+             "is not a ratio of costs"),
         ]
         for name, json_edit, csv_edit, needle in cases:
             with self.subTest(name):

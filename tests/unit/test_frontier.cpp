@@ -358,7 +358,7 @@ TEST_F(FrontierFiles, DamageIsRefusedNamingTheFileAndColumn) {
   replaceInCsv(",1,,\"plane", ",2,,\"plane");
   EXPECT_NE(refusal().find("on_frontier"), std::string::npos) << refusal();
   write();
-  replaceInCsv("steep:steps=8:view=0,", "relief:steps=8:view=0,");  // a row twice in its group
+  replaceInCsv("steep:steps=8:view=0,steep,", "relief:steps=8:view=0,relief,");  // a row twice in its group
   EXPECT_NE(refusal().find("twice"), std::string::npos) << refusal();
   write();
   std::ofstream(dir + "/frontier.json") << "{\"kind\": \"run\", \"schema_version\": 1}";
