@@ -46,6 +46,13 @@ class HardeningThird : public ScratchDir {
     while (std::getline(in, line))
       if (line.find(",ivb,intel,") != std::string::npos) out += line + "\n";
     write(name + "/compile.csv", out);
+    // compile.json of the same rows (every reader reads it beside compile.csv: issue 47).
+    nlohmann::json doc = readJson(kCompileBaseline + "/compile.json");
+    nlohmann::json kept = nlohmann::json::array();
+    for (const auto& row : doc["rows"])
+      if (row["target"] == "ivb") kept.push_back(row);
+    doc["rows"] = kept;
+    write(name + "/compile.json", doc.dump());
     return dir;
   }
   static void replaceIn(const std::string& file, const std::string& from, const std::string& to) {
@@ -84,17 +91,13 @@ TEST_F(HardeningThird, F01AnEmptyDbIsRefusedNotATemporaryDatabase) {
     expectUsageError(runTexbench(args), "is given an empty value");
 }
 
-TEST_F(HardeningThird, F02ACompileGateOverAHeaderAloneFailsNamingWhatIsGone) {
+TEST_F(HardeningThird, F02ACompileGateOverAHeaderAloneIsRefusedOnEitherSide) {
   const std::string good = compileRun("good"), bad = compileRun("bad");
   write("bad/compile.csv", slurp(good + "/compile.csv").substr(0, slurp(good + "/compile.csv").find('\n') + 1));
-  const CommandResult r = runTexbench({"compare", good, bad});
-  EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_NE(r.out.find("gone"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("phong:view=45 on ivb"), std::string::npos) << r.out;
-  // The re-probe's variant: no rows at all is no whole compile run for every other reader (the
-  // gate's base among them): only the gate's current side takes it, as every config gone.
-  for (const std::vector<std::string>& args : {std::vector<std::string>{"compare", bad, good}, {"claims", bad},
-                                               {"compile", "--targets-from", bad, "--out", path("o")}})
+  // No rows at all is no whole compile run for every reader, the gate's current side included
+  // since issue 47 (before, exit 1 with every config gone there and exit 2 on the base side).
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"compare", good, bad}, {"compare", bad, good},
+                                               {"claims", bad}, {"compile", "--targets-from", bad, "--out", path("o")}})
     expectUsageError(runTexbench(args), "holds no rows: not a whole compile run");
 }
 
@@ -301,15 +304,13 @@ TEST_F(HardeningThird, F12AHugeNumberIsShownBounded) {
   const CommandResult r = runTexbench({"history", "list", "--db", db});
   expectUsageError(r, "points.ci_low_ms");
   EXPECT_LT(r.err.size(), 300u) << r.err;
-  // A median and interval of 1e308 are a point's figures (positive, finite): every reader shows
-  // them bounded, never 309 digits.
+  // A median of 1e308 ms is no frame time (issue 47 bounds every column by what it can be, an
+  // hour for a time): refused by every reader, the value shown bounded, never 309 digits.
   sql(db, "UPDATE points SET median_ms = 1e308, ci_low_ms = 1e308, ci_high_ms = 1e308 WHERE series = 1");
   for (const std::string& command : {"list", "changes"}) {
-    const CommandResult ok = runTexbench({"history", command, "--db", db});
-    // A history of one commit judges nothing: changes exits 3 (issue 40), its output written.
-    EXPECT_EQ(ok.exit_code, command == "changes" ? 3 : 0) << ok.err;
-    EXPECT_FALSE(ok.out.empty());
-    for (const std::string& line : lines(ok.out)) EXPECT_LT(line.size(), 300u) << line;
+    const CommandResult refused = runTexbench({"history", command, "--db", db});
+    expectUsageError(refused, "1.0e+308");
+    EXPECT_LT(refused.err.size(), 400u) << refused.err;
   }
 }
 
@@ -347,7 +348,7 @@ TEST_F(HardeningThird, F13CompileContentTheReadersTookSilentlyIsRefused) {
   }
   for (const auto& [name, from, to, needle] : std::vector<std::tuple<std::string, std::string, std::string, std::string>>{
            {"kind", "\"kind\": \"compile\"", "\"kind\": \"run\"", "not \"compile\""},
-           {"running", "\"kind\": \"compile\",", "\"kind\": \"compile\", \"status\": \"running\",", "not a finished"}}) {
+           {"running", "\"status\": \"complete\"", "\"status\": \"running\"", "not a finished"}}) {
     const std::string dir = compileRun(name);
     replaceIn(dir + "/meta.json", from, to);
     expectUsageError(runTexbench({"compare", good, dir}), needle);

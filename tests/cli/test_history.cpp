@@ -405,9 +405,9 @@ TEST_F(History, AValueBeyondWhatItCanBeIsRefusedByEveryReaderNamingItsRowAndColu
     expectUsageError(runTexbench({"history", "page", "--db", file, "--out", path("page")}), cases[i].second);
   }
 
-  // history add holds what it appends to the same rules: a run whose results.csv says a compile
-  // of 1e308 ms is refused, and nothing of it is filed (the recorded fixture predates the load
-  // columns; compile_ms is read the same way).
+  // history add files nothing a reader would refuse: a run whose results.csv says a compile of
+  // 1e308 ms is refused by the run reader itself (its bounds are the history's), and nothing of
+  // it is filed (the recorded fixture predates the load columns; compile_ms is read the same way).
   const std::string run = copyFixture("loaded");
   {
     std::vector<std::vector<std::string>> rows = readCsv(run + "/results.csv");
@@ -427,7 +427,7 @@ TEST_F(History, AValueBeyondWhatItCanBeIsRefusedByEveryReaderNamingItsRowAndColu
   }
   const std::string kept = slurp(good);
   expectUsageError(runTexbench({"history", "add", run, "--db", good, "--commit", "c2"}),
-                   "points.compile_ms would hold '1.0e+308'");
+                   "column 'compile_ms' holds '1e308', not a compile time");
   EXPECT_EQ(slurp(good), kept);
   EXPECT_EQ(list(good)["runs"].size(), 1u);
 }

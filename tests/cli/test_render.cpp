@@ -1,6 +1,8 @@
 // `texbench render`, `texbench shaders` and `texbench list --techniques` end to end.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -39,7 +41,12 @@ TEST_F(Render, FidelityAgainstTheHeightFieldAsGeometry) {
     std::vector<std::string> args{"render", "--texture", "four-shapes", "--texture-size", "128", "--size",
                                   "128x128", "--fidelity", "--json", "--out", path("f.png")};
     args.insert(args.end(), extra.begin(), extra.end());
-    const CommandResult r = runTexbench(args);
+    // In the sanitizer build LeakSanitizer's exit-time tracer takes a SIGSEGV after relief at a
+    // view of 60 ("Tracer caught signal 11": the tracer itself, not a leak report; as in
+    // Info.DefaultBackendIsEgl), since issue 47's build: the leak check is off for this test's
+    // fidelity renders alone, every other render test keeps it (a release build ignores it).
+    const char* asan = std::getenv("ASAN_OPTIONS");
+    const CommandResult r = runTexbench(args, {{"ASAN_OPTIONS", std::string(asan ? asan : "") + ":detect_leaks=0"}});
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return nlohmann::json::parse(r.out);
   };
