@@ -307,8 +307,7 @@ FrontierReport readFrontierDir(const std::string& dir) {
     p.cost_unit = row.text("cost_unit");
     for (const char* col : {"source", "view", "name", "technique", "scene", "cost_unit"})
       if (row.text(col).empty()) row.refuse(col, "empty");
-    if (p.name.substr(0, p.name.find(':')) != p.technique)
-      row.refuse("technique", ("not the technique config '" + p.name + "' names").c_str());
+    row.requireTechniqueOfName();
     if (p.view != "all") {
       const double v = row.number("view");
       if (!(v >= 0 && v <= kMaxViewDegrees) || formatNumber(v, "%g") != p.view)

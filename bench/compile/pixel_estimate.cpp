@@ -81,8 +81,7 @@ std::vector<PixelEstimate> readEstimateCsv(const std::string& path) {
     e.target = row.text("target");
     e.simd = row.text("simd");
     if (e.name.empty() || e.technique.empty() || e.target.empty()) row.refuse(e.name.empty() ? "name" : e.technique.empty() ? "technique" : "target", "empty");
-    if (e.name.substr(0, e.name.find(':')) != e.technique)
-      row.refuse("technique", ("not the technique config '" + e.name + "' names").c_str());
+    row.requireTechniqueOfName();
     // compile.csv's rules for what the estimate was fitted on: a target texbench compiles for,
     // its vendor's, at a width its compiler dispatches.
     const CompileTarget* target = knownTarget(e.target);

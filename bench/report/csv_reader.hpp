@@ -73,6 +73,13 @@ class CsvRow {
     return v;
   }
   [[noreturn]] void refuse(const std::string& col, const char* what) const { fail(col, text(col), what); }
+  // The row's `technique` is the one its config `name` begins with (config_spec.cpp writes a
+  // name as "technique:field=value:..."): results.csv, estimate.csv and frontier.csv alike.
+  void requireTechniqueOfName() const {
+    const std::string& name = text("name");
+    if (name.substr(0, name.find(':')) != text("technique"))
+      refuse("technique", ("not the technique config '" + name + "' names").c_str());
+  }
   static constexpr long kIntMax = 2147483647;
   static constexpr long kCountMax = 9007199254740992;  // 2^53: exact in a double
 

@@ -30,8 +30,7 @@ using Row = CsvRow;
 void requireNameAgrees(const Row& row, const ConfigResult& r) {
   const std::string& name = r.spec.name;
   if (name.empty()) row.refuse("name", "not a config name");
-  if (name.substr(0, name.find(':')) != r.spec.technique)
-    row.refuse("technique", ("not the technique config '" + name + "' names").c_str());
+  row.requireTechniqueOfName();
   if (const std::string mesh = nameField(name, "mesh"); !mesh.empty() && mesh != r.spec.mesh)
     row.refuse("mesh", ("not the mesh config '" + name + "' names").c_str());
   if (const std::string view = nameField(name, "view"); !view.empty() && view != row.text("view"))
