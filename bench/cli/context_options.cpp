@@ -13,6 +13,9 @@ void addContextOptions(CLI::App& command, ContextOptions& options) {
   command.add_option("--driver", options.driver,
                      "With --backend osmesa: Mesa's Gallium driver, llvmpipe or softpipe "
                      "(default: Mesa's choice); `texbench info --all` lists the stacks");
+  command.add_option("--api", options.api,
+                     "gl (desktop OpenGL core, the default) or gles (OpenGL ES 3.x through EGL: every program as "
+                     "GLSL ES, as a phone's or a board's driver takes it)");
   command.add_option("--target", options.target,
                      "A compile-only stack: Intel's compiler for ivb, hsw, bdw, skl, icl, tgl or dg2 on Mesa's "
                      "drm-shim (`texbench info --target tgl`; measure its programs with `texbench compile`)");
@@ -33,12 +36,15 @@ ContextRequest toContextRequest(const ContextOptions& options) {
   }
   if (options.device) request.device = *options.device;
   if (options.driver) request.driver = parseDriver(*options.driver, request.backend);
+  request.api = parseApi(options.api);
+  if (request.api == GlApi::gles && request.backend != Backend::egl)
+    throw UsageError("--api gles needs --backend egl: OSMesa makes desktop OpenGL contexts only");
   return request;
 }
 
 std::vector<std::string> contextArgs(const ContextOptions& options) {
   const ContextRequest r = toContextRequest(options);
-  return stackArgs({r.backend, r.device, r.driver, ""});
+  return stackArgs({r.backend, r.device, r.driver, r.api, ""});
 }
 
 }  // namespace texbench

@@ -14,6 +14,7 @@ struct ContextOptions {
   std::string backend = "egl";
   std::optional<int> device;  // not given: prefer hardware
   std::optional<std::string> driver;  // not given: Mesa's default (or the user's GALLIUM_DRIVER)
+  std::string api = "gl";             // --api: gl or gles
   std::string target;  // a compile-only stack (`info` describes it; everything that draws refuses it)
 };
 

@@ -64,6 +64,7 @@ nlohmann::ordered_json toJson(const InfoReport& r) {
       {"schema_version", kInfoSchemaVersion},
       {"texbench_version", TEXBENCH_VERSION},
       {"backend", backendName(r.context.backend)},
+      {"api", apiName(r.context.api)},
       {"device", deviceJson(r.context.device)},
       {"devices", devices},
       {"vendor", r.caps.vendor},
@@ -71,7 +72,7 @@ nlohmann::ordered_json toJson(const InfoReport& r) {
       {"version", r.caps.version},
       {"glsl_version", r.caps.glsl_version},
       {"context_version", toString(r.caps.context_version)},
-      {"profile", "core"},
+      {"profile", r.caps.gles ? "es" : "core"},
       {"max_texture_size", r.caps.max_texture_size},
       {"max_samples", r.caps.max_samples},
       {"tessellation_shaders", r.caps.tessellation_shaders},
@@ -110,7 +111,7 @@ void printText(const InfoReport& r, std::ostream& out) {
   }
   line("vendor", r.caps.vendor);
   line("renderer", r.caps.renderer);
-  line("version", r.caps.version + " (context " + toString(r.caps.context_version) + " core)");
+  line("version", r.caps.version + " (context " + toString(r.caps.context_version) + (r.caps.gles ? " es)" : " core)"));
   line("glsl version", r.caps.glsl_version);
   line("max texture size", std::to_string(r.caps.max_texture_size));
   line("max samples", std::to_string(r.caps.max_samples));
@@ -169,13 +170,14 @@ void printStacks(const std::vector<StackProbe>& stacks, const std::vector<std::s
       if (j.value("api", "") == "vulkan")
         out << "  Vulkan          " << j.value("version", "");
       else
-        out << "  OpenGL          " << j.value("version", "") << " (context " << j.value("context_version", "") << " core)";
+        out << "  OpenGL          " << j.value("version", "") << " (context " << j.value("context_version", "")
+            << (j.value("api", "") == "gles" ? " es)" : " core)");
       out << "; nothing executes: `texbench compile --targets " << j.value("target", "") << "`\n";
       continue;
     }
     out << "  renderer        " << j.value("renderer", "") << " (" << j["device"].value("name", "") << ")\n";
     out << "  OpenGL          " << j.value("version", "") << " (context " << j.value("context_version", "")
-        << " core)\n";
+        << (j.value("api", "") == "gles" ? " es)\n" : " core)\n");
     out << "  timer queries   " << timerLine(j) << '\n';
     for (const auto& l : j["limitations"]) {
       out << "  limitation      " << l.value("feature", "") << " missing (needs " << l.value("needs", "")

@@ -31,16 +31,21 @@ std::string childReason(const std::string& err_path, const ChildOutcome& o) {
 std::vector<StackRequest> candidateStacks(std::vector<std::string>& notes) {
   std::vector<StackRequest> out;
   try {
-    for (const DeviceInfo& d : listDevices(Backend::egl)) out.push_back({Backend::egl, d.index, std::nullopt, ""});
+    // Each EGL device twice: desktop GL, and GL ES, the API of the phones and boards whose
+    // programs texbench also writes (a device with one and not the other is said so).
+    for (const DeviceInfo& d : listDevices(Backend::egl)) {
+      out.push_back({Backend::egl, d.index, std::nullopt, GlApi::gl, ""});
+      out.push_back({Backend::egl, d.index, std::nullopt, GlApi::gles, ""});
+    }
   } catch (const std::exception& e) {
     notes.push_back(std::string("EGL devices could not be listed: ") + e.what());
   }
-  for (GalliumDriver driver : galliumDrivers()) out.push_back({Backend::osmesa, std::nullopt, driver, ""});
+  for (GalliumDriver driver : galliumDrivers()) out.push_back({Backend::osmesa, std::nullopt, driver, GlApi::gl, ""});
   // The GPU compilers reached without their GPU, and this machine's own GPU through its Vulkan
   // driver, as compile-only stacks: each probed in its process, so one whose shim or driver is
   // missing is listed with the reason.
-  for (const CompileTarget& t : compileTargets()) out.push_back({Backend::egl, std::nullopt, std::nullopt, std::string(t.name)});
-  out.push_back({Backend::egl, std::nullopt, std::nullopt, std::string(deviceTarget().name)});
+  for (const CompileTarget& t : compileTargets()) out.push_back({Backend::egl, std::nullopt, std::nullopt, GlApi::gl, std::string(t.name)});
+  out.push_back({Backend::egl, std::nullopt, std::nullopt, GlApi::gl, std::string(deviceTarget().name)});
   return out;
 }
 

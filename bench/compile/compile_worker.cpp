@@ -36,14 +36,14 @@ std::vector<CompileRow> compileOne(Context& context, const GlCapabilities& caps,
   const LoadedMesh& mesh = inputs.mesh(spec);
   const SceneMaps& maps = inputs.sceneMaps(spec, t.maps, static_cast<float>(c.heightScale()));
   const OffscreenTarget frame_target({s.width, s.height, 0}, caps);
-  const Scene scene = uploadScene(mesh.mesh, maps);
+  const Scene scene = uploadScene(mesh.mesh, maps, caps);
   frame_target.bind();
   glClearColor(kClearColor.r, kClearColor.g, kClearColor.b, kClearColor.a);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glFinish();
   log.takeCompilerNotes();
   std::vector<PassNotes> notes(described.pass_stages.size());
-  const BuiltTechnique built = buildTechnique(t, c, [&](std::size_t pass) { notes.at(pass).built = log.takeCompilerNotes(); });
+  const BuiltTechnique built = buildTechnique(t, c, glslDialectOf(caps), [&](std::size_t pass) { notes.at(pass).built = log.takeCompilerNotes(); });
   setUniforms(built, t, c, makeView(spec.view, s.width, s.height), scene);
   log.takeCompilerNotes();  // nothing is compiled here; anything that is belongs to no pass
   const PassHook drawn = [&](std::size_t pass) { notes.at(pass).drawn = log.takeCompilerNotes(); };

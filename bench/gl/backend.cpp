@@ -22,6 +22,14 @@ std::string_view backendName(Backend backend) {
   return "unknown";
 }
 
+GlApi parseApi(std::string_view text) {
+  if (text == "gl") return GlApi::gl;
+  if (text == "gles") return GlApi::gles;
+  throw UsageError("unknown --api '" + std::string(text) + "'; use --api gl (desktop OpenGL, the default) or --api gles (OpenGL ES 3)");
+}
+
+std::string_view apiName(GlApi api) { return api == GlApi::gles ? "gles" : "gl"; }
+
 std::span<const GalliumDriver> galliumDrivers() {
   static constexpr std::array<GalliumDriver, 2> kAll = {GalliumDriver::llvmpipe, GalliumDriver::softpipe};
   return kAll;
@@ -54,6 +62,7 @@ std::vector<std::string> stackArgs(const StackRequest& stack) {
   std::vector<std::string> a{"--backend", std::string(backendName(stack.backend))};
   if (stack.device) a.insert(a.end(), {"--device", std::to_string(*stack.device)});
   if (stack.driver) a.insert(a.end(), {"--driver", std::string(driverName(*stack.driver))});
+  if (stack.api == GlApi::gles) a.insert(a.end(), {"--api", "gles"});
   return a;
 }
 

@@ -15,6 +15,14 @@ enum class Backend { egl, osmesa };
 Backend parseBackend(std::string_view text);
 std::string_view backendName(Backend backend);
 
+// The API a context speaks: desktop OpenGL (core profile), or OpenGL ES 3.x, the API of phones,
+// tablets and boards (Adreno, Mali, VideoCore), reached through EGL only. Techniques are the same
+// programs either way: shader_assembly writes them as GLSL ES for an ES context.
+enum class GlApi { gl, gles };
+// Parses an --api value; throws UsageError naming the value and the choices.
+GlApi parseApi(std::string_view text);
+std::string_view apiName(GlApi api);  // "gl", "gles"
+
 // The Gallium drivers Debian's OSMesa is built with: Mesa's two CPU rasterisers. llvmpipe
 // compiles shaders to SIMD code and rasterises in threads; softpipe interprets them on one
 // thread, slowly, but its timer queries measure the rendering (platform notes).
@@ -32,6 +40,7 @@ struct StackRequest {
   Backend backend = Backend::egl;
   std::optional<int> device;
   std::optional<GalliumDriver> driver;
+  GlApi api = GlApi::gl;  // gles: "--api gles" (EGL only)
   // A compile-only stack: a GPU compiler started on Mesa's drm-shim ("tgl"; compile/targets.hpp).
   // Its flags are `--target NAME`; backend and device are then the shim's own.
   std::string target;

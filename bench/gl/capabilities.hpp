@@ -14,6 +14,10 @@ struct GlCapabilities {
   std::string version;       // GL_VERSION as the driver spells it
   std::string glsl_version;  // GL_SHADING_LANGUAGE_VERSION
   GlVersion context_version;
+  bool gles = false;         // an OpenGL ES context: shaders are written as GLSL ES
+  // GL ES only: GL_EXT_texture_norm16 (16-bit normalised textures, R16 and RG16); without it the
+  // height and cone maps are uploaded as 16-bit floats (R16F, RG16F), which ES 3.0 filters.
+  bool norm16_textures = true;
   int max_texture_size = 0;
   int max_renderbuffer_size = 0;
   int max_samples = 0;

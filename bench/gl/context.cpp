@@ -18,6 +18,8 @@ std::vector<GlVersion> contextVersionLadder() {
   return {{4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1}, {4, 0}, {3, 3}};
 }
 
+std::vector<GlVersion> esContextVersionLadder() { return {{3, 2}, {3, 1}, {3, 0}}; }
+
 Context::Context(ContextInfo info) : info_(std::move(info)) {}
 Context::~Context() = default;
 
@@ -32,6 +34,11 @@ void Context::loadGl(bool debug) {
                            std::string(backendName(info_.backend)) + " device '" + info_.device.name +
                            "'; try the other --backend");
   }
+  // glad's desktop loader reads "OpenGL ES 3.2" as version 3.2 and so skips the entry points
+  // desktop GL has only from 4.0, though GL ES 3.2 has them under the same names: the ones
+  // texbench calls are filled here (glPatchParameteri: tessellation).
+  if (info_.api == GlApi::gles && glad_glPatchParameteri == nullptr)
+    glad_glPatchParameteri = reinterpret_cast<PFNGLPATCHPARAMETERIPROC>(procAddress("glPatchParameteri"));
   GLint major = 0;
   GLint minor = 0;
   glGetIntegerv(GL_MAJOR_VERSION, &major);
@@ -64,7 +71,7 @@ void Context::check(std::string_view where) {
 
 std::unique_ptr<Context> createContext(const ContextRequest& request) {
   std::unique_ptr<Context> context = request.backend == Backend::egl
-                                         ? createEglContext(request.device, request.debug)
+                                         ? createEglContext(request.device, request.debug, request.api)
                                          : createOsmesaContext(request.device, request.driver);
   context->loadGl(request.debug);
   if (request.driver) {

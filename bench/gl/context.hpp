@@ -32,6 +32,7 @@ struct ContextRequest {
   Backend backend = Backend::egl;
   std::optional<int> device;  // index into the backend's device list; none = prefer hardware
   std::optional<GalliumDriver> driver;  // OSMesa only: GALLIUM_DRIVER, set before the context
+  GlApi api = GlApi::gl;      // gles: an OpenGL ES 3.x context (EGL only)
   bool debug = kDebugBuild;   // KHR_debug messages of high severity become GlErrors
 };
 
@@ -47,6 +48,7 @@ struct ContextInfo {
   DeviceInfo device;                // the one that runs
   std::vector<DeviceInfo> devices;  // every device the backend listed
   std::optional<GalliumDriver> driver;  // the one asked for (--driver); none = Mesa's default
+  GlApi api = GlApi::gl;            // what the context speaks: desktop GL core, or GL ES
   GlVersion version;                // what the context reports, at least the one asked for
   std::vector<std::string> notes;   // what was tried and refused on the way, for the user
   std::string fallback;             // why preferred devices were passed over; empty when none was
@@ -55,6 +57,9 @@ struct ContextInfo {
 // The GL versions asked for, best first: 4.5 core is the target; lower ones are accepted
 // when that is all a driver offers, and capabilities.hpp says what each rules out.
 std::vector<GlVersion> contextVersionLadder();
+// The same for OpenGL ES: 3.2 (tessellation, geometry) down to 3.0, the first with GLSL ES 3.00,
+// which every technique but tessellation needs at least (tests validate each as `300 es`).
+std::vector<GlVersion> esContextVersionLadder();
 
 using GlProc = void (*)();
 

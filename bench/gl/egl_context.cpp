@@ -167,8 +167,9 @@ class EglContext final : public Context {
 // Tries each version of the ladder on one device; returns the context or the reason it failed.
 // `earlier` names the devices that failed before it: a context made after a fallback says so.
 std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& device,
-                                   const std::vector<DeviceInfo>& all, bool debug, std::string& failure,
+                                   const std::vector<DeviceInfo>& all, bool debug, GlApi gl_api, std::string& failure,
                                    const std::string& earlier) {
+  const bool es = gl_api == GlApi::gles;
   EGLDisplay display = api.getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, device.handle, nullptr);
   EGLint major = 0;
   EGLint minor = 0;
@@ -177,14 +178,15 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
     return nullptr;
   }
   const char* ext = eglQueryString(display, EGL_EXTENSIONS);
-  if (!hasExtension(ext, "EGL_KHR_surfaceless_context") || !eglBindAPI(EGL_OPENGL_API)) {
-    failure = "the display lacks EGL_KHR_surfaceless_context or desktop OpenGL";
+  if (!hasExtension(ext, "EGL_KHR_surfaceless_context") || !eglBindAPI(es ? EGL_OPENGL_ES_API : EGL_OPENGL_API)) {
+    failure = es ? "the display lacks EGL_KHR_surfaceless_context or OpenGL ES"
+                 : "the display lacks EGL_KHR_surfaceless_context or desktop OpenGL";
     eglTerminate(display);
     return nullptr;
   }
   EGLConfig config = EGL_NO_CONFIG_KHR;
   if (!hasExtension(ext, "EGL_KHR_no_config_context")) {
-    const EGLint want[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    const EGLint want[] = {EGL_RENDERABLE_TYPE, es ? EGL_OPENGL_ES3_BIT : EGL_OPENGL_BIT, EGL_NONE};
     EGLint n = 0;
     if (!eglChooseConfig(display, want, &config, 1, &n) || n < 1) {
       failure = "no OpenGL config and no EGL_KHR_no_config_context";
@@ -192,7 +194,7 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
       return nullptr;
     }
   }
-  ContextInfo info{Backend::egl, device.info, all, std::nullopt, {}, {}, {}};
+  ContextInfo info{Backend::egl, device.info, all, std::nullopt, gl_api, {}, {}, {}};
   if (!earlier.empty()) {
     // Not silent: the renderer that runs is not the one preferred, and the user must see why.
     info.fallback = "fell back to device " + std::to_string(device.info.index) + " (" + device.info.name +
@@ -205,21 +207,22 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
   const bool egl15 = major > 1 || (major == 1 && minor >= 5);
   const EGLint debug_key = egl15 ? EGL_CONTEXT_OPENGL_DEBUG : EGL_CONTEXT_FLAGS_KHR;
   const EGLint debug_value = egl15 ? (debug ? EGL_TRUE : EGL_FALSE) : (debug ? EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR : 0);
-  for (const GlVersion& v : contextVersionLadder()) {
-    // clang-format off: one attribute pair a line
+  const std::string kind = es ? "OpenGL ES " : "OpenGL ";
+  for (const GlVersion& v : es ? esContextVersionLadder() : contextVersionLadder()) {
+    // clang-format off: one attribute pair a line; an ES context has no profile
     const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                               v.major,
                               EGL_CONTEXT_MINOR_VERSION,
                               v.minor,
-                              EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                               debug_key,
                               debug_value,
+                              es ? EGL_NONE : EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                              EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                               EGL_NONE};
     // clang-format on
     EGLContext context = eglCreateContext(display, config, EGL_NO_CONTEXT, attribs);
     if (context == EGL_NO_CONTEXT) {
-      info.notes.push_back("OpenGL " + toString(v) + " core refused (" + eglErrorName(eglGetError()) + ")");
+      info.notes.push_back(kind + toString(v) + (es ? "" : " core") + " refused (" + eglErrorName(eglGetError()) + ")");
       continue;
     }
     if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
@@ -230,7 +233,8 @@ std::unique_ptr<Context> tryDevice(const EglDeviceApi& api, const EglDevice& dev
     }
     return std::make_unique<EglContext>(std::move(info), display, context);
   }
-  failure = "no OpenGL 3.3 core context or better (" + oneLine(info.notes.back()) + ")";
+  failure = std::string(es ? "no OpenGL ES 3.0 context or better (" : "no OpenGL 3.3 core context or better (") +
+            oneLine(info.notes.back()) + ")";
   eglTerminate(display);
   return nullptr;
 }
@@ -241,7 +245,7 @@ std::vector<DeviceInfo> listEglDevices() {
   return infosOf(enumerate(loadDeviceApi()));
 }
 
-std::unique_ptr<Context> createEglContext(std::optional<int> device, bool debug) {
+std::unique_ptr<Context> createEglContext(std::optional<int> device, bool debug, GlApi gl_api) {
   const EglDeviceApi api = loadDeviceApi();
   const std::vector<EglDevice> devices = enumerate(api);
   const std::vector<DeviceInfo> infos = infosOf(devices);
@@ -263,7 +267,7 @@ std::unique_ptr<Context> createEglContext(std::optional<int> device, bool debug)
   std::string failures;
   for (const EglDevice* d : order) {
     std::string failure;
-    if (auto context = tryDevice(api, *d, infos, debug, failure, failures)) return context;
+    if (auto context = tryDevice(api, *d, infos, debug, gl_api, failure, failures)) return context;
     if (!failures.empty()) failures += "; ";
     failures += "device " + std::to_string(d->info.index) + " (" + d->info.name + "): " + failure;
   }

@@ -187,6 +187,31 @@ ShaderSource assembleShader(const ShaderFiles* own, std::string_view path, const
   return ShaderSource{stage, std::move(a.text), std::move(a.files)};
 }
 
+std::string_view dialectName(GlslDialect dialect) {
+  switch (dialect) {
+    case GlslDialect::desktop: return "desktop";
+    case GlslDialect::es300: return "300 es";
+    case GlslDialect::es310: return "310 es";
+  }
+  return "unknown";
+}
+
+GlslDialect glslDialectOf(const GlCapabilities& caps) {
+  if (!caps.gles) return GlslDialect::desktop;
+  return caps.context_version >= GlVersion{3, 1} ? GlslDialect::es310 : GlslDialect::es300;
+}
+
+std::string inDialect(std::string text, GlslDialect dialect, bool tessellated) {
+  if (dialect == GlslDialect::desktop) return text;
+  const std::size_t eol = text.find('\n');
+  const std::string_view version = tessellated ? "320 es" : dialectName(dialect);
+  // A desktop stage's first line is its #version (checkVersionLine made sure); GLSL ES has no
+  // default precision for floats in a fragment stage, and the others are made the same.
+  return "#version " + std::string(version) +
+         "\nprecision highp float;\nprecision highp int;\nprecision highp sampler2D;\n#define TEXBENCH_GLES 1\n" +
+         (eol == std::string::npos ? std::string() : text.substr(eol + 1));
+}
+
 std::string sourceHash(const std::vector<ShaderSource>& stages) {
   Fnv1a h;
   for (const ShaderSource& s : stages) {

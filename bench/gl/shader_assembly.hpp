@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gl/capabilities.hpp"
 #include "gl/program.hpp"
 
 namespace texbench {
@@ -49,6 +50,22 @@ ShaderSource assembleShader(const ShaderFiles* own, std::string_view path, const
 inline ShaderSource assembleShader(std::string_view path, const std::vector<ShaderDefine>& defines) {
   return assembleShader(nullptr, path, defines);
 }
+
+// The GLSL a context takes: desktop (the files as written, `#version 330 core` and up), or GLSL
+// ES for an OpenGL ES context: `#version 310 es` (`300 es` on a GL ES 3.0 context: every
+// technique's programs are GLSL ES 3.00 too, and the tests validate each as both), `320 es` for a
+// pass with tessellation stages, which GL ES has from 3.2.
+enum class GlslDialect { desktop, es300, es310 };
+std::string_view dialectName(GlslDialect dialect);  // "desktop", "300 es", "310 es"
+// The dialect a context takes: desktop GLSL, or GLSL ES 3.10 (3.00 on a GL ES 3.0 context).
+GlslDialect glslDialectOf(const GlCapabilities& caps);
+
+// A stage's text in `dialect`: for GLSL ES, its #version line replaced and, after it, every
+// precision GLSL ES wants declared (highp float, int and sampler2D: the precision desktop GLSL
+// has) and `#define TEXBENCH_GLES 1`; the #line directives after the defines keep every line's
+// number. `tessellated`: the stage is of a pass that has tessellation stages (`320 es`). The
+// desktop dialect returns the text as it is.
+std::string inDialect(std::string text, GlslDialect dialect, bool tessellated);
 
 // FNV-1a 64 of the final text of every stage, as 16 hex digits: what a program was built from.
 std::string sourceHash(const std::vector<ShaderSource>& stages);

@@ -1,6 +1,10 @@
 #include "gl/texture_upload.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 namespace texbench {
@@ -14,6 +18,16 @@ std::vector<T> rowsReversed(const T* data, int width, int height, int per_texel)
     std::memcpy(&out[static_cast<std::size_t>(height - 1 - y) * row],
                 data + static_cast<std::size_t>(y) * row, row * sizeof(T));
   }
+  return out;
+}
+
+// Floats as unsigned normalised integers of T, clamped to [0, 1] and rounded to nearest.
+template <typename T>
+std::vector<T> unorm(const std::vector<float>& values) {
+  constexpr float kMax = static_cast<float>(std::numeric_limits<T>::max());
+  std::vector<T> out(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i)
+    out[i] = static_cast<T>(std::lround(std::clamp(values[i], 0.0f, 1.0f) * kMax));
   return out;
 }
 
@@ -39,11 +53,23 @@ Texture uploadTexture(const Image& image, GLenum internal_format) {
   return upload(internal_format, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
 }
 
-Texture uploadTexture(const FloatImage& image, GLenum internal_format) {
+Texture uploadTexture(const FloatImage& image, GLenum internal_format, bool gles) {
   static constexpr GLenum kFormats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
+  const GLenum format = kFormats[image.channels - 1];
   const auto rows = rowsReversed(image.data.data(), image.width, image.height, image.channels);
-  return upload(internal_format, image.width, image.height, kFormats[image.channels - 1], GL_FLOAT,
-                rows.data());
+  const bool shorts = internal_format == GL_R16 || internal_format == GL_RG16 || internal_format == GL_RGB16 ||
+                      internal_format == GL_RGBA16;
+  const bool bytes = internal_format == GL_R8 || internal_format == GL_RG8 || internal_format == GL_RGB8 ||
+                     internal_format == GL_RGBA8;
+  if (gles && shorts) {
+    const auto data = unorm<std::uint16_t>(rows);
+    return upload(internal_format, image.width, image.height, format, GL_UNSIGNED_SHORT, data.data());
+  }
+  if (gles && bytes) {
+    const auto data = unorm<std::uint8_t>(rows);
+    return upload(internal_format, image.width, image.height, format, GL_UNSIGNED_BYTE, data.data());
+  }
+  return upload(internal_format, image.width, image.height, format, GL_FLOAT, rows.data());
 }
 
 }  // namespace texbench

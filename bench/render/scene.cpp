@@ -19,15 +19,17 @@ SceneMaps deriveMaps(const HeightTexture& texture, unsigned maps, float scale, c
   return m;
 }
 
-Scene uploadScene(const MeshData& mesh, const SceneMaps& maps) {
+Scene uploadScene(const MeshData& mesh, const SceneMaps& maps, const GlCapabilities& caps) {
   Scene s;
   s.mesh = uploadMesh(mesh);
   s.world_per_uv = worldPerUv(mesh);
+  const bool es = caps.gles;
+  const bool norm16 = !es || caps.norm16_textures;
   if (!maps.albedo.rgba.empty()) s.albedo = uploadTexture(maps.albedo, GL_RGBA8);
-  if (!maps.height.data.empty()) s.height = uploadTexture(maps.height, GL_R16);
+  if (!maps.height.data.empty()) s.height = uploadTexture(maps.height, norm16 ? GL_R16 : GL_R16F, es);
   if (!maps.normal.rgba.empty()) s.normal = uploadTexture(maps.normal, GL_RGBA8);
-  if (!maps.emboss.data.empty()) s.emboss = uploadTexture(maps.emboss, GL_RG8);
-  if (!maps.cone.data.empty()) s.cone = uploadTexture(maps.cone, GL_RG16);
+  if (!maps.emboss.data.empty()) s.emboss = uploadTexture(maps.emboss, GL_RG8, es);
+  if (!maps.cone.data.empty()) s.cone = uploadTexture(maps.cone, norm16 ? GL_RG16 : GL_RG16F, es);
   return s;
 }
 

@@ -5,6 +5,7 @@
 
 #include "geometry/mesh.hpp"
 #include "gl/gpu_mesh.hpp"
+#include "gl/capabilities.hpp"
 #include "gl/handles.hpp"
 #include "textures/float_image.hpp"
 #include "textures/image.hpp"
@@ -34,6 +35,8 @@ struct Scene {
 
   void bindTextures() const;
 };
-Scene uploadScene(const MeshData& mesh, const SceneMaps& maps);
+// The maps in the formats the context takes: on GL ES without GL_EXT_texture_norm16 the 16-bit
+// height and cone maps are half floats (capabilities.hpp).
+Scene uploadScene(const MeshData& mesh, const SceneMaps& maps, const GlCapabilities& caps);
 
 }  // namespace texbench

@@ -38,7 +38,7 @@ StepCountFrame drawStepCounts(const GlCapabilities& caps, const TechniqueInfo& t
     throw UsageError(std::string(t.name) + " has no ray march whose steps could be counted");
   TechniqueConfig counting = c;
   counting.count_steps = true;
-  const BuiltTechnique built = buildTechnique(t, counting);
+  const BuiltTechnique built = buildTechnique(t, counting, glslDialectOf(caps));
   setUniforms(built, t, counting, view, scene);
   const OffscreenTarget target({width, height, 0, true}, caps);
   target.bind();

@@ -1,5 +1,6 @@
 #include "render/technique_program.hpp"
 
+#include <algorithm>
 #include <iterator>
 
 #include <glm/gtc/type_ptr.hpp>
@@ -15,9 +16,13 @@
 namespace texbench {
 
 namespace {
-std::vector<ShaderSource> assemblePass(const TechniqueInfo& t, const PassPlan& pass) {
+std::vector<ShaderSource> assemblePass(const TechniqueInfo& t, const PassPlan& pass, GlslDialect dialect) {
   std::vector<ShaderSource> stages;
   for (const std::string& path : pass.stages) stages.push_back(assembleShader(t.files.get(), path, pass.defines));
+  const bool tessellated = std::any_of(stages.begin(), stages.end(), [](const ShaderSource& s) {
+    return s.stage == GL_TESS_CONTROL_SHADER || s.stage == GL_TESS_EVALUATION_SHADER;
+  });
+  for (ShaderSource& s : stages) s.text = inDialect(std::move(s.text), dialect, tessellated);
   return stages;
 }
 
@@ -34,18 +39,20 @@ std::vector<PassPlan> plansOf(const TechniqueInfo& t, const TechniqueConfig& c) 
 }
 }  // namespace
 
-std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t, const TechniqueConfig& c) {
+std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t, const TechniqueConfig& c,
+                                                         GlslDialect dialect) {
   std::vector<std::vector<ShaderSource>> out;
-  for (const PassPlan& pass : plansOf(t, c)) out.push_back(assemblePass(t, pass));
+  for (const PassPlan& pass : plansOf(t, c)) out.push_back(assemblePass(t, pass, dialect));
   return out;
 }
 
-BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c, const PassHook& built_pass) {
+BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c, GlslDialect dialect,
+                              const PassHook& built_pass) {
   const auto start = Clock::now();
   BuiltTechnique built;
   std::vector<ShaderSource> all;
   for (const PassPlan& plan : plansOf(t, c)) {
-    std::vector<ShaderSource> sources = assemblePass(t, plan);
+    std::vector<ShaderSource> sources = assemblePass(t, plan, dialect);
     built.passes.push_back({buildProgram(sources), plan.blend, plan.patches});
     // Querying the program makes a driver that links lazily link now, inside the timed span.
     built.program_bytes += programBinaryBytes(built.passes.back().program);
@@ -136,7 +143,7 @@ PreparedFrame prepareFrame(Context& context, const GlCapabilities& caps, const T
                            const TechniqueConfig& c, const MeshData& mesh, const SceneMaps& maps,
                            double view_degrees, int width, int height, const PassHook& built_pass) {
   if (const std::string why = unsupportedReason(t, caps); !why.empty()) throw EnvironmentError(why);
-  PreparedFrame p{uploadScene(mesh, maps), buildTechnique(t, c, built_pass)};
+  PreparedFrame p{uploadScene(mesh, maps, caps), buildTechnique(t, c, glslDialectOf(caps), built_pass)};
   setUniforms(p.built, t, c, makeView(view_degrees, width, height), p.scene);
   planPatchDraws(p.built, p.scene, caps);
   context.check("preparing " + std::string(t.name));

@@ -10,6 +10,7 @@
 #include "gl/context.hpp"
 #include "gl/handles.hpp"
 #include "gl/program.hpp"
+#include "gl/shader_assembly.hpp"
 #include "render/camera.hpp"
 #include "render/patch_draws.hpp"
 #include "render/scene.hpp"
@@ -18,7 +19,9 @@
 namespace texbench {
 
 // The final sources of every pass (pure: no GL), for building and for `texbench shaders`.
-std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t, const TechniqueConfig& c);
+// In `dialect` (gl/shader_assembly.hpp): GLSL ES for a GL ES context.
+std::vector<std::vector<ShaderSource>> assembleTechnique(const TechniqueInfo& t, const TechniqueConfig& c,
+                                                         GlslDialect dialect = GlslDialect::desktop);
 
 struct BuiltPass {
   Program program;
@@ -42,7 +45,8 @@ struct BuiltTechnique {
 using PassHook = std::function<void(std::size_t pass)>;
 
 // Throws ShaderError with the file and line of any diagnostic.
-BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c, const PassHook& built_pass = {});
+BuiltTechnique buildTechnique(const TechniqueInfo& t, const TechniqueConfig& c, GlslDialect dialect,
+                              const PassHook& built_pass = {});
 
 // Sets every uniform once: view, light, parameters, loop counts of the uniform form, samplers.
 void setUniforms(const BuiltTechnique& built, const TechniqueInfo& t, const TechniqueConfig& c,

@@ -37,6 +37,12 @@ bool tessellated(const BuiltTechnique& built) {
 
 WorkCounts countWork(const GlCapabilities& caps, const BuiltTechnique& built, const Scene& scene) {
   WorkCounts w;
+  if (caps.gles) {
+    // GL ES counts no samples (its occlusion query says only whether any passed) and has no
+    // invocation counters: no frame is drawn for them, and the columns stay 0.
+    w.source = "none";
+    return w;
+  }
   const bool stats = caps.pipeline_statistics;
   const bool tess = stats && tessellated(built);
   std::vector<ActiveQuery> q;

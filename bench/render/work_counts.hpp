@@ -15,7 +15,8 @@ struct Scene;           // render/scene.hpp: declared only, so plain results can
 
 struct WorkCounts {
   // "pipeline-statistics" (fragments = fragment shader invocations) or "occlusion" (fragments =
-  // samples passed; vertices and tessellation evaluations unknown, -1).
+  // samples passed; vertices and tessellation evaluations unknown, -1), or "none" on GL ES, which
+  // counts neither (every count 0, vertices and evaluations -1).
   std::string source;
   std::int64_t fragments = 0;
   std::int64_t vertices_shaded = -1;

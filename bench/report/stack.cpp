@@ -15,13 +15,16 @@ std::string stackLabel(std::string_view renderer, std::string_view backend) {
 }
 
 nlohmann::ordered_json stackMeta(const ContextInfo& context, const GlCapabilities& caps) {
-  StackRequest request{context.backend, context.device.index, context.driver};
+  StackRequest request{context.backend, context.device.index, context.driver, context.api, {}};
   if (context.backend == Backend::osmesa) request.device.reset();  // one device: no flag needed
-  return {{"label", stackLabel(caps.renderer, backendName(context.backend))},
+  // The same driver through GL ES is another stack (its programs are GLSL ES): said in the label.
+  const std::string via = std::string(backendName(context.backend)) + (context.api == GlApi::gles ? ", gles" : "");
+  return {{"label", stackLabel(caps.renderer, via)},
           {"backend", backendName(context.backend)},
           {"device_index", context.device.index},
           {"device", context.device.name},
           {"driver", context.driver ? std::string(driverName(*context.driver)) : std::string()},
+          {"api", apiName(context.api)},
           {"renderer", caps.renderer},
           {"flags", stackFlags(request)}};
 }

@@ -148,11 +148,20 @@ const TechniqueInfo& TechniqueCatalog::find(std::string_view name) const {
 
 std::string unsupportedReason(const TechniqueInfo& t, const GlCapabilities& caps) {
   if (t.needs_tessellation && !caps.tessellation_shaders) {
+    if (caps.gles)
+      return std::string(t.name) + " needs tessellation shaders, which GL ES has from 3.2; " + caps.renderer +
+             "'s context is GL ES " + toString(caps.context_version);
     return std::string(t.name) +
            " needs tessellation shaders (GL 4.0 or GL_ARB_tessellation_shader), which " + caps.renderer +
            " lacks";
   }
-  if (caps.context_version < t.min_version) {
+  // On GL ES, a technique's desktop version says what its GLSL is: 3.30 programs are GLSL ES
+  // 3.00 too (the tests validate every built-in as both), 4.00 ones only for tessellation.
+  const GlVersion es_reach = t.needs_tessellation ? GlVersion{4, 0} : GlVersion{3, 3};
+  if (caps.gles && t.min_version > es_reach)
+    return std::string(t.name) + " needs desktop GL " + toString(t.min_version) +
+           ", which a GL ES context does not stand for (GL 3.3's programs run on GL ES, 4.0's tessellation on GL ES 3.2)";
+  if (!caps.gles && caps.context_version < t.min_version) {
     return std::string(t.name) + " needs GL " + toString(t.min_version) + "; the context is " +
            toString(caps.context_version);
   }

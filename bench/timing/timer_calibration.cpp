@@ -20,9 +20,10 @@ FrameTime timedFrame(const FrameClock& clock, GLint iterations_location, int ite
 
 }  // namespace
 
-CalibrationWorkload bindCalibrationWorkload() {
-  const ShaderSource stages[] = {embeddedShaderSource("common/fullscreen_triangle.vert"),
-                                 embeddedShaderSource("calibration/alu_loop.frag")};
+CalibrationWorkload bindCalibrationWorkload(GlslDialect dialect) {
+  ShaderSource stages[] = {embeddedShaderSource("common/fullscreen_triangle.vert"),
+                           embeddedShaderSource("calibration/alu_loop.frag")};
+  for (ShaderSource& s : stages) s.text = inDialect(std::move(s.text), dialect, false);
   CalibrationWorkload w{buildProgram(stages), createVertexArray(), -1};
   glUseProgram(w.program.id());
   glBindVertexArray(w.vao.id());
@@ -34,7 +35,7 @@ CalibrationWorkload bindCalibrationWorkload() {
 TimerSamples runTimerCalibration(Context& context, const GlCapabilities& caps, const CalibrationSpec& spec) {
   const Clock::time_point start = Clock::now();
   OffscreenTarget target({spec.width, spec.height, 0}, caps);
-  const CalibrationWorkload workload = bindCalibrationWorkload();
+  const CalibrationWorkload workload = bindCalibrationWorkload(glslDialectOf(caps));
   const GLint location = workload.iterations_location;
   const FrameClock clock(caps.timer_query_bits > 0);
 

@@ -5,6 +5,7 @@
 #include "gl/capabilities.hpp"
 #include "gl/context.hpp"
 #include "gl/handles.hpp"
+#include "gl/shader_assembly.hpp"
 #include "gl/program.hpp"
 #include "timing/timer_trust.hpp"
 
@@ -27,7 +28,7 @@ struct CalibrationWorkload {
   VertexArray vao;
   int iterations_location = -1;
 };
-CalibrationWorkload bindCalibrationWorkload();
+CalibrationWorkload bindCalibrationWorkload(GlslDialect dialect = GlslDialect::desktop);  // GLSL ES on GL ES
 
 TimerSamples runTimerCalibration(Context& context, const GlCapabilities& caps,
                                  const CalibrationSpec& spec = {});

@@ -61,12 +61,25 @@ TEST(GalliumDriver, EglTakesNoDriver) {
   }
 }
 
+TEST(GlApi, ParsesItsTwoNamesAndRefusesOthers) {
+  EXPECT_EQ(parseApi("gl"), GlApi::gl);
+  EXPECT_EQ(parseApi("gles"), GlApi::gles);
+  EXPECT_EQ(apiName(GlApi::gles), "gles");
+  try {
+    parseApi("gles2");
+    FAIL() << "gles2 accepted";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("use --api gl"), std::string::npos) << e.what();
+  }
+}
+
 TEST(StackFlags, NameOnlyWhatPicksTheStack) {
-  EXPECT_EQ(stackFlags({Backend::egl, 1, std::nullopt, ""}), "--backend egl --device 1");
-  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, GalliumDriver::softpipe, ""}),
+  EXPECT_EQ(stackFlags({Backend::egl, 1, std::nullopt, GlApi::gl, ""}), "--backend egl --device 1");
+  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, GalliumDriver::softpipe, GlApi::gl, ""}),
             "--backend osmesa --driver softpipe");
-  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, std::nullopt, ""}), "--backend osmesa");
-  EXPECT_EQ(stackFlags({Backend::egl, std::nullopt, std::nullopt, "tgl"}), "--target tgl");  // a compile-only stack
+  EXPECT_EQ(stackFlags({Backend::osmesa, std::nullopt, std::nullopt, GlApi::gl, ""}), "--backend osmesa");
+  EXPECT_EQ(stackFlags({Backend::egl, std::nullopt, std::nullopt, GlApi::gl, "tgl"}), "--target tgl");  // a compile-only stack
+  EXPECT_EQ(stackFlags({Backend::egl, 0, std::nullopt, GlApi::gles, ""}), "--backend egl --device 0 --api gles");
 }
 
 }  // namespace texbench
