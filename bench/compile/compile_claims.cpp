@@ -8,6 +8,7 @@
 #include <sstream>
 #include <tuple>
 
+#include "compile/compile_files.hpp"
 #include "compile/vendor_cost.hpp"
 
 namespace texbench {
@@ -113,8 +114,8 @@ std::vector<CompileClaim> judgeCompileClaims(const std::vector<CompileRow>& rows
         if (a.has(Stat::occupancy) && z.has(Stat::occupancy)) {
           ++occ_n;
           occ_yes += z.occupancy < a.occupancy;
-          occ_fig += (occ_fig.empty() ? "" : ", ") + label + " " + std::to_string(a.occupancy) + " -> " +
-                     std::to_string(z.occupancy);
+          occ_fig += (occ_fig.empty() ? "" : ", ") + label + " " + figureText(a.occupancy) + " -> " +
+                     figureText(z.occupancy);
         }
       }
       if (c != f.by_form.end() && un != f.by_form.end()) {

@@ -20,7 +20,20 @@
 namespace texbench {
 namespace {
 
-std::string count(std::int64_t v, bool has) { return has ? std::to_string(v) : ""; }
+std::string count(double v, bool has) { return has ? figureText(v) : ""; }
+
+// A figure >= 0: a whole number, or a decimal fraction ("0.3125"), as count() writes them.
+double readFigure(const CsvTable& t, std::size_t row, const std::string& col, bool& has) {
+  const std::string& v = t.rows[row][t.column(col)];
+  has = !v.empty();
+  if (!has) return 0;
+  double out = 0;
+  const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), out, std::chars_format::fixed);
+  if (ec != std::errc() || end != v.data() + v.size() || !(out >= 0) || !std::isfinite(out))
+    throw UsageError(t.path + ":" + std::to_string(t.lines[row]) + ": " + col + " " + quoteValue(v) +
+                     " is not a number >= 0");
+  return out;
+}
 
 std::int64_t readCount(const CsvTable& t, std::size_t row, const std::string& col, bool& has) {
   const std::string& v = t.rows[row][t.column(col)];
@@ -103,6 +116,18 @@ std::optional<int> dispatchWidth(std::string_view simd) {
   return w;
 }
 
+std::string figureText(double v) {
+  if (v == std::floor(v) && std::abs(v) < 9e15) return std::to_string(static_cast<long long>(v));
+  char buf[32];
+  const auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
+}
+
+nlohmann::ordered_json figureJson(double v) {
+  if (v == std::floor(v) && std::abs(v) < 9e15) return static_cast<long long>(v);
+  return v;
+}
+
 const std::vector<std::string>& compileColumns() {
   static const std::vector<std::string> columns = [] {
     std::vector<std::string> c{"name", "technique", "form", "linear_steps", "binary_steps", "target", "vendor", "pass", "stage", "simd"};
@@ -147,7 +172,7 @@ nlohmann::ordered_json compileJson(const std::vector<CompileRow>& rows, const nl
     j["vendor"] = r.vendor;
     if (r.has_stats)
       for (Stat k : kStatColumns)
-        if (r.stats.has(k)) j[std::string(statName(k))] = r.stats.get(k);
+        if (r.stats.has(k)) j[std::string(statName(k))] = figureJson(r.stats.get(k));
     if (!r.compiler_stats.empty()) {
       nlohmann::ordered_json own = nlohmann::ordered_json::object();
       // A name a driver gives twice keeps both: the later as "name (2)", never over the first.
@@ -205,7 +230,7 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
       const std::string col(statName(k));
       if (schema_one && schemaOneColumn(col)) continue;
       bool has = false;
-      const std::int64_t v = readCount(t, i, col, has);
+      const double v = readFigure(t, i, col, has);
       if (has) r.stats.set(k, v);
     }
     r.has_stats = r.stats.has(Stat::instructions);

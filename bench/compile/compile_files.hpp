@@ -21,6 +21,11 @@ inline constexpr const char* kCompileJson = "compile.json";
 inline constexpr int kCompileSchemaVersion = 2;
 
 const std::vector<std::string>& compileColumns();
+// A compiler's figure as texbench writes it: a whole number as one ("197"), a fraction (Arm's
+// cycles) in the fewest digits that read back as the same double ("0.3125"); in JSON a whole
+// number is an integer.
+std::string figureText(double v);
+nlohmann::ordered_json figureJson(double v);
 std::vector<std::string> compileFields(const CompileRow& row);
 
 // A simd column's dispatch width: a power of two up to 128 (Intel's SIMD8..32, AMD's waves, a

@@ -5,6 +5,7 @@
 #include <set>
 #include <tuple>
 
+#include "compile/compile_files.hpp"
 #include "compile/vendor_cost.hpp"
 
 namespace texbench {
@@ -19,13 +20,12 @@ std::string where(const ProgramDelta& d) {
   return d.stage + (d.simd.empty() ? "" : " SIMD" + d.simd) + (d.pass > 0 ? " (pass " + std::to_string(d.pass) + ")" : "");
 }
 
-std::string change(const char* what, long long a, long long b) {
-  char buf[96];
-  if (a > 0)
-    std::snprintf(buf, sizeof buf, "%s %lld -> %lld (%+.2f%%)", what, a, b, 100.0 * static_cast<double>(b - a) / static_cast<double>(a));
-  else
-    std::snprintf(buf, sizeof buf, "%s %lld -> %lld", what, a, b);
-  return buf;
+std::string change(const char* what, double a, double b) {
+  const std::string text = std::string(what) + " " + figureText(a) + " -> " + figureText(b);
+  if (a <= 0) return text;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, " (%+.2f%%)", 100.0 * (b - a) / a);
+  return text + buf;
 }
 
 bool failedConfig(const CompileRow& r) { return r.status == CompileStatus::failed || r.status == CompileStatus::skipped; }
@@ -61,8 +61,8 @@ void judge(const ProgramDelta& d, const CompileGateOptions& o, std::vector<std::
   const CostFigure figure = costFigure(b.vendor.empty() ? "intel" : b.vendor);
   const std::string unit(figure.unit);
   if (b.stats.has(figure.stat) && c.stats.has(figure.stat)) {
-    const std::int64_t bv = b.stats.get(figure.stat), cv = c.stats.get(figure.stat);
-    const double bc = static_cast<double>(bv), cc = static_cast<double>(cv);
+    const double bv = b.stats.get(figure.stat), cv = c.stats.get(figure.stat);
+    const double bc = bv, cc = cv;
     if (cc > bc * (1 + o.threshold)) hurt.push_back(where(d) + " " + change(unit.c_str(), bv, cv));
     else if (cc < bc * (1 - o.threshold)) helped.push_back(where(d) + " " + change(unit.c_str(), bv, cv));
   }
@@ -90,7 +90,7 @@ std::vector<StatTotals> totalsOf(const std::vector<ProgramDelta>& programs) {
       if (!d.in_base || !d.in_current || !d.base.has_stats || !d.current.has_stats) continue;
       if (!d.base.stats.has(stat) || !d.current.stats.has(stat)) continue;
       any = true;
-      const long long a = d.base.stats.get(stat), b = d.current.stats.get(stat);
+      const double a = d.base.stats.get(stat), b = d.current.stats.get(stat);
       t.shared_base += a;
       t.shared_current += b;
       if (a == b) continue;

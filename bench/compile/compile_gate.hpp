@@ -37,8 +37,8 @@ struct CompileVerdict {
 // programs whose value changed, and how many changed each way.
 struct StatTotals {
   std::string stat;
-  long long shared_base = 0, shared_current = 0;
-  long long affected_base = 0, affected_current = 0;
+  double shared_base = 0, shared_current = 0;  // figures may be fractions (Arm's cycles)
+  double affected_base = 0, affected_current = 0;
   int helped = 0, hurt = 0;
 };
 

@@ -3,22 +3,24 @@
 #include <cstdio>
 #include <sstream>
 
+#include "compile/compile_files.hpp"
+
 namespace texbench {
 namespace {
 
-std::string percent(long long a, long long b) {
+std::string percent(double a, double b) {
   if (a == 0) return b == 0 ? "(0.00%)" : "(new)";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "(%+.2f%%)", 100.0 * static_cast<double>(b - a) / static_cast<double>(a));
+  std::snprintf(buf, sizeof buf, "(%+.2f%%)", 100.0 * (b - a) / a);
   return buf;
 }
 
 // shader-db's report.py wording, one block a statistic.
 void totals(std::ostream& out, const CompileComparison& c) {
   for (const StatTotals& t : c.totals) {
-    out << "total " << t.stat << " in shared programs: " << t.shared_base << " -> " << t.shared_current << ' '
-        << percent(t.shared_base, t.shared_current) << '\n';
-    out << t.stat << " in affected programs: " << t.affected_base << " -> " << t.affected_current << ' '
+    out << "total " << t.stat << " in shared programs: " << figureText(t.shared_base) << " -> "
+        << figureText(t.shared_current) << ' ' << percent(t.shared_base, t.shared_current) << '\n';
+    out << t.stat << " in affected programs: " << figureText(t.affected_base) << " -> " << figureText(t.affected_current) << ' '
         << percent(t.affected_base, t.affected_current) << '\n';
     out << "helped: " << t.helped << "\nHURT: " << t.hurt << "\n\n";
   }
@@ -81,8 +83,8 @@ nlohmann::ordered_json compileGateJson(const CompileComparison& c, const Compile
                        {"cycles_ratio", v.cycles_ratio}});
   nlohmann::ordered_json totals = nlohmann::ordered_json::array();
   for (const StatTotals& t : c.totals)
-    totals.push_back({{"stat", t.stat}, {"shared_base", t.shared_base}, {"shared_current", t.shared_current},
-                      {"affected_base", t.affected_base}, {"affected_current", t.affected_current},
+    totals.push_back({{"stat", t.stat}, {"shared_base", figureJson(t.shared_base)}, {"shared_current", figureJson(t.shared_current)},
+                      {"affected_base", figureJson(t.affected_base)}, {"affected_current", figureJson(t.affected_current)},
                       {"helped", t.helped}, {"hurt", t.hurt}});
   return {{"kind", "compile"},
           {"base", ctx.base_dir},

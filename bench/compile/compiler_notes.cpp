@@ -32,7 +32,7 @@ constexpr std::array<std::pair<Stat, std::string_view>, kStatCount> kStatNames{{
     {Stat::latency, "latency"},           {Stat::throughput, "throughput"},
 }};
 
-std::int64_t ShaderStats::* member(Stat s) {
+double ShaderStats::* member(Stat s) {
   switch (s) {
     case Stat::instructions: return &ShaderStats::instructions;
     case Stat::loops: return &ShaderStats::loops;
@@ -61,6 +61,12 @@ struct Scanner {
     const auto [end, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), out);
     if (ec != std::errc() || out < 0) return false;
     rest.remove_prefix(static_cast<std::size_t>(end - rest.data()));
+    return true;
+  }
+  bool number(double& out) {  // a count, into a figure
+    std::int64_t n = 0;
+    if (!number(n)) return false;
+    out = static_cast<double>(n);
     return true;
   }
   bool simd(int& out) {
@@ -151,9 +157,9 @@ std::string_view statName(Stat s) {
   return "unknown";
 }
 
-std::int64_t ShaderStats::get(Stat s) const { return this->*member(s); }
+double ShaderStats::get(Stat s) const { return this->*member(s); }
 
-void ShaderStats::set(Stat s, std::int64_t value) {
+void ShaderStats::set(Stat s, double value) {
   this->*member(s) = value;
   reported |= 1u << static_cast<int>(s);
 }

@@ -49,22 +49,24 @@ std::string_view statName(Stat s);  // the compile.csv column
 struct ShaderStats {
   ShaderStage stage = ShaderStage::fragment;
   int simd = 8;  // dispatch width: SIMD8/16/32 (Intel), a wave of 32 or 64 (AMD), a warp (32); kVec4
-  std::int64_t instructions = 0;
-  std::int64_t loops = 0;
-  std::int64_t cycles = 0;
-  std::int64_t spills = 0;
-  std::int64_t fills = 0;
-  std::int64_t sends = 0;
-  std::int64_t registers = 0;
-  std::int64_t code_bytes = 0;
-  std::int64_t occupancy = 0;
-  std::int64_t latency = 0;
-  std::int64_t throughput = 0;
+  // Counts but for Arm's cycles, which Mesa estimates in fractions of a cycle (0.3125): every
+  // figure is held as a double, and compile.csv writes a whole one without a decimal point.
+  double instructions = 0;
+  double loops = 0;
+  double cycles = 0;
+  double spills = 0;
+  double fills = 0;
+  double sends = 0;
+  double registers = 0;
+  double code_bytes = 0;
+  double occupancy = 0;
+  double latency = 0;
+  double throughput = 0;
   unsigned reported = 0;  // a bit per Stat: the figures this compiler gave (the others are empty)
 
   bool has(Stat s) const { return (reported >> static_cast<int>(s)) & 1u; }
-  std::int64_t get(Stat s) const;
-  void set(Stat s, std::int64_t value);
+  double get(Stat s) const;
+  void set(Stat s, double value);
   friend bool operator==(const ShaderStats&, const ShaderStats&) = default;
 };
 
