@@ -25,6 +25,7 @@ add_library(texbench_core STATIC
   compile/compile_rows.cpp
   compile/compile_worker.cpp
   compile/compiler_notes.cpp
+  compile/mobile_notes.cpp
   compile/pixel_estimate.cpp
   compile/stage_of_gl.cpp
   compile/step_costs.cpp

@@ -81,7 +81,7 @@ int compileWorker(const CompileOptions& o) {
   const StopOnSignal stop;
   std::vector<CompileRow> rows;
   nlohmann::ordered_json meta;
-  if (target.api == CompileApi::gl) {
+  if (target.api != CompileApi::vulkan) {
     TargetContext tc = openTargetContext(target);
     // A size this target's driver cannot draw is the target's one failure, said once (the
     // child's last line), not a failed row per config.
@@ -138,7 +138,7 @@ void printSummary(const std::vector<TargetOutcome>& outcomes, const std::vector<
     const bool vulkan = t.meta.value("api", "") == "vulkan";
     const std::string pci = t.meta.value("pci_id", "");
     out << t.target << "  " << t.meta.value("renderer", "") << (pci.empty() ? "" : ", PCI " + pci)
-        << (vulkan ? ", Vulkan " : ", GL ") << t.meta.value("context_version", "") << ": " << configs_by_status["compiled"] << " compiled, "
+        << (vulkan ? ", Vulkan " : t.meta.value("api", "") == "gles" ? ", GL ES " : ", GL ") << t.meta.value("context_version", "") << ": " << configs_by_status["compiled"] << " compiled, "
         << configs_by_status["failed"] << " failed, " << configs_by_status["skipped"] << " skipped (" << buf << ")\n";
   }
 }
@@ -324,8 +324,10 @@ std::function<int()> addCompileCommand(CLI::App& app, std::vector<std::string> a
   cmd->add_option("--shaders", o->shaders,
                   "Read the built-in techniques' GLSL and common/ from this shaders/ tree, not the built-in copy");
   cmd->add_option("--targets", o->targets,
-                  "Comma list of targets (Intel ivb..dg2 and anv-hsw..anv-dg2, NVIDIA g80..tu102, AMD tahiti..gfx1100, "
-                  "device: this machine's GPU) and groups (intel, nvidia, amd, gl, vulkan, all; default all)");
+                  "Comma list of targets (Intel ivb..dg2 and anv-hsw..anv-dg2, NVIDIA g80..tu102, AMD tahiti..gfx1100, Qualcomm "
+                  "a307..a660, Arm t860..g57, Broadcom v3d42, "
+                  "device: this machine's GPU) and groups (intel, nvidia, amd, qualcomm, arm, broadcom, vivante, desktop, mobile, "
+                  "gl, gles, vulkan, all; default all)");
   cmd->add_option("--targets-from", o->targets_from,
                   "Compile the targets another compile run compiled (its meta.json): the same set on both sides "
                   "of a compile gate, whatever each build's 'all' is")

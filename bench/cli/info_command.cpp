@@ -229,7 +229,7 @@ int infoTarget(const std::string& name, const std::vector<std::string>& argv, bo
   const CompileTarget& target = findTarget(name);
   enterTarget(target, argv);
   nlohmann::ordered_json doc;
-  if (target.api == CompileApi::gl) {
+  if (target.api != CompileApi::vulkan) {
     doc = targetInfoJson(openTargetContext(target));
   } else {
     doc = vulkanTargetInfoJson(openVulkanTarget(target));

@@ -63,7 +63,8 @@ constexpr std::array<Stat, kStatCount> kStatColumns{Stat::instructions, Stat::lo
 
 // What `texbench compile` writes as a vendor: a maker it knows, or a GPU's PCI vendor id.
 bool knownVendor(const std::string& v) {
-  if (v == "intel" || v == "nvidia" || v == "amd") return true;
+  if (v == "intel" || v == "nvidia" || v == "amd" || v == "qualcomm" || v == "arm" || v == "broadcom" || v == "vivante")
+    return true;
   if (v.size() != 6 || v.rfind("0x", 0) != 0) return false;
   for (std::size_t i = 2; i < v.size(); ++i)
     if (!std::isxdigit(static_cast<unsigned char>(v[i]))) return false;
@@ -215,7 +216,7 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
     r.vendor = schema_one ? "intel" : f[t.column("vendor")];
     if (!knownVendor(r.vendor))
       throw UsageError(path + ":" + std::to_string(t.lines[i]) + ": vendor " + quoteValue(r.vendor) +
-                       " is not intel, nvidia, amd or a PCI vendor id (0x10de)");
+                       " is not intel, nvidia, amd, qualcomm, arm, broadcom, vivante or a PCI vendor id (0x10de)");
     r.pass = readInt(t, i, "pass");
     r.stage = f[t.column("stage")];
     r.simd = f[t.column("simd")];

@@ -59,9 +59,12 @@ struct PassNotes {
 // and for the fragment stage every width of 8, 16 and 32 not compiled as a dropped row with the
 // compiler's reason (or the rule that skipped it).
 // `vendor` picks the dialect: "intel" (statistics lines and width notes), "nvidia" (nouveau's
-// SHADER_INFO pairs; one program a stage, no widths to drop).
+// SHADER_INFO pairs; one program a stage, no widths to drop), "qualcomm", "arm", "broadcom",
+// "vivante" (the tilers' lines, mobile_notes.hpp: `wave` is their width, and a binning program
+// is a row of stage binning after the pass's own).
 std::vector<CompileRow> compileRows(const CompiledConfig& config, const std::string& target,
-                                    const std::vector<PassNotes>& notes, const std::string& vendor = "intel");
+                                    const std::vector<PassNotes>& notes, const std::string& vendor = "intel",
+                                    int wave = 0);
 
 // One config that produced no programs: a single row (status failed or skipped) with the reason.
 CompileRow configFailureRow(const CompiledConfig& config, const std::string& target, CompileStatus status,

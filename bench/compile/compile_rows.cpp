@@ -6,6 +6,7 @@
 #include <optional>
 #include <tuple>
 
+#include "compile/mobile_notes.hpp"
 #include "core/errors.hpp"
 
 namespace texbench {
@@ -28,9 +29,27 @@ struct Phase {
   std::vector<CompilerNote> widths;                          // failed, dropped, limited
 };
 
-Phase readPhase(const std::vector<std::string>& messages, const std::string& vendor) {
+// The driver whose lines a maker's GL ES target prints (targets.hpp), if it is a tiler's.
+std::optional<TilerDriver> tilerOf(const std::string& vendor) {
+  if (vendor == "qualcomm") return TilerDriver::freedreno;
+  if (vendor == "arm") return TilerDriver::panfrost;
+  if (vendor == "broadcom") return TilerDriver::v3d;
+  if (vendor == "vivante") return TilerDriver::etnaviv;
+  return std::nullopt;
+}
+
+Phase readPhase(const std::vector<std::string>& messages, const std::string& vendor, int wave) {
   Phase p;
+  const std::optional<TilerDriver> tiler = tilerOf(vendor);
   for (const std::string& m : messages) {
+    if (tiler) {
+      if (std::optional<ProgramNote> n = parseTilerNote(m, *tiler)) {
+        n->stats.simd = wave;
+        p.stats[{n->stats.stage, wave}] = n->stats;
+        p.raw[{n->stats.stage, wave}] = n->pairs;
+      }
+      continue;
+    }
     if (vendor == "nvidia") {
       if (const std::optional<NouveauNote> n = parseNouveauNote(m)) {
         p.stats[{n->stats.stage, n->stats.simd}] = n->stats;
@@ -140,15 +159,19 @@ CompileStatus parseCompileStatus(std::string_view word) {
 }
 
 std::vector<CompileRow> compileRows(const CompiledConfig& c, const std::string& target,
-                                    const std::vector<PassNotes>& notes, const std::string& vendor) {
+                                    const std::vector<PassNotes>& notes, const std::string& vendor, int wave) {
   std::vector<CompileRow> rows;
   const auto baseRow = [&](const CompiledConfig& cc, const std::string& t, int pass, ShaderStage stage) {
     return stageRow(cc, t, vendor, pass, stage);
   };
   for (std::size_t pass = 0; pass < c.pass_stages.size(); ++pass) {
-    const Phase built = pass < notes.size() ? readPhase(notes[pass].built, vendor) : Phase{};
-    const Phase drawn = pass < notes.size() ? readPhase(notes[pass].drawn, vendor) : Phase{};
-    for (ShaderStage stage : c.pass_stages[pass]) {
+    const Phase built = pass < notes.size() ? readPhase(notes[pass].built, vendor, wave) : Phase{};
+    const Phase drawn = pass < notes.size() ? readPhase(notes[pass].drawn, vendor, wave) : Phase{};
+    // A tiler's binning program comes with the vertex stage it was made from: a stage of its own
+    // after the pass's own, where the compiler reported one.
+    std::vector<ShaderStage> stages = c.pass_stages[pass];
+    if (hasStage(drawn, ShaderStage::binning) || hasStage(built, ShaderStage::binning)) stages.push_back(ShaderStage::binning);
+    for (ShaderStage stage : stages) {
       const Phase& p = hasStage(drawn, stage) ? drawn : built;
       const auto first = static_cast<std::ptrdiff_t>(rows.size());
       bool any = false;

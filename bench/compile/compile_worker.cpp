@@ -1,6 +1,7 @@
 #include "compile/compile_worker.hpp"
 
 #include "compile/stage_of_gl.hpp"
+#include "compile/targets.hpp"
 
 #include "core/errors.hpp"
 #include "gl/debug_log.hpp"
@@ -50,7 +51,8 @@ std::vector<CompileRow> compileOne(Context& context, const GlCapabilities& caps,
   drawFrame(built, scene, kClearColor, &drawn);
   glFinish();
   context.check("compiling " + spec.name);
-  return compileRows(described, target, notes, vendor);
+  const CompileTarget* t_of = knownTarget(target);
+  return compileRows(described, target, notes, vendor, t_of ? t_of->wave : 0);
 }
 
 }  // namespace

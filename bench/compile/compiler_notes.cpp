@@ -9,12 +9,13 @@
 namespace texbench {
 namespace {
 
-constexpr std::array<std::pair<ShaderStage, std::string_view>, 5> kStageNames{{
+constexpr std::array<std::pair<ShaderStage, std::string_view>, 6> kStageNames{{
     {ShaderStage::vertex, "vertex"},
     {ShaderStage::tess_control, "tess_control"},
     {ShaderStage::tess_evaluation, "tess_evaluation"},
     {ShaderStage::geometry, "geometry"},
     {ShaderStage::fragment, "fragment"},
+    {ShaderStage::binning, "binning"},
 }};
 // Mesa's _mesa_shader_stage_to_abbrev.
 constexpr std::array<std::pair<ShaderStage, std::string_view>, 5> kStageAbbrevs{{
@@ -148,7 +149,7 @@ ShaderStage parseStageName(std::string_view name) {
   for (const auto& [s, n] : kStageNames)
     if (n == name) return s;
   throw UsageError("unknown shader stage " + quoteValue(name) +
-                   "; use vertex, tess_control, tess_evaluation, geometry or fragment");
+                   "; use vertex, tess_control, tess_evaluation, geometry, fragment or binning");
 }
 
 std::string_view statName(Stat s) {

@@ -18,9 +18,11 @@
 
 namespace texbench {
 
-// The programmable stages texbench's techniques use, in pipeline order.
-enum class ShaderStage { vertex, tess_control, tess_evaluation, geometry, fragment };
-std::string_view stageName(ShaderStage stage);  // "vertex", "tess_control", ... as compile.csv writes them
+// The programmable stages texbench's techniques use, in pipeline order; then `binning`, the
+// position-only vertex program a tiler GPU (Adreno, VideoCore, Mali's IDVS) compiles beside the
+// vertex stage and runs first, to sort triangles into tiles: a program of its own, with its cost.
+enum class ShaderStage { vertex, tess_control, tess_evaluation, geometry, fragment, binning };
+std::string_view stageName(ShaderStage stage);  // "vertex", "tess_control", ..., "binning" as compile.csv writes them
 // Throws UsageError for a word that is not a stage name.
 ShaderStage parseStageName(std::string_view name);
 
@@ -93,10 +95,12 @@ std::optional<CompilerNote> parseCompilerNote(std::string_view message);
 // (nv50 adds "loops: 2"). type is Gallium's stage (0 vertex .. 4 fragment), local the spill memory
 // in bytes; every pair kept as it came, in `pairs`. Nothing for a message that is not one, or whose
 // type, gpr or inst is missing. The warp (32) is the width: the compiler does not name one.
-struct NouveauNote {
+// One program's figures and the compiler's own words for them (nouveau's pairs, a tiler's).
+struct ProgramNote {
   ShaderStats stats;
   std::vector<std::pair<std::string, std::string>> pairs;
 };
+using NouveauNote = ProgramNote;
 std::optional<NouveauNote> parseNouveauNote(std::string_view message);
 
 }  // namespace texbench

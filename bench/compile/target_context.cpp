@@ -9,13 +9,16 @@ namespace {
 // would otherwise file llvmpipe's programs under a GPU's name.
 bool fromDriver(const CompileTarget& target, const GlCapabilities& caps) {
   if (target.shim == "nouveau") return caps.vendor == "nouveau";
+  if (target.shim == "freedreno") return caps.vendor == "freedreno";
+  if (target.shim == "panfrost") return caps.vendor == "Panfrost";
+  if (target.shim == "v3d") return caps.vendor == "Broadcom";
   return caps.renderer.find("Intel") != std::string::npos;
 }
 
 }  // namespace
 
 TargetContext openTargetContext(const CompileTarget& target) {
-  if (target.api != CompileApi::gl)
+  if (target.api == CompileApi::vulkan)
     throw UsageError(std::string(target.name) + " compiles through Vulkan, not a GL context");
   TargetContext t;
   t.target = &target;
@@ -27,6 +30,7 @@ TargetContext openTargetContext(const CompileTarget& target) {
   ContextRequest request;
   request.backend = Backend::egl;
   request.debug = true;  // the compiler's statistics come as KHR_debug notifications
+  request.api = target.api == CompileApi::gles ? GlApi::gles : GlApi::gl;
   t.context = createContext(request);
   t.caps = queryCapabilities(*t.context);
   if (!fromDriver(target, t.caps))
@@ -37,7 +41,7 @@ TargetContext openTargetContext(const CompileTarget& target) {
   // would be worse than none.
   if (t.caps.renderer.find(target.renderer_tag) == std::string::npos)
     throw EnvironmentError("the drm-shim impersonated " + t.caps.renderer + " instead of " + std::string(target.name) +
-                           ": it did not read " + std::string(target.env_key) +
+                           ": it did not read " + (target.env_key.empty() ? std::string("its model") : std::string(target.env_key)) +
                            " (the Intel shim does not under AddressSanitizer); run a build without sanitizers");
   t.mesa_version = mesaVersionOf(t.caps.version);
   if (!t.shim.mesa_version.empty() && t.shim.mesa_version != t.mesa_version)
@@ -51,7 +55,7 @@ nlohmann::ordered_json targetInfoJson(const TargetContext& t) {
   const CompileTarget& target = *t.target;
   return {{"target", target.name},
           {"compile_only", true},
-          {"api", "gl"},
+          {"api", target.api == CompileApi::gles ? "gles" : "gl"},
           {"backend", "egl"},
           {"gpu_vendor", target.vendor},
           {"driver", target.driver},
@@ -59,7 +63,7 @@ nlohmann::ordered_json targetInfoJson(const TargetContext& t) {
           {"vendor", t.caps.vendor},
           {"renderer", t.caps.renderer},
           {"pci_id", t.pci_id},
-          {"chip", std::string(target.env_key) + "=" + std::string(target.env_value)},
+          {"chip", target.env_key.empty() ? std::string() : std::string(target.env_key) + "=" + std::string(target.env_value)},
           {"version", t.caps.version},
           {"glsl_version", t.caps.glsl_version},
           {"context_version", toString(t.caps.context_version)},

@@ -36,7 +36,16 @@ constexpr CompileApi kVk = CompileApi::vulkan;
 constexpr std::string_view kIntelPlatform = "INTEL_STUB_GPU_PLATFORM";
 constexpr std::string_view kChipset = "NOUVEAU_CHIPSET";
 constexpr std::string_view kFamily = "RADV_FORCE_FAMILY";
-constexpr std::array<CompileTarget, 28> kTargets{{
+constexpr CompileApi kEs = CompileApi::gles;
+constexpr std::string_view kAdreno = "FD_GPU_ID";
+constexpr std::string_view kMali = "PAN_GPU_ID";
+// The mobile GPUs (measured with Mesa 22.3.6's shims, docs/compile.md "Mobile targets"): one per
+// generation of each compiler. Adreno 3xx to 5xx through freedreno's GL ES (a3xx's context is GL
+// ES 3.0, so its programs are GLSL ES 3.00), 6xx through turnip (freedreno's GL ES gives 6xx too;
+// turnip is the driver Android ships on them). Mali: the first of each compiler's ISA that panfrost
+// models (Midgard T860, Bifrost v6 G72 and v7 G52, Valhall v9 G57; 22.3 models no G78). V3D 4.2,
+// the shim's one model. Vivante: etnaviv's shim models a GC400, which offers GL ES 2.0 only.
+constexpr std::array<CompileTarget, 39> kTargets{{
     {"ivb", "intel", kGl, "crocus", "Gen7 Ivy Bridge (GL 4.2)", "intel", kIntelPlatform, "ivb", "(IVB"},
     {"hsw", "intel", kGl, "crocus", "Gen7.5 Haswell", "intel", kIntelPlatform, "hsw", "(HSW"},
     {"bdw", "intel", kGl, "iris", "Gen8 Broadwell", "intel", kIntelPlatform, "bdw", "(BDW"},
@@ -65,21 +74,46 @@ constexpr std::array<CompileTarget, 28> kTargets{{
     {"anv-skl", "intel", kVk, "anv", "Gen9 Skylake, through Vulkan (ANV)", "intel", kIntelPlatform, "skl", "(SKL"},
     {"anv-tgl", "intel", kVk, "anv", "Gen12 Tiger Lake, through Vulkan (ANV)", "intel", kIntelPlatform, "tgl", "(TGL"},
     {"anv-dg2", "intel", kVk, "anv", "Xe-HPG DG2, through Vulkan (ANV)", "intel", kIntelPlatform, "dg2", "(DG2"},
+    {"a307", "qualcomm", kEs, "freedreno", "Adreno 307 (a3xx; GL ES 3.0)", "freedreno", kAdreno, "307", "FD307", 8},
+    {"a420", "qualcomm", kEs, "freedreno", "Adreno 420 (a4xx; GL ES 3.1)", "freedreno", kAdreno, "420", "FD420", 32},
+    {"a530", "qualcomm", kEs, "freedreno", "Adreno 530 (a5xx; GL ES 3.1)", "freedreno", kAdreno, "530", "FD530", 32},
+    {"a618", "qualcomm", kVk, "turnip", "Adreno 618 (a6xx), through Vulkan (turnip)", "freedreno", kAdreno, "618", "Adreno (TM) 618"},
+    {"a630", "qualcomm", kVk, "turnip", "Adreno 630 (a6xx), through Vulkan (turnip)", "freedreno", kAdreno, "630", "Adreno (TM) 630"},
+    {"a660", "qualcomm", kVk, "turnip", "Adreno 660 (a6xx gen 4), through Vulkan (turnip)", "freedreno", kAdreno, "660", "Adreno (TM) 660"},
+    {"t860", "arm", kEs, "panfrost", "Mali-T860 (Midgard; GL ES 3.1)", "panfrost", kMali, "0x860", "Mali-T860", 1},
+    {"g72", "arm", kEs, "panfrost", "Mali-G72 (Bifrost v6; GL ES 3.1)", "panfrost", kMali, "0x6221", "Mali-G72", 4},
+    {"g52", "arm", kEs, "panfrost", "Mali-G52 (Bifrost v7; GL ES 3.1)", "panfrost", kMali, "0x7212", "Mali-G52", 8},
+    {"g57", "arm", kEs, "panfrost", "Mali-G57 (Valhall v9; GL ES 3.1)", "panfrost", kMali, "0x9093", "Mali-G57", 16},
+    {"v3d42", "broadcom", kEs, "v3d", "VideoCore VI, V3D 4.2 (Raspberry Pi 4; GL ES 3.0)", "v3d", "", "", "V3D 4.2", 16},
 }};
 // The machine's own GPU through its installed Vulkan driver (NVIDIA's, AMD's, Intel's).
 constexpr CompileTarget kDevice{"device", "", kVk, "vulkan", "this machine's GPU, through its own Vulkan driver", "", "", "", ""};
 
-constexpr std::array<std::string_view, 6> kGroups{"all", "intel", "nvidia", "amd", "gl", "vulkan"};
+constexpr std::array<std::string_view, 13> kGroups{"all",      "intel",   "nvidia",  "amd",    "qualcomm",
+                                                   "arm",      "broadcom", "vivante", "desktop", "mobile",
+                                                   "gl",       "gles",     "vulkan"};
+// Why a maker's group has no target, where it has none.
+constexpr std::string_view kNoVivante =
+    "has no target: etnaviv's shim models one Vivante GPU, a GC400, and its driver offers OpenGL ES 2.0 only "
+    "(asked for 3.0: EGL_BAD_MATCH); texbench's programs are GLSL ES 3.00 at least";
 
 constexpr const char* kMarker = "TEXBENCH_COMPILE_TARGET";  // set in a target's process
 constexpr const char* kHowToBuild = "build it with scripts/drm-shim (scripts/setup does)";
+constexpr const char* kHowToBuildMobile = "build them with scripts/drm-shim --mobile (about nine minutes, once)";
+
+bool mobileVendor(std::string_view v) { return v == "qualcomm" || v == "arm" || v == "broadcom" || v == "vivante"; }
 
 bool inGroup(const CompileTarget& t, std::string_view group) {
   if (group == "all") return true;
   if (group == "gl") return t.api == CompileApi::gl;
+  if (group == "gles") return t.api == CompileApi::gles;
   if (group == "vulkan") return t.api == CompileApi::vulkan;
+  if (group == "mobile") return mobileVendor(t.vendor);
+  if (group == "desktop") return !mobileVendor(t.vendor);
   return t.vendor == group;
 }
+
+bool mobileShim(std::string_view kind) { return kind == "freedreno" || kind == "panfrost" || kind == "v3d"; }
 
 std::string knownTargets() {
   std::string s;
@@ -124,7 +158,8 @@ std::string installedDriverVersion() {
 DrmShim readShim(const fs::path& library) {
   DrmShim shim{library.string(), "", "", installedDriverVersion()};
   std::error_code ec;
-  const fs::path stamp = library.parent_path() / "shim.json";
+  fs::path stamp = library.parent_path() / "shim.json";
+  if (!fs::is_regular_file(stamp, ec)) stamp = library.parent_path() / "mobile.json";  // the mobile drivers'
   if (!fs::is_regular_file(stamp, ec)) return shim;
   try {
     const auto j = nlohmann::json::parse(readText(stamp));
@@ -187,6 +222,7 @@ std::vector<const CompileTarget*> parseTargets(std::string_view list) {
     const std::size_t comma = std::min(list.find(',', start), list.size());
     const std::string_view name = list.substr(start, comma - start);
     if (std::find(kGroups.begin(), kGroups.end(), name) != kGroups.end()) {
+      if (name == "vivante") throw UsageError("--targets vivante " + std::string(kNoVivante));
       for (const CompileTarget& t : kTargets)
         if (inGroup(t, name)) add(t);
     } else {
@@ -200,6 +236,16 @@ std::vector<const CompileTarget*> parseTargets(std::string_view list) {
 }
 
 DrmShim findDrmShim(std::string_view kind) {
+  if (mobileShim(kind)) {
+    // Built with the mobile drivers into mobile/ beside the desktop shims (scripts/drm-shim --mobile).
+    const fs::path base = fs::path(findDrmShim("intel").library).parent_path();
+    const fs::path lib = base / "mobile" / ("lib" + std::string(kind) + "_noop_drm_shim.so");
+    std::error_code ec;
+    if (fs::is_regular_file(lib, ec)) return readShim(lib);
+    const std::string why = reasonIn(base / "mobile-unavailable.txt");
+    throw EnvironmentError("no mobile drivers in " + (base / "mobile").string() +
+                           (why.empty() ? " (not built)" : " (the last build: " + why + ")") + "; " + kHowToBuildMobile);
+  }
   const std::string file = "lib" + std::string(kind) + "_noop_drm_shim.so";
   const std::string how = std::string(kind == "intel" ? "Intel" : "nouveau") + " drivers";
   std::error_code ec;
@@ -245,6 +291,23 @@ std::string mesaIcdFile(std::string_view driver) {
   return "";
 }
 
+bool isMobileTarget(const CompileTarget& target) { return mobileVendor(target.vendor); }
+
+namespace {
+
+// Where the system's DRI drivers are (Debian's multiarch folder), kept after the mobile ones so
+// that EGL still finds its software device.
+std::string systemDriDirs() {
+  std::string out;
+  for (const char* d : {"/usr/lib/x86_64-linux-gnu/dri", "/usr/lib/aarch64-linux-gnu/dri", "/usr/lib/dri"}) {
+    std::error_code ec;
+    if (fs::is_directory(d, ec)) out.append(":").append(d);
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<std::pair<std::string, std::string>> targetEnvironment(const CompileTarget& target) {
   std::vector<std::pair<std::string, std::string>> env;
 #ifdef __SANITIZE_ADDRESS__
@@ -271,10 +334,14 @@ std::vector<std::pair<std::string, std::string>> targetEnvironment(const Compile
   }
   if (!target.env_key.empty()) env.emplace_back(std::string(target.env_key), std::string(target.env_value));
   if (target.driver == "nouveau") env.emplace_back("MESA_LOADER_DRIVER_OVERRIDE", "nouveau");
+  const fs::path mobile = isMobileTarget(target) ? fs::path(findDrmShim(target.shim).library).parent_path() : fs::path();
+  // freedreno prints its statistics only when asked (ir3_gallium.c); panfrost and v3d always do.
+  if (target.driver == "freedreno") env.emplace_back("FD_MESA_DEBUG", "shaderdb");
+  if (target.api == CompileApi::gles) env.emplace_back("LIBGL_DRIVERS_PATH", (mobile / "dri").string() + systemDriDirs());
   env.emplace_back("MESA_SHADER_CACHE_DISABLE", "true");
   env.emplace_back("GALLIUM_THREAD", "0");
   env.emplace_back(kMarker, std::string(target.name));
-  if (target.api == CompileApi::gl) {
+  if (target.api != CompileApi::vulkan) {
     // Only Mesa's EGL: on a machine with another vendor's GPU (NVIDIA's EGL through glvnd) its
     // device would be listed too, and the shim's device must be the one chosen.
     constexpr const char* kMesaVendor = "/usr/share/glvnd/egl_vendor.d/50_mesa.json";
@@ -283,7 +350,8 @@ std::vector<std::pair<std::string, std::string>> targetEnvironment(const Compile
   } else if (target.name != kDevice.name) {
     // Only the target's driver (the loader then lists its device alone), and no device-select
     // layer: Mesa's crashed vulkaninfo on RADV's null device (platform notes).
-    const std::string icd = mesaIcdFile(target.driver == "radv" ? "radeon" : target.driver == "hasvk" ? "intel_hasvk" : "intel");
+    const std::string icd = target.driver == "turnip" ? (mobile / "vulkan" / "freedreno_icd.json").string()
+                            : mesaIcdFile(target.driver == "radv" ? "radeon" : target.driver == "hasvk" ? "intel_hasvk" : "intel");
     if (icd.empty())
       throw EnvironmentError("no Vulkan ICD for Mesa's " + std::string(target.driver) +
                              " (mesa-vulkan-drivers is not installed): scripts/setup installs it");

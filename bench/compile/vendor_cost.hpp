@@ -2,7 +2,9 @@
 // The one figure each vendor's compiler gives that ranks programs by cost, which the gate judges,
 // the step fit extrapolates and the estimate per pixel evaluates: Intel's static cycle estimate
 // (Mesa's brw model), AMD's inverse throughput (ACO's model: cycles a wave takes when many run),
-// and for NVIDIA, whose nouveau compiler estimates nothing, the instruction count. Each is a
+// Arm's bound-pipe cycles (Mesa's Bifrost and Valhall model, the Mali Offline Compiler's figure),
+// Broadcom's instructions plus stalls (V3D issues one a cycle), and for NVIDIA, Qualcomm and
+// Vivante, whose compilers here estimate nothing, the instruction count. Each is a
 // model of one compiler, never comparable across vendors; docs/compile.md says what each is not.
 #include <string>
 #include <string_view>

@@ -12,6 +12,7 @@ namespace {
 struct Named {
   std::string_view name;
   Stat stat;
+  double scale = 1;  // into compile.csv's unit (turnip's code size is in dwords)
 };
 
 // RADV 22.3 (radv_pipeline.c, and ACO's aco_statistic_info): spills of both register files add up.
@@ -35,6 +36,14 @@ constexpr std::array<Named, 6> kAnv{{
     {"Fill Count", Stat::fills},
 }};
 
+// turnip 22.3 (tu_pipeline.c): ir3's figures; "Instruction Count" counts the nops (issue slots).
+constexpr std::array<Named, 4> kTurnip{{
+    {"Instruction Count", Stat::instructions},
+    {"Code size", Stat::code_bytes, 4},
+    {"Registers used", Stat::registers},
+    {"Max Waves Per Core", Stat::occupancy},
+}};
+
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -54,6 +63,13 @@ std::optional<Stat> byWords(std::string_view name) {
   return std::nullopt;
 }
 
+double scaleOf(std::string_view name, const std::string& vendor) {
+  if (vendor == "qualcomm")
+    for (const Named& n : kTurnip)
+      if (n.name == name) return n.scale;
+  return 1;
+}
+
 std::optional<Stat> statOf(std::string_view name, const std::string& vendor) {
   if (vendor == "amd") {
     for (const Named& n : kRadv)
@@ -65,7 +81,20 @@ std::optional<Stat> statOf(std::string_view name, const std::string& vendor) {
       if (n.name == name) return n.stat;
     return std::nullopt;
   }
+  if (vendor == "qualcomm") {
+    for (const Named& n : kTurnip)
+      if (n.name == name) return n.stat;
+    return std::nullopt;
+  }
   return byWords(name);
+}
+
+// The stage an executable is the program of: turnip lists its binning pass's vertex program as a
+// second vertex executable, "Binning VS" (tu_pipeline.c), which is the stage binning here.
+std::optional<ShaderStage> stageOf(const Executable& e) {
+  if (e.stages.empty()) return std::nullopt;
+  if (e.name.rfind("Binning", 0) == 0 && e.stages.back() == ShaderStage::vertex) return ShaderStage::binning;
+  return e.stages.back();
 }
 
 }  // namespace
@@ -79,7 +108,7 @@ std::optional<ShaderStats> executableStats(const Executable& e, const std::strin
     // compiler_stats, left out of the columns. The fuzzer found a 1e19 that did.
     constexpr double kLargest = 1125899906842624.0;  // 2^50
     if (!k || !std::isfinite(s.value) || s.value < 0 || s.value > kLargest) continue;
-    const auto v = static_cast<std::int64_t>(std::llround(s.value));
+    const auto v = static_cast<double>(std::llround(s.value)) * scaleOf(s.name, vendor);
     // Figures a driver splits (AMD's spilled SGPRs and VGPRs) add up; the first of any other wins.
     if (st.has(*k) && *k != Stat::spills) continue;
     st.set(*k, st.has(*k) ? st.get(*k) + v : v);
@@ -92,16 +121,20 @@ std::vector<CompileRow> vulkanPassRows(const CompiledConfig& c, const std::strin
                                        int pass, const std::vector<Executable>& executables, const std::string& dialect) {
   const std::string& names = dialect.empty() ? vendor : dialect;
   std::vector<CompileRow> rows;
-  const std::vector<ShaderStage>& stages = c.pass_stages.at(static_cast<std::size_t>(pass));
+  std::vector<ShaderStage> stages = c.pass_stages.at(static_cast<std::size_t>(pass));
+  if (std::any_of(executables.begin(), executables.end(),
+                  [](const Executable& e) { return stageOf(e) == ShaderStage::binning; }))
+    stages.push_back(ShaderStage::binning);
   for (ShaderStage stage : stages) {
     const auto first = static_cast<std::ptrdiff_t>(rows.size());
     bool any = false;
     std::string merged_into;
     for (const Executable& e : executables) {
-      if (e.stages.empty()) continue;
-      if (e.stages.back() != stage) {
-        if (std::find(e.stages.begin(), e.stages.end(), stage) != e.stages.end())
-          merged_into = std::string(stageName(e.stages.back()));
+      const std::optional<ShaderStage> own = stageOf(e);
+      if (!own) continue;
+      if (*own != stage) {
+        if (*own != ShaderStage::binning && std::find(e.stages.begin(), e.stages.end(), stage) != e.stages.end())
+          merged_into = std::string(stageName(*own));
         continue;
       }
       CompileRow r = stageRow(c, target, vendor, pass, stage);

@@ -39,6 +39,7 @@ VulkanTarget openVulkanTarget(const CompileTarget& target) {
   // By the driver, not the maker: AMDVLK on an AMD GPU does not name its statistics as RADV does.
   t.dialect = info.driver_name == "radv" ? "amd"
               : info.driver_name.find("Intel open-source Mesa") != std::string::npos ? "intel"
+              : info.driver_name.find("turnip") != std::string::npos                 ? "qualcomm"
                                                                                     : "other";
   if (!own_gpu && t.mesa_version.empty())
     throw EnvironmentError(std::string(target.name) + " answered with " + info.name + " (" + info.driver_info +
