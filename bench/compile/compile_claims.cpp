@@ -62,7 +62,22 @@ std::string costQuestion(const std::string& vendor) {
            "loop as 10 iterations: compare at 10-step budgets; the unrolled figure is the straight-line one)";
   if (vendor == "amd")
     return "a uniform-bound loop costs more inverse throughput (ACO's estimate, cycles a wave) than the unrolled form";
+  if (vendor == "arm")
+    return "a uniform-bound loop costs more cycles than the unrolled form (Mesa's Mali estimate: the bound pipe's "
+           "cycles a thread, each loop's body counted once)";
+  if (vendor == "broadcom")
+    return "a uniform-bound loop costs more cycles than the unrolled form (V3D's instructions and stalls, each "
+           "loop's body counted once)";
   return "a uniform-bound loop costs more by the compiler's own estimate than the unrolled form";
+}
+
+// The words for a compiler that estimates nothing texbench reads.
+std::string noEstimate(const std::string& vendor) {
+  if (vendor == "qualcomm")
+    return "this compiler gives no cost estimate texbench reads (Adreno's ir3: none): its figure is the instruction count";
+  if (vendor == "vivante")
+    return "this compiler gives no cost estimate texbench reads (etnaviv: none): its figure is the instruction count";
+  return "this compiler gives no cost estimate texbench reads (nouveau: none): its figure is the instruction count";
 }
 
 }  // namespace
@@ -143,8 +158,7 @@ std::vector<CompileClaim> judgeCompileClaims(const std::vector<CompileRow>& rows
       add(costQuestion(vendor), verdictOf(cost_yes, cost_n),
           cost_fig.empty() ? "no uniform and unrolled pair compiled" : "uniform/unrolled: " + cost_fig);
     else
-      add(costQuestion(vendor), "cannot tell",
-          "this compiler gives no cost estimate texbench reads (nouveau: none): its figure is the instruction count");
+      add(costQuestion(vendor), "cannot tell", noEstimate(vendor));
     int const_yes = 0, const_n = 0;
     std::string const_fig;
     for (const auto& [tech, cf] : consts) {

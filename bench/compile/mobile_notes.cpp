@@ -61,6 +61,7 @@ std::optional<Stat> statOf(std::string_view name, TilerDriver d) {
       break;
     case TilerDriver::panfrost:
       if (name == "cycles") return Stat::cycles;
+      if (name == "bundles") return Stat::cycles;  // Midgard: VLIW bundles, one issued a cycle
       if (name == "registers") return Stat::registers;  // Midgard's work registers
       if (name == "threads") return Stat::occupancy;
       if (name == "quadwords") return Stat::code_bytes;  // x 16 below

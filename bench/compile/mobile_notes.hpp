@@ -31,6 +31,7 @@ enum class TilerDriver { freedreno, panfrost, v3d, etnaviv };
 // figures: instructions, loops, spills:fills, and
 //   cycles     Arm: the bound pipe's cycles, Mesa's estimate (the Mali Offline Compiler's
 //              figure): the most of arithmetic, texture, varying and load/store cycles a thread;
+//              Midgard, which estimates none: its VLIW bundles (one issued a cycle);
 //              Broadcom: inst-and-stalls (one QPU instruction a cycle, plus the instructions that
 //              wait on the SFU or TMU), the compiler's nearest to a cycle count;
 //   registers  Adreno: full registers (vec4); V3D: max-temps; Midgard: registers; Vivante: temps;

@@ -14,6 +14,16 @@ std::string vendorOfPciId(std::uint32_t id) {
       return "amd";
     case 0x8086:
       return "intel";
+    // The phones' and boards' makers: as their Vulkan drivers report them (PCI-SIG ids; Vivante
+    // has Khronos's VK_VENDOR_ID_VIV).
+    case 0x5143:
+      return "qualcomm";
+    case 0x13b5:
+      return "arm";
+    case 0x14e4:
+      return "broadcom";
+    case 0x10001:
+      return "vivante";
     default: {
       char buf[16];
       std::snprintf(buf, sizeof buf, "0x%04x", id);
