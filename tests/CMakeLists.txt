@@ -30,6 +30,7 @@ add_executable(texbench_unit_tests
   unit/test_change_points.cpp
   unit/test_child_process.cpp
   unit/test_compile.cpp
+  unit/test_mobile_notes.cpp
   unit/test_spirv.cpp
   unit/test_distributions.cpp
   unit/test_embedded_files.cpp
@@ -96,6 +97,7 @@ add_executable(texbench_cli_tests
   cli/test_cli_errors.cpp
   cli/test_compare.cpp
   cli/test_compile.cpp
+  cli/test_mobile.cpp
   cli/test_frontier.cpp
   cli/test_disk_full.cpp
   cli/test_hardening.cpp

@@ -17,6 +17,7 @@ struct ShadersOptions {
   std::string out;
   std::string technique;
   std::vector<std::string> folders;  // --techniques
+  std::string dialect = "desktop";   // --dialect: desktop, es300, es310
 };
 
 std::string extension(GLenum stage) {
@@ -36,7 +37,7 @@ std::string extension(GLenum stage) {
   }
 }
 
-int dump(const TechniqueInfo& t, const std::string& dir) {
+int dump(const TechniqueInfo& t, const std::string& dir, GlslDialect dialect) {
   int files = 0;
   for (const TechniqueRequest& r : everyVariant(t)) {
     TechniqueConfig c = resolveTechnique(t, r);
@@ -44,7 +45,7 @@ int dump(const TechniqueInfo& t, const std::string& dir) {
     for (const bool counting : {false, true}) {
       if (counting && !t.steps.linear) continue;
       c.count_steps = counting;
-      const auto passes = assembleTechnique(t, c);
+      const auto passes = assembleTechnique(t, c, dialect);
       for (std::size_t p = 0; p < passes.size(); ++p) {
         for (const ShaderSource& s : passes[p]) {
           const std::string name = dir + "/" + std::string(t.name) + "." + std::string(formName(c.form)) +
@@ -63,15 +64,16 @@ int dump(const TechniqueInfo& t, const std::string& dir) {
 
 int runShaders(const ShadersOptions& o) {
   if (o.out.empty()) throw UsageError("--out DIR is required");
+  const GlslDialect dialect = parseDialect(o.dialect);
   const TechniqueCatalog catalog = loadCatalog(o.folders);
   std::error_code ec;
   std::filesystem::create_directories(o.out, ec);
   if (ec) throw UsageError("cannot create '" + o.out + "': " + ec.message());
   int files = 0;
   if (!o.technique.empty()) {
-    files = dump(catalog.find(o.technique), o.out);
+    files = dump(catalog.find(o.technique), o.out, dialect);
   } else {
-    for (const TechniqueInfo& t : catalog.all()) files += dump(t, o.out);
+    for (const TechniqueInfo& t : catalog.all()) files += dump(t, o.out, dialect);
   }
   std::cout << "wrote " << files << " shader files to " << o.out << "/\n";
   return 0;
@@ -86,6 +88,9 @@ std::function<int()> addShadersCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "Directory to write into");
   cmd->add_option("--technique", o->technique, "Only this technique");
   addTechniquesOption(*cmd, o->folders);
+  cmd->add_option("--dialect", o->dialect,
+                  "desktop (default: as a desktop GL context gets them), es310 or es300 (as a GL ES 3.1+ or 3.0 "
+                  "context gets them: GLSL ES 3.10 or 3.00, 3.20 for a tessellated pass)");
   return [cmd, o]() -> int { return cmd->parsed() ? runShaders(*o) : -1; };
 }
 

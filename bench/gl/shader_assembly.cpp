@@ -196,6 +196,13 @@ std::string_view dialectName(GlslDialect dialect) {
   return "unknown";
 }
 
+GlslDialect parseDialect(std::string_view text) {
+  if (text == "desktop") return GlslDialect::desktop;
+  if (text == "es300") return GlslDialect::es300;
+  if (text == "es310") return GlslDialect::es310;
+  throw UsageError("unknown --dialect " + quoteValue(text) + "; use desktop, es310 or es300");
+}
+
 GlslDialect glslDialectOf(const GlCapabilities& caps) {
   if (!caps.gles) return GlslDialect::desktop;
   return caps.context_version >= GlVersion{3, 1} ? GlslDialect::es310 : GlslDialect::es300;

@@ -57,6 +57,8 @@ inline ShaderSource assembleShader(std::string_view path, const std::vector<Shad
 // pass with tessellation stages, which GL ES has from 3.2.
 enum class GlslDialect { desktop, es300, es310 };
 std::string_view dialectName(GlslDialect dialect);  // "desktop", "300 es", "310 es"
+// A --dialect value: desktop, es300, es310; throws UsageError naming the choices.
+GlslDialect parseDialect(std::string_view text);
 // The dialect a context takes: desktop GLSL, or GLSL ES 3.10 (3.00 on a GL ES 3.0 context).
 GlslDialect glslDialectOf(const GlCapabilities& caps);
 

@@ -36,4 +36,29 @@ TEST_P(GoldenTest, EveryTechniqueMatchesItsGoldenImage) {
 
 TEXBENCH_GL_TEST_SUITE(GoldenTest);
 
+// The GL ES path's oracle: on llvmpipe's GL ES 3.2 every technique's programs, written as GLSL
+// ES 3.10 (3.20 tessellated), its textures uploaded as GL ES takes them, render the desktop
+// golden image: as good as the same, at most 2 of 255 on a channel (measured over the quick
+// suite at 512x512 against desktop GL: at most 1, on a few pixels of six techniques' frames).
+TEST(GlesGolden, EveryTechniqueRendersItsDesktopGoldenImage) {
+  ContextRequest request;
+  request.backend = Backend::egl;
+  request.api = GlApi::gles;
+  request.debug = true;
+  const std::unique_ptr<Context> context = createContext(request);
+  const GlCapabilities caps = queryCapabilities(*context);
+  ASSERT_TRUE(caps.gles);
+  EXPECT_NE(caps.version.find("OpenGL ES"), std::string::npos) << caps.version;
+  if (caps.renderer.find("llvmpipe") == std::string::npos) GTEST_SKIP() << "goldens are llvmpipe's images";
+  const MeshData plane = generateShape(Shape::plane, 16);
+  const HeightTexture bricks = generateProcedural(Procedural::bricks, 128);
+  for (const TechniqueInfo& t : techniques()) {
+    const Image actual = renderOnce(*context, caps, t, resolveTechnique(t, {}), plane, bricks, 45, {128, 128, 0}).image;
+    const Image expected = readImage(std::string(TEXBENCH_GOLDEN_DIR) + "/" + std::string(t.name) + ".png");
+    const ImageDiff d = compareImages(actual, expected);
+    EXPECT_TRUE(d.comparable && d.max <= 2 && d.mean <= 0.01) << t.name << ": max " << d.max << ", mean " << d.mean;
+  }
+  context->check("GL ES goldens");
+}
+
 }  // namespace texbench::testing
