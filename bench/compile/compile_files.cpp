@@ -232,6 +232,10 @@ std::vector<CompileRow> readCompileCsv(const std::string& path) {
       if (schema_one && schemaOneColumn(col)) continue;
       bool has = false;
       const double v = readFigure(t, i, col, has);
+      // Counts are whole; only a cycle estimate comes in fractions (Arm's, from Mesa's model).
+      if (has && k != Stat::cycles && v != std::floor(v))
+        throw UsageError(path + ":" + std::to_string(t.lines[i]) + ": " + col + " " + quoteValue(figureText(v)) +
+                         " is not a whole number >= 0");
       if (has) r.stats.set(k, v);
     }
     r.has_stats = r.stats.has(Stat::instructions);

@@ -203,25 +203,34 @@ TEST_F(Compile, InfoAllListsEveryTargetAsACompileOnlyStack) {
       const std::string target = s["target"];
       EXPECT_EQ(s["flags"], "--target " + target);
       // This machine has no GPU of its own: `device` is listed with the reason, every other answers.
-      if (target != "device") {
+      // The mobile targets answer where scripts/drm-shim --mobile built their drivers, and say so
+      // where it did not.
+      static const std::set<std::string> kMobileNames{"a307", "a420", "a530", "a618", "a630", "a660",
+                                                      "t860", "g72",  "g52",  "g57",  "v3d42"};
+      const bool mobile = kMobileNames.count(target) > 0;
+      if (target != "device" && (!mobile || s.value("available", false))) {
         EXPECT_TRUE(s.value("available", false)) << s.dump();
         vendors.insert(s.value("gpu_vendor", ""));
+      } else if (mobile) {
+        EXPECT_NE(s.value("reason", "").find("--mobile"), std::string::npos) << s.dump();
       }
       targets.push_back(target);
     }
   EXPECT_EQ(targets, (std::vector<std::string>{"ivb", "hsw", "bdw", "skl", "icl", "tgl", "dg2", "g80", "gt215", "gf100",
                                                "gk104", "gk110", "gm107", "gm204", "gp104", "gv100", "tu102", "tahiti",
                                                "bonaire", "polaris10", "vega10", "navi10", "navi21", "gfx1100", "anv-hsw",
-                                               "anv-skl", "anv-tgl", "anv-dg2", "device"}));
-  EXPECT_EQ(vendors, (std::set<std::string>{"intel", "nvidia", "amd"}));
+                                               "anv-skl", "anv-tgl", "anv-dg2", "a307", "a420", "a530", "a618",
+                                               "a630", "a660", "t860", "g72", "g52", "g57", "v3d42", "device"}));
+  for (const char* v : {"intel", "nvidia", "amd"}) EXPECT_TRUE(vendors.count(v)) << v;
+  EXPECT_TRUE(vendors.size() == 3 || vendors.size() == 6) << vendors.size();  // with the mobile makers, or none of them
 }
 
 // Every maker's compiler on relief's three forms: NVIDIA's (nouveau, Tesla to Turing), AMD's (RADV,
 // GCN 1 to RDNA 3), Intel's through GL and through Vulkan; the same bytes twice; the uniform-bound
 // loop the smaller program on every target, and the claims saying so per vendor.
 TEST_F(Compile, EveryVendorsCompilerOnReliefTheSameBytesTwice) {
-  ASSERT_EQ(compileRelief(path("a"), "all").exit_code, 0);
-  ASSERT_EQ(compileRelief(path("b"), "all").exit_code, 0);
+  ASSERT_EQ(compileRelief(path("a"), "desktop").exit_code, 0);  // the mobile makers': test_mobile.cpp
+  ASSERT_EQ(compileRelief(path("b"), "desktop").exit_code, 0);
   const std::string a = slurp(path("a") + "/compile.csv");
   EXPECT_EQ(a, slurp(path("b") + "/compile.csv"));
   std::map<std::string, std::map<std::string, int>> smallest;  // target -> form -> fragment instructions

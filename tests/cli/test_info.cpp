@@ -118,11 +118,20 @@ TEST(InfoAll, AStackThatCannotMakeAContextIsListedWithItsReason) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_GE(j["stacks"].size(), 3u);
+  bool es = false;
   for (const auto& s : j["stacks"]) {
     if (s.value("compile_only", false)) continue;  // test_compile.cpp
+    // Mesa's override caps desktop GL only: the GL ES stack still answers, as GL ES 3.2.
+    if (s.value("flags", "").find("--api gles") != std::string::npos) {
+      EXPECT_EQ(s["available"], true) << s.dump();
+      EXPECT_EQ(s["label"], "llvmpipe (egl, gles)") << s.dump();
+      es = true;
+      continue;
+    }
     EXPECT_EQ(s["available"], false) << s.dump();
     EXPECT_NE(s["reason"].get<std::string>().find("3.3 core"), std::string::npos) << s.dump();
   }
+  EXPECT_TRUE(es) << "no GL ES stack listed";
   // One `info --all` (JSON) only: the text form prints the same probe's reason on its
   // "unavailable" line, and a second run cost 30 s under the sanitizers.
 }

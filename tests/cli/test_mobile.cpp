@@ -48,17 +48,23 @@ TEST_F(GlesRun, MeasuresFramesOnLlvmpipesGlEs) {
   EXPECT_NE(meta["stack"]["flags"].get<std::string>().find("--api gles"), std::string::npos);
   EXPECT_EQ(meta["timing_source"], "cpu-wall");  // GL ES has no GL_TIME_ELAPSED
   const std::vector<MobileRow> rows = mobileCsvRows(path("es/results.csv"));
-X
+  ASSERT_EQ(rows.size(), 8u);  // the quick suite's phong, relief's three forms and pom's four
   for (const MobileRow& row : rows) {
     EXPECT_EQ(row.at("status"), "ok") << row.at("name") << ": " << row.at("error");
     EXPECT_GT(std::stod(row.at("median_ms")), 0) << row.at("name");
     EXPECT_EQ(row.at("work_source"), "none") << row.at("name");  // GL ES counts no samples
   }
-  // The loop forms render one image on GL ES too.
-  std::set<std::string> relief_hashes;
+  // The same frames as desktop GL's: phong's and relief's three forms bit for bit (measured over
+  // the quick suite: 21 of 27 configs identical, the others within 1 of 255 on a few pixels).
+  const CommandResult d = runTexbench({"run", "--suite", "quick", "--filter", "^(phong|relief):", "--min-time", "0.1",
+                                       "--max-time", "0.3", "--quiet", "--out", path("gl")},
+                                      {}, 180);
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  std::map<std::string, std::string> desktop;
+  for (const MobileRow& row : mobileCsvRows(path("gl/results.csv"))) desktop[row.at("name")] = row.at("image_hash");
+  ASSERT_EQ(desktop.size(), 4u);
   for (const MobileRow& row : rows)
-    if (row.at("technique") == "relief") relief_hashes.insert(row.at("image_hash"));
-  EXPECT_EQ(relief_hashes.size(), 1u);
+    if (desktop.count(row.at("name"))) EXPECT_EQ(row.at("image_hash"), desktop[row.at("name")]) << row.at("name");
 }
 
 TEST_F(GlesRun, OsmesaHasNoGlEsAndAnUnknownApiIsRefused) {

@@ -311,16 +311,18 @@ TEST(CompileClaims, UniformAgainstUnrolledConstAndSpills) {
 }
 
 TEST(CompileTargets, NamesListsAndRefusals) {
-  EXPECT_EQ(parseTargets("all").size(), 28u);
-  EXPECT_EQ(parseTargets("").size(), 28u);
+  EXPECT_EQ(parseTargets("all").size(), 39u);  // 28 desktop, 11 mobile
+  EXPECT_EQ(parseTargets("").size(), 39u);
+  EXPECT_EQ(parseTargets("desktop").size(), 28u);
   EXPECT_EQ(parseTargets("intel").size(), 11u);  // 7 through GL, 4 through Vulkan
   EXPECT_EQ(parseTargets("nvidia").size(), 10u);
   EXPECT_EQ(parseTargets("amd").size(), 7u);
-  EXPECT_EQ(parseTargets("vulkan").size(), 11u);
+  EXPECT_EQ(parseTargets("vulkan").size(), 14u);  // and turnip's three
   EXPECT_EQ(parseTargets("nvidia,amd").size(), 17u);
   EXPECT_EQ(parseTargets("intel,tgl").size(), 11u);  // a group may overlap a name
   EXPECT_EQ(parseTargets("device").front()->api, CompileApi::vulkan);
-  EXPECT_EQ(parseTargets("all").back()->name, "anv-dg2");  // device is never in a group
+  EXPECT_EQ(parseTargets("all").back()->name, "v3d42");  // device is never in a group
+  EXPECT_EQ(parseTargets("desktop").back()->name, "anv-dg2");
   EXPECT_EQ(findTarget("tu102").env_value, "162");
   EXPECT_EQ(findTarget("navi21").driver, "radv");
   const auto two = parseTargets("tgl,ivb");
@@ -332,7 +334,8 @@ TEST(CompileTargets, NamesListsAndRefusals) {
     ADD_FAILURE() << "accepted xe9";
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("ivb hsw bdw skl icl tgl dg2 g80"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("a group: all intel nvidia amd gl vulkan"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("a group: all intel nvidia amd qualcomm arm broadcom vivante desktop mobile gl gles vulkan"),
+              std::string::npos) << e.what();
   }
   EXPECT_THROW(parseTargets("tgl,tgl"), UsageError);
   EXPECT_THROW(parseTargets("tgl,"), UsageError);
