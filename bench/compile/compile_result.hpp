@@ -26,9 +26,9 @@ struct CompileRow {
   int linear_steps = 0;
   int binary_steps = 0;
   std::string target;
-  std::string vendor;          // "intel", "nvidia", "amd": whose compiler (targets.hpp)
+  std::string vendor;          // intel nvidia amd qualcomm arm broadcom: whose compiler (targets.hpp)
   int pass = 0;                // 0-based; multi-pass techniques compile one program a pass
-  std::string stage;           // "vertex", "tess_control", "tess_evaluation", "fragment"; "" for a failed config
+  std::string stage;           // "vertex", "tess_control", "tess_evaluation", "fragment", "binning"; "" for a failed config
   std::string simd;            // "8", "16", "32", "vec4"; "" where no program exists
   bool has_stats = false;      // ok rows: the figures below are the compiler's
   ShaderStats stats;           // stage and simd repeated as typed values

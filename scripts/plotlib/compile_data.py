@@ -13,8 +13,10 @@ COLUMNS = ["name", "technique", "form", "linear_steps", "binary_steps", "target"
 NUMBERS = ["linear_steps", "binary_steps", "pass", "instructions", "loops", "cycles", "spills", "fills", "sends",
            "registers", "code_bytes", "occupancy", "latency", "throughput"]
 # Each vendor's cost figure (bench/compile/vendor_cost.cpp): what the gate judges and the fit extrapolates.
-COST = {"intel": "cycles", "amd": "throughput", "nvidia": "instructions"}
-VENDORS = ["intel", "nvidia", "amd"]
+COST = {"intel": "cycles", "amd": "throughput", "nvidia": "instructions", "qualcomm": "instructions",
+        "arm": "cycles", "broadcom": "cycles", "vivante": "instructions"}
+VENDORS = ["intel", "nvidia", "amd", "qualcomm", "arm", "broadcom", "vivante"]
+MOBILE = {"qualcomm", "arm", "broadcom", "vivante"}  # the phones' and boards' makers (GL ES, turnip)
 
 
 def is_compile_dir(directory):

@@ -4,7 +4,7 @@ config) and of two compile runs (the compile gate). The verdicts and claims are 
 import json
 import subprocess
 
-from . import page
+from . import compile_data, page
 from .texbench import texbench_binary
 from .run_data import InputError
 
@@ -43,7 +43,16 @@ def gpu_table(data):
         cells[key].setdefault(r["target"], r)
     if not rows:
         return '<p class="note">No fragment program compiled.</p>'
-    head = ('<tr><th rowspan="2">technique</th><th rowspan="2">form</th><th rowspan="2">steps</th>' +
+    # Desktop makers, then the phones' and boards' beside them, each maker's targets together.
+    kinds = []
+    for v in order:
+        kind = "mobile" if v in compile_data.MOBILE else "desktop"
+        if kinds and kinds[-1][0] == kind:
+            kinds[-1][1] += len(by_vendor[v])
+        else:
+            kinds.append([kind, len(by_vendor[v])])
+    head = ('<tr><th rowspan="3">technique</th><th rowspan="3">form</th><th rowspan="3">steps</th>' +
+            "".join(f'<th colspan="{n}">{page.esc(k)}</th>' for k, n in kinds) + "</tr><tr>" +
             "".join(f'<th colspan="{len(by_vendor[v])}">{page.esc(v)}</th>' for v in order) + "</tr><tr>" +
             "".join(f"<th>{page.esc(t)}</th>" for t in columns) + "</tr>")
 
@@ -55,16 +64,18 @@ def gpu_table(data):
         return f'<td title="{page.esc(r["name"])}">{inst}{regs}</td>'
     body = "".join("<tr>" + "".join(f"<td>{page.esc(x)}</td>" for x in key) +
                    "".join(cell(cells[key].get(t)) for t in columns) + "</tr>" for key in rows)
-    return ("<p>Each cell: the fragment program's instructions / registers (NVIDIA's GPRs, AMD's VGPRs; "
-            "Intel's compiler reports no register count) as each target's compiler made it: Intel's SIMD8, "
-            "AMD's wave, NVIDIA's one program. Numbers compare down a column and within a vendor, "
-            "never across vendors.</p>"
+    return ("<p>Each cell: the fragment program's instructions / registers (NVIDIA's GPRs, AMD's VGPRs, "
+            "Adreno's full registers, V3D's temps; Intel's, Bifrost's and Valhall's compilers report no register "
+            "count) as each target's compiler made it: Intel's SIMD8, AMD's wave, NVIDIA's one program, "
+            "a tiler's one program (its binning program is a row of its own in compile.csv). Numbers compare "
+            "down a column and within a vendor, never across vendors.</p>"
             f'<table id="gpus" class="gpu-table"><thead>{head}</thead><tbody>{body}</tbody></table>')
 
 
 def page_vendors(by_vendor):
-    """Intel, NVIDIA, AMD, then any other (a GPU's own driver) in the order met."""
-    known = ["intel", "nvidia", "amd"]
+    """Intel, NVIDIA, AMD, then the mobile makers (Qualcomm, Arm, Broadcom, Vivante), then any
+    other (a GPU's own driver) in the order met."""
+    known = compile_data.VENDORS
     return [v for v in known if v in by_vendor] + [v for v in by_vendor if v not in known]
 
 
@@ -121,7 +132,7 @@ def step_table(data):
                "simd16_dropped_from", "simd32_dropped_from"]
     return ("<p>Least squares over the unrolled form's budgets: base + per linear step x L + per binary step x B, "
             "of the instructions and of each vendor's cost figure (cost_unit: Intel's cycles, AMD's throughput, "
-            "NVIDIA's instructions). The residual (root mean square) says how straight the line is; "
+            "Arm's and Broadcom's cycles, NVIDIA's and Qualcomm's instructions). The residual (root mean square) says how straight the line is; "
             "spills_from and *_dropped_from are the least budgets (linear,binary) where that began.</p>" +
             page.table(columns, rows))
 

@@ -14,7 +14,8 @@
 namespace texbench {
 
 // The common figures of one executable, from the driver's own statistics. `vendor` picks the
-// names ("amd": RADV/ACO's, "intel": ANV's); any other driver's are matched by what they say
+// names ("amd": RADV/ACO's, "intel": ANV's, "qualcomm": turnip's, whose "Binning VS" executable
+// is the stage binning); any other driver's are matched by what they say
 // (an "instruction" count, "register"s, "spill"s, a "binary"/"code size"). Nothing when no
 // statistic gives an instruction count.
 std::optional<ShaderStats> executableStats(const Executable& e, const std::string& vendor);
