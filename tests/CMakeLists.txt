@@ -3,7 +3,7 @@ include(GoogleTest)
 # Fuzz targets (tests/fuzz/): every parser of outside input. In a libFuzzer build (clang,
 # TEXBENCH_FUZZ: scripts/fuzz) they are fuzzers and nothing else is built; in every other build
 # they are replayed over their committed corpus and crashers as ordinary tests (label fuzz).
-set(TEXBENCH_FUZZ_TARGETS obj suite run_dir image compile_run values manifest history nouveau_notes vulkan_stats
+set(TEXBENCH_FUZZ_TARGETS obj suite run_dir image compile_run values manifest history nouveau_notes tiler_notes vulkan_stats
     frontier compile_json)
 if(TEXBENCH_FUZZ)
   foreach(target IN LISTS TEXBENCH_FUZZ_TARGETS)
