@@ -64,7 +64,7 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
     parser.parse(words);
   } catch (const CLI::ParseError& e) {
     throw UsageError(flag + " " + quoteValue(args, 120) + ": " + oneLine(e.what()) +
-                     "; a side may set only --backend, --device, --driver, --size, --min-time, --max-time, --target-ci, "
+                     "; a side may set only --backend, --device, --driver, --api, --size, --min-time, --max-time, --target-ci, "
                      "--gpu-queries, --count-steps, --shaders");
   }
   return side;

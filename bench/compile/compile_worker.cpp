@@ -44,15 +44,17 @@ std::vector<CompileRow> compileOne(Context& context, const GlCapabilities& caps,
   glFinish();
   log.takeCompilerNotes();
   std::vector<PassNotes> notes(described.pass_stages.size());
-  const BuiltTechnique built = buildTechnique(t, c, glslDialectOf(caps), [&](std::size_t pass) { notes.at(pass).built = log.takeCompilerNotes(); });
+  const BuiltTechnique built =
+      buildTechnique(t, c, glslDialectOf(caps), [&](std::size_t pass) { notes.at(pass).built = log.takeCompilerNotes(); });
   setUniforms(built, t, c, makeView(spec.view, s.width, s.height), scene);
   log.takeCompilerNotes();  // nothing is compiled here; anything that is belongs to no pass
   const PassHook drawn = [&](std::size_t pass) { notes.at(pass).drawn = log.takeCompilerNotes(); };
   drawFrame(built, scene, kClearColor, &drawn);
   glFinish();
   context.check("compiling " + spec.name);
-  const CompileTarget* t_of = knownTarget(target);
-  return compileRows(described, target, notes, vendor, t_of ? t_of->wave : 0);
+  // A tiler's compiler names no width: its target's (targets.hpp) is written.
+  const CompileTarget* known = knownTarget(target);
+  return compileRows(described, target, notes, vendor, known ? known->wave : 0);
 }
 
 }  // namespace

@@ -110,7 +110,7 @@ std::optional<CompilerNote> statsLine(Scanner s) {
   if (at != std::string_view::npos) {
     Scanner c{s.rest.substr(at + 10)};
     std::int64_t before = 0, after = 0;
-    if (c.number(before) && c.literal(" to ") && c.number(after) && c.literal(" bytes")) st.set(Stat::code_bytes, after);
+    if (c.number(before) && c.literal(" to ") && c.number(after) && c.literal(" bytes")) st.set(Stat::code_bytes, static_cast<double>(after));
   }
   return note;
 }
@@ -221,17 +221,17 @@ std::optional<NouveauNote> parseNouveauNote(std::string_view message) {
       st.stage = *stage;
       has_type = true;
     } else if (key == "gpr") {
-      st.set(Stat::registers, n);
+      st.set(Stat::registers, static_cast<double>(n));
       has_gpr = true;
     } else if (key == "inst") {
-      st.set(Stat::instructions, n);
+      st.set(Stat::instructions, static_cast<double>(n));
       has_inst = true;
     } else if (key == "local") {
-      st.set(Stat::spills, n);
+      st.set(Stat::spills, static_cast<double>(n));
     } else if (key == "bytes") {
-      st.set(Stat::code_bytes, n);
+      st.set(Stat::code_bytes, static_cast<double>(n));
     } else if (key == "loops") {
-      st.set(Stat::loops, n);
+      st.set(Stat::loops, static_cast<double>(n));
     }
   }
   if (!has_type || !has_gpr || !has_inst) return std::nullopt;

@@ -317,7 +317,9 @@ std::vector<std::pair<std::string, std::string>> targetEnvironment(const Compile
   // Refused at once; RADV's null device has no shim and runs.
   if (!target.shim.empty())
     throw EnvironmentError("the " + std::string(target.shim) + " drm-shim does not work under AddressSanitizer (" +
-                           (target.shim == "nouveau" ? "its driver never returns" : "every platform answers as Skylake") +
+                           (target.shim == "nouveau" ? "its driver never returns"
+                            : target.shim == "intel" ? "every platform answers as Skylake"
+                                                     : "the desktop shims fail there; the mobile ones are not run under it") +
                            "); use a build without sanitizers (scripts/build release)");
 #endif
   if (!target.shim.empty()) {

@@ -77,6 +77,21 @@ TEST_F(GlesRun, OsmesaHasNoGlEsAndAnUnknownApiIsRefused) {
   EXPECT_FALSE(fs::exists(path("x/results.csv")));
 }
 
+TEST_F(GlesRun, ShadersWritesEachDialectAndRefusesAnother) {
+  CommandResult r = runTexbench({"shaders", "--dialect", "es300", "--technique", "relief", "--out", path("es")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string frag = slurp(path("es/relief.uniform.pass0.frag"));
+  EXPECT_EQ(frag.rfind("#version 300 es\nprecision highp float;\n", 0), 0u) << frag.substr(0, 80);
+  EXPECT_NE(frag.find("#define TEXBENCH_GLES 1"), std::string::npos);
+  r = runTexbench({"shaders", "--dialect", "es310", "--technique", "tess-displacement", "--out", path("tess")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& e : fs::directory_iterator(path("tess")))  // a tessellated pass is GLSL ES 3.20, every stage
+    EXPECT_EQ(slurp(e.path().string()).rfind("#version 320 es\n", 0), 0u) << e.path();
+  r = runTexbench({"shaders", "--dialect", "es200", "--out", path("bad")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown --dialect 'es200'; use desktop, es310 or es300"), std::string::npos) << r.err;
+}
+
 TEST_F(GlesRun, InfoSaysTheContextIsGlEs) {
   const CommandResult r = runTexbench({"info", "--api", "gles", "--json"}, {}, 120);
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -37,8 +37,8 @@ TEST(CompilerNotes, ParsesAStatisticsLine) {
   const ShaderStats& st = n->stats;
   EXPECT_EQ(st.stage, ShaderStage::fragment);
   EXPECT_EQ(st.simd, 8);
-  EXPECT_EQ(std::vector<std::int64_t>({st.instructions, st.loops, st.cycles, st.spills, st.fills, st.sends}),
-            (std::vector<std::int64_t>{197, 2, 19230, 0, 0, 5}));
+  EXPECT_EQ(std::vector<double>({st.instructions, st.loops, st.cycles, st.spills, st.fills, st.sends}),
+            (std::vector<double>{197, 2, 19230, 0, 0, 5}));
   EXPECT_EQ(st.code_bytes, 2512);  // "compacted 3152 to 2512 bytes"
   EXPECT_TRUE(st.has(Stat::cycles));
   EXPECT_FALSE(st.has(Stat::registers));  // Intel's line names no register count
@@ -187,7 +187,10 @@ CompileRow program(const std::string& name, const std::string& form, int l, int 
   r.stage = "fragment";
   r.simd = simd;
   r.has_stats = true;
-  r.stats = {ShaderStage::fragment, std::stoi(simd), inst, loops, cycles, spills, spills, 1};
+  r.stats = {ShaderStage::fragment,          std::stoi(simd),
+             static_cast<double>(inst),        static_cast<double>(loops),
+             static_cast<double>(cycles),      static_cast<double>(spills),
+             static_cast<double>(spills),      1};
   for (Stat k : {Stat::instructions, Stat::loops, Stat::cycles, Stat::spills, Stat::fills, Stat::sends}) r.stats.set(k, r.stats.get(k));
   r.vendor = "intel";
   return r;
@@ -401,8 +404,8 @@ TEST(VulkanRows, AnvStatisticsAndAnotherDriversByTheirWords) {
                   {"Scratch Memory Size", 0, "0"}}};
   const auto st = executableStats(anv, "intel");
   ASSERT_TRUE(st);
-  EXPECT_EQ(std::vector<std::int64_t>({st->instructions, st->loops, st->cycles, st->sends}),
-            (std::vector<std::int64_t>{195, 2, 19217, 5}));
+  EXPECT_EQ(std::vector<double>({st->instructions, st->loops, st->cycles, st->sends}),
+            (std::vector<double>{195, 2, 19217, 5}));
   // A driver texbench does not know (the machine's own GPU): matched by the words of its names.
   Executable other{"Fragment", "", {ShaderStage::fragment}, 32,
                    {{"Register Count", 40, "40"}, {"Binary Size", 4096, "4096"}, {"Instruction count", 300, "300"}}};
