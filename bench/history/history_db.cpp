@@ -428,9 +428,16 @@ HistoryDb::HistoryDb(const std::string& path, Open mode) : path_(path) {
   sqlite3_extended_result_codes(raw, 1);
   sqlite3_busy_timeout(raw, kBusyTimeoutMs);
 
-  const long long app = pragma(raw, path, "PRAGMA application_id");
-  long long version = pragma(raw, path, "PRAGMA user_version");
-  const long long tables = pragma(raw, path, "SELECT count(*) FROM sqlite_master");
+  // The header's three figures from one snapshot: read apart, a second `history add` creating the
+  // same new file could see its user_version still 0 and then its tables, and call it damaged
+  // (seen under the sanitizers' load: two adds at once, one refused with exit 2).
+  long long app = 0, version = 0, tables = 0;
+  {
+    Transaction header(raw, path, Transaction::Kind::read);
+    app = pragma(raw, path, "PRAGMA application_id");
+    version = pragma(raw, path, "PRAGMA user_version");
+    tables = pragma(raw, path, "SELECT count(*) FROM sqlite_master");
+  }
   if (app != kApplicationId && !(app == 0 && version == 0 && tables == 0))
     throw UsageError(path + " is an SQLite database but not a texbench history (application_id " + std::to_string(app) +
                      "); give another --db");

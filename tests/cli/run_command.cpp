@@ -220,4 +220,43 @@ std::string shimLibrary(std::string& why) {
   return library;
 }
 
+std::set<std::string> reliefChangeHurtOn(const std::string& work, const std::vector<std::string>& compile_args) {
+  namespace fs = std::filesystem;
+  const std::string shaders = work + "/shaders";
+  fs::copy(std::string(TEXBENCH_SOURCE_DIR) + "/shaders", shaders, fs::copy_options::recursive);
+  const std::string frag = shaders + "/techniques/relief/relief.frag";
+  std::string text = slurp(frag);
+  const std::string last = "  frag_color = countedOr(vec4(shadeFound(uv, dx, dy, V, L, lit), 1.0));";
+  if (text.find(last) == std::string::npos) {
+    ADD_FAILURE() << "relief.frag's last line moved: update reliefChangeHurtOn";
+    return {};
+  }
+  text.replace(text.find(last), last.size(),
+               "  vec3 shaded = shadeFound(uv, dx, dy, V, L, lit);\n"
+               "  for (int k = 0; k < 16; ++k) shaded = sin(shaded * 1.0001 + 0.5);\n"
+               "  frag_color = countedOr(vec4(shaded, 1.0));");
+  std::ofstream(frag) << text;
+  std::vector<std::string> base = compile_args, current = compile_args;
+  base.insert(base.end(), {"--out", work + "/base"});
+  current.insert(current.end(), {"--shaders", shaders, "--out", work + "/current"});
+  const CommandResult b = compileExe(base, {}, 300), c = compileExe(current, {}, 300);
+  if (b.exit_code != 0 || c.exit_code != 0) {
+    ADD_FAILURE() << "compile failed: " << b.err << c.err;
+    return {};
+  }
+  const CommandResult r = compileExe({"compare", work + "/base", work + "/current", "--format", "json"});
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  std::set<std::string> hurt_on;
+  for (const auto& v : nlohmann::json::parse(r.out)["configs"]) {
+    const std::string name = v["name"];
+    if (name.rfind("relief:", 0) == 0) {
+      EXPECT_EQ(v["verdict"], "hurt") << v.dump();
+      hurt_on.insert(v["target"].get<std::string>());
+    } else {
+      EXPECT_EQ(v["verdict"], "unchanged") << v.dump();
+    }
+  }
+  return hurt_on;
+}
+
 }  // namespace texbench::testing

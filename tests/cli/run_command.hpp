@@ -1,6 +1,7 @@
 #pragma once
 // Runs the texbench binary as a user would, capturing stdout, stderr and the exit status.
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -82,5 +83,12 @@ std::size_t usableCpus();
 // The bad-input contract: not killed, exit 2, nothing on stdout, exactly one line on stderr
 // starting "texbench: " and containing `needle`.
 void expectUsageError(const CommandResult& r, const std::string& needle);
+
+// The compile gate against a real shader change, as the compile tests judge it on every maker:
+// texbench's shaders/ copied into WORK/shaders with relief's fragment shader given 16 more sines
+// at its end, `compile COMPILE_ARGS` (a suite, a filter, targets) run on both trees into
+// WORK/base and WORK/current, and `compare` of the two, which must exit 1 with every config not
+// relief's unchanged and every relief config hurt. Returns the targets relief was hurt on.
+std::set<std::string> reliefChangeHurtOn(const std::string& work, const std::vector<std::string>& compile_args);
 
 }  // namespace texbench::testing

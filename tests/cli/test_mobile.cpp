@@ -168,38 +168,9 @@ TEST_F(MobileCompile, TheQuickSuiteOnEveryMobileTargetTheSameBytesTwice) {
 // shader given 16 more sines in a --shaders copy, as the desktop test does; each maker's figure
 // (Arm's and Broadcom's cycles, Qualcomm's instructions) rises on relief and nowhere else.
 TEST_F(MobileCompile, TheGateFlagsAReliefChangeOnEveryMobileTargetAndNothingElse) {
-  const std::string shaders = path("shaders");
-  fs::copy(std::string(TEXBENCH_SOURCE_DIR) + "/shaders", shaders, fs::copy_options::recursive);
-  const std::string frag = shaders + "/techniques/relief/relief.frag";
-  std::string text = slurp(frag);
-  const std::string last = "  frag_color = countedOr(vec4(shadeFound(uv, dx, dy, V, L, lit), 1.0));";
-  ASSERT_NE(text.find(last), std::string::npos) << "relief.frag's last line moved: update this test";
-  text.replace(text.find(last), last.size(),
-               "  vec3 shaded = shadeFound(uv, dx, dy, V, L, lit);\n"
-               "  for (int k = 0; k < 16; ++k) shaded = sin(shaded * 1.0001 + 0.5);\n"
-               "  frag_color = countedOr(vec4(shaded, 1.0));");
-  std::ofstream(frag) << text;
-  const std::vector<std::string> args{"compile", "--suite", "quick", "--filter", "^(relief|pom|steep|phong):",
-                                      "--targets", "mobile", "--quiet"};
-  std::vector<std::string> base = args, current = args;
-  base.insert(base.end(), {"--out", path("base")});
-  current.insert(current.end(), {"--shaders", shaders, "--out", path("current")});
-  ASSERT_EQ(compileExe(base, {}, 300).exit_code, 0);
-  ASSERT_EQ(compileExe(current, {}, 300).exit_code, 0);
-  const CommandResult r = compileExe({"compare", path("base"), path("current"), "--format", "json"});
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  const nlohmann::json j = nlohmann::json::parse(r.out);
-  std::set<std::string> hurt_on;
-  for (const auto& v : j["configs"]) {
-    const std::string name = v["name"];
-    if (name.rfind("relief:", 0) == 0) {
-      EXPECT_EQ(v["verdict"], "hurt") << v.dump();
-      hurt_on.insert(v["target"].get<std::string>());
-    } else {
-      EXPECT_EQ(v["verdict"], "unchanged") << v.dump();
-    }
-  }
-  EXPECT_EQ(hurt_on, kMobileTargets);
+  EXPECT_EQ(reliefChangeHurtOn(path("gate"), {"compile", "--suite", "quick", "--filter", "^(relief|pom|steep|phong):",
+                                              "--targets", "mobile", "--quiet"}),
+            kMobileTargets);
 }
 
 // The `device` target reads the machine's own Vulkan driver; here turnip on the shim stands in

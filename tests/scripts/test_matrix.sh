@@ -15,18 +15,20 @@ printf 'texture:view=45\nrelief:steps=4,1:form=unrolled|uniform:view=45\n' >"$tm
 for f in stacks.json matrix.json matrix.csv matrix.md matrix.txt plots/index.html plots/ranks.png; do
   [ -s "$tmp/m/$f" ] || fail "no $f"
 done
-[ "$(ls "$tmp/m/runs" | wc -l)" -eq 3 ] || fail "expected a run per stack: $(ls "$tmp/m/runs")"
+# Four stacks: llvmpipe through EGL's desktop GL and its GL ES, and OSMesa's two drivers.
+[ "$(ls "$tmp/m/runs" | wc -l)" -eq 4 ] || fail "expected a run per stack: $(ls "$tmp/m/runs" | tr '\n' ' ')"
 /usr/bin/python3 - "$tmp/m/matrix.json" <<'PY' || fail "matrix.json"
 import json, sys
 m = json.load(open(sys.argv[1]))
 labels = [r["label"] for r in m["renderers"]]
-assert labels == ["llvmpipe (egl)", "llvmpipe (osmesa)", "softpipe (osmesa)"], labels
-assert [r["timing_source"] for r in m["renderers"]] == ["cpu-wall", "cpu-wall", "gpu-query"]
+assert labels == ["llvmpipe (egl)", "llvmpipe (egl, gles)", "llvmpipe (osmesa)", "softpipe (osmesa)"], labels
+assert [r["timing_source"] for r in m["renderers"]] == ["cpu-wall", "cpu-wall", "cpu-wall", "gpu-query"]
 assert len(m["configs"]) == 3 and m["reference"] == "texture:view=45", m["configs"]
 assert any(f["statement"].startswith("uniform is slower than unrolled for relief") for f in m["findings"])
 PY
 grep -q "softpipe (osmesa)" "$tmp/m/plots/index.html" || fail "the page lacks softpipe"
 grep -q "llvmpipe (egl)" "$tmp/m/plots/index.html" || fail "the page lacks llvmpipe"
+grep -q "llvmpipe (egl, gles)" "$tmp/m/plots/index.html" || fail "the page lacks llvmpipe's GL ES"
 grep -q "findings:" "$tmp/stdout" || fail "no findings printed"
 
 # Refusals: a bad size before anything is measured, an --out that holds something, a bad flag.
