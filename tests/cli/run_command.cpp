@@ -223,6 +223,7 @@ std::string shimLibrary(std::string& why) {
 std::set<std::string> reliefChangeHurtOn(const std::string& work, const std::vector<std::string>& compile_args) {
   namespace fs = std::filesystem;
   const std::string shaders = work + "/shaders";
+  fs::create_directories(work);
   fs::copy(std::string(TEXBENCH_SOURCE_DIR) + "/shaders", shaders, fs::copy_options::recursive);
   const std::string frag = shaders + "/techniques/relief/relief.frag";
   std::string text = slurp(frag);
@@ -247,7 +248,8 @@ std::set<std::string> reliefChangeHurtOn(const std::string& work, const std::vec
   const CommandResult r = compileExe({"compare", work + "/base", work + "/current", "--format", "json"});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   std::set<std::string> hurt_on;
-  for (const auto& v : nlohmann::json::parse(r.out)["configs"]) {
+  const nlohmann::json verdicts = nlohmann::json::parse(r.out);  // held: the loop reads into it
+  for (const auto& v : verdicts["configs"]) {
     const std::string name = v["name"];
     if (name.rfind("relief:", 0) == 0) {
       EXPECT_EQ(v["verdict"], "hurt") << v.dump();
