@@ -99,7 +99,7 @@ constexpr std::string_view kNoVivante =
 
 constexpr const char* kMarker = "TEXBENCH_COMPILE_TARGET";  // set in a target's process
 constexpr const char* kHowToBuild = "build it with scripts/drm-shim (scripts/setup does)";
-constexpr const char* kHowToBuildMobile = "build them with scripts/drm-shim --mobile (about nine minutes, once)";
+constexpr const char* kHowToBuildMobile = "build them with scripts/drm-shim --mobile (about eight minutes, once)";
 
 bool mobileVendor(std::string_view v) { return v == "qualcomm" || v == "arm" || v == "broadcom" || v == "vivante"; }
 
