@@ -69,8 +69,8 @@ StackProbe probeStack(const std::string& exe, const StackRequest& stack, double 
     try {
       p.info = nlohmann::ordered_json::parse(readInputFile(out_path, kMaxJsonBytes));
       p.available = true;
-      const std::string via = std::string(backendName(stack.backend)) + (stack.api == GlApi::gles ? ", gles" : "");
-      p.label = stack.target.empty() ? stackLabel(p.info.value("renderer", ""), via) : stack.target + " (compile only)";
+      p.label = stack.target.empty() ? stackLabel(p.info.value("renderer", ""), backendName(stack.backend), stack.api)
+                                     : stack.target + " (compile only)";
     } catch (const std::exception& e) {
       p.reason = std::string("`texbench info` printed no JSON (") + oneLine(e.what()) + ")";
     }

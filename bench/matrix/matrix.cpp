@@ -222,15 +222,14 @@ std::vector<MatrixRenderer> renderersOf(const std::vector<RunData>& runs) {
     r.size = metaString(run, "size");
     r.suite = metaString(run, "suite");
     const auto stack = run.meta.find("stack");
-    std::string via = r.backend.empty() ? "?" : r.backend;
+    GlApi api = GlApi::gl;
     if (stack != run.meta.end() && stack->is_object()) {
       const auto driver = stack->find("driver");
       if (driver != stack->end() && driver->is_string()) r.driver = driver->get<std::string>();
-      // The same driver through GL ES is another stack (stack.cpp labels it so).
-      const auto api = stack->find("api");
-      if (api != stack->end() && api->is_string() && api->get<std::string>() == "gles") via += ", gles";
+      const auto gl_api = stack->find("api");
+      if (gl_api != stack->end() && gl_api->is_string() && gl_api->get<std::string>() == "gles") api = GlApi::gles;
     }
-    r.label = stackLabel(r.renderer.empty() ? "unknown renderer" : r.renderer, via);
+    r.label = stackLabel(r.renderer.empty() ? "unknown renderer" : r.renderer, r.backend.empty() ? "?" : r.backend, api);
     ++uses[r.label];
     out.push_back(std::move(r));
   }

@@ -14,12 +14,14 @@ std::string stackLabel(std::string_view renderer, std::string_view backend) {
   return rendererShortName(renderer) + " (" + std::string(backend) + ")";
 }
 
+std::string stackLabel(std::string_view renderer, std::string_view backend, GlApi api) {
+  return stackLabel(renderer, std::string(backend) + (api == GlApi::gles ? ", gles" : ""));
+}
+
 nlohmann::ordered_json stackMeta(const ContextInfo& context, const GlCapabilities& caps) {
   StackRequest request{context.backend, context.device.index, context.driver, context.api, {}};
   if (context.backend == Backend::osmesa) request.device.reset();  // one device: no flag needed
-  // The same driver through GL ES is another stack (its programs are GLSL ES): said in the label.
-  const std::string via = std::string(backendName(context.backend)) + (context.api == GlApi::gles ? ", gles" : "");
-  return {{"label", stackLabel(caps.renderer, via)},
+  return {{"label", stackLabel(caps.renderer, backendName(context.backend), context.api)},
           {"backend", backendName(context.backend)},
           {"device_index", context.device.index},
           {"device", context.device.name},

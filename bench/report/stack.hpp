@@ -18,6 +18,9 @@ std::string rendererShortName(std::string_view renderer);
 // "llvmpipe (egl)", "softpipe (osmesa)": short enough for a column header, and different for
 // the same driver reached through two backends (their threads and buffers differ).
 std::string stackLabel(std::string_view renderer, std::string_view backend);
+// The same with the API: a GL ES stack is another stack (its programs are GLSL ES), labelled
+// "llvmpipe (egl, gles)"; desktop GL's label is the one above.
+std::string stackLabel(std::string_view renderer, std::string_view backend, GlApi api);
 
 // meta.json's "stack": {label, backend, device_index, device, driver, renderer, flags}; driver is
 // the Gallium driver asked for, or "" when Mesa chose.
