@@ -56,6 +56,7 @@ add_library(texbench_core STATIC
   core/turns.cpp
   gate/comparison.cpp
   gate/rule.cpp
+  gate/sequential.cpp
   geometry/mapping.cpp
   geometry/mesh.cpp
   geometry/mesh_source.cpp

@@ -60,6 +60,7 @@ add_executable(texbench_unit_tests
   unit/test_techniques.cpp
   unit/test_textures.cpp
   unit/test_turns.cpp
+  unit/test_sequential.cpp
   unit/test_timer_trust.cpp)
 target_link_libraries(texbench_unit_tests PRIVATE texbench_core GTest::gtest_main SQLite::SQLite3)
 target_include_directories(texbench_unit_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -16,9 +16,11 @@
 #include "cli/run_options.hpp"
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
+#include "core/cpu_placement.hpp"
 #include "core/machine_load.hpp"
 #include "core/parse.hpp"
 #include "core/stop_signal.hpp"
+#include "gate/sequential.hpp"
 #include "gl/offscreen_target.hpp"
 #include "report/json_report.hpp"
 #include "report/run_writer.hpp"
@@ -34,8 +36,11 @@ struct AbOptions {
   // --base-techniques/--current-techniques: one side's own technique folders, beside the shared
   // --techniques (two versions of one folder, measured by one executable).
   std::vector<std::string> base_techniques, current_techniques;
-  int max_repetitions = 12;
-  double target_ratio_ci = 0.025;
+  int max_repetitions = -1;     // 32 under the verdict rule, 12 under the width rule
+  double target_ratio_ci = -1;  // given: the width rule (stop on the interval's width); else the verdict rule
+  double threshold_pct = kDefaultPairThreshold * 100;  // the verdict rule's (and compare's default for these runs)
+  std::string budget;           // the verdict rule's time budget ("" auto, "0" none)
+  bool duet = false;            // both sides at the same time, a CPU each (else they take turns)
   bool launch_per_unit = false;  // a pair of launches per unit and repetition (before: the only way)
   bool no_input_cache = false;   // every launch derives its cone maps (before: the only way)
 };
@@ -76,6 +81,7 @@ RunOptions applySideArgs(const RunOptions& shared, const std::string& flag, cons
 struct Capabilities {
   bool batches = false;       // measure several units a launch (--launch-per-unit): else one a launch
   bool shares_inputs = false;  // take --worker-input-cache (--no-input-cache): else derive their own
+  bool pins = false;           // take --cpus and --lp-threads (--duet needs them)
 };
 Capabilities checkExecutable(const std::string& flag, const std::string& path) {
   if (path.empty() || access(path.c_str(), X_OK) != 0 || fs::is_directory(path))
@@ -90,6 +96,7 @@ Capabilities checkExecutable(const std::string& flag, const std::string& path) {
     names_the_flag = names_the_flag || line.find("--base-exe") != std::string::npos;
     can.batches = can.batches || line.find("--launch-per-unit") != std::string::npos;
     can.shares_inputs = can.shares_inputs || line.find("--no-input-cache") != std::string::npos;
+    can.pins = can.pins || line.find("--lp-threads") != std::string::npos;
   }
   std::error_code ec;
   fs::remove(log, ec);
@@ -98,6 +105,40 @@ Capabilities checkExecutable(const std::string& flag, const std::string& path) {
                      (o.ok() ? std::string("does not list --base-exe") : o.describe()) +
                      "); build the baseline from this version or later");
   return can;
+}
+
+// --budget: seconds ("180", "90s") or minutes ("3m"); 0 is none. The default, 3 minutes for up
+// to 27 configs (the quick suite) and as long again a config beyond, keeps a bigger suite's
+// pairs in proportion.
+double budgetSeconds(const std::string& text, std::size_t configs) {
+  if (text.empty()) return 180.0 * std::max(1.0, static_cast<double>(configs) / 27.0);
+  std::string number = text;
+  double unit = 1;
+  if (!number.empty() && (number.back() == 's' || number.back() == 'm')) {
+    unit = number.back() == 'm' ? 60 : 1;
+    number.pop_back();
+  }
+  double v = -1;
+  try {
+    v = parseNumber("--budget", number) * unit;
+  } catch (const UsageError&) {
+  }
+  if (!(v >= 0) || v > 86400)
+    throw UsageError("--budget " + quoteValue(text) + " is not a time up to a day, e.g. 180, 90s or 3m (0: no budget)");
+  return v;
+}
+
+// --duet: the two CPUs, or why the sides take turns instead (said, and kept in meta.json).
+DuetCpus placeDuet(const RunSettings& shared, const Capabilities& base, const Capabilities& current) {
+  DuetCpus d;
+  if (!base.pins || !current.pins) {
+    d.refused = std::string(!base.pins ? "--base-exe" : "--current-exe") + " predates --cpus and --lp-threads";
+    return d;
+  }
+  // Given CPUs are the ones to choose from; else those this process may use.
+  const std::vector<int> allowed = shared.cpus.empty() ? allowedCpus() : shared.cpus;
+  const LoadLook look = lookAtLoad(0.25);
+  return chooseDuetCpus(allowed, look.busy, look.other_cpu);
 }
 
 std::string pairId() {
@@ -112,11 +153,15 @@ int abCommand(AbOptions& a) {
   if (o.repetitions < 2)
     throw UsageError("--repetitions " + std::to_string(o.repetitions) +
                      ": ab needs at least 2 pairs of launches (their scatter is the interval)");
+  const bool width_rule = a.target_ratio_ci != -1;
+  if (a.max_repetitions == -1) a.max_repetitions = std::max(o.repetitions, width_rule ? 12 : 32);
   if (a.max_repetitions < o.repetitions || a.max_repetitions > 1000)
     throw UsageError("--max-repetitions " + std::to_string(a.max_repetitions) + " is not in --repetitions (" +
                      std::to_string(o.repetitions) + ") .. 1000");
-  if (!(a.target_ratio_ci >= 0 && a.target_ratio_ci < 1))
+  if (width_rule && !(a.target_ratio_ci >= 0 && a.target_ratio_ci < 1))
     throw UsageError("--target-ratio-ci is a fraction in [0, 1), e.g. 0.025 (0: always --repetitions pairs)");
+  if (!(a.threshold_pct > 0 && a.threshold_pct < 100))
+    throw UsageError("--threshold is a percentage in (0, 100), e.g. 2: the change the pairs must decide");
   o.techniques = techniqueFolders(o.techniques);  // the environment's too, told to both sides' children
   // A folder given for one side is that side's alone, even where --techniques or
   // TEXBENCH_TECHNIQUES names it for both.
@@ -185,6 +230,24 @@ int abCommand(AbOptions& a) {
     std::cerr << "texbench: ab: " << (base_batches ? "--current-exe" : "--base-exe")
               << " predates launches of several units (no --launch-per-unit in its `ab --help`): every unit gets "
                  "a pair of launches of its own, which is slower\n";
+  // --duet: both sides at once, each on a CPU of its own with llvmpipe in its calling thread
+  // (another rasteriser thread would be a third process on the two CPUs), or turns where that
+  // cannot hold.
+  DuetCpus duet;
+  if (a.duet) {
+    if (shared.lp_threads > 0)
+      throw UsageError("--duet draws in each side's calling thread (--lp-threads 0); leave --lp-threads " +
+                       std::to_string(shared.lp_threads) + " out, or take turns without --duet");
+    duet = placeDuet(shared, base_can, current_can);
+    if (!duet.cpus.empty()) {
+      shared.cpus_auto = false;
+      for (RunSettings& s : side_settings) {
+        s.cpus_auto = false;
+        s.cpus.clear();  // each launch is given its CPU (launched_run.hpp)
+        s.lp_threads = 0;
+      }
+    }
+  }
   // --cpus auto: one look for both sides before either starts, since a pair shares its
   // placement; a side that names its own --cpus keeps it.
   const std::string placed = placeAutomatically(shared, "ab");
@@ -199,6 +262,7 @@ int abCommand(AbOptions& a) {
     // predates it takes too).
     placementFlags(sides[k].options, s);
   }
+  const double budget_s = budgetSeconds(a.budget, configs.size());
   requireImagesIfNeeded(o.save_images, configs);  // before any launch: its children write the images
   MeasuringContext m = openMeasuringContext(o, side_settings[0]);
   for (const RunSettings& s : side_settings) { const OffscreenTarget probe({s.width, s.height, 0}, m.caps); }
@@ -207,11 +271,20 @@ int abCommand(AbOptions& a) {
   // Only now, with every input checked, does anything reach the disk.
   const std::string dir = o.out.empty() ? defaultOutDir("reports/ab") : o.out;
   makeRunDir(dir, false, true);
-  // Said once every input has passed (as run says it).
+  // Said once every input has passed (as run says it); a duet refused is said --quiet or not.
   if (!placed.empty() && !o.quiet) std::cerr << "texbench: " << placed << '\n';
+  if (!duet.refused.empty()) std::cerr << "texbench: ab: --duet: " << duet.refused << "; the sides take turns instead\n";
   const std::string id = pairId();
   std::vector<std::unique_ptr<RunWriter>> writers;
   LaunchPlan plan;
+  plan.repetitions = o.repetitions;
+  plan.max_repetitions = a.max_repetitions;
+  plan.pair_half_width = width_rule ? std::log1p(a.target_ratio_ci) : 0;
+  if (!width_rule) plan.looks = lookSchedule(o.repetitions, a.max_repetitions);
+  plan.threshold = a.threshold_pct / 100;
+  plan.budget_s = budget_s;
+  plan.design = {.cpu_swapped = !duet.cpus.empty(), .looks = std::max<int>(1, static_cast<int>(plan.looks.size()))};
+  plan.duet_cpus = duet.cpus;
   for (std::size_t k = 0; k < sides.size(); ++k) {
     Side& s = sides[k];
     RunSettings& settings = side_settings[k];
@@ -230,9 +303,28 @@ int abCommand(AbOptions& a) {
                           {"rounds_shared", false},
                           {"memory_budget_bytes", settings.memory_budget_bytes}};
     if (!s.options.reference.empty()) meta["reference"] = s.options.reference;
+    nlohmann::ordered_json schedule = {{"mode", duet.cpus.empty() ? "turns" : "duet"}};
+    if (!duet.cpus.empty()) {
+      schedule["cpus"] = duet.cpus;
+      schedule["swap"] = "pair r: base on cpus[r % 2], current on cpus[(r + 1) % 2]; llvmpipe in the calling thread";
+    }
+    if (a.duet && duet.cpus.empty()) schedule["duet_refused"] = duet.refused;
+    nlohmann::ordered_json stopping = {{"rule", width_rule ? (a.target_ratio_ci > 0 ? "width" : "fixed") : "verdict"}};
+    if (!width_rule) {
+      stopping["looks"] = plan.looks;
+      stopping["threshold"] = a.threshold_pct / 100;
+      stopping["budget_s"] = budget_s;
+      stopping["correction"] = "Bonferroni over the looks: p-values times the looks, intervals at 1 - 0.05 / looks";
+    }
     meta["ab"] = {{"pair_id", id},
                   {"side", s.name},
-                  {"order", batched ? "each repetition one pair of launches measures every unit still short of "
+                  {"schedule", schedule},
+                  {"stopping", stopping},
+                  {"order", !duet.cpus.empty() ? "each repetition one pair of launches measures every unit still short of "
+                                      "pairs, the two at the same time on a CPU each, a block of frames each turn "
+                                      "and the next turn once both have ended theirs, starting each unit together; "
+                                      "the CPUs swap by repetition"
+                            : batched ? "each repetition one pair of launches measures every unit still short of "
                                       "pairs, the two at once, taking turns a block of frames each (ABBA) and "
                                       "starting each unit together; the side that goes first alternates by "
                                       "repetition and unit"
@@ -242,7 +334,7 @@ int abCommand(AbOptions& a) {
                   {"input_cache", bool(shares_inputs[k])},
                   {"min_pairs", o.repetitions},
                   {"max_pairs", a.max_repetitions},
-                  {"target_ratio_ci", a.target_ratio_ci},
+                  {"target_ratio_ci", width_rule ? a.target_ratio_ci : 0.0},
                   {"base_executable", sides[0].executable},
                   {"current_executable", sides[1].executable},
                   {"base_args", a.base_args},
@@ -254,9 +346,6 @@ int abCommand(AbOptions& a) {
                           s.dir + "/logs", s.dir + "/images", shares_inputs[k]});
   }
   m.context.reset();  // the children make their own
-  plan.repetitions = o.repetitions;
-  plan.max_repetitions = a.max_repetitions;
-  plan.pair_half_width = std::log1p(a.target_ratio_ci);
   plan.config_timeout_s = o.config_timeout;
   plan.seed = o.seed;
   plan.work_dir = dir + "/.launches";
@@ -293,6 +382,7 @@ int abCommand(AbOptions& a) {
     if (outcomes[k].child_meta.is_object() && outcomes[k].child_meta.contains("settings"))
       extra["child_settings"] = outcomes[k].child_meta["settings"];
     extra["totals"] = totalsJson(outcomes[k].totals);
+    if (!outcomes[k].stops.empty()) extra["ab_stops"] = outcomes[k].stops;
     extra["wall_s"] = wall;
     writers[k]->finish(stop.stopped() ? "interrupted" : "complete", extra);
   }
@@ -335,9 +425,20 @@ std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) 
   cmd->add_option("--out", a->run.out, "Directory for DIR/base and DIR/current (default reports/ab/<UTC timestamp>)");
   cmd->add_option("--repetitions", a->run.repetitions,
                   "Pairs of launches per config at least (default 4, at least 2): the gate's sampling unit");
-  cmd->add_option("--max-repetitions", a->max_repetitions, "Pairs of launches per config at most (default 12)");
+  cmd->add_option("--max-repetitions", a->max_repetitions,
+                  "Pairs of launches per config at most (default 32; 12 with --target-ratio-ci)");
   cmd->add_option("--target-ratio-ci", a->target_ratio_ci,
-                  "Add pairs until each ratio's 95% interval is +- this fraction (default 0.025; 0: no more)");
+                  "Stop on width instead: add pairs until each ratio's 95% interval is +- this fraction, e.g. 0.025 "
+                  "(0: exactly --repetitions pairs)");
+  cmd->add_option("--threshold", a->threshold_pct,
+                  "Pairs are added to a unit until each config's ratio is clearly within 1 +- this percentage or "
+                  "clearly past it (default 2; compare judges these runs at it)");
+  cmd->add_option("--budget", a->budget,
+                  "Time for the pairs, e.g. 180, 90s, 3m (default 3m for up to 27 configs, longer in proportion; "
+                  "0: none): open units get more pairs while it lasts");
+  cmd->add_flag("--duet,!--no-duet", a->duet,
+                "Launch both sides at the same moment, each pinned to its own CPU drawing in its calling thread, "
+                "the CPUs swapped between pairs (needs two quiet CPUs; else the sides take turns, said)");
   cmd->add_flag("--launch-per-unit", a->launch_per_unit,
                 "A fresh pair of launches for every unit and repetition, not one a repetition for all units "
                 "(slower; a crash then costs only the unit's launch)");

@@ -132,6 +132,8 @@ int compare(const CompareOptions& o) {
   requireFinished(current);
   ComparisonOptions co;
   co.gate.threshold = o.threshold_pct / 100;
+  // The two sides of one ab are judged where its pairs were spent, unless told otherwise.
+  if (const std::optional<double> t = pairThreshold(base, current); t && !o.threshold_given) co.gate.threshold = *t;
   co.gate.alpha = o.alpha;
   co.gate.seed = o.seed;
   co.allow_mismatch = o.allow_mismatch;
@@ -165,7 +167,8 @@ std::function<int()> addCompareCommand(CLI::App& app) {
   cmd->add_option("base", o->base, "The baseline: a run directory or its results.json")->required();
   cmd->add_option("current", o->current, "The run to judge: a run directory or its results.json")->required();
   cmd->add_option("--threshold", o->threshold_pct,
-                  "Percent change below which nothing changed (default 5; compile runs: a cycle estimate rising "
+                  "Percent change below which nothing changed (default 5; the two sides of one texbench ab that "
+                  "spent its pairs on a threshold: that one, 1 by default; compile runs: a cycle estimate rising "
                   "by more than this hurts, default 1)");
   cmd->add_option("--alpha", o->alpha, "False discovery rate over the configs compared, Benjamini-Hochberg (0.05; with nothing changed, the chance anything is flagged)");
   cmd->add_option("--image-tolerance", o->image_tolerance,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -59,6 +60,33 @@ std::optional<Placement> choosePlacement(const std::vector<int>& allowed, const 
   std::sort(p.cpus.begin(), p.cpus.end());
   p.lp_threads = keep == 1 ? 0 : keep;
   return p;
+}
+
+DuetCpus chooseDuetCpus(const std::vector<int>& allowed, const std::map<int, double>& busy, double other_cpu) {
+  DuetCpus d;
+  if (allowed.size() < 2) {
+    d.refused = "it needs two CPUs and this process may use " +
+                (allowed.empty() ? std::string("none it can name") : "one (CPU " + cpuListText(allowed) + ")");
+    return d;
+  }
+  const auto share = [&](int cpu) {
+    const auto it = busy.find(cpu);
+    return it == busy.end() ? 0.0 : it->second;
+  };
+  std::vector<int> order = allowed;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return share(a) < share(b); });
+  std::vector<int> two(order.begin(), order.begin() + 2);
+  std::sort(two.begin(), two.end());
+  const double taken = busy.empty() ? other_cpu : share(two[0]) + share(two[1]);
+  if (other_cpu >= 0 && taken >= kBusyOtherCpu) {
+    char seen[32];
+    std::snprintf(seen, sizeof seen, "%.2f", taken);
+    d.refused = "other processes took " + std::string(seen) + " cores of CPUs " + cpuListText(two) +
+                " before the first config, and the two sides would share them";
+    return d;
+  }
+  d.cpus = two;
+  return d;
 }
 
 std::vector<int> allowedCpus() {

@@ -31,6 +31,18 @@ struct Placement {
 std::optional<Placement> choosePlacement(const std::vector<int>& allowed, const std::map<int, double>& busy,
                                          double other_cpu);
 
+// texbench ab --duet: the two CPUs its sides draw on at the same time, one each, or why they
+// cannot. It needs two CPUs from `allowed` with nothing else on them: the two least busy of the
+// look before the first config (`busy`, each CPU's share taken by other processes; among equals
+// the lower number), refused where they took kBusyOtherCpu cores or more between them (or the
+// machine's `other_cpu` where the look has no CPU's figures). A look that failed (other_cpu < 0)
+// refuses nothing.
+struct DuetCpus {
+  std::vector<int> cpus;  // two, ascending; empty when refused
+  std::string refused;    // why not, a clause: "it needs two CPUs and this process may use one (CPU 0)"
+};
+DuetCpus chooseDuetCpus(const std::vector<int>& allowed, const std::map<int, double>& busy, double other_cpu);
+
 // The CPUs this process may run on now (sched_getaffinity), ascending.
 std::vector<int> allowedCpus();
 

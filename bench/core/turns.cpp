@@ -78,15 +78,19 @@ struct Slot {
 
 enum class TurnEnd { released, unit_ended, exited, timed_out, stopped };
 
-// Gives slot `s` the turn and waits until it gives it back, exits, runs past `limit` (its
-// seconds), or a stop is asked.
-TurnEnd turn(Slot& s, double limit, const volatile std::sig_atomic_t* stop) {
+// Gives slot `s` the turn; false when it has gone (EPIPE).
+bool giveTurn(Slot& s) {
   const char t = 't';
   ssize_t put = 0;
   // A signal now returns EINTR (core/stop_signal.hpp: no SA_RESTART): write again, then see it.
   while ((put = ::write(s.token.get(), &t, 1)) < 0 && errno == EINTR) {
   }
-  if (put != 1) return TurnEnd::exited;  // EPIPE: it has gone
+  return put == 1;
+}
+
+// Waits until slot `s` gives its turn back, exits, runs past `limit` (its seconds), or a stop
+// is asked.
+TurnEnd awaitTurn(Slot& s, double limit, const volatile std::sig_atomic_t* stop) {
   for (;;) {
     if (stop && *stop) return TurnEnd::stopped;
     if (s.child->seconds() > limit) return TurnEnd::timed_out;
@@ -148,7 +152,7 @@ void TurnClient::give(bool unit_end) {
 
 std::vector<ChildOutcome> runTakingTurns(const std::vector<TurnChild>& children, std::size_t first,
                                          const volatile std::sig_atomic_t* stop, double grace_s,
-                                         const UnitEnded& unit_ended) {
+                                         const UnitEnded& unit_ended, TurnOrder order) {
   const IgnoreSigpipe sigpipe;
   std::vector<Slot> slots(children.size());
   for (std::size_t i = 0; i < children.size(); ++i) {
@@ -166,30 +170,54 @@ std::vector<ChildOutcome> runTakingTurns(const std::vector<TurnChild>& children,
   const std::size_t n = slots.size();
   bool stopped = false;
   std::size_t cycle = 0;
+  // What a turn's end means for the slot (and, for a stop, for them all).
+  const auto ended = [&](std::size_t i, TurnEnd how, double limit) {
+    Slot& s = slots[i];
+    switch (how) {
+      case TurnEnd::released: break;
+      case TurnEnd::unit_ended:
+        s.waiting = true;
+        ++s.units;
+        if (unit_ended) unit_ended(i, s.units);
+        break;
+      case TurnEnd::exited: reapExited(s, grace_s); break;
+      case TurnEnd::timed_out:
+        s.child->kill();
+        s.outcome.kind = ChildOutcome::Kind::timed_out;
+        s.outcome.seconds = limit;
+        s.done = true;
+        break;
+      case TurnEnd::stopped: stopped = true; break;
+    }
+  };
   while (!stopped) {
     bool any = false;
-    for (std::size_t k = 0; k < n && !stopped; ++k) {
-      // 0 1, then 1 0, ...: each child is first in every other cycle.
-      const std::size_t i = (first + (cycle % 2 == 0 ? k : n - 1 - k)) % n;
-      Slot& s = slots[i];
-      if (s.done || s.waiting) continue;
-      any = true;
-      const double limit = s.limit();
-      switch (turn(s, limit, stop)) {
-        case TurnEnd::released: break;
-        case TurnEnd::unit_ended:
-          s.waiting = true;
-          ++s.units;
-          if (unit_ended) unit_ended(i, s.units);
-          break;
-        case TurnEnd::exited: reapExited(s, grace_s); break;
-        case TurnEnd::timed_out:
-          s.child->kill();
-          s.outcome.kind = ChildOutcome::Kind::timed_out;
-          s.outcome.seconds = limit;
-          s.done = true;
-          break;
-        case TurnEnd::stopped: stopped = true; break;
+    if (order == TurnOrder::together) {
+      // Every child its turn at once, then each awaited: a round ends when the last gives it back.
+      std::vector<std::size_t> given;
+      for (std::size_t i = 0; i < n; ++i) {
+        Slot& s = slots[i];
+        if (s.done || s.waiting) continue;
+        any = true;
+        if (giveTurn(s))
+          given.push_back(i);
+        else
+          ended(i, TurnEnd::exited, 0);
+      }
+      for (std::size_t i : given) {
+        if (stopped) break;
+        const double limit = slots[i].limit();
+        ended(i, awaitTurn(slots[i], limit, stop), limit);
+      }
+    } else {
+      for (std::size_t k = 0; k < n && !stopped; ++k) {
+        // 0 1, then 1 0, ...: each child is first in every other cycle.
+        const std::size_t i = (first + (cycle % 2 == 0 ? k : n - 1 - k)) % n;
+        Slot& s = slots[i];
+        if (s.done || s.waiting) continue;
+        any = true;
+        const double limit = s.limit();
+        ended(i, giveTurn(s) ? awaitTurn(s, limit, stop) : TurnEnd::exited, limit);
       }
     }
     ++cycle;

@@ -45,6 +45,13 @@ struct TurnChild {
 // Called when child `child` has ended its `units_done`-th unit (progress).
 using UnitEnded = std::function<void(std::size_t child, std::size_t units_done)>;
 
+// How the turns go round. abba: one child works at a time, as below. together (texbench ab
+// --duet, each child pinned to a CPU of its own): every child is given its turn at the same
+// moment and the next turn starts once all have given theirs back, so that turn k of each child
+// was worked at the same time as turn k of the others, on the same machine moment (Bulej et
+// al., "Duet benchmarking", ICPE 2020); units end together as with abba.
+enum class TurnOrder { abba, together };
+
 // Starts every child at once and gives the turn round-robin, reversing the order every cycle
 // (0 1 1 0 0 1 ...: ABBA) and starting with child `first`, until every child has exited. A child
 // that exits leaves the rotation; one past its timeout is killed (timed_out). A child that ends a
@@ -55,6 +62,6 @@ using UnitEnded = std::function<void(std::size_t child, std::size_t units_done)>
 // `stopped`. `grace_s`: how long a child that has closed its end of the pipe has to exit.
 std::vector<ChildOutcome> runTakingTurns(const std::vector<TurnChild>& children, std::size_t first,
                                          const volatile std::sig_atomic_t* stop, double grace_s = 10,
-                                         const UnitEnded& unit_ended = {});
+                                         const UnitEnded& unit_ended = {}, TurnOrder order = TurnOrder::abba);
 
 }  // namespace texbench

@@ -21,13 +21,26 @@ std::vector<std::string_view> failsOn(const Comparison& c) {
   return out;
 }
 
+// What --duet and the verdict rule's looks change in the paired interval, for the method line.
+std::string pairDesignText(const Comparison& c) {
+  if (!c.pair_design) return "";
+  std::string t;
+  if (c.pair_design->cpu_swapped)
+    t += "; both sides drawn at the same time on a CPU each, swapped pair by pair (--duet), the CPUs' difference "
+         "taken out of the pairs";
+  if (c.pair_design->looks > 1)
+    t += "; the pairs stopped at one of " + std::to_string(c.pair_design->looks) +
+         " looks, so each interval and p-value is corrected for them (Bonferroni)";
+  return t;
+}
+
 std::string method(const Comparison& c, const ComparisonOptions& o) {
   const std::string level = fmt("%.0f%%", o.gate.level * 100);
   const bool pairs = c.unit == SamplingUnit::pairs;
   std::string m = pairs
                       ? "ratio current/base: exp of the 20% trimmed mean of the pairs' log ratios (each the "
                         "median over their common rounds; untrimmed below " + std::to_string(kMinPairsToTrim) + " pairs), " + level +
-                            " Yuen's t interval over pairs of launches (texbench ab)"
+                            " Yuen's t interval over pairs of launches (texbench ab)" + pairDesignText(c)
                       : "ratio current/base of medians, " + level + " bootstrap CI over " +
                             std::string(unitName(c.unit.value_or(SamplingUnit::frames)));
   m += "; threshold " + fmt("%g%%", o.gate.threshold * 100) + ", false discovery rate " + fmt("%g", o.gate.alpha) +
@@ -151,6 +164,9 @@ nlohmann::ordered_json compareJson(const Comparison& c, const ComparisonOptions&
   j["alpha"] = o.gate.alpha;
   j["level"] = o.gate.level;
   j["normalized_to"] = c.normalized_to;
+  // How the pairs were measured: --duet's swapped CPUs, and the looks the intervals are corrected for.
+  j["duet"] = c.pair_design && c.pair_design->cpu_swapped;
+  j["looks"] = c.pair_design ? c.pair_design->looks : 1;
   j["between_run_spread"] = std::exp(c.between_run_spread) - 1;
   j["drift_allowance"] = c.drift_widened > 0 ? o.drift_cv : 0.0;  // the between-run CV it stands for
   j["drift_widened"] = c.drift_widened;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 
 #include "core/errors.hpp"
@@ -25,6 +26,26 @@ std::string pairId(const RunData& run) {
 }
 
 }  // namespace
+
+PairDesign pairDesign(const RunData& run) {
+  PairDesign d;
+  if (!run.meta.contains("ab") || !run.meta["ab"].is_object()) return d;
+  const auto& ab = run.meta["ab"];
+  if (ab.contains("schedule") && ab["schedule"].is_object()) d.cpu_swapped = ab["schedule"].value("mode", "") == "duet";
+  if (ab.contains("stopping") && ab["stopping"].is_object() && ab["stopping"].contains("looks") &&
+      ab["stopping"]["looks"].is_array())
+    d.looks = std::max<int>(1, static_cast<int>(ab["stopping"]["looks"].size()));
+  return d;
+}
+
+std::optional<double> pairThreshold(const RunData& base, const RunData& current) {
+  if (pairId(base).empty() || pairId(base) != pairId(current)) return std::nullopt;
+  const auto& ab = base.meta["ab"];
+  if (!ab.contains("stopping") || !ab["stopping"].is_object()) return std::nullopt;
+  const auto& t = ab["stopping"].contains("threshold") ? ab["stopping"]["threshold"] : nlohmann::ordered_json();
+  if (!t.is_number() || !(t.get<double>() > 0 && t.get<double>() < 1)) return std::nullopt;
+  return t.get<double>();
+}
 
 Launches launchesOf(const RepetitionSplit& split) {
   Launches out;
@@ -144,8 +165,8 @@ Reference reference(const ResultIndex& base, const ResultIndex& current, const s
 // Stage 3, one config: what it is (added, failed) or its ratio's estimate, by pairs of launches
 // where the runs are the two sides of one `texbench ab` with the same launches, else by the
 // frames or launches of each run.
-ConfigComparison estimateConfig(const ConfigResult& c, const ConfigResult* b, bool paired, const Reference& ref,
-                                const GateSettings& gate, std::uint64_t seed) {
+ConfigComparison estimateConfig(const ConfigResult& c, const ConfigResult* b, const std::optional<PairDesign>& paired,
+                                const Reference& ref, const GateSettings& gate, std::uint64_t seed) {
   ConfigComparison row;
   row.name = c.spec.name;
   if (!b) {
@@ -183,7 +204,7 @@ ConfigComparison estimateConfig(const ConfigResult& c, const ConfigResult* b, bo
                      (!rb || (rb->size() == sb.spans.size() && rc->size() == sb.spans.size()));
   row.estimate = pairs ? estimatePairedRatio(launchesOf(sb), launchesOf(sc),
                                              ref.base_launches ? &*ref.base_launches : nullptr,
-                                             ref.current_launches ? &*ref.current_launches : nullptr, gate.level)
+                                             ref.current_launches ? &*ref.current_launches : nullptr, gate.level, *paired)
                        : estimateRatio(sb.spans, sc.spans, rb, rc, gate, seed);
   return row;
 }
@@ -268,7 +289,11 @@ Comparison compareRuns(const RunData& base, const RunData& current, const Compar
   const Reference ref = reference(base_index, current_index, o.normalize_to);
   out.normalized_to = o.normalize_to;
   // Measured together by one `texbench ab`: repetition r of each side is a pair of launches.
-  const bool paired = !pairId(base).empty() && pairId(base) == pairId(current);
+  // Its design (--duet's CPU orders, the looks of the verdict rule) is the base's meta, which the
+  // pair id ties to the current's.
+  std::optional<PairDesign> paired;
+  if (!pairId(base).empty() && pairId(base) == pairId(current)) paired = pairDesign(base);
+  out.pair_design = paired;
 
   std::vector<ConfigComparison> rows;
   std::vector<std::size_t> estimated;

@@ -44,6 +44,7 @@ struct Comparison {
   double geomean_ratio = 1;  // over the configs with a ratio
   std::optional<SamplingUnit> unit;  // the configs' common unit (or mixed); none when nothing was estimated
   std::string normalized_to;
+  std::optional<PairDesign> pair_design;  // the two sides of one texbench ab: how it measured the pairs
   double between_run_spread = 0;        // tau: added to every config's uncertainty (see rule.hpp)
   // Where the evidence holds no between-launch variation: the drift allowance (log scale)
   // added to the uncertainty of the configs timed by frames of single launches, and how many.
@@ -63,6 +64,14 @@ struct Comparison {
   // (failed or skipped where the base ran it): the gate's exit 1.
   bool failed() const;
 };
+
+// How one `texbench ab`'s pairs were measured (rule.hpp's PairDesign), from a side's meta.json:
+// --duet's swapped CPUs, the verdict rule's looks; the default for runs before them.
+PairDesign pairDesign(const RunData& run);
+
+// The threshold a `texbench ab` spent its pairs on (its --threshold, meta.json's
+// ab.stopping.threshold) where base and current are its two sides: compare's default for them.
+std::optional<double> pairThreshold(const RunData& base, const RunData& current);
 
 // A result's launches (repetitions) with their rounds, as the paired rule takes them; points
 // into `split`.

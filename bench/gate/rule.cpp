@@ -98,42 +98,68 @@ std::vector<double> pairLogRatios(const Launches& base, const Launches& current)
 
 }  // namespace
 
+namespace {
+
+// A block's trimmed mean, its winsorised sum of squares and the values kept (20% trimmed each
+// side where `trim`).
+struct Trimmed {
+  double mean = 0, ssw = 0;
+  std::size_t n = 0, kept = 0;
+};
+Trimmed trimmedBlock(std::vector<double> d, bool trim) {
+  std::sort(d.begin(), d.end());
+  Trimmed t;
+  t.n = d.size();
+  const std::size_t g = trim ? static_cast<std::size_t>(std::floor(0.2 * static_cast<double>(t.n))) : 0;
+  t.kept = t.n - 2 * g;
+  for (std::size_t i = g; i < t.n - g; ++i) t.mean += d[i];
+  t.mean /= static_cast<double>(t.kept);
+  // Winsorised: the g smallest set to the (g+1)-th, the g largest to the (n-g)-th.
+  for (std::size_t i = 0; i < g; ++i) {
+    d[i] = d[g];
+    d[t.n - 1 - i] = d[t.n - 1 - g];
+  }
+  const double m = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(t.n);
+  for (double x : d) t.ssw += (x - m) * (x - m);
+  return t;
+}
+
+}  // namespace
+
 PairedInterval pairedInterval(std::span<const double> log_ratios, double level) {
   if (log_ratios.size() < 2) throw std::invalid_argument("a paired interval needs two pairs");
-  std::vector<double> d(log_ratios.begin(), log_ratios.end());
-  std::sort(d.begin(), d.end());
-  const std::size_t n = d.size();
-  const std::size_t g = n >= kMinPairsToTrim ? static_cast<std::size_t>(std::floor(0.2 * static_cast<double>(n))) : 0;
-  const std::size_t h = n - 2 * g;
-  double trimmed = 0;
-  for (std::size_t i = g; i < n - g; ++i) trimmed += d[i];
-  trimmed /= static_cast<double>(h);
-  // Winsorised: the g smallest set to the (g+1)-th, the g largest to the (n-g)-th.
-  std::vector<double> w(d);
-  for (std::size_t i = 0; i < g; ++i) {
-    w[i] = d[g];
-    w[n - 1 - i] = d[n - 1 - g];
-  }
+  const Trimmed t = trimmedBlock({log_ratios.begin(), log_ratios.end()}, log_ratios.size() >= kMinPairsToTrim);
   PairedInterval out;
-  out.centre = trimmed;
-  out.df = static_cast<double>(h - 1);
+  out.centre = t.mean;
+  out.df = static_cast<double>(t.kept - 1);
   // Yuen's standard error: sqrt(sum of squared winsorised deviations / (h (h - 1))); with nothing
   // trimmed, sd / sqrt(n).
-  const double hd = static_cast<double>(h);
-  out.se = stddev(w) * std::sqrt((static_cast<double>(n) - 1) / (hd * (hd - 1)));
+  const double h = static_cast<double>(t.kept);
+  out.se = std::sqrt(t.ssw / (h * (h - 1)));
   out.half = studentTQuantile((1 + level) / 2, out.df) * out.se;
   return out;
 }
 
-RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current, const Launches* ref_base,
-                                  const Launches* ref_current, double level) {
-  std::vector<double> d = pairLogRatios(base, current);
-  if (ref_base && ref_current) {
-    const std::vector<double> ref = pairLogRatios(*ref_base, *ref_current);
-    if (ref.size() != d.size()) throw std::invalid_argument("the reference config has another number of pairs");
-    for (std::size_t r = 0; r < d.size(); ++r) d[r] -= ref[r];
-  }
-  const PairedInterval p = pairedInterval(d, level);
+PairedInterval pairedInterval(std::span<const double> log_ratios, double level, bool cpu_swapped) {
+  if (!cpu_swapped || log_ratios.size() < 4) return pairedInterval(log_ratios, level);
+  std::vector<double> order[2];
+  for (std::size_t r = 0; r < log_ratios.size(); ++r) order[r % 2].push_back(log_ratios[r]);
+  const double c = (median(order[0]) - median(order[1])) / 2;
+  std::vector<double> left(log_ratios.begin(), log_ratios.end());
+  for (std::size_t r = 0; r < left.size(); ++r) left[r] += r % 2 == 0 ? -c : c;
+  const Trimmed t = trimmedBlock(left, left.size() >= kMinPairsToTrim);
+  PairedInterval out;
+  out.centre = t.mean;
+  out.df = static_cast<double>(t.kept) - 2;
+  const double h = static_cast<double>(t.kept);
+  out.se = std::sqrt(t.ssw / (h * (h - 2)));
+  out.half = studentTQuantile((1 + level) / 2, out.df) * out.se;
+  return out;
+}
+
+RatioEstimate pairedEstimate(std::span<const double> d, const PairDesign& design, double level) {
+  const double looks = std::max(1, design.looks);
+  const PairedInterval p = pairedInterval(d, 1 - (1 - level) / looks, design.cpu_swapped);
   RatioEstimate e;
   e.unit = SamplingUnit::pairs;
   e.pairs = static_cast<int>(d.size());
@@ -142,9 +168,20 @@ RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current,
   e.high = std::exp(p.centre + p.half);
   e.log_se = p.se;
   const double z = p.se > 0 ? p.centre / p.se : (p.centre > 0 ? INFINITY : p.centre < 0 ? -INFINITY : 0);
-  e.p_slower = 1 - studentTCdf(z, p.df);
-  e.p_faster = studentTCdf(z, p.df);
+  e.p_slower = std::min(1.0, looks * (1 - studentTCdf(z, p.df)));
+  e.p_faster = std::min(1.0, looks * studentTCdf(z, p.df));
   return e;
+}
+
+RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current, const Launches* ref_base,
+                                  const Launches* ref_current, double level, const PairDesign& design) {
+  std::vector<double> d = pairLogRatios(base, current);
+  if (ref_base && ref_current) {
+    const std::vector<double> ref = pairLogRatios(*ref_base, *ref_current);
+    if (ref.size() != d.size()) throw std::invalid_argument("the reference config has another number of pairs");
+    for (std::size_t r = 0; r < d.size(); ++r) d[r] -= ref[r];
+  }
+  return pairedEstimate(d, design, level);
 }
 
 double betweenRunSpread(std::span<const RatioEstimate> estimates) {

@@ -12,6 +12,11 @@
 
 namespace texbench {
 
+// The threshold of a gate on pairs of launches from one `texbench ab` (its --threshold, and
+// compare's default for such runs: ab records the one its pairs were spent on). Runs made apart
+// keep GateSettings' 5%: their intervals are wider than any change of this size.
+inline constexpr double kDefaultPairThreshold = 0.01;
+
 struct GateSettings {
   double threshold = 0.05;  // a change smaller than this fraction is no change
   double alpha = 0.05;      // false discovery rate over the configs compared (Benjamini-Hochberg)
@@ -92,6 +97,32 @@ struct PairedInterval {
 };
 PairedInterval pairedInterval(std::span<const double> log_ratios, double level);
 
+// How one `texbench ab` measured its pairs, as its meta.json says (`ab.schedule`, `ab.stopping`).
+struct PairDesign {
+  // --duet: the two sides drew at the same time, each pinned to a CPU of its own, swapped pair
+  // by pair (pair r's base on the first CPU where r is even, on the second where odd). A CPU's
+  // own speed differs from the other's by up to 2% here, which falls on d_r with alternating
+  // sign: it is taken out of the pairs before their interval (pairedInterval below).
+  bool cpu_swapped = false;
+  // The pair counts at which ab judged the configs and let those whose verdict was settled stop
+  // (gate/sequential.hpp): a config's last look is one of `looks`, so each one-sided p-value is
+  // multiplied by `looks` (Bonferroni over the looks: under no change, the chance that any look
+  // gives p <= u / looks is at most u, however the stopping chose among them) and the interval is
+  // taken at 1 - (1 - level) / looks. 1: the pairs were a fixed number, or stopped on the
+  // interval's width, which does not depend on the ratio.
+  int looks = 1;
+};
+
+// pairedInterval for --duet's pairs, whose CPU order alternates (even and odd positions): the
+// CPUs' difference, half the difference of the two orders' medians (c), is taken out of every
+// pair (d_r - c at even r, d_r + c at odd r), then Yuen's interval as above over what is left,
+// with one degree of freedom less for c. With fewer than 2 pairs in an order: pairedInterval.
+PairedInterval pairedInterval(std::span<const double> log_ratios, double level, bool cpu_swapped);
+
+// The estimate from the pairs' log ratios as `design` says (the interval at the level the looks
+// leave, the p-values multiplied by the looks).
+RatioEstimate pairedEstimate(std::span<const double> log_ratios, const PairDesign& design, double level);
+
 // One launch's frames of the reported clock and each frame's round (empty: unknown).
 struct LaunchFrames {
   std::span<const double> ms;
@@ -104,7 +135,7 @@ double pairLogRatio(const LaunchFrames& base, const LaunchFrames& current);
 
 // Pairs are matched by position; both sides need the same number (at least 2).
 RatioEstimate estimatePairedRatio(const Launches& base, const Launches& current, const Launches* ref_base,
-                                  const Launches* ref_current, double level);
+                                  const Launches* ref_current, double level, const PairDesign& design = {});
 
 // Benjamini and Hochberg's step-up procedure: which of the hypotheses with these p-values are
 // rejected with the false discovery rate held at q (the largest k with p_(k) <= k q / m, and

@@ -4,12 +4,15 @@
 #include <filesystem>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 
 #include "core/child_process.hpp"
 #include "core/errors.hpp"
 #include "core/turns.hpp"
+#include "core/clock.hpp"
 #include "gate/comparison.hpp"
+#include "gate/sequential.hpp"
 #include "report/json_report.hpp"
 #include "report/run_reader.hpp"
 #include "suite/suites.hpp"
@@ -48,8 +51,9 @@ struct Launch {
 
 // One child's command line and files for `indices` (one unit, or a batch of them) in a
 // repetition on one side; `tag` names its files (and the log kept if it fails).
-Launch planLaunch(std::vector<std::size_t> indices, const std::string& tag, int repetition, const LaunchSide& side,
+Launch planLaunch(std::vector<std::size_t> indices, const std::string& tag, int repetition, std::size_t side_index,
                   const LaunchPlan& p) {
+  const LaunchSide& side = p.sides[side_index];
   Launch l;
   l.tag = (side.name.empty() ? "" : side.name + "-") + tag;
   l.out = p.work_dir + "/" + l.tag;
@@ -63,6 +67,9 @@ Launch planLaunch(std::vector<std::size_t> indices, const std::string& tag, int 
   l.images = p.save_images && repetition == 0;
   if (l.images) l.argv.push_back("--save-images");
   if (p.batched) l.argv.push_back("--worker-brief");
+  // --duet: each side a CPU of its own, swapped repetition by repetition.
+  if (p.duet_cpus.size() == 2)
+    l.argv.insert(l.argv.end(), {"--cpus", std::to_string(p.duet_cpus[(side_index + static_cast<std::size_t>(repetition)) % 2])});
   // The side's launches share its cone maps: the first derives them, the rest read them.
   if (side.shares_inputs)
     l.argv.insert(l.argv.end(),
@@ -181,23 +188,58 @@ struct UnitLaunches {
   }
 };
 
-// Whether a unit has pairs enough: every config's paired interval within the target, or a
-// launch failed (the config is failed whatever follows).
-bool pairsEnough(const UnitLaunches& u, const LaunchPlan& plan) {
+// Each config's pair log ratios so far (the gate's own: round by round where the launches drew
+// together); none where a launch failed or reported no frames (the config is failed whatever
+// follows).
+std::optional<std::vector<std::vector<double>>> pairRatiosSoFar(const UnitLaunches& u) {
   const auto& launches = u.per_config;
-  if (plan.sides.size() != 2 || plan.pair_half_width <= 0) return true;
+  std::vector<std::vector<double>> out;
   for (std::size_t k = 0; k < launches[0].size(); ++k) {
-    std::vector<double> d;
+    std::vector<double>& d = out.emplace_back();
     for (std::size_t r = 0; r < launches[0][k].size() && r < launches[1][k].size(); ++r) {
       const ConfigResult &b = launches[0][k][r], &c = launches[1][k][r];
-      if (b.status != Status::ok || c.status != Status::ok || b.cpu_ms.empty() || c.cpu_ms.empty()) return true;
-      // The gate's own pair ratio: round by round where the launches took turns.
+      if (b.status != Status::ok || c.status != Status::ok || b.cpu_ms.empty() || c.cpu_ms.empty()) return std::nullopt;
       const RepetitionSplit sb = splitByRepetition(b), sc = splitByRepetition(c);
       d.push_back(pairLogRatio(launchesOf(sb).front(), launchesOf(sc).front()));
     }
-    if (d.size() >= 2 && pairedInterval(d, plan.level).half > plan.pair_half_width) return false;
   }
+  return out;
+}
+
+// Whether a unit has pairs enough after `pairs` of them, and why ("" under the width rule or
+// a fixed number). The width rule: every config's paired interval within the target. The
+// verdict rule (plan.looks): at a look, every config settled, or the last look reached; between
+// looks never (the budget is the caller's, at a look).
+bool pairsEnough(const UnitLaunches& u, const LaunchPlan& plan, int pairs, std::string& why) {
+  why.clear();
+  if (plan.sides.size() != 2 || pairs < plan.repetitions) return pairs >= plan.repetitions;
+  const auto d = pairRatiosSoFar(u);
+  if (!d) return true;
+  if (!plan.looks.empty()) {
+    if (!isLook(plan.looks, pairs)) return false;
+    bool settled = true;
+    for (const std::vector<double>& x : *d)
+      settled = settled && x.size() >= 2 && standing(pairedEstimate(x, plan.design, plan.level), plan.threshold) != Standing::open;
+    why = settled ? "settled" : nextLook(plan.looks, pairs) == 0 ? "most pairs" : "";
+    return !why.empty();
+  }
+  if (plan.pair_half_width <= 0) return true;
+  for (const std::vector<double>& x : *d)
+    if (x.size() >= 2 && pairedInterval(x, plan.level, plan.design.cpu_swapped).half > plan.pair_half_width) return false;
   return true;
+}
+
+// The verdict rule's budget, at a look: whether the pairs to the next look, `per_pair_s` each,
+// fit what is left of it.
+bool nextLookFits(const LaunchPlan& plan, int pairs, double elapsed_s, double per_pair_s) {
+  if (plan.looks.empty() || plan.budget_s <= 0) return true;
+  const int next = nextLook(plan.looks, pairs);
+  return elapsed_s + (next - pairs) * per_pair_s <= plan.budget_s;
+}
+
+void countStop(std::vector<SideOutcome>& outcomes, const std::string& why) {
+  if (why.empty()) return;
+  for (SideOutcome& o : outcomes) ++o.stops[why];
 }
 
 // The unit's repetitions combined into one result per config and side, handed to the sinks.
@@ -228,7 +270,7 @@ void emit(UnitLaunches& u, const std::vector<ConfigSpec>& configs, const LaunchP
 // and waits for them. unit_limits[l]: each of launch l's units' time limits, in its order.
 std::vector<ChildOutcome> startLaunches(std::vector<Launch>& launches, const std::vector<std::vector<double>>& unit_limits,
                                         std::size_t first, const RunHooks& hooks, const UnitEnded& unit_ended,
-                                        bool turns) {
+                                        bool turns, TurnOrder order) {
   // A launch may take its units' limits together.
   const auto total = [](const std::vector<double>& limits) { return std::accumulate(limits.begin(), limits.end(), 0.0); };
   if (!turns) return {runChild(launches.front().argv, launches.front().log, total(unit_limits.front()), hooks.stop)};
@@ -238,13 +280,14 @@ std::vector<ChildOutcome> startLaunches(std::vector<Launch>& launches, const std
     l.argv.insert(l.argv.end(), {"--worker-turns", std::to_string(kTurnReadFd) + "," + std::to_string(kTurnWriteFd)});
     children.push_back({l.argv, l.log, total(unit_limits[k]), unit_limits[k]});
   }
-  return runTakingTurns(children, first, hooks.stop, 10, unit_ended);
+  return runTakingTurns(children, first, hooks.stop, 10, unit_ended, order);
 }
 
 // Start-up cost: the wall time no child spent working. Children taking turns wait for each
-// other, so theirs is the launches' wall time less every child's work, shared.
+// other, so theirs is the launches' wall time less every child's work, shared; children drawing
+// together (--duet) work at once, so each one's is the wall time less its own work.
 void addLaunchCost(const std::vector<ChildOutcome>& outcomes, const std::vector<double>& own,
-                   const std::vector<std::size_t>& side_of, std::vector<SideOutcome>& sides) {
+                   const std::vector<std::size_t>& side_of, std::vector<SideOutcome>& sides, bool together) {
   double wall = 0, own_all = 0;
   for (std::size_t l = 0; l < outcomes.size(); ++l) {
     wall = std::max(wall, outcomes[l].seconds);
@@ -252,8 +295,11 @@ void addLaunchCost(const std::vector<ChildOutcome>& outcomes, const std::vector<
   }
   for (std::size_t l = 0; l < outcomes.size(); ++l)
     if (own[l] > 0)
-      sides[side_of[l]].totals.launch_s += std::max(0.0, wall - own_all) / static_cast<double>(outcomes.size());
+      sides[side_of[l]].totals.launch_s += together ? std::max(0.0, wall - own[l])
+                                                    : std::max(0.0, wall - own_all) / static_cast<double>(outcomes.size());
 }
+
+TurnOrder turnOrder(const LaunchPlan& plan) { return plan.duet_cpus.size() == 2 ? TurnOrder::together : TurnOrder::abba; }
 
 double unitLimit(const std::vector<std::size_t>& unit, const LaunchPlan& plan) {
   // Each side waits for the other's turns too: a unit's limit covers every side's.
@@ -267,6 +313,7 @@ std::string repetitionNote(int rep, int most) {
 // Unit by unit: each repetition of a unit a fresh launch per side, round-robin.
 void runUnitByUnit(std::vector<UnitLaunches>& units, const std::vector<ConfigSpec>& configs, const LaunchPlan& plan,
                    const RunHooks& hooks, const std::vector<GroupSink>& sinks, std::vector<SideOutcome>& outcomes) {
+  const auto began = Clock::now();
   std::size_t done = 0;
   const int most = std::max(plan.repetitions, plan.max_repetitions);
   for (UnitLaunches& u : units) {
@@ -277,12 +324,13 @@ void runUnitByUnit(std::vector<UnitLaunches>& units, const std::vector<ConfigSpe
       std::vector<std::size_t> side_of;
       for (std::size_t s = 0; s < plan.sides.size(); ++s) {
         launches.push_back(planLaunch(u.indices, "u" + std::to_string(u.indices.front()) + "-r" + std::to_string(rep),
-                                      rep, plan.sides[s], plan));
+                                      rep, s, plan));
         side_of.push_back(s);
       }
       const std::vector<std::vector<double>> limits(launches.size(), {unitLimit(u.indices, plan)});
+      const auto pair_began = Clock::now();
       const std::vector<ChildOutcome> now = startLaunches(launches, limits, static_cast<std::size_t>(rep) % launches.size(),
-                                                          hooks, {}, plan.sides.size() > 1);
+                                                          hooks, {}, plan.sides.size() > 1, turnOrder(plan));
       if (hooks.stopRequested()) break;
       std::vector<double> own(launches.size(), 0);
       for (std::size_t s = 0; s < launches.size(); ++s) {
@@ -291,8 +339,16 @@ void runUnitByUnit(std::vector<UnitLaunches>& units, const std::vector<ConfigSpe
         if (chargedUnit(r, configs, {&u.indices}) == 0) r.by_name.clear();
         u.add(s, r, configs, r.error);
       }
-      addLaunchCost(now, own, side_of, outcomes);
-      if (rep + 1 >= plan.repetitions && pairsEnough(u, plan)) break;
+      addLaunchCost(now, own, side_of, outcomes, turnOrder(plan) == TurnOrder::together);
+      std::string why;
+      if (pairsEnough(u, plan, rep + 1, why)) {
+        countStop(outcomes, why);
+        break;
+      }
+      if (isLook(plan.looks, rep + 1) && !nextLookFits(plan, rep + 1, secondsSince(began), secondsSince(pair_began))) {
+        countStop(outcomes, "budget");
+        break;
+      }
     }
     if (hooks.stopRequested()) break;  // an interrupted unit is not reported half-measured
     emit(u, configs, plan, sinks);
@@ -304,6 +360,7 @@ void runUnitByUnit(std::vector<UnitLaunches>& units, const std::vector<ConfigSpe
 // Repetition by repetition: one launch per side measures every unit still short of pairs.
 void runBatched(std::vector<UnitLaunches>& units, const std::vector<ConfigSpec>& configs, const LaunchPlan& plan,
                 const RunHooks& hooks, const std::vector<GroupSink>& sinks, std::vector<SideOutcome>& outcomes) {
+  const auto began = Clock::now();
   std::size_t done = 0, next_emit = 0;
   const int most = std::max(plan.repetitions, plan.max_repetitions);
   // Results reach the sinks in suite order: a unit waits for the units before it to finish.
@@ -325,6 +382,7 @@ void runBatched(std::vector<UnitLaunches>& units, const std::vector<ConfigSpec>&
     // left[side]: the pending units that side has still to measure in this repetition. A failed
     // launch leaves the units after the one it failed in; a launch of their own measures them.
     std::vector<std::vector<std::size_t>> left(plan.sides.size(), pending);
+    const auto repetition_began = Clock::now();
     for (int attempt = 0; !hooks.stopRequested(); ++attempt) {
       std::vector<Launch> launches;
       std::vector<std::size_t> side_of;
@@ -338,7 +396,7 @@ void runBatched(std::vector<UnitLaunches>& units, const std::vector<ConfigSpec>&
           limits.back().push_back(unitLimit(units[k].indices, plan));
         }
         launches.push_back(planLaunch(std::move(indices), "r" + std::to_string(rep) + "-a" + std::to_string(attempt),
-                                      rep, plan.sides[s], plan));
+                                      rep, s, plan));
         side_of.push_back(s);
       }
       if (launches.empty()) break;
@@ -352,7 +410,7 @@ void runBatched(std::vector<UnitLaunches>& units, const std::vector<ConfigSpec>&
         hooks.progress(done, configs.size(), configs[units[measuring.front()].indices.front()].name + repetitionNote(rep, most));
       // The side that goes first alternates by repetition (and, in the children, by unit).
       const std::vector<ChildOutcome> now = startLaunches(
-          launches, limits, static_cast<std::size_t>(rep) % launches.size(), hooks, progress, true);
+          launches, limits, static_cast<std::size_t>(rep) % launches.size(), hooks, progress, true, turnOrder(plan));
       if (hooks.stopRequested()) break;
       std::vector<double> own(launches.size(), 0);
       for (std::size_t l = 0; l < launches.size(); ++l) {
@@ -376,14 +434,37 @@ void runBatched(std::vector<UnitLaunches>& units, const std::vector<ConfigSpec>&
         }
         left[s] = std::move(again);
       }
-      addLaunchCost(now, own, side_of, outcomes);
+      addLaunchCost(now, own, side_of, outcomes, turnOrder(plan) == TurnOrder::together);
     }
     if (hooks.stopRequested()) break;
+    const double repetition_s = secondsSince(repetition_began);
+    std::size_t measured = 0, open = 0;  // configs this repetition measured, and those left open
     for (std::size_t k : pending) {
       UnitLaunches& u = units[k];
-      if (rep + 1 >= plan.repetitions && pairsEnough(u, plan)) {
+      measured += u.indices.size();
+      std::string why;
+      if (pairsEnough(u, plan, rep + 1, why)) {
+        countStop(outcomes, why);
         u.finished = true;
         done += u.indices.size();
+      } else {
+        open += u.indices.size();
+      }
+    }
+    // At a look, the open units' pairs to the next look begin only where they fit the budget:
+    // a repetition of them costs about a launch's start-up and their share of this one's sampling.
+    if (open > 0 && isLook(plan.looks, rep + 1)) {
+      const double launches = std::max(1.0, static_cast<double>(outcomes[0].totals.launches));
+      const double start_up = std::min(repetition_s, outcomes[0].totals.launch_s / launches);
+      const double per_pair = start_up + (repetition_s - start_up) * static_cast<double>(open) / static_cast<double>(measured);
+      if (!nextLookFits(plan, rep + 1, secondsSince(began), per_pair)) {
+        for (std::size_t k : pending) {
+          UnitLaunches& u = units[k];
+          if (u.finished) continue;
+          countStop(outcomes, "budget");
+          u.finished = true;
+          done += u.indices.size();
+        }
       }
     }
     emitInOrder(false);

@@ -11,11 +11,13 @@
 // them back (report/run_reader), combines the repetitions (suite/summary) and hands finished
 // results on.
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "gate/rule.hpp"
 #include "runner/runner.hpp"
 
 namespace texbench {
@@ -43,6 +45,22 @@ struct LaunchPlan {
   int max_repetitions = 0;
   double pair_half_width = 0;
   double level = 0.95;
+  // With two sides and no pair_half_width: pairs spent where the verdict is open
+  // (gate/sequential.hpp). A unit is judged at `looks` (pair counts, ascending; the first is
+  // `repetitions`) and stops at the first where every config stands within 1 +- threshold or
+  // wholly past it; the pairs to the next look are begun only where their estimate fits what
+  // is left of budget_s (the seconds since runLaunched began; 0: no budget) and finished once
+  // begun, so every unit ends on a look. Empty: the width rule above.
+  std::vector<int> looks;
+  double threshold = 0.02;
+  double budget_s = 0;
+  // How the pairs are judged (design.looks = looks.size() where looks are given).
+  PairDesign design;
+  // --duet: the two sides' launches draw at the same time (core/turns.hpp's together), side s of
+  // repetition r pinned to duet_cpus[(s + r) % 2] (--cpus; llvmpipe in the calling thread, as the
+  // sides' own arguments say), so that each CPU's own speed falls on both sides in turn, pair by
+  // pair (rule.hpp's PairDesign::cpu_swapped takes it out). Empty: the sides take turns.
+  std::vector<int> duet_cpus;
   double config_timeout_s = 120;  // per config of a unit, for each launch
   std::uint64_t seed = 1;
   std::string work_dir;  // scratch for the children's run directories (removed after)
@@ -59,6 +77,9 @@ struct LaunchPlan {
 };
 
 struct SideOutcome {
+  // Why the pairs ended where they did (the verdict rule): "settled", "budget" or "most pairs",
+  // each with how many units, e.g. {"settled": 14, "budget": 2}; empty under the other rules.
+  std::map<std::string, int> stops;
   RunTotals totals;  // the side's children summed, with launches and their start-up cost (launch_s)
   nlohmann::ordered_json child_meta;  // the first child's meta.json that could be read (or null)
 };

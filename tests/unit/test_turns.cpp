@@ -3,6 +3,7 @@
 // the stop flag, and units: a child that ends one waits for the others to end it too.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <csignal>
 #include <fstream>
 #include <sstream>
@@ -89,6 +90,35 @@ TEST_F(Turns, AUnitPastItsOwnTimeLimitIsKilledAndTheOtherGoesOn) {
   EXPECT_LT(outcomes[0].seconds, 10) << "the unit's limit, not the launch's";
   EXPECT_TRUE(outcomes[1].ok()) << "the other goes on";
   EXPECT_EQ(order(), "A1 B1 B2 A2 B3 A3 B4 ");
+}
+
+TEST_F(Turns, TogetherEveryChildWorksItsTurnAtTheSameTimeAndTheNextStartsWhenAllHaveEnded) {
+  // ab --duet: each child logs NAME<i> as its turn starts and NAME<i>- 0.4 s later as it ends.
+  // Turn i of both children overlap (both started before either ended), and no turn i + 1 starts
+  // before both turns i have ended; A's first unit ends at its 2nd turn, B's at its 3rd, so B
+  // works its 3rd alone and both start unit 2 together.
+  const auto timed = [&](const std::string& name, const std::string& gives) {
+    return units(name, gives, "sleep 0.4; echo " + name + "$i- >> " + path("order") + "; ");
+  };
+  const auto outcomes = runTakingTurns({timed("A", "dud"), timed("B", "ddud")}, 0, nullptr, 10, {}, TurnOrder::together);
+  for (const ChildOutcome& o : outcomes) EXPECT_TRUE(o.ok()) << o.describe();
+  std::istringstream events(order());
+  std::vector<std::string> seen;
+  for (std::string e; events >> e;) seen.push_back(e);
+  const auto at = [&](const std::string& e) {
+    const auto it = std::find(seen.begin(), seen.end(), e);
+    EXPECT_NE(it, seen.end()) << e << " never happened: " << order();
+    return it - seen.begin();
+  };
+  // Turns worked together: A1 with B1, A2 with B2, then B3 alone, then A3 with B4.
+  const std::vector<std::vector<std::string>> rounds{{"A1", "B1"}, {"A2", "B2"}, {"B3"}, {"A3", "B4"}};
+  for (std::size_t r = 0; r < rounds.size(); ++r) {
+    for (const std::string& a : rounds[r])
+      for (const std::string& b : rounds[r]) EXPECT_LT(at(a), at(b + "-")) << a << " starts before " << b << " ends: " << order();
+    if (r + 1 == rounds.size()) continue;
+    for (const std::string& a : rounds[r])
+      for (const std::string& b : rounds[r + 1]) EXPECT_LT(at(a + "-"), at(b)) << a << " ends before " << b << ": " << order();
+  }
 }
 
 TEST_F(Turns, TheStopFlagStopsEveryChild) {

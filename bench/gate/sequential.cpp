@@ -1,0 +1,29 @@
+#include "gate/sequential.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace texbench {
+
+std::vector<int> lookSchedule(int least, int most) {
+  if (least < 2 || most < least) throw std::invalid_argument("looks need 2 <= least <= most");
+  std::vector<int> looks;
+  for (int n = least; n < most; n *= 2) looks.push_back(n);
+  looks.push_back(most);
+  return looks;
+}
+
+Standing standing(const RatioEstimate& e, double threshold) {
+  if (e.low > 1 + threshold || e.high < 1 - threshold) return Standing::past;
+  if (e.low > 1 - threshold && e.high < 1 + threshold) return Standing::within;
+  return Standing::open;
+}
+
+int nextLook(std::span<const int> looks, int pairs) {
+  const auto it = std::upper_bound(looks.begin(), looks.end(), pairs);
+  return it == looks.end() ? 0 : *it;
+}
+
+bool isLook(std::span<const int> looks, int pairs) { return std::binary_search(looks.begin(), looks.end(), pairs); }
+
+}  // namespace texbench
