@@ -13,9 +13,9 @@ std::vector<int> lookSchedule(int least, int most) {
   return looks;
 }
 
-Standing standing(const RatioEstimate& e, double threshold) {
-  if (e.low > 1 + threshold || e.high < 1 - threshold) return Standing::past;
-  if (e.low > 1 - threshold && e.high < 1 + threshold) return Standing::within;
+Standing standing(const RatioEstimate& corrected, const RatioEstimate& plain, double threshold) {
+  if (corrected.low > 1 + threshold || corrected.high < 1 - threshold) return Standing::past;
+  if (plain.low > 1 - threshold && plain.high < 1 + threshold) return Standing::within;
   return Standing::open;
 }
 

@@ -218,8 +218,12 @@ bool pairsEnough(const UnitLaunches& u, const LaunchPlan& plan, int pairs, std::
   if (!plan.looks.empty()) {
     if (!isLook(plan.looks, pairs)) return false;
     bool settled = true;
+    PairDesign plain = plan.design;
+    plain.looks = 1;
     for (const std::vector<double>& x : *d)
-      settled = settled && x.size() >= 2 && standing(pairedEstimate(x, plan.design, plan.level), plan.threshold) != Standing::open;
+      settled = settled && x.size() >= 2 &&
+                standing(pairedEstimate(x, plan.design, plan.level), pairedEstimate(x, plain, plan.level), plan.threshold) !=
+                    Standing::open;
     why = settled ? "settled" : nextLook(plan.looks, pairs) == 0 ? "most pairs" : "";
     return !why.empty();
   }

@@ -32,18 +32,19 @@ TEST(Looks, DoubleFromTheLeastAndEndOnTheMost) {
   EXPECT_FALSE(isLook(looks, 12));
 }
 
-TEST(Looks, AConfigStandsWithinPastOrOpen) {
-  RatioEstimate e;
-  e.low = 0.995, e.high = 1.008;
-  EXPECT_EQ(standing(e, 0.01), Standing::within);
-  e.low = 1.012, e.high = 1.03;
-  EXPECT_EQ(standing(e, 0.01), Standing::past);
-  e.low = 0.97, e.high = 0.985;
-  EXPECT_EQ(standing(e, 0.01), Standing::past);
-  e.low = 1.005, e.high = 1.02;  // slower, but how much the interval cannot say
-  EXPECT_EQ(standing(e, 0.01), Standing::open);
-  e.low = 0.98, e.high = 1.02;
-  EXPECT_EQ(standing(e, 0.01), Standing::open);
+TEST(Looks, AConfigStandsWithinByThePlainIntervalPastByTheCorrectedOne) {
+  const auto interval = [](double low, double high) {
+    RatioEstimate e;
+    e.low = low, e.high = high;
+    return e;
+  };
+  EXPECT_EQ(standing(interval(0.99, 1.012), interval(0.995, 1.008), 0.01), Standing::within);
+  EXPECT_EQ(standing(interval(0.99, 1.012), interval(0.985, 1.008), 0.01), Standing::open);
+  EXPECT_EQ(standing(interval(1.012, 1.03), interval(1.015, 1.027), 0.01), Standing::past);
+  EXPECT_EQ(standing(interval(1.008, 1.03), interval(1.015, 1.027), 0.01), Standing::open)
+      << "past only where the corrected interval says so";
+  EXPECT_EQ(standing(interval(0.97, 0.985), interval(0.972, 0.983), 0.01), Standing::past);
+  EXPECT_EQ(standing(interval(1.0, 1.025), interval(1.005, 1.02), 0.01), Standing::open);  // slower, by how much?
 }
 
 TEST(PairedInterval, TheCpuOrdersOfADuetCancelTheCpusOwnSpeed) {
@@ -122,13 +123,14 @@ GateOutcome runGate(const std::vector<ModelConfig>& configs, int changed, double
                     SplitMix64& rng) {
   const std::vector<int> looks = lookSchedule(4, 32);
   const PairDesign design{.cpu_swapped = true, .looks = looks_corrected ? static_cast<int>(looks.size()) : 1};
+  const PairDesign plain{.cpu_swapped = true, .looks = 1};
   std::vector<RatioEstimate> est;
   GateOutcome g;
   for (const ModelConfig& c : configs) {
     std::vector<double> d;
     for (int look : looks) {
       while (static_cast<int>(d.size()) < look) d.push_back(pairDraw(c, static_cast<int>(d.size()), rng));
-      if (standing(pairedEstimate(d, design, 0.95), threshold) != Standing::open) break;
+      if (standing(pairedEstimate(d, design, 0.95), pairedEstimate(d, plain, 0.95), threshold) != Standing::open) break;
     }
     g.pairs += static_cast<int>(d.size());
     est.push_back(pairedEstimate(d, design, 0.95));
@@ -183,7 +185,7 @@ TEST(SequentialGate, APlantedTwoPercentStepOfOneTechniqueIsFound) {
     all_three += g.changed_regressed == 3 ? 1 : 0;
     untouched_flagged += g.flagged - g.changed_regressed > 0 ? 1 : 0;
   }
-  EXPECT_GE(found, gates * 97 / 100) << found << " of " << gates;
+  EXPECT_GE(found, gates * 95 / 100) << found << " of " << gates;
   EXPECT_LE(untouched_flagged, gates / 20 + 3 * 5) << "false discoveries beside the real ones stay within the rate";
   std::printf("2%% step: found in %d of %d gates, all three configs in %d; untouched flagged in %d\n", found, gates,
               all_three, untouched_flagged);
