@@ -131,7 +131,7 @@ if(TEXBENCH_SANITIZE)
 else()
   target_compile_definitions(texbench_cli_tests PRIVATE TEXBENCH_COMPILE_BINARY="$<TARGET_FILE:texbench>")
 endif()
-gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." TEST_FILTER "-History.TwentyCommits*:Interleave.AMachineThatSlows*"
+gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." TEST_FILTER "-History.TwentyCommits*:Interleave.AMachineThatSlows*:Ab.DuetDraws*"
                      PROPERTIES LABELS cli DISCOVERY_TIMEOUT 120)  # a sanitizer build lists its tests slowly
 # The history of eighty runs judges frame times across about 60 s: alone, since another test on
 # the second core for part of it moved an A/A config's level 27% (a clean-clone CI run).
@@ -140,6 +140,9 @@ gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." TEST_FILTER "History.
 # A spinner slows the run's own CPU halfway and the test reads the step in the speed index:
 # alone, so that no other test's load makes a step of its own.
 gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." TEST_FILTER "Interleave.AMachineThatSlows*"
+                     PROPERTIES LABELS cli RUN_SERIAL TRUE DISCOVERY_TIMEOUT 120)
+# ab --duet needs two CPUs that nothing else takes: alone.
+gtest_discover_tests(texbench_cli_tests TEST_PREFIX "cli." TEST_FILTER "Ab.DuetDraws*"
                      PROPERTIES LABELS cli RUN_SERIAL TRUE DISCOVERY_TIMEOUT 120)
 
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)

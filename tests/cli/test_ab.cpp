@@ -353,7 +353,91 @@ TEST_F(Ab, BadInputsAreRefusedBeforeAnythingIsWritten) {
   expectUsageError(ab({"--suite", suite, "--out", out, "--current-args", "--suite quick"}), "--current-args");
   expectUsageError(ab({"--suite", suite, "--out", out, "--base-args", "--size 0x0"}), "--size");
   expectUsageError(ab({"--suite", suite, "--out", out, "--base-args", "--backend vulkan"}), "vulkan");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--duet", "--lp-threads", "2"}), "--duet draws in each side's calling thread");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--budget", "soon"}), "--budget 'soon'");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--budget", "-3m"}), "--budget");
+  expectUsageError(ab({"--suite", suite, "--out", out, "--threshold", "0"}), "--threshold");
   EXPECT_FALSE(fs::exists(out)) << "nothing half-written";
+}
+
+// Run alone (RUN_SERIAL in tests/CMakeLists.txt): the duet needs two CPUs nothing else takes.
+TEST_F(Ab, DuetDrawsBothSidesAtOnceOnACpuEachSwappedPairByPair) {
+  if (usableCpus() < 2) GTEST_SKIP() << "one CPU: no duet";
+  const std::string suite = write("s.suite", "phong:view=45\nrelief:steps=8,3:form=uniform|unrolled:view=30\n");
+  const std::string base_log = path("base-args.log"), current_log = path("current-args.log");
+  const std::string base = wrappedTexbench("base", "", base_log), current = wrappedTexbench("current", "", current_log);
+  const CommandResult r = runTexbench({"ab", "--base-exe", base, "--current-exe", current, "--suite", suite, "--out",
+                                       path("ab"), "--duet", "--repetitions", "4", "--max-repetitions", "4", "--size",
+                                       "48x48", "--min-time", "0.05", "--max-time", "0.15", "--quiet"},
+                                      {}, 300);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json mb = readJson(path("ab/base/meta.json")), mc = readJson(path("ab/current/meta.json"));
+  if (r.err.find("--duet: other processes took") != std::string::npos) {
+    // Something else ran on the CPUs as ab looked: it said so and took turns, as it must.
+    EXPECT_EQ(mb["ab"]["schedule"]["mode"], "turns") << r.err;
+    EXPECT_NE(mb["ab"]["schedule"]["duet_refused"].get<std::string>().find("other processes took"), std::string::npos);
+    GTEST_SKIP() << "the machine was busy: " << r.err;
+  }
+  ASSERT_EQ(mb["ab"]["schedule"]["mode"], "duet") << mb["ab"].dump() << r.err;
+  EXPECT_EQ(mc["ab"]["schedule"], mb["ab"]["schedule"]);
+  const std::vector<int> cpus = mb["ab"]["schedule"]["cpus"].get<std::vector<int>>();
+  ASSERT_EQ(cpus.size(), 2u);
+  EXPECT_NE(cpus[0], cpus[1]);
+  EXPECT_EQ(mb["ab"]["stopping"]["rule"], "verdict");
+  EXPECT_EQ(mb["ab"]["stopping"]["looks"], nlohmann::json::array({4}));
+  // Launch r of the base drew on cpus[r % 2], the current's on the other, both in the calling
+  // thread: every pair has each side on its own CPU, and the CPUs swap pair by pair.
+  const auto launches = [&](const std::string& log) {
+    std::vector<std::string> runs;
+    for (const std::string& line : lines(slurp(log)))
+      if (line.rfind("run ", 0) == 0) runs.push_back(line);
+    return runs;
+  };
+  const std::vector<std::string> b = launches(base_log), c = launches(current_log);
+  ASSERT_EQ(b.size(), 4u);
+  ASSERT_EQ(c.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_NE(b[k].find("--worker-repetition " + std::to_string(k)), std::string::npos) << b[k];
+    EXPECT_NE(b[k].find("--cpus " + std::to_string(cpus[k % 2]) + " "), std::string::npos) << b[k];
+    EXPECT_NE(c[k].find("--cpus " + std::to_string(cpus[(k + 1) % 2]) + " "), std::string::npos) << c[k];
+    for (const std::string* line : {&b[k], &c[k]}) EXPECT_NE(line->find("--lp-threads 0"), std::string::npos) << *line;
+  }
+  const CommandResult j = runTexbench({"compare", path("ab/base"), path("ab/current"), "--format", "json"}, {}, 60);
+  ASSERT_TRUE(j.exit_code == 0 || j.exit_code == 1) << j.err;
+  const nlohmann::json cmp = nlohmann::json::parse(j.out);
+  EXPECT_EQ(cmp["unit"], "pairs");
+  EXPECT_EQ(cmp["duet"], true);
+  EXPECT_EQ(cmp["looks"], 1);
+  EXPECT_DOUBLE_EQ(cmp["threshold"].get<double>(), 0.01) << "the threshold ab spent its pairs on";
+  for (const auto& e : cmp["configs"]) {
+    EXPECT_EQ(e["pairs"], 4) << e.dump();
+    EXPECT_NE(e["verdict"], "regressed") << "one executable on both sides: " << e.dump();
+  }
+  const CommandResult text = runTexbench({"compare", path("ab/base"), path("ab/current")}, {}, 60);
+  EXPECT_NE(text.out.find("at the same time on a CPU each"), std::string::npos) << text.out;
+}
+
+TEST_F(Ab, DuetFallsBackToTurnsWhereItCannotHoldAndSaysWhy) {
+  // One CPU given: no duet. ab says why in one line and takes turns, as without --duet.
+  const std::string suite = write("s.suite", "phong:view=45\n");
+  const CommandResult r = ab({"--suite", suite, "--out", path("ab"), "--duet", "--cpus", "0", "--repetitions", "2",
+                              "--max-repetitions", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("texbench: ab: --duet: it needs two CPUs and this process may use one (CPU 0); the sides take "
+                       "turns instead"),
+            std::string::npos)
+      << r.err;
+  const nlohmann::json mb = readJson(path("ab/base/meta.json"));
+  EXPECT_EQ(mb["ab"]["schedule"]["mode"], "turns");
+  EXPECT_NE(mb["ab"]["schedule"]["duet_refused"].get<std::string>().find("needs two CPUs"), std::string::npos);
+  EXPECT_NE(mb["ab"]["order"].get<std::string>().find("taking turns"), std::string::npos);
+  // --no-duet after --duet (the gate's --duet, then a user's --ab-args) takes turns without a word.
+  const CommandResult n = ab({"--suite", suite, "--out", path("ab2"), "--duet", "--no-duet", "--repetitions", "2",
+                              "--max-repetitions", "2"});
+  ASSERT_EQ(n.exit_code, 0) << n.err;
+  EXPECT_EQ(n.err.find("--duet"), std::string::npos) << n.err;
+  EXPECT_EQ(readJson(path("ab2/base/meta.json"))["ab"]["schedule"]["mode"], "turns");
+  EXPECT_FALSE(readJson(path("ab2/base/meta.json"))["ab"]["schedule"].contains("duet_refused"));
 }
 
 }  // namespace texbench::testing
