@@ -282,6 +282,8 @@ int abCommand(AbOptions& a) {
   plan.pair_half_width = width_rule ? std::log1p(a.target_ratio_ci) : 0;
   if (!width_rule) plan.looks = lookSchedule(o.repetitions, a.max_repetitions);
   plan.threshold = a.threshold_pct / 100;
+  // compare's default false discovery rate over this suite's configs.
+  plan.past_p = GateSettings{}.alpha / static_cast<double>(std::max<std::size_t>(1, configs.size()));
   plan.budget_s = budget_s;
   plan.design = {.cpu_swapped = !duet.cpus.empty(), .looks = std::max<int>(1, static_cast<int>(plan.looks.size()))};
   plan.duet_cpus = duet.cpus;

@@ -13,8 +13,9 @@ std::vector<int> lookSchedule(int least, int most) {
   return looks;
 }
 
-Standing standing(const RatioEstimate& corrected, const RatioEstimate& plain, double threshold) {
-  if (corrected.low > 1 + threshold || corrected.high < 1 - threshold) return Standing::past;
+Standing standing(const RatioEstimate& corrected, const RatioEstimate& plain, double threshold, double p_bound) {
+  if ((corrected.low > 1 + threshold || corrected.high < 1 - threshold) && twoSidedP(corrected) <= p_bound)
+    return Standing::past;
   if (plain.low > 1 - threshold && plain.high < 1 + threshold) return Standing::within;
   return Standing::open;
 }

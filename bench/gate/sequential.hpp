@@ -26,13 +26,16 @@ namespace texbench {
 std::vector<int> lookSchedule(int least, int most);
 
 // Where a config's verdict stands at a look: `corrected`, its estimate with the looks'
-// correction; `plain`, without (PairDesign::looks 1).
+// correction; `plain`, without (PairDesign::looks 1); `p_bound`, the two-sided p-value a change
+// needs to be flagged whatever the other configs show (alpha over the configs compared: what
+// passes Bonferroni passes Benjamini-Hochberg).
 enum class Standing {
   open,    // neither below: more pairs may decide it
   within,  // the plain interval lies within (1 - threshold, 1 + threshold)
-  past,    // the corrected interval lies wholly above 1 + threshold or below 1 - threshold
+  past,    // the corrected interval lies wholly above 1 + threshold or below 1 - threshold, and
+           // its p-value is within p_bound: it will be regressed (improved) at the end
 };
-Standing standing(const RatioEstimate& corrected, const RatioEstimate& plain, double threshold);
+Standing standing(const RatioEstimate& corrected, const RatioEstimate& plain, double threshold, double p_bound);
 
 // The next look after `pairs` in `looks`, 0 when `pairs` is the last or beyond it.
 int nextLook(std::span<const int> looks, int pairs);

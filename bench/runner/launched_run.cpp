@@ -222,8 +222,8 @@ bool pairsEnough(const UnitLaunches& u, const LaunchPlan& plan, int pairs, std::
     plain.looks = 1;
     for (const std::vector<double>& x : *d)
       settled = settled && x.size() >= 2 &&
-                standing(pairedEstimate(x, plan.design, plan.level), pairedEstimate(x, plain, plan.level), plan.threshold) !=
-                    Standing::open;
+                standing(pairedEstimate(x, plan.design, plan.level), pairedEstimate(x, plain, plan.level), plan.threshold,
+                         plan.past_p) != Standing::open;
     why = settled ? "settled" : nextLook(plan.looks, pairs) == 0 ? "most pairs" : "";
     return !why.empty();
   }

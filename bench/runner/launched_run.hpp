@@ -53,6 +53,7 @@ struct LaunchPlan {
   // begun, so every unit ends on a look. Empty: the width rule above.
   std::vector<int> looks;
   double threshold = 0.02;
+  double past_p = 0.05;  // the p-value a config past the threshold needs to stop (alpha / configs)
   double budget_s = 0;
   // How the pairs are judged (design.looks = looks.size() where looks are given).
   PairDesign design;

@@ -36,15 +36,22 @@ TEST(Looks, AConfigStandsWithinByThePlainIntervalPastByTheCorrectedOne) {
   const auto interval = [](double low, double high) {
     RatioEstimate e;
     e.low = low, e.high = high;
+    e.p_slower = e.p_faster = 1e-6;
     return e;
   };
-  EXPECT_EQ(standing(interval(0.99, 1.012), interval(0.995, 1.008), 0.01), Standing::within);
-  EXPECT_EQ(standing(interval(0.99, 1.012), interval(0.985, 1.008), 0.01), Standing::open);
-  EXPECT_EQ(standing(interval(1.012, 1.03), interval(1.015, 1.027), 0.01), Standing::past);
-  EXPECT_EQ(standing(interval(1.008, 1.03), interval(1.015, 1.027), 0.01), Standing::open)
+  EXPECT_EQ(standing(interval(0.99, 1.012), interval(0.995, 1.008), 0.01, 0.002), Standing::within);
+  EXPECT_EQ(standing(interval(0.99, 1.012), interval(0.985, 1.008), 0.01, 0.002), Standing::open);
+  EXPECT_EQ(standing(interval(1.012, 1.03), interval(1.015, 1.027), 0.01, 0.002), Standing::past);
+  EXPECT_EQ(standing(interval(1.008, 1.03), interval(1.015, 1.027), 0.01, 0.002), Standing::open)
       << "past only where the corrected interval says so";
-  EXPECT_EQ(standing(interval(0.97, 0.985), interval(0.972, 0.983), 0.01), Standing::past);
-  EXPECT_EQ(standing(interval(1.0, 1.025), interval(1.005, 1.02), 0.01), Standing::open);  // slower, by how much?
+  EXPECT_EQ(standing(interval(0.97, 0.985), interval(0.972, 0.983), 0.01, 0.002), Standing::past);
+  EXPECT_EQ(standing(interval(1.0, 1.025), interval(1.005, 1.02), 0.01, 0.002), Standing::open);  // slower, by how much?
+  // Past the band but a p-value that the correction over the configs may not let through (a
+  // few pairs, few degrees of freedom): open, more pairs.
+  RatioEstimate weak = interval(1.0101, 1.0305);
+  weak.p_slower = 0.0063;
+  weak.p_faster = 1;
+  EXPECT_EQ(standing(weak, interval(1.013, 1.027), 0.01, 0.05 / 27), Standing::open);
 }
 
 TEST(PairedInterval, TheCpuOrdersOfADuetCancelTheCpusOwnSpeed) {
@@ -112,6 +119,7 @@ std::vector<ModelConfig> suiteModel(int changed, double shift, SplitMix64& rng) 
 struct GateOutcome {
   int flagged = 0, regressed = 0;   // configs flagged (any direction), and regressed
   int changed_regressed = 0;        // of the changed ones
+  int changed_flagged = 0;
   int pairs = 0;                    // spent over all configs
 };
 
@@ -130,7 +138,8 @@ GateOutcome runGate(const std::vector<ModelConfig>& configs, int changed, double
     std::vector<double> d;
     for (int look : looks) {
       while (static_cast<int>(d.size()) < look) d.push_back(pairDraw(c, static_cast<int>(d.size()), rng));
-      if (standing(pairedEstimate(d, design, 0.95), pairedEstimate(d, plain, 0.95), threshold) != Standing::open) break;
+      if (standing(pairedEstimate(d, design, 0.95), pairedEstimate(d, plain, 0.95), threshold, 0.05 / 27) != Standing::open)
+        break;
     }
     g.pairs += static_cast<int>(d.size());
     est.push_back(pairedEstimate(d, design, 0.95));
@@ -142,6 +151,7 @@ GateOutcome runGate(const std::vector<ModelConfig>& configs, int changed, double
     g.flagged += flag ? 1 : 0;
     g.regressed += v == Verdict::regressed ? 1 : 0;
     if (static_cast<int>(k) < changed) g.changed_regressed += v == Verdict::regressed ? 1 : 0;
+    if (static_cast<int>(k) < changed) g.changed_flagged += flag ? 1 : 0;
   }
   return g;
 }
@@ -175,20 +185,24 @@ TEST(SequentialGate, AAgainstAFlagsWithinTheFalseDiscoveryRateWhateverLookEachCo
 
 TEST(SequentialGate, APlantedTwoPercentStepOfOneTechniqueIsFound) {
   // One technique's three configs 2% slower among 27; the gate fails when one of them is
-  // regressed, and the others stay clean within the false discovery rate.
+  // regressed. Beside the real changes, the share of the flagged configs that did not change
+  // (the false discovery proportion), averaged over the gates, is the false discovery rate,
+  // held at alpha.
   SplitMix64 rng(4949);
   const int gates = 500;
-  int found = 0, all_three = 0, untouched_flagged = 0;
+  int found = 0, all_three = 0;
+  double proportions = 0;
   for (int i = 0; i < gates; ++i) {
     const GateOutcome g = runGate(suiteModel(3, 0.02, rng), 3, 0.01, true, rng);
     found += g.changed_regressed > 0 ? 1 : 0;
     all_three += g.changed_regressed == 3 ? 1 : 0;
-    untouched_flagged += g.flagged - g.changed_regressed > 0 ? 1 : 0;
+    if (g.flagged > 0) proportions += static_cast<double>(g.flagged - g.changed_flagged) / g.flagged;
   }
   EXPECT_GE(found, gates * 95 / 100) << found << " of " << gates;
-  EXPECT_LE(untouched_flagged, gates / 20 + 3 * 5) << "false discoveries beside the real ones stay within the rate";
-  std::printf("2%% step: found in %d of %d gates, all three configs in %d; untouched flagged in %d\n", found, gates,
-              all_three, untouched_flagged);
+  const double fdr = proportions / gates;
+  EXPECT_LE(fdr, 0.05) << "false discoveries beside the real ones stay within the rate";
+  std::printf("2%% step: found in %d of %d gates, all three configs in %d; false discovery rate %.3f\n", found, gates,
+              all_three, fdr);
 }
 
 }  // namespace
