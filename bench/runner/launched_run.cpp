@@ -233,6 +233,19 @@ bool pairsEnough(const UnitLaunches& u, const LaunchPlan& plan, int pairs, std::
   return true;
 }
 
+// The frame time a unit's configs drew in their last pair, on either side (the larger).
+double lastDrawnMs(const UnitLaunches& u) {
+  double most = 0;
+  for (const auto& side : u.per_config) {
+    double ms = 0;
+    for (const auto& launches : side)
+      if (!launches.empty())
+        for (double f : launches.back().cpu_ms) ms += f;
+    most = std::max(most, ms);
+  }
+  return most;
+}
+
 // The verdict rule's budget, at a look: whether the pairs to the next look, `per_pair_s` each,
 // fit what is left of it.
 bool nextLookFits(const LaunchPlan& plan, int pairs, double elapsed_s, double per_pair_s) {
@@ -442,25 +455,29 @@ void runBatched(std::vector<UnitLaunches>& units, const std::vector<ConfigSpec>&
     }
     if (hooks.stopRequested()) break;
     const double repetition_s = secondsSince(repetition_began);
-    std::size_t measured = 0, open = 0;  // configs this repetition measured, and those left open
+    // What this repetition drew, in frame time, of every unit and of those left open: the open
+    // units' share of the next repetitions (an expensive group costs more than a cheap config).
+    double measured_ms = 0, open_ms = 0;
     for (std::size_t k : pending) {
       UnitLaunches& u = units[k];
-      measured += u.indices.size();
+      const double ms = lastDrawnMs(u);
+      measured_ms += ms;
       std::string why;
       if (pairsEnough(u, plan, rep + 1, why)) {
         countStop(outcomes, why);
         u.finished = true;
         done += u.indices.size();
       } else {
-        open += u.indices.size();
+        open_ms += ms;
       }
     }
     // At a look, the open units' pairs to the next look begin only where they fit the budget:
-    // a repetition of them costs about a launch's start-up and their share of this one's sampling.
-    if (open > 0 && isLook(plan.looks, rep + 1)) {
+    // a repetition of them costs about a launch's start-up and their share of this one, with a
+    // tenth to spare (a begun look is finished, so an estimate short of it overruns the budget).
+    if (open_ms > 0 && isLook(plan.looks, rep + 1)) {
       const double launches = std::max(1.0, static_cast<double>(outcomes[0].totals.launches));
       const double start_up = std::min(repetition_s, outcomes[0].totals.launch_s / launches);
-      const double per_pair = start_up + (repetition_s - start_up) * static_cast<double>(open) / static_cast<double>(measured);
+      const double per_pair = 1.1 * (start_up + (repetition_s - start_up) * open_ms / std::max(measured_ms, 1e-9));
       if (!nextLookFits(plan, rep + 1, secondsSince(began), per_pair)) {
         for (std::size_t k : pending) {
           UnitLaunches& u = units[k];

@@ -1,5 +1,5 @@
 # texbench's frame-time gate as a GitHub Actions job (docs/commands/gate.md): a pull request's
-# head measured against its base branch on the same runner, in turns, by scripts/gate; the
+# head measured against its base branch on the same runner, both at once (--duet), by scripts/gate; the
 # markdown verdict posted as the job summary; the job fails when compare exits 1 (a config
 # regressed, no longer runs, or draws another image). Copy to .github/workflows/gate.yml.
 name: frame-time gate
@@ -26,9 +26,11 @@ jobs:
         run: |
           git config --global --add safe.directory "$GITHUB_WORKSPACE"
           status=0
-          # A shared runner: both sides on CPU 0, llvmpipe drawing in the calling thread, so a
-          # neighbour's load moves to the other core (docs/gate.md, "On a shared runner").
-          scripts/gate --out gate --ab-args '--cpus 0 --lp-threads 0' "${{ github.event.pull_request.base.sha }}" quick || status=$?
+          # Both sides at the same moment, a CPU each (the gate's --duet, which sees a 2% change);
+          # where a neighbour holds the CPUs as ab starts it takes turns and says so. A runner
+          # shared throughout is better pinned, in turns: --ab-args '--cpus 0 --lp-threads 0'
+          # (docs/gate.md, "On a shared runner").
+          scripts/gate --out gate "${{ github.event.pull_request.base.sha }}" quick || status=$?
           if [ -f gate/summary.md ]; then cat gate/summary.md >>"$GITHUB_STEP_SUMMARY"; fi
           exit "$status"
       - name: The measurements, for a closer look

@@ -1,5 +1,6 @@
 # texbench's frame-time gate as a GitLab CI job (docs/commands/gate.md): a merge request's head
-# measured against the commit it branched from, on the same runner, in turns, by scripts/gate;
+# measured against the commit it branched from, on the same runner, both at once (--duet: a CPU
+# each; turns where a neighbour holds the CPUs as it starts), by scripts/gate;
 # the markdown verdict in the job log, as an artifact linked from the merge request, and as a
 # note on it when TEXBENCH_GATE_TOKEN (a project access token with the api scope) is set; the
 # job fails when compare exits 1. Include it from .gitlab-ci.yml.
@@ -18,7 +19,7 @@ texbench-gate:
     - scripts/setup
   script:
     - status=0
-    - scripts/gate --out gate --ab-args '--cpus 0 --lp-threads 0' "$CI_MERGE_REQUEST_DIFF_BASE_SHA" quick || status=$?
+    - scripts/gate --out gate "$CI_MERGE_REQUEST_DIFF_BASE_SHA" quick || status=$?
     - |
       if [ -f gate/summary.md ] && [ -n "${TEXBENCH_GATE_TOKEN:-}" ]; then
         curl --silent --show-error --fail --request POST --header "PRIVATE-TOKEN: $TEXBENCH_GATE_TOKEN" \
