@@ -404,7 +404,7 @@ int abCommand(AbOptions& a) {
 
 std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) {
   CLI::App* cmd = app.add_subcommand(
-      "ab", "Measure a suite with two executables (or settings) side by side, taking turns, for compare");
+      "ab", "Measure a suite with two executables (or settings) side by side, taking turns or at once (--duet), for compare");
   auto a = std::make_shared<AbOptions>();
   a->run.argv = std::move(argv);
   a->run.repetitions = 4;

@@ -8,7 +8,10 @@ namespace texbench {
 std::vector<int> lookSchedule(int least, int most) {
   if (least < 2 || most < least) throw std::invalid_argument("looks need 2 <= least <= most");
   std::vector<int> looks;
-  for (int n = least; n < most; n *= 2) looks.push_back(n);
+  // Half as many again each look: a unit still open after the first pairs of every unit (most of
+  // the quick suite's budget) gets the next few pairs where the budget has room for them, not
+  // only a doubling it may not.
+  for (int n = least; n < most; n = (3 * n + 1) / 2) looks.push_back(n);
   looks.push_back(most);
   return looks;
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Pairs spent where the verdict is open (texbench ab's default stopping, issue 49): after its
-// least pairs, a unit is judged at a few fixed pair counts, the looks (the least, twice it, four
-// times it, ..., the most), and stops at the first look where every config's verdict is settled:
+// least pairs, a unit is judged at a few fixed pair counts, the looks (the least, then half as
+// many again each time, ..., the most: 4, 6, 9, 14, 21, 32), and stops at the first look where every config's verdict is settled:
 // its interval lies within 1 +- threshold (it will not come out regressed or improved) or wholly
 // past it. Open ones go on to the next look while the time budget lasts. Stopping on the ratio
 // itself would bias a fixed-sample test (a series that wanders past the bound at any look is
@@ -21,7 +21,8 @@
 
 namespace texbench {
 
-// least, 2 least, 4 least, ... below most, then most: the pair counts at which a unit may stop.
+// least, then ceil(1.5 x) of the last, ... below most, then most: the pair counts at which a
+// unit may stop.
 // least >= 2 and most >= least; most == least gives one look.
 std::vector<int> lookSchedule(int least, int most);
 

@@ -17,18 +17,19 @@
 namespace texbench {
 namespace {
 
-TEST(Looks, DoubleFromTheLeastAndEndOnTheMost) {
-  EXPECT_EQ(lookSchedule(4, 32), (std::vector<int>{4, 8, 16, 32}));
-  EXPECT_EQ(lookSchedule(4, 24), (std::vector<int>{4, 8, 16, 24}));
+TEST(Looks, GrowByHalfFromTheLeastAndEndOnTheMost) {
+  EXPECT_EQ(lookSchedule(4, 32), (std::vector<int>{4, 6, 9, 14, 21, 32}));
+  EXPECT_EQ(lookSchedule(4, 24), (std::vector<int>{4, 6, 9, 14, 21, 24}));
   EXPECT_EQ(lookSchedule(4, 4), (std::vector<int>{4}));
-  EXPECT_EQ(lookSchedule(3, 12), (std::vector<int>{3, 6, 12}));
+  EXPECT_EQ(lookSchedule(2, 3), (std::vector<int>{2, 3}));
+  EXPECT_EQ(lookSchedule(3, 12), (std::vector<int>{3, 5, 8, 12}));
   EXPECT_THROW(lookSchedule(1, 8), std::invalid_argument);
   EXPECT_THROW(lookSchedule(8, 4), std::invalid_argument);
-  const std::vector<int> looks{4, 8, 16, 32};
-  EXPECT_EQ(nextLook(looks, 4), 8);
-  EXPECT_EQ(nextLook(looks, 5), 8);
+  const std::vector<int> looks{4, 6, 9, 14, 21, 32};
+  EXPECT_EQ(nextLook(looks, 4), 6);
+  EXPECT_EQ(nextLook(looks, 7), 9);
   EXPECT_EQ(nextLook(looks, 32), 0);
-  EXPECT_TRUE(isLook(looks, 16));
+  EXPECT_TRUE(isLook(looks, 14));
   EXPECT_FALSE(isLook(looks, 12));
 }
 
