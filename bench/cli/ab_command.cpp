@@ -434,7 +434,7 @@ std::function<int()> addAbCommand(CLI::App& app, std::vector<std::string> argv) 
                   "(0: exactly --repetitions pairs)");
   cmd->add_option("--threshold", a->threshold_pct,
                   "Pairs are added to a unit until each config's ratio is clearly within 1 +- this percentage or "
-                  "clearly past it (default 2; compare judges these runs at it)");
+                  "clearly past it (default 1; compare judges these runs at it)");
   cmd->add_option("--budget", a->budget,
                   "Time for the pairs, e.g. 180, 90s, 3m (default 3m for up to 27 configs, longer in proportion; "
                   "0: none): open units get more pairs while it lasts");
