@@ -96,48 +96,39 @@ std::vector<double> pairLogRatios(const Launches& base, const Launches& current)
   return d;
 }
 
-}  // namespace
-
-namespace {
-
-// A block's trimmed mean, its winsorised sum of squares and the values kept (20% trimmed each
-// side where `trim`).
-struct Trimmed {
-  double mean = 0, ssw = 0;
-  std::size_t n = 0, kept = 0;
-};
-Trimmed trimmedBlock(std::vector<double> d, bool trim) {
+// Yuen's interval over `d` (20% trimmed from kMinPairsToTrim values), `fitted` parameters taken
+// out of them before (1: the mean; 2: the mean and --duet's CPU difference): the centre is the
+// trimmed mean, with h values kept the standard error sqrt(SSW / (h (h - fitted))), SSW the
+// winsorised sum of squares (with nothing trimmed and one parameter, sd / sqrt(n)), and h -
+// fitted degrees of freedom.
+PairedInterval yuenInterval(std::vector<double> d, double level, std::size_t fitted) {
   std::sort(d.begin(), d.end());
-  Trimmed t;
-  t.n = d.size();
-  const std::size_t g = trim ? static_cast<std::size_t>(std::floor(0.2 * static_cast<double>(t.n))) : 0;
-  t.kept = t.n - 2 * g;
-  for (std::size_t i = g; i < t.n - g; ++i) t.mean += d[i];
-  t.mean /= static_cast<double>(t.kept);
+  const std::size_t n = d.size();
+  const std::size_t g = n >= kMinPairsToTrim ? static_cast<std::size_t>(std::floor(0.2 * static_cast<double>(n))) : 0;
+  const std::size_t h = n - 2 * g;
+  PairedInterval out;
+  for (std::size_t i = g; i < n - g; ++i) out.centre += d[i];
+  out.centre /= static_cast<double>(h);
   // Winsorised: the g smallest set to the (g+1)-th, the g largest to the (n-g)-th.
   for (std::size_t i = 0; i < g; ++i) {
     d[i] = d[g];
-    d[t.n - 1 - i] = d[t.n - 1 - g];
+    d[n - 1 - i] = d[n - 1 - g];
   }
-  const double m = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(t.n);
-  for (double x : d) t.ssw += (x - m) * (x - m);
-  return t;
+  const double m = std::accumulate(d.begin(), d.end(), 0.0) / static_cast<double>(n);
+  double ssw = 0;
+  for (double x : d) ssw += (x - m) * (x - m);
+  const double hd = static_cast<double>(h);
+  out.df = hd - static_cast<double>(fitted);
+  out.se = std::sqrt(ssw / (hd * out.df));
+  out.half = studentTQuantile((1 + level) / 2, out.df) * out.se;
+  return out;
 }
 
 }  // namespace
 
 PairedInterval pairedInterval(std::span<const double> log_ratios, double level) {
   if (log_ratios.size() < 2) throw std::invalid_argument("a paired interval needs two pairs");
-  const Trimmed t = trimmedBlock({log_ratios.begin(), log_ratios.end()}, log_ratios.size() >= kMinPairsToTrim);
-  PairedInterval out;
-  out.centre = t.mean;
-  out.df = static_cast<double>(t.kept - 1);
-  // Yuen's standard error: sqrt(sum of squared winsorised deviations / (h (h - 1))); with nothing
-  // trimmed, sd / sqrt(n).
-  const double h = static_cast<double>(t.kept);
-  out.se = std::sqrt(t.ssw / (h * (h - 1)));
-  out.half = studentTQuantile((1 + level) / 2, out.df) * out.se;
-  return out;
+  return yuenInterval({log_ratios.begin(), log_ratios.end()}, level, 1);
 }
 
 PairedInterval pairedInterval(std::span<const double> log_ratios, double level, bool cpu_swapped) {
@@ -147,14 +138,7 @@ PairedInterval pairedInterval(std::span<const double> log_ratios, double level, 
   const double c = (median(order[0]) - median(order[1])) / 2;
   std::vector<double> left(log_ratios.begin(), log_ratios.end());
   for (std::size_t r = 0; r < left.size(); ++r) left[r] += r % 2 == 0 ? -c : c;
-  const Trimmed t = trimmedBlock(left, left.size() >= kMinPairsToTrim);
-  PairedInterval out;
-  out.centre = t.mean;
-  out.df = static_cast<double>(t.kept) - 2;
-  const double h = static_cast<double>(t.kept);
-  out.se = std::sqrt(t.ssw / (h * (h - 2)));
-  out.half = studentTQuantile((1 + level) / 2, out.df) * out.se;
-  return out;
+  return yuenInterval(std::move(left), level, 2);
 }
 
 RatioEstimate pairedEstimate(std::span<const double> d, const PairDesign& design, double level) {
