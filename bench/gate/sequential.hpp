@@ -1,9 +1,9 @@
 #pragma once
 // Pairs spent where the verdict is open (texbench ab's default stopping, issue 49): after its
 // least pairs, a unit is judged at a few fixed pair counts, the looks (the least, then half as
-// many again each time, ..., the most: 4, 6, 9, 14, 21, 32), and stops at the first look where every config's verdict is settled:
-// its interval lies within 1 +- threshold (it will not come out regressed or improved) or wholly
-// past it. Open ones go on to the next look while the time budget lasts. Stopping on the ratio
+// many again each time, ..., the most: 4, 6, 9, 14, 21, 32), and stops at the first look where
+// every config's verdict is settled: its interval lies within 1 +- threshold (it will not come
+// out regressed or improved) or wholly past it. Open ones go on to the next look while the time budget lasts. Stopping on the ratio
 // itself would bias a fixed-sample test (a series that wanders past the bound at any look is
 // flagged), so every look's interval and p-value are corrected for the number of looks
 // (rule.hpp's PairDesign::looks, Bonferroni over the looks): under no change the chance that a

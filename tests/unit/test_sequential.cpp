@@ -120,7 +120,7 @@ std::vector<ModelConfig> suiteModel(int changed, double shift, SplitMix64& rng) 
 struct GateOutcome {
   int flagged = 0, regressed = 0;   // configs flagged (any direction), and regressed
   int changed_regressed = 0;        // of the changed ones
-  int changed_flagged = 0;
+  int changed_flagged = 0;          // of the changed ones, in any direction
   int pairs = 0;                    // spent over all configs
 };
 
@@ -151,8 +151,10 @@ GateOutcome runGate(const std::vector<ModelConfig>& configs, int changed, double
     const bool flag = v == Verdict::regressed || v == Verdict::slower || v == Verdict::improved || v == Verdict::faster;
     g.flagged += flag ? 1 : 0;
     g.regressed += v == Verdict::regressed ? 1 : 0;
-    if (static_cast<int>(k) < changed) g.changed_regressed += v == Verdict::regressed ? 1 : 0;
-    if (static_cast<int>(k) < changed) g.changed_flagged += flag ? 1 : 0;
+    if (static_cast<int>(k) < changed) {
+      g.changed_regressed += v == Verdict::regressed ? 1 : 0;
+      g.changed_flagged += flag ? 1 : 0;
+    }
   }
   return g;
 }
